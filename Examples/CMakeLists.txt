@@ -1,0 +1,1 @@
+# Examples are added below as they land.

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file TriangleMesh.h
+ * @brief Compact, pipeline-free view of a triangle mesh shared by every numerical core.
+ *
+ * The filters convert a vtkPolyData once into this structure; the cores (geodesics, MDS,
+ * segmentation, skeleton) only see it. Adjacency is stored in compressed rows (CSR) so that
+ * meshes of a million vertices cost a few arrays, not a vector of vectors.
+ */
+#ifndef MeshSkeleton_TriangleMesh_h
+#define MeshSkeleton_TriangleMesh_h
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class TriangleMesh
+{
+public:
+  TriangleMesh() = default;
+  /// Takes the vertices and triangles (vertex indices, counter-clockwise seen from outside).
+  /// Indices must lie in [0, points.size()); the constructor does not repair the mesh.
+  TriangleMesh(std::vector<Eigen::Vector3d> points, std::vector<std::array<int, 3>> triangles);
+
+  int GetNumberOfVertices() const { return static_cast<int>(this->Points.size()); }
+  int GetNumberOfTriangles() const { return static_cast<int>(this->Triangles.size()); }
+  const Eigen::Vector3d& GetPoint(int vertex) const { return this->Points[vertex]; }
+  const std::array<int, 3>& GetTriangle(int triangle) const { return this->Triangles[triangle]; }
+  const std::vector<Eigen::Vector3d>& GetPoints() const { return this->Points; }
+  const std::vector<std::array<int, 3>>& GetTriangles() const { return this->Triangles; }
+
+  /// Vertices sharing an edge with `vertex`: [NeighborsBegin(v), NeighborsEnd(v)).
+  const int* NeighborsBegin(int vertex) const
+  {
+    return this->NeighborIndex.data() + this->NeighborOffsets[vertex];
+  }
+  const int* NeighborsEnd(int vertex) const
+  {
+    return this->NeighborIndex.data() + this->NeighborOffsets[vertex + 1];
+  }
+  /// Triangles incident to `vertex`: [TrianglesBegin(v), TrianglesEnd(v)).
+  const int* TrianglesBegin(int vertex) const
+  {
+    return this->VertexTriangleIndex.data() + this->VertexTriangleOffsets[vertex];
+  }
+  const int* TrianglesEnd(int vertex) const
+  {
+    return this->VertexTriangleIndex.data() + this->VertexTriangleOffsets[vertex + 1];
+  }
+
+  /// Mean length of the edges (each undirected edge counted once); 0 for an empty mesh.
+  double GetMeanEdgeLength() const { return this->MeanEdgeLength; }
+  /// Length of the diagonal of the axis-aligned bounding box.
+  double GetBoundingBoxDiagonal() const;
+  /// One third of the area of the triangles around each vertex (lumped mass), per vertex.
+  std::vector<double> ComputeVertexAreas() const;
+  /// Total surface area.
+  double ComputeArea() const;
+
+private:
+  void BuildAdjacency();
+
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<std::int64_t> NeighborOffsets;
+  std::vector<int> NeighborIndex;
+  std::vector<std::int64_t> VertexTriangleOffsets;
+  std::vector<int> VertexTriangleIndex;
+  double MeanEdgeLength = 0.0;
+};
+
+} // namespace meshskeleton
+
+#endif

@@ -1,0 +1,48 @@
+# Declaration of the MeshSkeleton::Filters module, read by the top-level CMakeLists.txt when
+# vtk_module_build adds the module. Paths are absolute because the module directory may be the
+# stand-in one that the standalone build writes into its build tree.
+set(_meshskeleton_filters_dir "${CMAKE_CURRENT_LIST_DIR}")
+
+# The numerical cores: plain C++17 and Eigen, no VTK. A static library of their own, so that the
+# core tests and benchmarks link them without the pipeline.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+set(_meshskeleton_core_sources
+  Core/TriangleMesh.cxx)
+foreach (_meshskeleton_optional_core IN ITEMS
+    DijkstraGeodesics HeatGeodesics ExactGeodesics GeodesicSolver MultiSourceGeodesics
+    SurfacePaths LandmarkMDS ProcrustesAlignment)
+  if (EXISTS "${_meshskeleton_filters_dir}/Core/${_meshskeleton_optional_core}.cxx")
+    list(APPEND _meshskeleton_core_sources "Core/${_meshskeleton_optional_core}.cxx")
+  endif ()
+endforeach ()
+list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
+if (NOT TARGET MeshSkeletonCore)
+  add_library(MeshSkeletonCore STATIC ${_meshskeleton_core_sources})
+  target_include_directories(MeshSkeletonCore PUBLIC "${_meshskeleton_filters_dir}/Core")
+  target_link_libraries(MeshSkeletonCore PUBLIC Eigen3::Eigen)
+  find_package(Threads REQUIRED)
+  target_link_libraries(MeshSkeletonCore PUBLIC Threads::Threads)
+  set_target_properties(MeshSkeletonCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(MeshSkeletonCore PUBLIC cxx_std_17)
+endif ()
+
+set(_meshskeleton_classes
+  vtkErrorMessageObserver
+  vtkMeshPreparation
+  vtkMeshFileReader
+  vtkOFFReader)
+
+set(_meshskeleton_sources)
+set(_meshskeleton_headers)
+foreach (_meshskeleton_class IN LISTS _meshskeleton_classes)
+  list(APPEND _meshskeleton_sources "${_meshskeleton_filters_dir}/${_meshskeleton_class}.cxx")
+  list(APPEND _meshskeleton_headers "${_meshskeleton_filters_dir}/${_meshskeleton_class}.h")
+endforeach ()
+
+vtk_module_add_module(MeshSkeleton::Filters
+  SOURCES ${_meshskeleton_sources}
+  HEADERS ${_meshskeleton_headers})
+vtk_module_include(MeshSkeleton::Filters
+  PUBLIC "$<BUILD_INTERFACE:${_meshskeleton_filters_dir}>")
+vtk_module_link(MeshSkeleton::Filters
+  PRIVATE "$<BUILD_INTERFACE:MeshSkeletonCore>")

@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMeshPreparation.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
+#include "vtkDataArrayRange.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <unordered_set>
+#include <vector>
+
+vtkStandardNewMacro(vtkMeshPreparation);
+
+namespace
+{
+
+/// Disjoint sets over vertex ids, for components and boundary loops.
+class DisjointSets
+{
+public:
+  explicit DisjointSets(vtkIdType size)
+    : Parent(static_cast<std::size_t>(size))
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
+  }
+  vtkIdType Find(vtkIdType element)
+  {
+    while (this->Parent[element] != element)
+    {
+      this->Parent[element] = this->Parent[this->Parent[element]];
+      element = this->Parent[element];
+    }
+    return element;
+  }
+  void Union(vtkIdType a, vtkIdType b) { this->Parent[this->Find(a)] = this->Find(b); }
+
+private:
+  std::vector<vtkIdType> Parent;
+};
+
+struct SortedTriangleHash
+{
+  std::size_t operator()(const std::array<vtkIdType, 3>& corners) const
+  {
+    std::uint64_t hash = 1469598103934665603ULL;
+    for (vtkIdType corner : corners)
+    {
+      hash = (hash ^ static_cast<std::uint64_t>(corner)) * 1099511628211ULL;
+    }
+    return static_cast<std::size_t>(hash);
+  }
+};
+
+void AddCount(vtkFieldData* fieldData, const char* name, vtkIdType value)
+{
+  vtkNew<vtkIdTypeArray> array;
+  array->SetName(name);
+  array->SetNumberOfValues(1);
+  array->SetValue(0, value);
+  fieldData->AddArray(array);
+}
+
+} // namespace
+
+vtkMeshPreparation::vtkMeshPreparation() = default;
+
+int vtkMeshPreparation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfComponents = this->NumberOfBoundaryLoops = this->NumberOfNonManifoldEdges = 0;
+  this->EulerCharacteristic = this->Genus = 0;
+  this->NumberOfRemovedPoints = this->NumberOfDroppedCells = 0;
+
+  if (!input || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    vtkErrorMacro(<< "The input has no polygons: a surface mesh is needed.");
+    return 0;
+  }
+  if (vtkDataArray* coordinates = input->GetPoints()->GetData())
+  {
+    for (const auto value : vtk::DataArrayValueRange(coordinates))
+    {
+      if (!std::isfinite(static_cast<double>(value)))
+      {
+        vtkErrorMacro(<< "The input has a point with a NaN or infinite coordinate.");
+        return 0;
+      }
+    }
+  }
+
+  // Polygons and strips to triangles; vertices and lines are not part of a surface.
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(input->GetPoints());
+  surface->SetPolys(input->GetPolys());
+  surface->SetStrips(input->GetStrips());
+  surface->GetPointData()->PassData(input->GetPointData());
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surface);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  this->UpdateProgress(0.3);
+
+  // Merge coincident points; triangles with a repeated corner disappear, unused points too.
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangulate->GetOutputPort());
+  clean->PointMergingOn();
+  clean->ToleranceIsAbsoluteOff();
+  clean->SetTolerance(this->MergeTolerance);
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertLinesToPointsOff();
+  clean->ConvertStripsToPolysOff();
+  clean->Update();
+  vtkPolyData* cleaned = clean->GetOutput();
+  const vtkIdType triangulatedCount = triangulate->GetOutput()->GetNumberOfPolys();
+  this->UpdateProgress(0.6);
+
+  // Zero-area and repeated triangles make the Laplacian and the edge topology meaningless.
+  double bounds[6];
+  cleaned->GetBounds(bounds);
+  const double diagonalSquared = (bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]);
+  const double minimumArea = this->DegenerateAreaTolerance * diagonalSquared;
+  vtkNew<vtkCellArray> triangles;
+  triangles->AllocateEstimate(cleaned->GetNumberOfPolys(), 3);
+  vtkNew<vtkPolyData> kept;
+  kept->SetPoints(cleaned->GetPoints());
+  kept->GetPointData()->PassData(cleaned->GetPointData());
+  kept->GetCellData()->CopyAllocate(cleaned->GetCellData(), cleaned->GetNumberOfPolys());
+  // Triangles already kept, by their sorted corners, to drop repeated ones exactly.
+  std::unordered_set<std::array<vtkIdType, 3>, SortedTriangleHash> seenTriangles;
+  auto sortedCorners = [](const vtkIdType* ids) {
+    std::array<vtkIdType, 3> corners{ ids[0], ids[1], ids[2] };
+    std::sort(corners.begin(), corners.end());
+    return corners;
+  };
+  {
+    auto iterator = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
+    vtkIdType cellId = 0;
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+         iterator->GoToNextCell(), ++cellId)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      if (size != 3 || ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+      {
+        continue;
+      }
+      double a[3], b[3], c[3];
+      cleaned->GetPoint(ids[0], a);
+      cleaned->GetPoint(ids[1], b);
+      cleaned->GetPoint(ids[2], c);
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double cross[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0] };
+      const double area =
+        0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+      if (area <= minimumArea || !seenTriangles.insert(sortedCorners(ids)).second)
+      {
+        continue;
+      }
+      const vtkIdType newId = triangles->InsertNextCell(3, ids);
+      kept->GetCellData()->CopyData(cleaned->GetCellData(), cellId, newId);
+    }
+  }
+  kept->SetPolys(triangles);
+  vtkSmartPointer<vtkPolyData> mesh = kept;
+  if (triangles->GetNumberOfCells() < cleaned->GetNumberOfPolys())
+  {
+    vtkNew<vtkCleanPolyData> removeUnused;
+    removeUnused->SetInputData(kept);
+    removeUnused->PointMergingOff();
+    removeUnused->Update();
+    mesh = removeUnused->GetOutput();
+  }
+  if (mesh->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro(<< "No triangle is left after removing degenerate ones.");
+    return 0;
+  }
+  this->NumberOfRemovedPoints = input->GetNumberOfPoints() - mesh->GetNumberOfPoints();
+  this->NumberOfDroppedCells = triangulatedCount - mesh->GetNumberOfPolys() +
+    input->GetNumberOfVerts() + input->GetNumberOfLines();
+  this->UpdateProgress(0.8);
+
+  // Topology from one sorted list of the triangles' edges: each undirected edge appears once per
+  // incident triangle, so runs of length 1 are boundary edges and runs longer than 2 non-manifold.
+  const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
+  const vtkIdType numberOfTriangles = mesh->GetNumberOfPolys();
+  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+  edges.reserve(static_cast<std::size_t>(3 * numberOfTriangles));
+  DisjointSets components(numberOfPoints);
+  {
+    auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        const vtkIdType from = ids[corner];
+        const vtkIdType to = ids[(corner + 1) % 3];
+        edges.emplace_back(std::min(from, to), std::max(from, to));
+        components.Union(from, to);
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  DisjointSets boundary(numberOfPoints);
+  std::vector<char> onBoundary(static_cast<std::size_t>(numberOfPoints), 0);
+  vtkIdType numberOfEdges = 0;
+  for (std::size_t first = 0; first < edges.size();)
+  {
+    std::size_t last = first;
+    while (last < edges.size() && edges[last] == edges[first])
+    {
+      ++last;
+    }
+    ++numberOfEdges;
+    const std::size_t incidence = last - first;
+    if (incidence == 1)
+    {
+      boundary.Union(edges[first].first, edges[first].second);
+      onBoundary[edges[first].first] = onBoundary[edges[first].second] = 1;
+    }
+    else if (incidence > 2)
+    {
+      ++this->NumberOfNonManifoldEdges;
+    }
+    first = last;
+  }
+
+  vtkNew<vtkIdTypeArray> pointComponent;
+  pointComponent->SetName("ComponentId");
+  pointComponent->SetNumberOfValues(numberOfPoints);
+  std::vector<vtkIdType> componentOfRoot(static_cast<std::size_t>(numberOfPoints), -1);
+  for (vtkIdType point = 0; point < numberOfPoints; ++point)
+  {
+    vtkIdType& component = componentOfRoot[components.Find(point)];
+    if (component < 0)
+    {
+      component = this->NumberOfComponents++;
+    }
+    pointComponent->SetValue(point, component);
+    if (onBoundary[point] && boundary.Find(point) == point)
+    {
+      ++this->NumberOfBoundaryLoops;
+    }
+  }
+  vtkNew<vtkIdTypeArray> cellComponent;
+  cellComponent->SetName("ComponentId");
+  cellComponent->SetNumberOfValues(numberOfTriangles);
+  {
+    auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    vtkIdType cellId = 0;
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+         iterator->GoToNextCell(), ++cellId)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      cellComponent->SetValue(cellId, pointComponent->GetValue(ids[0]));
+    }
+  }
+
+  this->EulerCharacteristic = numberOfPoints - numberOfEdges + numberOfTriangles;
+  const vtkIdType twiceGenus =
+    2 * this->NumberOfComponents - this->EulerCharacteristic - this->NumberOfBoundaryLoops;
+  this->Genus = (this->NumberOfNonManifoldEdges > 0 || twiceGenus < 0 || twiceGenus % 2 != 0)
+    ? -1
+    : twiceGenus / 2;
+
+  output->ShallowCopy(mesh);
+  output->GetPointData()->AddArray(pointComponent);
+  output->GetCellData()->AddArray(cellComponent);
+  vtkFieldData* fieldData = output->GetFieldData();
+  AddCount(fieldData, "NumberOfComponents", this->NumberOfComponents);
+  AddCount(fieldData, "NumberOfBoundaryLoops", this->NumberOfBoundaryLoops);
+  AddCount(fieldData, "NumberOfNonManifoldEdges", this->NumberOfNonManifoldEdges);
+  AddCount(fieldData, "EulerCharacteristic", this->EulerCharacteristic);
+  AddCount(fieldData, "Genus", this->Genus);
+  AddCount(fieldData, "NumberOfRemovedPoints", this->NumberOfRemovedPoints);
+  AddCount(fieldData, "NumberOfDroppedCells", this->NumberOfDroppedCells);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMeshPreparation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "DegenerateAreaTolerance: " << this->DegenerateAreaTolerance << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "NumberOfBoundaryLoops: " << this->NumberOfBoundaryLoops << "\n";
+  os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
+  os << indent << "EulerCharacteristic: " << this->EulerCharacteristic << "\n";
+  os << indent << "Genus: " << this->Genus << "\n";
+  os << indent << "NumberOfRemovedPoints: " << this->NumberOfRemovedPoints << "\n";
+  os << indent << "NumberOfDroppedCells: " << this->NumberOfDroppedCells << "\n";
+}

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMeshPreparation
+ * @brief   Turns any polygonal surface into the clean triangle mesh every later stage expects,
+ *          and reports its topology.
+ *
+ * Steps, each with VTK's own filter where one exists: polygons and strips are triangulated
+ * (vtkTriangleFilter); coincident points are merged (vtkCleanPolyData, exact by default or within
+ * MergeTolerance times the bounding-box diagonal); triangles that became degenerate (a repeated
+ * corner, or an area below DegenerateAreaTolerance times the squared diagonal) and repeated
+ * triangles are dropped; vertices and lines are dropped; unused points are removed.
+ *
+ * The report, computed on the cleaned mesh: connected components (vtkPolyDataConnectivityFilter),
+ * boundary loops and non-manifold edges (vtkFeatureEdges; loops are the connected pieces of the
+ * boundary edges), the Euler characteristic V - E + F, and the genus
+ * g = (2 C - chi - B) / 2, summed over components, which is -1 (undefined) when the mesh has
+ * non-manifold edges.
+ *
+ * Input: vtkPolyData with polygons (or strips). A mesh without any polygon, or with a NaN/Inf
+ * coordinate, is an error.
+ * Output: vtkPolyData of triangles with the input's point data (of the kept points), the point and
+ * cell array `ComponentId`, and field data `NumberOfComponents`, `NumberOfBoundaryLoops`,
+ * `NumberOfNonManifoldEdges`, `EulerCharacteristic`, `Genus`, `NumberOfRemovedPoints`,
+ * `NumberOfDroppedCells` (one value each; removed points are the merged and the unused ones, dropped
+ * cells the degenerate and repeated triangles and the vertices and lines), also returned by the getters after an update.
+ */
+#ifndef vtkMeshPreparation_h
+#define vtkMeshPreparation_h
+
+#include "MeshSkeletonFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MESHSKELETONFILTERS_EXPORT vtkMeshPreparation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMeshPreparation* New();
+  vtkTypeMacro(vtkMeshPreparation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Points closer than this fraction of the bounding-box diagonal are merged. Default 0: only
+  /// exactly coincident points, so that a mesh is never changed more than it must be.
+  vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
+  vtkGetMacro(MergeTolerance, double);
+  ///@}
+
+  ///@{
+  /// Triangles whose area is below this fraction of the squared bounding-box diagonal are dropped.
+  /// Default 1e-14: zero-area triangles up to rounding.
+  vtkSetClampMacro(DegenerateAreaTolerance, double, 0.0, 1e-3);
+  vtkGetMacro(DegenerateAreaTolerance, double);
+  ///@}
+
+  ///@{
+  /// Topology of the last output (see the class description).
+  vtkGetMacro(NumberOfComponents, vtkIdType);
+  vtkGetMacro(NumberOfBoundaryLoops, vtkIdType);
+  vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
+  vtkGetMacro(EulerCharacteristic, vtkIdType);
+  vtkGetMacro(Genus, vtkIdType);
+  vtkGetMacro(NumberOfRemovedPoints, vtkIdType);
+  vtkGetMacro(NumberOfDroppedCells, vtkIdType);
+  ///@}
+
+protected:
+  vtkMeshPreparation();
+  ~vtkMeshPreparation() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double MergeTolerance = 0.0;
+  double DegenerateAreaTolerance = 1e-14;
+
+  vtkIdType NumberOfComponents = 0;
+  vtkIdType NumberOfBoundaryLoops = 0;
+  vtkIdType NumberOfNonManifoldEdges = 0;
+  vtkIdType EulerCharacteristic = 0;
+  vtkIdType Genus = 0;
+  vtkIdType NumberOfRemovedPoints = 0;
+  vtkIdType NumberOfDroppedCells = 0;
+
+private:
+  vtkMeshPreparation(const vtkMeshPreparation&) = delete;
+  void operator=(const vtkMeshPreparation&) = delete;
+};
+
+#endif
