@@ -1,0 +1,107 @@
+# MeshSkeleton's tests. Run them with `xvfb-run -a ctest` on a VTK built for GLX only (as Debian's
+# is): the image tests need an X display there and are skipped (code 125) without one.
+if (DEFINED _vtk_build_test)
+  # Inside a VTK source tree (remote module) the tests are not wired into VTK's test system.
+  return ()
+endif ()
+
+set(MESHSKELETON_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+  "The shared real meshes (Princeton benchmark, TOSCA, broken files); read in place, never copied")
+set(_data "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+set(_baseline "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+set(_temp "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${_temp}")
+
+# How images are rendered, read from VTK's own configuration: "x11" (GLX, needs a display, e.g.
+# Xvfb) or "offscreen" (OSMesa or EGL). scripts/test reads this file to decide on xvfb-run.
+find_file(_meshskeleton_gl_configure vtkRenderingOpenGLConfigure.h
+  PATHS ${VTK_PREFIX_PATH}/include ${ParaView_PREFIX_PATH}/include
+  PATH_SUFFIXES "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}"
+    "vtk-${VTK_VERSION_MAJOR}.${VTK_VERSION_MINOR}"
+  NO_CACHE)
+set(_render_mode "x11")
+if (_meshskeleton_gl_configure)
+  file(STRINGS "${_meshskeleton_gl_configure}" _offscreen_defines
+    REGEX "^#define VTK_OPENGL_HAS_(OSMESA|EGL)")
+  if (_offscreen_defines)
+    set(_render_mode "offscreen")
+  endif ()
+endif ()
+file(WRITE "${CMAKE_BINARY_DIR}/MeshSkeletonRendering.txt" "${_render_mode}\n")
+message(STATUS "MeshSkeleton image tests render: ${_render_mode}")
+
+add_subdirectory(Cxx)
+
+# ---- Python: the package in /usr/bin/python3, the plugin in pvbatch -------------------------
+if (MESHSKELETON_WRAP_PYTHON)
+  add_test(NAME MeshSkeleton.PythonImport
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonImport.py" "${_data}")
+  set_tests_properties(MeshSkeleton.PythonImport PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
+endif ()
+
+if (MESHSKELETON_BUILD_PLUGIN)
+  find_program(MESHSKELETON_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
+  set(_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/MeshSkeleton")
+  if (MESHSKELETON_PVBATCH)
+    add_test(NAME MeshSkeleton.PluginLoad
+      COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginLoad.py" "${_data}"
+        "${_plugin_dir}/MeshSkeleton.so")
+    add_test(NAME MeshSkeleton.PluginPath
+      COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginLoad.py" "${_data}")
+    set_tests_properties(MeshSkeleton.PluginPath PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=${_plugin_dir}")
+  endif ()
+endif ()
+
+# ---- The command line tool's exit statuses and messages ---------------------------------------
+set(_tool "$<TARGET_FILE:mesh-skeleton>")
+function (meshskeleton_tool_test name status)
+  cmake_parse_arguments(PARSE_ARGV 2 _arg "" "STDOUT;STDERR;UNCHANGED" "ARGS")
+  set(_defines "-DEXPECTED_STATUS=${status}")
+  if (DEFINED _arg_STDOUT)
+    list(APPEND _defines "-DEXPECTED_STDOUT=${_arg_STDOUT}")
+  endif ()
+  if (DEFINED _arg_STDERR)
+    list(APPEND _defines "-DEXPECTED_STDERR=${_arg_STDERR}")
+  endif ()
+  if (DEFINED _arg_UNCHANGED)
+    list(APPEND _defines "-DUNCHANGED_FILE=${_arg_UNCHANGED}" "-DUNCHANGED_CONTENT=keep me")
+  endif ()
+  string(REPLACE ";" " " _command "${_tool};${_arg_ARGS}")
+  add_test(NAME "MeshSkeleton.Tool.${name}"
+    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${_command}" ${_defines}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckCommand.cmake")
+endfunction ()
+
+meshskeleton_tool_test(Help 0 ARGS --help
+  STDOUT "usage: mesh-skeleton INPUT.*--json.*--prepared.*--force.*exit status")
+meshskeleton_tool_test(Report 0 ARGS "${_data}/cube-awkward.off"
+  STDOUT "vertices +8.*faces +12.*genus +0.*No skeleton computed")
+meshskeleton_tool_test(Json 0 ARGS "${_data}/cube-awkward.off" --json
+  STDOUT "^{\"input\": \"[^\"]*cube-awkward.off\", \"vertices\": 8, \"faces\": 12, \"components\": 1, \"boundary_loops\": 0, .*\"genus\": 0, .*\"skeleton\": false, \"seconds\": [0-9.e-]+}\n$")
+meshskeleton_tool_test(UnknownOption 2 ARGS "${_data}/cube-awkward.off" --frobnicate
+  STDERR "unknown option '--frobnicate'")
+meshskeleton_tool_test(NoInput 2 ARGS --json STDERR "no input file")
+meshskeleton_tool_test(MissingValue 2 ARGS "${_data}/cube-awkward.off" --merge-tolerance
+  STDERR "needs a value")
+meshskeleton_tool_test(BadTolerance 2 ARGS "${_data}/cube-awkward.off" --merge-tolerance abc
+  STDERR "needs a number")
+meshskeleton_tool_test(MissingFile 1 ARGS "${_temp}/no-such-mesh.off" STDERR "^mesh-skeleton: Cannot open")
+meshskeleton_tool_test(UnsupportedFormat 1 ARGS "${_data}/cube-awkward.xyz"
+  STDERR "unsupported format")
+meshskeleton_tool_test(BrokenFile 1 ARGS "${_data}/bad-index.off"
+  STDERR "^mesh-skeleton: [^\n]*bad-index.off, line 9: vertex index 4 is out of range \\[0, 4\\)\\.\n$")
+meshskeleton_tool_test(NoSkeletonYet 3 ARGS "${_data}/cube-awkward.off" -o "${_temp}/skeleton.vtp"
+  STDERR "not part of this build yet")
+file(WRITE "${_temp}/existing.vtp" "keep me")
+meshskeleton_tool_test(KeepsExistingOutput 2
+  ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/existing.vtp"
+  STDERR "exists; pass --force" UNCHANGED "${_temp}/existing.vtp")
+meshskeleton_tool_test(WritesPrepared 0
+  ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/prepared-cube.vtp" --force)
+meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"
+  STDERR "exceeds the supported maximum")
+meshskeleton_tool_test(OpenSurface 0 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json
+  STDOUT "\"boundary_loops\": 1")

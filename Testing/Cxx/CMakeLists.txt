@@ -1,0 +1,34 @@
+# C++ tests of the filters, in one VTK-style test driver. The variables _data, _baseline, _temp
+# and MESHSKELETON_SHARED_DATA_DIR come from Testing/CMakeLists.txt.
+set(_cxx_tests
+  TestOFFReader
+  TestMeshPreparation
+  TestMeshRendering)
+set(_cxx_test_sources)
+foreach (_test IN LISTS _cxx_tests)
+  list(APPEND _cxx_test_sources "${_test}.cxx")
+endforeach ()
+create_test_sourcelist(_driver_sources MeshSkeletonCxxTests.cxx ${_cxx_test_sources})
+add_executable(MeshSkeletonCxxTests ${_driver_sources})
+target_include_directories(MeshSkeletonCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+target_link_libraries(MeshSkeletonCxxTests PRIVATE
+  MeshSkeleton::Filters
+  VTK::CommonComputationalGeometry
+  VTK::CommonTransforms
+  VTK::FiltersGeneral
+  VTK::FiltersSources
+  VTK::InteractionStyle
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+  VTK::TestingRendering)
+vtk_module_autoinit(TARGETS MeshSkeletonCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
+add_test(NAME MeshSkeleton.OFFReader
+  COMMAND MeshSkeletonCxxTests TestOFFReader "${_data}" "${_temp}" "${MESHSKELETON_SHARED_DATA_DIR}")
+add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMeshPreparation)
+add_test(NAME MeshSkeleton.MeshRendering
+  COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
+    -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")
+set_tests_properties(MeshSkeleton.OFFReader PROPERTIES SKIP_RETURN_CODE 125)
+set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering)
+

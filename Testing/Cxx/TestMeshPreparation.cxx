@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkMeshPreparation's report on meshes of known topology, and its cleaning.
+#include "MeshSkeletonTestUtilities.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCylinderSource.h"
+#include "vtkErrorMessageObserver.h"
+#include "vtkExecutive.h"
+#include "vtkMeshPreparation.h"
+#include "vtkNew.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <limits>
+#include <string>
+
+namespace
+{
+
+struct Expected
+{
+  vtkIdType Components;
+  vtkIdType BoundaryLoops;
+  vtkIdType NonManifoldEdges;
+  vtkIdType Genus;
+};
+
+void CheckReport(meshskeleton::testing::Checker& check, const std::string& name,
+  vtkAlgorithmOutput* input, const Expected& expected, double mergeTolerance = 0.0)
+{
+  vtkNew<vtkMeshPreparation> preparation;
+  preparation->SetInputConnection(input);
+  preparation->SetMergeTolerance(mergeTolerance);
+  preparation->Update();
+  vtkPolyData* output = preparation->GetOutput();
+  check.Equal(name + ": components", preparation->GetNumberOfComponents(), expected.Components);
+  check.Equal(name + ": boundary loops", preparation->GetNumberOfBoundaryLoops(), expected.BoundaryLoops);
+  check.Equal(name + ": non-manifold edges", preparation->GetNumberOfNonManifoldEdges(),
+    expected.NonManifoldEdges);
+  check.Equal(name + ": genus", preparation->GetGenus(), expected.Genus);
+  check.True(name + ": only triangles",
+    output->GetNumberOfPolys() > 0 && output->GetPolys()->IsHomogeneous() == 3);
+  check.True(name + ": ComponentId arrays and field data",
+    output->GetPointData()->GetArray("ComponentId") && output->GetCellData()->GetArray("ComponentId") &&
+      output->GetFieldData()->GetArray("Genus"));
+}
+
+vtkSmartPointer<vtkPolyData> MakePolyData(
+  const std::vector<std::array<double, 3>>& points, const std::vector<std::vector<vtkIdType>>& cells)
+{
+  vtkNew<vtkPoints> vtkpoints;
+  for (const auto& point : points)
+  {
+    vtkpoints->InsertNextPoint(point.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& cell : cells)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(vtkpoints);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+} // namespace
+
+int TestMeshPreparation(int, char*[])
+{
+  meshskeleton::testing::Checker check("TestMeshPreparation");
+
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(16);
+  CheckReport(check, "sphere", sphere->GetOutputPort(), { 1, 0, 0, 0 });
+
+  // The parametric torus repeats its seam points, which the merge joins into a closed genus-1
+  // surface (the seam's coordinates agree only to rounding, hence the small tolerance).
+  vtkNew<vtkParametricTorus> torusFunction;
+  vtkNew<vtkParametricFunctionSource> torus;
+  torus->SetParametricFunction(torusFunction);
+  torus->SetUResolution(40);
+  torus->SetVResolution(20);
+  CheckReport(check, "torus", torus->GetOutputPort(), { 1, 0, 0, 1 }, 1e-6);
+
+  vtkNew<vtkTransform> shift;
+  shift->Translate(3, 0, 0);
+  vtkNew<vtkTransformPolyDataFilter> shifted;
+  shifted->SetInputConnection(sphere->GetOutputPort());
+  shifted->SetTransform(shift);
+  vtkNew<vtkAppendPolyData> twoSpheres;
+  twoSpheres->AddInputConnection(sphere->GetOutputPort());
+  twoSpheres->AddInputConnection(shifted->GetOutputPort());
+  CheckReport(check, "two spheres", twoSpheres->GetOutputPort(), { 2, 0, 0, 0 });
+
+  // vtkCylinderSource gives each facet its own points: the merge stitches them into a tube.
+  vtkNew<vtkCylinderSource> cylinder;
+  cylinder->SetResolution(32);
+  cylinder->CappingOff();
+  CheckReport(check, "open cylinder", cylinder->GetOutputPort(), { 1, 2, 0, 0 }, 1e-6);
+
+  // A quad, a repeated triangle, a zero-area triangle and an unused point: cleaned.
+  {
+    vtkSmartPointer<vtkPolyData> messy = MakePolyData(
+      { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 2, 0, 0 }, { 5, 5, 5 } },
+      { { 0, 1, 2, 3 }, { 1, 4, 2 }, { 2, 1, 4 }, { 0, 1, 4 } });
+    vtkNew<vtkMeshPreparation> preparation;
+    preparation->SetInputData(messy);
+    preparation->Update();
+    // The quad becomes two triangles; {2,1,4} repeats {1,4,2}; {0,1,4} is flat (collinear).
+    check.Equal("messy: triangles kept", preparation->GetOutput()->GetNumberOfPolys(), 3);
+    check.Equal("messy: dropped cells", preparation->GetNumberOfDroppedCells(), 2);
+    check.Equal("messy: removed points (unused 5)", preparation->GetNumberOfRemovedPoints(), 1);
+    check.Equal("messy: one boundary loop", preparation->GetNumberOfBoundaryLoops(), 1);
+    check.Equal("messy: a disc has genus 0", preparation->GetGenus(), 0);
+  }
+
+  // Three triangles on one edge: non-manifold, genus undefined.
+  {
+    vtkSmartPointer<vtkPolyData> fin = MakePolyData(
+      { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 } },
+      { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } });
+    vtkNew<vtkMeshPreparation> preparation;
+    preparation->SetInputData(fin);
+    preparation->Update();
+    check.Equal("fin: non-manifold edges", preparation->GetNumberOfNonManifoldEdges(), 1);
+    check.Equal("fin: genus undefined", preparation->GetGenus(), -1);
+  }
+
+  // Bad input: an error, not a crash.
+  {
+    vtkSmartPointer<vtkPolyData> withNaN = MakePolyData(
+      { { 0, 0, 0 }, { 1, 0, 0 }, { 0, std::numeric_limits<double>::quiet_NaN(), 0 } }, { { 0, 1, 2 } });
+    vtkNew<vtkMeshPreparation> preparation;
+    vtkNew<vtkErrorMessageObserver> errors;
+    preparation->AddObserver(vtkCommand::ErrorEvent, errors);
+    preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+    preparation->SetInputData(withNaN);
+    preparation->Update();
+    check.True("NaN coordinate refused", std::string(errors->GetErrorMessage()).find("NaN") != std::string::npos,
+      errors->GetErrorMessage());
+
+    vtkNew<vtkPolyData> pointsOnly;
+    pointsOnly->SetPoints(withNaN->GetPoints());
+    errors->Clear();
+    preparation->SetInputData(pointsOnly);
+    preparation->Update();
+    check.True("no polygons refused", std::string(errors->GetErrorMessage()).find("no polygons") != std::string::npos,
+      errors->GetErrorMessage());
+  }
+  return check.Result();
+}

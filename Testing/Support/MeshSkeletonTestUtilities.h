@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MeshSkeletonTestUtilities.h
+ * @brief Small helpers shared by the C++ tests: named checks that print what they measured, and
+ *        the rule for data from ../shared (missing: skipped locally, a failure under CI=true).
+ */
+#ifndef MeshSkeletonTestUtilities_h
+#define MeshSkeletonTestUtilities_h
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace meshskeleton
+{
+namespace testing
+{
+
+/// VTK's return code for a skipped test (ctest SKIP_RETURN_CODE).
+constexpr int SkipReturnCode = 125;
+
+class Checker
+{
+public:
+  explicit Checker(std::string testName)
+    : TestName(std::move(testName))
+  {
+  }
+
+  bool True(const std::string& what, bool condition, const std::string& detail = std::string())
+  {
+    std::cout << (condition ? "  ok     " : "  FAILED ") << what
+              << (detail.empty() ? "" : " [" + detail + "]") << "\n";
+    this->Failures += condition ? 0 : 1;
+    return condition;
+  }
+
+  template <typename A, typename B>
+  bool Equal(const std::string& what, const A& actual, const B& expected)
+  {
+    return this->True(what, actual == static_cast<A>(expected),
+      "got " + std::to_string(actual) + ", expected " + std::to_string(expected));
+  }
+
+  bool Near(const std::string& what, double actual, double expected, double tolerance)
+  {
+    return this->True(what, std::abs(actual - expected) <= tolerance,
+      "got " + std::to_string(actual) + ", expected " + std::to_string(expected) + " +- " +
+        std::to_string(tolerance));
+  }
+
+  int Result() const
+  {
+    std::cout << this->TestName << ": " << this->Failures << " check(s) failed\n";
+    return this->Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+
+private:
+  std::string TestName;
+  int Failures = 0;
+};
+
+/// True when `path` can be read. Otherwise says why: under CI=true a missing shared file is a
+/// failure (the caller must fail), elsewhere the test is skipped (exit with SkipReturnCode).
+inline bool RequireSharedFile(const std::string& path)
+{
+  if (std::ifstream(path))
+  {
+    return true;
+  }
+  const char* ci = std::getenv("CI");
+  if (ci && std::string(ci) == "true")
+  {
+    std::cerr << "FAILED: " << path << " is missing, and CI=true requires ../shared/data\n";
+    std::exit(EXIT_FAILURE);
+  }
+  std::cerr << "SKIPPED: " << path << " is missing (../shared/data is not beside the checkout)\n";
+  std::exit(SkipReturnCode);
+}
+
+} // namespace testing
+} // namespace meshskeleton
+
+#endif
