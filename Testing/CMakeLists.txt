@@ -105,3 +105,20 @@ meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/b
   STDERR "exceeds the supported maximum")
 meshskeleton_tool_test(OpenSurface 0 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json
   STDOUT "\"boundary_loops\": 1")
+
+# ---- C++ users: install, find_package(MeshSkeleton), build and run the example ------------
+add_test(NAME MeshSkeleton.FindPackage
+  COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    "-DWORK_DIR=${_temp}/find-package" "-DMESH=${_data}/cube-awkward.off"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFindPackage.cmake")
+set_tests_properties(MeshSkeleton.FindPackage PROPERTIES RUN_SERIAL ON)
+
+# ---- The Python example --------------------------------------------------------------------
+if (MESHSKELETON_WRAP_PYTHON)
+  add_test(NAME MeshSkeleton.PythonExample
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/prepare_mesh.py"
+      "${_data}/cube-awkward.off")
+  set_tests_properties(MeshSkeleton.PythonExample PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
+    PASS_REGULAR_EXPRESSION "^8 vertices, 12 triangles, 1 component\\(s\\), genus 0")
+endif ()
