@@ -7,14 +7,15 @@ set(_meshskeleton_filters_dir "${CMAKE_CURRENT_LIST_DIR}")
 # core tests and benchmarks link them without the pipeline.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(_meshskeleton_core_sources
-  Core/TriangleMesh.cxx)
-foreach (_meshskeleton_optional_core IN ITEMS
-    DijkstraGeodesics HeatGeodesics ExactGeodesics GeodesicSolver MultiSourceGeodesics
-    SurfacePaths LandmarkMDS ProcrustesAlignment)
-  if (EXISTS "${_meshskeleton_filters_dir}/Core/${_meshskeleton_optional_core}.cxx")
-    list(APPEND _meshskeleton_core_sources "Core/${_meshskeleton_optional_core}.cxx")
-  endif ()
-endforeach ()
+  Core/TriangleMesh.cxx
+  Core/DijkstraGeodesics.cxx
+  Core/HeatGeodesics.cxx
+  Core/ExactGeodesics.cxx
+  Core/GeodesicSolver.cxx
+  Core/MultiSourceGeodesics.cxx
+  Core/SurfacePaths.cxx
+  Core/LandmarkMDS.cxx
+  Core/ProcrustesAlignment.cxx)
 list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
 if (NOT TARGET MeshSkeletonCore)
   add_library(MeshSkeletonCore STATIC ${_meshskeleton_core_sources})
@@ -24,12 +25,14 @@ if (NOT TARGET MeshSkeletonCore)
   target_link_libraries(MeshSkeletonCore PUBLIC Threads::Threads)
   set_target_properties(MeshSkeletonCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_features(MeshSkeletonCore PUBLIC cxx_std_17)
+  target_compile_definitions(MeshSkeletonCore PRIVATE MESHSKELETON_HAVE_EXACT)
 endif ()
 
 set(_meshskeleton_classes
   vtkErrorMessageObserver
   vtkMeshPreparation
   vtkMeshFileReader
+  vtkMeshGeodesicDistance
   vtkOFFReader)
 
 set(_meshskeleton_sources)
@@ -41,7 +44,9 @@ endforeach ()
 
 vtk_module_add_module(MeshSkeleton::Filters
   SOURCES ${_meshskeleton_sources}
-  HEADERS ${_meshskeleton_headers})
+    "${_meshskeleton_filters_dir}/MeshSkeletonFilterUtilities.cxx"
+  HEADERS ${_meshskeleton_headers}
+  PRIVATE_HEADERS "${_meshskeleton_filters_dir}/MeshSkeletonFilterUtilities.h")
 vtk_module_include(MeshSkeleton::Filters
   PUBLIC "$<BUILD_INTERFACE:${_meshskeleton_filters_dir}>")
 vtk_module_link(MeshSkeleton::Filters

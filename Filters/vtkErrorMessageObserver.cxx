@@ -13,8 +13,8 @@ std::string vtkErrorMessageObserver::StripPrefix(const std::string& text)
   {
     message = message.substr(start + 3);
   }
-  while (!message.empty() &&
-    (message.back() == '\n' || message.back() == ' ' || message.back() == '\r'))
+  while (
+    !message.empty() && (message.back() == '\n' || message.back() == ' ' || message.back() == '\r'))
   {
     message.pop_back();
   }

@@ -72,7 +72,8 @@ int vtkMeshFileReader::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ErrorMessage.clear();
-  auto fail = [this](const std::string& message) {
+  auto fail = [this](const std::string& message)
+  {
     this->ErrorMessage = message;
     vtkErrorMacro(<< message);
     return 0;
@@ -143,8 +144,8 @@ int vtkMeshFileReader::RequestData(
   {
     const std::string message = errorObserver->GetErrorMessage();
     // Readers that already name the file (as vtkOFFReader does) are not prefixed twice.
-    return fail(message.compare(0, fileName.size(), fileName) == 0 ? message
-                                                                   : fileName + ": " + message);
+    return fail(
+      message.compare(0, fileName.size(), fileName) == 0 ? message : fileName + ": " + message);
   }
   if (!mesh || mesh->GetNumberOfPoints() == 0)
   {

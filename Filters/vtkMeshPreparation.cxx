@@ -4,7 +4,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
-#include "vtkCleanPolyData.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -15,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
@@ -119,15 +119,13 @@ int vtkMeshPreparation::RequestData(
   triangulate->Update();
   this->UpdateProgress(0.3);
 
-  // Merge coincident points; triangles with a repeated corner disappear, unused points too.
-  vtkNew<vtkCleanPolyData> clean;
+  // Merge coincident points and remove unused ones. vtkStaticCleanPolyData keeps the order of
+  // the points (vtkCleanPolyData renumbers them in cell order), so a clean mesh keeps its ids.
+  vtkNew<vtkStaticCleanPolyData> clean;
   clean->SetInputConnection(triangulate->GetOutputPort());
-  clean->PointMergingOn();
   clean->ToleranceIsAbsoluteOff();
   clean->SetTolerance(this->MergeTolerance);
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertLinesToPointsOff();
-  clean->ConvertStripsToPolysOff();
+  clean->RemoveUnusedPointsOn();
   clean->Update();
   vtkPolyData* cleaned = clean->GetOutput();
   const vtkIdType triangulatedCount = triangulate->GetOutput()->GetNumberOfPolys();
@@ -148,7 +146,8 @@ int vtkMeshPreparation::RequestData(
   kept->GetCellData()->CopyAllocate(cleaned->GetCellData(), cleaned->GetNumberOfPolys());
   // Triangles already kept, by their sorted corners, to drop repeated ones exactly.
   std::unordered_set<std::array<vtkIdType, 3>, SortedTriangleHash> seenTriangles;
-  auto sortedCorners = [](const vtkIdType* ids) {
+  auto sortedCorners = [](const vtkIdType* ids)
+  {
     std::array<vtkIdType, 3> corners{ ids[0], ids[1], ids[2] };
     std::sort(corners.begin(), corners.end());
     return corners;
@@ -188,9 +187,10 @@ int vtkMeshPreparation::RequestData(
   vtkSmartPointer<vtkPolyData> mesh = kept;
   if (triangles->GetNumberOfCells() < cleaned->GetNumberOfPolys())
   {
-    vtkNew<vtkCleanPolyData> removeUnused;
+    vtkNew<vtkStaticCleanPolyData> removeUnused;
     removeUnused->SetInputData(kept);
-    removeUnused->PointMergingOff();
+    removeUnused->SetTolerance(0.0);
+    removeUnused->RemoveUnusedPointsOn();
     removeUnused->Update();
     mesh = removeUnused->GetOutput();
   }

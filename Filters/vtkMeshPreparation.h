@@ -5,10 +5,11 @@
  *          and reports its topology.
  *
  * Steps, each with VTK's own filter where one exists: polygons and strips are triangulated
- * (vtkTriangleFilter); coincident points are merged (vtkCleanPolyData, exact by default or within
- * MergeTolerance times the bounding-box diagonal); triangles that became degenerate (a repeated
- * corner, or an area below DegenerateAreaTolerance times the squared diagonal) and repeated
- * triangles are dropped; vertices and lines are dropped; unused points are removed.
+ * (vtkTriangleFilter); coincident points are merged (vtkStaticCleanPolyData, exact by default or
+ * within MergeTolerance times the bounding-box diagonal; the order of the points is kept, so a mesh
+ * that needs no cleaning keeps its point ids); triangles that became degenerate (a repeated corner,
+ * or an area below DegenerateAreaTolerance times the squared diagonal) and repeated triangles are
+ * dropped; vertices and lines are dropped; unused points are removed.
  *
  * The report, computed on the cleaned mesh: connected components (vtkPolyDataConnectivityFilter),
  * boundary loops and non-manifold edges (vtkFeatureEdges; loops are the connected pieces of the
@@ -21,8 +22,9 @@
  * Output: vtkPolyData of triangles with the input's point data (of the kept points), the point and
  * cell array `ComponentId`, and field data `NumberOfComponents`, `NumberOfBoundaryLoops`,
  * `NumberOfNonManifoldEdges`, `EulerCharacteristic`, `Genus`, `NumberOfRemovedPoints`,
- * `NumberOfDroppedCells` (one value each; removed points are the merged and the unused ones, dropped
- * cells the degenerate and repeated triangles and the vertices and lines), also returned by the getters after an update.
+ * `NumberOfDroppedCells` (one value each; removed points are the merged and the unused ones,
+ * dropped cells the degenerate and repeated triangles and the vertices and lines), also returned by
+ * the getters after an update.
  */
 #ifndef vtkMeshPreparation_h
 #define vtkMeshPreparation_h

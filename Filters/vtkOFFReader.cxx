@@ -89,7 +89,10 @@ public:
   }
 
 private:
-  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+  static bool IsSpace(char c)
+  {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+  }
 
   std::string_view Text;
   std::size_t Position = 0;
@@ -134,7 +137,8 @@ OFFVariant ClassifyKeyword(std::string_view keyword)
   }
   std::string_view prefix = keyword.substr(0, keyword.size() - 3);
   // Prefix grammar of the format: [ST][C][N][4][n]OFF.
-  auto consume = [&prefix](std::string_view part) {
+  auto consume = [&prefix](std::string_view part)
+  {
     if (prefix.substr(0, part.size()) == part)
     {
       prefix.remove_prefix(part.size());
@@ -200,13 +204,15 @@ bool vtkOFFReader::CanReadFile(const char* fileName)
   return variant.Known && variant.Refusal.empty();
 }
 
-int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkOFFReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ErrorMessage.clear();
   this->SetErrorCode(vtkErrorCode::NoError);
 
-  auto fail = [this](const std::string& message, unsigned long code) {
+  auto fail = [this](const std::string& message, unsigned long code)
+  {
     this->ErrorMessage = message;
     this->SetErrorCode(code);
     vtkErrorMacro(<< message);
@@ -238,10 +244,10 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
 
   OFFLineScanner scanner(text);
   std::vector<std::string_view> tokens;
-  auto where = [&]() { return fileName + ", line " + std::to_string(scanner.GetLineNumber()) + ": "; };
-  auto formatError = [&](const std::string& message) {
-    return fail(where() + message, vtkErrorCode::FileFormatError);
-  };
+  auto where = [&]()
+  { return fileName + ", line " + std::to_string(scanner.GetLineNumber()) + ": "; };
+  auto formatError = [&](const std::string& message)
+  { return fail(where() + message, vtkErrorCode::FileFormatError); };
 
   // Keyword, and the counts on the same line or on the next line with content.
   if (!scanner.NextContentLine(tokens))
@@ -314,7 +320,8 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     }
     if (tokens.size() < 3)
     {
-      return formatError("a vertex needs 3 coordinates, found " + std::to_string(tokens.size()) + ".");
+      return formatError(
+        "a vertex needs 3 coordinates, found " + std::to_string(tokens.size()) + ".");
     }
     double coordinates[3];
     for (int axis = 0; axis < 3; ++axis)
@@ -351,8 +358,8 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     }
     if (faceSize < 3)
     {
-      return formatError("a face needs at least 3 vertices, this one has " +
-        std::to_string(faceSize) + ".");
+      return formatError(
+        "a face needs at least 3 vertices, this one has " + std::to_string(faceSize) + ".");
     }
     if (static_cast<long long>(tokens.size()) < faceSize + 1)
     {

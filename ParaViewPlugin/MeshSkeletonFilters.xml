@@ -45,5 +45,86 @@
         <ShowInMenu category="Skeleton" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MeshSkeletonGeodesicDistance" class="vtkMeshGeodesicDistance"
+                 label="Geodesic Distance">
+      <Documentation
+        short_help="Geodesic distance on a triangle mesh from seed vertices."
+        long_help="Distance along the surface from the nearest seed, by the heat method, exact window propagation or Dijkstra, and shortest paths on the surface to target vertices.">
+        Computes the point array GeodesicDistance: the distance along the surface from every
+        vertex to the nearest seed. Heat (default) is fast and smooth, Exact is exact on the
+        polyhedral surface (slower on large meshes), Dijkstra follows edges (fastest, over-estimates).
+        Unreachable vertices get NaN. The second output holds the shortest paths on the surface from
+        the seeds to the target vertices, as polylines across the triangles.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A triangle mesh (apply Mesh Preparation first to triangulate and clean).</Documentation>
+      </InputProperty>
+      <InputProperty name="SeedPoints" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>Optional: points used as seeds, each snapped to its nearest mesh vertex.</Documentation>
+      </InputProperty>
+      <IdTypeVectorProperty name="SeedIds"
+                            command="AddSeedId"
+                            clean_command="RemoveAllSeedIds"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            use_index="0"
+                            number_of_elements="1"
+                            default_values="0">
+        <Documentation>Point ids of the seed vertices.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Dijkstra" />
+          <Entry value="1" text="Heat" />
+          <Entry value="2" text="Exact" />
+        </EnumerationDomain>
+        <Documentation>
+          Heat: heat method on the intrinsic Delaunay Laplacian (fast, about 0.2% error on a 40k
+          sphere). Exact: exact polyhedral geodesics (window propagation). Dijkstra: along edges.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="HeatTimeFactor"
+                            command="SetHeatTimeFactor"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100" />
+        <Documentation>
+          Heat method: time step as a multiple of the squared mean edge length.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetIds"
+                            command="AddTargetId"
+                            clean_command="RemoveAllTargetIds"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            use_index="0"
+                            number_of_elements="0"
+                            panel_visibility="advanced">
+        <Documentation>Point ids whose shortest paths to the seeds go to the second output.</Documentation>
+      </IdTypeVectorProperty>
+      <OutputPort name="Mesh" index="0" />
+      <OutputPort name="Shortest Paths" index="1" />
+      <Hints>
+        <ShowInMenu category="Skeleton" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

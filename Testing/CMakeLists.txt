@@ -122,3 +122,4 @@ if (MESHSKELETON_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
     PASS_REGULAR_EXPRESSION "^8 vertices, 12 triangles, 1 component\\(s\\), genus 0")
 endif ()
+add_subdirectory(Benchmarks)

@@ -2,7 +2,6 @@
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <limits>
 #include <utility>

@@ -11,7 +11,6 @@
 #define MeshSkeleton_TriangleMesh_h
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 #include <vector>

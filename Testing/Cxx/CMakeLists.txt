@@ -3,6 +3,7 @@
 set(_cxx_tests
   TestOFFReader
   TestMeshPreparation
+  TestMeshGeodesicDistance
   TestMeshRendering)
 set(_cxx_test_sources)
 foreach (_test IN LISTS _cxx_tests)
@@ -26,9 +27,23 @@ vtk_module_autoinit(TARGETS MeshSkeletonCxxTests MODULES VTK::RenderingOpenGL2 V
 add_test(NAME MeshSkeleton.OFFReader
   COMMAND MeshSkeletonCxxTests TestOFFReader "${_data}" "${_temp}" "${MESHSKELETON_SHARED_DATA_DIR}")
 add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMeshPreparation)
+add_test(NAME MeshSkeleton.MeshGeodesicDistance COMMAND MeshSkeletonCxxTests TestMeshGeodesicDistance)
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")
 set_tests_properties(MeshSkeleton.OFFReader PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering)
 
+
+# Tests of the numerical cores: plain executables on MeshSkeletonCore, without VTK.
+add_library(MeshSkeletonTestSupport STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/SyntheticMeshes.cxx")
+target_include_directories(MeshSkeletonTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+target_link_libraries(MeshSkeletonTestSupport PUBLIC MeshSkeletonCore)
+foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore)
+  add_executable(${_core_test} ${_core_test}.cxx)
+  target_link_libraries(${_core_test} PRIVATE MeshSkeletonTestSupport)
+endforeach ()
+add_test(NAME MeshSkeleton.Core.Geodesics COMMAND TestGeodesicCore)
+# --quick leaves out the 163,842-vertex timing, which is a benchmark's job.
+add_test(NAME MeshSkeleton.Core.ExactGeodesics COMMAND TestExactGeodesics --quick)
+add_test(NAME MeshSkeleton.Core.MDS COMMAND TestMDSCore)

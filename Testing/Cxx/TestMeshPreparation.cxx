@@ -41,19 +41,20 @@ void CheckReport(meshskeleton::testing::Checker& check, const std::string& name,
   preparation->Update();
   vtkPolyData* output = preparation->GetOutput();
   check.Equal(name + ": components", preparation->GetNumberOfComponents(), expected.Components);
-  check.Equal(name + ": boundary loops", preparation->GetNumberOfBoundaryLoops(), expected.BoundaryLoops);
+  check.Equal(
+    name + ": boundary loops", preparation->GetNumberOfBoundaryLoops(), expected.BoundaryLoops);
   check.Equal(name + ": non-manifold edges", preparation->GetNumberOfNonManifoldEdges(),
     expected.NonManifoldEdges);
   check.Equal(name + ": genus", preparation->GetGenus(), expected.Genus);
   check.True(name + ": only triangles",
     output->GetNumberOfPolys() > 0 && output->GetPolys()->IsHomogeneous() == 3);
   check.True(name + ": ComponentId arrays and field data",
-    output->GetPointData()->GetArray("ComponentId") && output->GetCellData()->GetArray("ComponentId") &&
-      output->GetFieldData()->GetArray("Genus"));
+    output->GetPointData()->GetArray("ComponentId") &&
+      output->GetCellData()->GetArray("ComponentId") && output->GetFieldData()->GetArray("Genus"));
 }
 
-vtkSmartPointer<vtkPolyData> MakePolyData(
-  const std::vector<std::array<double, 3>>& points, const std::vector<std::vector<vtkIdType>>& cells)
+vtkSmartPointer<vtkPolyData> MakePolyData(const std::vector<std::array<double, 3>>& points,
+  const std::vector<std::vector<vtkIdType>>& cells)
 {
   vtkNew<vtkPoints> vtkpoints;
   for (const auto& point : points)
@@ -109,9 +110,9 @@ int TestMeshPreparation(int, char*[])
 
   // A quad, a repeated triangle, a zero-area triangle and an unused point: cleaned.
   {
-    vtkSmartPointer<vtkPolyData> messy = MakePolyData(
-      { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 2, 0, 0 }, { 5, 5, 5 } },
-      { { 0, 1, 2, 3 }, { 1, 4, 2 }, { 2, 1, 4 }, { 0, 1, 4 } });
+    vtkSmartPointer<vtkPolyData> messy =
+      MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 2, 0, 0 }, { 5, 5, 5 } },
+        { { 0, 1, 2, 3 }, { 1, 4, 2 }, { 2, 1, 4 }, { 0, 1, 4 } });
     vtkNew<vtkMeshPreparation> preparation;
     preparation->SetInputData(messy);
     preparation->Update();
@@ -125,9 +126,9 @@ int TestMeshPreparation(int, char*[])
 
   // Three triangles on one edge: non-manifold, genus undefined.
   {
-    vtkSmartPointer<vtkPolyData> fin = MakePolyData(
-      { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 } },
-      { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } });
+    vtkSmartPointer<vtkPolyData> fin =
+      MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 } },
+        { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } });
     vtkNew<vtkMeshPreparation> preparation;
     preparation->SetInputData(fin);
     preparation->Update();
@@ -137,15 +138,17 @@ int TestMeshPreparation(int, char*[])
 
   // Bad input: an error, not a crash.
   {
-    vtkSmartPointer<vtkPolyData> withNaN = MakePolyData(
-      { { 0, 0, 0 }, { 1, 0, 0 }, { 0, std::numeric_limits<double>::quiet_NaN(), 0 } }, { { 0, 1, 2 } });
+    vtkSmartPointer<vtkPolyData> withNaN =
+      MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, std::numeric_limits<double>::quiet_NaN(), 0 } },
+        { { 0, 1, 2 } });
     vtkNew<vtkMeshPreparation> preparation;
     vtkNew<vtkErrorMessageObserver> errors;
     preparation->AddObserver(vtkCommand::ErrorEvent, errors);
     preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
     preparation->SetInputData(withNaN);
     preparation->Update();
-    check.True("NaN coordinate refused", std::string(errors->GetErrorMessage()).find("NaN") != std::string::npos,
+    check.True("NaN coordinate refused",
+      std::string(errors->GetErrorMessage()).find("NaN") != std::string::npos,
       errors->GetErrorMessage());
 
     vtkNew<vtkPolyData> pointsOnly;
@@ -153,7 +156,8 @@ int TestMeshPreparation(int, char*[])
     errors->Clear();
     preparation->SetInputData(pointsOnly);
     preparation->Update();
-    check.True("no polygons refused", std::string(errors->GetErrorMessage()).find("no polygons") != std::string::npos,
+    check.True("no polygons refused",
+      std::string(errors->GetErrorMessage()).find("no polygons") != std::string::npos,
       errors->GetErrorMessage());
   }
   return check.Result();

@@ -9,12 +9,11 @@
 #include "vtkOFFReader.h"
 #include "vtkPolyData.h"
 
-#include <sys/resource.h>
-
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <sys/resource.h>
 
 namespace
 {
@@ -83,7 +82,8 @@ int TestOFFReader(int argc, char* argv[])
     check.Equal("COFF with CRLF: points", coff.Points, 4);
     check.Equal("COFF with CRLF: triangles", coff.Polygons, 4);
   }
-  auto write = [&tempDir](const std::string& name, const std::string& text) {
+  auto write = [&tempDir](const std::string& name, const std::string& text)
+  {
     const std::string path = tempDir + "/" + name;
     std::ofstream(path, std::ios::binary) << text;
     return path;
@@ -127,19 +127,31 @@ int TestOFFReader(int argc, char* argv[])
     { "negative.off", "OFF\n-3 1 0\n", "line 2: negative" },
     { "fractional.off", "OFF\n3.5 1 0\n", "line 2: the counts '3.5 1' are not integers" },
     { "absurd.off", "OFF\n100000000 200000000 0\n0 0 0\n", "more than the remaining" },
-    { "short-vertices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n# padding past the size check\n", "ends after 2 of 3 vertices" },
-    { "short-faces.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n# padding past the size check\n", "ends after 1 of 2 faces" },
+    { "short-vertices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n# padding past the size check\n",
+      "ends after 2 of 3 vertices" },
+    { "short-faces.off",
+      "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n# padding past the size check\n",
+      "ends after 1 of 2 faces" },
     { "non-numeric.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n",
       "line 4: 'x' is not a number" },
-    { "nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "line 4: vertex coordinate 'nan' is not finite" },
-    { "inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 -inf 0\n3 0 1 2\n", "line 5: vertex coordinate '-inf'" },
-    { "two-coordinates.off", "OFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n3 0 1 2\n# padding past the size check\n", "line 3: a vertex needs 3" },
-    { "index-range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "line 6: vertex index 3 is out of range" },
-    { "negative-index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "vertex index -1 is out of range" },
-    { "face-size.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n# padding past the size check\n", "line 6: a face needs at least 3" },
+    { "nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n",
+      "line 4: vertex coordinate 'nan' is not finite" },
+    { "inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 -inf 0\n3 0 1 2\n",
+      "line 5: vertex coordinate '-inf'" },
+    { "two-coordinates.off",
+      "OFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n3 0 1 2\n# padding past the size check\n",
+      "line 3: a vertex needs 3" },
+    { "index-range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+      "line 6: vertex index 3 is out of range" },
+    { "negative-index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n",
+      "vertex index -1 is out of range" },
+    { "face-size.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n# padding past the size check\n",
+      "line 6: a face needs at least 3" },
     { "face-short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", "fewer than its size 4" },
-    { "face-huge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n99999999999 0 1 2\n", "fewer than its size" },
-    { "face-index-text.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 one 2\n", "'one' is not an integer" },
+    { "face-huge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n99999999999 0 1 2\n",
+      "fewer than its size" },
+    { "face-index-text.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 one 2\n",
+      "'one' is not an integer" },
   };
   for (const BrokenCase& broken : brokenCases)
   {
@@ -150,12 +162,13 @@ int TestOFFReader(int argc, char* argv[])
   }
   {
     const ReadResult badIndex = Read(dataDir + "/bad-index.off");
-    check.True("bad-index.off names line 9", badIndex.Error.find("line 9: vertex index 4") != std::string::npos,
-      badIndex.Error);
+    check.True("bad-index.off names line 9",
+      badIndex.Error.find("line 9: vertex index 4") != std::string::npos, badIndex.Error);
   }
   {
     const ReadResult missing = Read(tempDir + "/does-not-exist.off");
-    check.True("missing file", missing.Error.find("Cannot open") != std::string::npos, missing.Error);
+    check.True(
+      "missing file", missing.Error.find("Cannot open") != std::string::npos, missing.Error);
   }
 
   // The header of OutOfMemory.off claims 353,535,235,358 vertices: refused before allocating.

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file HeatGeodesics.h
+ * @brief Heat method for geodesic distances (Crane, Weischedel, Wardetzky, "Geodesics in Heat",
+ * ACM TOG 2013), with one factorisation reused for every source.
+ *
+ * Algorithm (paper notation): with L the (positive semi-definite) cotangent Laplacian, M the
+ * lumped mass matrix and t = HeatTimeFactor * h^2 (h = mean edge length),
+ *   1. solve (M + t L) u = delta_seeds             (one backward-Euler heat step)
+ *   2. X = -grad u / |grad u|                       (per triangle)
+ *   3. solve L phi = b,  b_i = sum_T A_T grad(hat_i) . X_T   (Poisson, "L phi = div X")
+ *   4. shift phi so that min over the seeds is 0 (per connected component).
+ * Everything in steps 1-3 only needs, per triangle, its area and the three cotangents, so the
+ * per-source work is two (three with boundary) triangular solve pairs plus O(#triangles) loops.
+ *
+ * Robustness choices (documented in GeodesicOptions):
+ * - Intrinsic Delaunay triangulation (default): the extrinsic edge lengths are kept and edges
+ *   whose two opposite angles sum to more than pi are flipped intrinsically (Bobenko-Springborn,
+ *   Fisher et al. 2007). Its cotangent Laplacian has non-negative edge weights (an M-matrix), so
+ *   the heat solution is positive and its tiny far-field values keep their relative accuracy.
+ *   Edges that cannot be flipped (boundary, non-manifold, inconsistent orientation, or a flip
+ *   that would be degenerate) are left as they are. When disabled, each corner cotangent is
+ *   clamped to [0, CotangentLimit] instead (drops the negative part of obtuse angles).
+ * - Factorisations: Eigen::SimplicialLDLT (header-only, not supernodal). Set-up therefore grows
+ *   like n^1.5 and dominates on meshes above ~200k vertices; per-source solves stay cheap.
+ * - Corner cotangents are always clamped to |cot| <= 1e6 so degenerate (zero-area) triangles
+ *   cannot produce infinite weights; zero-area triangles contribute no mass.
+ * - Null space of L: one vertex per connected component is pinned to 0 (row/column replaced by
+ *   identity; b is compatible because every triangle's contribution sums to zero), then the
+ *   result is shifted per component.
+ * - Disconnected meshes: components without a seed get +infinity.
+ * - Boundary: HeatBoundaryCondition::Average (default) averages the Neumann and Dirichlet heat
+ *   as recommended in the paper (two factorisations of M + tL); seeds lying on the boundary are
+ *   dropped from the Dirichlet right-hand side (and if all are, only Neumann is used).
+ * - Negative values left after the shift (the heat method is not exactly monotone) are clamped
+ *   to 0.
+ * - Far from the seeds the heat decays like exp(-d / sqrt(t)); where it underflows to 0
+ *   (d / sqrt(t) > ~700, i.e. > ~700 edge lengths with the default time step) the gradient is
+ *   undefined and distances there are unreliable. Raise HeatTimeFactor on such meshes.
+ */
+#ifndef MeshSkeleton_HeatGeodesics_h
+#define MeshSkeleton_HeatGeodesics_h
+
+#include "GeodesicSolver.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class TriangleMesh;
+
+class HeatGeodesicSolver : public GeodesicSolver
+{
+public:
+  using Options = GeodesicOptions;
+
+  /// Set-up: intrinsic Delaunay flips, Laplacian and mass assembly, one fill-reducing ordering
+  /// (geometric nested dissection on the vertex coordinates, shared by every factorisation),
+  /// and the factorisations of M + tL (twice with boundary) and of the pinned L.
+  /// Check IsValid() afterwards. The mesh is only read during construction.
+  explicit HeatGeodesicSolver(const TriangleMesh& mesh, const GeodesicOptions& options = {});
+  ~HeatGeodesicSolver() override;
+
+  /// Distance to the nearest seed; +inf in components without a seed. Const, thread-safe.
+  std::vector<double> Compute(const std::vector<int>& seeds) const override;
+
+  GeodesicMethod GetMethod() const override { return GeodesicMethod::Heat; }
+  bool IsValid() const override;
+  std::string GetError() const override;
+  double GetSetupSeconds() const override;
+
+  /// Time step t actually used.
+  double GetTimeStep() const;
+  /// Number of intrinsic edge flips performed during set-up.
+  std::int64_t GetNumberOfFlips() const;
+  /// Connected components (through triangles; isolated vertices count as components).
+  int GetNumberOfComponents() const;
+  /// True when the mesh has boundary edges (then the boundary option applies).
+  bool HasBoundary() const;
+  /// Non-zeros of one Cholesky factor (a proxy of the memory and of the per-source cost).
+  std::int64_t GetNumberOfFactorNonZeros() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+} // namespace meshskeleton
+
+#endif

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MultiSourceGeodesics.h
+ * @brief Many independent single-source distance rows, computed in parallel through an
+ * injectable parallel-for (the core does not depend on VTK; the filters pass vtkSMPTools).
+ *
+ * Row r holds the distances from sources[r] to every vertex (+inf when unreachable). The
+ * solver's Compute() is const and thread-safe, so rows are simply distributed over threads.
+ */
+#ifndef MeshSkeleton_MultiSourceGeodesics_h
+#define MeshSkeleton_MultiSourceGeodesics_h
+
+#include "GeodesicSolver.h"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace meshskeleton
+{
+
+/// Calls body(chunkBegin, chunkEnd) over disjoint chunks covering [begin, end), possibly
+/// concurrently, and returns when all chunks are done.
+using ParallelFor = std::function<void(std::int64_t begin, std::int64_t end,
+  const std::function<void(std::int64_t, std::int64_t)>& body)>;
+
+/// std::thread based parallel-for: min(hardware_concurrency, count) threads pulling chunks of
+/// one index from a shared counter (rows have uneven cost). The first exception thrown by a
+/// body is rethrown on the calling thread after all threads joined.
+ParallelFor GetDefaultParallelFor();
+
+/// Sequential parallel-for (debugging, deterministic timing).
+ParallelFor GetSerialParallelFor();
+
+/// Row-major L x N matrix (L sources, N vertices).
+using DistanceMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Calls storeRow(row, distances) once per source, from the worker threads (storeRow must be
+/// safe to call concurrently for different rows). `parallelFor` empty means the default.
+void ForEachSourceDistances(const GeodesicSolver& solver, const std::vector<int>& sources,
+  const std::function<void(std::int64_t row, const std::vector<double>& distances)>& storeRow,
+  const ParallelFor& parallelFor = ParallelFor());
+
+/// Distances from each source: row r = solver.Compute({sources[r]}).
+DistanceMatrix ComputeSourceDistanceMatrix(const GeodesicSolver& solver,
+  const std::vector<int>& sources, const ParallelFor& parallelFor = ParallelFor());
+
+/// Same in single precision, row-major (halves the memory of large L x N tables).
+std::vector<float> ComputeSourceDistanceMatrixFloat(const GeodesicSolver& solver,
+  const std::vector<int>& sources, int numberOfVertices,
+  const ParallelFor& parallelFor = ParallelFor());
+
+} // namespace meshskeleton
+
+#endif

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ProcrustesAlignment.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+
+namespace meshskeleton
+{
+
+ProcrustesResult AlignProcrustes(
+  const Eigen::MatrixX3d& moving, const Eigen::MatrixX3d& fixed, const ProcrustesOptions& options)
+{
+  ProcrustesResult result;
+  if (moving.rows() == 0 || moving.rows() != fixed.rows())
+  {
+    result.RootMeanSquareDistance = std::numeric_limits<double>::infinity();
+    return result;
+  }
+  const Eigen::RowVector3d movingCentre = moving.colwise().mean();
+  const Eigen::RowVector3d fixedCentre = fixed.colwise().mean();
+  const Eigen::MatrixX3d movingCentred = moving.rowwise() - movingCentre;
+  const Eigen::MatrixX3d fixedCentred = fixed.rowwise() - fixedCentre;
+
+  // Cross-covariance C = sum f_i m_i^T = U S V^T; the best orthogonal R is U V^T, or with the
+  // last singular direction flipped when reflections are not allowed.
+  const Eigen::Matrix3d covariance = fixedCentred.transpose() * movingCentred;
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Vector3d signs = Eigen::Vector3d::Ones();
+  if (!options.AllowReflection && (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+  {
+    signs(2) = -1.0;
+  }
+  result.Rotation = svd.matrixU() * signs.asDiagonal() * svd.matrixV().transpose();
+  if (options.AllowScaling)
+  {
+    const double movingSpread = movingCentred.squaredNorm();
+    if (movingSpread > 0.0)
+    {
+      result.Scale = svd.singularValues().dot(signs) / movingSpread;
+    }
+  }
+  result.Translation =
+    fixedCentre.transpose() - result.Scale * result.Rotation * movingCentre.transpose();
+  result.AlignedPoints = (result.Scale * moving * result.Rotation.transpose()).rowwise() +
+    result.Translation.transpose();
+  result.RootMeanSquareDistance =
+    std::sqrt((result.AlignedPoints - fixed).squaredNorm() / static_cast<double>(moving.rows()));
+  return result;
+}
+
+} // namespace meshskeleton

@@ -1,0 +1,441 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Checks of the geodesic core (Dijkstra, heat method, multi-source rows, surface paths) on
+// synthetic meshes with known distances. Returns 0 when every check passes, 1 otherwise.
+//
+// Relative errors exclude vertices closer to the source than 3 mean edge lengths: there the
+// exact distance is of the order of the discretisation and relative errors are meaningless.
+// Tolerances are ~1.5x the values measured when the test was written (see the printed values).
+#include "DijkstraGeodesics.h"
+#include "GeodesicSolver.h"
+#include "HeatGeodesics.h"
+#include "MultiSourceGeodesics.h"
+#include "SurfacePaths.h"
+#include "SyntheticMeshes.h"
+#include "TriangleMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace meshskeleton;
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+int Failures = 0;
+
+void Check(bool condition, const char* what, double measured, double limit)
+{
+  std::printf(
+    "[%s] %-62s measured %.6g (limit %.6g)\n", condition ? " ok " : "FAIL", what, measured, limit);
+  if (!condition)
+  {
+    ++Failures;
+  }
+}
+
+struct ErrorStatistics
+{
+  double Mean = 0.0;
+  double Maximum = 0.0;
+  int Count = 0;
+};
+
+/// Relative error of `computed` against `exact(v)`, over vertices with exact >= minimumDistance.
+ErrorStatistics RelativeError(const std::vector<double>& computed,
+  const std::function<double(int)>& exact, double minimumDistance)
+{
+  ErrorStatistics statistics;
+  double sum = 0.0;
+  for (int v = 0; v < static_cast<int>(computed.size()); ++v)
+  {
+    const double reference = exact(v);
+    if (reference < minimumDistance)
+    {
+      continue;
+    }
+    const double error = std::abs(computed[v] - reference) / reference;
+    sum += error;
+    statistics.Maximum = std::max(statistics.Maximum, error);
+    ++statistics.Count;
+  }
+  statistics.Mean = statistics.Count > 0 ? sum / statistics.Count : 0.0;
+  return statistics;
+}
+
+double GreatCircle(const TriangleMesh& mesh, int a, int b)
+{
+  return std::acos(std::clamp(mesh.GetPoint(a).dot(mesh.GetPoint(b)), -1.0, 1.0));
+}
+
+void TestSphere()
+{
+  std::printf("-- unit icosphere, 10242 vertices: analytic great-circle distance\n");
+  const TriangleMesh mesh = synthetic::MakeIcosphere(5);
+  const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
+  const HeatGeodesicSolver heat(mesh);
+  const DijkstraGeodesicSolver dijkstra(mesh);
+  Check(heat.IsValid(), "heat solver valid", heat.IsValid(), 1);
+  double heatMean = 0.0;
+  double heatMaximum = 0.0;
+  double dijkstraMean = 0.0;
+  const std::vector<int> sources = { 0, 1000, 5000, 10241 };
+  for (int source : sources)
+  {
+    auto exact = [&](int v) { return GreatCircle(mesh, source, v); };
+    const ErrorStatistics heatError = RelativeError(heat.Compute({ source }), exact, exclusion);
+    const ErrorStatistics dijkstraError =
+      RelativeError(dijkstra.Compute({ source }), exact, exclusion);
+    heatMean += heatError.Mean / sources.size();
+    heatMaximum = std::max(heatMaximum, heatError.Maximum);
+    dijkstraMean += dijkstraError.Mean / sources.size();
+  }
+  Check(heatMean < 0.012, "heat mean relative error (4 sources)", heatMean, 0.012);
+  Check(heatMaximum < 0.07, "heat max relative error", heatMaximum, 0.07);
+  Check(dijkstraMean < 0.11, "dijkstra mean relative error (metrication)", dijkstraMean, 0.11);
+
+  // Irregular sphere: intrinsic Delaunay flips must not hurt, clamping is the fallback.
+  const TriangleMesh jittered = synthetic::MakeJitteredIcosphere(5, 0.45, 7);
+  GeodesicOptions clampedOptions;
+  clampedOptions.HeatIntrinsicDelaunay = false;
+  const HeatGeodesicSolver delaunayHeat(jittered);
+  const HeatGeodesicSolver clampedHeat(jittered, clampedOptions);
+  auto exact = [&](int v) { return GreatCircle(jittered, 0, v); };
+  const double jitteredExclusion = 3.0 * jittered.GetMeanEdgeLength();
+  const ErrorStatistics delaunayError =
+    RelativeError(delaunayHeat.Compute({ 0 }), exact, jitteredExclusion);
+  const ErrorStatistics clampedError =
+    RelativeError(clampedHeat.Compute({ 0 }), exact, jitteredExclusion);
+  Check(delaunayHeat.GetNumberOfFlips() > 0, "jittered sphere: intrinsic flips performed",
+    static_cast<double>(delaunayHeat.GetNumberOfFlips()), 1);
+  Check(delaunayError.Mean < 0.015, "jittered sphere: heat (intrinsic Delaunay) mean rel. error",
+    delaunayError.Mean, 0.015);
+  Check(clampedError.Mean < 0.11, "jittered sphere: heat (clamped cotangents) mean rel. error",
+    clampedError.Mean, 0.11);
+  Check(delaunayError.Mean < clampedError.Mean,
+    "jittered sphere: intrinsic Delaunay beats clamping", delaunayError.Mean / clampedError.Mean,
+    1.0);
+}
+
+void TestPlane()
+{
+  std::printf("-- irregular unit square 80x80 cells, random diagonals: Euclidean distance\n");
+  const TriangleMesh mesh = synthetic::MakeIrregularPlane(80, 80, 0.3, 42);
+  // Every triangle keeps a positive orientation (the generator's jitter is safe).
+  double minimumArea = std::numeric_limits<double>::max();
+  for (const auto& triangle : mesh.GetTriangles())
+  {
+    const Eigen::Vector3d a = mesh.GetPoint(triangle[1]) - mesh.GetPoint(triangle[0]);
+    const Eigen::Vector3d b = mesh.GetPoint(triangle[2]) - mesh.GetPoint(triangle[0]);
+    minimumArea = std::min(minimumArea, 0.5 * (a.x() * b.y() - a.y() * b.x()));
+  }
+  Check(minimumArea > 0.0, "plane: smallest signed triangle area", minimumArea, 0.0);
+
+  const int center = 40 * 81 + 40;
+  const HeatGeodesicSolver heat(mesh);
+  Check(heat.HasBoundary(), "plane: boundary detected", heat.HasBoundary(), 1);
+  const std::vector<double> distances = heat.Compute({ center });
+  auto exact = [&](int v) { return (mesh.GetPoint(v) - mesh.GetPoint(center)).norm(); };
+  const ErrorStatistics error = RelativeError(distances, exact, 3.0 * mesh.GetMeanEdgeLength());
+  Check(error.Mean < 0.015, "plane: heat mean relative error (center source)", error.Mean, 0.015);
+  // Corner source: the geodesics run along the boundary, where the heat method is weakest.
+  const std::vector<double> cornerDistances = heat.Compute({ 0 });
+  auto cornerExact = [&](int v) { return mesh.GetPoint(v).norm(); };
+  const ErrorStatistics cornerError =
+    RelativeError(cornerDistances, cornerExact, 3.0 * mesh.GetMeanEdgeLength());
+  Check(cornerError.Mean < 0.011, "plane: heat mean relative error (corner source)",
+    cornerError.Mean, 0.011);
+
+  // Paths across faces: length close to the straight-line distance.
+  double worstPathError = 0.0;
+  double worstFieldError = 0.0;
+  int reached = 0;
+  const std::vector<int> targets = { 0, 80, 81 * 80, 81 * 81 - 1, 10 * 81 + 70, 70 * 81 + 5 };
+  for (int target : targets)
+  {
+    const SurfacePath path = TraceSurfacePath(mesh, distances, { center }, target);
+    reached += path.ReachedSeed ? 1 : 0;
+    const double length = path.ComputeLength();
+    worstPathError = std::max(worstPathError, std::abs(length - exact(target)) / exact(target));
+    worstFieldError =
+      std::max(worstFieldError, std::abs(length - distances[target]) / distances[target]);
+  }
+  Check(reached == static_cast<int>(targets.size()), "plane: paths reach the seed", reached,
+    static_cast<double>(targets.size()));
+  Check(worstPathError < 0.0055, "plane: max |path length - Euclidean| / Euclidean", worstPathError,
+    0.0055);
+  Check(worstFieldError < 0.025, "plane: max |path length - heat distance| / distance",
+    worstFieldError, 0.025);
+}
+
+void TestObtuseStrip()
+{
+  std::printf("-- strip of flat obtuse triangles (apex ~157 deg), 1 x 0.5: Euclidean distance\n");
+  const TriangleMesh mesh = synthetic::MakeObtuseStrip(60, 300, 1.0, 0.5);
+  const int source = mesh.GetNumberOfVertices() / 2;
+  auto exact = [&](int v) { return (mesh.GetPoint(v) - mesh.GetPoint(source)).norm(); };
+  const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
+  GeodesicOptions clampedOptions;
+  clampedOptions.HeatIntrinsicDelaunay = false;
+  const HeatGeodesicSolver delaunayHeat(mesh);
+  const HeatGeodesicSolver clampedHeat(mesh, clampedOptions);
+  const ErrorStatistics delaunayError =
+    RelativeError(delaunayHeat.Compute({ source }), exact, exclusion);
+  const ErrorStatistics clampedError =
+    RelativeError(clampedHeat.Compute({ source }), exact, exclusion);
+  std::printf("   %lld intrinsic flips; clamped-cotangent heat mean rel. error %.4f\n",
+    static_cast<long long>(delaunayHeat.GetNumberOfFlips()), clampedError.Mean);
+  Check(delaunayHeat.GetNumberOfFlips() > 0, "strip: intrinsic flips performed",
+    static_cast<double>(delaunayHeat.GetNumberOfFlips()), 1);
+  Check(delaunayError.Mean < 0.015, "strip: heat (intrinsic Delaunay) mean rel. error",
+    delaunayError.Mean, 0.015);
+  Check(std::isfinite(clampedError.Mean) && clampedError.Mean < 0.72,
+    "strip: heat (clamped cotangents) finite, mean rel. error", clampedError.Mean, 0.72);
+}
+
+void TestMetricProperties()
+{
+  std::printf("-- metric properties on a torus (R=1, r=0.4, 120x48)\n");
+  const TriangleMesh mesh = synthetic::MakeTorus(1.0, 0.4, 120, 48);
+  const HeatGeodesicSolver heat(mesh);
+  const DijkstraGeodesicSolver dijkstra(mesh);
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  std::mt19937 generator(3);
+  std::uniform_int_distribution<int> pick(0, numberOfVertices - 1);
+  std::vector<int> samples;
+  for (int i = 0; i < 12; ++i)
+  {
+    samples.push_back(pick(generator));
+  }
+  const DistanceMatrix heatRows = ComputeSourceDistanceMatrix(heat, samples);
+  const DistanceMatrix dijkstraRows = ComputeSourceDistanceMatrix(dijkstra, samples);
+
+  // Rows from the parallel driver equal direct calls.
+  const std::vector<double> direct = heat.Compute({ samples[5] });
+  double rowDifference = 0.0;
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    rowDifference = std::max(rowDifference, std::abs(direct[v] - heatRows(5, v)));
+  }
+  Check(rowDifference < 1e-12, "parallel rows == sequential Compute (max abs diff)", rowDifference,
+    1e-12);
+
+  const double h = mesh.GetMeanEdgeLength();
+  double asymmetry = 0.0;
+  double worstViolation = -std::numeric_limits<double>::infinity();
+  double dijkstraWorstViolation = -std::numeric_limits<double>::infinity();
+  int pairs = 0;
+  for (std::size_t a = 0; a < samples.size(); ++a)
+  {
+    for (std::size_t b = 0; b < samples.size(); ++b)
+    {
+      const double ab = heatRows(a, samples[b]);
+      const double ba = heatRows(b, samples[a]);
+      if (a < b && ab > 3 * h)
+      {
+        asymmetry += std::abs(ab - ba) / std::max(ab, ba);
+        ++pairs;
+      }
+      for (std::size_t c = 0; c < samples.size(); ++c)
+      {
+        // Violation of d(a,c) <= d(a,b) + d(b,c), relative to d(a,c).
+        const double ac = heatRows(a, samples[c]);
+        if (ac > 3 * h)
+        {
+          worstViolation = std::max(worstViolation, (ac - ab - heatRows(b, samples[c])) / ac);
+          const double dijkstraAc = dijkstraRows(a, samples[c]);
+          dijkstraWorstViolation = std::max(dijkstraWorstViolation,
+            (dijkstraAc - dijkstraRows(a, samples[b]) - dijkstraRows(b, samples[c])) / dijkstraAc);
+        }
+      }
+    }
+  }
+  asymmetry /= std::max(1, pairs);
+  Check(asymmetry < 0.02, "heat symmetry: mean |d(a,b)-d(b,a)| / d", asymmetry, 0.02);
+  Check(worstViolation < 0.03, "heat triangle inequality: worst relative violation", worstViolation,
+    0.03);
+  Check(dijkstraWorstViolation < 1e-12, "dijkstra triangle inequality: worst violation",
+    dijkstraWorstViolation, 1e-12);
+
+  // Multi-source = min over single sources.
+  const std::vector<int> seeds = { samples[0], samples[1], samples[2] };
+  const std::vector<double> heatMulti = heat.Compute(seeds);
+  const std::vector<double> dijkstraMulti = dijkstra.Compute(seeds);
+  double heatDifference = 0.0;
+  double dijkstraDifference = 0.0;
+  int counted = 0;
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    const double heatMinimum = std::min({ heatRows(0, v), heatRows(1, v), heatRows(2, v) });
+    const double dijkstraMinimum =
+      std::min({ dijkstraRows(0, v), dijkstraRows(1, v), dijkstraRows(2, v) });
+    dijkstraDifference = std::max(dijkstraDifference, std::abs(dijkstraMulti[v] - dijkstraMinimum));
+    if (heatMinimum > 3 * h)
+    {
+      heatDifference += std::abs(heatMulti[v] - heatMinimum) / heatMinimum;
+      ++counted;
+    }
+  }
+  heatDifference /= std::max(1, counted);
+  Check(dijkstraDifference < 1e-12, "dijkstra multi-source == min of single sources",
+    dijkstraDifference, 1e-12);
+  Check(heatDifference < 0.045, "heat multi-source vs min of singles (mean rel. diff)",
+    heatDifference, 0.045);
+}
+
+void TestSpherePaths()
+{
+  std::printf("-- surface paths on the 10242 icosphere (heat field)\n");
+  const TriangleMesh mesh = synthetic::MakeIcosphere(5);
+  const HeatGeodesicSolver heat(mesh);
+  const int source = 0;
+  const std::vector<double> distances = heat.Compute({ source });
+  double worstExact = 0.0;
+  double worstField = 0.0;
+  int reached = 0;
+  int count = 0;
+  for (int target = 7; target < mesh.GetNumberOfVertices(); target += 997)
+  {
+    const SurfacePath path = TraceSurfacePath(mesh, distances, { source }, target);
+    ++count;
+    reached += path.ReachedSeed && path.Points.front().VertexA == source ? 1 : 0;
+    const double length = path.ComputeLength();
+    const double exact = GreatCircle(mesh, source, target);
+    worstExact = std::max(worstExact, std::abs(length - exact) / exact);
+    worstField = std::max(worstField, std::abs(length - distances[target]) / distances[target]);
+  }
+  Check(reached == count, "sphere: paths start at the seed", reached, count);
+  Check(worstExact < 0.0055, "sphere: max |path length - great circle| / great circle", worstExact,
+    0.0055);
+  Check(
+    worstField < 0.025, "sphere: max |path length - heat distance| / distance", worstField, 0.025);
+
+  // Paths on a Dijkstra field must still terminate and reach the seed.
+  const std::vector<double> graphDistances = DijkstraGeodesicSolver(mesh).Compute({ source });
+  const SurfacePath graphPath = TraceSurfacePath(mesh, graphDistances, { source }, 5000);
+  Check(graphPath.ReachedSeed, "sphere: path on Dijkstra field reaches the seed",
+    graphPath.ReachedSeed, 1);
+}
+
+void TestCylinder()
+{
+  std::printf("-- open cylinder r=1, h=3 (boundary): unrolled analytic distance\n");
+  const int around = 96;
+  const int along = 48;
+  const double height = 3.0;
+  const TriangleMesh mesh = synthetic::MakeOpenCylinder(1.0, height, around, along);
+  auto angleOf = [&](int v) { return 2.0 * Pi * (v % around) / around; };
+  auto heightOf = [&](int v) { return height * (v / around) / along; };
+  const int source = (along / 2) * around; // middle ring
+  const int bottomSource = 0;              // on the boundary
+  auto unrolled = [&](int from, int v)
+  {
+    double angle = std::abs(angleOf(v) - angleOf(from));
+    angle = std::min(angle, 2.0 * Pi - angle);
+    return std::hypot(angle, heightOf(v) - heightOf(from));
+  };
+  const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
+  for (HeatBoundaryCondition condition :
+    { HeatBoundaryCondition::Average, HeatBoundaryCondition::Neumann })
+  {
+    GeodesicOptions options;
+    options.HeatBoundary = condition;
+    const HeatGeodesicSolver heat(mesh, options);
+    const ErrorStatistics middle = RelativeError(
+      heat.Compute({ source }), [&](int v) { return unrolled(source, v); }, exclusion);
+    const ErrorStatistics bottom = RelativeError(
+      heat.Compute({ bottomSource }), [&](int v) { return unrolled(bottomSource, v); }, exclusion);
+    const bool average = condition == HeatBoundaryCondition::Average;
+    Check(middle.Mean < 0.016,
+      average ? "cylinder (average BC): interior seed mean rel. error"
+              : "cylinder (Neumann BC): interior seed mean rel. error",
+      middle.Mean, 0.016);
+    Check(bottom.Mean < 0.014,
+      average ? "cylinder (average BC): boundary seed mean rel. error"
+              : "cylinder (Neumann BC): boundary seed mean rel. error",
+      bottom.Mean, 0.014);
+  }
+}
+
+void TestDisconnected()
+{
+  std::printf("-- two disjoint spheres: unreachable vertices are +inf\n");
+  const TriangleMesh mesh = synthetic::MakeTwoSpheres(3);
+  const int half = mesh.GetNumberOfVertices() / 2;
+  int ok = 0;
+  for (GeodesicMethod method : { GeodesicMethod::Dijkstra, GeodesicMethod::Heat })
+  {
+    const auto solver = CreateGeodesicSolver(method, mesh);
+    const std::vector<double> distances = solver->Compute({ 5 });
+    bool firstFinite = true;
+    bool secondInfinite = true;
+    for (int v = 0; v < 2 * half; ++v)
+    {
+      firstFinite = firstFinite && (v >= half || std::isfinite(distances[v]));
+      secondInfinite = secondInfinite && (v < half || std::isinf(distances[v]));
+    }
+    // Both seeds: every vertex finite, second sphere measured from its own seed.
+    const std::vector<double> both = solver->Compute({ 5, half + 5 });
+    double mirrorDifference = 0.0;
+    for (int v = 0; v < half; ++v)
+    {
+      mirrorDifference = std::max(mirrorDifference, std::abs(both[v] - both[v + half]));
+    }
+    const bool passed =
+      solver->IsValid() && firstFinite && secondInfinite && mirrorDifference < 1e-9;
+    std::printf("   %s: seed component finite %d, other component +inf %d, per-component shift "
+                "diff %.3g\n",
+      GetGeodesicMethodName(method), firstFinite, secondInfinite, mirrorDifference);
+    ok += passed ? 1 : 0;
+  }
+  Check(ok == 2, "dijkstra and heat handle disconnected meshes", ok, 2);
+  const SurfacePath path = TraceSurfacePath(
+    mesh, CreateGeodesicSolver(GeodesicMethod::Heat, mesh)->Compute({ 5 }), { 5 }, half + 1);
+  Check(!path.ReachedSeed && path.Points.size() == 1, "path to an unreachable target is empty",
+    static_cast<double>(path.Points.size()), 1);
+}
+
+void TestFactoryAndEdgeCases()
+{
+  std::printf("-- factory and edge cases\n");
+  const TriangleMesh mesh = synthetic::MakeIcosphere(2);
+  const auto heat = CreateGeodesicSolver(GeodesicMethod::Heat, mesh);
+  const auto dijkstra = CreateGeodesicSolver(GeodesicMethod::Dijkstra, mesh);
+  const auto exact = CreateGeodesicSolver(GeodesicMethod::Exact, mesh);
+  Check(
+    heat && heat->GetMethod() == GeodesicMethod::Heat && heat->IsValid(), "factory: heat", 1, 1);
+  Check(dijkstra && dijkstra->GetMethod() == GeodesicMethod::Dijkstra, "factory: dijkstra", 1, 1);
+  std::printf("   factory: exact %s\n", exact ? "available" : "not compiled in");
+  const std::vector<double> none = heat->Compute({});
+  const std::vector<double> invalid = dijkstra->Compute({ -3, 100000 });
+  const bool allInfinite =
+    std::all_of(none.begin(), none.end(), [](double d) { return std::isinf(d); }) &&
+    std::all_of(invalid.begin(), invalid.end(), [](double d) { return std::isinf(d); });
+  Check(allInfinite, "no valid seed -> all +inf", allInfinite, 1);
+  const TriangleMesh empty;
+  const HeatGeodesicSolver emptyHeat(empty);
+  Check(!emptyHeat.IsValid() && emptyHeat.Compute({ 0 }).empty(),
+    "empty mesh -> invalid heat solver", 0, 0);
+}
+
+} // namespace
+
+int main()
+{
+  TestSphere();
+  TestPlane();
+  TestObtuseStrip();
+  TestMetricProperties();
+  TestSpherePaths();
+  TestCylinder();
+  TestDisconnected();
+  TestFactoryAndEdgeCases();
+  std::printf(
+    "%s (%d failure%s)\n", Failures == 0 ? "PASSED" : "FAILED", Failures, Failures == 1 ? "" : "s");
+  return Failures == 0 ? 0 : 1;
+}
