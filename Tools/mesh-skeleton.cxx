@@ -122,7 +122,8 @@ std::string JsonString(const std::string& text)
 /// Parses the command line; on a usage error prints one line and returns false with `status` set.
 bool ParseArguments(int argc, char* argv[], Options& options, int& status)
 {
-  auto usageError = [&status](const std::string& message) {
+  auto usageError = [&status](const std::string& message)
+  {
     std::cerr << "mesh-skeleton: " << message << " (see --help)\n";
     status = ExitUsage;
     return false;
@@ -130,7 +131,8 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
   for (int i = 1; i < argc; ++i)
   {
     const std::string argument = argv[i];
-    auto value = [&](std::string& target) {
+    auto value = [&](std::string& target)
+    {
       if (i + 1 >= argc)
       {
         return usageError("option " + argument + " needs a value");
