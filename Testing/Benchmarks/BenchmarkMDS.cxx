@@ -8,6 +8,7 @@
 // configuration runs in a child process so that VmHWM (peak resident memory) is its own.
 //
 // Usage: BenchmarkMDS [N ...]   (default 3000 100000 1000000)
+#include "DijkstraGeodesics.h"
 #include "LandmarkMDS.h"
 #include "TriangleMesh.h"
 
@@ -103,31 +104,8 @@ TriangleMesh MakeSphere(int targetVertices)
 
 double DijkstraRowSeconds(const TriangleMesh& mesh)
 {
-  const int count = mesh.GetNumberOfVertices();
-  std::vector<double> distance(count, std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   const auto start = Clock::now();
-  distance[0] = 0.0;
-  queue.emplace(0.0, 0);
-  while (!queue.empty())
-  {
-    const auto [value, vertex] = queue.top();
-    queue.pop();
-    if (value > distance[vertex])
-    {
-      continue;
-    }
-    for (const int* n = mesh.NeighborsBegin(vertex); n != mesh.NeighborsEnd(vertex); ++n)
-    {
-      const double candidate = value + (mesh.GetPoint(*n) - mesh.GetPoint(vertex)).norm();
-      if (candidate < distance[*n])
-      {
-        distance[*n] = candidate;
-        queue.emplace(candidate, *n);
-      }
-    }
-  }
+  ComputeDijkstraDistances(mesh, { 0 });
   return Seconds(start);
 }
 

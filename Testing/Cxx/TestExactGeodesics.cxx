@@ -15,6 +15,7 @@
  * The 163,842-vertex timing (~25 s of CPU) is skipped with the argument "--quick".
  */
 #include "ExactGeodesics.h"
+#include "MeshSkeletonTestUtilities.h"
 #include "SyntheticMeshes.h"
 #include "TriangleMesh.h"
 
@@ -31,25 +32,12 @@
 #include <vector>
 
 using namespace meshskeleton;
+using meshskeleton::testing::Check;
+using meshskeleton::testing::FailureCount;
+using meshskeleton::testing::SecondsSince;
 
 namespace
 {
-
-int Failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  std::printf("  [%s] %s\n", condition ? "ok" : "FAIL", what);
-  if (!condition)
-  {
-    ++Failures;
-  }
-}
-
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 int NearestVertex(const TriangleMesh& mesh, const Eigen::Vector3d& target)
 {
@@ -117,7 +105,7 @@ void TestIrregularPlane()
     ExactGeodesicStatistics statistics;
     const auto start = std::chrono::steady_clock::now();
     const std::vector<double> distances = Solve(solver, { source }, &statistics);
-    const double elapsed = Seconds(start);
+    const double elapsed = SecondsSince(start);
     std::vector<double> expected(distances.size());
     for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
     {
@@ -332,7 +320,7 @@ SphereResult MeasureSphere(int level, int numberOfSources, bool print)
   const TriangleMesh mesh = synthetic::MakeIcosphere(level, 1.0);
   const auto setupStart = std::chrono::steady_clock::now();
   const ExactGeodesicSolver solver(mesh);
-  const double setup = Seconds(setupStart);
+  const double setup = SecondsSince(setupStart);
   SphereResult result;
   double errorSum = 0.0;
   std::size_t count = 0;
@@ -344,7 +332,7 @@ SphereResult MeasureSphere(int level, int numberOfSources, bool print)
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpuStart = std::clock();
     const std::vector<double> distances = Solve(solver, { source }, &statistics);
-    const double elapsed = Seconds(start);
+    const double elapsed = SecondsSince(start);
     const double cpu = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     result.Seconds += elapsed;
     result.CpuSeconds += cpu;
@@ -652,7 +640,7 @@ int main(int argc, char* argv[])
   TestSymmetry();
   TestRobustness();
   TestIcospheres(big);
-  std::printf(
-    "%s (%d failure(s), %.1f s)\n", Failures == 0 ? "PASSED" : "FAILED", Failures, Seconds(start));
-  return Failures == 0 ? 0 : 1;
+  std::printf("%s (%d failure(s), %.1f s)\n", FailureCount() == 0 ? "PASSED" : "FAILED",
+    FailureCount(), SecondsSince(start));
+  return FailureCount() == 0 ? 0 : 1;
 }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of the MDS numerical core (LandmarkMDS, ProcrustesAlignment) without VTK.
 // Prints the measured values; returns 0 when every check passes.
+#include "DijkstraGeodesics.h"
 #include "LandmarkMDS.h"
+#include "MeshSkeletonTestUtilities.h"
 #include "ProcrustesAlignment.h"
 #include "TriangleMesh.h"
 
@@ -19,53 +21,18 @@
 #include <vector>
 
 using namespace meshskeleton;
+using meshskeleton::testing::Check;
+using meshskeleton::testing::FailureCount;
+using meshskeleton::testing::SecondsSince;
 
 namespace
 {
 
-int Failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  std::printf("  [%s] %s\n", condition ? "ok" : "FAIL", what);
-  if (!condition)
-  {
-    ++Failures;
-  }
-}
-
-double Seconds(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// Single-source Dijkstra on the edge graph (edge length = Euclidean length).
+/// Single-source Dijkstra on the edge graph, written into `distance` (N values).
 void EdgeDijkstra(const TriangleMesh& mesh, int source, double* distance)
 {
-  const int count = mesh.GetNumberOfVertices();
-  std::fill(distance, distance + count, std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance[source] = 0.0;
-  queue.emplace(0.0, source);
-  while (!queue.empty())
-  {
-    const auto [value, vertex] = queue.top();
-    queue.pop();
-    if (value > distance[vertex])
-    {
-      continue;
-    }
-    for (const int* n = mesh.NeighborsBegin(vertex); n != mesh.NeighborsEnd(vertex); ++n)
-    {
-      const double candidate = value + (mesh.GetPoint(*n) - mesh.GetPoint(vertex)).norm();
-      if (candidate < distance[*n])
-      {
-        distance[*n] = candidate;
-        queue.emplace(candidate, *n);
-      }
-    }
-  }
+  const std::vector<double> row = ComputeDijkstraDistances(mesh, { source });
+  std::copy(row.begin(), row.end(), distance);
 }
 
 /// Oracles over a mesh; the batched one runs the sources on two threads.
@@ -277,7 +244,7 @@ void TestEuclideanRecovery()
       parameters.NumberOfLandmarks = 32;
       const auto start = std::chrono::steady_clock::now();
       const LandmarkMDSResult result = ComputeLandmarkMDS(count, euclidean, {}, parameters);
-      const double seconds = Seconds(start);
+      const double seconds = SecondsSince(start);
       const double relativeRms =
         AlignProcrustes(result.Points, truth).RootMeanSquareDistance / Diagonal(truth);
       std::printf("  N=%d %s: RMS/diagonal %.3g, stress before %.3g after %.3g, %.3f s\n", count,
@@ -355,7 +322,7 @@ void TestPoseInvariance()
         "  radius %.2f bend %3.0f deg N=%d %s: RMS/diagonal input %.4f -> MDS %.4f (%.2f s)\n",
         c.Radius, c.BendDegrees, straight.GetNumberOfVertices(),
         method == MDSMethod::Landmark ? "landmark L=64" : "full matrix  ", inputRms, embeddingRms,
-        Seconds(start));
+        SecondsSince(start));
       Check(embeddingRms < 0.6 * inputRms, "MDS removes most of the pose difference");
       if (c.Required)
       {
@@ -408,7 +375,7 @@ void TestToscaPoses(const std::string& dataDirectory)
     double inputRms = 0.0, embeddingRms = 0.0;
     MeasurePose(first, second, parameters, inputRms, embeddingRms);
     std::printf("  %s N=%d landmark L=64: RMS/diagonal input %.4f -> MDS %.4f (%.2f s)\n", name,
-      first.GetNumberOfVertices(), inputRms, embeddingRms, Seconds(start));
+      first.GetNumberOfVertices(), inputRms, embeddingRms, SecondsSince(start));
     Check(embeddingRms < inputRms, "MDS reduces the pose difference");
   }
 }
@@ -423,7 +390,7 @@ void TestLandmarkVersusFull()
   full.Method = MDSMethod::FullMatrix;
   auto start = std::chrono::steady_clock::now();
   const LandmarkMDSResult reference = ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), full);
-  const double fullSeconds = Seconds(start);
+  const double fullSeconds = SecondsSince(start);
   std::printf("  N=%d full: stress classical %.5f -> SMACOF %.5f, %.2f s\n", count,
     reference.NormalizedStressBefore, reference.NormalizedStressAfter, fullSeconds);
   Check(reference.Success && IsNonIncreasing(reference.StressHistory),
@@ -436,7 +403,7 @@ void TestLandmarkVersusFull()
     start = std::chrono::steady_clock::now();
     const LandmarkMDSResult result =
       ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-    const double seconds = Seconds(start);
+    const double seconds = SecondsSince(start);
     const double allPairs =
       ComputeNormalizedStress(result.Points, reference.LandmarkIds, reference.LandmarkDistances);
     const double ratio = allPairs / reference.NormalizedStressAfter;
@@ -524,7 +491,7 @@ int main(int argc, char** argv)
   TestToscaPoses(argc > 1 ? argv[1] : "../shared/data");
   TestLandmarkVersusFull();
   TestDeterminismAndErrors();
-  std::printf(
-    "%s (%d failure%s)\n", Failures == 0 ? "PASS" : "FAIL", Failures, Failures == 1 ? "" : "s");
-  return Failures == 0 ? 0 : 1;
+  std::printf("%s (%d failure%s)\n", FailureCount() == 0 ? "PASS" : "FAIL", FailureCount(),
+    FailureCount() == 1 ? "" : "s");
+  return FailureCount() == 0 ? 0 : 1;
 }

@@ -2,7 +2,11 @@
 
 usage: /usr/bin/python3 TestPythonImport.py DATA_DIR   (with PYTHONPATH holding the package)
 """
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 
@@ -10,13 +14,8 @@ import meshskeleton
 from meshskeleton import vtkMeshPreparation, vtkOFFReader
 
 data_dir = sys.argv[1]
-failures = []
-
-
-def check(what, condition, detail=""):
-    print(("  ok     " if condition else "  FAILED ") + what + (f" [{detail}]" if detail else ""))
-    if not condition:
-        failures.append(what)
+checks = Checks("TestPythonImport")
+check = checks.check
 
 
 reader = vtkOFFReader()
@@ -41,5 +40,4 @@ broken.AddObserver("ErrorEvent", lambda *args: None)  # keep the expected error 
 broken.Update()
 check("broken file: error message", "line 9" in broken.GetErrorMessage(), broken.GetErrorMessage())
 
-print(f"TestPythonImport: {len(failures)} check(s) failed")
-sys.exit(1 if failures else 0)
+checks.finish()

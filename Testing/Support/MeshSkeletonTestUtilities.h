@@ -7,7 +7,9 @@
 #ifndef MeshSkeletonTestUtilities_h
 #define MeshSkeletonTestUtilities_h
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -61,6 +63,29 @@ private:
   std::string TestName;
   int Failures = 0;
 };
+
+/// Failed checks of the plain (printf-style) core tests, counted by Check().
+inline int& FailureCount()
+{
+  static int failures = 0;
+  return failures;
+}
+
+/// Prints "[ok]" or "[FAIL]" before `what` and counts the failures.
+inline void Check(bool condition, const char* what)
+{
+  std::printf("  [%s] %s\n", condition ? "ok" : "FAIL", what);
+  if (!condition)
+  {
+    ++FailureCount();
+  }
+}
+
+/// Wall-clock seconds since `start`.
+inline double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 /// True when `path` can be read. Otherwise says why: under CI=true a missing shared file is a
 /// failure (the caller must fail), elsewhere the test is skipped (exit with SkipReturnCode).
