@@ -58,7 +58,7 @@ endif ()
 # ---- The command line tool's exit statuses and messages ---------------------------------------
 set(_tool "$<TARGET_FILE:mesh-skeleton>")
 function (meshskeleton_tool_test name status)
-  cmake_parse_arguments(PARSE_ARGV 2 _arg "" "STDOUT;STDERR;UNCHANGED" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 2 _arg "" "STDOUT;STDERR;UNCHANGED;REQUIRES" "ARGS")
   set(_defines "-DEXPECTED_STATUS=${status}")
   if (DEFINED _arg_STDOUT)
     list(APPEND _defines "-DEXPECTED_STDOUT=${_arg_STDOUT}")
@@ -69,10 +69,14 @@ function (meshskeleton_tool_test name status)
   if (DEFINED _arg_UNCHANGED)
     list(APPEND _defines "-DUNCHANGED_FILE=${_arg_UNCHANGED}" "-DUNCHANGED_CONTENT=keep me")
   endif ()
+  if (DEFINED _arg_REQUIRES)
+    list(APPEND _defines "-DREQUIRES_FILE=${_arg_REQUIRES}")
+  endif ()
   string(REPLACE ";" " " _command "${_tool};${_arg_ARGS}")
   add_test(NAME "MeshSkeleton.Tool.${name}"
     COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${_command}" ${_defines}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckCommand.cmake")
+  set_tests_properties("MeshSkeleton.Tool.${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction ()
 
 meshskeleton_tool_test(Help 0 ARGS --help
@@ -102,9 +106,11 @@ meshskeleton_tool_test(KeepsExistingOutput 2
 meshskeleton_tool_test(WritesPrepared 0
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/prepared-cube.vtp" --force)
 meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"
-  STDERR "exceeds the supported maximum")
+  STDERR "exceeds the supported maximum"
+  REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off")
 meshskeleton_tool_test(OpenSurface 0 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json
-  STDOUT "\"boundary_loops\": 1")
+  STDOUT "\"boundary_loops\": 1"
+  REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl")
 
 # ---- C++ users: install, find_package(MeshSkeleton), build and run the example ------------
 add_test(NAME MeshSkeleton.FindPackage

@@ -1,6 +1,15 @@
-# Runs COMMAND (a ;-list) and checks its exit status against EXPECTED_STATUS, and its standard
+# Runs COMMAND (a command line) and checks its exit status against EXPECTED_STATUS, and its standard
 # output and error against the regular expressions EXPECTED_STDOUT / EXPECTED_STDERR (optional).
 # ctest's own WILL_FAIL cannot tell one non-zero status from another; this does.
+# REQUIRES_FILE (optional): data from ../shared; when it is missing the test is skipped (ctest
+# matches "SKIPPED:"), except under CI=true where it fails.
+if (DEFINED REQUIRES_FILE AND NOT EXISTS "${REQUIRES_FILE}")
+  if ("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "${REQUIRES_FILE} is missing, and CI=true requires ../shared/data")
+  endif ()
+  message(STATUS "SKIPPED: ${REQUIRES_FILE} is missing (../shared/data is not beside the checkout)")
+  return ()
+endif ()
 separate_arguments(_command UNIX_COMMAND "${COMMAND}")
 execute_process(COMMAND ${_command}
   RESULT_VARIABLE _status OUTPUT_VARIABLE _stdout ERROR_VARIABLE _stderr)

@@ -173,6 +173,10 @@ int TestOFFReader(int argc, char* argv[])
 
   // The header of OutOfMemory.off claims 353,535,235,358 vertices: refused before allocating.
   const std::string outOfMemory = sharedDir + "/broken/OutOfMemory.off";
+  if (check.HasFailures())
+  {
+    return check.Result(); // A skip below must not hide these.
+  }
   if (!meshskeleton::testing::RequireSharedFile(outOfMemory))
   {
     return check.Result();

@@ -53,6 +53,8 @@ public:
         std::to_string(tolerance));
   }
 
+  bool HasFailures() const { return this->Failures > 0; }
+
   int Result() const
   {
     std::cout << this->TestName << ": " << this->Failures << " check(s) failed\n";
