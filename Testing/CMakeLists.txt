@@ -129,3 +129,9 @@ if (MESHSKELETON_WRAP_PYTHON)
     PASS_REGULAR_EXPRESSION "^8 vertices, 12 triangles, 1 component\\(s\\), genus 0")
 endif ()
 add_subdirectory(Benchmarks)
+
+# ---- The tree as a VTK remote module: another project's vtk_module_build adds our top level --
+add_test(NAME MeshSkeleton.AsVTKModule
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}" "-DWORK_DIR=${_temp}/as-module"
+    "-DMESH=${_data}/cube-awkward.off" -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckModuleBuild.cmake")
+set_tests_properties(MeshSkeleton.AsVTKModule PROPERTIES RUN_SERIAL ON)
