@@ -22,7 +22,6 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
-#include <unordered_set>
 #include <vector>
 
 vtkStandardNewMacro(vtkMeshPreparation);
@@ -52,19 +51,6 @@ public:
 
 private:
   std::vector<vtkIdType> Parent;
-};
-
-struct SortedTriangleHash
-{
-  std::size_t operator()(const std::array<vtkIdType, 3>& corners) const
-  {
-    std::uint64_t hash = 1469598103934665603ULL;
-    for (vtkIdType corner : corners)
-    {
-      hash = (hash ^ static_cast<std::uint64_t>(corner)) * 1099511628211ULL;
-    }
-    return static_cast<std::size_t>(hash);
-  }
 };
 
 void AddCount(vtkFieldData* fieldData, const char* name, vtkIdType value)
@@ -106,29 +92,39 @@ int vtkMeshPreparation::RequestData(
     }
   }
 
-  // Polygons and strips to triangles; vertices and lines are not part of a surface.
+  // Polygons and strips to triangles; vertices and lines are not part of a surface. A mesh of
+  // triangles only (the usual case) skips the triangulation.
   vtkNew<vtkPolyData> surface;
   surface->SetPoints(input->GetPoints());
   surface->SetPolys(input->GetPolys());
   surface->SetStrips(input->GetStrips());
   surface->GetPointData()->PassData(input->GetPointData());
-  vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputData(surface);
-  triangulate->PassVertsOff();
-  triangulate->PassLinesOff();
-  triangulate->Update();
+  if (input->GetNumberOfVerts() + input->GetNumberOfLines() == 0)
+  {
+    surface->GetCellData()->PassData(input->GetCellData()); // Same cell order: polygons, strips.
+  }
+  vtkSmartPointer<vtkPolyData> triangulated = surface.GetPointer();
+  if (input->GetNumberOfStrips() > 0 || input->GetPolys()->IsHomogeneous() != 3)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(surface);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    triangulated = triangulate->GetOutput();
+  }
   this->UpdateProgress(0.3);
 
   // Merge coincident points and remove unused ones. vtkStaticCleanPolyData keeps the order of
   // the points (vtkCleanPolyData renumbers them in cell order), so a clean mesh keeps its ids.
   vtkNew<vtkStaticCleanPolyData> clean;
-  clean->SetInputConnection(triangulate->GetOutputPort());
+  clean->SetInputData(triangulated);
   clean->ToleranceIsAbsoluteOff();
   clean->SetTolerance(this->MergeTolerance);
   clean->RemoveUnusedPointsOn();
   clean->Update();
   vtkPolyData* cleaned = clean->GetOutput();
-  const vtkIdType triangulatedCount = triangulate->GetOutput()->GetNumberOfPolys();
+  const vtkIdType triangulatedCount = triangulated->GetNumberOfPolys();
   this->UpdateProgress(0.6);
 
   // Zero-area and repeated triangles make the Laplacian and the edge topology meaningless.
@@ -144,14 +140,38 @@ int vtkMeshPreparation::RequestData(
   kept->SetPoints(cleaned->GetPoints());
   kept->GetPointData()->PassData(cleaned->GetPointData());
   kept->GetCellData()->CopyAllocate(cleaned->GetCellData(), cleaned->GetNumberOfPolys());
-  // Triangles already kept, by their sorted corners, to drop repeated ones exactly.
-  std::unordered_set<std::array<vtkIdType, 3>, SortedTriangleHash> seenTriangles;
-  auto sortedCorners = [](const vtkIdType* ids)
+  // Repeated triangles (same corners in any order): sort the sorted corner triples and keep the
+  // first of each run, which is exact and, unlike a hash set, cheap on millions of triangles.
+  const vtkIdType numberOfCleanedTriangles = cleaned->GetNumberOfPolys();
+  std::vector<std::pair<std::array<vtkIdType, 3>, vtkIdType>> sortedTriangles;
+  sortedTriangles.reserve(static_cast<std::size_t>(numberOfCleanedTriangles));
   {
-    std::array<vtkIdType, 3> corners{ ids[0], ids[1], ids[2] };
-    std::sort(corners.begin(), corners.end());
-    return corners;
-  };
+    auto iterator = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
+    vtkIdType cellId = 0;
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+         iterator->GoToNextCell(), ++cellId)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      if (size == 3)
+      {
+        std::array<vtkIdType, 3> corners{ ids[0], ids[1], ids[2] };
+        std::sort(corners.begin(), corners.end());
+        sortedTriangles.emplace_back(corners, cellId);
+      }
+    }
+  }
+  std::sort(sortedTriangles.begin(), sortedTriangles.end());
+  std::vector<char> isRepeat(static_cast<std::size_t>(numberOfCleanedTriangles), 0);
+  for (std::size_t i = 1; i < sortedTriangles.size(); ++i)
+  {
+    if (sortedTriangles[i].first == sortedTriangles[i - 1].first)
+    {
+      isRepeat[static_cast<std::size_t>(sortedTriangles[i].second)] = 1;
+    }
+  }
+  sortedTriangles = {};
   {
     auto iterator = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
     vtkIdType cellId = 0;
@@ -175,7 +195,7 @@ int vtkMeshPreparation::RequestData(
         u[0] * v[1] - u[1] * v[0] };
       const double area =
         0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-      if (area <= minimumArea || !seenTriangles.insert(sortedCorners(ids)).second)
+      if (area <= minimumArea || isRepeat[static_cast<std::size_t>(cellId)])
       {
         continue;
       }
