@@ -15,7 +15,10 @@ set(_meshskeleton_core_sources
   Core/MultiSourceGeodesics.cxx
   Core/SurfacePaths.cxx
   Core/LandmarkMDS.cxx
-  Core/ProcrustesAlignment.cxx)
+  Core/ProcrustesAlignment.cxx
+  Core/NodeRings.cxx
+  Core/BranchSkeleton.cxx
+  Core/SkeletonTree.cxx)
 list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
 if (NOT TARGET MeshSkeletonCore)
   add_library(MeshSkeletonCore STATIC ${_meshskeleton_core_sources})

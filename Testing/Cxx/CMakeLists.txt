@@ -39,7 +39,7 @@ set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 
 add_library(MeshSkeletonTestSupport STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/SyntheticMeshes.cxx")
 target_include_directories(MeshSkeletonTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(MeshSkeletonTestSupport PUBLIC MeshSkeletonCore)
-foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore)
+foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore TestBranchSkeleton)
   add_executable(${_core_test} ${_core_test}.cxx)
   target_link_libraries(${_core_test} PRIVATE MeshSkeletonTestSupport)
 endforeach ()
@@ -47,3 +47,4 @@ add_test(NAME MeshSkeleton.Core.Geodesics COMMAND TestGeodesicCore)
 # --quick leaves out the 163,842-vertex timing, which is a benchmark's job.
 add_test(NAME MeshSkeleton.Core.ExactGeodesics COMMAND TestExactGeodesics --quick)
 add_test(NAME MeshSkeleton.Core.MDS COMMAND TestMDSCore)
+add_test(NAME MeshSkeleton.Core.BranchSkeleton COMMAND TestBranchSkeleton)

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "BranchSkeleton.h"
+
+#include "NodeRings.h"
+#include "TriangleMesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshskeleton
+{
+
+double BranchPolyline::ComputeLength() const
+{
+  double length = 0.0;
+  for (std::size_t i = 1; i < this->Points.size(); ++i)
+  {
+    length += (this->Points[i] - this->Points[i - 1]).norm();
+  }
+  return length;
+}
+
+void SmoothPolyline(std::vector<Eigen::Vector3d>& points, std::vector<double>& values,
+  int numberOfIterations, double factor, bool fixFirst)
+{
+  const std::size_t n = points.size();
+  const bool withValues = values.size() == n;
+  if (n < 3)
+  {
+    return;
+  }
+  std::vector<Eigen::Vector3d> nextPoints(n);
+  std::vector<double> nextValues(withValues ? n : 0);
+  for (int iteration = 0; iteration < numberOfIterations; ++iteration)
+  {
+    nextPoints.front() = points.front();
+    nextPoints.back() = points.back();
+    for (std::size_t i = 1; i + 1 < n; ++i)
+    {
+      nextPoints[i] = points[i] + factor * (0.5 * (points[i - 1] + points[i + 1]) - points[i]);
+    }
+    if (withValues)
+    {
+      nextValues.front() = values.front();
+      nextValues.back() = values.back();
+      for (std::size_t i = 1; i + 1 < n; ++i)
+      {
+        nextValues[i] = values[i] + factor * (0.5 * (values[i - 1] + values[i + 1]) - values[i]);
+      }
+    }
+    if (!fixFirst)
+    {
+      // Translate the free end with its neighbour: an umbrella step at an end would pull it
+      // inwards and shorten the branch at every iteration.
+      nextPoints.front() = points.front() + (nextPoints[1] - points[1]);
+      if (withValues)
+      {
+        nextValues.front() = values.front() + (nextValues[1] - values[1]);
+      }
+    }
+    points.swap(nextPoints);
+    if (withValues)
+    {
+      values.swap(nextValues);
+    }
+  }
+}
+
+BranchPolyline BuildBranchSkeleton(
+  const TriangleMesh& mesh, const BranchRings& rings, const BranchSkeletonOptions& options)
+{
+  BranchPolyline result;
+  result.SegmentId = rings.SegmentId;
+  if (!rings.Valid)
+  {
+    result.Error = "node rings are not valid: " + rings.Error;
+    return result;
+  }
+  if (rings.FeaturePoint < 0 || rings.FeaturePoint >= mesh.GetNumberOfVertices())
+  {
+    result.Error = "feature point is not a vertex of the mesh";
+    return result;
+  }
+  result.FeaturePointPosition = mesh.GetPoint(rings.FeaturePoint);
+  const Eigen::Vector3d loopCenter =
+    options.UseLoopVertexCenter ? rings.LoopVertexCenter : rings.LoopCenter;
+  const Eigen::Vector3d towardsTip = result.FeaturePointPosition - loopCenter;
+  if (towardsTip.norm() > 0.0)
+  {
+    result.Direction = towardsTip.normalized();
+  }
+  const double loopDistance = towardsTip.norm(); // |loop centre - PF_i|
+
+  // Rings are stored by increasing level, i.e. already ordered from the tip to the loop.
+  std::vector<int> order(rings.Rings.size());
+  for (std::size_t t = 0; t < order.size(); ++t)
+  {
+    order[t] = static_cast<int>(t);
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&](int a, int b) { return rings.Rings[a].Level < rings.Rings[b].Level; });
+
+  double farthestKept = 0.0; // max |centre - PF_i| over the kept centres
+  for (int t : order)
+  {
+    const NodeRing& ring = rings.Rings[t];
+    if (!ring.Valid)
+    {
+      ++result.NumberOfInvalidRings;
+      continue;
+    }
+    const double distance = (ring.Center - result.FeaturePointPosition).norm();
+    const double tolerance = options.BacktrackTolerance * ring.Radius;
+    if (options.RejectBacktrackingCenters &&
+      (distance < farthestKept - tolerance || distance > loopDistance + tolerance))
+    {
+      ++result.NumberOfBacktrackingRings;
+      continue;
+    }
+    farthestKept = std::max(farthestKept, distance);
+    result.Points.push_back(ring.Center);
+    result.Radii.push_back(ring.Radius);
+    result.Levels.push_back(ring.Level);
+    result.RingIndices.push_back(t);
+  }
+  // The (m+1)-th point: the centre of LOOP_i.
+  result.Points.push_back(loopCenter);
+  result.Radii.push_back(rings.LoopRadius);
+  result.Levels.push_back(0.5 * (rings.MinimumLoopDistance + rings.MaximumLoopDistance));
+  result.RingIndices.push_back(-1);
+
+  if (result.Points.size() >= 3 && options.NumberOfSmoothingIterations > 0)
+  {
+    std::vector<double> unused;
+    SmoothPolyline(result.Points, options.SmoothRadii ? result.Radii : unused,
+      options.NumberOfSmoothingIterations, options.SmoothingFactor, options.FixFirstPoint);
+  }
+
+  const Eigen::Vector3d span = result.Points.front() - result.Points.back();
+  if (span.norm() > 0.0 && result.Direction.norm() > 0.0)
+  {
+    result.DirectionAgreement = span.normalized().dot(result.Direction);
+  }
+  if (result.Points.size() < 2)
+  {
+    result.Warning += "no valid node ring: the branch is its loop centre only; ";
+  }
+  else if (result.DirectionAgreement < 0.0)
+  {
+    result.Warning += "polyline runs against the feature-point direction; ";
+  }
+  result.Valid = true;
+  return result;
+}
+
+} // namespace meshskeleton

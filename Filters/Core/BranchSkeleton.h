@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file BranchSkeleton.h
+ * @brief Skeleton polyline of one prominent branch from its node rings (paper sections 5.2, 7).
+ *
+ * The polyline joins the ring centres Center(H_t), t = 1..m, in order of increasing geodesic
+ * level (tip first), then the centre of LOOP_i: the paper's m+1 points. It starts at the first
+ * ring, not at the feature point on the surface (section 6/7: "the skeleton of the prominent
+ * branch starts not from the feature point PF_i").
+ *
+ * The paper's unused hint (section 7) is used for validation: PF_i and the loop centre give the
+ * branch direction, and along a branch that curls by less than a half turn the Euclidean distance
+ * from PF_i grows monotonically from the tip to the loop. Ring centres that go back towards PF_i
+ * (a contour piece on the wrong side of a fork, noise) or beyond the loop centre are dropped, and
+ * the agreement of the polyline with the direction is reported.
+ */
+#ifndef MeshSkeleton_BranchSkeleton_h
+#define MeshSkeleton_BranchSkeleton_h
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class TriangleMesh;
+struct BranchRings;
+
+struct BranchSkeletonOptions
+{
+  /// Drop ring centres closer to PF_i than an earlier kept centre, or farther than the loop
+  /// centre, by more than BacktrackTolerance times the ring radius (see the file comment).
+  bool RejectBacktrackingCenters = true;
+  double BacktrackTolerance = 0.25;
+  /// End at the paper's vertex mean of LOOP_i instead of the boundary-curve centroid.
+  bool UseLoopVertexCenter = false;
+  /// Laplacian smoothing of the polyline (Jacobi, factor SmoothingFactor per iteration); the
+  /// loop-centre end is always fixed so the branch still meets the core where it should.
+  int NumberOfSmoothingIterations = 5;
+  double SmoothingFactor = 0.5;
+  /// Keep the first ring centre fixed; otherwise it moves with its neighbour (no shrinking).
+  bool FixFirstPoint = true;
+  /// Smooth the radii with the same filter.
+  bool SmoothRadii = true;
+};
+
+/// Skeleton of one branch, ordered from the tip (first ring) to the loop centre (last point).
+struct BranchPolyline
+{
+  int SegmentId = -1;
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<double> Radii;
+  /// Geodesic level sp of each point; the loop centre gets (sp_min + sp_max) / 2.
+  std::vector<double> Levels;
+  /// Index of each point in BranchRings::Rings; -1 for the loop centre.
+  std::vector<int> RingIndices;
+  Eigen::Vector3d FeaturePointPosition = Eigen::Vector3d::Zero();
+  /// Unit vector from the loop centre towards PF_i (the section 7 hint).
+  Eigen::Vector3d Direction = Eigen::Vector3d::Zero();
+  /// Cosine between (first point - last point) and Direction: near 1 for a straight branch,
+  /// negative when the polyline runs against the hint (then Warning is set).
+  double DirectionAgreement = 0.0;
+  int NumberOfInvalidRings = 0;      ///< empty rings skipped
+  int NumberOfBacktrackingRings = 0; ///< rings dropped by RejectBacktrackingCenters
+  bool Valid = false;
+  std::string Error;
+  std::string Warning;
+
+  /// Sum of the segment lengths.
+  double ComputeLength() const;
+};
+
+/// Builds the branch polyline from `rings` (ComputeNodeRings); `mesh` gives PF_i's position.
+BranchPolyline BuildBranchSkeleton(
+  const TriangleMesh& mesh, const BranchRings& rings, const BranchSkeletonOptions& options = {});
+
+/**
+ * Laplacian smoothing of an open polyline in place (Jacobi iterations): each interior point moves
+ * by factor * (mean of its neighbours - itself). The last point is fixed; the first is fixed when
+ * fixFirst, otherwise it is translated with its neighbour. `values` (may be empty, else same
+ * size) is smoothed alongside.
+ */
+void SmoothPolyline(std::vector<Eigen::Vector3d>& points, std::vector<double>& values,
+  int numberOfIterations, double factor, bool fixFirst);
+
+} // namespace meshskeleton
+
+#endif

@@ -1,0 +1,513 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "NodeRings.h"
+
+#include "TriangleMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <utility>
+
+namespace meshskeleton
+{
+
+namespace
+{
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/// Triangles of the full mesh whose three corners lie in the branch, re-indexed.
+struct BranchSubMesh
+{
+  TriangleMesh Mesh;
+  std::vector<int> ToOriginal;   ///< sub-mesh vertex -> full-mesh vertex
+  std::vector<int> FromOriginal; ///< full-mesh vertex -> sub-mesh vertex or -1
+};
+
+BranchSubMesh BuildBranchSubMesh(
+  const TriangleMesh& mesh, const std::vector<int>& segmentIds, int segmentId)
+{
+  BranchSubMesh sub;
+  sub.FromOriginal.assign(mesh.GetNumberOfVertices(), -1);
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> triangles;
+  for (const auto& triangle : mesh.GetTriangles())
+  {
+    if (segmentIds[triangle[0]] != segmentId || segmentIds[triangle[1]] != segmentId ||
+      segmentIds[triangle[2]] != segmentId)
+    {
+      continue;
+    }
+    std::array<int, 3> local;
+    for (int k = 0; k < 3; ++k)
+    {
+      int& mapped = sub.FromOriginal[triangle[k]];
+      if (mapped < 0)
+      {
+        mapped = static_cast<int>(points.size());
+        points.push_back(mesh.GetPoint(triangle[k]));
+        sub.ToOriginal.push_back(triangle[k]);
+      }
+      local[k] = mapped;
+    }
+    triangles.push_back(local);
+  }
+  sub.Mesh = TriangleMesh(std::move(points), std::move(triangles));
+  return sub;
+}
+
+/// Accumulates segments, then gives the length-weighted centroid and mean radius.
+class SegmentAccumulator
+{
+public:
+  void Add(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+  {
+    this->Segments.emplace_back(a, b);
+  }
+
+  bool Compute(Eigen::Vector3d& center, double& radius, double& length) const
+  {
+    length = 0.0;
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    for (const auto& segment : this->Segments)
+    {
+      const double segmentLength = (segment.second - segment.first).norm();
+      weighted += 0.5 * segmentLength * (segment.first + segment.second);
+      length += segmentLength;
+    }
+    if (!(length > 0.0))
+    {
+      return false;
+    }
+    center = weighted / length;
+    // Simpson's rule for the integral of |x - c| along each segment.
+    double radiusIntegral = 0.0;
+    for (const auto& segment : this->Segments)
+    {
+      const double segmentLength = (segment.second - segment.first).norm();
+      const Eigen::Vector3d middle = 0.5 * (segment.first + segment.second);
+      radiusIntegral += segmentLength *
+        ((segment.first - center).norm() + 4.0 * (middle - center).norm() +
+          (segment.second - center).norm()) /
+        6.0;
+    }
+    radius = radiusIntegral / length;
+    return true;
+  }
+
+private:
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> Segments;
+};
+
+/// Boundary curve between S_i and S_0: in each triangle with corners in both, the segment
+/// joining the midpoints of its S_i-S_0 edges; a triangle whose third corner is in another
+/// branch has one such edge and contributes the segment from its midpoint to the centroid.
+void ComputeLoopCurve(
+  const TriangleMesh& mesh, const std::vector<int>& segmentIds, int segmentId, BranchRings& result)
+{
+  SegmentAccumulator accumulator;
+  for (const auto& triangle : mesh.GetTriangles())
+  {
+    Eigen::Vector3d midpoints[3];
+    int numberOfMixedEdges = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = triangle[k];
+      const int b = triangle[(k + 1) % 3];
+      const bool mixed = (segmentIds[a] == segmentId && segmentIds[b] == 0) ||
+        (segmentIds[a] == 0 && segmentIds[b] == segmentId);
+      if (mixed)
+      {
+        midpoints[numberOfMixedEdges++] = 0.5 * (mesh.GetPoint(a) + mesh.GetPoint(b));
+      }
+    }
+    if (numberOfMixedEdges == 2)
+    {
+      accumulator.Add(midpoints[0], midpoints[1]);
+    }
+    else if (numberOfMixedEdges == 1)
+    {
+      const Eigen::Vector3d centroid =
+        (mesh.GetPoint(triangle[0]) + mesh.GetPoint(triangle[1]) + mesh.GetPoint(triangle[2])) /
+        3.0;
+      accumulator.Add(midpoints[0], centroid);
+    }
+  }
+  if (!accumulator.Compute(result.LoopCenter, result.LoopRadius, result.LoopLength))
+  {
+    // No S_i-S_0 edge: fall back to the paper's vertex mean (set by the caller).
+    result.LoopCenter = result.LoopVertexCenter;
+    result.LoopRadius = 0.0;
+    result.LoopLength = 0.0;
+  }
+}
+
+/// Paper section 5.2, exactly: H_t = { v : dsp*t <= sp(v) <= asp*t }, t = 1..m. The bands
+/// [t sp_min / m, t sp_max / m] widen with t and overlap once t (sp_max - sp_min) >= sp_min; a
+/// vertex may belong to several rings, and with sp_max == sp_min the bands have zero width.
+void ComputeVertexBandRings(const TriangleMesh& subMesh, const std::vector<double>& distances,
+  int numberOfRings, double minimumLoopDistance, double maximumLoopDistance,
+  std::vector<NodeRing>& rings)
+{
+  const int numberOfVertices = subMesh.GetNumberOfVertices();
+  const double upperStep = maximumLoopDistance / numberOfRings; // "angle sp"
+  const double lowerStep = minimumLoopDistance / numberOfRings; // "delta sp"
+  std::vector<char> inRing(numberOfVertices, 0);
+  std::vector<char> visited(numberOfVertices, 0);
+  std::vector<int> members;
+  std::vector<int> stack;
+  for (int t = 1; t <= numberOfRings; ++t)
+  {
+    NodeRing ring;
+    ring.LowerLevel = lowerStep * t;
+    ring.UpperLevel = upperStep * t;
+    ring.Level = 0.5 * (ring.LowerLevel + ring.UpperLevel);
+    members.clear();
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      const bool member = distances[v] >= ring.LowerLevel && distances[v] <= ring.UpperLevel;
+      inRing[v] = member ? 1 : 0;
+      visited[v] = 0;
+      if (member)
+      {
+        members.push_back(v);
+      }
+    }
+    ring.NumberOfPoints = static_cast<int>(members.size());
+    if (!members.empty())
+    {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int v : members)
+      {
+        sum += subMesh.GetPoint(v);
+      }
+      ring.Center = sum / static_cast<double>(members.size());
+      double radiusSum = 0.0;
+      for (int v : members)
+      {
+        radiusSum += (subMesh.GetPoint(v) - ring.Center).norm();
+      }
+      ring.Radius = radiusSum / static_cast<double>(members.size());
+      // Pieces: connected components of H_t in the edge graph.
+      for (int seed : members)
+      {
+        if (visited[seed])
+        {
+          continue;
+        }
+        ++ring.NumberOfPieces;
+        visited[seed] = 1;
+        stack.assign(1, seed);
+        while (!stack.empty())
+        {
+          const int v = stack.back();
+          stack.pop_back();
+          for (const int* n = subMesh.NeighborsBegin(v); n != subMesh.NeighborsEnd(v); ++n)
+          {
+            if (inRing[*n] && !visited[*n])
+            {
+              visited[*n] = 1;
+              stack.push_back(*n);
+            }
+          }
+        }
+      }
+      ring.Valid = true;
+    }
+    rings.push_back(ring);
+  }
+}
+
+void ComputeContourRings(const TriangleMesh& subMesh, const std::vector<double>& distances,
+  int numberOfRings, double upperLevel, std::vector<NodeRing>& rings)
+{
+  for (int t = 1; t <= numberOfRings; ++t)
+  {
+    NodeRing ring;
+    ring.Level = upperLevel * t / (numberOfRings + 1);
+    ring.LowerLevel = ring.Level;
+    ring.UpperLevel = ring.Level;
+    const std::vector<ContourPolyline> pieces = ExtractIsoContours(subMesh, distances, ring.Level);
+    ring.NumberOfPieces = static_cast<int>(pieces.size());
+    // Split contours (a level crossing a fork, or noise): keep the longest piece.
+    double bestLength = 0.0;
+    for (const ContourPolyline& piece : pieces)
+    {
+      Eigen::Vector3d center;
+      double radius = 0.0;
+      double length = 0.0;
+      if (!ComputePolylineCentroid(piece, center, radius, length))
+      {
+        continue;
+      }
+      ring.TotalLength += length;
+      if (length > bestLength)
+      {
+        bestLength = length;
+        ring.Center = center;
+        ring.Radius = radius;
+        ring.Length = length;
+        ring.NumberOfPoints = static_cast<int>(piece.Points.size());
+        ring.Closed = piece.Closed;
+        ring.Valid = true;
+      }
+    }
+    rings.push_back(ring);
+  }
+}
+
+} // namespace
+
+std::vector<int> ComputeBranchLoopVertices(
+  const TriangleMesh& mesh, const std::vector<int>& segmentIds, int segmentId)
+{
+  std::vector<int> loop;
+  for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+  {
+    if (segmentIds[v] != segmentId)
+    {
+      continue;
+    }
+    for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+    {
+      if (segmentIds[*n] == 0)
+      {
+        loop.push_back(v);
+        break;
+      }
+    }
+  }
+  return loop;
+}
+
+std::vector<ContourPolyline> ExtractIsoContours(
+  const TriangleMesh& mesh, const std::vector<double>& field, double level)
+{
+  // Crossing points are keyed by their undirected edge so that the two triangles sharing an
+  // edge produce the same point, which chains the segments.
+  std::unordered_map<std::uint64_t, int> pointOfEdge;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 2>> links;
+  auto crossing = [&](int a, int b)
+  {
+    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+      static_cast<std::uint32_t>(std::max(a, b));
+    const auto found = pointOfEdge.find(key);
+    if (found != pointOfEdge.end())
+    {
+      return found->second;
+    }
+    const double parameter = (level - field[a]) / (field[b] - field[a]);
+    const int id = static_cast<int>(points.size());
+    points.push_back((1.0 - parameter) * mesh.GetPoint(a) + parameter * mesh.GetPoint(b));
+    links.push_back({ -1, -1 });
+    pointOfEdge.emplace(key, id);
+    return id;
+  };
+  auto link = [&](int from, int to)
+  {
+    // A third link only happens on non-manifold edges: drop it (the piece ends there).
+    if (links[from][0] < 0)
+    {
+      links[from][0] = to;
+    }
+    else if (links[from][1] < 0)
+    {
+      links[from][1] = to;
+    }
+  };
+
+  for (const auto& triangle : mesh.GetTriangles())
+  {
+    const double values[3] = { field[triangle[0]], field[triangle[1]], field[triangle[2]] };
+    if (!std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
+    {
+      continue;
+    }
+    int ends[2];
+    int numberOfEnds = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = triangle[k];
+      const int b = triangle[(k + 1) % 3];
+      if ((values[k] >= level) != (values[(k + 1) % 3] >= level))
+      {
+        ends[numberOfEnds++] = crossing(a, b);
+      }
+    }
+    if (numberOfEnds == 2)
+    {
+      link(ends[0], ends[1]);
+      link(ends[1], ends[0]);
+    }
+  }
+
+  std::vector<ContourPolyline> pieces;
+  std::vector<char> visited(points.size(), 0);
+  auto walk = [&](int start)
+  {
+    ContourPolyline piece;
+    int previous = -1;
+    int current = start;
+    while (current >= 0 && !visited[current])
+    {
+      visited[current] = 1;
+      piece.Points.push_back(points[current]);
+      const auto& next = links[current];
+      const int candidate = next[0] != previous ? next[0] : next[1];
+      previous = current;
+      current = candidate;
+    }
+    piece.Closed = current == start && piece.Points.size() >= 3;
+    pieces.push_back(std::move(piece));
+  };
+  // Open pieces first (start at an end), then the closed loops.
+  for (int p = 0; p < static_cast<int>(points.size()); ++p)
+  {
+    if (!visited[p] && (links[p][0] < 0 || links[p][1] < 0))
+    {
+      walk(p);
+    }
+  }
+  for (int p = 0; p < static_cast<int>(points.size()); ++p)
+  {
+    if (!visited[p])
+    {
+      walk(p);
+    }
+  }
+  return pieces;
+}
+
+bool ComputePolylineCentroid(
+  const ContourPolyline& polyline, Eigen::Vector3d& center, double& radius, double& length)
+{
+  SegmentAccumulator accumulator;
+  const std::size_t n = polyline.Points.size();
+  for (std::size_t i = 0; i + 1 < n; ++i)
+  {
+    accumulator.Add(polyline.Points[i], polyline.Points[i + 1]);
+  }
+  if (polyline.Closed && n >= 3)
+  {
+    accumulator.Add(polyline.Points[n - 1], polyline.Points[0]);
+  }
+  return accumulator.Compute(center, radius, length);
+}
+
+BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& segmentIds,
+  int segmentId, int featurePoint, const std::vector<int>& loopVertices,
+  const NodeRingOptions& options)
+{
+  BranchRings result;
+  result.SegmentId = segmentId;
+  result.FeaturePoint = featurePoint;
+  if (static_cast<int>(segmentIds.size()) != mesh.GetNumberOfVertices())
+  {
+    result.Error = "segment ids do not match the number of vertices";
+    return result;
+  }
+  if (segmentId < 1 || options.NumberOfNodeRings < 1)
+  {
+    result.Error = "segment id must be >= 1 and NumberOfNodeRings >= 1";
+    return result;
+  }
+  if (featurePoint < 0 || featurePoint >= mesh.GetNumberOfVertices() ||
+    segmentIds[featurePoint] != segmentId)
+  {
+    result.Error = "feature point is not a vertex of the branch";
+    return result;
+  }
+
+  const std::vector<int> loop =
+    loopVertices.empty() ? ComputeBranchLoopVertices(mesh, segmentIds, segmentId) : loopVertices;
+  result.NumberOfLoopVertices = static_cast<int>(loop.size());
+  if (loop.empty())
+  {
+    result.Error = "branch has no connecting ring (no vertex next to the core)";
+    return result;
+  }
+  Eigen::Vector3d loopSum = Eigen::Vector3d::Zero();
+  for (int v : loop)
+  {
+    loopSum += mesh.GetPoint(v);
+  }
+  result.LoopVertexCenter = loopSum / static_cast<double>(loop.size());
+  ComputeLoopCurve(mesh, segmentIds, segmentId, result);
+
+  // sp(v): geodesics restricted to S_i, on the sub-mesh of its triangles.
+  const BranchSubMesh sub = BuildBranchSubMesh(mesh, segmentIds, segmentId);
+  const int localFeature = sub.FromOriginal[featurePoint];
+  if (localFeature < 0)
+  {
+    result.Error = "feature point has no triangle inside the branch";
+    return result;
+  }
+  std::unique_ptr<GeodesicSolver> solver =
+    CreateGeodesicSolver(options.Geodesic, sub.Mesh, options.GeodesicParameters);
+  result.UsedGeodesic = options.Geodesic;
+  if (!solver || !solver->IsValid())
+  {
+    result.Warning += std::string(GetGeodesicMethodName(options.Geodesic)) +
+      " solver unavailable on the branch sub-mesh (" + (solver ? solver->GetError() : "") +
+      "), used dijkstra; ";
+    solver = CreateGeodesicSolver(GeodesicMethod::Dijkstra, sub.Mesh);
+    result.UsedGeodesic = GeodesicMethod::Dijkstra;
+  }
+  const std::vector<double> distances = solver->Compute({ localFeature });
+
+  for (int local = 0; local < sub.Mesh.GetNumberOfVertices(); ++local)
+  {
+    if (std::isfinite(distances[local]))
+    {
+      result.BranchVertices.push_back(sub.ToOriginal[local]);
+      result.BranchDistances.push_back(distances[local]);
+    }
+  }
+
+  double minimum = Infinity;
+  double maximum = -Infinity;
+  int unreachable = 0;
+  for (int v : loop)
+  {
+    const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
+    const double d = local >= 0 ? distances[local] : Infinity;
+    if (!std::isfinite(d))
+    {
+      ++unreachable;
+      continue;
+    }
+    minimum = std::min(minimum, d);
+    maximum = std::max(maximum, d);
+  }
+  if (unreachable > 0)
+  {
+    result.Warning +=
+      std::to_string(unreachable) + " loop vertices unreachable inside the branch; ";
+  }
+  if (!std::isfinite(minimum) || !(maximum > 0.0))
+  {
+    result.Error = "no connecting-ring vertex is reachable from the feature point";
+    return result;
+  }
+  result.MinimumLoopDistance = minimum;
+  result.MaximumLoopDistance = maximum;
+
+  if (options.Method == NodeRingMethod::VertexBands)
+  {
+    ComputeVertexBandRings(
+      sub.Mesh, distances, options.NumberOfNodeRings, minimum, maximum, result.Rings);
+  }
+  else
+  {
+    const double blend = std::clamp(options.ContourLevelBlend, 0.0, 1.0);
+    ComputeContourRings(sub.Mesh, distances, options.NumberOfNodeRings,
+      minimum + blend * (maximum - minimum), result.Rings);
+  }
+  result.Valid = true;
+  return result;
+}
+
+} // namespace meshskeleton

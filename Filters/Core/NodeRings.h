@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file NodeRings.h
+ * @brief Node rings of one prominent branch S_i (paper section 5.2): level sets of the geodesic
+ * distance sp(v) from the feature point PF_i, restricted to the branch, and the centre and radius
+ * of the connecting ring LOOP_i.
+ *
+ * The geodesic distance is computed on a sub-mesh made of the triangles whose three corners all
+ * belong to S_i (so paths cannot leave the branch through the core, as the paper requires: "the
+ * shortest path's search is carried on the sub-mesh"). Any GeodesicMethod can be used; the solver
+ * is built on the sub-mesh only, so its set-up costs O(|S_i|), not O(|S|).
+ *
+ * Two definitions of the rings:
+ * - VertexBands, the paper's: H_t = { v in S_i : dsp * t <= sp(v) <= asp * t }, t = 1..m, with
+ *   asp = sp_max / m, dsp = sp_min / m (paper symbols "angle sp" and "delta sp"), centre = mean of
+ *   the vertices (the paper's Center(H_t)). The bands have width t (sp_max - sp_min) / m: they
+ *   overlap when the loop is tilted and are empty when the loop is a level set (sp_max = sp_min),
+ *   and the vertex mean is biased by the mesh density. Implemented exactly, for fidelity.
+ * - IsoContours (default, better conditioned): the iso-line sp = level_t cut across the triangles
+ *   (sp linear per triangle), chained into polylines; the largest piece gives a length-weighted
+ *   centroid and a mean radius, independent of the vertex density.
+ */
+#ifndef MeshSkeleton_NodeRings_h
+#define MeshSkeleton_NodeRings_h
+
+#include "GeodesicSolver.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class TriangleMesh;
+
+/// How the node rings H_t are defined.
+enum class NodeRingMethod
+{
+  VertexBands, ///< paper section 5.2: vertex sets dsp*t <= sp(v) <= asp*t, vertex-mean centre
+  IsoContours  ///< iso-lines of sp across the triangles, length-weighted centroid (default)
+};
+
+struct NodeRingOptions
+{
+  /// Number m of node rings (paper: 20-30).
+  int NumberOfNodeRings = 25;
+  NodeRingMethod Method = NodeRingMethod::IsoContours;
+  /// Geodesic method on the branch sub-mesh. Heat gives smooth level sets; when its set-up fails
+  /// (IsValid() false) the computation falls back to Dijkstra and says so in Warning.
+  GeodesicMethod Geodesic = GeodesicMethod::Heat;
+  GeodesicOptions GeodesicParameters;
+  /// IsoContours only: highest level U = sp_min + ContourLevelBlend * (sp_max - sp_min), levels
+  /// U * t / (m + 1), t = 1..m, so the last ring stays one spacing short of the loop (which is
+  /// the (m+1)-th point). 0 (default): contours stay below sp_min and are all closed; towards 1
+  /// they reach the far side of a tilted loop but are cut open by the branch boundary.
+  double ContourLevelBlend = 0.0;
+};
+
+/// One node ring H_t.
+struct NodeRing
+{
+  /// Centre: vertex mean (VertexBands) or length-weighted centroid of the largest contour piece.
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
+  /// Mean distance from the centre to the ring (vertices, or contour length-weighted).
+  double Radius = 0.0;
+  /// Level of sp: contour level, or middle of the band [LowerLevel, UpperLevel].
+  double Level = 0.0;
+  double LowerLevel = 0.0; ///< dsp * t (VertexBands), = Level for contours
+  double UpperLevel = 0.0; ///< asp * t (VertexBands), = Level for contours
+  /// Connected pieces: contour polylines, or connected components of H_t in the edge graph.
+  int NumberOfPieces = 0;
+  /// VertexBands: |H_t| (the paper's C). IsoContours: points of the largest piece.
+  int NumberOfPoints = 0;
+  /// IsoContours: length of the largest piece, and of all pieces together. 0 for VertexBands.
+  double Length = 0.0;
+  double TotalLength = 0.0;
+  /// IsoContours: the largest piece is a closed loop.
+  bool Closed = false;
+  /// False for an empty ring (no vertex in the band / no contour): Center is meaningless.
+  bool Valid = false;
+};
+
+/// Node rings and connecting ring of one branch S_i.
+struct BranchRings
+{
+  int SegmentId = -1;
+  int FeaturePoint = -1; ///< PF_i (vertex of the full mesh)
+  /// Vertices of S_i reached from PF_i (full-mesh indices) and their sp(v), parallel arrays.
+  std::vector<int> BranchVertices;
+  std::vector<double> BranchDistances;
+  /// sp_min, sp_max: extreme sp over LOOP_i (loop vertices unreachable in S_i are ignored).
+  double MinimumLoopDistance = 0.0;
+  double MaximumLoopDistance = 0.0;
+  /// m rings ordered by increasing level, i.e. from the tip towards LOOP_i (invalid ones kept).
+  std::vector<NodeRing> Rings;
+  /// Length-weighted centroid of the S_i / S_0 boundary curve (the polyline through the
+  /// midpoints of the S_i-S_0 edges, one segment per mixed triangle) and its mean radius.
+  Eigen::Vector3d LoopCenter = Eigen::Vector3d::Zero();
+  double LoopRadius = 0.0;
+  double LoopLength = 0.0;
+  /// The paper's centre of LOOP_i: mean of its vertices.
+  Eigen::Vector3d LoopVertexCenter = Eigen::Vector3d::Zero();
+  int NumberOfLoopVertices = 0;
+  GeodesicMethod UsedGeodesic = GeodesicMethod::Dijkstra;
+  bool Valid = false;
+  std::string Error;   ///< why Valid is false
+  std::string Warning; ///< non-fatal remarks (fallback solver, unreachable loop vertices)
+};
+
+/**
+ * LOOP_i as the brief of the segmentation defines it: vertices with SegmentId == segmentId that
+ * share an edge with a vertex of SegmentId == 0 (the core S_0). Sorted vertex indices.
+ */
+std::vector<int> ComputeBranchLoopVertices(
+  const TriangleMesh& mesh, const std::vector<int>& segmentIds, int segmentId);
+
+/**
+ * Node rings of branch `segmentId` (>= 1) of `mesh`, per-vertex `segmentIds` (0 = core).
+ * `featurePoint` is PF_i and must lie in the branch. `loopVertices` is LOOP_i; when empty it is
+ * recomputed with ComputeBranchLoopVertices. Result.Valid is false (with Error) when PF_i is not
+ * in the branch, the solver is unavailable or no loop vertex is reachable from PF_i.
+ */
+BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& segmentIds,
+  int segmentId, int featurePoint, const std::vector<int>& loopVertices,
+  const NodeRingOptions& options = {});
+
+/// A piece of an iso-contour: points in order; Closed when the last point joins the first.
+struct ContourPolyline
+{
+  std::vector<Eigen::Vector3d> Points;
+  bool Closed = false;
+};
+
+/**
+ * Iso-line field == level of a piecewise-linear per-vertex field on `mesh`, chained into
+ * polylines. A vertex with field >= level counts as above, so every triangle is cut zero or two
+ * times and the pieces never branch. Triangles with a non-finite corner value are skipped.
+ */
+std::vector<ContourPolyline> ExtractIsoContours(
+  const TriangleMesh& mesh, const std::vector<double>& field, double level);
+
+/// Length-weighted centroid of a polyline (closing segment included when Closed), its mean
+/// distance to the centroid (Simpson rule per segment) and length. Returns false for length 0.
+bool ComputePolylineCentroid(
+  const ContourPolyline& polyline, Eigen::Vector3d& center, double& radius, double& length);
+
+} // namespace meshskeleton
+
+#endif

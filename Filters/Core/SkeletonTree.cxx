@@ -1,0 +1,510 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SkeletonTree.h"
+
+#include "BranchSkeleton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <utility>
+
+namespace meshskeleton
+{
+
+namespace
+{
+
+class UnionFind
+{
+public:
+  explicit UnionFind(int size)
+    : Parent(size)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+  }
+  int Find(int x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  /// Joins the sets; the smaller root index survives (earlier nodes keep their position).
+  bool Union(int a, int b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a == b)
+    {
+      return false;
+    }
+    this->Parent[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+
+private:
+  std::vector<int> Parent;
+};
+
+struct WorkNode
+{
+  Eigen::Vector3d Position;
+  double Radius = 0.0;
+  int SegmentId = 0;
+  bool IsCore = false;
+  bool Removed = false;
+};
+
+struct WorkEdge
+{
+  int A = -1;
+  int B = -1;
+  int SegmentId = 0;
+  bool IsCore = false;
+  bool Removed = false;
+};
+
+double MergeDistance(double radiusA, double radiusB, const SkeletonTreeOptions& options)
+{
+  const double radius = std::min(radiusA, radiusB);
+  return std::max(
+    options.MinimumMergeDistance, options.MergeRadiusFraction * std::max(0.0, radius));
+}
+
+std::vector<std::vector<int>> BuildIncidence(int numberOfNodes, const std::vector<WorkEdge>& edges)
+{
+  std::vector<std::vector<int>> incidence(numberOfNodes);
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e)
+  {
+    if (!edges[e].Removed)
+    {
+      incidence[edges[e].A].push_back(e);
+      incidence[edges[e].B].push_back(e);
+    }
+  }
+  return incidence;
+}
+
+int OtherEnd(const WorkEdge& edge, int node)
+{
+  return edge.A == node ? edge.B : edge.A;
+}
+
+/// Step 3: removes short core ends hanging past a junction.
+void PruneCoreSpurs(std::vector<WorkNode>& nodes, std::vector<WorkEdge>& edges,
+  const std::vector<char>& isAttachment, double spurFraction)
+{
+  const auto incidence = BuildIncidence(static_cast<int>(nodes.size()), edges);
+  for (int start = 0; start < static_cast<int>(nodes.size()); ++start)
+  {
+    if (nodes[start].Removed || !nodes[start].IsCore || isAttachment[start] ||
+      incidence[start].size() != 1)
+    {
+      continue;
+    }
+    std::vector<int> path{ start };
+    std::vector<int> pathEdges;
+    double length = 0.0;
+    int previous = start;
+    int edge = incidence[start][0];
+    int current = OtherEnd(edges[edge], start);
+    bool onlyCore = edges[edge].IsCore;
+    pathEdges.push_back(edge);
+    length += (nodes[current].Position - nodes[previous].Position).norm();
+    while (incidence[current].size() == 2 && nodes[current].IsCore && !isAttachment[current])
+    {
+      path.push_back(current);
+      edge =
+        incidence[current][0] != pathEdges.back() ? incidence[current][0] : incidence[current][1];
+      onlyCore = onlyCore && edges[edge].IsCore;
+      pathEdges.push_back(edge);
+      previous = current;
+      current = OtherEnd(edges[edge], current);
+      length += (nodes[current].Position - nodes[previous].Position).norm();
+    }
+    if (onlyCore && incidence[current].size() >= 3 && length < spurFraction * nodes[current].Radius)
+    {
+      for (int node : path)
+      {
+        nodes[node].Removed = true;
+      }
+      for (int e : pathEdges)
+      {
+        edges[e].Removed = true;
+      }
+    }
+  }
+}
+
+} // namespace
+
+void SkeletonTree::UpdateNodeTypes()
+{
+  std::vector<int> degree(this->Points.size(), 0);
+  for (const auto& edge : this->Edges)
+  {
+    ++degree[edge[0]];
+    ++degree[edge[1]];
+  }
+  this->NodeTypes.resize(this->Points.size());
+  for (std::size_t v = 0; v < this->Points.size(); ++v)
+  {
+    this->NodeTypes[v] = degree[v] <= 1
+      ? SkeletonNodeEnd
+      : (degree[v] >= 3 ? SkeletonNodeJunction : SkeletonNodeInterior);
+  }
+}
+
+SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const SkeletonCurve& core,
+  const SkeletonTreeOptions& options)
+{
+  std::vector<WorkNode> nodes;
+  std::vector<WorkEdge> edges;
+  auto addNode = [&](const Eigen::Vector3d& position, double radius, int segmentId, bool isCore)
+  {
+    WorkNode node;
+    node.Position = position;
+    node.Radius = radius;
+    node.SegmentId = segmentId;
+    node.IsCore = isCore;
+    nodes.push_back(node);
+    return static_cast<int>(nodes.size()) - 1;
+  };
+  auto addEdge = [&](int a, int b, int segmentId, bool isCore)
+  {
+    WorkEdge edge;
+    edge.A = a;
+    edge.B = b;
+    edge.SegmentId = segmentId;
+    edge.IsCore = isCore;
+    edges.push_back(edge);
+  };
+  auto radiusOf = [](const SkeletonCurve& curve, std::size_t i)
+  { return curve.Radii.size() == curve.Points.size() ? curve.Radii[i] : 0.0; };
+
+  // 1. The trunk.
+  if (!core.Points.empty())
+  {
+    for (std::size_t i = 0; i < core.Points.size(); ++i)
+    {
+      addNode(core.Points[i], radiusOf(core, i), core.SegmentId, true);
+      if (i > 0)
+      {
+        addEdge(static_cast<int>(i) - 1, static_cast<int>(i), core.SegmentId, true);
+      }
+    }
+  }
+  else
+  {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double radiusSum = 0.0;
+    int count = 0;
+    for (const SkeletonCurve& branch : branches)
+    {
+      if (!branch.Points.empty())
+      {
+        sum += branch.Points.back();
+        radiusSum += radiusOf(branch, branch.Points.size() - 1);
+        ++count;
+      }
+    }
+    if (count == 0)
+    {
+      return SkeletonTree();
+    }
+    addNode(sum / count, radiusSum / count, core.SegmentId, true);
+  }
+
+  // 2. Attach every branch at the nearest point of the trunk.
+  std::vector<int> attachments;
+  for (const SkeletonCurve& branch : branches)
+  {
+    if (branch.Points.empty())
+    {
+      continue;
+    }
+    const Eigen::Vector3d& loopCenter = branch.Points.back();
+    const double loopRadius = radiusOf(branch, branch.Points.size() - 1);
+    int attachment = 0; // the single core node when the trunk has no edge
+    double bestDistance = (nodes[0].Position - loopCenter).norm();
+    int bestEdge = -1;
+    double bestParameter = 0.0;
+    for (int e = 0; e < static_cast<int>(edges.size()); ++e)
+    {
+      if (edges[e].Removed || !edges[e].IsCore)
+      {
+        continue;
+      }
+      const Eigen::Vector3d& a = nodes[edges[e].A].Position;
+      const Eigen::Vector3d direction = nodes[edges[e].B].Position - a;
+      const double squaredLength = direction.squaredNorm();
+      const double parameter = squaredLength > 0.0
+        ? std::clamp((loopCenter - a).dot(direction) / squaredLength, 0.0, 1.0)
+        : 0.0;
+      const double distance = (a + parameter * direction - loopCenter).norm();
+      if (bestEdge < 0 || distance < bestDistance)
+      {
+        bestDistance = distance;
+        bestEdge = e;
+        bestParameter = parameter;
+      }
+    }
+    if (bestEdge >= 0)
+    {
+      const WorkEdge split = edges[bestEdge];
+      const WorkNode& a = nodes[split.A];
+      const WorkNode& b = nodes[split.B];
+      const Eigen::Vector3d position = a.Position + bestParameter * (b.Position - a.Position);
+      const double radius = (1.0 - bestParameter) * a.Radius + bestParameter * b.Radius;
+      if ((position - a.Position).norm() <= MergeDistance(a.Radius, radius, options))
+      {
+        attachment = split.A;
+      }
+      else if ((position - b.Position).norm() <= MergeDistance(b.Radius, radius, options))
+      {
+        attachment = split.B;
+      }
+      else
+      {
+        attachment = addNode(position, radius, split.SegmentId, true);
+        edges[bestEdge].Removed = true;
+        addEdge(split.A, attachment, split.SegmentId, true);
+        addEdge(attachment, split.B, split.SegmentId, true);
+      }
+    }
+    if (!(nodes[attachment].Radius > 0.0))
+    {
+      nodes[attachment].Radius = loopRadius;
+    }
+    const Eigen::Vector3d junction = nodes[attachment].Position;
+    const double junctionRadius = std::max(nodes[attachment].Radius, loopRadius);
+
+    // Trim the part of the branch inside the junction ball; keep the tip-side point at least.
+    std::size_t kept = branch.Points.size();
+    while (kept > 1 &&
+      (branch.Points[kept - 1] - junction).norm() < options.TrimRadiusFraction * junctionRadius)
+    {
+      --kept;
+    }
+    int previous = -1;
+    for (std::size_t i = 0; i < kept; ++i)
+    {
+      const int node = addNode(branch.Points[i], radiusOf(branch, i), branch.SegmentId, false);
+      if (previous >= 0)
+      {
+        addEdge(previous, node, branch.SegmentId, false);
+      }
+      previous = node;
+    }
+    addEdge(previous, attachment, branch.SegmentId, false);
+    attachments.push_back(attachment);
+  }
+
+  // 3. Core spurs.
+  {
+    std::vector<char> isAttachment(nodes.size(), 0);
+    for (int a : attachments)
+    {
+      isAttachment[a] = 1;
+    }
+    PruneCoreSpurs(nodes, edges, isAttachment, options.SpurRadiusFraction);
+  }
+
+  // 4. Merge near-coincident nodes, then keep a minimum spanning forest (no cycles). Greedy
+  // clustering around the earliest node (core first), not transitive closure: a densely sampled
+  // polyline must not collapse link by link.
+  const int numberOfWorkNodes = static_cast<int>(nodes.size());
+  std::vector<int> representative(numberOfWorkNodes, -1);
+  for (int i = 0; i < numberOfWorkNodes; ++i)
+  {
+    if (nodes[i].Removed || representative[i] >= 0)
+    {
+      continue;
+    }
+    representative[i] = i;
+    for (int j = i + 1; j < numberOfWorkNodes; ++j)
+    {
+      if (!nodes[j].Removed && representative[j] < 0 &&
+        (nodes[i].Position - nodes[j].Position).norm() <
+          MergeDistance(nodes[i].Radius, nodes[j].Radius, options))
+      {
+        representative[j] = i;
+      }
+    }
+  }
+  std::vector<int> newIndex(numberOfWorkNodes, -1);
+  SkeletonTree tree;
+  for (int v = 0; v < numberOfWorkNodes; ++v)
+  {
+    if (!nodes[v].Removed && representative[v] == v)
+    {
+      newIndex[v] = static_cast<int>(tree.Points.size());
+      tree.Points.push_back(nodes[v].Position);
+      tree.Radii.push_back(nodes[v].Radius);
+      tree.SegmentIds.push_back(nodes[v].SegmentId);
+    }
+  }
+  struct CandidateEdge
+  {
+    int A, B, SegmentId;
+    double Length;
+  };
+  std::vector<CandidateEdge> candidates;
+  std::set<std::pair<int, int>> seen;
+  for (const WorkEdge& edge : edges)
+  {
+    if (edge.Removed)
+    {
+      continue;
+    }
+    const int a = newIndex[representative[edge.A]];
+    const int b = newIndex[representative[edge.B]];
+    if (a == b || !seen.insert({ std::min(a, b), std::max(a, b) }).second)
+    {
+      continue;
+    }
+    candidates.push_back({ a, b, edge.SegmentId, (tree.Points[a] - tree.Points[b]).norm() });
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [](const CandidateEdge& x, const CandidateEdge& y) { return x.Length < y.Length; });
+  UnionFind forest(tree.GetNumberOfNodes());
+  for (const CandidateEdge& candidate : candidates)
+  {
+    if (forest.Union(candidate.A, candidate.B))
+    {
+      tree.Edges.push_back({ candidate.A, candidate.B });
+      tree.EdgeSegmentIds.push_back(candidate.SegmentId);
+    }
+  }
+  std::set<int> attachmentSet;
+  for (int a : attachments)
+  {
+    attachmentSet.insert(newIndex[representative[a]]);
+  }
+  tree.AttachmentNodes.assign(attachmentSet.begin(), attachmentSet.end());
+
+  // 5. Smooth the first nodes of every arm around each attachment point, junction fixed.
+  std::vector<std::vector<int>> neighbors(tree.Points.size());
+  for (const auto& edge : tree.Edges)
+  {
+    neighbors[edge[0]].push_back(edge[1]);
+    neighbors[edge[1]].push_back(edge[0]);
+  }
+  const int neighbourhood = std::max(0, options.JunctionSmoothingNeighbourhood);
+  for (int junction : tree.AttachmentNodes)
+  {
+    for (int first : neighbors[junction])
+    {
+      std::vector<int> chain{ junction };
+      int previous = junction;
+      int current = first;
+      while (static_cast<int>(chain.size()) <= neighbourhood + 1)
+      {
+        chain.push_back(current);
+        if (neighbors[current].size() != 2 || attachmentSet.count(current))
+        {
+          break;
+        }
+        const int next =
+          neighbors[current][0] != previous ? neighbors[current][0] : neighbors[current][1];
+        previous = current;
+        current = next;
+      }
+      if (chain.size() < 3)
+      {
+        continue;
+      }
+      std::vector<Eigen::Vector3d> positions;
+      std::vector<double> radii;
+      for (int node : chain)
+      {
+        positions.push_back(tree.Points[node]);
+        radii.push_back(tree.Radii[node]);
+      }
+      SmoothPolyline(positions, radii, options.JunctionSmoothingIterations,
+        options.JunctionSmoothingFactor, true);
+      for (std::size_t i = 1; i + 1 < chain.size(); ++i)
+      {
+        tree.Points[chain[i]] = positions[i];
+        tree.Radii[chain[i]] = radii[i];
+      }
+    }
+  }
+
+  tree.UpdateNodeTypes();
+  return tree;
+}
+
+SkeletonTreeStatistics ComputeSkeletonTreeStatistics(
+  const SkeletonTree& tree, const SkeletonTreeOptions& options)
+{
+  SkeletonTreeStatistics statistics;
+  statistics.NumberOfNodes = tree.GetNumberOfNodes();
+  statistics.NumberOfEdges = static_cast<int>(tree.Edges.size());
+  std::vector<int> degree(tree.Points.size(), 0);
+  UnionFind components(tree.GetNumberOfNodes());
+  for (const auto& edge : tree.Edges)
+  {
+    ++degree[edge[0]];
+    ++degree[edge[1]];
+    components.Union(edge[0], edge[1]);
+    statistics.TotalLength += (tree.Points[edge[0]] - tree.Points[edge[1]]).norm();
+    const double radiusA = tree.Radii.size() == tree.Points.size() ? tree.Radii[edge[0]] : 0.0;
+    const double radiusB = tree.Radii.size() == tree.Points.size() ? tree.Radii[edge[1]] : 0.0;
+    if ((tree.Points[edge[0]] - tree.Points[edge[1]]).norm() <
+      MergeDistance(radiusA, radiusB, options))
+    {
+      ++statistics.NumberOfNearCoincidentPairs;
+    }
+  }
+  for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+  {
+    statistics.NumberOfEnds += degree[v] == 1 ? 1 : 0;
+    statistics.NumberOfJunctions += degree[v] >= 3 ? 1 : 0;
+    statistics.NumberOfIsolatedNodes += degree[v] == 0 ? 1 : 0;
+    statistics.NumberOfComponents += components.Find(v) == v ? 1 : 0;
+  }
+  statistics.NumberOfCycles =
+    statistics.NumberOfEdges - statistics.NumberOfNodes + statistics.NumberOfComponents;
+  return statistics;
+}
+
+SkeletonSamples ResampleSkeletonTree(const SkeletonTree& tree, double spacing)
+{
+  SkeletonSamples samples;
+  const bool withRadii = tree.Radii.size() == tree.Points.size();
+  for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+  {
+    samples.Points.push_back(tree.Points[v]);
+    samples.Radii.push_back(withRadii ? tree.Radii[v] : 0.0);
+    samples.SegmentIds.push_back(
+      tree.SegmentIds.size() == tree.Points.size() ? tree.SegmentIds[v] : 0);
+    samples.EdgeIndices.push_back(-1);
+  }
+  if (!(spacing > 0.0))
+  {
+    return samples;
+  }
+  for (int e = 0; e < static_cast<int>(tree.Edges.size()); ++e)
+  {
+    const int a = tree.Edges[e][0];
+    const int b = tree.Edges[e][1];
+    const double length = (tree.Points[b] - tree.Points[a]).norm();
+    const int numberOfPieces = std::max(1, static_cast<int>(std::ceil(length / spacing)));
+    for (int k = 1; k < numberOfPieces; ++k)
+    {
+      const double s = static_cast<double>(k) / numberOfPieces;
+      samples.Points.push_back((1.0 - s) * tree.Points[a] + s * tree.Points[b]);
+      samples.Radii.push_back(withRadii ? (1.0 - s) * tree.Radii[a] + s * tree.Radii[b] : 0.0);
+      samples.SegmentIds.push_back(
+        tree.EdgeSegmentIds.size() == tree.Edges.size() ? tree.EdgeSegmentIds[e] : 0);
+      samples.EdgeIndices.push_back(e);
+    }
+  }
+  return samples;
+}
+
+} // namespace meshskeleton

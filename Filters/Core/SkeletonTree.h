@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SkeletonTree.h
+ * @brief Joins the branch polylines and the core curve into one skeleton tree, with trimmed and
+ * smoothed junctions (the paper joins them "without trimming strategy", section 7).
+ *
+ * Joining, in order:
+ * 1. The core curve (or a single core centre) is the trunk. Without any core point, the mean of
+ *    the branch loop centres is used.
+ * 2. Each branch (tip first, loop centre last) is attached at the point of the core curve
+ *    nearest to its loop centre; the core edge is split there unless a core node is within the
+ *    merge distance. Branch points inside the junction ball (TrimRadiusFraction times the
+ *    junction radius around the attachment point) are trimmed (at least the first point stays),
+ *    and the last remaining one is joined to the attachment point: no gap, no kink inside the
+ *    core.
+ * 3. Core spurs (core ends whose path to the nearest junction is shorter than
+ *    SpurRadiusFraction times the junction radius) are pruned.
+ * 4. Nodes closer than MergeRadiusFraction times the smaller of their radii (or
+ *    MinimumMergeDistance) are merged, greedily around the earliest node (core first, then the
+ *    branches in order; no transitive chaining, so a densely sampled polyline does not collapse).
+ *    Cycles this could create are broken by keeping the minimum spanning forest of the edges, so
+ *    the result is a tree.
+ * 5. Around every attachment point, the first JunctionSmoothingNeighbourhood nodes of each arm
+ *    are Laplacian-smoothed with the junction fixed.
+ *
+ * Merging compares all node pairs: O(n^2) in the number of skeleton nodes (a few hundred).
+ */
+#ifndef MeshSkeleton_SkeletonTree_h
+#define MeshSkeleton_SkeletonTree_h
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace meshskeleton
+{
+
+/// An ordered polyline with optional per-point radius (empty or one per point).
+struct SkeletonCurve
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<double> Radii;
+  int SegmentId = 0;
+};
+
+/// Node types of the skeleton (point array NodeType).
+enum SkeletonNodeType
+{
+  SkeletonNodeInterior = 0,
+  SkeletonNodeEnd = 1,
+  SkeletonNodeJunction = 2
+};
+
+struct SkeletonTree
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<double> Radii;
+  std::vector<int> SegmentIds; ///< 0 core, i for branch S_i
+  std::vector<int> NodeTypes;  ///< SkeletonNodeType from the degree: <= 1 end, >= 3 junction
+  std::vector<std::array<int, 2>> Edges;
+  std::vector<int> EdgeSegmentIds; ///< cell BranchId: segment of the curve the edge comes from
+  /// Nodes where a branch was attached to the core.
+  std::vector<int> AttachmentNodes;
+
+  int GetNumberOfNodes() const { return static_cast<int>(this->Points.size()); }
+  /// Recomputes NodeTypes from the edges.
+  void UpdateNodeTypes();
+};
+
+struct SkeletonTreeOptions
+{
+  /// Merge nodes closer than this fraction of the smaller radius of the two. Small, because ring
+  /// centres are legitimately ~0.1-0.2 radius apart (sp_min / (m + 1) along a thick branch).
+  double MergeRadiusFraction = 0.05;
+  /// Absolute merge distance, used as well (nodes without radius only merge by this).
+  double MinimumMergeDistance = 0.0;
+  /// Trim branch points closer to the attachment point than this fraction of the junction
+  /// radius (max of the core radius there and the branch's loop radius).
+  double TrimRadiusFraction = 0.5;
+  /// Prune core ends whose path to a junction is shorter than this fraction of its radius.
+  double SpurRadiusFraction = 1.0;
+  /// Nodes smoothed on each arm of an attachment point, iterations and factor.
+  int JunctionSmoothingNeighbourhood = 3;
+  int JunctionSmoothingIterations = 5;
+  double JunctionSmoothingFactor = 0.5;
+};
+
+/// Joins `branches` (each ordered tip -> loop centre) and `core` into one tree (see file doc).
+SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const SkeletonCurve& core,
+  const SkeletonTreeOptions& options = {});
+
+struct SkeletonTreeStatistics
+{
+  int NumberOfNodes = 0;
+  int NumberOfEdges = 0;
+  int NumberOfEnds = 0;      ///< degree 1 (isolated nodes are counted apart)
+  int NumberOfJunctions = 0; ///< degree >= 3
+  int NumberOfIsolatedNodes = 0;
+  int NumberOfComponents = 0;
+  /// Independent cycles: edges - nodes + components (0 for a forest).
+  int NumberOfCycles = 0;
+  /// Edges joining nodes closer than the merge rule of the options (should be 0).
+  int NumberOfNearCoincidentPairs = 0;
+  double TotalLength = 0.0;
+  bool IsTree() const { return this->NumberOfComponents == 1 && this->NumberOfCycles == 0; }
+};
+
+/// Degrees, components and cycles of `tree`; near-coincident pairs with `options`' merge rule.
+SkeletonTreeStatistics ComputeSkeletonTreeStatistics(
+  const SkeletonTree& tree, const SkeletonTreeOptions& options = {});
+
+/// Points along the edges of a tree, at most `spacing` apart (nodes included once).
+struct SkeletonSamples
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<double> Radii;    ///< interpolated along the edges
+  std::vector<int> SegmentIds;  ///< node segment at nodes, edge segment in between
+  std::vector<int> EdgeIndices; ///< -1 at nodes
+};
+
+SkeletonSamples ResampleSkeletonTree(const SkeletonTree& tree, double spacing);
+
+} // namespace meshskeleton
+
+#endif

@@ -1,0 +1,550 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Checks of the branch part of the skeleton stage (NodeRings, BranchSkeleton, SkeletonTree) on a
+// synthetic segmented capsule and on hand-made Y-shaped configurations. Returns 0 when every
+// check passes, 1 otherwise, and prints the measured values.
+//
+// The capsule: radius 1, cylinder z in [0, 6], hemispherical caps (z in [-1, 7], length 8),
+// vertices slightly jittered so that the rings are not aligned with the mesh. The top 60% of the
+// length (z > 2.2) is branch S_1, its feature point PF_1 the top pole; the rest is the core S_0.
+// Tolerances are ~1.5-2x the values measured when the test was written.
+#include "BranchSkeleton.h"
+#include "GeodesicSolver.h"
+#include "NodeRings.h"
+#include "SkeletonTree.h"
+#include "TriangleMesh.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+using namespace meshskeleton;
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+constexpr double CapsuleRadius = 1.0;
+constexpr double CylinderHeight = 6.0;
+constexpr double CapsuleLength = CylinderHeight + 2.0 * CapsuleRadius;
+constexpr double BranchThreshold = -CapsuleRadius + 0.4 * CapsuleLength; // z = 2.2
+int Failures = 0;
+
+void Check(bool condition, const char* what, double measured, double limit)
+{
+  std::printf(
+    "[%s] %-64s measured %.6g (limit %.6g)\n", condition ? " ok " : "FAIL", what, measured, limit);
+  if (!condition)
+  {
+    ++Failures;
+  }
+}
+
+/// Deterministic value in [-1, 1] (integer hash, portable across standard libraries).
+double Jitter(std::uint32_t a, std::uint32_t b)
+{
+  std::uint32_t h = a * 0x9E3779B1u ^ (b + 0x7F4A7C15u) * 0x85EBCA77u;
+  h ^= h >> 15;
+  h *= 0x2C1B3C6Du;
+  h ^= h >> 12;
+  return (h & 0xFFFFFF) / static_cast<double>(0x7FFFFF) - 1.0;
+}
+
+/// Closed capsule of axis z made of latitude rings (staggered by half a step, jittered by up to
+/// 15% of the spacing along the surface) and two poles: vertex 0 bottom pole, last top pole.
+TriangleMesh MakeCapsule(int numberAround, int numberAlongCylinder, int numberPerCap)
+{
+  struct Ring
+  {
+    double Z, Radius;
+  };
+  std::vector<Ring> rings;
+  for (int j = 1; j < numberPerCap; ++j) // bottom cap, from the pole upwards
+  {
+    const double polar = 0.5 * Pi * j / numberPerCap;
+    rings.push_back({ -CapsuleRadius * std::cos(polar), CapsuleRadius * std::sin(polar) });
+  }
+  for (int k = 0; k <= numberAlongCylinder; ++k)
+  {
+    rings.push_back({ CylinderHeight * k / numberAlongCylinder, CapsuleRadius });
+  }
+  for (int j = numberPerCap - 1; j >= 1; --j) // top cap, towards the pole
+  {
+    const double polar = 0.5 * Pi * j / numberPerCap;
+    rings.push_back(
+      { CylinderHeight + CapsuleRadius * std::cos(polar), CapsuleRadius * std::sin(polar) });
+  }
+  const double angleStep = 2.0 * Pi / numberAround;
+  const double heightStep = CylinderHeight / numberAlongCylinder;
+  std::vector<Eigen::Vector3d> points;
+  points.emplace_back(0.0, 0.0, -CapsuleRadius);
+  for (int r = 0; r < static_cast<int>(rings.size()); ++r)
+  {
+    const bool onCylinder = rings[r].Radius >= CapsuleRadius;
+    for (int i = 0; i < numberAround; ++i)
+    {
+      const double angle =
+        angleStep * (i + 0.5 * (r % 2) + 0.15 * Jitter(static_cast<std::uint32_t>(r), i));
+      const double z = rings[r].Z + (onCylinder ? 0.15 * heightStep * Jitter(i, r + 1000) : 0.0);
+      points.emplace_back(rings[r].Radius * std::cos(angle), rings[r].Radius * std::sin(angle), z);
+    }
+  }
+  points.emplace_back(0.0, 0.0, CylinderHeight + CapsuleRadius);
+  const int top = static_cast<int>(points.size()) - 1;
+  auto id = [&](int ring, int i) { return 1 + ring * numberAround + (i % numberAround); };
+  std::vector<std::array<int, 3>> triangles;
+  const int numberOfRings = static_cast<int>(rings.size());
+  for (int i = 0; i < numberAround; ++i)
+  {
+    triangles.push_back({ 0, id(0, i + 1), id(0, i) });
+    triangles.push_back({ top, id(numberOfRings - 1, i), id(numberOfRings - 1, i + 1) });
+  }
+  for (int r = 0; r + 1 < numberOfRings; ++r)
+  {
+    for (int i = 0; i < numberAround; ++i)
+    {
+      // Ring r + 1 is shifted by +-half a step: pick the diagonal that follows the stagger.
+      const int a = id(r, i), b = id(r, i + 1);
+      if (r % 2 == 0)
+      {
+        const int c = id(r + 1, i), d = id(r + 1, i + 1);
+        triangles.push_back({ a, b, c });
+        triangles.push_back({ b, d, c });
+      }
+      else
+      {
+        const int c = id(r + 1, i + 1), d = id(r + 1, i);
+        triangles.push_back({ a, c, d });
+        triangles.push_back({ a, b, c });
+      }
+    }
+  }
+  return TriangleMesh(std::move(points), std::move(triangles));
+}
+
+double SignedVolume(const TriangleMesh& mesh)
+{
+  double volume = 0.0;
+  for (const auto& t : mesh.GetTriangles())
+  {
+    volume += mesh.GetPoint(t[0]).dot(mesh.GetPoint(t[1]).cross(mesh.GetPoint(t[2]))) / 6.0;
+  }
+  return volume;
+}
+
+double AxisDistance(const Eigen::Vector3d& p)
+{
+  return std::hypot(p.x(), p.y());
+}
+
+/// Inside the capsule: distance to the segment z in [0, H] of the axis below the radius.
+bool InsideCapsule(const Eigen::Vector3d& p)
+{
+  const double z = std::clamp(p.z(), 0.0, CylinderHeight);
+  return (p - Eigen::Vector3d(0.0, 0.0, z)).norm() < CapsuleRadius;
+}
+
+/// Length-weighted mean distance from the axis point (0, 0, c) to the section of the cylinder by
+/// the plane z = c + slope x (an ellipse): the exact loop radius of a tilted loop.
+double TiltedLoopRadius(double slope)
+{
+  double weighted = 0.0;
+  double length = 0.0;
+  for (int k = 0; k < 3600; ++k)
+  {
+    const double phi = 2.0 * Pi * (k + 0.5) / 3600;
+    const double speed = std::sqrt(1.0 + slope * slope * std::sin(phi) * std::sin(phi));
+    weighted += speed * std::sqrt(1.0 + slope * slope * std::cos(phi) * std::cos(phi));
+    length += speed;
+  }
+  return CapsuleRadius * weighted / length;
+}
+
+/// `loopTop`: highest z of the loop vertices (sp_min is reached there); `loopRadius`: exact
+/// mean radius of the loop curve.
+void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
+  const std::vector<int>& segmentIds, int tip, double loopTop, double loopRadius,
+  GeodesicMethod method, NodeRingMethod ringMethod)
+{
+  std::printf("-- %s branch, %s geodesics, %s\n", name, GetGeodesicMethodName(method),
+    ringMethod == NodeRingMethod::IsoContours ? "iso-contours" : "paper vertex bands");
+  NodeRingOptions options;
+  options.Geodesic = method;
+  options.Method = ringMethod;
+  const std::vector<int> loop = ComputeBranchLoopVertices(mesh, segmentIds, 1);
+  const BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, loop, options);
+  Check(rings.Valid, "node rings valid", rings.Valid ? 1 : 0, 1);
+  if (!rings.Valid)
+  {
+    std::printf("   error: %s\n", rings.Error.c_str());
+    return;
+  }
+  if (!rings.Warning.empty())
+  {
+    std::printf("   warning: %s\n", rings.Warning.c_str());
+  }
+  // Dijkstra over-estimates by its metrication error (6% measured on this mesh).
+  const double expectedLoopDistance = 0.5 * Pi * CapsuleRadius + CylinderHeight - loopTop;
+  const double distanceTolerance = method == GeodesicMethod::Dijkstra ? 0.10 : 0.02;
+  Check(std::abs(rings.MinimumLoopDistance / expectedLoopDistance - 1.0) <= distanceTolerance,
+    "sp_min / exact pole-to-loop distance - 1",
+    rings.MinimumLoopDistance / expectedLoopDistance - 1.0, distanceTolerance);
+  std::printf("   sp_min %.4f sp_max %.4f (exact ~%.4f), loop vertices %d\n",
+    rings.MinimumLoopDistance, rings.MaximumLoopDistance, expectedLoopDistance,
+    rings.NumberOfLoopVertices);
+  // The loop curve zigzags between the vertex rows: its centroid is off by a fraction of an
+  // edge length when the loop is tilted (0.014 measured).
+  Check(AxisDistance(rings.LoopCenter) <= 0.025, "loop centre distance to the axis",
+    AxisDistance(rings.LoopCenter), 0.025);
+  Check(std::abs(rings.LoopRadius - loopRadius) <= 0.02, "loop radius - exact loop radius",
+    rings.LoopRadius - loopRadius, 0.02);
+
+  int validRings = 0;
+  int splitRings = 0;
+  int openRings = 0;
+  double maximumRadiusError = 0.0;
+  int cylinderRings = 0;
+  for (const NodeRing& ring : rings.Rings)
+  {
+    if (!ring.Valid)
+    {
+      continue;
+    }
+    ++validRings;
+    splitRings += ring.NumberOfPieces > 1 ? 1 : 0;
+    openRings += (ringMethod == NodeRingMethod::IsoContours && !ring.Closed) ? 1 : 0;
+    // Rings entirely on the cylinder: sp beyond the cap (pi r / 2) by a margin.
+    if (ring.LowerLevel > 0.5 * Pi * CapsuleRadius + 0.3)
+    {
+      ++cylinderRings;
+      maximumRadiusError = std::max(maximumRadiusError, std::abs(ring.Radius - CapsuleRadius));
+    }
+  }
+  std::printf("   valid rings %d of %d, split %d, open %d, rings on the cylinder %d\n", validRings,
+    static_cast<int>(rings.Rings.size()), splitRings, openRings, cylinderRings);
+
+  BranchSkeletonOptions skeletonOptions;
+  const BranchPolyline branch = BuildBranchSkeleton(mesh, rings, skeletonOptions);
+  Check(branch.Valid && branch.Points.size() >= 2, "branch polyline has points",
+    static_cast<double>(branch.Points.size()), 2);
+  if (!branch.Valid || branch.Points.size() < 2)
+  {
+    return;
+  }
+  double meanAxisDistance = 0.0;
+  double maximumAxisDistance = 0.0;
+  for (const auto& p : branch.Points)
+  {
+    meanAxisDistance += AxisDistance(p);
+    maximumAxisDistance = std::max(maximumAxisDistance, AxisDistance(p));
+  }
+  meanAxisDistance /= branch.Points.size();
+  std::printf("   polyline points %d, dropped (backtracking) %d, invalid %d, length %.4f, "
+              "max axis distance %.4g, direction agreement %.6f\n",
+    static_cast<int>(branch.Points.size()), branch.NumberOfBacktrackingRings,
+    branch.NumberOfInvalidRings, branch.ComputeLength(), maximumAxisDistance,
+    branch.DirectionAgreement);
+  // The paper's bands are ill-conditioned (see NodeRings.h): measured, not required.
+  if (ringMethod == NodeRingMethod::IsoContours)
+  {
+    Check(meanAxisDistance <= 0.02 * CapsuleLength, "mean distance of the polyline to the axis",
+      meanAxisDistance, 0.02 * CapsuleLength);
+  }
+  else
+  {
+    std::printf("   vertex bands: mean distance of the polyline to the axis %.4g (%.3g%% of the "
+                "length)\n",
+      meanAxisDistance, 100.0 * meanAxisDistance / CapsuleLength);
+  }
+  Check(branch.DirectionAgreement >= 0.99, "agreement with the PF -> loop direction hint",
+    branch.DirectionAgreement, 0.99);
+
+  // Ordered tip -> loop: z decreases, last point is the loop centre.
+  int increases = 0;
+  for (std::size_t i = 1; i < branch.Points.size(); ++i)
+  {
+    increases += branch.Points[i].z() > branch.Points[i - 1].z() + 1e-9 ? 1 : 0;
+  }
+  Check(increases == 0, "steps going back towards the tip (z increasing)", increases, 0);
+  Check((branch.Points.back() - rings.LoopCenter).norm() < 1e-12, "last point is the loop centre",
+    (branch.Points.back() - rings.LoopCenter).norm(), 1e-12);
+  // Starts at the first ring, not at the surface.
+  const double tipGap = (branch.Points.front() - mesh.GetPoint(tip)).norm();
+  const int firstRing = branch.RingIndices.front();
+  Check(firstRing >= 0 && (branch.Points.front() - rings.Rings[firstRing].Center).norm() < 1e-12,
+    "first point is the first kept ring centre", firstRing, 0);
+  Check(tipGap > 1e-3 * CapsuleLength, "gap between the first point and PF_1", tipGap,
+    1e-3 * CapsuleLength);
+
+  if (ringMethod == NodeRingMethod::IsoContours)
+  {
+    Check(validRings == options.NumberOfNodeRings, "valid iso-contour rings", validRings,
+      options.NumberOfNodeRings);
+    Check(splitRings == 0 && openRings == 0, "contours split or open", splitRings + openRings, 0);
+    Check(cylinderRings > 0 && maximumRadiusError <= 0.03,
+      "max |ring radius - capsule radius| on the cylinder", maximumRadiusError, 0.03);
+  }
+  else
+  {
+    Check(validRings >= 1, "non-empty paper vertex bands", validRings, 1);
+    // Exactly the paper's sets: |H_t| = #{v : sp_min t / m <= sp(v) <= sp_max t / m}.
+    int mismatches = 0;
+    const int m = options.NumberOfNodeRings;
+    for (int t = 1; t <= m; ++t)
+    {
+      int count = 0;
+      for (double d : rings.BranchDistances)
+      {
+        count += (d >= rings.MinimumLoopDistance * t / m && d <= rings.MaximumLoopDistance * t / m);
+      }
+      mismatches += count != rings.Rings[t - 1].NumberOfPoints ? 1 : 0;
+    }
+    Check(mismatches == 0, "vertex bands equal the paper's H_t (brute force)", mismatches, 0);
+    std::printf(
+      "   vertex bands: max |radius - capsule radius| on the cylinder %.4g\n", maximumRadiusError);
+  }
+}
+
+SkeletonCurve StraightCurve(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+  int numberOfPoints, double radius, int segmentId)
+{
+  SkeletonCurve curve;
+  curve.SegmentId = segmentId;
+  for (int i = 0; i < numberOfPoints; ++i)
+  {
+    const double s = static_cast<double>(i) / (numberOfPoints - 1);
+    curve.Points.push_back((1.0 - s) * from + s * to);
+    curve.Radii.push_back(radius);
+  }
+  return curve;
+}
+
+void PrintStatistics(const char* name, const SkeletonTreeStatistics& s)
+{
+  std::printf("   %s: nodes %d edges %d ends %d junctions %d components %d cycles %d "
+              "near-coincident %d length %.4f\n",
+    name, s.NumberOfNodes, s.NumberOfEdges, s.NumberOfEnds, s.NumberOfJunctions,
+    s.NumberOfComponents, s.NumberOfCycles, s.NumberOfNearCoincidentPairs, s.TotalLength);
+}
+
+/// Largest turning angle (degrees) at the degree-2 nodes of a tree.
+double MaximumTurningAngle(const SkeletonTree& tree)
+{
+  std::vector<std::vector<int>> neighbors(tree.Points.size());
+  for (const auto& edge : tree.Edges)
+  {
+    neighbors[edge[0]].push_back(edge[1]);
+    neighbors[edge[1]].push_back(edge[0]);
+  }
+  double maximum = 0.0;
+  for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+  {
+    if (neighbors[v].size() == 2)
+    {
+      const Eigen::Vector3d in = (tree.Points[v] - tree.Points[neighbors[v][0]]).normalized();
+      const Eigen::Vector3d out = (tree.Points[neighbors[v][1]] - tree.Points[v]).normalized();
+      maximum = std::max(maximum, std::acos(std::clamp(in.dot(out), -1.0, 1.0)) * 180.0 / Pi);
+    }
+  }
+  return maximum;
+}
+
+void TestTrees()
+{
+  std::printf("-- skeleton trees\n");
+  // Y: three branches at 120 degrees ending one unit from the core centre.
+  {
+    std::vector<SkeletonCurve> branches;
+    for (int b = 0; b < 3; ++b)
+    {
+      const double angle = Pi / 2.0 + 2.0 * Pi * b / 3.0;
+      const Eigen::Vector3d direction(std::cos(angle), std::sin(angle), 0.0);
+      branches.push_back(StraightCurve(4.0 * direction, direction, 7, 0.5, b + 1));
+    }
+    SkeletonCurve core;
+    core.Points.push_back(Eigen::Vector3d::Zero());
+    core.Radii.push_back(0.6);
+    const SkeletonTree tree = JoinSkeleton(branches, core);
+    const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
+    PrintStatistics("Y with core centre", s);
+    Check(s.NumberOfComponents == 1, "Y: components", s.NumberOfComponents, 1);
+    Check(s.NumberOfEnds == 3, "Y: ends", s.NumberOfEnds, 3);
+    Check(s.NumberOfJunctions == 1, "Y: junctions", s.NumberOfJunctions, 1);
+    Check(s.NumberOfCycles == 0, "Y: cycles", s.NumberOfCycles, 0);
+    int junctionType = 0;
+    for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+    {
+      junctionType += tree.NodeTypes[v] == SkeletonNodeJunction ? 1 : 0;
+    }
+    Check(junctionType == 1 && tree.NodeTypes[0] == SkeletonNodeJunction,
+      "Y: NodeType 2 on the core centre only", junctionType, 1);
+
+    SkeletonSamples samples = ResampleSkeletonTree(tree, 0.1);
+    double maximumGap = 0.0; // farthest sample from its successor along the same edge
+    for (std::size_t i = 1; i < samples.Points.size(); ++i)
+    {
+      if (samples.EdgeIndices[i] >= 0 && samples.EdgeIndices[i] == samples.EdgeIndices[i - 1])
+      {
+        maximumGap = std::max(maximumGap, (samples.Points[i] - samples.Points[i - 1]).norm());
+      }
+    }
+    std::printf("   resampled at 0.1: %d samples\n", static_cast<int>(samples.Points.size()));
+    Check(samples.Points.size() >= s.TotalLength / 0.1 && maximumGap <= 0.1 + 1e-12,
+      "resampling: samples >= length / spacing, max gap", maximumGap, 0.1);
+  }
+  // Core curve with three branches: one in the middle, one near the end of the core (spur to
+  // prune), one with a duplicated point and an offset loop centre.
+  {
+    const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 3, 0, 0 }, 7, 0.8, 0);
+    std::vector<SkeletonCurve> branches;
+    branches.push_back(StraightCurve({ 0.3, 0, 5 }, { 0.3, 0, 1.2 }, 6, 0.5, 1));
+    branches.push_back(StraightCurve({ 2.7, 0, 4 }, { 2.7, 0, 1.0 }, 6, 0.5, 2));
+    SkeletonCurve third = StraightCurve({ -1.1, 0, -4 }, { -1.1, 0.2, -1.0 }, 6, 0.5, 3);
+    third.Points.insert(third.Points.begin() + 3, third.Points[3] + Eigen::Vector3d(1e-4, 0, 0));
+    third.Radii.insert(third.Radii.begin() + 3, 0.5);
+    branches.push_back(third);
+    const SkeletonTree tree = JoinSkeleton(branches, core);
+    const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
+    PrintStatistics("core curve + 3 branches", s);
+    Check(s.IsTree(), "core curve: one component, no cycle",
+      s.NumberOfComponents + s.NumberOfCycles, 1);
+    Check(s.NumberOfEnds == 4, "core curve: ends (3 tips + far core end, spur pruned)",
+      s.NumberOfEnds, 4);
+    Check(s.NumberOfJunctions == 2, "core curve: junctions", s.NumberOfJunctions, 2);
+    Check(s.NumberOfNearCoincidentPairs == 0, "core curve: near-coincident nodes left",
+      s.NumberOfNearCoincidentPairs, 0);
+    double maximumX = -1e9;
+    for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+    {
+      if (tree.SegmentIds[v] == 0)
+      {
+        maximumX = std::max(maximumX, tree.Points[v].x());
+      }
+    }
+    Check(maximumX < 2.75, "core spur beyond the last branch pruned (max core x)", maximumX, 2.75);
+  }
+  // A branch meeting the core obliquely: junction smoothing spreads the kink.
+  {
+    const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 3, 0, 0 }, 7, 0.8, 0);
+    const std::vector<SkeletonCurve> branches{ StraightCurve(
+      { -2.0, 0, -4.0 }, { -0.5, 0, -1.0 }, 7, 0.5, 1) };
+    SkeletonTreeOptions unsmoothed;
+    unsmoothed.JunctionSmoothingIterations = 0;
+    const double before = MaximumTurningAngle(JoinSkeleton(branches, core, unsmoothed));
+    const SkeletonTree tree = JoinSkeleton(branches, core);
+    const double after = MaximumTurningAngle(tree);
+    std::printf("   oblique branch: max turning angle %.2f deg unsmoothed, %.2f deg smoothed\n",
+      before, after);
+    Check(after < 0.75 * before && ComputeSkeletonTreeStatistics(tree).IsTree(),
+      "junction smoothing lowers the max turning angle (deg)", after, 0.75 * before);
+  }
+}
+
+} // namespace
+
+int main()
+{
+  const TriangleMesh mesh = MakeCapsule(40, 40, 10);
+  std::printf("capsule: %d vertices, %d triangles, signed volume %.4f (exact %.4f)\n",
+    mesh.GetNumberOfVertices(), mesh.GetNumberOfTriangles(), SignedVolume(mesh),
+    Pi * CapsuleRadius * CapsuleRadius * (CylinderHeight + 4.0 / 3.0 * CapsuleRadius));
+  Check(SignedVolume(mesh) > 0.0, "capsule is oriented outwards", SignedVolume(mesh), 0.0);
+
+  std::vector<int> segmentIds(mesh.GetNumberOfVertices(), 0);
+  for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+  {
+    segmentIds[v] = mesh.GetPoint(v).z() > BranchThreshold ? 1 : 0;
+  }
+  const int tip = mesh.GetNumberOfVertices() - 1; // top pole, PF_1
+
+  // A second segmentation whose loop is tilted (plane z = 2.2 + 0.5 x): sp_max - sp_min ~ 1.
+  std::vector<int> tiltedIds(mesh.GetNumberOfVertices(), 0);
+  double loopTop = -1e9;
+  double tiltedLoopTop = -1e9;
+  for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+  {
+    const Eigen::Vector3d& p = mesh.GetPoint(v);
+    tiltedIds[v] = p.z() > BranchThreshold + 0.5 * p.x() ? 1 : 0;
+  }
+  for (int v : ComputeBranchLoopVertices(mesh, segmentIds, 1))
+  {
+    loopTop = std::max(loopTop, mesh.GetPoint(v).z());
+  }
+  for (int v : ComputeBranchLoopVertices(mesh, tiltedIds, 1))
+  {
+    tiltedLoopTop = std::max(tiltedLoopTop, mesh.GetPoint(v).z());
+  }
+
+  std::vector<GeodesicMethod> methods{ GeodesicMethod::Dijkstra, GeodesicMethod::Heat };
+#ifdef MESHSKELETON_HAVE_EXACT
+  methods.push_back(GeodesicMethod::Exact);
+#endif
+  for (GeodesicMethod method : methods)
+  {
+    TestCapsuleBranch("capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, method,
+      NodeRingMethod::IsoContours);
+  }
+  TestCapsuleBranch("capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, GeodesicMethod::Heat,
+    NodeRingMethod::VertexBands);
+  TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
+    GeodesicMethod::Heat, NodeRingMethod::IsoContours);
+  TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
+    GeodesicMethod::Heat, NodeRingMethod::VertexBands);
+
+  // Validation with the direction hint: a ring centre moved back towards the tip is dropped.
+  {
+    std::printf("-- backtracking ring centre\n");
+    BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingOptions());
+    rings.Rings[12].Center = rings.Rings[3].Center;
+    const BranchPolyline branch = BuildBranchSkeleton(mesh, rings);
+    Check(branch.NumberOfBacktrackingRings == 1, "centres dropped as backtracking",
+      branch.NumberOfBacktrackingRings, 1);
+  }
+
+  // Whole capsule: branch + core centre -> a path inside the capsule.
+  {
+    std::printf("-- capsule tree\n");
+    const BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingOptions());
+    const BranchPolyline branch = BuildBranchSkeleton(mesh, rings);
+    SkeletonCurve branchCurve;
+    branchCurve.Points = branch.Points;
+    branchCurve.Radii = branch.Radii;
+    branchCurve.SegmentId = 1;
+    SkeletonCurve core;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+    {
+      if (segmentIds[v] == 0)
+      {
+        sum += mesh.GetPoint(v);
+        ++count;
+      }
+    }
+    core.Points.push_back(sum / count);
+    const SkeletonTree tree = JoinSkeleton({ branchCurve }, core);
+    const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
+    PrintStatistics("capsule", s);
+    Check(s.IsTree() && s.NumberOfEnds == 2 && s.NumberOfJunctions == 0,
+      "capsule tree: a path (1 component, 2 ends, 0 junctions)", s.NumberOfEnds, 2);
+    // Nothing merged away: ring centres are ~0.2 radius apart, well beyond the merge distance.
+    Check(s.NumberOfNodes == static_cast<int>(branch.Points.size()) + 1,
+      "capsule tree: nodes (branch points + core centre)", s.NumberOfNodes,
+      static_cast<double>(branch.Points.size() + 1));
+    const SkeletonSamples samples = ResampleSkeletonTree(tree, 0.02 * CapsuleLength);
+    int inside = 0;
+    for (const auto& p : samples.Points)
+    {
+      inside += InsideCapsule(p) ? 1 : 0;
+    }
+    const double insideFraction = static_cast<double>(inside) / samples.Points.size();
+    Check(insideFraction == 1.0, "capsule tree: inside fraction of resampled points",
+      insideFraction, 1.0);
+  }
+
+  TestTrees();
+  std::printf("%d check(s) failed\n", Failures);
+  return Failures == 0 ? 0 : 1;
+}
