@@ -29,6 +29,19 @@ if (NOT TARGET MeshSkeletonCore)
   set_target_properties(MeshSkeletonCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_features(MeshSkeletonCore PUBLIC cxx_std_17)
   target_compile_definitions(MeshSkeletonCore PRIVATE MESHSKELETON_HAVE_EXACT)
+  # CHOLMOD's supernodal Cholesky makes the heat method's set-up several times faster than
+  # Eigen's SimplicialLDLT, which stays as the fallback. Debian's SuiteSparse ships no CMake
+  # config, hence the plain find_path/find_library.
+  find_path(MESHSKELETON_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(MESHSKELETON_CHOLMOD_LIBRARY cholmod)
+  mark_as_advanced(MESHSKELETON_CHOLMOD_INCLUDE_DIR MESHSKELETON_CHOLMOD_LIBRARY)
+  if (MESHSKELETON_CHOLMOD_INCLUDE_DIR AND MESHSKELETON_CHOLMOD_LIBRARY)
+    target_compile_definitions(MeshSkeletonCore PRIVATE MESHSKELETON_HAVE_CHOLMOD)
+    target_include_directories(MeshSkeletonCore SYSTEM PRIVATE "${MESHSKELETON_CHOLMOD_INCLUDE_DIR}")
+    target_link_libraries(MeshSkeletonCore PRIVATE "${MESHSKELETON_CHOLMOD_LIBRARY}" ${CMAKE_DL_LIBS})
+  else ()
+    message(STATUS "MeshSkeleton: CHOLMOD not found; the heat method factorises with Eigen (slower)")
+  endif ()
 endif ()
 
 set(_meshskeleton_classes

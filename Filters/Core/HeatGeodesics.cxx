@@ -3,15 +3,22 @@
 
 #include "TriangleMesh.h"
 
+#include <Eigen/SparseCore>
+#ifdef MESHSKELETON_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport> // cholmod.h and viewAsCholmod
+#include <dlfcn.h>              // run-time lookup of openblas_set_num_threads
+#else
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
+#endif
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
+#include <thread>
 #include <utility>
 
 namespace meshskeleton
@@ -22,11 +29,6 @@ namespace
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using Triplet = Eigen::Triplet<double, int>;
-// The fill-reducing ordering is computed once and applied by hand, so the factorisations use
-// the natural ordering of the already permuted matrices.
-using Factorization =
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
-using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
 constexpr double CotangentLimit = 1e6;
 constexpr double Pi = 3.14159265358979323846;
@@ -324,6 +326,256 @@ struct UnionFind
   }
 };
 
+/// Runs the jobs on up to hardware_concurrency threads (the calling thread included).
+void RunConcurrently(const std::vector<std::function<void()>>& jobs)
+{
+  const std::size_t numberOfThreads =
+    std::min<std::size_t>(jobs.size(), std::max(1u, std::thread::hardware_concurrency()));
+  if (numberOfThreads <= 1)
+  {
+    for (const auto& job : jobs)
+    {
+      job();
+    }
+    return;
+  }
+  std::vector<std::thread> threads;
+  for (std::size_t first = 1; first < numberOfThreads; ++first)
+  {
+    threads.emplace_back(
+      [&jobs, first, numberOfThreads]()
+      {
+        for (std::size_t j = first; j < jobs.size(); j += numberOfThreads)
+        {
+          jobs[j]();
+        }
+      });
+  }
+  for (std::size_t j = 0; j < jobs.size(); j += numberOfThreads)
+  {
+    jobs[j]();
+  }
+  for (auto& thread : threads)
+  {
+    thread.join();
+  }
+}
+
+#ifdef MESHSKELETON_HAVE_CHOLMOD
+
+/**
+ * While alive, limits OpenBLAS (when it is the BLAS CHOLMOD resolved to) to one thread, so that
+ * factorisations running concurrently on our own threads do not oversubscribe the cores. The
+ * functions are looked up at run time: no link dependency, and a no-op with any other BLAS.
+ */
+class ScopedSingleThreadedBlas
+{
+public:
+  ScopedSingleThreadedBlas()
+  {
+    this->SetThreads =
+      reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    auto getThreads = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    if (this->SetThreads && getThreads)
+    {
+      this->PreviousThreads = getThreads();
+      this->SetThreads(1);
+    }
+  }
+  ~ScopedSingleThreadedBlas()
+  {
+    if (this->SetThreads && this->PreviousThreads > 0)
+    {
+      this->SetThreads(this->PreviousThreads);
+    }
+  }
+  ScopedSingleThreadedBlas(const ScopedSingleThreadedBlas&) = delete;
+  ScopedSingleThreadedBlas& operator=(const ScopedSingleThreadedBlas&) = delete;
+
+private:
+  void (*SetThreads)(int) = nullptr;
+  int PreviousThreads = 0;
+};
+
+/// One cholmod_common (CHOLMOD's parameters, workspace and status). CHOLMOD is thread-safe
+/// only with one of these per concurrent call, so every analysis and factor owns its own.
+class CholmodContext
+{
+public:
+  CholmodContext()
+  {
+    cholmod_start(&this->Common);
+    this->Common.supernodal = CHOLMOD_SUPERNODAL;
+    // AMD only: on these surface Laplacians METIS/NESDIS cut the fill by ~30% but cost ~1 s
+    // more per 160k vertices than they save in the two numeric factorisations (measured), and
+    // CHOLMOD's default would run both AMD and METIS.
+    this->Common.nmethods = 1;
+    this->Common.method[0].ordering = CHOLMOD_AMD;
+    this->Common.postorder = 1;
+    this->Common.print = 0;
+  }
+  ~CholmodContext() { cholmod_finish(&this->Common); }
+  CholmodContext(const CholmodContext&) = delete;
+  CholmodContext& operator=(const CholmodContext&) = delete;
+  cholmod_common* Get() { return &this->Common; }
+
+private:
+  cholmod_common Common;
+};
+
+/// Lower triangle of a symmetric matrix as a CHOLMOD view (no copy).
+cholmod_sparse ViewLowerAsCholmod(const SparseMatrix& lower)
+{
+  cholmod_sparse view = Eigen::viewAsCholmod(lower.selfadjointView<Eigen::Lower>());
+  return view;
+}
+
+/// Fill-reducing ordering and supernodal symbolic factorisation, shared by every matrix with
+/// the same pattern (each factor starts from a copy).
+class CholeskyAnalysis
+{
+public:
+  ~CholeskyAnalysis()
+  {
+    if (this->Symbolic)
+    {
+      cholmod_free_factor(&this->Symbolic, this->Context.Get());
+    }
+  }
+  bool Analyze(const SparseMatrix& lower, const std::vector<Eigen::Vector3d>& /*points*/)
+  {
+    cholmod_sparse view = ViewLowerAsCholmod(lower);
+    this->Symbolic = cholmod_analyze(&view, this->Context.Get());
+    this->NonZeros = static_cast<std::int64_t>(this->Context.Get()->lnz);
+    return this->Symbolic != nullptr && this->Context.Get()->status == CHOLMOD_OK;
+  }
+  cholmod_factor* GetSymbolic() const { return this->Symbolic; }
+  /// Non-zeros of L (diagonal included) as predicted by the analysis.
+  std::int64_t GetNumberOfNonZeros() const { return this->NonZeros; }
+
+private:
+  CholmodContext Context;
+  cholmod_factor* Symbolic = nullptr;
+  std::int64_t NonZeros = 0;
+};
+
+/**
+ * Supernodal Cholesky factor P A P^T = L L^T computed by CHOLMOD. Solves do not call CHOLMOD:
+ * they walk the supernodes with Eigen's dense triangular solve and matrix-vector product, which
+ * reads the factor only. That makes Solve() const and thread-safe without a cholmod_common per
+ * thread (cholmod_solve writes status and workspace in its common), and keeps the row threads
+ * of MultiSourceGeodesics away from multi-threaded BLAS (no oversubscription).
+ */
+class CholeskyFactor
+{
+public:
+  ~CholeskyFactor()
+  {
+    if (this->Factor)
+    {
+      cholmod_free_factor(&this->Factor, this->Context.Get());
+    }
+  }
+
+  bool Factorize(const SparseMatrix& lower, const CholeskyAnalysis& analysis)
+  {
+    cholmod_common* common = this->Context.Get();
+    this->Factor = cholmod_copy_factor(analysis.GetSymbolic(), common);
+    if (!this->Factor)
+    {
+      return false;
+    }
+    this->NonZeros = analysis.GetNumberOfNonZeros();
+    cholmod_sparse view = ViewLowerAsCholmod(lower);
+    cholmod_factorize(&view, this->Factor, common);
+    // CHOLMOD_NOT_POSDEF is only a warning status: check the factor itself.
+    return common->status == CHOLMOD_OK && this->Factor->minor == this->Factor->n &&
+      this->Factor->is_super && this->Factor->is_ll;
+  }
+
+  /// Non-zeros of L, diagonal included (without the supernodes' explicit zeros).
+  std::int64_t GetNumberOfNonZeros() const { return this->NonZeros; }
+
+  /// values <- A^{-1} values.
+  void Solve(Eigen::VectorXd& values) const
+  {
+    using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+    const cholmod_factor& factor = *this->Factor;
+    const auto n = static_cast<Eigen::Index>(factor.n);
+    const auto* permutation = static_cast<const int*>(factor.Perm);
+    const auto* firstColumn = static_cast<const int*>(factor.super);
+    const auto* rowStart = static_cast<const int*>(factor.pi);
+    const auto* valueStart = static_cast<const int*>(factor.px);
+    const auto* rows = static_cast<const int*>(factor.s);
+    const auto* entries = static_cast<const double*>(factor.x);
+    const auto numberOfSupernodes = static_cast<Eigen::Index>(factor.nsuper);
+
+    Eigen::VectorXd y(n);
+    for (Eigen::Index k = 0; k < n; ++k)
+    {
+      y[k] = values[permutation[k]];
+    }
+    Eigen::VectorXd scratch(static_cast<Eigen::Index>(factor.maxesize) + 1);
+    // Supernode s holds columns [first, first + columns) as a dense column-major block of
+    // `height` rows (their indices at rows + rowStart[s]); its top square is lower triangular.
+    auto block = [&](
+                   Eigen::Index s, Eigen::Index& first, Eigen::Index& columns, Eigen::Index& height)
+    {
+      first = firstColumn[s];
+      columns = firstColumn[s + 1] - first;
+      height = rowStart[s + 1] - rowStart[s];
+      return ConstBlock(entries + valueStart[s], height, columns, Eigen::OuterStride<>(height));
+    };
+    // Forward: L z = y.
+    for (Eigen::Index s = 0; s < numberOfSupernodes; ++s)
+    {
+      Eigen::Index first, columns, height;
+      const ConstBlock l = block(s, first, columns, height);
+      auto head = y.segment(first, columns);
+      l.topRows(columns).triangularView<Eigen::Lower>().solveInPlace(head);
+      const Eigen::Index below = height - columns;
+      if (below > 0)
+      {
+        scratch.head(below).noalias() = l.bottomRows(below) * head;
+        const int* belowRows = rows + rowStart[s] + columns;
+        for (Eigen::Index i = 0; i < below; ++i)
+        {
+          y[belowRows[i]] -= scratch[i];
+        }
+      }
+    }
+    // Backward: L^T x = z.
+    for (Eigen::Index s = numberOfSupernodes - 1; s >= 0; --s)
+    {
+      Eigen::Index first, columns, height;
+      const ConstBlock l = block(s, first, columns, height);
+      auto head = y.segment(first, columns);
+      const Eigen::Index below = height - columns;
+      if (below > 0)
+      {
+        const int* belowRows = rows + rowStart[s] + columns;
+        for (Eigen::Index i = 0; i < below; ++i)
+        {
+          scratch[i] = y[belowRows[i]];
+        }
+        head.noalias() -= l.bottomRows(below).transpose() * scratch.head(below);
+      }
+      l.topRows(columns).triangularView<Eigen::Lower>().transpose().solveInPlace(head);
+    }
+    for (Eigen::Index k = 0; k < n; ++k)
+    {
+      values[permutation[k]] = y[k];
+    }
+  }
+
+private:
+  CholmodContext Context;
+  cholmod_factor* Factor = nullptr;
+  std::int64_t NonZeros = 0;
+};
+
+#else // Eigen-only fallback
+
 /**
  * Geometric nested dissection: recursively split the vertex set at the median of its longest
  * bounding-box axis, take as separator the vertices of the lower half adjacent (in the matrix
@@ -409,6 +661,67 @@ private:
   std::vector<int> Order;
 };
 
+using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+/// Geometric nested dissection ordering shared by every factorisation (fallback path).
+class CholeskyAnalysis
+{
+public:
+  bool Analyze(const SparseMatrix& lower, const std::vector<Eigen::Vector3d>& points)
+  {
+    const SparseMatrix full = lower.selfadjointView<Eigen::Lower>();
+    const std::vector<int> order = NestedDissection(full, points).Compute();
+    this->InverseOrdering.resize(static_cast<Eigen::Index>(order.size()));
+    std::copy(order.begin(), order.end(), this->InverseOrdering.indices().data());
+    this->Ordering = this->InverseOrdering.inverse();
+    return true;
+  }
+
+  Permutation Ordering;        ///< P of P A P^T
+  Permutation InverseOrdering; ///< P^T
+};
+
+/// Eigen::SimplicialLDLT of P A P^T (header-only; not supernodal, so set-up grows faster).
+class CholeskyFactor
+{
+public:
+  bool Factorize(const SparseMatrix& lower, const CholeskyAnalysis& analysis)
+  {
+    SparseMatrix permuted(lower.rows(), lower.cols());
+    permuted.selfadjointView<Eigen::Lower>() =
+      lower.selfadjointView<Eigen::Lower>().twistedBy(analysis.Ordering);
+    this->Factorization.compute(permuted);
+    this->Analysis = &analysis;
+    if (this->Factorization.info() != Eigen::Success)
+    {
+      return false;
+    }
+    this->NonZeros =
+      static_cast<std::int64_t>(this->Factorization.matrixL().nestedExpression().nonZeros()) +
+      lower.rows();
+    return true;
+  }
+
+  /// Non-zeros of L, diagonal included.
+  std::int64_t GetNumberOfNonZeros() const { return this->NonZeros; }
+
+  /// values <- A^{-1} values (Eigen's solve is const and thread-safe).
+  void Solve(Eigen::VectorXd& values) const
+  {
+    Eigen::VectorXd permuted = this->Analysis->Ordering * values;
+    permuted = this->Factorization.solve(permuted);
+    values = this->Analysis->InverseOrdering * permuted;
+  }
+
+private:
+  // The ordering is applied by hand, so the factorisation uses the natural ordering.
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> Factorization;
+  const CholeskyAnalysis* Analysis = nullptr;
+  std::int64_t NonZeros = 0;
+};
+
+#endif
+
 } // namespace
 
 struct HeatGeodesicSolver::Internals
@@ -422,9 +735,11 @@ struct HeatGeodesicSolver::Internals
   bool UseNeumann = true;
   bool UseDirichlet = false;
 
-  // Per intrinsic triangle: corners and the cotangent at each corner, plus the area.
+  // Per intrinsic triangle: corners, the cotangent at each corner, the area and the side
+  // lengths (side s joins corners s and s+1; used to anchor the distance at the seeds).
   std::vector<std::array<int, 3>> Triangles;
   std::vector<std::array<double, 3>> Cotangents;
+  std::vector<std::array<double, 3>> Lengths;
   std::vector<double> Areas;
 
   std::vector<int> Component; ///< component id per vertex
@@ -432,33 +747,10 @@ struct HeatGeodesicSolver::Internals
   std::vector<char> BoundaryVertex;
   std::vector<char> PinnedVertex; ///< one per component, phi fixed to 0 there
 
-  Permutation Ordering;        ///< P of P A P^T (fill-reducing, shared by all factorisations)
-  Permutation InverseOrdering; ///< P^T
-  Factorization HeatNeumann;
-  Factorization HeatDirichlet;
-  Factorization Poisson;
-
-  /// Solves A x = b with the factorisation of P A P^T.
-  Eigen::VectorXd Solve(const Factorization& factorization, const Eigen::VectorXd& rhs) const
-  {
-    Eigen::VectorXd permuted = this->Ordering * rhs;
-    permuted = factorization.solve(permuted);
-    return this->InverseOrdering * permuted;
-  }
-
-  bool Factorize(Factorization& factorization, const SparseMatrix& matrix, const char* name)
-  {
-    SparseMatrix permuted(matrix.rows(), matrix.cols());
-    permuted.selfadjointView<Eigen::Lower>() =
-      matrix.selfadjointView<Eigen::Lower>().twistedBy(this->Ordering);
-    factorization.compute(permuted);
-    if (factorization.info() != Eigen::Success)
-    {
-      this->Error = std::string("factorisation of the ") + name + " matrix failed";
-      return false;
-    }
-    return true;
-  }
+  CholeskyAnalysis Analysis; ///< shared by every factorisation (identical patterns)
+  CholeskyFactor HeatNeumann;
+  CholeskyFactor HeatDirichlet;
+  CholeskyFactor Poisson;
 
   void Setup(const TriangleMesh& mesh, const GeodesicOptions& options);
 };
@@ -497,11 +789,12 @@ void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& mesh, const Geodes
   const double minimumCotangent = options.HeatIntrinsicDelaunay ? -CotangentLimit : 0.0;
   const std::size_t numberOfTriangles = intrinsic.Vertices.size();
   this->Triangles = std::move(intrinsic.Vertices);
+  this->Lengths = std::move(intrinsic.Lengths);
   this->Cotangents.resize(numberOfTriangles);
   this->Areas.resize(numberOfTriangles);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {
-    const auto& lengths = intrinsic.Lengths[t];
+    const auto& lengths = this->Lengths[t];
     const double area = AreaFromLengths(lengths[0], lengths[1], lengths[2]);
     this->Areas[t] = area;
     for (int corner = 0; corner < 3; ++corner)
@@ -561,6 +854,7 @@ void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& mesh, const Geodes
     }
   }
 
+  // h = mean edge length, not the maximum: one long edge must not inflate t (see the header).
   const double meanEdgeLength = mesh.GetMeanEdgeLength();
   this->TimeStep = options.HeatTimeFactor * meanEdgeLength * meanEdgeLength;
   if (!(this->TimeStep > 0.0) || !std::isfinite(this->TimeStep))
@@ -570,7 +864,8 @@ void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& mesh, const Geodes
   }
 
   // Build a matrix with pattern diag + offDiagonal; rows/columns flagged in `identityRows` are
-  // replaced by the identity, which keeps the pattern (hence the ordering) shared.
+  // replaced by the identity with explicit zeros, which keeps the pattern (hence the ordering
+  // and the symbolic factorisation) shared.
   auto buildMatrix =
     [&](double massScale, double laplacianScale, const std::vector<char>* identityRows)
   {
@@ -597,29 +892,54 @@ void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& mesh, const Geodes
     return matrix;
   };
 
-  const SparseMatrix heatMatrix = buildMatrix(1.0, this->TimeStep, nullptr);
-  {
-    // Fill-reducing ordering of the shared pattern (on the full symmetric pattern).
-    const SparseMatrix full = heatMatrix.selfadjointView<Eigen::Lower>();
-    const std::vector<int> order = NestedDissection(full, mesh.GetPoints()).Compute();
-    this->InverseOrdering.resize(numberOfVertices);
-    std::copy(order.begin(), order.end(), this->InverseOrdering.indices().data());
-    this->Ordering = this->InverseOrdering.inverse();
-  }
   this->UseNeumann = !this->HasBoundary || options.HeatBoundary != HeatBoundaryCondition::Dirichlet;
   this->UseDirichlet = this->HasBoundary && options.HeatBoundary != HeatBoundaryCondition::Neumann;
-  // Neumann is also the fallback when every seed lies on the boundary.
-  if (!this->Factorize(this->HeatNeumann, heatMatrix, "heat (Neumann)"))
+  struct FactorizationJob
   {
+    CholeskyFactor* Factor;
+    SparseMatrix Matrix;
+    const char* Name;
+    bool Succeeded;
+  };
+  // Neumann is always factorised: it is also the fallback when every seed lies on the boundary.
+  std::vector<FactorizationJob> jobs;
+  jobs.push_back(
+    { &this->HeatNeumann, buildMatrix(1.0, this->TimeStep, nullptr), "heat (Neumann)", false });
+  if (this->UseDirichlet)
+  {
+    jobs.push_back({ &this->HeatDirichlet, buildMatrix(1.0, this->TimeStep, &this->BoundaryVertex),
+      "heat (Dirichlet)", false });
+  }
+  jobs.push_back({ &this->Poisson, buildMatrix(0.0, 1.0, &this->PinnedVertex), "Poisson", false });
+  offDiagonal = std::vector<Triplet>();
+
+  if (!this->Analysis.Analyze(jobs.front().Matrix, mesh.GetPoints()))
+  {
+    this->Error = "analysis (fill-reducing ordering) of the heat matrix failed";
     return;
   }
-  if (this->UseDirichlet &&
-    !this->Factorize(this->HeatDirichlet, buildMatrix(1.0, this->TimeStep, &this->BoundaryVertex),
-      "heat (Dirichlet)"))
+  // The numeric factorisations are independent: run them on separate threads, BLAS limited to
+  // one thread meanwhile so that the two levels of parallelism do not oversubscribe the cores.
   {
-    return;
+#ifdef MESHSKELETON_HAVE_CHOLMOD
+    const ScopedSingleThreadedBlas singleThreadedBlas;
+#endif
+    std::vector<std::function<void()>> tasks;
+    for (FactorizationJob& job : jobs)
+    {
+      tasks.emplace_back(
+        [&job, this]() { job.Succeeded = job.Factor->Factorize(job.Matrix, this->Analysis); });
+    }
+    RunConcurrently(tasks);
   }
-  this->Factorize(this->Poisson, buildMatrix(0.0, 1.0, &this->PinnedVertex), "Poisson");
+  for (const FactorizationJob& job : jobs)
+  {
+    if (!job.Succeeded)
+    {
+      this->Error = std::string("factorisation of the ") + job.Name + " matrix failed";
+      return;
+    }
+  }
 }
 
 HeatGeodesicSolver::HeatGeodesicSolver(const TriangleMesh& mesh, const GeodesicOptions& options)
@@ -670,12 +990,16 @@ bool HeatGeodesicSolver::HasBoundary() const
 
 std::int64_t HeatGeodesicSolver::GetNumberOfFactorNonZeros() const
 {
-  if (!this->IsValid())
-  {
-    return 0;
-  }
-  return static_cast<std::int64_t>(this->Impl->Poisson.matrixL().nestedExpression().nonZeros()) +
-    this->Impl->NumberOfVertices;
+  return this->IsValid() ? this->Impl->Poisson.GetNumberOfNonZeros() : 0;
+}
+
+const char* HeatGeodesicSolver::GetFactorizationName()
+{
+#ifdef MESHSKELETON_HAVE_CHOLMOD
+  return "CHOLMOD supernodal LL^T (AMD ordering)";
+#else
+  return "Eigen SimplicialLDLT (geometric nested dissection)";
+#endif
 }
 
 std::vector<double> HeatGeodesicSolver::Compute(const std::vector<int>& seeds) const
@@ -710,24 +1034,24 @@ std::vector<double> HeatGeodesicSolver::Compute(const std::vector<int>& seeds) c
   bool haveDirichlet = false;
   if (impl.UseDirichlet)
   {
-    Eigen::VectorXd dirichletRhs = rhs;
+    heat = rhs;
     for (int v = 0; v < numberOfVertices; ++v)
     {
       if (impl.BoundaryVertex[v])
       {
-        dirichletRhs[v] = 0.0; // pinned to 0: a boundary seed cannot act as a source
+        heat[v] = 0.0; // pinned to 0: a boundary seed cannot act as a source
       }
     }
-    haveDirichlet = dirichletRhs.any();
+    haveDirichlet = heat.any();
     if (haveDirichlet)
     {
-      heat = impl.Solve(impl.HeatDirichlet, dirichletRhs);
+      impl.HeatDirichlet.Solve(heat);
     }
   }
   if (impl.UseNeumann || !haveDirichlet)
   {
-    Eigen::VectorXd neumann = impl.Solve(impl.HeatNeumann, rhs);
-    heat = haveDirichlet ? Eigen::VectorXd(0.5 * (heat + neumann)) : neumann;
+    impl.HeatNeumann.Solve(rhs);
+    heat = haveDirichlet ? Eigen::VectorXd(0.5 * (heat + rhs)) : rhs;
   }
 
   // 2-3. Normalised gradient X = -grad u / |grad u| and its integrated divergence
@@ -788,16 +1112,48 @@ std::vector<double> HeatGeodesicSolver::Compute(const std::vector<int>& seeds) c
       divergence[v] = 0.0;
     }
   }
-  const Eigen::VectorXd potential = impl.Solve(impl.Poisson, divergence);
+  impl.Poisson.Solve(divergence);
+  const Eigen::VectorXd& potential = divergence;
 
-  // 4. Shift per component so that the smallest seed value is 0.
+  // 4. Shift per component. phi is least accurate at the seed itself (the cone singularity of
+  // the distance is smoothed over ~sqrt(t)), so the constant is taken on the seed's one-ring,
+  // where the exact distance is known: the (intrinsic) edge length. Each seed proposes
+  // mean_j (phi_j - |seed j|) over its non-seed neighbours (phi_seed without any), and the
+  // component takes the smallest proposal, as phi - shift must stay >= 0 near every seed.
+  std::vector<double> anchorSum(static_cast<std::size_t>(numberOfVertices), 0.0);
+  std::vector<int> anchorCount(static_cast<std::size_t>(numberOfVertices), 0);
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  {
+    const auto& triangle = impl.Triangles[t];
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      const int seed = triangle[corner];
+      if (!isSeed[seed])
+      {
+        continue;
+      }
+      const int next = triangle[(corner + 1) % 3];
+      const int previous = triangle[(corner + 2) % 3];
+      if (!isSeed[next])
+      {
+        anchorSum[seed] += potential[next] - impl.Lengths[t][corner];
+        ++anchorCount[seed];
+      }
+      if (!isSeed[previous])
+      {
+        anchorSum[seed] += potential[previous] - impl.Lengths[t][(corner + 2) % 3];
+        ++anchorCount[seed];
+      }
+    }
+  }
   std::vector<double> shift(static_cast<std::size_t>(impl.NumberOfComponents), infinity);
   for (int v = 0; v < numberOfVertices; ++v)
   {
     if (isSeed[v])
     {
+      const double proposal = anchorCount[v] > 0 ? anchorSum[v] / anchorCount[v] : potential[v];
       double& componentShift = shift[impl.Component[v]];
-      componentShift = std::min(componentShift, potential[v]);
+      componentShift = std::min(componentShift, proposal);
     }
   }
   for (int v = 0; v < numberOfVertices; ++v)

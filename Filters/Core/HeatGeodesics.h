@@ -9,9 +9,26 @@
  *   1. solve (M + t L) u = delta_seeds             (one backward-Euler heat step)
  *   2. X = -grad u / |grad u|                       (per triangle)
  *   3. solve L phi = b,  b_i = sum_T A_T grad(hat_i) . X_T   (Poisson, "L phi = div X")
- *   4. shift phi so that min over the seeds is 0 (per connected component).
+ *   4. shift phi by a constant per connected component, anchored on the seeds' one-rings:
+ *      each seed proposes mean_j (phi_j - l_sj) over its non-seed neighbours j (l_sj = intrinsic
+ *      edge length, the exact distance there); the smallest proposal is used.
  * Everything in steps 1-3 only needs, per triangle, its area and the three cotangents, so the
  * per-source work is two (three with boundary) triangular solve pairs plus O(#triangles) loops.
+ *
+ * Time step (measured, mean relative error vs the exact distance, 3 sources, >= 3 edges away):
+ *      m in t = m h^2       0.25    0.5     1      2
+ *      icosphere 163k      1.35%   0.76%  0.40%  0.19%
+ *      irregular plane 100k 2.31%  1.29%  0.68%  0.34%
+ *      torus 23k (exact)      -    1.51%  1.29%  1.53%
+ *   On the sphere and in the plane the continuous heat kernel is radially symmetric, so a long
+ *   time step costs nothing and the error falls like 1/m; on a torus (no symmetry) the
+ *   smoothing error of a long step takes over above m ~ 1. The default m = 1 (the paper's
+ *   value) is the robust choice; raise HeatTimeFactor to ~2 on nearly spherical or flat shapes.
+ *   h is the mean edge length, not the maximum: one long edge would otherwise inflate t.
+ * Seed anchoring (step 4): phi is least accurate at the seed itself (the cone of the distance
+ * is smoothed over ~sqrt(t)); anchoring on the one-ring instead of phi(seed) cut the mean error
+ * from 0.48% to 0.40% on the 163k icosphere and from 0.80% to 0.68% on the plane (m = 1), and
+ * the maximum error by ~25%.
  *
  * Robustness choices (documented in GeodesicOptions):
  * - Intrinsic Delaunay triangulation (default): the extrinsic edge lengths are kept and edges
@@ -21,8 +38,13 @@
  *   Edges that cannot be flipped (boundary, non-manifold, inconsistent orientation, or a flip
  *   that would be degenerate) are left as they are. When disabled, each corner cotangent is
  *   clamped to [0, CotangentLimit] instead (drops the negative part of obtuse angles).
- * - Factorisations: Eigen::SimplicialLDLT (header-only, not supernodal). Set-up therefore grows
- *   like n^1.5 and dominates on meshes above ~200k vertices; per-source solves stay cheap.
+ * - Factorisations: with MESHSKELETON_HAVE_CHOLMOD, CHOLMOD's supernodal LL^T (BLAS-3) with one
+ *   AMD ordering and one symbolic analysis shared by every matrix (same pattern), the numeric
+ *   factorisations running concurrently on separate threads (OpenBLAS held to one thread
+ *   meanwhile). Solves walk the supernodes with Eigen dense kernels, without calling CHOLMOD or
+ *   BLAS: const, thread-safe, and no BLAS threads under MultiSourceGeodesics' row threads.
+ *   Without CHOLMOD: Eigen::SimplicialLDLT with a geometric nested-dissection ordering
+ *   (header-only, not supernodal, several times slower to set up).
  * - Corner cotangents are always clamped to |cot| <= 1e6 so degenerate (zero-area) triangles
  *   cannot produce infinite weights; zero-area triangles contribute no mass.
  * - Null space of L: one vertex per connected component is pinned to 0 (row/column replaced by
@@ -59,8 +81,8 @@ public:
   using Options = GeodesicOptions;
 
   /// Set-up: intrinsic Delaunay flips, Laplacian and mass assembly, one fill-reducing ordering
-  /// (geometric nested dissection on the vertex coordinates, shared by every factorisation),
-  /// and the factorisations of M + tL (twice with boundary) and of the pinned L.
+  /// shared by every factorisation (CHOLMOD: AMD; fallback: geometric nested dissection), and
+  /// the factorisations of M + tL (twice with boundary) and of the pinned L, concurrently.
   /// Check IsValid() afterwards. The mesh is only read during construction.
   explicit HeatGeodesicSolver(const TriangleMesh& mesh, const GeodesicOptions& options = {});
   ~HeatGeodesicSolver() override;
@@ -83,6 +105,8 @@ public:
   bool HasBoundary() const;
   /// Non-zeros of one Cholesky factor (a proxy of the memory and of the per-source cost).
   std::int64_t GetNumberOfFactorNonZeros() const;
+  /// Sparse Cholesky used by this build ("CHOLMOD supernodal ..." or "Eigen SimplicialLDLT ...").
+  static const char* GetFactorizationName();
 
 private:
   struct Internals;

@@ -95,8 +95,8 @@ void TestSphere()
     heatMaximum = std::max(heatMaximum, heatError.Maximum);
     dijkstraMean += dijkstraError.Mean / sources.size();
   }
-  Check(heatMean < 0.012, "heat mean relative error (4 sources)", heatMean, 0.012);
-  Check(heatMaximum < 0.07, "heat max relative error", heatMaximum, 0.07);
+  Check(heatMean < 0.005, "heat mean relative error (4 sources)", heatMean, 0.005);
+  Check(heatMaximum < 0.047, "heat max relative error", heatMaximum, 0.047);
   Check(dijkstraMean < 0.11, "dijkstra mean relative error (metrication)", dijkstraMean, 0.11);
 
   // Irregular sphere: intrinsic Delaunay flips must not hurt, clamping is the fallback.
@@ -113,10 +113,10 @@ void TestSphere()
     RelativeError(clampedHeat.Compute({ 0 }), exact, jitteredExclusion);
   Check(delaunayHeat.GetNumberOfFlips() > 0, "jittered sphere: intrinsic flips performed",
     static_cast<double>(delaunayHeat.GetNumberOfFlips()), 1);
-  Check(delaunayError.Mean < 0.015, "jittered sphere: heat (intrinsic Delaunay) mean rel. error",
-    delaunayError.Mean, 0.015);
-  Check(clampedError.Mean < 0.11, "jittered sphere: heat (clamped cotangents) mean rel. error",
-    clampedError.Mean, 0.11);
+  Check(delaunayError.Mean < 0.010, "jittered sphere: heat (intrinsic Delaunay) mean rel. error",
+    delaunayError.Mean, 0.010);
+  Check(clampedError.Mean < 0.10, "jittered sphere: heat (clamped cotangents) mean rel. error",
+    clampedError.Mean, 0.10);
   Check(delaunayError.Mean < clampedError.Mean,
     "jittered sphere: intrinsic Delaunay beats clamping", delaunayError.Mean / clampedError.Mean,
     1.0);
@@ -142,14 +142,14 @@ void TestPlane()
   const std::vector<double> distances = heat.Compute({ center });
   auto exact = [&](int v) { return (mesh.GetPoint(v) - mesh.GetPoint(center)).norm(); };
   const ErrorStatistics error = RelativeError(distances, exact, 3.0 * mesh.GetMeanEdgeLength());
-  Check(error.Mean < 0.015, "plane: heat mean relative error (center source)", error.Mean, 0.015);
+  Check(error.Mean < 0.0077, "plane: heat mean relative error (center source)", error.Mean, 0.0077);
   // Corner source: the geodesics run along the boundary, where the heat method is weakest.
   const std::vector<double> cornerDistances = heat.Compute({ 0 });
   auto cornerExact = [&](int v) { return mesh.GetPoint(v).norm(); };
   const ErrorStatistics cornerError =
     RelativeError(cornerDistances, cornerExact, 3.0 * mesh.GetMeanEdgeLength());
-  Check(cornerError.Mean < 0.011, "plane: heat mean relative error (corner source)",
-    cornerError.Mean, 0.011);
+  Check(cornerError.Mean < 0.0085, "plane: heat mean relative error (corner source)",
+    cornerError.Mean, 0.0085);
 
   // Paths across faces: length close to the straight-line distance.
   double worstPathError = 0.0;
@@ -169,8 +169,8 @@ void TestPlane()
     static_cast<double>(targets.size()));
   Check(worstPathError < 0.0055, "plane: max |path length - Euclidean| / Euclidean", worstPathError,
     0.0055);
-  Check(worstFieldError < 0.025, "plane: max |path length - heat distance| / distance",
-    worstFieldError, 0.025);
+  Check(worstFieldError < 0.021, "plane: max |path length - heat distance| / distance",
+    worstFieldError, 0.021);
 }
 
 void TestObtuseStrip()
@@ -192,10 +192,10 @@ void TestObtuseStrip()
     static_cast<long long>(delaunayHeat.GetNumberOfFlips()), clampedError.Mean);
   Check(delaunayHeat.GetNumberOfFlips() > 0, "strip: intrinsic flips performed",
     static_cast<double>(delaunayHeat.GetNumberOfFlips()), 1);
-  Check(delaunayError.Mean < 0.015, "strip: heat (intrinsic Delaunay) mean rel. error",
-    delaunayError.Mean, 0.015);
-  Check(std::isfinite(clampedError.Mean) && clampedError.Mean < 0.72,
-    "strip: heat (clamped cotangents) finite, mean rel. error", clampedError.Mean, 0.72);
+  Check(delaunayError.Mean < 0.0105, "strip: heat (intrinsic Delaunay) mean rel. error",
+    delaunayError.Mean, 0.0105);
+  Check(std::isfinite(clampedError.Mean) && clampedError.Mean < 0.67,
+    "strip: heat (clamped cotangents) finite, mean rel. error", clampedError.Mean, 0.67);
 }
 
 void TestMetricProperties()
@@ -312,8 +312,8 @@ void TestSpherePaths()
   Check(reached == count, "sphere: paths start at the seed", reached, count);
   Check(worstExact < 0.0055, "sphere: max |path length - great circle| / great circle", worstExact,
     0.0055);
-  Check(
-    worstField < 0.025, "sphere: max |path length - heat distance| / distance", worstField, 0.025);
+  Check(worstField < 0.0045, "sphere: max |path length - heat distance| / distance", worstField,
+    0.0045);
 
   // Paths on a Dijkstra field must still terminate and reach the seed.
   const std::vector<double> graphDistances = DijkstraGeodesicSolver(mesh).Compute({ source });
