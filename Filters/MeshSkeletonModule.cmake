@@ -46,6 +46,7 @@ endif ()
 
 set(_meshskeleton_classes
   vtkErrorMessageObserver
+  vtkMDSEmbedding
   vtkMeshPreparation
   vtkMeshFileReader
   vtkMeshGeodesicDistance

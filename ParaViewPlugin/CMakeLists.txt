@@ -4,4 +4,5 @@ paraview_add_plugin(MeshSkeleton
   VERSION            "${PROJECT_VERSION}"
   MODULES            MeshSkeleton::Filters
   SERVER_MANAGER_XML MeshSkeletonReaders.xml
-                     MeshSkeletonFilters.xml)
+                     MeshSkeletonFilters.xml
+                     MeshSkeletonMDS.xml)

@@ -38,6 +38,12 @@ if (MESHSKELETON_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonImport.py" "${_data}")
   set_tests_properties(MeshSkeleton.PythonImport PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
+  add_test(NAME MeshSkeleton.PythonMDSEmbedding
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestMDSEmbedding.py"
+      "${MESHSKELETON_SHARED_DATA_DIR}")
+  set_tests_properties(MeshSkeleton.PythonMDSEmbedding PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
+    SKIP_RETURN_CODE 125)
 endif ()
 
 if (MESHSKELETON_BUILD_PLUGIN)

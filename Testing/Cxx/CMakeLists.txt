@@ -4,6 +4,7 @@ set(_cxx_tests
   TestOFFReader
   TestMeshPreparation
   TestMeshGeodesicDistance
+  TestMDSEmbedding
   TestMeshRendering)
 set(_cxx_test_sources)
 foreach (_test IN LISTS _cxx_tests)
@@ -14,6 +15,7 @@ add_executable(MeshSkeletonCxxTests ${_driver_sources})
 target_include_directories(MeshSkeletonCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(MeshSkeletonCxxTests PRIVATE
   MeshSkeleton::Filters
+  MeshSkeletonCore
   VTK::CommonComputationalGeometry
   VTK::CommonTransforms
   VTK::FiltersGeneral
@@ -28,6 +30,7 @@ add_test(NAME MeshSkeleton.OFFReader
   COMMAND MeshSkeletonCxxTests TestOFFReader "${_data}" "${_temp}" "${MESHSKELETON_SHARED_DATA_DIR}")
 add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMeshPreparation)
 add_test(NAME MeshSkeleton.MeshGeodesicDistance COMMAND MeshSkeletonCxxTests TestMeshGeodesicDistance)
+add_test(NAME MeshSkeleton.MDSEmbedding COMMAND MeshSkeletonCxxTests TestMDSEmbedding)
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")

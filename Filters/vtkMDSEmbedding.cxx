@@ -1,0 +1,424 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMDSEmbedding.h"
+
+#include "Core/GeodesicSolver.h"
+#include "Core/LandmarkMDS.h"
+#include "Core/MultiSourceGeodesics.h"
+#include "Core/ProcrustesAlignment.h"
+#include "MeshSkeletonFilterUtilities.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <utility>
+
+vtkStandardNewMacro(vtkMDSEmbedding);
+
+namespace
+{
+
+meshskeleton::GeodesicMethod ToCoreMethod(int method)
+{
+  switch (method)
+  {
+    case vtkMDSEmbedding::DIJKSTRA:
+      return meshskeleton::GeodesicMethod::Dijkstra;
+    case vtkMDSEmbedding::EXACT:
+      return meshskeleton::GeodesicMethod::Exact;
+    default:
+      return meshskeleton::GeodesicMethod::Heat;
+  }
+}
+
+void AddValues(vtkFieldData* fieldData, const char* name, std::initializer_list<double> values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  vtkIdType index = 0;
+  for (double value : values)
+  {
+    array->SetValue(index++, value);
+  }
+  fieldData->AddArray(array);
+}
+
+/// Connected components through shared triangle vertices. Components are numbered in the order
+/// of their smallest vertex id, and list their vertices in increasing order; vertices used by
+/// no triangle belong to none (component -1).
+struct Components
+{
+  std::vector<int> ComponentOfVertex;
+  std::vector<std::vector<int>> Vertices;
+};
+
+Components FindComponents(const meshskeleton::TriangleMesh& mesh)
+{
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  std::vector<int> parent(numberOfVertices);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](int vertex)
+  {
+    while (parent[vertex] != vertex)
+    {
+      parent[vertex] = parent[parent[vertex]];
+      vertex = parent[vertex];
+    }
+    return vertex;
+  };
+  std::vector<char> used(numberOfVertices, 0);
+  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
+  {
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      used[triangle[corner]] = 1;
+      const int a = find(triangle[corner]);
+      const int b = find(triangle[(corner + 1) % 3]);
+      if (a != b)
+      {
+        parent[std::max(a, b)] = std::min(a, b); // the root is the smallest vertex id
+      }
+    }
+  }
+  Components components;
+  components.ComponentOfVertex.assign(numberOfVertices, -1);
+  std::vector<int> componentOfRoot(numberOfVertices, -1);
+  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
+  {
+    if (!used[vertex])
+    {
+      continue;
+    }
+    const int root = find(vertex);
+    if (componentOfRoot[root] < 0)
+    {
+      componentOfRoot[root] = static_cast<int>(components.Vertices.size());
+      components.Vertices.emplace_back();
+    }
+    components.ComponentOfVertex[vertex] = componentOfRoot[root];
+    components.Vertices[componentOfRoot[root]].push_back(vertex);
+  }
+  return components;
+}
+
+/// The triangles of component `component`, renumbered to its vertex list.
+meshskeleton::TriangleMesh ExtractComponent(const meshskeleton::TriangleMesh& mesh,
+  const Components& components, int component, std::vector<int>& localIndex)
+{
+  const std::vector<int>& vertices = components.Vertices[component];
+  localIndex.resize(mesh.GetNumberOfVertices());
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(vertices.size());
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+  {
+    localIndex[vertices[k]] = static_cast<int>(k);
+    points.push_back(mesh.GetPoint(vertices[k]));
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
+  {
+    if (components.ComponentOfVertex[triangle[0]] == component)
+    {
+      triangles.push_back(
+        { localIndex[triangle[0]], localIndex[triangle[1]], localIndex[triangle[2]] });
+    }
+  }
+  return meshskeleton::TriangleMesh(std::move(points), std::move(triangles));
+}
+
+/// Volume enclosed by the triangles (sum of the signed volumes of the tetrahedra from the centroid
+/// of `points`; positive for a closed surface oriented outwards), and the sum of their absolute
+/// values.
+std::pair<double, double> SignedVolume(
+  const Eigen::MatrixX3d& points, const meshskeleton::TriangleMesh& mesh)
+{
+  const Eigen::RowVector3d centre = points.colwise().mean();
+  double volume = 0.0, absoluteVolume = 0.0;
+  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
+  {
+    const Eigen::Vector3d a = (points.row(triangle[0]) - centre).transpose();
+    const Eigen::Vector3d b = (points.row(triangle[1]) - centre).transpose();
+    const Eigen::Vector3d c = (points.row(triangle[2]) - centre).transpose();
+    const double tetrahedron = a.dot(b.cross(c));
+    volume += tetrahedron;
+    absoluteVolume += std::abs(tetrahedron);
+  }
+  return { volume / 6.0, absoluteVolume / 6.0 };
+}
+
+double BoundingBoxDiagonal(const Eigen::MatrixX3d& points)
+{
+  return (points.colwise().maxCoeff() - points.colwise().minCoeff()).norm();
+}
+
+} // namespace
+
+vtkMDSEmbedding::vtkMDSEmbedding() = default;
+
+vtkMDSEmbedding::~vtkMDSEmbedding() = default;
+
+int vtkMDSEmbedding::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NormalizedStressBefore = 0.0;
+  this->NormalizedStressAfter = 0.0;
+  this->NumberOfEmbeddedComponents = 0;
+
+  meshskeleton::TriangleMesh mesh;
+  std::string error;
+  if (!meshskeleton::ConvertToTriangleMesh(input, mesh, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  Eigen::MatrixX3d original(numberOfVertices, 3);
+  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
+  {
+    const Eigen::Vector3d& point = mesh.GetPoint(vertex);
+    if (!point.allFinite())
+    {
+      vtkErrorMacro(<< "Point " << vertex << " has a NaN or infinite coordinate.");
+      return 0;
+    }
+    original.row(vertex) = point.transpose();
+  }
+  const Components components = FindComponents(mesh);
+  const int numberOfComponents = static_cast<int>(components.Vertices.size());
+
+  meshskeleton::LandmarkMDSParameters parameters;
+  parameters.Method = meshskeleton::MDSMethod::Automatic;
+  parameters.FullMatrixMaximumVertices = this->FullMatrixMaximumVertices;
+  parameters.NumberOfLandmarks = this->NumberOfLandmarks;
+  parameters.NumberOfIterations = this->NumberOfStressIterations;
+  parameters.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
+  parameters.LandmarksPerRound = this->LandmarksPerRound;
+  // After MakeSMPParallelFor, which may switch vtkSMPTools from the Sequential backend.
+  const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
+  parameters.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+
+  // Points used by no triangle keep their coordinates.
+  Eigen::MatrixX3d embedding = original;
+  std::vector<Eigen::MatrixX3d> componentPoints(numberOfComponents);
+  std::vector<vtkIdType> landmarkIds;
+  double stressBefore = 0.0, stressAfter = 0.0, squaredSum = 0.0;
+  double verticesDone = 0.0;
+  std::vector<int> localIndex;
+  for (int component = 0; component < numberOfComponents; ++component)
+  {
+    const std::vector<int>& vertices = components.Vertices[component];
+    const int count = static_cast<int>(vertices.size());
+    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
+    meshskeleton::TriangleMesh extracted;
+    if (!whole)
+    {
+      extracted = ExtractComponent(mesh, components, component, localIndex);
+    }
+    const meshskeleton::TriangleMesh& part = whole ? mesh : extracted;
+    auto reportProgress = [&](double fraction)
+    {
+      this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
+      return !this->GetAbortExecute();
+    };
+
+    std::unique_ptr<meshskeleton::GeodesicSolver> solver =
+      meshskeleton::CreateGeodesicSolver(ToCoreMethod(this->GeodesicMethod), part);
+    if (!solver || !solver->IsValid())
+    {
+      vtkErrorMacro(<< "The geodesic solver could not be set up"
+                    << (numberOfComponents > 1 ? " for component " + std::to_string(component)
+                                               : std::string())
+                    << ": " << (solver ? solver->GetError() : std::string("method not available")));
+      return 0;
+    }
+    // The solver's set-up counts as the first tenth of the component's share.
+    constexpr double SetupShare = 0.1;
+    if (!reportProgress(SetupShare))
+    {
+      output->Initialize(); // aborted: an empty output
+      return 1;
+    }
+
+    const meshskeleton::GeodesicSolver& geodesics = *solver;
+    const meshskeleton::DistanceRowFunction row = [&geodesics, count](int source, double* rowOut)
+    {
+      const std::vector<double> distances = geodesics.Compute({ source });
+      std::copy(distances.begin(), distances.begin() + count, rowOut);
+    };
+    const meshskeleton::DistanceRowsFunction rows =
+      [this, &geodesics, &parallelFor, count](const std::vector<int>& sources, Eigen::MatrixXd& out)
+    {
+      out.resize(static_cast<Eigen::Index>(sources.size()), count);
+      if (this->GetAbortExecute())
+      {
+        out.setZero(); // the core asks for progress after the rows, and stops then
+        return;
+      }
+      meshskeleton::ForEachSourceDistances(
+        geodesics, sources,
+        [&out, count](std::int64_t index, const std::vector<double>& distances)
+        {
+          for (int vertex = 0; vertex < count; ++vertex)
+          {
+            out(static_cast<Eigen::Index>(index), vertex) = distances[vertex];
+          }
+        },
+        parallelFor);
+    };
+    const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeLandmarkMDS(count, row,
+      rows, parameters,
+      [&](double fraction) { return reportProgress(SetupShare + (1.0 - SetupShare) * fraction); });
+    if (!result.Success)
+    {
+      if (this->GetAbortExecute())
+      {
+        output->Initialize(); // aborted: an empty output
+        return 1;
+      }
+      std::ostringstream what;
+      what << "The MDS embedding";
+      if (numberOfComponents > 1)
+      {
+        what << " of component " << component << " (" << count << " vertices)";
+      }
+      what << " failed: " << result.Error;
+      vtkErrorMacro(<< what.str());
+      return 0;
+    }
+
+    // Orientation, then placement.
+    Eigen::MatrixX3d points = result.Points;
+    Eigen::MatrixX3d inputPoints(count, 3);
+    for (int k = 0; k < count; ++k)
+    {
+      inputPoints.row(k) = original.row(vertices[k]);
+    }
+    const std::pair<double, double> inputVolume = SignedVolume(inputPoints, part);
+    const std::pair<double, double> embeddedVolume = SignedVolume(points, part);
+    // The sign of the volume means something when the tetrahedra mostly agree: not for an open
+    // surface, an inconsistently oriented one, or a flat embedding.
+    constexpr double Agreement = 0.1;
+    const bool oriented = std::abs(inputVolume.first) > Agreement * inputVolume.second &&
+      std::abs(embeddedVolume.first) > Agreement * embeddedVolume.second;
+    if (oriented && (inputVolume.first > 0.0) != (embeddedVolume.first > 0.0))
+    {
+      points.col(0) = -points.col(0);
+    }
+    if (this->AlignToInput)
+    {
+      meshskeleton::ProcrustesOptions options;
+      options.AllowReflection = !oriented;
+      points = meshskeleton::AlignProcrustes(points, inputPoints, options).AlignedPoints;
+    }
+    else
+    {
+      points.rowwise() -= points.colwise().mean();
+    }
+    componentPoints[component] = std::move(points);
+
+    const double weight = result.LandmarkDistances.cast<double>().squaredNorm();
+    stressBefore += result.NormalizedStressBefore * weight;
+    stressAfter += result.NormalizedStressAfter * weight;
+    squaredSum += weight;
+    for (int id : result.LandmarkIds)
+    {
+      landmarkIds.push_back(vertices[id]);
+    }
+    verticesDone += count;
+  }
+
+  // Side by side along +x when not aligned to the input.
+  double gap = 0.0;
+  for (const Eigen::MatrixX3d& points : componentPoints)
+  {
+    gap = std::max(gap, 0.1 * BoundingBoxDiagonal(points));
+  }
+  double nextX = 0.0;
+  for (int component = 0; component < numberOfComponents; ++component)
+  {
+    Eigen::MatrixX3d& points = componentPoints[component];
+    if (!this->AlignToInput && numberOfComponents > 1)
+    {
+      const Eigen::RowVector3d low = points.colwise().minCoeff();
+      const Eigen::RowVector3d high = points.colwise().maxCoeff();
+      Eigen::RowVector3d shift = -0.5 * (low + high);
+      shift(0) = nextX - low(0);
+      points.rowwise() += shift;
+      nextX += high(0) - low(0) + gap;
+    }
+    const std::vector<int>& vertices = components.Vertices[component];
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+    {
+      embedding.row(vertices[k]) = points.row(static_cast<Eigen::Index>(k));
+    }
+  }
+
+  if (squaredSum > 0.0)
+  {
+    this->NormalizedStressBefore = stressBefore / squaredSum;
+    this->NormalizedStressAfter = stressAfter / squaredSum;
+  }
+  this->NumberOfEmbeddedComponents = numberOfComponents;
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numberOfVertices);
+  vtkNew<vtkDoubleArray> originalCoordinates;
+  originalCoordinates->SetName("OriginalCoordinates");
+  originalCoordinates->SetNumberOfComponents(3);
+  originalCoordinates->SetNumberOfTuples(numberOfVertices);
+  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
+  {
+    const double embedded[3] = { embedding(vertex, 0), embedding(vertex, 1), embedding(vertex, 2) };
+    points->SetPoint(vertex, embedded);
+    // Read from the input, not from the core's copy, so that float inputs are kept exactly.
+    originalCoordinates->SetTuple(vertex, input->GetPoint(vertex));
+  }
+  vtkNew<vtkIdTypeArray> landmarks;
+  landmarks->SetName("LandmarkIds");
+  landmarks->SetNumberOfValues(static_cast<vtkIdType>(landmarkIds.size()));
+  std::copy(landmarkIds.begin(), landmarkIds.end(), landmarks->GetPointer(0));
+
+  output->ShallowCopy(input);
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(originalCoordinates);
+  output->GetFieldData()->AddArray(landmarks);
+  AddValues(output->GetFieldData(), "NormalizedStress",
+    { this->NormalizedStressBefore, this->NormalizedStressAfter });
+  AddValues(output->GetFieldData(), "MDSSeconds",
+    { std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() });
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMDSEmbedding::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
+  os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
+  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "FullMatrixMaximumVertices: " << this->FullMatrixMaximumVertices << "\n";
+  os << indent << "LandmarksPerRound: " << this->LandmarksPerRound << "\n";
+  os << indent << "AlignToInput: " << (this->AlignToInput ? "on" : "off") << "\n";
+  os << indent << "NormalizedStress: " << this->NormalizedStressBefore << " before, "
+     << this->NormalizedStressAfter << " after\n";
+  os << indent << "NumberOfEmbeddedComponents: " << this->NumberOfEmbeddedComponents << "\n";
+}

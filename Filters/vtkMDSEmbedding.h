@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMDSEmbedding
+ * @brief   Pose-invariant 3-D embedding S_MDS of a triangle mesh: its vertices moved so that
+ *          Euclidean distances approximate the geodesic distances on the surface.
+ *
+ * The paper's first stage (Sun, Pan, Wei, section 3.1): bent limbs are straightened and every
+ * pose of the same shape maps to nearly the same embedding (up to a rigid motion). Geodesic
+ * distance rows come from the method of GeodesicMethod; the embedding from the MDS core
+ * (Filters/Core/LandmarkMDS.h): farthest-point landmarks, landmark MDS with Nystrom
+ * triangulation, then NumberOfStressIterations iterations of stress majorisation (SMACOF). Meshes
+ * of at most FullMatrixMaximumVertices vertices take the reference path instead: classical MDS and
+ * SMACOF on the full geodesic matrix, as in the paper.
+ *
+ * Input: a triangle mesh (vtkPolyData of triangles only; run vtkMeshPreparation first). Anything
+ * else (other polygons, lines, vertices, no points, a NaN or infinite coordinate) is an error.
+ *
+ * Several connected components (connected through shared triangle vertices) are embedded one at a
+ * time, each with its own landmarks: geodesic distances between components are undefined, so a
+ * single embedding would be meaningless. Points used by no triangle keep their input coordinates.
+ * With AlignToInput (default) every component is placed where it lies in the input; without it the
+ * components are laid out side by side along +x in the order of their smallest point id, with a
+ * gap of a tenth of the largest component's bounding-box diagonal, centred on the x axis.
+ *
+ * Output: the input's connectivity, point data and cell data, with the points at the embedding
+ * (double precision; embedding units are the input's length units, since geodesic distances are
+ * lengths on the input), and
+ * - point array `OriginalCoordinates` (double, 3 components): the input points;
+ * - field array `NormalizedStress` (double, 2 values): sum (d - delta)^2 / sum delta^2 over the
+ *   vertex-landmark pairs (all pairs on the full-matrix path) after the classical/Nystrom
+ *   initialisation and after the stress iterations; with several components, the sums are taken
+ *   over all of them;
+ * - field array `LandmarkIds` (vtkIdTypeArray): the point ids whose geodesic rows were used, in
+ *   farthest-point order per component (on the full-matrix path, every point of the component);
+ * - field array `MDSSeconds` (double, 1 value): wall-clock time of the filter.
+ *
+ * An MDS embedding is defined up to rotation, translation and reflection. A reflected embedding
+ * is mirrored back when the signed volumes of the input and of the embedding disagree, so
+ * consistently oriented triangles keep their outward normals. With AlignToInput, each component is
+ * then rigidly moved (least-squares rotation and translation, no scaling) onto its input points,
+ * which keeps the straightened shape in place in a view; otherwise each component is centred.
+ *
+ * The result is deterministic for a given input, parameters and RandomSeed, whatever the number of
+ * threads. Geodesic rows are computed in parallel (vtkSMPTools), LandmarksPerRound at a time.
+ * Progress is reported after every geodesic row and stress iteration, and AbortExecute is polled
+ * there: an aborted update leaves an empty output without an error (VTK 9.2 does not reset the
+ * flag; set it back to 0 before the next update).
+ */
+#ifndef vtkMDSEmbedding_h
+#define vtkMDSEmbedding_h
+
+#include "MeshSkeletonFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MESHSKELETONFILTERS_EXPORT vtkMDSEmbedding : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMDSEmbedding* New();
+  vtkTypeMacro(vtkMDSEmbedding, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The geodesic methods, numbered as in vtkMeshGeodesicDistance.
+  enum GeodesicMethods
+  {
+    DIJKSTRA = 0,
+    HEAT = 1,
+    EXACT = 2
+  };
+
+  ///@{
+  /// Number of landmarks whose geodesic rows drive the embedding (clamped to the number of
+  /// vertices of each component). Default 64, the core's: the Nystrom error then stays well below
+  /// the residual stress of articulated shapes; 128 for very large meshes.
+  vtkSetClampMacro(NumberOfLandmarks, int, 4, 4096);
+  vtkGetMacro(NumberOfLandmarks, int);
+  ///@}
+
+  ///@{
+  /// Stress-majorisation iterations after the initial embedding; 0 keeps the classical/Nystrom
+  /// embedding. Default 40, the middle of the paper's 30-50.
+  vtkSetClampMacro(NumberOfStressIterations, int, 0, 1000);
+  vtkGetMacro(NumberOfStressIterations, int);
+  ///@}
+
+  ///@{
+  /// How the geodesic rows are computed (see vtkMeshGeodesicDistance). Default HEAT, measured on
+  /// TOSCA pairs (RMS distance of the two poses' embeddings after Procrustes, over the diagonal):
+  /// wolf (4k vertices) heat 1.7%, exact 1.8%, Dijkstra 2.1%; centaur (16k) heat 3.6%, exact
+  /// 4.7%, Dijkstra 4.3%, at 0.6-1.2 s for heat against 9-16 s for exact (two cores). The heat
+  /// method's slight smoothing helps more than exactness; Dijkstra depends on the triangulation.
+  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, EXACT);
+  vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
+  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
+  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
+  ///@}
+
+  ///@{
+  /// Chooses the first landmark of each component (vertex mt19937(seed)() mod N; every further
+  /// landmark is the farthest one). Same seed, same output. Default 0.
+  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// Components of at most this many vertices are embedded from the full geodesic matrix (the
+  /// paper's method, O(N^2) memory and time: 10,000 vertices need 800 MB); larger ones by
+  /// landmarks. Default 500, the core's: up to there the full matrix costs about 0.1 s, and
+  /// landmarks with refinement come within a few percent of its stress.
+  vtkSetClampMacro(FullMatrixMaximumVertices, int, 0, 10000);
+  vtkGetMacro(FullMatrixMaximumVertices, int);
+  ///@}
+
+  ///@{
+  /// Landmarks chosen per farthest-point round, whose geodesic rows are computed in parallel. 1 is
+  /// exact farthest-point sampling, one row at a time; more choose a round greedily against a
+  /// triangle-inequality bound (see LandmarkMDS.h). Independent of the thread count, so the
+  /// result is too. Default 8: as pose-invariant as 1 on the TOSCA pairs (centaur 3.6% and 3.8%),
+  /// and 1.6 times faster with EXACT rows on two cores (heat rows are too cheap to gain).
+  vtkSetClampMacro(LandmarksPerRound, int, 1, 64);
+  vtkGetMacro(LandmarksPerRound, int);
+  ///@}
+
+  ///@{
+  /// Move each component's embedding rigidly onto its input points (see the class description).
+  /// Default on.
+  vtkSetMacro(AlignToInput, bool);
+  vtkGetMacro(AlignToInput, bool);
+  vtkBooleanMacro(AlignToInput, bool);
+  ///@}
+
+  ///@{
+  /// Results of the last update (also in the output's field data): the normalised stress before
+  /// and after the stress iterations, and the number of embedded components.
+  double GetNormalizedStressBefore() const { return this->NormalizedStressBefore; }
+  double GetNormalizedStressAfter() const { return this->NormalizedStressAfter; }
+  vtkGetMacro(NumberOfEmbeddedComponents, vtkIdType);
+  ///@}
+
+protected:
+  vtkMDSEmbedding();
+  ~vtkMDSEmbedding() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfLandmarks = 64;
+  int NumberOfStressIterations = 40;
+  int GeodesicMethod = HEAT;
+  int RandomSeed = 0;
+  int FullMatrixMaximumVertices = 500;
+  int LandmarksPerRound = 8;
+  bool AlignToInput = true;
+
+  double NormalizedStressBefore = 0.0;
+  double NormalizedStressAfter = 0.0;
+  vtkIdType NumberOfEmbeddedComponents = 0;
+
+private:
+  vtkMDSEmbedding(const vtkMDSEmbedding&) = delete;
+  void operator=(const vtkMDSEmbedding&) = delete;
+};
+
+#endif
