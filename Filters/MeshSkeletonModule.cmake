@@ -18,7 +18,9 @@ set(_meshskeleton_core_sources
   Core/ProcrustesAlignment.cxx
   Core/NodeRings.cxx
   Core/BranchSkeleton.cxx
-  Core/SkeletonTree.cxx)
+  Core/SkeletonTree.cxx
+  Core/MeshComponents.cxx
+  Core/MeshEmbedding.cxx)
 list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
 if (NOT TARGET MeshSkeletonCore)
   add_library(MeshSkeletonCore STATIC ${_meshskeleton_core_sources})

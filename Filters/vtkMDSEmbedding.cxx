@@ -3,6 +3,8 @@
 
 #include "Core/GeodesicSolver.h"
 #include "Core/LandmarkMDS.h"
+#include "Core/MeshComponents.h"
+#include "Core/MeshEmbedding.h"
 #include "Core/MultiSourceGeodesics.h"
 #include "Core/ProcrustesAlignment.h"
 #include "MeshSkeletonFilterUtilities.h"
@@ -55,89 +57,6 @@ void AddValues(vtkFieldData* fieldData, const char* name, std::initializer_list<
     array->SetValue(index++, value);
   }
   fieldData->AddArray(array);
-}
-
-/// Connected components through shared triangle vertices. Components are numbered in the order
-/// of their smallest vertex id, and list their vertices in increasing order; vertices used by
-/// no triangle belong to none (component -1).
-struct Components
-{
-  std::vector<int> ComponentOfVertex;
-  std::vector<std::vector<int>> Vertices;
-};
-
-Components FindComponents(const meshskeleton::TriangleMesh& mesh)
-{
-  const int numberOfVertices = mesh.GetNumberOfVertices();
-  std::vector<int> parent(numberOfVertices);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&parent](int vertex)
-  {
-    while (parent[vertex] != vertex)
-    {
-      parent[vertex] = parent[parent[vertex]];
-      vertex = parent[vertex];
-    }
-    return vertex;
-  };
-  std::vector<char> used(numberOfVertices, 0);
-  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
-  {
-    for (int corner = 0; corner < 3; ++corner)
-    {
-      used[triangle[corner]] = 1;
-      const int a = find(triangle[corner]);
-      const int b = find(triangle[(corner + 1) % 3]);
-      if (a != b)
-      {
-        parent[std::max(a, b)] = std::min(a, b); // the root is the smallest vertex id
-      }
-    }
-  }
-  Components components;
-  components.ComponentOfVertex.assign(numberOfVertices, -1);
-  std::vector<int> componentOfRoot(numberOfVertices, -1);
-  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
-  {
-    if (!used[vertex])
-    {
-      continue;
-    }
-    const int root = find(vertex);
-    if (componentOfRoot[root] < 0)
-    {
-      componentOfRoot[root] = static_cast<int>(components.Vertices.size());
-      components.Vertices.emplace_back();
-    }
-    components.ComponentOfVertex[vertex] = componentOfRoot[root];
-    components.Vertices[componentOfRoot[root]].push_back(vertex);
-  }
-  return components;
-}
-
-/// The triangles of component `component`, renumbered to its vertex list.
-meshskeleton::TriangleMesh ExtractComponent(const meshskeleton::TriangleMesh& mesh,
-  const Components& components, int component, std::vector<int>& localIndex)
-{
-  const std::vector<int>& vertices = components.Vertices[component];
-  localIndex.resize(mesh.GetNumberOfVertices());
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(vertices.size());
-  for (std::size_t k = 0; k < vertices.size(); ++k)
-  {
-    localIndex[vertices[k]] = static_cast<int>(k);
-    points.push_back(mesh.GetPoint(vertices[k]));
-  }
-  std::vector<std::array<int, 3>> triangles;
-  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
-  {
-    if (components.ComponentOfVertex[triangle[0]] == component)
-    {
-      triangles.push_back(
-        { localIndex[triangle[0]], localIndex[triangle[1]], localIndex[triangle[2]] });
-    }
-  }
-  return meshskeleton::TriangleMesh(std::move(points), std::move(triangles));
 }
 
 /// Volume enclosed by the triangles (sum of the signed volumes of the tetrahedra from the centroid
@@ -200,7 +119,7 @@ int vtkMDSEmbedding::RequestData(
     }
     original.row(vertex) = point.transpose();
   }
-  const Components components = FindComponents(mesh);
+  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
 
   meshskeleton::LandmarkMDSParameters parameters;
@@ -229,7 +148,7 @@ int vtkMDSEmbedding::RequestData(
     meshskeleton::TriangleMesh extracted;
     if (!whole)
     {
-      extracted = ExtractComponent(mesh, components, component, localIndex);
+      extracted = meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
     }
     const meshskeleton::TriangleMesh& part = whole ? mesh : extracted;
     auto reportProgress = [&](double fraction)
@@ -256,35 +175,10 @@ int vtkMDSEmbedding::RequestData(
       return 1;
     }
 
-    const meshskeleton::GeodesicSolver& geodesics = *solver;
-    const meshskeleton::DistanceRowFunction row = [&geodesics, count](int source, double* rowOut)
-    {
-      const std::vector<double> distances = geodesics.Compute({ source });
-      std::copy(distances.begin(), distances.begin() + count, rowOut);
-    };
-    const meshskeleton::DistanceRowsFunction rows =
-      [this, &geodesics, &parallelFor, count](const std::vector<int>& sources, Eigen::MatrixXd& out)
-    {
-      out.resize(static_cast<Eigen::Index>(sources.size()), count);
-      if (this->GetAbortExecute())
-      {
-        out.setZero(); // the core asks for progress after the rows, and stops then
-        return;
-      }
-      meshskeleton::ForEachSourceDistances(
-        geodesics, sources,
-        [&out, count](std::int64_t index, const std::vector<double>& distances)
-        {
-          for (int vertex = 0; vertex < count; ++vertex)
-          {
-            out(static_cast<Eigen::Index>(index), vertex) = distances[vertex];
-          }
-        },
-        parallelFor);
-    };
-    const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeLandmarkMDS(count, row,
-      rows, parameters,
-      [&](double fraction) { return reportProgress(SetupShare + (1.0 - SetupShare) * fraction); });
+    const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeMeshEmbedding(
+      *solver, count, parameters, parallelFor,
+      [&](double fraction) { return reportProgress(SetupShare + (1.0 - SetupShare) * fraction); },
+      [this]() { return this->GetAbortExecute() != 0; });
     if (!result.Success)
     {
       if (this->GetAbortExecute())

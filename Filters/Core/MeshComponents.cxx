@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MeshComponents.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace meshskeleton
+{
+
+MeshComponents FindMeshComponents(const TriangleMesh& mesh)
+{
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  std::vector<int> parent(numberOfVertices);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](int vertex)
+  {
+    while (parent[vertex] != vertex)
+    {
+      parent[vertex] = parent[parent[vertex]];
+      vertex = parent[vertex];
+    }
+    return vertex;
+  };
+  std::vector<char> used(numberOfVertices, 0);
+  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
+  {
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      used[triangle[corner]] = 1;
+      const int a = find(triangle[corner]);
+      const int b = find(triangle[(corner + 1) % 3]);
+      if (a != b)
+      {
+        parent[std::max(a, b)] = std::min(a, b); // the root is the smallest vertex id
+      }
+    }
+  }
+  MeshComponents components;
+  components.ComponentOfVertex.assign(numberOfVertices, -1);
+  std::vector<int> componentOfRoot(numberOfVertices, -1);
+  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
+  {
+    if (!used[vertex])
+    {
+      continue;
+    }
+    const int root = find(vertex);
+    if (componentOfRoot[root] < 0)
+    {
+      componentOfRoot[root] = static_cast<int>(components.Vertices.size());
+      components.Vertices.emplace_back();
+    }
+    components.ComponentOfVertex[vertex] = componentOfRoot[root];
+    components.Vertices[componentOfRoot[root]].push_back(vertex);
+  }
+  return components;
+}
+
+TriangleMesh ExtractMeshComponent(const TriangleMesh& mesh, const MeshComponents& components,
+  int component, std::vector<int>& localIndex)
+{
+  const std::vector<int>& vertices = components.Vertices[component];
+  localIndex.resize(mesh.GetNumberOfVertices());
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(vertices.size());
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+  {
+    localIndex[vertices[k]] = static_cast<int>(k);
+    points.push_back(mesh.GetPoint(vertices[k]));
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
+  {
+    if (components.ComponentOfVertex[triangle[0]] == component)
+    {
+      triangles.push_back(
+        { localIndex[triangle[0]], localIndex[triangle[1]], localIndex[triangle[2]] });
+    }
+  }
+  return TriangleMesh(std::move(points), std::move(triangles));
+}
+
+} // namespace meshskeleton
