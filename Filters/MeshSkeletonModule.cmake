@@ -6,6 +6,8 @@ set(_meshskeleton_filters_dir "${CMAKE_CURRENT_LIST_DIR}")
 # The numerical cores: plain C++17 and Eigen, no VTK. A static library of their own, so that the
 # core tests and benchmarks link them without the pipeline.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# qhull's reentrant library computes the convex hulls of S_MDS and of its mirror image.
+find_package(Qhull CONFIG REQUIRED)
 set(_meshskeleton_core_sources
   Core/TriangleMesh.cxx
   Core/DijkstraGeodesics.cxx
@@ -20,12 +22,16 @@ set(_meshskeleton_core_sources
   Core/BranchSkeleton.cxx
   Core/SkeletonTree.cxx
   Core/MeshComponents.cxx
-  Core/MeshEmbedding.cxx)
+  Core/MeshEmbedding.cxx
+  Core/ConvexHull.cxx
+  Core/FeaturePoints.cxx
+  Core/ProminentSegmentation.cxx)
 list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
 if (NOT TARGET MeshSkeletonCore)
   add_library(MeshSkeletonCore STATIC ${_meshskeleton_core_sources})
   target_include_directories(MeshSkeletonCore PUBLIC "${_meshskeleton_filters_dir}/Core")
-  target_link_libraries(MeshSkeletonCore PUBLIC Eigen3::Eigen)
+  # PUBLIC: the core is static, so its users link what it uses.
+  target_link_libraries(MeshSkeletonCore PUBLIC Eigen3::Eigen Qhull::qhull_r)
   find_package(Threads REQUIRED)
   target_link_libraries(MeshSkeletonCore PUBLIC Threads::Threads)
   set_target_properties(MeshSkeletonCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -42,12 +42,22 @@ set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 
 add_library(MeshSkeletonTestSupport STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/SyntheticMeshes.cxx")
 target_include_directories(MeshSkeletonTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(MeshSkeletonTestSupport PUBLIC MeshSkeletonCore)
-foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore TestBranchSkeleton)
+# Synthetic articulated shapes with known axes (VTK contours an implicit union of limbs).
+add_library(MeshSkeletonTestShapes STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/ArticulatedShapes.cxx")
+target_link_libraries(MeshSkeletonTestShapes PUBLIC MeshSkeletonTestSupport
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
+  VTK::FiltersGeneral VTK::FiltersModeling)
+foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore TestBranchSkeleton
+    TestProminentSegmentation)
   add_executable(${_core_test} ${_core_test}.cxx)
   target_link_libraries(${_core_test} PRIVATE MeshSkeletonTestSupport)
+  if (_core_test STREQUAL "TestProminentSegmentation")
+    target_link_libraries(${_core_test} PRIVATE MeshSkeletonTestShapes)
+  endif ()
 endforeach ()
 add_test(NAME MeshSkeleton.Core.Geodesics COMMAND TestGeodesicCore)
 # --quick leaves out the 163,842-vertex timing, which is a benchmark's job.
 add_test(NAME MeshSkeleton.Core.ExactGeodesics COMMAND TestExactGeodesics --quick)
 add_test(NAME MeshSkeleton.Core.MDS COMMAND TestMDSCore)
 add_test(NAME MeshSkeleton.Core.BranchSkeleton COMMAND TestBranchSkeleton)
+add_test(NAME MeshSkeleton.Core.ProminentSegmentation COMMAND TestProminentSegmentation)

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ProminentSegmentation.h
+ * @brief Segmentation of a mesh S into a core S_0 and prominent branches S_1..S_k, one per
+ *        feature point PF_i, with the connecting rings LOOP_i between them (Sun, Pan, Wei,
+ *        sections 4 and 5.1; core by spherical mirroring after Katz, Leifman and Tal 2005).
+ *
+ * Steps (the paper's notation beside each):
+ * 1-2. Geodesic sums and feature points PF_i on the hull of S_MDS (FeaturePoints.h).
+ * 3.   Core SC_MDS by spherical mirroring. Centre c = area-weighted centroid of S_MDS (the
+ *      shape's "middle"; for articulated shapes it lies inside the body), radius
+ *      R = MirrorRadiusFactor * max_v |v - c|. Every point is inverted in the sphere:
+ *          v_mirror = c + (v - c) R^2 / |v - c|^2,
+ *      so near points go far and far points (branch tips) come close to c: the branches fold
+ *      into the interior of conv(mirror(S_MDS)) and the central, nearly convex part stays on
+ *      its hull. Note that with inversion R is only a uniform scale about c (it changes no hull
+ *      membership); R = max distance keeps the mirrored coordinates in the range of the input,
+ *      which is kinder to qhull's precision. The vertices whose mirror is a hull vertex are the
+ *      paper's core; sampling leaves cracks of body vertices just below the hull (measured
+ *      gauge 0.9-1) that cut it into pieces and let branches swallow parts of the body, so the
+ *      vertices whose mirror lies within CoreTolerance (relative radial depth, ComputeHullGauge)
+ *      of the hull are core candidates too. The core S_0 is the largest connected piece of the
+ *      candidates (mesh edges), its holes filled in step 4.
+ * 4.   Branches. The other vertices fall into connected pieces. A piece holding exactly one
+ *      feature point PF_i becomes branch S_i; a piece holding several is split by geodesic
+ *      Voronoi cells of its feature points (distances from the GeodesicSolver when given, else
+ *      edge-graph Dijkstra inside the piece), each cell keeping the part connected to its
+ *      feature point; pieces without a feature point (holes of the core, fragments) are absorbed
+ *      by the neighbouring segment they share most edges with (the core on ties), repeatedly.
+ *      A branch sharing more edges with another branch than with the core (a cell beyond
+ *      another cell, e.g. the tip of a limb folded so tightly that its elbow is a feature point
+ *      too) joins that branch. Then each branch absorbs the featureless parts of its
+ *      complement that do not reach the core, so that on a genus-0 mesh it is a disk whose
+ *      boundary is one loop.
+ *      LOOP_i = dS_0 n dS_i is stored on the branch side: the vertices of S_i with a neighbour in
+ *      S_0 (ConnectingRing = i). Branches are numbered 1..k in the order of decreasing geodesic
+ *      sum of their feature points; PF_i is the feature point of largest sum in S_i, the others
+ *      (and those lying in the core) are listed as discarded.
+ * 5.   Boundary refinement (minimum cut of Katz & Tal 2003) is not implemented: rings follow
+ *      the mirror hull's boundary, as the paper's ("we ... leave the jaggy boundaries").
+ */
+#ifndef MeshSkeleton_ProminentSegmentation_h
+#define MeshSkeleton_ProminentSegmentation_h
+
+#include "FeaturePoints.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class GeodesicSolver;
+class TriangleMesh;
+
+struct ProminentSegmentationParameters
+{
+  FeaturePointParameters FeaturePoints;
+  /// R = MirrorRadiusFactor * (largest distance from the centre); see step 3 (a scale only).
+  double MirrorRadiusFactor = 1.0;
+  /// A vertex is a core candidate when its mirror is a hull vertex or lies within this
+  /// relative depth below the hull (gauge >= 1 - CoreTolerance, see ComputeHullGauge). 0 =
+  /// hull vertices only, as in the paper. Default 0.05: on the test shapes the hull vertices
+  /// alone leave cracks of body vertices at gauge 0.9-1 that cut the core into pieces, while
+  /// limb vertices beyond the first 15% of a limb stay below 0.9.
+  double CoreTolerance = 0.05;
+};
+
+struct ProminentSegmentationResult
+{
+  bool Success = false;
+  std::string Error;
+  /// Per vertex: 0 core S_0, i in 1..k branch S_i.
+  std::vector<int> SegmentIds;
+  /// Per triangle: the label of at least two of its corners, else the smallest of the three.
+  std::vector<int> TriangleSegmentIds;
+  /// Per vertex: 1 for feature points.
+  std::vector<unsigned char> FeaturePointFlags;
+  /// Per vertex: i for the vertices of LOOP_i (branch side), else 0.
+  std::vector<int> ConnectingRing;
+  /// FeaturePointIds[i - 1] is PF_i, the feature point of branch i; sums normalised (0, 1].
+  std::vector<int> FeaturePointIds;
+  std::vector<double> FeaturePointSums;
+  std::vector<double> FeaturePointProminences;
+  /// Feature points without a branch of their own: in the core, or in a branch that did not
+  /// meet the core and was joined to its neighbour (the joined branch keeps the larger sum).
+  std::vector<int> DiscardedFeaturePointIds;
+  /// Per branch i (index i - 1): number of connected pieces of LOOP_i (1 when the branch meets
+  /// the core along one ring).
+  std::vector<int> NumberOfRings;
+  /// Per vertex: normalised geodesic sum.
+  std::vector<double> GeodesicSums;
+  int NumberOfBranches = 0;
+  int NumberOfCoreCandidates = 0; ///< vertices whose mirror is on the hull
+  Eigen::Vector3d MirrorCentre = Eigen::Vector3d::Zero();
+  double MirrorRadius = 0.0;
+  double NeighbourhoodRadius = 0.0; ///< rho of the feature points
+  double FeatureSeconds = 0.0;      ///< steps 1-2
+  double CoreSeconds = 0.0;         ///< step 3
+  double BranchSeconds = 0.0;       ///< step 4
+};
+
+/**
+ * Runs steps 1-4 on `mesh` (original coordinates), its embedding S_MDS (N x 3) and the landmark
+ * rows (L x N, LandmarkMDSResult::LandmarkDistances). `solver` (may be null) supplies the
+ * distances of the Voronoi split of step 4. The mesh must be connected.
+ */
+ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mesh,
+  const Eigen::MatrixX3d& embedding, const Eigen::MatrixXf& landmarkDistances,
+  const GeodesicSolver* solver = nullptr, const ProminentSegmentationParameters& parameters = {});
+
+} // namespace meshskeleton
+
+#endif
