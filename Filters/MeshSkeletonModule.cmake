@@ -25,7 +25,10 @@ set(_meshskeleton_core_sources
   Core/MeshEmbedding.cxx
   Core/ConvexHull.cxx
   Core/FeaturePoints.cxx
-  Core/ProminentSegmentation.cxx)
+  Core/ProminentSegmentation.cxx
+  Core/PrincipalCurve.cxx
+  Core/CentralRings.cxx
+  Core/InsideMesh.cxx)
 list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
 if (NOT TARGET MeshSkeletonCore)
   add_library(MeshSkeletonCore STATIC ${_meshskeleton_core_sources})

@@ -48,7 +48,7 @@ target_link_libraries(MeshSkeletonTestShapes PUBLIC MeshSkeletonTestSupport
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
   VTK::FiltersGeneral VTK::FiltersModeling)
 foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore TestBranchSkeleton
-    TestProminentSegmentation)
+    TestSkeletonCurveCores TestProminentSegmentation)
   add_executable(${_core_test} ${_core_test}.cxx)
   target_link_libraries(${_core_test} PRIVATE MeshSkeletonTestSupport)
   if (_core_test STREQUAL "TestProminentSegmentation")
@@ -60,4 +60,5 @@ add_test(NAME MeshSkeleton.Core.Geodesics COMMAND TestGeodesicCore)
 add_test(NAME MeshSkeleton.Core.ExactGeodesics COMMAND TestExactGeodesics --quick)
 add_test(NAME MeshSkeleton.Core.MDS COMMAND TestMDSCore)
 add_test(NAME MeshSkeleton.Core.BranchSkeleton COMMAND TestBranchSkeleton)
+add_test(NAME MeshSkeleton.Core.SkeletonCurves COMMAND TestSkeletonCurveCores)
 add_test(NAME MeshSkeleton.Core.ProminentSegmentation COMMAND TestProminentSegmentation)

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CentralRings.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace meshskeleton
+{
+
+CentralRingsResult ComputeCentralRings(
+  const std::vector<Eigen::Vector3d>& vertices, const CentralRingsParameters& parameters)
+{
+  CentralRingsResult result;
+  const int n = static_cast<int>(vertices.size());
+  const int minimumPerRing = std::max(1, parameters.MinimumVerticesPerRing);
+  if (n < minimumPerRing || n == 0)
+  {
+    result.Error = "fewer vertices than MinimumVerticesPerRing";
+    return result;
+  }
+  // First moments (m_100, m_010, m_001): the gravity centre O.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& vertex : vertices)
+  {
+    if (!vertex.allFinite())
+    {
+      result.Error = "non-finite vertex";
+      return result;
+    }
+    centre += vertex;
+  }
+  centre /= n;
+  // Central second moments: the covariance whose eigenvectors are the PCA axes.
+  Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& vertex : vertices)
+  {
+    const Eigen::Vector3d offset = vertex - centre;
+    moments.noalias() += offset * offset.transpose();
+  }
+  moments /= n;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moments);
+  Eigen::Matrix3d axes;
+  for (int c = 0; c < 3; ++c)
+  {
+    Eigen::Vector3d axis = eigen.eigenvectors().col(2 - c); // decreasing eigenvalue
+    Eigen::Index largest = 0;
+    axis.cwiseAbs().maxCoeff(&largest);
+    axes.col(c) = axis(largest) < 0.0 ? Eigen::Vector3d(-axis) : axis; // deterministic sign
+    result.AxisDeviations(c) = std::sqrt(std::max(eigen.eigenvalues()(2 - c), 0.0));
+  }
+  axes.col(2) = axes.col(0).cross(axes.col(1));
+  result.GravityCenter = centre;
+  result.Axes = axes;
+
+  // Slabs of thickness h0 along A.
+  std::vector<double> heights(n);
+  double lowest = 0.0, highest = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    heights[i] = (vertices[i] - centre).dot(axes.col(0));
+    lowest = i == 0 ? heights[i] : std::min(lowest, heights[i]);
+    highest = i == 0 ? heights[i] : std::max(highest, heights[i]);
+  }
+  const int slabs =
+    std::max(1, std::min(std::max(1, parameters.NumberOfRings), n / minimumPerRing));
+  const double extent = highest - lowest;
+  result.SlabThickness = extent / slabs;
+  std::vector<int> slabOfVertex(n, 0);
+  std::vector<int> slabCounts(slabs, 0);
+  for (int i = 0; i < n; ++i)
+  {
+    const int slab = extent > 0.0
+      ? std::min(slabs - 1, static_cast<int>((heights[i] - lowest) / result.SlabThickness))
+      : 0;
+    slabOfVertex[i] = slab;
+    ++slabCounts[slab];
+  }
+  // Merge sparse slabs forward; a sparse remainder at the top joins the last ring.
+  std::vector<int> ringOfSlab(slabs, 0);
+  int rings = 0, pending = 0;
+  for (int slab = 0; slab < slabs; ++slab)
+  {
+    ringOfSlab[slab] = rings;
+    pending += slabCounts[slab];
+    if (pending >= minimumPerRing)
+    {
+      ++rings;
+      pending = 0;
+    }
+  }
+  if (pending > 0)
+  {
+    if (rings == 0)
+    {
+      rings = 1;
+    }
+    for (int slab = slabs - 1; slab >= 0 && ringOfSlab[slab] == rings; --slab)
+    {
+      ringOfSlab[slab] = rings - 1;
+    }
+  }
+
+  result.Centers.assign(rings, Eigen::Vector3d::Zero());
+  result.Radii.assign(rings, 0.0);
+  result.VertexCounts.assign(rings, 0);
+  result.RingOfVertex.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const int ring = ringOfSlab[slabOfVertex[i]];
+    result.RingOfVertex[i] = ring;
+    result.Centers[ring] += vertices[i];
+    ++result.VertexCounts[ring];
+  }
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    result.Centers[ring] /= result.VertexCounts[ring];
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    const int ring = result.RingOfVertex[i];
+    result.Radii[ring] += (vertices[i] - result.Centers[ring]).norm();
+  }
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    result.Radii[ring] /= result.VertexCounts[ring];
+  }
+  result.Success = true;
+  return result;
+}
+
+} // namespace meshskeleton

@@ -1,0 +1,526 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "InsideMesh.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <thread>
+
+namespace meshskeleton
+{
+
+namespace
+{
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+constexpr double FourPi = 12.566370614359172953850573533118;
+/// Triangles per leaf: small enough that opened leaves cost little, large enough for a shallow
+/// tree.
+constexpr int LeafSize = 8;
+
+/// Signed solid angle of triangle (a, b, c) seen from the origin (Van Oosterom-Strackee):
+/// tan(Omega / 2) = a.(b x c) / (|a||b||c| + (a.b)|c| + (b.c)|a| + (c.a)|b|).
+double SolidAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  const double la = a.norm(), lb = b.norm(), lc = c.norm();
+  const double numerator = a.dot(b.cross(c));
+  const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+  return 2.0 * std::atan2(numerator, denominator);
+}
+
+/// Closest point of triangle (a, b, c) to p (Voronoi regions of the vertices, edges, face).
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return a;
+  }
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double denominator = va + vb + vc;
+  if (!(denominator > 0.0))
+  {
+    return a; // degenerate triangle: fall back to a vertex
+  }
+  return a + ab * (vb / denominator) + ac * (vc / denominator);
+}
+
+double SquaredDistanceToBox(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& lower, const Eigen::Vector3d& upper)
+{
+  return (lower - p).cwiseMax(p - upper).cwiseMax(0.0).squaredNorm();
+}
+
+/// Net directed edges after cancelling each edge against its opposite: (a, b) and (b, a) meet
+/// inside the patch; what is left is the patch boundary (with multiplicity at non-manifold
+/// edges).
+std::vector<std::array<int, 2>> CancelEdges(const std::vector<std::array<int, 2>>& edges)
+{
+  // Key each edge by (min, max) in 64 bits and its orientation (+1 / -1), sort, sum per key.
+  std::vector<std::pair<std::uint64_t, int>> keyed;
+  keyed.reserve(edges.size());
+  for (const auto& e : edges)
+  {
+    const std::uint32_t low = static_cast<std::uint32_t>(std::min(e[0], e[1]));
+    const std::uint32_t high = static_cast<std::uint32_t>(std::max(e[0], e[1]));
+    keyed.emplace_back((std::uint64_t(low) << 32) | high, e[0] < e[1] ? 1 : -1);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::array<int, 2>> boundary;
+  for (std::size_t i = 0; i < keyed.size();)
+  {
+    std::size_t j = i;
+    int sum = 0;
+    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j)
+    {
+      sum += keyed[j].second;
+    }
+    const int low = static_cast<int>(keyed[i].first >> 32);
+    const int high = static_cast<int>(keyed[i].first & 0xffffffffu);
+    for (int m = 0; m < std::abs(sum); ++m)
+    {
+      boundary.push_back(
+        sum > 0 ? std::array<int, 2>{ low, high } : std::array<int, 2>{ high, low });
+    }
+    i = j;
+  }
+  return boundary;
+}
+
+} // namespace
+
+InsideMeshTester::InsideMeshTester(const TriangleMesh& mesh)
+  : Points(mesh.GetPoints())
+  , Triangles(mesh.GetTriangles())
+{
+  if (this->Triangles.empty())
+  {
+    return;
+  }
+  this->Margin = 1e-12 * std::max(mesh.GetBoundingBoxDiagonal(), 1.0);
+  std::vector<Eigen::Vector3d> centroids(this->Triangles.size());
+  for (std::size_t t = 0; t < this->Triangles.size(); ++t)
+  {
+    const auto& tri = this->Triangles[t];
+    centroids[t] = (this->Points[tri[0]] + this->Points[tri[1]] + this->Points[tri[2]]) / 3.0;
+  }
+  this->Nodes.reserve(4 * this->Triangles.size() / LeafSize + 2);
+  this->Order.resize(this->Triangles.size());
+  std::iota(this->Order.begin(), this->Order.end(), 0);
+  this->Build(0, static_cast<int>(this->Triangles.size()), centroids);
+  std::vector<std::array<int, 3>> ordered(this->Triangles.size());
+  for (std::size_t i = 0; i < ordered.size(); ++i)
+  {
+    ordered[i] = this->Triangles[this->Order[i]];
+  }
+  this->Triangles.swap(ordered);
+  std::vector<int>().swap(this->Order);
+
+  // Boundaries bottom-up: children have larger indices than their parent.
+  std::vector<std::vector<std::array<int, 2>>> boundaries(this->Nodes.size());
+  for (int index = static_cast<int>(this->Nodes.size()) - 1; index >= 0; --index)
+  {
+    const Node& node = this->Nodes[index];
+    std::vector<std::array<int, 2>> edges;
+    if (node.Children[0] < 0)
+    {
+      for (int t = node.TriangleBegin; t < node.TriangleEnd; ++t)
+      {
+        const auto& tri = this->Triangles[t];
+        edges.push_back({ tri[0], tri[1] });
+        edges.push_back({ tri[1], tri[2] });
+        edges.push_back({ tri[2], tri[0] });
+      }
+    }
+    else
+    {
+      for (int child : node.Children)
+      {
+        edges.insert(edges.end(), boundaries[child].begin(), boundaries[child].end());
+        // A child's boundary is only needed until its parent's is known.
+        std::vector<std::array<int, 2>>().swap(boundaries[child]);
+      }
+    }
+    boundaries[index] = CancelEdges(edges);
+    // Keep it only where the fan is cheaper than the triangles themselves.
+    Node& stored = this->Nodes[index];
+    const std::size_t triangles = stored.TriangleEnd - stored.TriangleBegin;
+    if (boundaries[index].size() < triangles)
+    {
+      stored.UseBoundary = true;
+      stored.EdgeBegin = static_cast<int>(this->BoundaryEdges.size());
+      this->BoundaryEdges.insert(
+        this->BoundaryEdges.end(), boundaries[index].begin(), boundaries[index].end());
+      stored.EdgeEnd = static_cast<int>(this->BoundaryEdges.size());
+    }
+  }
+}
+
+int InsideMeshTester::Build(int begin, int end, const std::vector<Eigen::Vector3d>& centroids)
+{
+  // Works on the permutation Order[begin, end); Triangles are reordered once at the end.
+  const int index = static_cast<int>(this->Nodes.size());
+  this->Nodes.emplace_back();
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(Infinity);
+  Eigen::Vector3d upper = Eigen::Vector3d::Constant(-Infinity);
+  Eigen::Vector3d centroidLower = lower, centroidUpper = upper;
+  for (int i = begin; i < end; ++i)
+  {
+    const int t = this->Order[i];
+    for (int v : this->Triangles[t])
+    {
+      lower = lower.cwiseMin(this->Points[v]);
+      upper = upper.cwiseMax(this->Points[v]);
+    }
+    centroidLower = centroidLower.cwiseMin(centroids[t]);
+    centroidUpper = centroidUpper.cwiseMax(centroids[t]);
+  }
+  {
+    Node& node = this->Nodes[index];
+    node.Lower = lower;
+    node.Upper = upper;
+    node.TriangleBegin = begin;
+    node.TriangleEnd = end;
+  }
+  if (end - begin <= LeafSize)
+  {
+    return index;
+  }
+  // Median split of the centroids along their longest extent (ties by index: deterministic).
+  Eigen::Index axis = 0;
+  (centroidUpper - centroidLower).maxCoeff(&axis);
+  const int middle = (begin + end) / 2;
+  std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle,
+    this->Order.begin() + end,
+    [&](int a, int b)
+    {
+      return centroids[a](axis) < centroids[b](axis) ||
+        (centroids[a](axis) == centroids[b](axis) && a < b);
+    });
+  const int left = this->Build(begin, middle, centroids);
+  const int right = this->Build(middle, end, centroids);
+  this->Nodes[index].Children[0] = left;
+  this->Nodes[index].Children[1] = right;
+  return index;
+}
+
+double InsideMeshTester::SumTriangles(const Eigen::Vector3d& point, int begin, int end) const
+{
+  double sum = 0.0;
+  for (int t = begin; t < end; ++t)
+  {
+    const auto& tri = this->Triangles[t];
+    sum += SolidAngle(
+      this->Points[tri[0]] - point, this->Points[tri[1]] - point, this->Points[tri[2]] - point);
+  }
+  return sum;
+}
+
+double InsideMeshTester::SumBoundaryFan(const Eigen::Vector3d& point, const Node& node) const
+{
+  // Fan (centre, a, b) over each boundary edge: same boundary as the patch, inside the box.
+  const Eigen::Vector3d centre = 0.5 * (node.Lower + node.Upper) - point;
+  double sum = 0.0;
+  for (int e = node.EdgeBegin; e < node.EdgeEnd; ++e)
+  {
+    const auto& edge = this->BoundaryEdges[e];
+    sum += SolidAngle(centre, this->Points[edge[0]] - point, this->Points[edge[1]] - point);
+  }
+  return sum;
+}
+
+double InsideMeshTester::ComputeWindingNumber(const Eigen::Vector3d& point) const
+{
+  if (this->Nodes.empty())
+  {
+    return 0.0;
+  }
+  double sum = 0.0;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = this->Nodes[stack[--top]];
+    const bool outside = (point.array() < node.Lower.array() - this->Margin).any() ||
+      (point.array() > node.Upper.array() + this->Margin).any();
+    if (outside)
+    {
+      sum += node.UseBoundary ? this->SumBoundaryFan(point, node)
+                              : this->SumTriangles(point, node.TriangleBegin, node.TriangleEnd);
+    }
+    else if (node.Children[0] < 0)
+    {
+      sum += this->SumTriangles(point, node.TriangleBegin, node.TriangleEnd);
+    }
+    else
+    {
+      stack[top++] = node.Children[0];
+      stack[top++] = node.Children[1];
+    }
+  }
+  return sum / FourPi;
+}
+
+double InsideMeshTester::ComputeWindingNumberBruteForce(const Eigen::Vector3d& point) const
+{
+  return this->SumTriangles(point, 0, static_cast<int>(this->Triangles.size())) / FourPi;
+}
+
+std::vector<double> InsideMeshTester::ComputeWindingNumbers(
+  const std::vector<Eigen::Vector3d>& points, int numberOfThreads) const
+{
+  std::vector<double> numbers(points.size());
+  int threads = numberOfThreads > 0
+    ? numberOfThreads
+    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(points.size())));
+  auto work = [&](int first)
+  {
+    for (std::size_t i = first; i < points.size(); i += threads)
+    {
+      numbers[i] = this->ComputeWindingNumber(points[i]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+  {
+    pool.emplace_back(work, t);
+  }
+  work(0);
+  for (std::thread& thread : pool)
+  {
+    thread.join();
+  }
+  return numbers;
+}
+
+double InsideMeshTester::ComputeDistance(
+  const Eigen::Vector3d& point, Eigen::Vector3d* closest) const
+{
+  if (this->Nodes.empty())
+  {
+    return Infinity;
+  }
+  double best = Infinity;
+  Eigen::Vector3d bestPoint = point;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = this->Nodes[stack[--top]];
+    if (SquaredDistanceToBox(point, node.Lower, node.Upper) >= best)
+    {
+      continue;
+    }
+    if (node.Children[0] < 0)
+    {
+      for (int t = node.TriangleBegin; t < node.TriangleEnd; ++t)
+      {
+        const auto& tri = this->Triangles[t];
+        const Eigen::Vector3d candidate = ClosestPointOnTriangle(
+          point, this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
+        const double distance = (candidate - point).squaredNorm();
+        if (distance < best)
+        {
+          best = distance;
+          bestPoint = candidate;
+        }
+      }
+      continue;
+    }
+    // Visit the nearer child first (pushed last) so that pruning bites early.
+    const Node& a = this->Nodes[node.Children[0]];
+    const Node& b = this->Nodes[node.Children[1]];
+    const bool aFirst = SquaredDistanceToBox(point, a.Lower, a.Upper) <=
+      SquaredDistanceToBox(point, b.Lower, b.Upper);
+    stack[top++] = aFirst ? node.Children[1] : node.Children[0];
+    stack[top++] = aFirst ? node.Children[0] : node.Children[1];
+  }
+  if (closest)
+  {
+    *closest = bestPoint;
+  }
+  return std::sqrt(best);
+}
+
+MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eigen::Vector3d& point,
+  const std::vector<int>& ringVertexIds, const MovePointInsideParameters& parameters)
+{
+  MovePointInsideResult result;
+  result.Point = point;
+  const std::vector<Eigen::Vector3d>& meshPoints = tester.GetPoints();
+  std::vector<Eigen::Vector3d> ring;
+  for (int id : ringVertexIds)
+  {
+    if (id >= 0 && id < static_cast<int>(meshPoints.size()))
+    {
+      ring.push_back(meshPoints[id]);
+    }
+  }
+  if (ring.size() < 3)
+  {
+    return result;
+  }
+  // Ring plane: centroid and least-variance axis.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : ring)
+  {
+    centroid += v;
+  }
+  centroid /= static_cast<double>(ring.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double meanRadius = 0.0, maximumRadius = 0.0;
+  for (const Eigen::Vector3d& v : ring)
+  {
+    covariance.noalias() += (v - centroid) * (v - centroid).transpose();
+    meanRadius += (v - centroid).norm();
+    maximumRadius = std::max(maximumRadius, (v - centroid).norm());
+  }
+  meanRadius /= static_cast<double>(ring.size());
+  if (!(maximumRadius > 0.0))
+  {
+    return result;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::Vector3d normal = eigen.eigenvectors().col(0);
+  const Eigen::Vector3d axisU = eigen.eigenvectors().col(2);
+  const Eigen::Vector3d axisV = normal.cross(axisU);
+  auto project = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d
+  { return p - (p - centroid).dot(normal) * normal; };
+
+  // Score: depth (distance to the surface) of inside points, -1 outside.
+  auto score = [&](const Eigen::Vector3d& q, double& winding) -> double
+  {
+    winding = tester.ComputeWindingNumber(q);
+    return winding > 0.5 ? tester.ComputeDistance(q) : -1.0;
+  };
+
+  double winding = 0.0;
+  const double inputDepth = score(point, winding);
+  if (inputDepth >= parameters.MinimumRelativeDepth * meanRadius)
+  {
+    result.Success = true;
+    result.Depth = inputDepth;
+    result.WindingNumber = winding;
+    return result;
+  }
+
+  // Candidates in the plane: on the rays from the projected point and from the centroid to each
+  // projected ring vertex.
+  std::vector<Eigen::Vector3d> candidates;
+  const Eigen::Vector3d origins[2] = { project(point), centroid };
+  const int samples = std::max(1, parameters.SamplesPerRay);
+  const std::size_t rays =
+    std::min<std::size_t>(ring.size(), std::max(1, parameters.MaximumNumberOfRays));
+  candidates.push_back(origins[0]);
+  candidates.push_back(origins[1]);
+  for (std::size_t r = 0; r < rays; ++r)
+  {
+    const Eigen::Vector3d target = project(ring[r * ring.size() / rays]);
+    for (const Eigen::Vector3d& origin : origins)
+    {
+      for (int s = 1; s <= samples; ++s)
+      {
+        candidates.push_back(origin + (static_cast<double>(s) / (samples + 1)) * (target - origin));
+      }
+    }
+  }
+  std::vector<double> depths(candidates.size());
+  double deepest = 0.0;
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    double w = 0.0;
+    depths[c] = score(candidates[c], w);
+    deepest = std::max(deepest, depths[c]);
+  }
+  if (!(deepest > 0.0))
+  {
+    return result;
+  }
+  // Of the candidates within 10% of the deepest, start from the one nearest the input point:
+  // a flat ridge of maximal balls (a tube's axis) then resolves towards where the point was.
+  Eigen::Vector3d best = candidates[0];
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    const double distance = (candidates[c] - origins[0]).squaredNorm();
+    if (depths[c] >= 0.9 * deepest && distance < bestDistance)
+    {
+      bestDistance = distance;
+      best = candidates[c];
+    }
+  }
+  double bestWinding = 0.0;
+  // Pattern search in the plane: 8 directions, halve the step when none improves.
+  double step = 0.25 * meanRadius;
+  const double minimumStep = parameters.RelativeTolerance * meanRadius;
+  const double directions[8][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 }, { 0.7071, 0.7071 },
+    { -0.7071, 0.7071 }, { 0.7071, -0.7071 }, { -0.7071, -0.7071 } };
+  double bestDepth = score(best, bestWinding);
+  while (step > minimumStep)
+  {
+    bool improved = false;
+    for (const auto& d : directions)
+    {
+      const Eigen::Vector3d q = best + step * (d[0] * axisU + d[1] * axisV);
+      if ((q - centroid).norm() > maximumRadius)
+      {
+        continue; // stay within the ring: another part of the mesh may be in the same plane
+      }
+      double w = 0.0;
+      const double depth = score(q, w);
+      if (depth > bestDepth)
+      {
+        bestDepth = depth;
+        best = q;
+        bestWinding = w;
+        improved = true;
+      }
+    }
+    if (!improved)
+    {
+      step *= 0.5;
+    }
+  }
+  result.Success = true;
+  result.Moved = true;
+  result.Point = best;
+  result.Depth = bestDepth;
+  result.WindingNumber = bestWinding;
+  return result;
+}
+
+} // namespace meshskeleton

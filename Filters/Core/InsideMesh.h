@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file InsideMesh.h
+ * @brief Inside / outside of points against a triangle mesh by the generalised winding number
+ *        (Jacobson, Kavan, Sorkine-Hornung 2013), and moving a skeleton point that fell outside
+ *        back to the centre of the largest inscribed ball near its ring.
+ *
+ * Winding number. w(q) = (1 / 4 pi) sum_f Omega_f(q), Omega_f the signed solid angle of
+ * triangle f seen from q (Van Oosterom-Strackee formula). It is exactly 1 inside and 0 outside a
+ * closed, consistently oriented mesh (counter-clockwise seen from outside), and degrades smoothly
+ * where there are holes: a small hole only lowers w inside by its solid angle / 4 pi, so the
+ * threshold 1/2 still classifies all but points right at the hole.
+ *
+ * Acceleration (exact, the hierarchical scheme of the same paper): triangles are grouped in a
+ * bounding-box tree. For a query outside a node's box the node's patch P and any surface closing
+ * its boundary inside the box form a closed surface that lies in the (convex) box, whose winding
+ * number at q is therefore 0; so w_P(q) equals the winding number of the fan from the box centre
+ * over P's boundary edges, which has O(sqrt |P|) triangles instead of |P|. Only the boxes that
+ * contain q are opened. For a closed mesh the root has no boundary: far points cost nothing.
+ * Measured (TestSkeletonCurveCores, -O2, one thread): 81,920-triangle sphere, build 85-150 ms,
+ * 0.04-0.06 ms per query against 3-5 ms for the brute-force O(F) sum (75-120x; the two agree to
+ * 2e-14), i.e. 1000 queries on a 100k-triangle mesh cost about 0.05 s instead of 4 s.
+ *
+ * The tester is immutable after construction; every query is const and thread-safe.
+ */
+#ifndef MeshSkeleton_InsideMesh_h
+#define MeshSkeleton_InsideMesh_h
+
+#include "TriangleMesh.h"
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class InsideMeshTester
+{
+public:
+  /// Copies the mesh's points and triangles and builds the tree (O(F log F)).
+  explicit InsideMeshTester(const TriangleMesh& mesh);
+
+  /// Generalised winding number of the mesh at `point` (hierarchical, exact up to rounding).
+  double ComputeWindingNumber(const Eigen::Vector3d& point) const;
+  /// The same by the O(F) sum over all triangles (reference and benchmark).
+  double ComputeWindingNumberBruteForce(const Eigen::Vector3d& point) const;
+  /// Winding numbers of many points on `numberOfThreads` threads (<= 0: all hardware threads).
+  std::vector<double> ComputeWindingNumbers(
+    const std::vector<Eigen::Vector3d>& points, int numberOfThreads = 1) const;
+  /// w(point) > 1/2.
+  bool IsInside(const Eigen::Vector3d& point) const
+  {
+    return this->ComputeWindingNumber(point) > 0.5;
+  }
+
+  /// Unsigned distance from `point` to the nearest triangle; the nearest surface point goes to
+  /// `closest` when given. +infinity for a mesh without triangles.
+  double ComputeDistance(const Eigen::Vector3d& point, Eigen::Vector3d* closest = nullptr) const;
+
+  const std::vector<Eigen::Vector3d>& GetPoints() const { return this->Points; }
+  int GetNumberOfTriangles() const { return static_cast<int>(this->Triangles.size()); }
+  /// Boundary edges stored over all tree nodes (memory diagnostic).
+  std::size_t GetNumberOfStoredBoundaryEdges() const { return this->BoundaryEdges.size(); }
+
+private:
+  struct Node
+  {
+    Eigen::Vector3d Lower;
+    Eigen::Vector3d Upper;
+    int Children[2] = { -1, -1 };
+    int TriangleBegin = 0;
+    int TriangleEnd = 0;
+    int EdgeBegin = 0;
+    int EdgeEnd = 0;
+    /// The boundary fan is cheaper than the node's triangles.
+    bool UseBoundary = false;
+  };
+
+  int Build(int begin, int end, const std::vector<Eigen::Vector3d>& centroids);
+  double SumTriangles(const Eigen::Vector3d& point, int begin, int end) const;
+  double SumBoundaryFan(const Eigen::Vector3d& point, const Node& node) const;
+
+  std::vector<Eigen::Vector3d> Points;
+  /// Reordered so that every node's triangles are contiguous.
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<Node> Nodes;
+  /// Triangle permutation while building.
+  std::vector<int> Order;
+  /// Directed boundary edges (a, b) of each node's patch, concatenated.
+  std::vector<std::array<int, 2>> BoundaryEdges;
+  double Margin = 0.0;
+};
+
+struct MovePointInsideParameters
+{
+  /// A point already inside whose distance to the surface is at least this fraction of the
+  /// ring's mean radius is returned unchanged. 0.3: a round section's centre has depth 1.
+  double MinimumRelativeDepth = 0.3;
+  /// Candidates per ray from the point and from the ring centroid to each ring vertex.
+  int SamplesPerRay = 8;
+  /// At most this many ring vertices (evenly strided) spawn rays.
+  int MaximumNumberOfRays = 64;
+  /// The in-plane pattern search stops when its step falls below this fraction of the radius.
+  double RelativeTolerance = 1e-3;
+};
+
+struct MovePointInsideResult
+{
+  /// An inside point was found (for Moved == false: the input was deep enough already).
+  bool Success = false;
+  bool Moved = false;
+  Eigen::Vector3d Point = Eigen::Vector3d::Zero();
+  /// Distance from Point to the surface: the radius of the inscribed ball centred there.
+  double Depth = 0.0;
+  double WindingNumber = 0.0;
+};
+
+/**
+ * Moves `point` (a ring centroid outside the mesh or too close to its surface) to the centre of
+ * the largest inscribed ball found in the plane of the ring it came from.
+ *
+ * The ring's plane is the best-fit plane of its vertices (least-variance PCA axis as normal).
+ * Candidates are sampled in that plane on the segments from the projected point and from the
+ * ring centroid to each projected ring vertex; each inside candidate (w > 1/2) scores its
+ * distance to the surface, i.e. the radius of the largest ball centred there. A pattern search
+ * in the plane, kept within the ring's extent so that it cannot wander to another part of the
+ * mesh, then climbs to the local maximum: the centre of the largest inscribed ball of the ring's
+ * cross-section near the start. The start is, of the candidates within 10% of the deepest, the
+ * one nearest the input point, so that a flat ridge of maximal balls (the axis of a tube)
+ * resolves towards where the point was. Fails (Success false, Point = input) when the ring has
+ * fewer than 3 distinct vertices or no candidate is inside.
+ */
+MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eigen::Vector3d& point,
+  const std::vector<int>& ringVertexIds, const MovePointInsideParameters& parameters = {});
+
+} // namespace meshskeleton
+
+#endif

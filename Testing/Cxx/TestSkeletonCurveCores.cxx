@@ -1,0 +1,783 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests of the skeleton-curve cores without VTK: the soft k-segments principal curve, the central
+// rings of a core whose centroid is outside it, the generalised winding number and
+// MovePointInside. Prints the measured values; returns 0 when every check passes.
+#include "CentralRings.h"
+#include "InsideMesh.h"
+#include "MeshSkeletonTestUtilities.h"
+#include "PrincipalCurve.h"
+#include "SyntheticMeshes.h"
+#include "TriangleMesh.h"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace meshskeleton;
+using meshskeleton::testing::Check;
+using meshskeleton::testing::FailureCount;
+using meshskeleton::testing::SecondsSince;
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+/// Portable Gaussian noise: Box-Muller on std::mt19937, whose output the standard fixes (the
+/// standard distributions are implementation-defined).
+class Noise
+{
+public:
+  explicit Noise(std::uint32_t seed)
+    : Engine(seed)
+  {
+  }
+  double Uniform() { return (static_cast<double>(this->Engine()) + 0.5) / 4294967296.0; }
+  double Gaussian()
+  {
+    const double u = this->Uniform(), v = this->Uniform();
+    return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * Pi * v);
+  }
+  // Braced lists are evaluated left to right (function arguments are not): portable draws.
+  Eigen::Vector3d Gaussian3() { return { this->Gaussian(), this->Gaussian(), this->Gaussian() }; }
+  Eigen::Vector3d Uniform3(double low, double high)
+  {
+    const std::array<double, 3> u{ this->Uniform(), this->Uniform(), this->Uniform() };
+    return Eigen::Vector3d(
+      low + (high - low) * u[0], low + (high - low) * u[1], low + (high - low) * u[2]);
+  }
+
+private:
+  std::mt19937 Engine;
+};
+
+using Curve = std::function<Eigen::Vector3d(double)>; // t in [0, 1], constant speed
+
+std::vector<Eigen::Vector3d> SampleCurve(const Curve& curve, int count)
+{
+  std::vector<Eigen::Vector3d> samples(count);
+  for (int i = 0; i < count; ++i)
+  {
+    samples[i] = curve(static_cast<double>(i) / (count - 1));
+  }
+  return samples;
+}
+
+double PolylineLength(const std::vector<Eigen::Vector3d>& line)
+{
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i)
+  {
+    length += (line[i + 1] - line[i]).norm();
+  }
+  return length;
+}
+
+/// `count` points evenly spaced by arc length along `line`.
+std::vector<Eigen::Vector3d> Resample(const std::vector<Eigen::Vector3d>& line, int count)
+{
+  const double length = PolylineLength(line);
+  std::vector<Eigen::Vector3d> samples;
+  if (line.size() == 1 || !(length > 0.0))
+  {
+    return std::vector<Eigen::Vector3d>(count, line[0]);
+  }
+  std::size_t edge = 0;
+  double walked = 0.0;
+  for (int i = 0; i < count; ++i)
+  {
+    const double target = length * i / (count - 1);
+    while (edge + 2 < line.size() && walked + (line[edge + 1] - line[edge]).norm() < target)
+    {
+      walked += (line[edge + 1] - line[edge]).norm();
+      ++edge;
+    }
+    const double piece = (line[edge + 1] - line[edge]).norm();
+    const double t = piece > 0.0 ? std::min(1.0, (target - walked) / piece) : 0.0;
+    samples.push_back(line[edge] + t * (line[edge + 1] - line[edge]));
+  }
+  return samples;
+}
+
+/// Mean distance from the samples of `from` to the polyline `to`.
+double MeanDistance(
+  const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to)
+{
+  double sum = 0.0;
+  for (const Eigen::Vector3d& p : from)
+  {
+    sum += DistanceToPolyline(p, to);
+  }
+  return sum / static_cast<double>(from.size());
+}
+
+struct CurveCase
+{
+  const char* Name;
+  Curve Shape;
+  double Length;
+  int NumberOfPoints;
+  double NoiseDeviation;
+  /// Asserted bounds (about 1.5x the measured values), relative to Length.
+  double MaximumFitToTrue;
+  double MaximumTrueToFit;
+};
+
+/// Fits the principal curve to noisy samples of a known curve and measures both directed mean
+/// distances between the fitted line and the true curve.
+PrincipalCurveResult RunCurveCase(
+  const CurveCase& c, const PrincipalCurveParameters& parameters, const char* label)
+{
+  Noise noise(12345);
+  std::vector<Eigen::Vector3d> points(c.NumberOfPoints);
+  for (int i = 0; i < c.NumberOfPoints; ++i)
+  {
+    const double t = noise.Uniform();
+    points[i] = c.Shape(t) + c.NoiseDeviation * noise.Gaussian3();
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const PrincipalCurveResult fit = FitPrincipalCurve(points, {}, parameters);
+  const double seconds = SecondsSince(start);
+  const std::vector<Eigen::Vector3d> truth = SampleCurve(c.Shape, 2001);
+  const double fitToTrue = fit.Success ? MeanDistance(Resample(fit.Polyline, 1000), truth) : 1e9;
+  const double trueToFit = fit.Success ? MeanDistance(truth, fit.Polyline) : 1e9;
+  std::printf("  %s%s: k = %d, %zu vertices, residual %.4f (noise %.3f), mean distance fit->true "
+              "%.4f (%.2f%% of length), true->fit %.4f (%.2f%%), %.1f ms\n",
+    c.Name, label, fit.NumberOfSegments, fit.Polyline.size(), fit.RootMeanSquareDistance,
+    c.NoiseDeviation, fitToTrue, 100.0 * fitToTrue / c.Length, trueToFit,
+    100.0 * trueToFit / c.Length, 1e3 * seconds);
+  Check(fit.Success, (std::string(c.Name) + label + ": fit succeeds").c_str());
+  Check(fitToTrue <= c.MaximumFitToTrue * c.Length,
+    (std::string(c.Name) + label + ": fitted line close to the true curve").c_str());
+  Check(trueToFit <= c.MaximumTrueToFit * c.Length,
+    (std::string(c.Name) + label + ": fitted line covers the true curve").c_str());
+  return fit;
+}
+
+void TestPrincipalCurve()
+{
+  std::printf("Principal curve (soft k-segments)\n");
+  const double helixPitch = 0.3, helixTurn = 1.5 * Pi;
+  const Curve helix = [=](double t)
+  {
+    const double a = helixTurn * t;
+    return Eigen::Vector3d(std::cos(a), std::sin(a), helixPitch * a);
+  };
+  const double helixLength = helixTurn * std::sqrt(1.0 + helixPitch * helixPitch);
+  const Curve lShape = [](double t) {
+    return t < 0.5 ? Eigen::Vector3d(4.0 * t, 0.0, 0.0) : Eigen::Vector3d(2.0, 4.0 * t - 2.0, 0.0);
+  };
+  const Curve line = [](double t) { return Eigen::Vector3d(3.0 * t, 1.0 * t, 0.5 * t); };
+  const double lineLength = std::sqrt(9.0 + 1.0 + 0.25);
+
+  // Bounds: about 1.5x the mean distances measured with this seed (helix 0.27 / 0.27, L 0.19 /
+  // 0.19, line 0.17 / 0.17 % of the length, noise 0.03). Over 31 seeds: helix 0.20-0.41%, L
+  // 0.07-0.23%, line 0.05-0.17%.
+  const CurveCase helixCase{ "helix arc", helix, helixLength, 600, 0.03, 0.0040, 0.0040 };
+  const CurveCase lCase{ "L-shape", lShape, 4.0, 400, 0.03, 0.0029, 0.0029 };
+  const CurveCase lineCase{ "straight line", line, lineLength, 300, 0.03, 0.0026, 0.0026 };
+  // The fixed ends lie 0.2 beyond the curve, so the end stubs add to fit->true (measured 0.42%).
+  CurveCase fixedEndsCase = helixCase;
+  fixedEndsCase.MaximumFitToTrue = 0.0063;
+
+  PrincipalCurveParameters defaults;
+  const PrincipalCurveResult helixFit = RunCurveCase(helixCase, defaults, "");
+  RunCurveCase(lCase, defaults, "");
+  const PrincipalCurveResult lineFit = RunCurveCase(lineCase, defaults, "");
+  Check(lineFit.NumberOfSegments == 1, "straight line: one segment (noise not fitted)");
+
+  // The same helix ordered by greedy + 2-opt instead of Held-Karp.
+  PrincipalCurveParameters greedy;
+  greedy.MaximumExactSegments = 0;
+  const PrincipalCurveResult greedyFit = RunCurveCase(helixCase, greedy, " (greedy order)");
+  Check(
+    std::abs(greedyFit.ConnectionCost - helixFit.ConnectionCost) <= 1e-9 * helixFit.ConnectionCost,
+    "helix: greedy + 2-opt finds the exact ordering's cost");
+
+  // Fixed end points: the connecting-ring centres of a core.
+  PrincipalCurveParameters fixedEnds;
+  fixedEnds.StartPoint = helix(0.0) + Eigen::Vector3d(0.0, 0.0, -0.2);
+  fixedEnds.EndPoint = helix(1.0) + Eigen::Vector3d(0.0, 0.0, 0.2);
+  const PrincipalCurveResult endsFit = RunCurveCase(fixedEndsCase, fixedEnds, " (fixed ends)");
+  Check(endsFit.Success && (endsFit.Polyline.front() - *fixedEnds.StartPoint).norm() == 0.0 &&
+      (endsFit.Polyline.back() - *fixedEnds.EndPoint).norm() == 0.0,
+    "fixed ends: the line starts and ends at the given points");
+  // Backtracking at a fixed end would show as a line much longer than the curve (+0.4 of stubs).
+  const double endsLength = PolylineLength(endsFit.Polyline);
+  std::printf(
+    "  fixed ends: polyline length %.3f, curve + end stubs %.3f\n", endsLength, helixLength + 0.4);
+  Check(endsLength < 1.03 * (helixLength + 0.4), "fixed ends: no doubling back at the ends");
+
+  // Zero weights: outliers that carry no weight do not move the curve.
+  {
+    Noise noise(12345);
+    std::vector<Eigen::Vector3d> points;
+    std::vector<double> weights;
+    for (int i = 0; i < 600; ++i)
+    {
+      const double t = noise.Uniform();
+      points.push_back(helix(t) + 0.03 * noise.Gaussian3());
+      weights.push_back(1.0);
+    }
+    Noise outliers(99);
+    for (int i = 0; i < 60; ++i)
+    {
+      points.push_back(outliers.Uniform3(-2.0, 2.0) + Eigen::Vector3d(0.0, 0.0, 2.0));
+      weights.push_back(0.0);
+    }
+    const PrincipalCurveResult weighted = FitPrincipalCurve(points, weights);
+    const double fitToTrue =
+      MeanDistance(Resample(weighted.Polyline, 1000), SampleCurve(helix, 2001));
+    std::printf("  helix + 60 zero-weight outliers: k = %d, fit->true %.4f\n",
+      weighted.NumberOfSegments, fitToTrue);
+    Check(weighted.Success && fitToTrue <= helixCase.MaximumFitToTrue * helixLength,
+      "zero-weight outliers are ignored");
+  }
+
+  // Determinism: the same input gives bit-identical output.
+  {
+    const PrincipalCurveResult again = RunCurveCase(helixCase, defaults, " (again)");
+    bool identical = again.Polyline.size() == helixFit.Polyline.size();
+    for (std::size_t i = 0; identical && i < again.Polyline.size(); ++i)
+    {
+      identical = again.Polyline[i] == helixFit.Polyline[i];
+    }
+    Check(identical, "deterministic: identical polylines on a second run");
+  }
+
+  // Few points, as in the paper's use on ring centres: 7 noiseless points on the L, fixed ends.
+  {
+    std::vector<Eigen::Vector3d> points;
+    for (int i = 1; i <= 7; ++i)
+    {
+      points.push_back(lShape(i / 8.0));
+    }
+    PrincipalCurveParameters p;
+    p.StartPoint = lShape(0.0);
+    p.EndPoint = lShape(1.0);
+    const PrincipalCurveResult fit = FitPrincipalCurve(points, {}, p);
+    double worst = 0.0;
+    for (const Eigen::Vector3d& q : points)
+    {
+      worst = std::max(worst, DistanceToPolyline(q, fit.Polyline));
+    }
+    std::printf("  7 ring centres on the L: k = %d, %zu vertices, worst centre distance %.2e\n",
+      fit.NumberOfSegments, fit.Polyline.size(), worst);
+    Check(fit.Success && worst < 1e-6, "few points: the line passes through the centres");
+  }
+
+  // Invalid input.
+  Check(!FitPrincipalCurve({}).Success, "empty input fails");
+  Check(!FitPrincipalCurve({ Eigen::Vector3d::Zero() }, { 1.0, 2.0 }).Success,
+    "mismatched weights fail");
+  const PrincipalCurveResult single = FitPrincipalCurve({ Eigen::Vector3d(1, 2, 3) });
+  Check(single.Success && single.Polyline.size() == 1, "a single point gives a one-vertex line");
+}
+
+/// Distance from `p` to the arc { R (cos a, sin a, 0) : a in [a0, a1] }.
+double DistanceToArc(const Eigen::Vector3d& p, double radius, double a0, double a1)
+{
+  const double angle = std::clamp(std::atan2(p.y(), p.x()), a0, a1);
+  return (p - radius * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0)).norm();
+}
+
+void TestCentralRings()
+{
+  std::printf("Central rings (banana-shaped core, centroid outside)\n");
+  // Capsule bent along an arc of radius 3 over 150 degrees, tube radius 0.5; surface points.
+  const double bend = 3.0, tube = 0.5, a0 = Pi / 2 - 75.0 * Pi / 180.0,
+               a1 = Pi / 2 + 75.0 * Pi / 180.0;
+  std::vector<Eigen::Vector3d> vertices;
+  const int along = 80, around = 24;
+  for (int i = 0; i <= along; ++i)
+  {
+    const double a = a0 + (a1 - a0) * i / along;
+    const Eigen::Vector3d centre = bend * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
+    for (int j = 0; j < around; ++j)
+    {
+      const double b = 2.0 * Pi * j / around;
+      vertices.push_back(
+        centre + tube * (std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitZ()));
+    }
+  }
+  for (int end = 0; end < 2; ++end) // hemispherical caps
+  {
+    const double a = end == 0 ? a0 : a1;
+    const Eigen::Vector3d centre = bend * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
+    const Eigen::Vector3d outward =
+      (end == 0 ? 1.0 : -1.0) * Eigen::Vector3d(std::sin(a), -std::cos(a), 0.0);
+    for (int k = 1; k <= 4; ++k)
+    {
+      const double polar = 0.5 * Pi * k / 4;
+      for (int j = 0; j < around; ++j)
+      {
+        const double b = 2.0 * Pi * j / around;
+        const Eigen::Vector3d side = std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitZ();
+        vertices.push_back(centre + tube * (std::cos(polar) * side + std::sin(polar) * outward));
+      }
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const CentralRingsResult rings = ComputeCentralRings(vertices);
+  const double seconds = SecondsSince(start);
+  const double centroidOffset = DistanceToArc(rings.GravityCenter, bend, a0, a1);
+  std::printf("  %zu vertices: %zu rings, h0 = %.3f, centroid %.3f from the axis (tube radius "
+              "%.2f), %.2f ms\n",
+    vertices.size(), rings.Centers.size(), rings.SlabThickness, centroidOffset, tube,
+    1e3 * seconds);
+  Check(rings.Success, "central rings succeed");
+  Check(centroidOffset > tube, "the test core's centroid is outside it");
+  double worstOffset = 0.0, worstRadiusError = 0.0;
+  bool ordered = true;
+  double previousAngle = -1e9;
+  for (std::size_t t = 0; t < rings.Centers.size(); ++t)
+  {
+    worstOffset = std::max(worstOffset, DistanceToArc(rings.Centers[t], bend, a0, a1));
+    const double angle = std::atan2(rings.Centers[t].y(), rings.Centers[t].x());
+    // Ordered along A means monotone along the arc (either direction, fixed by the axis sign).
+    if (t > 0 &&
+      (angle - previousAngle) *
+          (std::atan2(rings.Centers[1].y(), rings.Centers[1].x()) -
+            std::atan2(rings.Centers[0].y(), rings.Centers[0].x())) <=
+        0.0)
+    {
+      ordered = false;
+    }
+    previousAngle = angle;
+    const std::size_t m = rings.Centers.size();
+    if (4 * t >= m && 4 * t < 3 * m) // the middle half: slabs cut the tube squarely there
+    {
+      worstRadiusError = std::max(worstRadiusError, std::abs(rings.Radii[t] - tube) / tube);
+    }
+  }
+  std::printf("  ring centres: worst distance to the axis %.3f (%.0f%% of the tube radius), "
+              "middle-half radii within %.1f%% of the tube radius\n",
+    worstOffset, 100.0 * worstOffset / tube, 100.0 * worstRadiusError);
+  // The end slabs cut the bent tube obliquely and hold only its outer side: their centres are
+  // off the axis (the paper's method), but still inside.
+  Check(worstOffset < tube, "every ring centre lies inside the core");
+  Check(ordered, "ring centres are ordered along the core");
+  Check(worstRadiusError < 0.15, "middle-half ring radii match the tube radius");
+
+  // The paper then fits the KS principal curve through the ring centres.
+  const PrincipalCurveResult curve = FitPrincipalCurve(rings.Centers);
+  double worstCurve = 0.0;
+  for (const Eigen::Vector3d& p : Resample(curve.Polyline, 400))
+  {
+    worstCurve = std::max(worstCurve, DistanceToArc(p, bend, a0, a1));
+  }
+  std::printf("  principal curve through the centres: k = %d, worst distance to the axis %.3f\n",
+    curve.NumberOfSegments, worstCurve);
+  Check(curve.Success && worstCurve < tube, "the core's curve stays inside the core");
+
+  Check(!ComputeCentralRings(std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero())).Success,
+    "too few vertices fail");
+}
+
+/// Closed cube [-1, 1]^3, each face an n x n grid of quads split into triangles, outward CCW.
+TriangleMesh MakeCube(int n)
+{
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> triangles;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = -1; side <= 1; side += 2)
+    {
+      const Eigen::Vector3d normal = side * Eigen::Vector3d::Unit(axis);
+      const Eigen::Vector3d u = Eigen::Vector3d::Unit((axis + 1) % 3);
+      const Eigen::Vector3d v = normal.cross(u); // u x v = normal: counter-clockwise from outside
+      const int base = static_cast<int>(points.size());
+      for (int j = 0; j <= n; ++j)
+      {
+        for (int i = 0; i <= n; ++i)
+        {
+          points.push_back(normal + (2.0 * i / n - 1.0) * u + (2.0 * j / n - 1.0) * v);
+        }
+      }
+      for (int j = 0; j < n; ++j)
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          const int a = base + j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+          triangles.push_back({ a, b, c });
+          triangles.push_back({ a, c, d });
+        }
+      }
+    }
+  }
+  // Duplicate corner/edge vertices do not matter for the winding number (no adjacency needed).
+  return TriangleMesh(std::move(points), std::move(triangles));
+}
+
+/// Points displaced by +-offset along each face normal from the face centroids and edge midpoints.
+void NearSurfacePoints(const TriangleMesh& mesh, double offset,
+  std::vector<Eigen::Vector3d>& inside, std::vector<Eigen::Vector3d>& outside, int stride)
+{
+  for (int t = 0; t < mesh.GetNumberOfTriangles(); t += stride)
+  {
+    const auto& tri = mesh.GetTriangle(t);
+    const Eigen::Vector3d a = mesh.GetPoint(tri[0]), b = mesh.GetPoint(tri[1]),
+                          c = mesh.GetPoint(tri[2]);
+    const Eigen::Vector3d normal = (b - a).cross(c - a).normalized();
+    for (const Eigen::Vector3d& p : { Eigen::Vector3d((a + b + c) / 3.0),
+           Eigen::Vector3d(0.5 * (a + b) + 0.01 * ((a + b + c) / 3.0 - 0.5 * (a + b))) })
+    {
+      inside.push_back(p - offset * normal);
+      outside.push_back(p + offset * normal);
+    }
+  }
+}
+
+/// Worst deviation of winding numbers from the expected 0 / 1 for the two point sets.
+void CheckClassification(const InsideMeshTester& tester, const std::vector<Eigen::Vector3d>& inside,
+  const std::vector<Eigen::Vector3d>& outside, const char* what, double tolerance)
+{
+  double worstInside = 0.0, worstOutside = 0.0, worstAgainstBrute = 0.0;
+  for (const Eigen::Vector3d& p : inside)
+  {
+    const double w = tester.ComputeWindingNumber(p);
+    worstInside = std::max(worstInside, std::abs(w - 1.0));
+    worstAgainstBrute =
+      std::max(worstAgainstBrute, std::abs(w - tester.ComputeWindingNumberBruteForce(p)));
+  }
+  for (const Eigen::Vector3d& p : outside)
+  {
+    const double w = tester.ComputeWindingNumber(p);
+    worstOutside = std::max(worstOutside, std::abs(w));
+    worstAgainstBrute =
+      std::max(worstAgainstBrute, std::abs(w - tester.ComputeWindingNumberBruteForce(p)));
+  }
+  std::printf("  %s: %zu inside max |w-1| = %.1e, %zu outside max |w| = %.1e, hierarchy vs brute "
+              "force %.1e\n",
+    what, inside.size(), worstInside, outside.size(), worstOutside, worstAgainstBrute);
+  Check(worstInside <= tolerance && worstOutside <= tolerance,
+    (std::string(what) + ": inside w = 1, outside w = 0").c_str());
+  Check(worstAgainstBrute <= 1e-9, (std::string(what) + ": hierarchy equals brute force").c_str());
+}
+
+void TestWindingNumber()
+{
+  std::printf("Generalised winding number\n");
+  Noise noise(7);
+  auto randomDirection = [&]() { return noise.Gaussian3().normalized(); };
+
+  // Icosphere (level 3, 1280 triangles): the polyhedron is inside the unit sphere, and contains
+  // the ball of radius cos(largest face angle) > 0.98.
+  {
+    const TriangleMesh sphere = synthetic::MakeIcosphere(3);
+    const InsideMeshTester tester(sphere);
+    std::vector<Eigen::Vector3d> inside, outside;
+    for (int i = 0; i < 300; ++i)
+    {
+      const double r = 0.97 * std::cbrt(noise.Uniform());
+      inside.push_back(r * randomDirection());
+      const double R = 1.01 + 2.0 * noise.Uniform();
+      outside.push_back(R * randomDirection());
+    }
+    CheckClassification(tester, inside, outside, "icosphere", 1e-9);
+    std::vector<Eigen::Vector3d> nearInside, nearOutside;
+    NearSurfacePoints(sphere, 1e-7, nearInside, nearOutside, 1);
+    CheckClassification(
+      tester, nearInside, nearOutside, "icosphere, 1e-7 from faces and edges", 1e-6);
+    std::printf("  icosphere: %d triangles, %zu boundary edges stored in the hierarchy\n",
+      tester.GetNumberOfTriangles(), tester.GetNumberOfStoredBoundaryEdges());
+
+    // Batch on two threads equals the serial evaluation.
+    std::vector<Eigen::Vector3d> all = inside;
+    all.insert(all.end(), outside.begin(), outside.end());
+    const std::vector<double> batch = tester.ComputeWindingNumbers(all, 2);
+    bool same = true;
+    for (std::size_t i = 0; i < all.size(); ++i)
+    {
+      same = same && batch[i] == tester.ComputeWindingNumber(all[i]);
+    }
+    Check(same, "batch on 2 threads equals one-by-one evaluation");
+  }
+
+  // Cube, 4 x 4 quads per face: flat faces, sharp edges and corners.
+  {
+    const TriangleMesh cube = MakeCube(4);
+    const InsideMeshTester tester(cube);
+    std::vector<Eigen::Vector3d> inside, outside;
+    for (int i = 0; i < 300; ++i)
+    {
+      const Eigen::Vector3d p = noise.Uniform3(-1.0, 1.0);
+      inside.push_back(0.999 * p);
+      outside.push_back(p.cwiseAbs().maxCoeff() > 0
+          ? Eigen::Vector3d(p / p.cwiseAbs().maxCoeff() * 1.001)
+          : Eigen::Vector3d(2, 0, 0));
+    }
+    NearSurfacePoints(cube, 1e-7, inside, outside, 1);
+    inside.push_back(Eigen::Vector3d(1 - 1e-7, 1 - 1e-7, 1 - 1e-7)); // corners
+    outside.push_back(Eigen::Vector3d(1 + 1e-7, 1 + 1e-7, 1 + 1e-7));
+    CheckClassification(
+      tester, inside, outside, "cube (incl. 1e-7 from faces, edges, corner)", 1e-6);
+  }
+
+  // Torus (genus 1): the hole's centre is outside.
+  {
+    const TriangleMesh torus = synthetic::MakeTorus(2.0, 0.5, 64, 24);
+    const InsideMeshTester tester(torus);
+    std::vector<Eigen::Vector3d> inside,
+      outside{ Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1) };
+    for (int i = 0; i < 100; ++i)
+    {
+      const double a = 2.0 * Pi * noise.Uniform();
+      const double z = 0.3 * noise.Uniform();
+      inside.push_back(Eigen::Vector3d(2.0 * std::cos(a), 2.0 * std::sin(a), z));
+      outside.push_back(Eigen::Vector3d(1.3 * std::cos(a), 1.3 * std::sin(a), 0.0));
+    }
+    CheckClassification(tester, inside, outside, "torus", 1e-9);
+  }
+
+  // Icosphere with a hole: the six triangles around vertex 0 removed (about 0.5% of the area).
+  {
+    const TriangleMesh sphere = synthetic::MakeIcosphere(3);
+    std::vector<std::array<int, 3>> triangles;
+    for (const auto& tri : sphere.GetTriangles())
+    {
+      if (tri[0] != 0 && tri[1] != 0 && tri[2] != 0)
+      {
+        triangles.push_back(tri);
+      }
+    }
+    const int removed = sphere.GetNumberOfTriangles() - static_cast<int>(triangles.size());
+    const TriangleMesh holed(sphere.GetPoints(), triangles);
+    const InsideMeshTester tester(holed);
+    double lowestInside = 2.0, highestOutside = -1.0, worstAgainstBrute = 0.0;
+    for (int i = 0; i < 300; ++i)
+    {
+      const double r = 0.8 * std::cbrt(noise.Uniform());
+      const Eigen::Vector3d in = r * randomDirection();
+      const double R = 1.2 + 2.0 * noise.Uniform();
+      const Eigen::Vector3d out = R * randomDirection();
+      const double wIn = tester.ComputeWindingNumber(in), wOut = tester.ComputeWindingNumber(out);
+      lowestInside = std::min(lowestInside, wIn);
+      highestOutside = std::max(highestOutside, wOut);
+      worstAgainstBrute = std::max(worstAgainstBrute,
+        std::max(std::abs(wIn - tester.ComputeWindingNumberBruteForce(in)),
+          std::abs(wOut - tester.ComputeWindingNumberBruteForce(out))));
+    }
+    const Eigen::Vector3d hole = sphere.GetPoint(0);
+    const double atHole = tester.ComputeWindingNumber(0.97 * hole);
+    const double centre = tester.ComputeWindingNumber(Eigen::Vector3d::Zero());
+    std::printf("  icosphere minus %d triangles: inside (r < 0.8) w >= %.4f, outside (r > 1.2) w "
+                "<= %.4f, centre %.4f, just inside the hole %.3f, vs brute force %.1e\n",
+      removed, lowestInside, highestOutside, centre, atHole, worstAgainstBrute);
+    Check(lowestInside > 0.9 && highestOutside < 0.1, "holed sphere: graceful classification");
+    Check(
+      std::abs(centre - 0.998) < 0.002, "holed sphere: centre loses only the hole's solid angle");
+    Check(worstAgainstBrute <= 1e-9, "holed sphere: hierarchy equals brute force");
+  }
+
+  // Speed: 80k triangles, 1000 queries in the bounding box.
+  {
+    const TriangleMesh sphere = synthetic::MakeIcosphere(6);
+    auto start = std::chrono::steady_clock::now();
+    const InsideMeshTester tester(sphere);
+    const double build = SecondsSince(start);
+    std::vector<Eigen::Vector3d> queries;
+    for (int i = 0; i < 1000; ++i)
+    {
+      queries.push_back(noise.Uniform3(-1.2, 1.2));
+    }
+    start = std::chrono::steady_clock::now();
+    const std::vector<double> fast = tester.ComputeWindingNumbers(queries, 1);
+    const double hierarchical = SecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    double worst = 0.0;
+    const int bruteCount = 50;
+    for (int i = 0; i < bruteCount; ++i)
+    {
+      worst =
+        std::max(worst, std::abs(fast[i] - tester.ComputeWindingNumberBruteForce(queries[i])));
+    }
+    const double brute = SecondsSince(start) / bruteCount;
+    int misclassified = 0;
+    for (int i = 0; i < 1000; ++i)
+    {
+      const double r = queries[i].norm();
+      if (r < 0.99 || r > 1.0)
+      {
+        misclassified += ((fast[i] > 0.5) != (r < 0.99)) ? 1 : 0;
+      }
+    }
+    start = std::chrono::steady_clock::now();
+    double distanceSum = 0.0;
+    for (const Eigen::Vector3d& q : queries)
+    {
+      distanceSum += tester.ComputeDistance(q);
+    }
+    const double distanceSeconds = SecondsSince(start);
+    std::printf(
+      "  %d triangles: build %.1f ms; hierarchical %.3f ms / query, brute force %.2f ms / "
+      "query (x%.0f); max difference %.1e; %d misclassified; distance query %.3f ms\n",
+      tester.GetNumberOfTriangles(), 1e3 * build, hierarchical, 1e3 * brute,
+      brute / (hierarchical / 1000.0), worst, misclassified, distanceSeconds);
+    Check(worst <= 1e-9 && misclassified == 0, "80k triangles: hierarchy exact and correct");
+    (void)distanceSum;
+  }
+
+  // Distance to the cube.
+  {
+    const InsideMeshTester tester(MakeCube(3));
+    Eigen::Vector3d closest;
+    const double d = tester.ComputeDistance(Eigen::Vector3d(3, 0.2, -0.4), &closest);
+    const double corner = tester.ComputeDistance(Eigen::Vector3d(2, 2, 2));
+    std::printf(
+      "  cube distances: %.12f (2 expected), corner %.12f (sqrt 3 expected)\n", d, corner);
+    Check(std::abs(d - 2.0) < 1e-12 && (closest - Eigen::Vector3d(1, 0.2, -0.4)).norm() < 1e-12 &&
+        std::abs(corner - std::sqrt(3.0)) < 1e-12,
+      "distance to the surface");
+  }
+}
+
+/// Closed prism over a "C": the annular sector 1 <= r <= 2, angle in [45, 315] degrees (the gap
+/// faces +x), z in [0, height]. Returns the ids of the vertices of the middle layer (a ring whose
+/// centroid lies in the hole of the C, i.e. outside the mesh).
+TriangleMesh MakeCPrism(double height, int arcs, int layers, std::vector<int>& middleRing)
+{
+  const double a0 = Pi / 4, a1 = 7 * Pi / 4, inner = 1.0, outer = 2.0;
+  std::vector<Eigen::Vector3d> points;
+  auto id = [&](int layer, int i, int side) { return (layer * (arcs + 1) + i) * 2 + side; };
+  for (int layer = 0; layer <= layers; ++layer)
+  {
+    for (int i = 0; i <= arcs; ++i)
+    {
+      const double a = a0 + (a1 - a0) * i / arcs, z = height * layer / layers;
+      points.push_back(Eigen::Vector3d(outer * std::cos(a), outer * std::sin(a), z)); // side 0
+      points.push_back(Eigen::Vector3d(inner * std::cos(a), inner * std::sin(a), z)); // side 1
+      if (layer == layers / 2)
+      {
+        middleRing.push_back(id(layer, i, 0));
+        middleRing.push_back(id(layer, i, 1));
+      }
+    }
+  }
+  std::vector<std::array<int, 3>> triangles;
+  // Each quad is oriented by its known outward direction, then split in two.
+  auto quad = [&](int a, int b, int c, int d, const Eigen::Vector3d& outward)
+  {
+    const Eigen::Vector3d normal = (points[b] - points[a]).cross(points[c] - points[a]);
+    if (normal.dot(outward) < 0.0)
+    {
+      std::swap(b, d);
+    }
+    triangles.push_back({ a, b, c });
+    triangles.push_back({ a, c, d });
+  };
+  for (int layer = 0; layer < layers; ++layer)
+  {
+    for (int i = 0; i < arcs; ++i)
+    {
+      const double a = a0 + (a1 - a0) * (i + 0.5) / arcs;
+      const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
+      for (int side = 0; side < 2; ++side)
+      {
+        quad(id(layer, i, side), id(layer, i + 1, side), id(layer + 1, i + 1, side),
+          id(layer + 1, i, side), side == 0 ? radial : Eigen::Vector3d(-radial));
+      }
+    }
+    for (int end = 0; end < 2; ++end)
+    {
+      const int i = end == 0 ? 0 : arcs;
+      const double a = end == 0 ? a0 : a1;
+      const Eigen::Vector3d tangent =
+        (end == 0 ? -1.0 : 1.0) * Eigen::Vector3d(-std::sin(a), std::cos(a), 0.0);
+      quad(id(layer, i, 0), id(layer, i, 1), id(layer + 1, i, 1), id(layer + 1, i, 0), tangent);
+    }
+  }
+  for (int cap = 0; cap < 2; ++cap)
+  {
+    const int layer = cap == 0 ? 0 : layers;
+    for (int i = 0; i < arcs; ++i)
+    {
+      quad(id(layer, i, 0), id(layer, i + 1, 0), id(layer, i + 1, 1), id(layer, i, 1),
+        Eigen::Vector3d(0, 0, cap == 0 ? -1.0 : 1.0));
+    }
+  }
+  return TriangleMesh(std::move(points), std::move(triangles));
+}
+
+void TestMovePointInside()
+{
+  std::printf("MovePointInside (C-shaped prism)\n");
+  std::vector<int> ring;
+  const double height = 4.0;
+  const TriangleMesh prism = MakeCPrism(height, 54, 8, ring);
+  const InsideMeshTester tester(prism);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int v : ring)
+  {
+    centroid += prism.GetPoint(v);
+  }
+  centroid /= static_cast<double>(ring.size());
+  const double centroidWinding = tester.ComputeWindingNumber(centroid);
+  const double insideWinding = tester.ComputeWindingNumber(Eigen::Vector3d(-1.5, 0, 2));
+  std::printf("  %d triangles; ring of %zu vertices, centroid (%.3f, %.3f, %.3f) w = %.3f; "
+              "w(-1.5, 0, 2) = %.3f\n",
+    prism.GetNumberOfTriangles(), ring.size(), centroid.x(), centroid.y(), centroid.z(),
+    centroidWinding, insideWinding);
+  Check(std::abs(insideWinding - 1.0) < 1e-9 && std::abs(centroidWinding) < 1e-9,
+    "C prism is closed and outward: its ring centroid is outside");
+
+  // The largest ball centred in the plane z = 2 has radius 0.5 (half the C's width) on the
+  // middle circle r = 1.5.
+  auto report = [&](const char* what, const Eigen::Vector3d& start)
+  {
+    const auto begin = std::chrono::steady_clock::now();
+    const MovePointInsideResult moved = MovePointInside(tester, start, ring);
+    const double seconds = SecondsSince(begin);
+    const double radius = std::hypot(moved.Point.x(), moved.Point.y());
+    std::printf("  %s: success %d moved %d -> (%.3f, %.3f, %.3f), r = %.4f, depth %.4f, w = %.3f, "
+                "%.1f ms\n",
+      what, moved.Success, moved.Moved, moved.Point.x(), moved.Point.y(), moved.Point.z(), radius,
+      moved.Depth, moved.WindingNumber, 1e3 * seconds);
+    return moved;
+  };
+  const MovePointInsideResult fromCentroid = report("from the centroid", centroid);
+  Check(fromCentroid.Success && fromCentroid.Moved && fromCentroid.WindingNumber > 0.5,
+    "centroid outside: moved inside");
+  Check(std::abs(fromCentroid.Depth - 0.5) < 0.01 &&
+      std::abs(std::hypot(fromCentroid.Point.x(), fromCentroid.Point.y()) - 1.5) < 0.01 &&
+      std::abs(fromCentroid.Point.z() - 2.0) < 1e-9,
+    "centroid outside: centre of the largest inscribed ball in the ring's plane");
+  // The maximal balls form a ridge (the middle circle); the one nearest the centroid is at -x
+  // (measured 11 degrees off: the faceted ridge is not quite flat).
+  Check(std::abs(std::atan2(fromCentroid.Point.y(), fromCentroid.Point.x())) > Pi - 0.3,
+    "centroid outside: the ball nearest the centroid along the ridge");
+
+  const MovePointInsideResult nearWall =
+    report("from near the outer wall", Eigen::Vector3d(-1.97, 0, 2));
+  Check(nearWall.Success && nearWall.Moved && std::abs(nearWall.Depth - 0.5) < 0.01,
+    "point too close to the surface: moved to depth 0.5");
+  const MovePointInsideResult deep = report("from a deep point", Eigen::Vector3d(-1.45, 0.1, 2));
+  Check(deep.Success && !deep.Moved && deep.Point == Eigen::Vector3d(-1.45, 0.1, 2),
+    "a deep enough point is left alone");
+  Check(!MovePointInside(tester, centroid, { ring[0], ring[1] }).Success,
+    "a ring of fewer than 3 vertices fails");
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  (void)argc;
+  (void)argv;
+  const auto start = std::chrono::steady_clock::now();
+  TestPrincipalCurve();
+  TestCentralRings();
+  TestWindingNumber();
+  TestMovePointInside();
+  std::printf(
+    "TestSkeletonCurveCores: %d check(s) failed, %.2f s\n", FailureCount(), SecondsSince(start));
+  return FailureCount() == 0 ? 0 : 1;
+}
