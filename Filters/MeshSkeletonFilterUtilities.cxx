@@ -3,6 +3,11 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -72,6 +77,167 @@ ParallelFor MakeSMPParallelFor()
     vtkSMPTools::For(
       begin, end, 1, [&body](std::int64_t first, std::int64_t last) { body(first, last); });
   };
+}
+
+GeodesicMethod ToGeodesicMethod(int method)
+{
+  switch (method)
+  {
+    case 0:
+      return GeodesicMethod::Dijkstra;
+    case 2:
+      return GeodesicMethod::Exact;
+    default:
+      return GeodesicMethod::Heat;
+  }
+}
+
+void StoreSegmentation(const ProminentSegmentationResult& segmentation,
+  const std::vector<int>& vertices, const std::vector<int>& triangles, int branchOffset,
+  SegmentationArrays& arrays)
+{
+  auto global = [branchOffset](int segment) { return segment > 0 ? segment + branchOffset : 0; };
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+  {
+    const int vertex = vertices[k];
+    arrays.SegmentId[vertex] = global(segmentation.SegmentIds[k]);
+    arrays.FeaturePoint[vertex] = segmentation.FeaturePointFlags[k];
+    arrays.ConnectingRing[vertex] = global(segmentation.ConnectingRing[k]);
+    arrays.GeodesicSum[vertex] = segmentation.GeodesicSums[k];
+  }
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+  {
+    arrays.CellSegmentId[triangles[k]] = global(segmentation.TriangleSegmentIds[k]);
+  }
+}
+
+namespace
+{
+
+template <typename ArrayType, typename ValueType>
+void AddArray(
+  vtkDataSetAttributes* attributes, const char* name, const std::vector<ValueType>& values)
+{
+  vtkNew<ArrayType> array;
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  attributes->AddArray(array);
+}
+
+/// The named array of `attributes`, created (empty) with `ArrayType` when missing.
+template <typename ArrayType>
+ArrayType* GetOrAddArray(vtkDataSetAttributes* attributes, const char* name)
+{
+  if (auto* existing = ArrayType::SafeDownCast(attributes->GetArray(name)))
+  {
+    return existing;
+  }
+  vtkNew<ArrayType> array;
+  array->SetName(name);
+  attributes->AddArray(array);
+  return array;
+}
+
+} // namespace
+
+void AddSegmentationArrays(vtkPolyData* mesh, const SegmentationArrays& arrays)
+{
+  AddArray<vtkIntArray>(mesh->GetPointData(), "SegmentId", arrays.SegmentId);
+  AddArray<vtkIntArray>(mesh->GetPointData(), "FeaturePoint", arrays.FeaturePoint);
+  AddArray<vtkIntArray>(mesh->GetPointData(), "ConnectingRing", arrays.ConnectingRing);
+  AddArray<vtkDoubleArray>(mesh->GetPointData(), "GeodesicSum", arrays.GeodesicSum);
+  AddArray<vtkIntArray>(mesh->GetCellData(), "SegmentId", arrays.CellSegmentId);
+  mesh->GetPointData()->SetActiveScalars("SegmentId");
+}
+
+void AppendSkeletonTree(
+  const SkeletonTree& tree, int branchOffset, int component, vtkPolyData* skeleton)
+{
+  if (!skeleton->GetPoints())
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    skeleton->SetPoints(points);
+  }
+  if (skeleton->GetNumberOfLines() == 0)
+  {
+    // GetLines() of a polydata without lines is a shared empty placeholder: give it its own.
+    vtkNew<vtkCellArray> lines;
+    skeleton->SetLines(lines);
+  }
+  vtkPoints* points = skeleton->GetPoints();
+  vtkCellArray* lines = skeleton->GetLines();
+  vtkPointData* pointData = skeleton->GetPointData();
+  auto* radius = GetOrAddArray<vtkDoubleArray>(pointData, "Radius");
+  auto* segment = GetOrAddArray<vtkIntArray>(pointData, "SegmentId");
+  auto* nodeType = GetOrAddArray<vtkIntArray>(pointData, "NodeType");
+  auto* componentId = GetOrAddArray<vtkIntArray>(pointData, "ComponentId");
+  auto* branchId = GetOrAddArray<vtkIntArray>(skeleton->GetCellData(), "BranchId");
+  auto global = [branchOffset](int id) { return id > 0 ? id + branchOffset : 0; };
+
+  const vtkIdType first = points->GetNumberOfPoints();
+  for (int node = 0; node < tree.GetNumberOfNodes(); ++node)
+  {
+    points->InsertNextPoint(tree.Points[node].data());
+    radius->InsertNextValue(node < static_cast<int>(tree.Radii.size()) ? tree.Radii[node] : 0.0);
+    segment->InsertNextValue(global(tree.SegmentIds[node]));
+    nodeType->InsertNextValue(tree.NodeTypes[node]);
+    componentId->InsertNextValue(component);
+  }
+
+  // Chains: maximal paths through nodes of degree 2 whose two edges come from the same curve.
+  std::vector<std::vector<int>> incident(tree.Points.size());
+  for (std::size_t edge = 0; edge < tree.Edges.size(); ++edge)
+  {
+    incident[tree.Edges[edge][0]].push_back(static_cast<int>(edge));
+    incident[tree.Edges[edge][1]].push_back(static_cast<int>(edge));
+  }
+  auto continues = [&](int node, int edge)
+  {
+    if (incident[node].size() != 2)
+    {
+      return -1;
+    }
+    const int next = incident[node][0] == edge ? incident[node][1] : incident[node][0];
+    return tree.EdgeSegmentIds[next] == tree.EdgeSegmentIds[edge] ? next : -1;
+  };
+  std::vector<char> visited(tree.Edges.size(), 0);
+  auto walk = [&](int start, int edge)
+  {
+    std::vector<vtkIdType> chain{ first + start };
+    int node = start;
+    const int chainSegment = tree.EdgeSegmentIds[edge];
+    while (edge >= 0 && !visited[edge])
+    {
+      visited[edge] = 1;
+      node = tree.Edges[edge][0] == node ? tree.Edges[edge][1] : tree.Edges[edge][0];
+      chain.push_back(first + node);
+      edge = continues(node, edge);
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(chain.size()), chain.data());
+    branchId->InsertNextValue(global(chainSegment));
+  };
+  for (int node = 0; node < tree.GetNumberOfNodes(); ++node)
+  {
+    for (int edge : incident[node])
+    {
+      if (!visited[edge] && continues(node, edge) < 0)
+      {
+        walk(node, edge);
+      }
+    }
+  }
+  for (std::size_t edge = 0; edge < tree.Edges.size(); ++edge)
+  {
+    if (!visited[edge]) // only on cycles, which a tree has none of
+    {
+      walk(tree.Edges[edge][0], static_cast<int>(edge));
+    }
+  }
 }
 
 } // namespace meshskeleton

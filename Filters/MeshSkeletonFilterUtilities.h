@@ -8,10 +8,14 @@
 #ifndef MeshSkeletonFilterUtilities_h
 #define MeshSkeletonFilterUtilities_h
 
+#include "Core/GeodesicSolver.h"
 #include "Core/MultiSourceGeodesics.h"
+#include "Core/ProminentSegmentation.h"
+#include "Core/SkeletonTree.h"
 #include "Core/TriangleMesh.h"
 
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 
@@ -26,6 +30,39 @@ bool ConvertToTriangleMesh(vtkPolyData* input, TriangleMesh& mesh, std::string& 
 /// A ParallelFor running on vtkSMPTools. VTK's default SMP backend is Sequential; when it is,
 /// and VTK_SMP_BACKEND_IN_USE does not ask for it, this selects STDThread.
 ParallelFor MakeSMPParallelFor();
+
+/// The filters' method numbering (DIJKSTRA 0, HEAT 1, EXACT 2) as the cores' enumeration.
+GeodesicMethod ToGeodesicMethod(int method);
+
+/**
+ * Per-vertex segmentation arrays of the segmented mesh, filled for the vertices `vertices` (the
+ * component's vertices in the full mesh; local index k is vertices[k]) from `segmentation`.
+ * Branch ids are offset by `branchOffset` so that they are unique over several components (the
+ * core stays 0). The arrays must already have one value per mesh vertex / triangle.
+ */
+struct SegmentationArrays
+{
+  std::vector<int> SegmentId;      ///< point SegmentId
+  std::vector<int> FeaturePoint;   ///< point FeaturePoint (0/1)
+  std::vector<int> ConnectingRing; ///< point ConnectingRing (branch id, 0 elsewhere)
+  std::vector<double> GeodesicSum; ///< point GeodesicSum (normalised, per component)
+  std::vector<int> CellSegmentId;  ///< cell SegmentId
+};
+void StoreSegmentation(const ProminentSegmentationResult& segmentation,
+  const std::vector<int>& vertices, const std::vector<int>& triangles, int branchOffset,
+  SegmentationArrays& arrays);
+
+/// Adds the arrays of `arrays` to `mesh` (point SegmentId, FeaturePoint, ConnectingRing,
+/// GeodesicSum; cell SegmentId), and makes SegmentId the active scalars.
+void AddSegmentationArrays(vtkPolyData* mesh, const SegmentationArrays& arrays);
+
+/**
+ * Appends `tree` to `skeleton` as polylines, one per chain of edges between ends and junctions
+ * that come from the same curve, with point arrays Radius, SegmentId, NodeType, ComponentId and
+ * cell array BranchId (segment id of the chain; branch ids offset by `branchOffset`).
+ */
+void AppendSkeletonTree(
+  const SkeletonTree& tree, int branchOffset, int component, vtkPolyData* skeleton);
 
 } // namespace meshskeleton
 

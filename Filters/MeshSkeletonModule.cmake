@@ -28,7 +28,8 @@ set(_meshskeleton_core_sources
   Core/ProminentSegmentation.cxx
   Core/PrincipalCurve.cxx
   Core/CentralRings.cxx
-  Core/InsideMesh.cxx)
+  Core/InsideMesh.cxx
+  Core/CurveSkeleton.cxx)
 list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
 if (NOT TARGET MeshSkeletonCore)
   add_library(MeshSkeletonCore STATIC ${_meshskeleton_core_sources})
@@ -59,6 +60,7 @@ set(_meshskeleton_classes
   vtkErrorMessageObserver
   vtkMDSEmbedding
   vtkMeshPreparation
+  vtkMeshSkeleton
   vtkMeshFileReader
   vtkMeshGeodesicDistance
   vtkOFFReader)

@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMeshSkeleton.h"
+
+#include "Core/CurveSkeleton.h"
+#include "Core/MeshComponents.h"
+#include "MeshSkeletonFilterUtilities.h"
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkErrorMessageObserver.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMeshPreparation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <chrono>
+
+vtkStandardNewMacro(vtkMeshSkeleton);
+
+namespace
+{
+
+void AddValue(vtkFieldData* fieldData, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfValues(1);
+  array->SetValue(0, value);
+  fieldData->AddArray(array);
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+vtkMeshSkeleton::vtkMeshSkeleton()
+{
+  this->SetNumberOfOutputPorts(3);
+}
+
+int vtkMeshSkeleton::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const auto totalStart = std::chrono::steady_clock::now();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* skeleton = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* segmented = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* featurePoints = vtkPolyData::GetData(outputVector, 2);
+  this->NumberOfFeaturePoints = this->NumberOfBranches = this->NumberOfSkeletonComponents = 0;
+  this->InsideFraction = 0.0;
+
+  // Preparation; its error is reported as this filter's.
+  auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkMeshPreparation> preparation;
+  vtkNew<vtkErrorMessageObserver> errors;
+  preparation->AddObserver(vtkCommand::ErrorEvent, errors);
+  preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  preparation->SetInputData(input);
+  preparation->SetMergeTolerance(this->MergeTolerance);
+  preparation->Update();
+  if (errors->HasError())
+  {
+    vtkErrorMacro(<< errors->GetErrorMessage());
+    return 0;
+  }
+  vtkPolyData* prepared = preparation->GetOutput();
+  if (preparation->GetNumberOfBoundaryLoops() > 0)
+  {
+    vtkWarningMacro(<< "The mesh has " << preparation->GetNumberOfBoundaryLoops()
+                    << " boundary loop(s): the skeleton is meant for closed surfaces.");
+  }
+  meshskeleton::TriangleMesh mesh;
+  std::string error;
+  if (!meshskeleton::ConvertToTriangleMesh(prepared, mesh, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const double preparationSeconds = SecondsSince(start);
+
+  meshskeleton::CurveSkeletonParameters parameters;
+  parameters.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
+  parameters.MDS.NumberOfLandmarks = this->NumberOfLandmarks;
+  parameters.MDS.NumberOfIterations = this->NumberOfStressIterations;
+  parameters.MDS.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
+  parameters.Segmentation.FeaturePoints.NeighbourhoodFraction = this->FeatureNeighbourhoodFraction;
+  parameters.Segmentation.FeaturePoints.MinimumProminence = this->MinimumProminence;
+  parameters.Segmentation.FeaturePoints.FineFeatures = this->FineFeatures;
+  parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
+  parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
+    ? meshskeleton::NodeRingMethod::VertexBands
+    : meshskeleton::NodeRingMethod::IsoContours;
+  parameters.NodeRings.Geodesic = parameters.Geodesic;
+  parameters.KeepInside = this->KeepInside;
+  const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
+  parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  const int numberOfTriangles = mesh.GetNumberOfTriangles();
+  meshskeleton::SegmentationArrays arrays;
+  arrays.SegmentId.assign(numberOfVertices, -1);
+  arrays.FeaturePoint.assign(numberOfVertices, 0);
+  arrays.ConnectingRing.assign(numberOfVertices, 0);
+  arrays.GeodesicSum.assign(numberOfVertices, 0.0);
+  arrays.CellSegmentId.assign(numberOfTriangles, -1);
+  vtkNew<vtkPoints> featurePositions;
+  featurePositions->SetDataTypeToDouble();
+  vtkNew<vtkIdTypeArray> featureIds;
+  featureIds->SetName("PointId");
+  vtkNew<vtkIntArray> featureSegments;
+  featureSegments->SetName("SegmentId");
+  vtkNew<vtkDoubleArray> featureSums;
+  featureSums->SetName("GeodesicSum");
+
+  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
+  const int numberOfComponents = static_cast<int>(components.Vertices.size());
+  std::vector<std::vector<int>> componentTriangles(numberOfComponents);
+  for (int triangle = 0; triangle < numberOfTriangles; ++triangle)
+  {
+    componentTriangles[components.ComponentOfVertex[mesh.GetTriangle(triangle)[0]]].push_back(
+      triangle);
+  }
+  double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
+  double insideWeighted = 0.0, insideWeights = 0.0;
+  int movedInside = 0;
+  int branchOffset = 0;
+  double verticesDone = 0.0;
+  std::vector<int> localIndex;
+  for (int component = 0; component < numberOfComponents; ++component)
+  {
+    const std::vector<int>& vertices = components.Vertices[component];
+    const int count = static_cast<int>(vertices.size());
+    if (count < this->MinimumComponentVertices)
+    {
+      vtkWarningMacro(<< "Component " << component << " has " << count
+                      << " vertices, fewer than MinimumComponentVertices: no skeleton.");
+      verticesDone += count;
+      continue;
+    }
+    const meshskeleton::TriangleMesh part = numberOfComponents == 1 && count == numberOfVertices
+      ? mesh
+      : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
+    const meshskeleton::CurveSkeletonResult result =
+      meshskeleton::ComputeCurveSkeleton(part, parameters, parallelFor,
+        [&](double fraction)
+        {
+          this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
+          return !this->GetAbortExecute();
+        });
+    verticesDone += count;
+    if (this->GetAbortExecute())
+    {
+      return 1; // Aborted: empty outputs.
+    }
+    if (!result.Success)
+    {
+      vtkErrorMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
+                                               : std::string())
+                    << result.Error);
+      return 0;
+    }
+    for (const std::string& warning : result.Warnings)
+    {
+      vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
+                                                 : std::string())
+                      << warning);
+    }
+    meshskeleton::StoreSegmentation(
+      result.Segmentation, vertices, componentTriangles[component], branchOffset, arrays);
+    meshskeleton::AppendSkeletonTree(result.Tree, branchOffset, component, skeleton);
+    const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
+    for (std::size_t i = 0; i < segmentation.FeaturePointIds.size(); ++i)
+    {
+      const int vertex = vertices[segmentation.FeaturePointIds[i]];
+      featurePositions->InsertNextPoint(mesh.GetPoint(vertex).data());
+      featureIds->InsertNextValue(vertex);
+      featureSegments->InsertNextValue(branchOffset + static_cast<int>(i) + 1);
+      featureSums->InsertNextValue(segmentation.FeaturePointSums[i]);
+    }
+    this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
+    this->NumberOfBranches += segmentation.NumberOfBranches;
+    ++this->NumberOfSkeletonComponents;
+    branchOffset += segmentation.NumberOfBranches;
+    geodesicSeconds += result.GeodesicSeconds;
+    mdsSeconds += result.MDSSeconds;
+    segmentationSeconds += result.SegmentationSeconds;
+    skeletonSeconds += result.SkeletonSeconds;
+    insideWeighted += result.InsideFraction * result.TreeStatistics.TotalLength;
+    insideWeights += result.TreeStatistics.TotalLength;
+    movedInside += result.NumberOfPointsMovedInside;
+  }
+  this->InsideFraction = insideWeights > 0.0 ? insideWeighted / insideWeights : 0.0;
+
+  segmented->ShallowCopy(prepared);
+  meshskeleton::AddSegmentationArrays(segmented, arrays);
+
+  featurePoints->SetPoints(featurePositions);
+  vtkNew<vtkCellArray> featureVertices;
+  for (vtkIdType i = 0; i < featurePositions->GetNumberOfPoints(); ++i)
+  {
+    featureVertices->InsertNextCell(1, &i);
+  }
+  featurePoints->SetVerts(featureVertices);
+  featurePoints->GetPointData()->AddArray(featureIds);
+  featurePoints->GetPointData()->AddArray(featureSegments);
+  featurePoints->GetPointData()->AddArray(featureSums);
+
+  vtkFieldData* fieldData = skeleton->GetFieldData();
+  AddValue(fieldData, "PreparationSeconds", preparationSeconds);
+  AddValue(fieldData, "GeodesicSeconds", geodesicSeconds);
+  AddValue(fieldData, "MDSSeconds", mdsSeconds);
+  AddValue(fieldData, "SegmentationSeconds", segmentationSeconds);
+  AddValue(fieldData, "SkeletonSeconds", skeletonSeconds);
+  AddValue(fieldData, "TotalSeconds", SecondsSince(totalStart));
+  AddValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
+  AddValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
+  AddValue(fieldData, "InsideFraction", this->InsideFraction);
+  AddValue(fieldData, "NumberOfPointsMovedInside", movedInside);
+  skeleton->GetPointData()->SetActiveScalars("SegmentId");
+  return 1;
+}
+
+void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
+  os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
+  os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
+  os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
+  os << indent << "FineFeatures: " << this->FineFeatures << "\n";
+  os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
+  os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
+  os << indent << "KeepInside: " << this->KeepInside << "\n";
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";
+  os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
+  os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
+  os << indent << "InsideFraction: " << this->InsideFraction << "\n";
+}

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMeshSkeleton
+ * @brief   The curve skeleton of a closed triangle mesh by prominent segmentation: the whole
+ *          pipeline in one filter.
+ *
+ * Runs, on each connected component of the input: mesh preparation (vtkMeshPreparation),
+ * geodesic distances (one solver set up once), the MDS embedding S_MDS (landmark MDS with stress
+ * refinement), the prominent segmentation into a core S_0 and branches S_i (feature points on the
+ * convex hull of S_MDS, core by spherical mirroring), node rings and branch polylines, the core's
+ * principal curve, and the joining into one tree (see Filters/Core/CurveSkeleton.h). The stages
+ * share their work: the landmark rows of the MDS give the geodesic sums of the segmentation.
+ *
+ * Input: a closed surface mesh (any polygons; it is prepared first). Components with fewer than
+ * MinimumComponentVertices vertices are skipped with a warning.
+ *
+ * Output port 0, the skeleton: polylines (one per chain between ends and junctions), point arrays
+ * `Radius` (mean distance from a ring centre to its ring: the local thickness), `SegmentId` (0
+ * core, i branch), `NodeType` (0 interior, 1 end, 2 junction), `ComponentId`; cell array
+ * `BranchId`. Field data: `PreparationSeconds`, `GeodesicSeconds`, `MDSSeconds`,
+ * `SegmentationSeconds`, `SkeletonSeconds`, `TotalSeconds`, `NumberOfFeaturePoints`,
+ * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
+ * `NumberOfPointsMovedInside`. Output port 1, the segmented mesh (prepared, original coordinates):
+ * point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`, `ComponentId`; cell
+ * array `SegmentId`. Output port 2, the feature points: vertices with point arrays `PointId` (in
+ * the segmented mesh), `SegmentId` and `GeodesicSum`. Branch ids are unique over components; the
+ * cores of all components are segment 0.
+ */
+#ifndef vtkMeshSkeleton_h
+#define vtkMeshSkeleton_h
+
+#include "MeshSkeletonFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MESHSKELETONFILTERS_EXPORT vtkMeshSkeleton : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMeshSkeleton* New();
+  vtkTypeMacro(vtkMeshSkeleton, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum GeodesicMethods
+  {
+    DIJKSTRA = 0,
+    HEAT = 1,
+    EXACT = 2
+  };
+  enum NodeRingMethods
+  {
+    VERTEX_BANDS = 0,
+    ISO_CONTOURS = 1
+  };
+
+  ///@{
+  /// Geodesic method of every stage. Default HEAT: smooth, and the fastest accurate method on
+  /// large meshes (see vtkMeshGeodesicDistance).
+  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, EXACT);
+  vtkGetMacro(GeodesicMethod, int);
+  ///@}
+
+  ///@{
+  /// MDS: number of landmarks (default 64) and stress iterations (default 40, the paper's 30-50),
+  /// and the seed of the first landmark (default 0).
+  vtkSetClampMacro(NumberOfLandmarks, int, 4, 4096);
+  vtkGetMacro(NumberOfLandmarks, int);
+  vtkSetClampMacro(NumberOfStressIterations, int, 0, 1000);
+  vtkGetMacro(NumberOfStressIterations, int);
+  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// Feature points: radius of the neighbourhood in which a feature point is the maximum of the
+  /// geodesic sum, as a fraction of the largest geodesic distance (default 0.1); least relative
+  /// prominence (default 0.05); FineFeatures (default off) uses a 0.04 radius to find small
+  /// features such as ears that larger neighbours mask (the paper's section 6).
+  vtkSetClampMacro(FeatureNeighbourhoodFraction, double, 0.005, 0.5);
+  vtkGetMacro(FeatureNeighbourhoodFraction, double);
+  vtkSetClampMacro(MinimumProminence, double, 0.0, 1.0);
+  vtkGetMacro(MinimumProminence, double);
+  vtkSetMacro(FineFeatures, bool);
+  vtkGetMacro(FineFeatures, bool);
+  vtkBooleanMacro(FineFeatures, bool);
+  ///@}
+
+  ///@{
+  /// Node rings per branch (default 25; the paper uses 20-30) and how they are built:
+  /// ISO_CONTOURS (default) cuts iso-lines of the geodesic distance across the triangles;
+  /// VERTEX_BANDS is the paper's vertex sets.
+  vtkSetClampMacro(NumberOfNodeRings, int, 2, 200);
+  vtkGetMacro(NumberOfNodeRings, int);
+  vtkSetClampMacro(NodeRingMethod, int, VERTEX_BANDS, ISO_CONTOURS);
+  vtkGetMacro(NodeRingMethod, int);
+  ///@}
+
+  ///@{
+  /// Move ring centres and core points that fall outside the mesh to the centre of the largest
+  /// inscribed ball in their ring's plane (default on; the paper's section 7 limitation).
+  vtkSetMacro(KeepInside, bool);
+  vtkGetMacro(KeepInside, bool);
+  vtkBooleanMacro(KeepInside, bool);
+  ///@}
+
+  ///@{
+  /// Preparation: merge tolerance (see vtkMeshPreparation, default 0) and the smallest
+  /// component that gets a skeleton (default 50 vertices).
+  vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
+  vtkGetMacro(MergeTolerance, double);
+  vtkSetClampMacro(MinimumComponentVertices, int, 4, VTK_INT_MAX);
+  vtkGetMacro(MinimumComponentVertices, int);
+  ///@}
+
+  ///@{
+  /// Results of the last update (also in the skeleton's field data).
+  vtkGetMacro(NumberOfFeaturePoints, int);
+  vtkGetMacro(NumberOfBranches, int);
+  vtkGetMacro(NumberOfSkeletonComponents, int);
+  vtkGetMacro(InsideFraction, double);
+  ///@}
+
+protected:
+  vtkMeshSkeleton();
+  ~vtkMeshSkeleton() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int GeodesicMethod = HEAT;
+  int NumberOfLandmarks = 64;
+  int NumberOfStressIterations = 40;
+  int RandomSeed = 0;
+  double FeatureNeighbourhoodFraction = 0.1;
+  double MinimumProminence = 0.05;
+  bool FineFeatures = false;
+  int NumberOfNodeRings = 25;
+  int NodeRingMethod = ISO_CONTOURS;
+  bool KeepInside = true;
+  double MergeTolerance = 0.0;
+  int MinimumComponentVertices = 50;
+
+  int NumberOfFeaturePoints = 0;
+  int NumberOfBranches = 0;
+  int NumberOfSkeletonComponents = 0;
+  double InsideFraction = 0.0;
+
+private:
+  vtkMeshSkeleton(const vtkMeshSkeleton&) = delete;
+  void operator=(const vtkMeshSkeleton&) = delete;
+};
+
+#endif
