@@ -32,14 +32,14 @@ void vtkErrorMessageObserver::Execute(vtkObject*, unsigned long eventId, void* c
       this->ErrorMessage = "unknown error";
     }
   }
-  else if (eventId == vtkCommand::WarningEvent && this->WarningMessage.empty())
+  else if (eventId == vtkCommand::WarningEvent)
   {
-    this->WarningMessage = StripPrefix(text);
+    this->Warnings.push_back(StripPrefix(text));
   }
 }
 
 void vtkErrorMessageObserver::Clear()
 {
   this->ErrorMessage.clear();
-  this->WarningMessage.clear();
+  this->Warnings.clear();
 }

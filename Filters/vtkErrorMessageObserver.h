@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkErrorMessageObserver
- * @brief   Keeps the first error (and warning) message that an observed object reports.
+ * @brief   Keeps the first error message, and the warnings, that an observed object reports.
  *
  * Observing vtkCommand::ErrorEvent stops VTK from printing the message with its file, line and
  * object prefix; this observer keeps the text after that prefix so that a tool can print one clear
@@ -15,6 +15,7 @@
 #include "vtkCommand.h"
 
 #include <string> // For the messages
+#include <vector> // For the warnings
 
 class MESHSKELETONFILTERS_EXPORT vtkErrorMessageObserver : public vtkCommand
 {
@@ -29,7 +30,13 @@ public:
   /// The first error reported since the last Clear(), without VTK's prefix; "" when none.
   const char* GetErrorMessage() const { return this->ErrorMessage.c_str(); }
   /// The first warning reported since the last Clear(); "" when none.
-  const char* GetWarningMessage() const { return this->WarningMessage.c_str(); }
+  const char* GetWarningMessage() const
+  {
+    return this->Warnings.empty() ? "" : this->Warnings.front().c_str();
+  }
+  /// All warnings since the last Clear(), in order.
+  int GetNumberOfWarnings() const { return static_cast<int>(this->Warnings.size()); }
+  const char* GetWarning(int index) const { return this->Warnings.at(index).c_str(); }
   /// Forget the messages.
   void Clear();
 
@@ -41,7 +48,7 @@ protected:
   ~vtkErrorMessageObserver() override = default;
 
   std::string ErrorMessage;
-  std::string WarningMessage;
+  std::vector<std::string> Warnings;
 
 private:
   vtkErrorMessageObserver(const vtkErrorMessageObserver&) = delete;

@@ -87,9 +87,9 @@ endfunction ()
 
 meshskeleton_tool_test(Help 0 ARGS --help
   STDOUT "usage: mesh-skeleton INPUT.*--json.*--prepared.*--force.*exit status")
-meshskeleton_tool_test(Report 0 ARGS "${_data}/cube-awkward.off"
-  STDOUT "vertices +8.*faces +12.*genus +0.*No skeleton computed")
-meshskeleton_tool_test(Json 0 ARGS "${_data}/cube-awkward.off" --json
+meshskeleton_tool_test(Report 0 ARGS "${_data}/cube-awkward.off" --report-only
+  STDOUT "vertices +8.*faces +12.*genus +0.*No skeleton computed \\(--report-only\\)")
+meshskeleton_tool_test(Json 0 ARGS "${_data}/cube-awkward.off" --json --report-only
   STDOUT "^{\"input\": \"[^\"]*cube-awkward.off\", \"vertices\": 8, \"faces\": 12, \"components\": 1, \"boundary_loops\": 0, .*\"genus\": 0, .*\"skeleton\": false, \"seconds\": [0-9.e-]+}\n$")
 meshskeleton_tool_test(UnknownOption 2 ARGS "${_data}/cube-awkward.off" --frobnicate
   STDERR "unknown option '--frobnicate'")
@@ -103,8 +103,30 @@ meshskeleton_tool_test(UnsupportedFormat 1 ARGS "${_data}/cube-awkward.xyz"
   STDERR "unsupported format")
 meshskeleton_tool_test(BrokenFile 1 ARGS "${_data}/bad-index.off"
   STDERR "^mesh-skeleton: [^\n]*bad-index.off, line 9: vertex index 4 is out of range \\[0, 4\\)\\.\n$")
-meshskeleton_tool_test(NoSkeletonYet 3 ARGS "${_data}/cube-awkward.off" -o "${_temp}/skeleton.vtp"
-  STDERR "not part of this build yet")
+meshskeleton_tool_test(ReportOnlyConflicts 2
+  ARGS "${_data}/cube-awkward.off" --report-only -o "${_temp}/skeleton.vtp"
+  STDERR "cannot be combined")
+meshskeleton_tool_test(BadGeodesic 2 ARGS "${_data}/cube-awkward.off" --geodesic fast
+  STDERR "heat, exact or dijkstra")
+meshskeleton_tool_test(BadLandmarks 2 ARGS "${_data}/cube-awkward.off" --landmarks 2
+  STDERR "needs an integer in \\[4, 4096\\]")
+
+# The skeleton of a synthetic five-limbed shape, generated at test time (no mesh is stored here).
+add_test(NAME MeshSkeleton.Tool.GenerateStar
+  COMMAND WriteArticulatedShape 5 joint 60 3000 "${_temp}/star5.off")
+set_tests_properties(MeshSkeleton.Tool.GenerateStar PROPERTIES FIXTURES_SETUP star5)
+meshskeleton_tool_test(Skeleton 0
+  ARGS "${_temp}/star5.off" --json --force -o "${_temp}/star5-skeleton.vtp"
+    --segmentation "${_temp}/star5-segmentation.vtp"
+  STDOUT "\"skeleton\": true, \"feature_points\": 5, \"branches\": 5, .*\"ends\": 5, .*\"stage_seconds\": {\"preparation\": [0-9.e-]+, \"geodesic\"")
+meshskeleton_tool_test(SkeletonPicture 0
+  ARGS "${_temp}/star5.off" --force --png "${_temp}/star5.png"
+  STDOUT "wrote +[^\n]*star5.png")
+set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonPicture PROPERTIES
+  FIXTURES_REQUIRED star5)
+# Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
+set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
+  SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering)
 file(WRITE "${_temp}/existing.vtp" "keep me")
 meshskeleton_tool_test(KeepsExistingOutput 2
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/existing.vtp"

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// mesh-skeleton: reads a surface mesh, checks and prepares it, and reports what it found.
-//
-// The skeleton stages are not part of this build yet: the tool says so, and refuses to pretend
-// (`-o` exits with status 3 and writes nothing) rather than write something that is not a
-// skeleton.
+// mesh-skeleton: reads a closed surface mesh, checks and prepares it, computes its curve skeleton
+// with vtkMeshSkeleton and writes the skeleton, the segmented mesh and a picture on request.
+#include "SkeletonView.h"
+#include "vtkDataArray.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkMeshFileReader.h"
 #include "vtkMeshPreparation.h"
+#include "vtkMeshSkeleton.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -28,17 +30,24 @@ namespace
 constexpr int ExitSuccess = 0;
 constexpr int ExitBadInput = 1;
 constexpr int ExitUsage = 2;
-constexpr int ExitNotAvailable = 3;
 constexpr int ExitOutputFailed = 4;
 
 struct Options
 {
   std::string Input;
   std::string SkeletonOutput;
+  std::string SegmentationOutput;
+  std::string PngOutput;
   std::string PreparedOutput;
   bool Json = false;
   bool Force = false;
+  bool ReportOnly = false;
+  bool FineFeatures = false;
+  bool KeepInside = true;
   double MergeTolerance = 0.0;
+  int GeodesicMethod = vtkMeshSkeleton::HEAT;
+  int NumberOfLandmarks = 64;
+  int NumberOfNodeRings = 25;
 };
 
 struct OptionDescription
@@ -52,8 +61,18 @@ const std::vector<OptionDescription>& OptionTable()
 {
   static const std::vector<OptionDescription> table = {
     { "-o, --output", "SKELETON.vtp",
-      "write the skeleton (not available yet in this build: exits with status 3)" },
+      "write the skeleton (lines with Radius, SegmentId, NodeType; cell BranchId)" },
+    { "--segmentation", "SEG.vtp",
+      "write the segmented mesh (SegmentId, FeaturePoint, ConnectingRing)" },
+    { "--png", "VIEW.png",
+      "render the skeleton over the translucent mesh (needs X or offscreen VTK)" },
     { "--prepared", "MESH.vtp", "write the prepared triangle mesh (with ComponentId arrays)" },
+    { "--report-only", nullptr, "only check and prepare the mesh and report it; no skeleton" },
+    { "--geodesic", "METHOD", "heat (default), exact or dijkstra" },
+    { "--landmarks", "N", "landmarks of the MDS embedding (default 64, 4..4096)" },
+    { "--node-rings", "N", "node rings per branch (default 25, 2..200)" },
+    { "--fine-features", nullptr, "also find small features (ears, beaks) that larger ones mask" },
+    { "--no-keep-inside", nullptr, "do not move skeleton points that fall outside the mesh" },
     { "--json", nullptr, "print one JSON object on standard output instead of the text report" },
     { "--merge-tolerance", "FRACTION",
       "merge points closer than FRACTION of the bounding-box diagonal (default 0: exact)" },
@@ -66,11 +85,14 @@ const std::vector<OptionDescription>& OptionTable()
 
 void PrintHelp(std::ostream& stream)
 {
-  stream << "usage: mesh-skeleton INPUT [-o SKELETON.vtp] [--json] [options]\n\n"
-         << "Reads a closed triangle mesh (.off .obj .ply .stl .vtp .vtk), checks and prepares it\n"
-         << "(triangulation, merged points, degenerate triangles dropped) and reports vertices,\n"
-         << "faces, connected components, boundary loops, non-manifold edges and genus.\n\n"
-         << "options:\n";
+  stream
+    << "usage: mesh-skeleton INPUT [-o SKELETON.vtp] [--segmentation SEG.vtp] [--png VIEW.png]\n"
+    << "                     [--json] [options]\n\n"
+    << "Reads a closed triangle mesh (.off .obj .ply .stl .vtp .vtk), checks and prepares it\n"
+    << "(triangulation, merged points, degenerate triangles dropped), computes its curve\n"
+    << "skeleton by prominent segmentation (one tree per connected component) and reports\n"
+    << "the mesh, the feature points, the branches and the time of each stage.\n\n"
+    << "options:\n";
   for (const auto& option : OptionTable())
   {
     std::string flags = option.Flags;
@@ -80,8 +102,8 @@ void PrintHelp(std::ostream& stream)
     }
     stream << "  " << std::left << std::setw(32) << flags << option.Help << "\n";
   }
-  stream << "\nexit status: 0 success, 1 unreadable or invalid input, 2 usage error,\n"
-         << "3 requested result not available in this build, 4 an output could not be written.\n";
+  stream << "\nexit status: 0 success, 1 unreadable or invalid input (or no skeleton could be\n"
+         << "computed), 2 usage error, 4 an output could not be written.\n";
 }
 
 std::string JsonString(const std::string& text)
@@ -166,6 +188,76 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
         return false;
       }
     }
+    else if (argument == "--segmentation")
+    {
+      if (!value(options.SegmentationOutput))
+      {
+        return false;
+      }
+    }
+    else if (argument == "--png")
+    {
+      if (!value(options.PngOutput))
+      {
+        return false;
+      }
+    }
+    else if (argument == "--report-only")
+    {
+      options.ReportOnly = true;
+    }
+    else if (argument == "--fine-features")
+    {
+      options.FineFeatures = true;
+    }
+    else if (argument == "--no-keep-inside")
+    {
+      options.KeepInside = false;
+    }
+    else if (argument == "--geodesic")
+    {
+      std::string method;
+      if (!value(method))
+      {
+        return false;
+      }
+      if (method == "heat")
+      {
+        options.GeodesicMethod = vtkMeshSkeleton::HEAT;
+      }
+      else if (method == "exact")
+      {
+        options.GeodesicMethod = vtkMeshSkeleton::EXACT;
+      }
+      else if (method == "dijkstra")
+      {
+        options.GeodesicMethod = vtkMeshSkeleton::DIJKSTRA;
+      }
+      else
+      {
+        return usageError("--geodesic takes heat, exact or dijkstra, not '" + method + "'");
+      }
+    }
+    else if (argument == "--landmarks" || argument == "--node-rings")
+    {
+      std::string text;
+      if (!value(text))
+      {
+        return false;
+      }
+      char* end = nullptr;
+      const long number = std::strtol(text.c_str(), &end, 10);
+      const bool landmarks = argument == "--landmarks";
+      const long lowest = landmarks ? 4 : 2;
+      const long highest = landmarks ? 4096 : 200;
+      if (end == text.c_str() || *end != '\0' || number < lowest || number > highest)
+      {
+        return usageError(argument + " needs an integer in [" + std::to_string(lowest) + ", " +
+          std::to_string(highest) + "], not '" + text + "'");
+      }
+      (landmarks ? options.NumberOfLandmarks : options.NumberOfNodeRings) =
+        static_cast<int>(number);
+    }
     else if (argument == "--json")
     {
       options.Json = true;
@@ -224,7 +316,16 @@ int main(int argc, char* argv[])
   {
     return status;
   }
-  for (const std::string* output : { &options.SkeletonOutput, &options.PreparedOutput })
+  if (options.ReportOnly &&
+    !(options.SkeletonOutput.empty() && options.SegmentationOutput.empty() &&
+      options.PngOutput.empty()))
+  {
+    std::cerr << "mesh-skeleton: --report-only computes no skeleton; it cannot be combined with "
+                 "-o, --segmentation or --png\n";
+    return ExitUsage;
+  }
+  for (const std::string* output : { &options.SkeletonOutput, &options.SegmentationOutput,
+         &options.PngOutput, &options.PreparedOutput })
   {
     if (output->empty())
     {
@@ -241,12 +342,14 @@ int main(int argc, char* argv[])
       return ExitUsage;
     }
   }
-  if (!options.SkeletonOutput.empty())
+  if (!options.PngOutput.empty())
   {
-    std::cerr << "mesh-skeleton: the skeleton stages are not part of this build yet; no skeleton "
-                 "was computed and '"
-              << options.SkeletonOutput << "' was not written\n";
-    return ExitNotAvailable;
+    std::string why;
+    if (!meshskeleton::CanRender(why))
+    {
+      std::cerr << "mesh-skeleton: cannot write '" << options.PngOutput << "': " << why << "\n";
+      return ExitOutputFailed;
+    }
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -267,6 +370,8 @@ int main(int argc, char* argv[])
     std::cerr << "mesh-skeleton: " << reader->GetErrorMessage() << "\n";
     return ExitBadInput;
   }
+  // The preparation report; the skeleton filter prepares the mesh the same way, so its segmented
+  // output carries the same report in its field data.
   vtkNew<vtkMeshPreparation> preparation;
   preparation->SetInputConnection(reader->GetOutputPort());
   preparation->SetMergeTolerance(options.MergeTolerance);
@@ -279,25 +384,87 @@ int main(int argc, char* argv[])
     return ExitBadInput;
   }
   vtkPolyData* mesh = preparation->GetOutput();
+
+  vtkNew<vtkMeshSkeleton> skeleton;
+  if (!options.ReportOnly)
+  {
+    skeleton->SetInputData(mesh);
+    skeleton->SetGeodesicMethod(options.GeodesicMethod);
+    skeleton->SetNumberOfLandmarks(options.NumberOfLandmarks);
+    skeleton->SetNumberOfNodeRings(options.NumberOfNodeRings);
+    skeleton->SetFineFeatures(options.FineFeatures);
+    skeleton->SetKeepInside(options.KeepInside);
+    skeleton->AddObserver(vtkCommand::ErrorEvent, errors);
+    skeleton->AddObserver(vtkCommand::WarningEvent, errors);
+    skeleton->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+    skeleton->Update();
+    for (int i = 0; i < errors->GetNumberOfWarnings(); ++i)
+    {
+      std::cerr << "mesh-skeleton: warning: " << errors->GetWarning(i) << "\n";
+    }
+    if (errors->HasError())
+    {
+      std::cerr << "mesh-skeleton: " << options.Input
+                << ": no skeleton: " << errors->GetErrorMessage() << "\n";
+      return ExitBadInput;
+    }
+  }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  if (!options.PreparedOutput.empty())
+  // Outputs, each only when asked for.
+  auto writeVTP = [&errors](vtkPolyData* data, const std::string& fileName)
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(options.PreparedOutput.c_str());
-    writer->SetInputData(mesh);
+    writer->SetFileName(fileName.c_str());
+    writer->SetInputData(data);
     writer->AddObserver(vtkCommand::ErrorEvent, errors);
     if (!writer->Write() || errors->HasError())
     {
-      std::cerr << "mesh-skeleton: cannot write '" << options.PreparedOutput << "'\n";
+      std::cerr << "mesh-skeleton: cannot write '" << fileName << "'\n";
+      return false;
+    }
+    return true;
+  };
+  if ((!options.PreparedOutput.empty() && !writeVTP(mesh, options.PreparedOutput)) ||
+    (!options.SkeletonOutput.empty() &&
+      !writeVTP(skeleton->GetOutput(0), options.SkeletonOutput)) ||
+    (!options.SegmentationOutput.empty() &&
+      !writeVTP(skeleton->GetOutput(1), options.SegmentationOutput)))
+  {
+    return ExitOutputFailed;
+  }
+  if (!options.PngOutput.empty())
+  {
+    std::string error;
+    if (!meshskeleton::WriteSkeletonView(mesh, skeleton->GetOutput(0), skeleton->GetOutput(2),
+          options.PngOutput, 1000, 800, error))
+    {
+      std::cerr << "mesh-skeleton: cannot write '" << options.PngOutput << "': " << error << "\n";
       return ExitOutputFailed;
     }
   }
 
+  // Ends and junctions of the skeleton, and the stage times of its field data.
+  vtkPolyData* lines = skeleton->GetOutput(0);
+  int ends = 0, junctions = 0;
+  if (vtkDataArray* nodeTypes = lines->GetPointData()->GetArray("NodeType"))
+  {
+    for (vtkIdType i = 0; i < nodeTypes->GetNumberOfTuples(); ++i)
+    {
+      ends += nodeTypes->GetTuple1(i) == 1 ? 1 : 0;
+      junctions += nodeTypes->GetTuple1(i) == 2 ? 1 : 0;
+    }
+  }
+  auto field = [lines](const char* name)
+  {
+    vtkDataArray* array = lines->GetFieldData()->GetArray(name);
+    return array ? array->GetTuple1(0) : 0.0;
+  };
+
   if (options.Json)
   {
-    std::cout << "{\"input\": " << JsonString(options.Input)
+    std::cout << std::setprecision(6) << "{\"input\": " << JsonString(options.Input)
               << ", \"vertices\": " << mesh->GetNumberOfPoints()
               << ", \"faces\": " << mesh->GetNumberOfPolys()
               << ", \"components\": " << preparation->GetNumberOfComponents()
@@ -307,26 +474,59 @@ int main(int argc, char* argv[])
               << ", \"genus\": " << preparation->GetGenus()
               << ", \"removed_points\": " << preparation->GetNumberOfRemovedPoints()
               << ", \"dropped_cells\": " << preparation->GetNumberOfDroppedCells()
-              << ", \"skeleton\": false"
-              << ", \"seconds\": " << std::setprecision(6) << seconds << "}\n";
+              << ", \"skeleton\": " << (options.ReportOnly ? "false" : "true");
+    if (!options.ReportOnly)
+    {
+      std::cout << ", \"feature_points\": " << skeleton->GetNumberOfFeaturePoints()
+                << ", \"branches\": " << skeleton->GetNumberOfBranches()
+                << ", \"skeleton_points\": " << lines->GetNumberOfPoints()
+                << ", \"skeleton_lines\": " << lines->GetNumberOfLines() << ", \"ends\": " << ends
+                << ", \"junctions\": " << junctions
+                << ", \"inside_fraction\": " << skeleton->GetInsideFraction()
+                << ", \"stage_seconds\": {\"preparation\": " << field("PreparationSeconds")
+                << ", \"geodesic\": " << field("GeodesicSeconds")
+                << ", \"mds\": " << field("MDSSeconds")
+                << ", \"segmentation\": " << field("SegmentationSeconds")
+                << ", \"skeleton\": " << field("SkeletonSeconds") << "}";
+    }
+    std::cout << ", \"seconds\": " << seconds << "}\n";
+    return ExitSuccess;
   }
-  else
+  std::cout << options.Input << "\n"
+            << "  vertices             " << mesh->GetNumberOfPoints() << "\n"
+            << "  faces                " << mesh->GetNumberOfPolys() << "\n"
+            << "  components           " << preparation->GetNumberOfComponents() << "\n"
+            << "  boundary loops       " << preparation->GetNumberOfBoundaryLoops() << "\n"
+            << "  non-manifold edges   " << preparation->GetNumberOfNonManifoldEdges() << "\n"
+            << "  Euler characteristic " << preparation->GetEulerCharacteristic() << "\n"
+            << "  genus                "
+            << (preparation->GetGenus() < 0 ? std::string("undefined (non-manifold)")
+                                            : std::to_string(preparation->GetGenus()))
+            << "\n"
+            << "  removed points       " << preparation->GetNumberOfRemovedPoints() << "\n"
+            << "  dropped cells        " << preparation->GetNumberOfDroppedCells() << "\n";
+  if (options.ReportOnly)
   {
-    std::cout << options.Input << "\n"
-              << "  vertices            " << mesh->GetNumberOfPoints() << "\n"
-              << "  faces               " << mesh->GetNumberOfPolys() << "\n"
-              << "  components          " << preparation->GetNumberOfComponents() << "\n"
-              << "  boundary loops      " << preparation->GetNumberOfBoundaryLoops() << "\n"
-              << "  non-manifold edges  " << preparation->GetNumberOfNonManifoldEdges() << "\n"
-              << "  Euler characteristic " << preparation->GetEulerCharacteristic() << "\n"
-              << "  genus               "
-              << (preparation->GetGenus() < 0 ? std::string("undefined (non-manifold)")
-                                              : std::to_string(preparation->GetGenus()))
-              << "\n"
-              << "  removed points      " << preparation->GetNumberOfRemovedPoints() << "\n"
-              << "  dropped cells       " << preparation->GetNumberOfDroppedCells() << "\n"
-              << "  seconds             " << std::setprecision(3) << seconds << "\n"
-              << "No skeleton computed: the skeleton stages are not part of this build yet.\n";
+    std::cout << "  seconds              " << std::setprecision(3) << seconds << "\n"
+              << "No skeleton computed (--report-only).\n";
+    return ExitSuccess;
+  }
+  std::cout << "  feature points       " << skeleton->GetNumberOfFeaturePoints() << "\n"
+            << "  branches             " << skeleton->GetNumberOfBranches() << "\n"
+            << "  skeleton points      " << lines->GetNumberOfPoints() << " (" << ends << " ends, "
+            << junctions << " junctions)\n"
+            << "  inside the mesh      " << std::setprecision(3)
+            << 100.0 * skeleton->GetInsideFraction() << "% of the skeleton\n"
+            << "  seconds              " << seconds << " (geodesic " << field("GeodesicSeconds")
+            << ", MDS " << field("MDSSeconds") << ", segmentation " << field("SegmentationSeconds")
+            << ", skeleton " << field("SkeletonSeconds") << ")\n";
+  for (const std::string* output :
+    { &options.SkeletonOutput, &options.SegmentationOutput, &options.PngOutput })
+  {
+    if (!output->empty())
+    {
+      std::cout << "  wrote                " << *output << "\n";
+    }
   }
   return ExitSuccess;
 }

@@ -5,6 +5,7 @@ set(_cxx_tests
   TestMeshPreparation
   TestMeshGeodesicDistance
   TestMDSEmbedding
+  TestMeshSkeleton
   TestMeshRendering)
 set(_cxx_test_sources)
 foreach (_test IN LISTS _cxx_tests)
@@ -16,6 +17,7 @@ target_include_directories(MeshSkeletonCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_
 target_link_libraries(MeshSkeletonCxxTests PRIVATE
   MeshSkeleton::Filters
   MeshSkeletonCore
+  MeshSkeletonTestShapes
   VTK::CommonComputationalGeometry
   VTK::CommonTransforms
   VTK::FiltersGeneral
@@ -31,6 +33,7 @@ add_test(NAME MeshSkeleton.OFFReader
 add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMeshPreparation)
 add_test(NAME MeshSkeleton.MeshGeodesicDistance COMMAND MeshSkeletonCxxTests TestMeshGeodesicDistance)
 add_test(NAME MeshSkeleton.MDSEmbedding COMMAND MeshSkeletonCxxTests TestMDSEmbedding)
+add_test(NAME MeshSkeleton.MeshSkeleton COMMAND MeshSkeletonCxxTests TestMeshSkeleton)
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")
@@ -47,6 +50,8 @@ add_library(MeshSkeletonTestShapes STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Suppor
 target_link_libraries(MeshSkeletonTestShapes PUBLIC MeshSkeletonTestSupport
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
   VTK::FiltersGeneral VTK::FiltersModeling)
+add_executable(WriteArticulatedShape "${CMAKE_CURRENT_SOURCE_DIR}/../Support/WriteArticulatedShape.cxx")
+target_link_libraries(WriteArticulatedShape PRIVATE MeshSkeletonTestShapes)
 foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore TestBranchSkeleton
     TestSkeletonCurveCores TestProminentSegmentation)
   add_executable(${_core_test} ${_core_test}.cxx)

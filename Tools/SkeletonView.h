@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SkeletonView.h
+ * @brief A picture of a skeleton over its translucent mesh, written as PNG: what
+ *        `mesh-skeleton --png` shows and what the skeleton's baseline-image tests compare.
+ */
+#ifndef MeshSkeletonSkeletonView_h
+#define MeshSkeletonSkeletonView_h
+
+#include <string>
+
+class vtkPolyData;
+
+namespace meshskeleton
+{
+
+/// True when this VTK can render here: it renders offscreen (OSMesa, EGL), or an X display is set.
+bool CanRender(std::string& why);
+
+/**
+ * Renders `skeleton` (lines: red tubes) and `featurePoints` (green balls, may be null) over
+ * `mesh` (translucent grey) into a `width` x `height` image with a camera that frames the mesh,
+ * seen from the front (-y) and slightly above, and writes it to `pngFile`. Returns false with
+ * `error` set when rendering or writing fails.
+ */
+bool WriteSkeletonView(vtkPolyData* mesh, vtkPolyData* skeleton, vtkPolyData* featurePoints,
+  const std::string& pngFile, int width, int height, std::string& error);
+
+} // namespace meshskeleton
+
+#endif
