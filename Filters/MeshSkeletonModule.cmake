@@ -29,6 +29,8 @@ set(_meshskeleton_core_sources
   Core/PrincipalCurve.cxx
   Core/CentralRings.cxx
   Core/InsideMesh.cxx
+  Core/SegmentationStage.cxx
+  Core/SkeletonStage.cxx
   Core/CurveSkeleton.cxx)
 list(TRANSFORM _meshskeleton_core_sources PREPEND "${_meshskeleton_filters_dir}/")
 if (NOT TARGET MeshSkeletonCore)
@@ -63,6 +65,8 @@ set(_meshskeleton_classes
   vtkMeshSkeleton
   vtkMeshFileReader
   vtkMeshGeodesicDistance
+  vtkNodeRingSkeleton
+  vtkProminentSegmentation
   vtkOFFReader)
 
 set(_meshskeleton_sources)

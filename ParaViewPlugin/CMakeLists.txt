@@ -5,4 +5,5 @@ paraview_add_plugin(MeshSkeleton
   MODULES            MeshSkeleton::Filters
   SERVER_MANAGER_XML MeshSkeletonReaders.xml
                      MeshSkeletonFilters.xml
-                     MeshSkeletonMDS.xml)
+                     MeshSkeletonMDS.xml
+                     MeshSkeletonSkeleton.xml)

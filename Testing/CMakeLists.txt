@@ -58,6 +58,11 @@ if (MESHSKELETON_BUILD_PLUGIN)
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginLoad.py" "${_data}")
     set_tests_properties(MeshSkeleton.PluginPath PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=${_plugin_dir}")
+    add_test(NAME MeshSkeleton.SkeletonPlugin
+      COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${MESHSKELETON_SHARED_DATA_DIR}"
+        "${_plugin_dir}/MeshSkeleton.so")
+    set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125)
   endif ()
 endif ()
 

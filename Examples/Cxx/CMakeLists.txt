@@ -9,3 +9,6 @@ endif ()
 
 add_executable(PrepareMesh PrepareMesh.cxx)
 target_link_libraries(PrepareMesh PRIVATE MeshSkeleton::Filters)
+
+add_executable(SkeletonByStages SkeletonByStages.cxx)
+target_link_libraries(SkeletonByStages PRIVATE MeshSkeleton::Filters VTK::IOXML)

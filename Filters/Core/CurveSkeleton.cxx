@@ -1,286 +1,77 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CurveSkeleton.h"
 
-#include "InsideMesh.h"
-#include "MeshEmbedding.h"
+#include "SegmentationStage.h"
+#include "SkeletonStage.h"
 #include "TriangleMesh.h"
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <limits>
+#include <utility>
 
 namespace meshskeleton
 {
-
-namespace
-{
-
-double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// Moves `point` inside when it is outside the mesh or nearer to the surface than the depth that
-/// MovePointInside accepts; returns true when it moved.
-bool KeepPointInside(
-  const InsideMeshTester& tester, Eigen::Vector3d& point, const std::vector<int>& ringVertices)
-{
-  if (ringVertices.size() < 3)
-  {
-    return false;
-  }
-  const MovePointInsideResult moved = MovePointInside(tester, point, ringVertices);
-  if (moved.Success && moved.Moved)
-  {
-    point = moved.Point;
-    return true;
-  }
-  return false;
-}
-
-} // namespace
 
 CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   const CurveSkeletonParameters& parameters, const ParallelFor& parallelFor,
   const ProgressFunction& progress)
 {
   CurveSkeletonResult result;
-  bool stopped = false;
-  auto report = [&](double fraction)
-  {
-    stopped = stopped || (progress && !progress(fraction));
-    return !stopped;
-  };
   auto fail = [&result](const std::string& error)
   {
     result.Success = false;
     result.Error = error;
     return result;
   };
-  const int numberOfVertices = mesh.GetNumberOfVertices();
-  if (numberOfVertices < 4 || mesh.GetNumberOfTriangles() < 4)
+  if (mesh.GetNumberOfVertices() < 4 || mesh.GetNumberOfTriangles() < 4)
   {
     return fail("The mesh is too small for a skeleton (fewer than 4 vertices or triangles).");
   }
 
-  // Geodesics (section 3): one solver for every later distance.
-  auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<GeodesicSolver> solver =
-    CreateGeodesicSolver(parameters.Geodesic, mesh, parameters.GeodesicParameters);
-  if (!solver || !solver->IsValid())
-  {
-    return fail("The geodesic solver could not be set up: " +
-      (solver ? solver->GetError() : std::string("method not available")));
-  }
-  result.GeodesicSeconds = SecondsSince(start);
-  if (!report(0.1))
-  {
-    return fail("aborted");
-  }
-
-  // S -> S_MDS (section 4).
-  start = std::chrono::steady_clock::now();
-  const LandmarkMDSResult embedding = ComputeMeshEmbedding(
-    *solver, numberOfVertices, parameters.MDS, parallelFor,
-    [&](double fraction) { return report(0.1 + 0.5 * fraction); }, [&]() { return stopped; });
-  if (stopped)
-  {
-    return fail("aborted");
-  }
-  if (!embedding.Success)
-  {
-    return fail("The MDS embedding failed: " + embedding.Error);
-  }
-  result.Embedding = embedding.Points;
-  result.LandmarkIds = embedding.LandmarkIds;
-  result.NormalizedStressBefore = embedding.NormalizedStressBefore;
-  result.NormalizedStressAfter = embedding.NormalizedStressAfter;
-  result.MDSSeconds = SecondsSince(start);
-
-  // Core S_0 and branches S_i (sections 4 and 5.1); the landmark rows give the geodesic sums.
-  start = std::chrono::steady_clock::now();
-  result.Segmentation = ComputeProminentSegmentation(
-    mesh, embedding.Points, embedding.LandmarkDistances, solver.get(), parameters.Segmentation);
-  const ProminentSegmentationResult& segmentation = result.Segmentation;
+  // Geodesics, S_MDS and the segmentation into S_0 and S_i (sections 3, 4 and 5.1): the first
+  // 70% of the progress.
+  SegmentationStageParameters segmentationParameters;
+  segmentationParameters.Geodesic = parameters.Geodesic;
+  segmentationParameters.GeodesicParameters = parameters.GeodesicParameters;
+  segmentationParameters.MDS = parameters.MDS;
+  segmentationParameters.Segmentation = parameters.Segmentation;
+  SegmentationStageResult segmentation = ComputeSegmentationStage(mesh, segmentationParameters,
+    parallelFor, [&](double fraction) { return !progress || progress(0.7 * fraction); });
+  result.GeodesicSeconds = segmentation.GeodesicSeconds;
+  result.MDSSeconds = segmentation.MDSSeconds;
+  result.SegmentationSeconds = segmentation.SegmentationSeconds;
   if (!segmentation.Success)
   {
-    return fail("The segmentation failed: " + segmentation.Error);
+    return fail(segmentation.Error);
   }
-  result.SegmentationSeconds = SecondsSince(start);
-  if (!report(0.7))
-  {
-    return fail("aborted");
-  }
+  result.Embedding = std::move(segmentation.Embedding);
+  result.LandmarkIds = std::move(segmentation.LandmarkIds);
+  result.NormalizedStressBefore = segmentation.NormalizedStressBefore;
+  result.NormalizedStressAfter = segmentation.NormalizedStressAfter;
+  result.Segmentation = std::move(segmentation.Segmentation);
 
-  // Branch skeletons from the node rings (section 5.2).
-  start = std::chrono::steady_clock::now();
-  const InsideMeshTester tester(mesh);
-  std::vector<SkeletonCurve> branchCurves;
-  const int numberOfBranches = segmentation.NumberOfBranches;
-  for (int branch = 1; branch <= numberOfBranches; ++branch)
+  // Node rings, branch polylines, the core's curve and the tree (sections 5.2, 5.3 and 7).
+  SkeletonStageParameters skeletonParameters;
+  skeletonParameters.NodeRings = parameters.NodeRings;
+  skeletonParameters.Branches = parameters.Branches;
+  skeletonParameters.CentralRings = parameters.CentralRings;
+  skeletonParameters.CoreCurve = parameters.CoreCurve;
+  skeletonParameters.Tree = parameters.Tree;
+  skeletonParameters.KeepInside = parameters.KeepInside;
+  skeletonParameters.InsideSampleSpacing = parameters.InsideSampleSpacing;
+  SkeletonStageResult skeleton = ComputeSkeletonStage(mesh, result.Segmentation, skeletonParameters,
+    [&](double fraction) { return !progress || progress(0.7 + 0.3 * fraction); });
+  result.Warnings = std::move(skeleton.Warnings);
+  result.SkeletonSeconds = skeleton.SkeletonSeconds;
+  if (!skeleton.Success)
   {
-    std::vector<int> loopVertices;
-    for (int vertex = 0; vertex < numberOfVertices; ++vertex)
-    {
-      if (segmentation.ConnectingRing[vertex] == branch)
-      {
-        loopVertices.push_back(vertex);
-      }
-    }
-    const BranchRings rings = ComputeNodeRings(mesh, segmentation.SegmentIds, branch,
-      segmentation.FeaturePointIds[branch - 1], loopVertices, parameters.NodeRings);
-    const std::string name = "branch " + std::to_string(branch);
-    if (!rings.Warning.empty())
-    {
-      result.Warnings.push_back(name + ": " + rings.Warning);
-    }
-    if (!rings.Valid)
-    {
-      result.Warnings.push_back(name + " has no node rings: " + rings.Error);
-      continue;
-    }
-    BranchPolyline polyline = BuildBranchSkeleton(mesh, rings, parameters.Branches);
-    if (!polyline.Warning.empty())
-    {
-      result.Warnings.push_back(name + ": " + polyline.Warning);
-    }
-    if (!polyline.Valid)
-    {
-      result.Warnings.push_back(name + " has no skeleton: " + polyline.Error);
-      continue;
-    }
-    if (parameters.KeepInside)
-    {
-      // The vertices of the branch in the band of each ring's level stand for the ring.
-      const int numberOfRings = static_cast<int>(rings.Rings.size());
-      const double spacing =
-        numberOfRings > 0 ? rings.MinimumLoopDistance / (numberOfRings + 1) : 0.0;
-      for (std::size_t point = 0; point < polyline.Points.size(); ++point)
-      {
-        const int ring = polyline.RingIndices[point];
-        std::vector<int> ringVertices;
-        if (ring < 0)
-        {
-          ringVertices = loopVertices;
-        }
-        else
-        {
-          const double level = rings.Rings[ring].Level;
-          for (std::size_t k = 0; k < rings.BranchVertices.size(); ++k)
-          {
-            if (std::abs(rings.BranchDistances[k] - level) <= 0.5 * spacing)
-            {
-              ringVertices.push_back(rings.BranchVertices[k]);
-            }
-          }
-        }
-        result.NumberOfPointsMovedInside +=
-          KeepPointInside(tester, polyline.Points[point], ringVertices) ? 1 : 0;
-      }
-    }
-    SkeletonCurve curve;
-    curve.Points = polyline.Points;
-    curve.Radii = polyline.Radii;
-    curve.SegmentId = branch;
-    branchCurves.push_back(std::move(curve));
-    result.Branches.push_back(std::move(polyline));
-    if (!report(0.7 + 0.2 * branch / std::max(1, numberOfBranches)))
-    {
-      return fail("aborted");
-    }
+    return fail(skeleton.Error);
   }
-
-  // The core's curve (section 5.3): principal curve through its central-ring centres.
-  std::vector<int> coreVertices;
-  std::vector<Eigen::Vector3d> corePositions;
-  const std::vector<double> areas = mesh.ComputeVertexAreas();
-  Eigen::Vector3d coreCenter = Eigen::Vector3d::Zero();
-  double coreArea = 0.0;
-  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
-  {
-    if (segmentation.SegmentIds[vertex] == 0)
-    {
-      coreVertices.push_back(vertex);
-      corePositions.push_back(mesh.GetPoint(vertex));
-      coreCenter += areas[vertex] * mesh.GetPoint(vertex);
-      coreArea += areas[vertex];
-    }
-  }
-  if (coreVertices.empty())
-  {
-    return fail("The segmentation left no core.");
-  }
-  coreCenter /= coreArea > 0.0 ? coreArea : 1.0;
-  result.CoreCenterInside = tester.IsInside(coreCenter);
-  SkeletonCurve& core = result.Core;
-  core.SegmentId = 0;
-  const CentralRingsResult centralRings =
-    ComputeCentralRings(corePositions, parameters.CentralRings);
-  if (centralRings.Success && centralRings.Centers.size() >= 2)
-  {
-    std::vector<double> weights(centralRings.VertexCounts.begin(), centralRings.VertexCounts.end());
-    const PrincipalCurveResult curve =
-      FitPrincipalCurve(centralRings.Centers, weights, parameters.CoreCurve);
-    core.Points =
-      curve.Success && curve.Polyline.size() >= 2 ? curve.Polyline : centralRings.Centers;
-    // Each core point takes the radius and the vertices of its nearest central ring.
-    for (Eigen::Vector3d& point : core.Points)
-    {
-      std::size_t nearest = 0;
-      for (std::size_t ring = 1; ring < centralRings.Centers.size(); ++ring)
-      {
-        if ((centralRings.Centers[ring] - point).squaredNorm() <
-          (centralRings.Centers[nearest] - point).squaredNorm())
-        {
-          nearest = ring;
-        }
-      }
-      core.Radii.push_back(centralRings.Radii[nearest]);
-      if (parameters.KeepInside)
-      {
-        std::vector<int> ringVertices;
-        for (std::size_t k = 0; k < coreVertices.size(); ++k)
-        {
-          if (centralRings.RingOfVertex[k] == static_cast<int>(nearest))
-          {
-            ringVertices.push_back(coreVertices[k]);
-          }
-        }
-        result.NumberOfPointsMovedInside += KeepPointInside(tester, point, ringVertices) ? 1 : 0;
-      }
-    }
-  }
-  else
-  {
-    double radius = 0.0;
-    for (const Eigen::Vector3d& position : corePositions)
-    {
-      radius += (position - coreCenter).norm();
-    }
-    core.Points = { coreCenter };
-    core.Radii = { radius / static_cast<double>(corePositions.size()) };
-    if (parameters.KeepInside)
-    {
-      result.NumberOfPointsMovedInside +=
-        KeepPointInside(tester, core.Points[0], coreVertices) ? 1 : 0;
-    }
-  }
-
-  // One tree (section 5.3's joining, with the trimming and smoothing section 7 asks for).
-  result.Tree = JoinSkeleton(branchCurves, core, parameters.Tree);
-  result.TreeStatistics = ComputeSkeletonTreeStatistics(result.Tree, parameters.Tree);
-  const SkeletonSamples samples = ResampleSkeletonTree(
-    result.Tree, std::max(1e-12, parameters.InsideSampleSpacing * mesh.GetBoundingBoxDiagonal()));
-  if (!samples.Points.empty())
-  {
-    const std::vector<double> winding = tester.ComputeWindingNumbers(samples.Points, 0);
-    const auto inside =
-      std::count_if(winding.begin(), winding.end(), [](double w) { return w > 0.5; });
-    result.InsideFraction = static_cast<double>(inside) / static_cast<double>(winding.size());
-  }
-  result.SkeletonSeconds = SecondsSince(start);
-  report(1.0);
+  result.Branches = std::move(skeleton.Branches);
+  result.Core = std::move(skeleton.Core);
+  result.CoreCenterInside = skeleton.CoreCenterInside;
+  result.Tree = std::move(skeleton.Tree);
+  result.TreeStatistics = skeleton.TreeStatistics;
+  result.NumberOfPointsMovedInside = skeleton.NumberOfPointsMovedInside;
+  result.InsideFraction = skeleton.InsideFraction;
   result.Success = true;
   return result;
 }

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SkeletonStage.h
+ * @brief The second half of the skeleton pipeline on one connected triangle mesh: from a
+ *        segmentation into core S_0 and branches S_i to the joined skeleton tree (the paper's
+ *        sections 5.2, 5.3 and 7). Used by ComputeCurveSkeleton (CurveSkeleton.h) and by
+ *        vtkNodeRingSkeleton.
+ *
+ * Branches: node rings from the feature point PF_i towards LOOP_i (NodeRings.h), their centres
+ * joined into a polyline (BranchSkeleton.h). Core: a principal curve through the centres of
+ * central rings cut along its longest PCA axis, weighted by their vertex counts, or its centroid
+ * when it is too small for rings (see CurveSkeleton.h). With KeepInside, every ring centre and
+ * core point outside the mesh, or nearer to the surface than a third of its ring's radius, is
+ * moved to the centre of the largest inscribed ball in its ring's plane. The curves are joined
+ * into one tree (SkeletonTree.h), whose samples are tested against the mesh for InsideFraction.
+ */
+#ifndef MeshSkeleton_SkeletonStage_h
+#define MeshSkeleton_SkeletonStage_h
+
+#include "BranchSkeleton.h"
+#include "CentralRings.h"
+#include "LandmarkMDS.h"
+#include "NodeRings.h"
+#include "PrincipalCurve.h"
+#include "ProminentSegmentation.h"
+#include "SkeletonTree.h"
+
+#include <string>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class TriangleMesh;
+
+struct SkeletonStageParameters
+{
+  NodeRingOptions NodeRings;
+  BranchSkeletonOptions Branches;
+  CentralRingsParameters CentralRings;
+  PrincipalCurveParameters CoreCurve;
+  SkeletonTreeOptions Tree;
+  /// Move ring centres and core-curve points that fall outside the mesh to its inside.
+  bool KeepInside = true;
+  /// Spacing of the samples along the skeleton for the inside fraction, as a fraction of the
+  /// bounding-box diagonal.
+  double InsideSampleSpacing = 0.005;
+};
+
+struct SkeletonStageResult
+{
+  bool Success = false;
+  std::string Error;
+  /// Non-fatal remarks (a branch without a skeleton, a fallback solver, ...).
+  std::vector<std::string> Warnings;
+  /// One per branch S_i that got a skeleton (invalid ones are left out, with a warning).
+  std::vector<BranchPolyline> Branches;
+  /// The core's curve before joining.
+  SkeletonCurve Core;
+  /// The core's centre of gravity (area-weighted) lies inside the mesh.
+  bool CoreCenterInside = false;
+  SkeletonTree Tree;
+  SkeletonTreeStatistics TreeStatistics;
+  /// Ring centres and core points moved inside, and samples of the final tree inside the mesh.
+  int NumberOfPointsMovedInside = 0;
+  double InsideFraction = 0.0;
+  double SkeletonSeconds = 0.0;
+};
+
+/**
+ * The skeleton tree of `mesh` (one connected closed triangle mesh) from its segmentation. Only
+ * these fields of `segmentation` are read: SegmentIds (per vertex, 0 core, 1..NumberOfBranches),
+ * ConnectingRing (per vertex, the branch whose LOOP_i the vertex is on, else 0), FeaturePointIds
+ * (PF_i of branch i at index i - 1; a negative id leaves the branch out with a warning) and
+ * NumberOfBranches. `progress` receives the fraction done after each branch and at the end, and
+ * returns false to abort (Error "aborted").
+ */
+SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
+  const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
+  const ProgressFunction& progress = ProgressFunction());
+
+} // namespace meshskeleton
+
+#endif

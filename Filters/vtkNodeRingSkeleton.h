@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkNodeRingSkeleton
+ * @brief   The curve skeleton of a segmented mesh: node rings along each branch, a principal
+ *          curve through the core, joined into one tree. The skeleton's last stage as a filter of
+ *          its own.
+ *
+ * The paper's sections 5.2 and 5.3 (see Filters/Core/SkeletonStage.h): each branch S_i gets
+ * NumberOfNodeRings rings of equal geodesic distance from its feature point PF_i towards its
+ * connecting ring LOOP_i, whose centres form the branch's polyline; the core S_0 gets a principal
+ * curve through the centres of central rings; the curves are joined into a tree. With KeepInside,
+ * centres outside the mesh are moved inside.
+ *
+ * Input: a segmented closed triangle mesh in original coordinates, as vtkProminentSegmentation's
+ * output port 0 (or vtkMeshSkeleton's port 1) writes it: point arrays `SegmentId` (0 core, i
+ * branch; required), `FeaturePoint` (1 at feature points; required), `ConnectingRing` (optional:
+ * recomputed as the branch vertices next to the core when missing) and `GeodesicSum` (optional:
+ * when a branch holds several feature points, the one of largest sum is PF_i, else the first).
+ * Each connected component with a core vertex is skeletonised on its own (others are skipped
+ * with a warning); a branch without a feature point gets no skeleton (warning).
+ *
+ * Output: the skeleton as vtkMeshSkeleton's port 0: polylines with point arrays `Radius`,
+ * `SegmentId` (the input's ids), `NodeType` (0 interior, 1 end, 2 junction), `ComponentId` and
+ * cell array `BranchId`; field data `SkeletonSeconds`, `NumberOfBranches`, `InsideFraction`
+ * (samples of the skeleton inside the mesh, length-weighted over components) and
+ * `NumberOfPointsMovedInside`.
+ */
+#ifndef vtkNodeRingSkeleton_h
+#define vtkNodeRingSkeleton_h
+
+#include "MeshSkeletonFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MESHSKELETONFILTERS_EXPORT vtkNodeRingSkeleton : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkNodeRingSkeleton* New();
+  vtkTypeMacro(vtkNodeRingSkeleton, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The geodesic methods, numbered as in vtkMeshGeodesicDistance.
+  enum GeodesicMethods
+  {
+    DIJKSTRA = 0,
+    HEAT = 1,
+    EXACT = 2
+  };
+  enum NodeRingMethods
+  {
+    VERTEX_BANDS = 0,
+    ISO_CONTOURS = 1
+  };
+
+  ///@{
+  /// Node rings per branch (default 25; the paper uses 20-30) and how they are built:
+  /// ISO_CONTOURS (default) cuts iso-lines of the geodesic distance across the triangles;
+  /// VERTEX_BANDS is the paper's vertex sets.
+  vtkSetClampMacro(NumberOfNodeRings, int, 2, 200);
+  vtkGetMacro(NumberOfNodeRings, int);
+  vtkSetClampMacro(NodeRingMethod, int, VERTEX_BANDS, ISO_CONTOURS);
+  vtkGetMacro(NodeRingMethod, int);
+  ///@}
+
+  ///@{
+  /// Move ring centres and core points that fall outside the mesh to the centre of the largest
+  /// inscribed ball in their ring's plane (default on).
+  vtkSetMacro(KeepInside, bool);
+  vtkGetMacro(KeepInside, bool);
+  vtkBooleanMacro(KeepInside, bool);
+  ///@}
+
+  ///@{
+  /// Geodesic method of the distances from PF_i inside each branch (default HEAT, which falls
+  /// back to Dijkstra with a warning when its set-up fails).
+  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, EXACT);
+  vtkGetMacro(GeodesicMethod, int);
+  ///@}
+
+  ///@{
+  /// Results of the last update (also in the output's field data).
+  vtkGetMacro(NumberOfBranches, int);
+  vtkGetMacro(NumberOfSkeletonComponents, int);
+  vtkGetMacro(InsideFraction, double);
+  ///@}
+
+protected:
+  vtkNodeRingSkeleton() = default;
+  ~vtkNodeRingSkeleton() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfNodeRings = 25;
+  int NodeRingMethod = ISO_CONTOURS;
+  bool KeepInside = true;
+  int GeodesicMethod = HEAT;
+
+  int NumberOfBranches = 0;
+  int NumberOfSkeletonComponents = 0;
+  double InsideFraction = 0.0;
+
+private:
+  vtkNodeRingSkeleton(const vtkNodeRingSkeleton&) = delete;
+  void operator=(const vtkNodeRingSkeleton&) = delete;
+};
+
+#endif

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkProminentSegmentation.h"
+
+#include "Core/MeshComponents.h"
+#include "Core/SegmentationStage.h"
+#include "MeshSkeletonFilterUtilities.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkProminentSegmentation);
+
+namespace
+{
+
+void AddValue(vtkFieldData* fieldData, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfValues(1);
+  array->SetValue(0, value);
+  fieldData->AddArray(array);
+}
+
+} // namespace
+
+vtkProminentSegmentation::vtkProminentSegmentation()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkProminentSegmentation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* segmented = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* featurePoints = vtkPolyData::GetData(outputVector, 1);
+  this->NumberOfFeaturePoints = this->NumberOfBranches = 0;
+  this->UsedInputEmbedding = false;
+  if (!input)
+  {
+    vtkErrorMacro(<< "No input mesh.");
+    return 0;
+  }
+
+  // An MDS output carries its original coordinates: the mesh is rebuilt on them.
+  vtkDataArray* originalCoordinates = input->GetPointData()->GetArray("OriginalCoordinates");
+  const bool fromEmbedding = originalCoordinates &&
+    originalCoordinates->GetNumberOfComponents() == 3 &&
+    originalCoordinates->GetNumberOfTuples() == input->GetNumberOfPoints();
+  vtkNew<vtkPolyData> original;
+  original->ShallowCopy(input);
+  if (fromEmbedding)
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(input->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      points->SetPoint(i, originalCoordinates->GetTuple3(i));
+    }
+    original->SetPoints(points);
+    original->GetPointData()->RemoveArray("OriginalCoordinates");
+  }
+  meshskeleton::TriangleMesh mesh;
+  std::string error;
+  if (!meshskeleton::ConvertToTriangleMesh(original, mesh, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  const int numberOfTriangles = mesh.GetNumberOfTriangles();
+  Eigen::MatrixX3d embedding;
+  std::vector<char> isLandmark;
+  if (fromEmbedding)
+  {
+    embedding.resize(numberOfVertices, 3);
+    for (int vertex = 0; vertex < numberOfVertices; ++vertex)
+    {
+      double point[3];
+      input->GetPoint(vertex, point);
+      embedding.row(vertex) << point[0], point[1], point[2];
+    }
+    isLandmark.assign(numberOfVertices, 0);
+    if (vtkDataArray* landmarks = input->GetFieldData()->GetArray("LandmarkIds"))
+    {
+      for (vtkIdType i = 0; i < landmarks->GetNumberOfTuples(); ++i)
+      {
+        const double id = landmarks->GetComponent(i, 0);
+        if (id >= 0 && id < numberOfVertices)
+        {
+          isLandmark[static_cast<int>(id)] = 1;
+        }
+      }
+    }
+  }
+
+  meshskeleton::SegmentationStageParameters parameters;
+  parameters.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
+  parameters.MDS.NumberOfLandmarks = this->NumberOfLandmarks;
+  parameters.MDS.NumberOfIterations = this->NumberOfStressIterations;
+  parameters.MDS.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
+  parameters.Segmentation.FeaturePoints.NeighbourhoodFraction = this->FeatureNeighbourhoodFraction;
+  parameters.Segmentation.FeaturePoints.MinimumProminence = this->MinimumProminence;
+  parameters.Segmentation.FeaturePoints.FineFeatures = this->FineFeatures;
+  const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
+  parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+
+  meshskeleton::SegmentationArrays arrays;
+  arrays.SegmentId.assign(numberOfVertices, -1);
+  arrays.FeaturePoint.assign(numberOfVertices, 0);
+  arrays.ConnectingRing.assign(numberOfVertices, 0);
+  arrays.GeodesicSum.assign(numberOfVertices, 0.0);
+  arrays.CellSegmentId.assign(numberOfTriangles, -1);
+  vtkNew<vtkPoints> featurePositions;
+  featurePositions->SetDataTypeToDouble();
+  vtkNew<vtkIdTypeArray> featureIds;
+  featureIds->SetName("PointId");
+  vtkNew<vtkIntArray> featureSegments;
+  featureSegments->SetName("SegmentId");
+  vtkNew<vtkDoubleArray> featureSums;
+  featureSums->SetName("GeodesicSum");
+
+  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
+  const int numberOfComponents = static_cast<int>(components.Vertices.size());
+  std::vector<std::vector<int>> componentTriangles(numberOfComponents);
+  for (int triangle = 0; triangle < numberOfTriangles; ++triangle)
+  {
+    componentTriangles[components.ComponentOfVertex[mesh.GetTriangle(triangle)[0]]].push_back(
+      triangle);
+  }
+  double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0;
+  int branchOffset = 0;
+  double verticesDone = 0.0;
+  std::vector<int> localIndex;
+  for (int component = 0; component < numberOfComponents; ++component)
+  {
+    const std::vector<int>& vertices = components.Vertices[component];
+    const int count = static_cast<int>(vertices.size());
+    const std::string prefix =
+      numberOfComponents > 1 ? "Component " + std::to_string(component) + ": " : std::string();
+    if (count < this->MinimumComponentVertices)
+    {
+      vtkWarningMacro(<< "Component " << component << " has " << count
+                      << " vertices, fewer than MinimumComponentVertices: not segmented.");
+      verticesDone += count;
+      continue;
+    }
+    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
+    const meshskeleton::TriangleMesh part =
+      whole ? mesh : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
+    auto progress = [&](double fraction)
+    {
+      this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
+      return !this->GetAbortExecute();
+    };
+    meshskeleton::SegmentationStageResult result;
+    if (fromEmbedding)
+    {
+      Eigen::MatrixX3d partEmbedding(count, 3);
+      std::vector<int> landmarkIds;
+      for (int k = 0; k < count; ++k)
+      {
+        partEmbedding.row(k) = embedding.row(vertices[k]);
+        if (isLandmark[vertices[k]])
+        {
+          landmarkIds.push_back(k);
+        }
+      }
+      result = meshskeleton::ComputeSegmentationFromEmbedding(
+        part, partEmbedding, landmarkIds, parameters, parallelFor, progress);
+    }
+    else
+    {
+      result = meshskeleton::ComputeSegmentationStage(part, parameters, parallelFor, progress);
+    }
+    verticesDone += count;
+    if (this->GetAbortExecute())
+    {
+      segmented->Initialize();
+      featurePoints->Initialize();
+      return 1; // Aborted: empty outputs.
+    }
+    if (!result.Success)
+    {
+      vtkErrorMacro(<< prefix << result.Error);
+      return 0;
+    }
+    const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
+    meshskeleton::StoreSegmentation(
+      segmentation, vertices, componentTriangles[component], branchOffset, arrays);
+    for (std::size_t i = 0; i < segmentation.FeaturePointIds.size(); ++i)
+    {
+      const int vertex = vertices[segmentation.FeaturePointIds[i]];
+      featurePositions->InsertNextPoint(mesh.GetPoint(vertex).data());
+      featureIds->InsertNextValue(vertex);
+      featureSegments->InsertNextValue(branchOffset + static_cast<int>(i) + 1);
+      featureSums->InsertNextValue(segmentation.FeaturePointSums[i]);
+    }
+    this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
+    this->NumberOfBranches += segmentation.NumberOfBranches;
+    branchOffset += segmentation.NumberOfBranches;
+    geodesicSeconds += result.GeodesicSeconds;
+    mdsSeconds += result.MDSSeconds;
+    segmentationSeconds += result.SegmentationSeconds;
+  }
+  this->UsedInputEmbedding = fromEmbedding;
+
+  segmented->ShallowCopy(original);
+  meshskeleton::AddSegmentationArrays(segmented, arrays);
+
+  featurePoints->SetPoints(featurePositions);
+  vtkNew<vtkCellArray> featureVertices;
+  for (vtkIdType i = 0; i < featurePositions->GetNumberOfPoints(); ++i)
+  {
+    featureVertices->InsertNextCell(1, &i);
+  }
+  featurePoints->SetVerts(featureVertices);
+  featurePoints->GetPointData()->AddArray(featureIds);
+  featurePoints->GetPointData()->AddArray(featureSegments);
+  featurePoints->GetPointData()->AddArray(featureSums);
+  featurePoints->GetPointData()->SetActiveScalars("SegmentId");
+
+  for (vtkPolyData* output : { segmented, featurePoints })
+  {
+    vtkFieldData* fieldData = output->GetFieldData();
+    AddValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
+    AddValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
+    AddValue(fieldData, "GeodesicSeconds", geodesicSeconds);
+    AddValue(fieldData, "MDSSeconds", mdsSeconds);
+    AddValue(fieldData, "SegmentationSeconds", segmentationSeconds);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkProminentSegmentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
+  os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
+  os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
+  os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
+  os << indent << "FineFeatures: " << this->FineFeatures << "\n";
+  os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";
+  os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
+  os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
+  os << indent << "UsedInputEmbedding: " << this->UsedInputEmbedding << "\n";
+}
