@@ -5,6 +5,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -77,6 +78,19 @@ ParallelFor MakeSMPParallelFor()
     vtkSMPTools::For(
       begin, end, 1, [&body](std::int64_t first, std::int64_t last) { body(first, last); });
   };
+}
+
+void AddFieldValues(vtkFieldData* fieldData, const char* name, std::initializer_list<double> values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  vtkIdType index = 0;
+  for (double value : values)
+  {
+    array->SetValue(index++, value);
+  }
+  fieldData->AddArray(array);
 }
 
 GeodesicMethod ToGeodesicMethod(int method)

@@ -14,9 +14,11 @@
 #include "Core/SkeletonTree.h"
 #include "Core/TriangleMesh.h"
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
+class vtkFieldData;
 class vtkPolyData;
 
 namespace meshskeleton
@@ -30,6 +32,16 @@ bool ConvertToTriangleMesh(vtkPolyData* input, TriangleMesh& mesh, std::string& 
 /// A ParallelFor running on vtkSMPTools. VTK's default SMP backend is Sequential; when it is,
 /// and VTK_SMP_BACKEND_IN_USE does not ask for it, this selects STDThread.
 ParallelFor MakeSMPParallelFor();
+
+/// Adds a double array `name` with `values` (one tuple each) to `fieldData`: the filters' timings
+/// and counts.
+void AddFieldValues(
+  vtkFieldData* fieldData, const char* name, std::initializer_list<double> values);
+/// The same for one value.
+inline void AddFieldValue(vtkFieldData* fieldData, const char* name, double value)
+{
+  AddFieldValues(fieldData, name, { value });
+}
 
 /// The filters' method numbering (DIJKSTRA 0, HEAT 1, EXACT 2) as the cores' enumeration.
 GeodesicMethod ToGeodesicMethod(int method);

@@ -33,32 +33,6 @@ vtkStandardNewMacro(vtkMDSEmbedding);
 namespace
 {
 
-meshskeleton::GeodesicMethod ToCoreMethod(int method)
-{
-  switch (method)
-  {
-    case vtkMDSEmbedding::DIJKSTRA:
-      return meshskeleton::GeodesicMethod::Dijkstra;
-    case vtkMDSEmbedding::EXACT:
-      return meshskeleton::GeodesicMethod::Exact;
-    default:
-      return meshskeleton::GeodesicMethod::Heat;
-  }
-}
-
-void AddValues(vtkFieldData* fieldData, const char* name, std::initializer_list<double> values)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  vtkIdType index = 0;
-  for (double value : values)
-  {
-    array->SetValue(index++, value);
-  }
-  fieldData->AddArray(array);
-}
-
 /// Volume enclosed by the triangles (sum of the signed volumes of the tetrahedra from the centroid
 /// of `points`; positive for a closed surface oriented outwards), and the sum of their absolute
 /// values.
@@ -157,8 +131,8 @@ int vtkMDSEmbedding::RequestData(
       return !this->GetAbortExecute();
     };
 
-    std::unique_ptr<meshskeleton::GeodesicSolver> solver =
-      meshskeleton::CreateGeodesicSolver(ToCoreMethod(this->GeodesicMethod), part);
+    std::unique_ptr<meshskeleton::GeodesicSolver> solver = meshskeleton::CreateGeodesicSolver(
+      meshskeleton::ToGeodesicMethod(this->GeodesicMethod), part);
     if (!solver || !solver->IsValid())
     {
       vtkErrorMacro(<< "The geodesic solver could not be set up"
@@ -294,9 +268,9 @@ int vtkMDSEmbedding::RequestData(
   output->SetPoints(points);
   output->GetPointData()->AddArray(originalCoordinates);
   output->GetFieldData()->AddArray(landmarks);
-  AddValues(output->GetFieldData(), "NormalizedStress",
+  meshskeleton::AddFieldValues(output->GetFieldData(), "NormalizedStress",
     { this->NormalizedStressBefore, this->NormalizedStressAfter });
-  AddValues(output->GetFieldData(), "MDSSeconds",
+  meshskeleton::AddFieldValues(output->GetFieldData(), "MDSSeconds",
     { std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() });
   this->UpdateProgress(1.0);
   return 1;

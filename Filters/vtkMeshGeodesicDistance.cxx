@@ -26,33 +26,6 @@
 
 vtkStandardNewMacro(vtkMeshGeodesicDistance);
 
-namespace
-{
-
-void AddSeconds(vtkFieldData* fieldData, const char* name, double seconds)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfValues(1);
-  array->SetValue(0, seconds);
-  fieldData->AddArray(array);
-}
-
-meshskeleton::GeodesicMethod ToCoreMethod(int method)
-{
-  switch (method)
-  {
-    case vtkMeshGeodesicDistance::DIJKSTRA:
-      return meshskeleton::GeodesicMethod::Dijkstra;
-    case vtkMeshGeodesicDistance::EXACT:
-      return meshskeleton::GeodesicMethod::Exact;
-    default:
-      return meshskeleton::GeodesicMethod::Heat;
-  }
-}
-
-} // namespace
-
 vtkMeshGeodesicDistance::vtkMeshGeodesicDistance()
   : SeedIds(vtkSmartPointer<vtkIdList>::New())
   , TargetIds(vtkSmartPointer<vtkIdList>::New())
@@ -182,7 +155,7 @@ int vtkMeshGeodesicDistance::RequestData(
   options.HeatTimeFactor = this->HeatTimeFactor;
   const auto setupStart = std::chrono::steady_clock::now();
   std::unique_ptr<meshskeleton::GeodesicSolver> solver =
-    meshskeleton::CreateGeodesicSolver(ToCoreMethod(this->Method), mesh, options);
+    meshskeleton::CreateGeodesicSolver(meshskeleton::ToGeodesicMethod(this->Method), mesh, options);
   if (!solver || !solver->IsValid())
   {
     vtkErrorMacro(<< "The geodesic solver could not be set up: "
@@ -210,9 +183,9 @@ int vtkMeshGeodesicDistance::RequestData(
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(distanceArray);
   output->GetPointData()->SetActiveScalars("GeodesicDistance");
-  AddSeconds(output->GetFieldData(), "GeodesicSetupSeconds",
+  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSetupSeconds",
     std::chrono::duration<double>(solveStart - setupStart).count());
-  AddSeconds(output->GetFieldData(), "GeodesicSolveSeconds",
+  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSolveSeconds",
     std::chrono::duration<double>(solveEnd - solveStart).count());
   this->UpdateProgress(0.8);
 

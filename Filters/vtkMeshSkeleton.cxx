@@ -29,15 +29,6 @@ vtkStandardNewMacro(vtkMeshSkeleton);
 namespace
 {
 
-void AddValue(vtkFieldData* fieldData, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfValues(1);
-  array->SetValue(0, value);
-  fieldData->AddArray(array);
-}
-
 double SecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -218,16 +209,16 @@ int vtkMeshSkeleton::RequestData(
   featurePoints->GetPointData()->AddArray(featureSums);
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
-  AddValue(fieldData, "PreparationSeconds", preparationSeconds);
-  AddValue(fieldData, "GeodesicSeconds", geodesicSeconds);
-  AddValue(fieldData, "MDSSeconds", mdsSeconds);
-  AddValue(fieldData, "SegmentationSeconds", segmentationSeconds);
-  AddValue(fieldData, "SkeletonSeconds", skeletonSeconds);
-  AddValue(fieldData, "TotalSeconds", SecondsSince(totalStart));
-  AddValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
-  AddValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-  AddValue(fieldData, "InsideFraction", this->InsideFraction);
-  AddValue(fieldData, "NumberOfPointsMovedInside", movedInside);
+  meshskeleton::AddFieldValue(fieldData, "PreparationSeconds", preparationSeconds);
+  meshskeleton::AddFieldValue(fieldData, "GeodesicSeconds", geodesicSeconds);
+  meshskeleton::AddFieldValue(fieldData, "MDSSeconds", mdsSeconds);
+  meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
+  meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", skeletonSeconds);
+  meshskeleton::AddFieldValue(fieldData, "TotalSeconds", SecondsSince(totalStart));
+  meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
+  meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   return 1;
 }

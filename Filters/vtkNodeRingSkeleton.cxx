@@ -23,15 +23,6 @@ vtkStandardNewMacro(vtkNodeRingSkeleton);
 namespace
 {
 
-void AddValue(vtkFieldData* fieldData, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfValues(1);
-  array->SetValue(0, value);
-  fieldData->AddArray(array);
-}
-
 /// The values of a one-component point array as ints; empty when the array is missing.
 std::vector<int> ReadIntArray(vtkPolyData* mesh, const char* name)
 {
@@ -196,11 +187,11 @@ int vtkNodeRingSkeleton::RequestData(
   this->InsideFraction = insideWeights > 0.0 ? insideWeighted / insideWeights : 0.0;
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
-  AddValue(fieldData, "SkeletonSeconds",
+  meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds",
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  AddValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-  AddValue(fieldData, "InsideFraction", this->InsideFraction);
-  AddValue(fieldData, "NumberOfPointsMovedInside", movedInside);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
+  meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   this->UpdateProgress(1.0);
   return 1;

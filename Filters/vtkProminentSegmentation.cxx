@@ -23,20 +23,6 @@
 
 vtkStandardNewMacro(vtkProminentSegmentation);
 
-namespace
-{
-
-void AddValue(vtkFieldData* fieldData, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfValues(1);
-  array->SetValue(0, value);
-  fieldData->AddArray(array);
-}
-
-} // namespace
-
 vtkProminentSegmentation::vtkProminentSegmentation()
 {
   this->SetNumberOfOutputPorts(2);
@@ -238,11 +224,11 @@ int vtkProminentSegmentation::RequestData(
   for (vtkPolyData* output : { segmented, featurePoints })
   {
     vtkFieldData* fieldData = output->GetFieldData();
-    AddValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
-    AddValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-    AddValue(fieldData, "GeodesicSeconds", geodesicSeconds);
-    AddValue(fieldData, "MDSSeconds", mdsSeconds);
-    AddValue(fieldData, "SegmentationSeconds", segmentationSeconds);
+    meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
+    meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
+    meshskeleton::AddFieldValue(fieldData, "GeodesicSeconds", geodesicSeconds);
+    meshskeleton::AddFieldValue(fieldData, "MDSSeconds", mdsSeconds);
+    meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
   }
   this->UpdateProgress(1.0);
   return 1;
