@@ -46,10 +46,11 @@ add_library(MeshSkeletonTestSupport STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Suppo
 target_include_directories(MeshSkeletonTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(MeshSkeletonTestSupport PUBLIC MeshSkeletonCore)
 # Synthetic articulated shapes with known axes (VTK contours an implicit union of limbs).
-add_library(MeshSkeletonTestShapes STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/ArticulatedShapes.cxx")
+add_library(MeshSkeletonTestShapes STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/ArticulatedShapes.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Support/SkeletonMetrics.cxx")
 target_link_libraries(MeshSkeletonTestShapes PUBLIC MeshSkeletonTestSupport
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
-  VTK::FiltersGeneral VTK::FiltersModeling)
+  VTK::FiltersGeneral VTK::FiltersModeling MeshSkeleton::Filters)
 add_executable(WriteArticulatedShape "${CMAKE_CURRENT_SOURCE_DIR}/../Support/WriteArticulatedShape.cxx")
 target_link_libraries(WriteArticulatedShape PRIVATE MeshSkeletonTestShapes)
 foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore TestBranchSkeleton

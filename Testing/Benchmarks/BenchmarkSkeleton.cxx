@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Prints, for synthetic articulated shapes with known axes (3 to 8 limbs; straight, bent, folded,
+// noisy), the skeleton's figures against the targets (ends = limbs, one tree, >= 98%
+// inside, <= 1.5% mean distance to the axes) and the time, then the pose invariance of a pair of
+// poses with the same connectivity, and the time at about 3k and 100k vertices. Asserts nothing.
+// usage: BenchmarkSkeleton [--large]   (--large adds the 100k-vertex run)
+#include "ArticulatedShapes.h"
+#include "SkeletonMetrics.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkMeshSkeleton.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace
+{
+
+using meshskeleton::synthetic::LimbPose;
+
+struct Run
+{
+  meshskeleton::testing::SkeletonFigures Figures;
+  double Seconds = 0.0;
+  int Vertices = 0;
+};
+
+Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape)
+{
+  vtkNew<vtkMeshSkeleton> filter;
+  filter->SetInputData(shape.PolyData);
+  const auto start = std::chrono::steady_clock::now();
+  filter->Update();
+  Run run;
+  run.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.Figures = meshskeleton::testing::MeasureSkeleton(filter, shape);
+  run.Vertices = static_cast<int>(shape.PolyData->GetNumberOfPoints());
+  return run;
+}
+
+void Print(const char* name, int limbs, const Run& run)
+{
+  const auto& f = run.Figures;
+  const bool met = f.Ends == limbs && f.Components == 1 && f.Cycles == 0 && f.Inside >= 0.98 &&
+    f.MeanSymmetricDistance <= 0.015;
+  std::printf("%-28s %6d %5d %5d %4d %5d %4d %6d %7.3f %8.4f %7.2f  %s\n", name, run.Vertices,
+    limbs, f.FeaturePoints, f.Ends, f.Junctions, f.Components, f.Cycles, f.Inside,
+    f.MeanSymmetricDistance, run.Seconds, met ? "met" : "NOT met");
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const bool large = argc > 1 && std::strcmp(argv[1], "--large") == 0;
+  std::printf("%-28s %6s %5s %5s %4s %5s %4s %6s %7s %8s %7s\n", "shape", "verts", "limbs", "feat",
+    "ends", "junct", "comp", "cycles", "inside", "axisdist", "seconds");
+  const struct
+  {
+    int Limbs;
+    LimbPose Pose;
+    double Angle;
+    double Noise;
+    const char* Name;
+  } cases[] = {
+    { 3, LimbPose::Straight, 0.0, 0.0, "3 straight" },
+    { 4, LimbPose::Straight, 0.0, 0.0, "4 straight" },
+    { 5, LimbPose::Joint, 60.0, 0.0, "5 bent 60" },
+    { 6, LimbPose::Arc, 90.0, 0.0, "6 arc 90" },
+    { 7, LimbPose::Joint, 90.0, 0.0, "7 bent 90" },
+    { 8, LimbPose::Straight, 0.0, 0.3, "8 straight noisy" },
+    { 5, LimbPose::Arc, 90.0, 0.3, "5 arc 90 noisy" },
+    { 6, LimbPose::Arc, 90.0, 0.3, "6 arc 90 noisy" },
+    { 3, LimbPose::Joint, 150.0, 0.0, "3 folded 150" },
+  };
+  for (const auto& c : cases)
+  {
+    auto parameters =
+      meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, c.Angle, 4000, c.Noise);
+    if (c.Angle >= 150.0)
+    {
+      for (auto& limb : parameters.Limbs)
+      {
+        limb.JointBlendFraction =
+          1.0; // A folded limb needs a rounded crease (see ArticulatedShapes.h).
+      }
+    }
+    const auto shape = meshskeleton::synthetic::MakeArticulatedShape(parameters);
+    if (!shape.Success)
+    {
+      std::printf("%-28s shape failed: %s\n", c.Name, shape.Error.c_str());
+      continue;
+    }
+    Print(c.Name, c.Limbs, Skeletonize(shape));
+  }
+
+  // Pose invariance: the same mesh skinned into a second pose.
+  const auto poseA = meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 20.0, 4000);
+  const auto poseB = meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 80.0, 4000);
+  const auto pair = meshskeleton::synthetic::MakePosePair(poseA, poseB);
+  if (pair.Success)
+  {
+    const Run a = Skeletonize(pair.PoseA);
+    const Run b = Skeletonize(pair.PoseB);
+    Print("pose pair: 20 degrees", 5, a);
+    Print("pose pair: 80 degrees", 5, b);
+    std::printf("pose pair: same ends %s, same junctions %s, total length ratio %.3f\n",
+      a.Figures.Ends == b.Figures.Ends ? "yes" : "no",
+      a.Figures.Junctions == b.Figures.Junctions ? "yes" : "no",
+      b.Figures.TotalLength / a.Figures.TotalLength);
+  }
+
+  // Speed, end to end (targets: 0.2 s at 3k vertices, 10 s at 100k).
+  for (int vertices : { 3000, large ? 100000 : 0 })
+  {
+    if (vertices == 0)
+    {
+      continue;
+    }
+    const auto shape = meshskeleton::synthetic::MakeArticulatedShape(
+      meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 60.0, vertices));
+    Print(("speed, " + std::to_string(vertices) + " target").c_str(), 5, Skeletonize(shape));
+  }
+  return 0;
+}

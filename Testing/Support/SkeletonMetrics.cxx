@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SkeletonMetrics.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkMeshSkeleton.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+namespace meshskeleton
+{
+namespace testing
+{
+namespace
+{
+
+double DistanceToSegment(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+double DistanceToPolylines(
+  const Eigen::Vector3d& p, const std::vector<std::vector<Eigen::Vector3d>>& polylines)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& line : polylines)
+  {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    {
+      best = std::min(best, DistanceToSegment(p, line[i], line[i + 1]));
+    }
+  }
+  return best;
+}
+
+/// Points along polylines, at most `spacing` apart.
+std::vector<Eigen::Vector3d> Sample(
+  const std::vector<std::vector<Eigen::Vector3d>>& polylines, double spacing)
+{
+  std::vector<Eigen::Vector3d> samples;
+  for (const auto& line : polylines)
+  {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    {
+      const int steps =
+        std::max(1, static_cast<int>(std::ceil((line[i + 1] - line[i]).norm() / spacing)));
+      for (int k = 0; k < steps; ++k)
+      {
+        samples.push_back(line[i] + (line[i + 1] - line[i]) * (static_cast<double>(k) / steps));
+      }
+    }
+    if (!line.empty())
+    {
+      samples.push_back(line.back());
+    }
+  }
+  return samples;
+}
+
+} // namespace
+
+SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::ArticulatedShape& shape)
+{
+  SkeletonFigures figures;
+  vtkPolyData* skeleton = filter->GetOutput(0);
+  vtkDataArray* nodeType = skeleton->GetPointData()->GetArray("NodeType");
+  for (vtkIdType i = 0; nodeType && i < nodeType->GetNumberOfTuples(); ++i)
+  {
+    figures.Ends += nodeType->GetTuple1(i) == 1 ? 1 : 0;
+    figures.Junctions += nodeType->GetTuple1(i) == 2 ? 1 : 0;
+  }
+  // Components and cycles of the graph of the polylines' segments.
+  const vtkIdType numberOfPoints = skeleton->GetNumberOfPoints();
+  std::vector<vtkIdType> parent(numberOfPoints);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](vtkIdType v)
+  {
+    while (parent[v] != v)
+    {
+      v = parent[v] = parent[parent[v]];
+    }
+    return v;
+  };
+  std::vector<std::vector<Eigen::Vector3d>> polylines;
+  vtkIdType edges = 0;
+  vtkIdType size;
+  const vtkIdType* ids;
+  skeleton->GetLines()->InitTraversal();
+  while (skeleton->GetLines()->GetNextCell(size, ids))
+  {
+    std::vector<Eigen::Vector3d> line;
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      Eigen::Vector3d p;
+      skeleton->GetPoint(ids[k], p.data());
+      line.push_back(p);
+      if (k > 0)
+      {
+        ++edges;
+        parent[find(ids[k])] = find(ids[k - 1]);
+      }
+    }
+    for (std::size_t k = 1; k < line.size(); ++k)
+    {
+      figures.TotalLength += (line[k] - line[k - 1]).norm();
+    }
+    polylines.push_back(line);
+  }
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    figures.Components += find(v) == v ? 1 : 0;
+  }
+  figures.Cycles = static_cast<int>(edges - numberOfPoints + figures.Components);
+  figures.Inside = filter->GetInsideFraction();
+  figures.FeaturePoints = filter->GetNumberOfFeaturePoints();
+
+  // Mean symmetric distance between the skeleton and the true axes (body axis and limb axes).
+  double bounds[6];
+  shape.PolyData->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double spacing = 0.002 * diagonal;
+  double toAxes = 0.0, toSkeleton = 0.0;
+  const std::vector<Eigen::Vector3d> skeletonSamples = Sample(polylines, spacing);
+  const std::vector<Eigen::Vector3d> axisSamples = Sample(shape.Axes, spacing);
+  for (const auto& p : skeletonSamples)
+  {
+    toAxes += DistanceToPolylines(p, shape.Axes);
+  }
+  for (const auto& p : axisSamples)
+  {
+    toSkeleton += DistanceToPolylines(p, polylines);
+  }
+  figures.MeanSymmetricDistance = skeletonSamples.empty() || axisSamples.empty()
+    ? 1.0
+    : 0.5 * (toAxes / skeletonSamples.size() + toSkeleton / axisSamples.size()) / diagonal;
+  return figures;
+}
+
+} // namespace testing
+} // namespace meshskeleton
