@@ -78,7 +78,9 @@ struct SkeletonTreeOptions
   /// radius (max of the core radius there and the branch's loop radius).
   double TrimRadiusFraction = 0.5;
   /// Prune core ends whose path to a junction is shorter than this fraction of its radius.
-  double SpurRadiusFraction = 1.0;
+  /// 2: a core end within the body's diameter of its junction lies in the body's blob, not along
+  /// a part of it (on a four-limbed synthetic shape, 1 left such a spur as a fifth end).
+  double SpurRadiusFraction = 2.0;
   /// Nodes smoothed on each arm of an attachment point, iterations and factor.
   int JunctionSmoothingNeighbourhood = 3;
   int JunctionSmoothingIterations = 5;
