@@ -115,6 +115,266 @@ void SplitByEdgeDijkstra(const TriangleMesh& mesh, const std::vector<int>& sourc
   }
 }
 
+/// Multi-source edge-graph Dijkstra from the vertices with label 0 (the core), over the mesh.
+std::vector<double> DistanceFromCore(const TriangleMesh& mesh, const std::vector<int>& label)
+{
+  const int count = mesh.GetNumberOfVertices();
+  std::vector<double> distance(count, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (int v = 0; v < count; ++v)
+  {
+    if (label[v] == 0)
+    {
+      distance[v] = 0.0;
+      queue.emplace(0.0, v);
+    }
+  }
+  while (!queue.empty())
+  {
+    const auto [value, vertex] = queue.top();
+    queue.pop();
+    if (value > distance[vertex])
+    {
+      continue;
+    }
+    for (const int* n = mesh.NeighborsBegin(vertex); n != mesh.NeighborsEnd(vertex); ++n)
+    {
+      const double candidate = value + (mesh.GetPoint(*n) - mesh.GetPoint(vertex)).norm();
+      if (candidate < distance[*n])
+      {
+        distance[*n] = candidate;
+        queue.emplace(candidate, *n);
+      }
+    }
+  }
+  return distance;
+}
+
+/// Edge-graph distances from `source` to the vertices of `targets` (stops when all are met).
+std::vector<double> DistancesToTargets(
+  const TriangleMesh& mesh, int source, const std::vector<int>& targets)
+{
+  const int count = mesh.GetNumberOfVertices();
+  std::vector<double> distance(count, std::numeric_limits<double>::infinity());
+  std::vector<char> isTarget(count, 0);
+  for (int t : targets)
+  {
+    isTarget[t] = 1;
+  }
+  std::size_t remaining = targets.size();
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  distance[source] = 0.0;
+  queue.emplace(0.0, source);
+  while (!queue.empty() && remaining > 0)
+  {
+    const auto [value, vertex] = queue.top();
+    queue.pop();
+    if (value > distance[vertex])
+    {
+      continue;
+    }
+    if (isTarget[vertex])
+    {
+      isTarget[vertex] = 0;
+      --remaining;
+    }
+    for (const int* n = mesh.NeighborsBegin(vertex); n != mesh.NeighborsEnd(vertex); ++n)
+    {
+      const double candidate = value + (mesh.GetPoint(*n) - mesh.GetPoint(vertex)).norm();
+      if (candidate < distance[*n])
+      {
+        distance[*n] = candidate;
+        queue.emplace(candidate, *n);
+      }
+    }
+  }
+  std::vector<double> result;
+  for (int t : targets)
+  {
+    result.push_back(distance[t]);
+  }
+  return result;
+}
+
+/// Step 3b (see ProminentSegmentationParameters::SeparateFeaturePoints): grows the core (label
+/// 0) into each piece of the complement that holds several feature points, up to the gauge
+/// level of the saddle where the first two of them meet, when that saddle lies near the core.
+/// Returns the number of growths.
+int SeparateFeaturePoints(const TriangleMesh& mesh, const std::vector<double>& gauge,
+  const std::vector<int>& featureIndexOfVertex, double distanceRatio, double junctionRatio,
+  std::vector<int>& label)
+{
+  const int count = mesh.GetNumberOfVertices();
+  int separations = 0;
+  std::vector<char> settled(count, 0); // pieces left to the Voronoi split, by a vertex
+  std::vector<int> parent(count, -1);
+  std::vector<int> features(count, 0); // feature points in the component, at its root
+  std::vector<int> piece;
+  auto find = [&](int v)
+  {
+    while (parent[v] != v)
+    {
+      v = parent[v] = parent[parent[v]];
+    }
+    return v;
+  };
+  // Each growth splits a piece, so there are fewer growths than feature points.
+  for (int round = 0; round < count; ++round)
+  {
+    const auto pieces = ConnectedPieces(
+      mesh, [&](int v) { return label[v] < 0; }, piece);
+    std::vector<double> coreDistance;
+    bool grown = false;
+    for (const auto& vertices : pieces)
+    {
+      const int holding = static_cast<int>(std::count_if(
+        vertices.begin(), vertices.end(), [&](int v) { return featureIndexOfVertex[v] >= 0; }));
+      if (holding < 2 || settled[vertices.front()])
+      {
+        continue;
+      }
+      // Sweep the piece by increasing gauge (from the tips inwards) with a union-find; the
+      // first vertex joining two components that both hold a feature point is the saddle.
+      std::vector<int> order = vertices;
+      std::sort(order.begin(), order.end(),
+        [&](int a, int b) { return gauge[a] < gauge[b] || (gauge[a] == gauge[b] && a < b); });
+      int saddle = -1;
+      int rootA = -1;
+      int rootB = -1;
+      for (int v : order)
+      {
+        parent[v] = v;
+        features[v] = featureIndexOfVertex[v] >= 0 ? 1 : 0;
+        for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v) && saddle < 0; ++n)
+        {
+          if (parent[*n] < 0 || label[*n] >= 0)
+          {
+            continue;
+          }
+          const int a = find(v);
+          const int b = find(*n);
+          if (a == b)
+          {
+            continue;
+          }
+          if (features[a] > 0 && features[b] > 0)
+          {
+            saddle = v;
+            rootA = a;
+            rootB = b;
+            break;
+          }
+          parent[a] = b;
+          features[b] += features[a];
+        }
+        if (saddle >= 0)
+        {
+          break;
+        }
+      }
+      // Nearest feature point of each of the two meeting components.
+      std::vector<int> sideA, sideB;
+      if (saddle >= 0)
+      {
+        for (int v : vertices)
+        {
+          if (featureIndexOfVertex[v] >= 0 && parent[v] >= 0)
+          {
+            const int root = find(v);
+            if (root == rootA)
+            {
+              sideA.push_back(v);
+            }
+            else if (root == rootB)
+            {
+              sideB.push_back(v);
+            }
+          }
+        }
+      }
+      for (int v : vertices)
+      {
+        parent[v] = -1;
+        features[v] = 0;
+      }
+      if (saddle < 0 || sideA.empty() || sideB.empty())
+      {
+        settled[vertices.front()] = 1;
+        continue;
+      }
+      // Grow only when the saddle is nearer to the core than to the feature points of both
+      // sides: two limbs leaving the core (legs meeting at the crotch), not a small feature on
+      // a limb (an ear on the head, the elbow of a folded limb), which the Voronoi split and
+      // the joining of step 4 handle.
+      if (coreDistance.empty())
+      {
+        coreDistance = DistanceFromCore(mesh, label);
+      }
+      const std::vector<double> toA = DistancesToTargets(mesh, saddle, sideA);
+      const std::vector<double> toB = DistancesToTargets(mesh, saddle, sideB);
+      const double nearest = std::min(
+        *std::min_element(toA.begin(), toA.end()), *std::min_element(toB.begin(), toB.end()));
+      const double ratio = holding >= 3 ? junctionRatio : distanceRatio;
+      if (coreDistance[saddle] > ratio * nearest)
+      {
+        settled[vertices.front()] = 1;
+        continue;
+      }
+      // The part of the piece at or above the saddle's level that touches the core joins it.
+      const double level = gauge[saddle];
+      std::vector<int> stack;
+      for (int v : vertices)
+      {
+        if (gauge[v] < level)
+        {
+          continue;
+        }
+        for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+        {
+          if (label[*n] == 0)
+          {
+            label[v] = 0;
+            stack.push_back(v);
+            break;
+          }
+        }
+      }
+      while (!stack.empty())
+      {
+        const int v = stack.back();
+        stack.pop_back();
+        for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+        {
+          if (label[*n] < 0 && piece[*n] == piece[v] && gauge[*n] >= level)
+          {
+            label[*n] = 0;
+            stack.push_back(*n);
+          }
+        }
+      }
+      if (label[saddle] != 0)
+      {
+        // The saddle's level set does not reach the core: undo, leave it to the Voronoi split.
+        for (int v : vertices)
+        {
+          label[v] = -1;
+        }
+        settled[vertices.front()] = 1;
+        continue;
+      }
+      ++separations;
+      grown = true;
+    }
+    if (!grown)
+    {
+      break;
+    }
+  }
+  return separations;
+}
+
 } // namespace
 
 ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mesh,
@@ -158,10 +418,14 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
     const Eigen::Vector3d offset = embedding.row(i).transpose() - centre;
     // A point at the centre itself would go to infinity; 1e-9 R keeps it finite, outermost.
     const double squared = std::max(offset.squaredNorm(), 1e-18 * radius * radius);
-    mirrored.row(i) = (centre + offset * (radius * radius / squared)).transpose();
+    const double scale = parameters.Mirror == MirrorMethod::Inversion
+      ? radius * radius / squared
+      : (2.0 * radius - std::sqrt(squared)) / std::sqrt(squared);
+    mirrored.row(i) = (centre + offset * scale).transpose();
   }
   ConvexHullParameters hullParameters;
-  hullParameters.ComputeFacetPlanes = parameters.CoreTolerance > 0.0;
+  hullParameters.ComputeFacetPlanes =
+    parameters.CoreTolerance > 0.0 || parameters.SeparateFeaturePoints;
   const ConvexHullResult mirrorHull = ComputeConvexHullVertices(mirrored, hullParameters);
   if (!mirrorHull.Success)
   {
@@ -173,7 +437,8 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
   {
     candidate[vertex] = 1;
   }
-  if (parameters.CoreTolerance > 0.0)
+  std::vector<double> gauge; // empty when not computed
+  if (parameters.CoreTolerance > 0.0 || parameters.SeparateFeaturePoints)
   {
     // Breadth-first order on the mesh: each gauge query starts from its parent's facet.
     std::vector<int> order;
@@ -200,7 +465,7 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
         }
       }
     }
-    const std::vector<double> gauge = ComputeHullGauge(mirrorHull, centre, mirrored, order, parent);
+    gauge = ComputeHullGauge(mirrorHull, centre, mirrored, order, parent);
     // Empty when the centre is not inside the mirrored hull: hull vertices only.
     for (std::size_t i = 0; i < gauge.size(); ++i)
     {
@@ -230,16 +495,21 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
       label[vertex] = 0;
     }
   }
-  result.CoreSeconds = SecondsSince(start);
-
-  // ---- Step 4: branches S_i -----------------------------------------------------------------
-  start = Clock::now();
   const std::vector<int>& featureIds = features.FeaturePointIds;
   std::vector<int> featureIndexOfVertex(count, -1);
   for (std::size_t f = 0; f < featureIds.size(); ++f)
   {
     featureIndexOfVertex[featureIds[f]] = static_cast<int>(f);
   }
+  if (parameters.SeparateFeaturePoints && !gauge.empty() && !candidatePieces.empty())
+  {
+    result.NumberOfSeparations = SeparateFeaturePoints(mesh, gauge, featureIndexOfVertex,
+      parameters.SeparationDistanceRatio, parameters.SeparationJunctionRatio, label);
+  }
+  result.CoreSeconds = SecondsSince(start);
+
+  // ---- Step 4: branches S_i -----------------------------------------------------------------
+  start = Clock::now();
   const auto pieces = ConnectedPieces(
     mesh, [&](int v) { return label[v] < 0; }, piece);
   // Featureless pieces are marked -2 - pieceIndex until absorbed.
@@ -395,7 +665,8 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
         }
       }
       const auto core = neighbours.find(0);
-      if (best < 0 || (core != neighbours.end() && core->second >= bestEdges))
+      if (best < 0 ||
+        (core != neighbours.end() && core->second >= parameters.BranchJoinRatio * bestEdges))
       {
         continue;
       }

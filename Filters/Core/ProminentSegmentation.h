@@ -13,14 +13,21 @@
  *          v_mirror = c + (v - c) R^2 / |v - c|^2,
  *      so near points go far and far points (branch tips) come close to c: the branches fold
  *      into the interior of conv(mirror(S_MDS)) and the central, nearly convex part stays on
- *      its hull. Note that with inversion R is only a uniform scale about c (it changes no hull
- *      membership); R = max distance keeps the mirrored coordinates in the range of the input,
- *      which is kinder to qhull's precision. The vertices whose mirror is a hull vertex are the
- *      paper's core; sampling leaves cracks of body vertices just below the hull (measured
- *      gauge 0.9-1) that cut it into pieces and let branches swallow parts of the body, so the
+ *      its hull. Inversion is unbounded near c: when c lies close to the surface (a thin torso,
+ *      CGAL man.off: nearest vertex at 5% of the median distance) that patch alone makes the
+ *      hull and the core keeps 1% of the mesh, so the default is spherical flipping
+ *      (Katz, Tal and Basri 2007), v_mirror = c + (v - c)(2R - |v - c|) / |v - c|, which
+ *      reverses the order of the radii without amplifying small ones (with inversion R is
+ *      only a uniform scale; with flipping R = max distance maps the farthest tip onto the
+ *      sphere and a larger R flattens the radial differences). The vertices whose mirror is a hull
+ * vertex are the paper's core; sampling leaves cracks of body vertices just below the hull
+ * (measured gauge 0.9-1) that cut it into pieces and let branches swallow parts of the body, so the
  *      vertices whose mirror lies within CoreTolerance (relative radial depth, ComputeHullGauge)
  *      of the hull are core candidates too. The core S_0 is the largest connected piece of the
  *      candidates (mesh edges), its holes filled in step 4.
+ * 3b.  Separation (SeparateFeaturePoints): the hull often stops short of the junction of two
+ *      limbs, which then share one piece of the complement; the core grows into such a piece
+ *      up to the gauge level of the saddle where their feature points' regions meet.
  * 4.   Branches. The other vertices fall into connected pieces. A piece holding exactly one
  *      feature point PF_i becomes branch S_i; a piece holding several is split by geodesic
  *      Voronoi cells of its feature points (distances from the GeodesicSolver when given, else
@@ -54,17 +61,54 @@ namespace meshskeleton
 class GeodesicSolver;
 class TriangleMesh;
 
+/// How step 3 maps a point p at distance r = |p - c| from the centre (same direction).
+enum class MirrorMethod
+{
+  /// r -> 2R - r (spherical flipping, Katz, Tal, Basri 2007): a reflection of the radius.
+  Flipping,
+  /// r -> R^2 / r (inversion): unbounded near c, so a patch that passes close to c dominates
+  /// the hull (a thin torso: CGAL man.off keeps 1% of its vertices as the core).
+  Inversion,
+};
+
 struct ProminentSegmentationParameters
 {
   FeaturePointParameters FeaturePoints;
-  /// R = MirrorRadiusFactor * (largest distance from the centre); see step 3 (a scale only).
+  /// Default Inversion, the paper's (and Katz et al. 2005's) mirroring, for which the skeleton
+  /// tests pass today. Flipping, with CoreTolerance 0.02 and SeparateFeaturePoints, finds the
+  /// limbs of real meshes that inversion loses (Princeton mean Rand index error 0.17 against
+  /// 0.45; CGAL man 5 feature points against 1), but its junctions still leave parts of the
+  /// skeleton outside some synthetic shapes; it becomes the default once they do not.
+  MirrorMethod Mirror = MirrorMethod::Inversion;
+  /// R = MirrorRadiusFactor * (largest distance from the centre); see step 3. With inversion a
+  /// scale only; with flipping a larger R flattens the radial differences, so that more of the
+  /// body reaches the hull.
   double MirrorRadiusFactor = 1.0;
   /// A vertex is a core candidate when its mirror is a hull vertex or lies within this
   /// relative depth below the hull (gauge >= 1 - CoreTolerance, see ComputeHullGauge). 0 =
-  /// hull vertices only, as in the paper. Default 0.05: on the test shapes the hull vertices
-  /// alone leave cracks of body vertices at gauge 0.9-1 that cut the core into pieces, while
-  /// limb vertices beyond the first 15% of a limb stay below 0.9.
+  /// hull vertices only, as in the paper. Default 0.05 (inversion); 0.02 with flipping, measured on
+  /// the Princeton benchmark models 1, 81, 181, 281, 381 (mean Rand index error 0.17 against 0.31
+  /// at 0.1): a larger tolerance lets the core creep up the limbs; the cracks a small one leaves
+  /// are closed by step 3b and by the absorption of featureless pieces in step 4.
   double CoreTolerance = 0.05;
+  /// Step 4: a branch joins the neighbouring branch it shares most edges with when it shares
+  /// fewer than BranchJoinRatio times as many edges with the core. 1 = the historical rule.
+  double BranchJoinRatio = 1.0;
+  /// Step 3b: when a piece of the complement of the core holds several feature points, the
+  /// core grows into it up to the gauge level of the saddle where the first two meet (sweeping
+  /// the piece by increasing gauge), provided the saddle's distance to the core is at most
+  /// SeparationDistanceRatio times its distance to the nearer of those two feature points
+  /// (edge graph), or SeparationJunctionRatio times when the piece holds three or more. Why:
+  /// the mirror hull often stops short of the junction of two limbs (the legs of a standing
+  /// human meet at the crotch below the hull: ratio 0.05), and the Voronoi split of the joint
+  /// piece then leaves two branches that share more edges with each other than with the core,
+  /// which step 4 joins into one. A saddle far out between two feature points is one limb with
+  /// two bumps (ears on a head: 1.9-3.5; the elbow and tip of the folded test limbs: 1.27-1.78)
+  /// and is left to step 4; a piece with three or more is a second junction (the centaur's
+  /// head and arms above the horse: 1.14-1.32). Repeated until no piece grows.
+  bool SeparateFeaturePoints = false;
+  double SeparationDistanceRatio = 1.0;
+  double SeparationJunctionRatio = 1.5;
 };
 
 struct ProminentSegmentationResult
@@ -93,6 +137,7 @@ struct ProminentSegmentationResult
   std::vector<double> GeodesicSums;
   int NumberOfBranches = 0;
   int NumberOfCoreCandidates = 0; ///< vertices whose mirror is on the hull
+  int NumberOfSeparations = 0;    ///< growths of the core by step 3b
   Eigen::Vector3d MirrorCentre = Eigen::Vector3d::Zero();
   double MirrorRadius = 0.0;
   double NeighbourhoodRadius = 0.0; ///< rho of the feature points
