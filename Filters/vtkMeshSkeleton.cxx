@@ -89,6 +89,12 @@ int vtkMeshSkeleton::RequestData(
   parameters.Segmentation.FeaturePoints.NeighbourhoodFraction = this->FeatureNeighbourhoodFraction;
   parameters.Segmentation.FeaturePoints.MinimumProminence = this->MinimumProminence;
   parameters.Segmentation.FeaturePoints.FineFeatures = this->FineFeatures;
+  if (this->MirrorMethod == FLIPPING)
+  {
+    parameters.Segmentation.Mirror = meshskeleton::MirrorMethod::Flipping;
+    parameters.Segmentation.CoreTolerance = 0.02;
+    parameters.Segmentation.SeparateFeaturePoints = true;
+  }
   parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
   parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
     ? meshskeleton::NodeRingMethod::VertexBands
@@ -233,6 +239,7 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
   os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
   os << indent << "FineFeatures: " << this->FineFeatures << "\n";
+  os << indent << "MirrorMethod: " << this->MirrorMethod << "\n";
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";

@@ -45,6 +45,11 @@ public:
     HEAT = 1,
     EXACT = 2
   };
+  enum MirrorMethods
+  {
+    INVERSION = 0,
+    FLIPPING = 1
+  };
   enum NodeRingMethods
   {
     VERTEX_BANDS = 0,
@@ -81,6 +86,16 @@ public:
   vtkSetMacro(FineFeatures, bool);
   vtkGetMacro(FineFeatures, bool);
   vtkBooleanMacro(FineFeatures, bool);
+  ///@}
+
+  ///@{
+  /// How the core is found: INVERSION (default), the paper's spherical mirroring r -> R^2/r;
+  /// FLIPPING, r -> 2R - r with a 0.02 core tolerance and the separation of feature points that
+  /// share a piece (see Filters/Core/ProminentSegmentation.h): better on real meshes (Princeton
+  /// mean Rand index error 0.17 against 0.45), not yet the default because its junctions leave
+  /// parts of the skeleton outside some synthetic shapes.
+  vtkSetClampMacro(MirrorMethod, int, INVERSION, FLIPPING);
+  vtkGetMacro(MirrorMethod, int);
   ///@}
 
   ///@{
@@ -131,6 +146,7 @@ protected:
   double FeatureNeighbourhoodFraction = 0.1;
   double MinimumProminence = 0.05;
   bool FineFeatures = false;
+  int MirrorMethod = INVERSION;
   int NumberOfNodeRings = 25;
   int NodeRingMethod = ISO_CONTOURS;
   bool KeepInside = true;

@@ -48,6 +48,7 @@ struct Options
   int GeodesicMethod = vtkMeshSkeleton::HEAT;
   int NumberOfLandmarks = 64;
   int NumberOfNodeRings = 25;
+  int MirrorMethod = vtkMeshSkeleton::INVERSION;
 };
 
 struct OptionDescription
@@ -71,6 +72,8 @@ const std::vector<OptionDescription>& OptionTable()
     { "--geodesic", "METHOD", "heat (default), exact or dijkstra" },
     { "--landmarks", "N", "landmarks of the MDS embedding (default 64, 4..4096)" },
     { "--node-rings", "N", "node rings per branch (default 25, 2..200)" },
+    { "--mirror", "METHOD",
+      "core by inversion (default, the paper's) or flipping (better on real meshes)" },
     { "--fine-features", nullptr, "also find small features (ears, beaks) that larger ones mask" },
     { "--no-keep-inside", nullptr, "do not move skeleton points that fall outside the mesh" },
     { "--json", nullptr, "print one JSON object on standard output instead of the text report" },
@@ -238,6 +241,20 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
         return usageError("--geodesic takes heat, exact or dijkstra, not '" + method + "'");
       }
     }
+    else if (argument == "--mirror")
+    {
+      std::string method;
+      if (!value(method))
+      {
+        return false;
+      }
+      if (method != "inversion" && method != "flipping")
+      {
+        return usageError("--mirror takes inversion or flipping, not '" + method + "'");
+      }
+      options.MirrorMethod =
+        method == "flipping" ? vtkMeshSkeleton::FLIPPING : vtkMeshSkeleton::INVERSION;
+    }
     else if (argument == "--landmarks" || argument == "--node-rings")
     {
       std::string text;
@@ -393,6 +410,7 @@ int main(int argc, char* argv[])
     skeleton->SetNumberOfLandmarks(options.NumberOfLandmarks);
     skeleton->SetNumberOfNodeRings(options.NumberOfNodeRings);
     skeleton->SetFineFeatures(options.FineFeatures);
+    skeleton->SetMirrorMethod(options.MirrorMethod);
     skeleton->SetKeepInside(options.KeepInside);
     skeleton->AddObserver(vtkCommand::ErrorEvent, errors);
     skeleton->AddObserver(vtkCommand::WarningEvent, errors);
