@@ -6,6 +6,7 @@ set(_cxx_tests
   TestMeshGeodesicDistance
   TestMDSEmbedding
   TestMeshSkeleton
+  TestSkeletonRendering
   TestMeshRendering)
 set(_cxx_test_sources)
 foreach (_test IN LISTS _cxx_tests)
@@ -18,6 +19,8 @@ target_link_libraries(MeshSkeletonCxxTests PRIVATE
   MeshSkeleton::Filters
   MeshSkeletonCore
   MeshSkeletonTestShapes
+  MeshSkeletonView
+  VTK::IOImage
   VTK::CommonComputationalGeometry
   VTK::CommonTransforms
   VTK::FiltersGeneral
@@ -34,6 +37,21 @@ add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMesh
 add_test(NAME MeshSkeleton.MeshGeodesicDistance COMMAND MeshSkeletonCxxTests TestMeshGeodesicDistance)
 add_test(NAME MeshSkeleton.MDSEmbedding COMMAND MeshSkeletonCxxTests TestMDSEmbedding)
 add_test(NAME MeshSkeleton.MeshSkeleton COMMAND MeshSkeletonCxxTests TestMeshSkeleton)
+# Baseline images of the skeleton over its mesh: a synthetic shape, and CGAL's dino (extracted
+# from the libcgal-demo package at test time).
+add_test(NAME MeshSkeleton.SkeletonRendering.Synthetic
+  COMMAND MeshSkeletonCxxTests TestSkeletonRendering synthetic "${_temp}"
+    -V "${_baseline}/TestSkeletonRendering-synthetic.png" -T "${_temp}")
+add_test(NAME MeshSkeleton.ExtractCGALDino
+  COMMAND "${CMAKE_COMMAND}" -E chdir "${_temp}" "${CMAKE_COMMAND}" -E tar xzf
+    /usr/share/doc/libcgal-demo/data.tar.gz data/meshes/dino.off)
+set_tests_properties(MeshSkeleton.ExtractCGALDino PROPERTIES FIXTURES_SETUP cgal_dino)
+add_test(NAME MeshSkeleton.SkeletonRendering.Dino
+  COMMAND MeshSkeletonCxxTests TestSkeletonRendering "${_temp}/data/meshes/dino.off" "${_temp}"
+    -V "${_baseline}/TestSkeletonRendering-dino.png" -T "${_temp}")
+set_tests_properties(MeshSkeleton.SkeletonRendering.Dino PROPERTIES FIXTURES_REQUIRED cgal_dino)
+set_tests_properties(MeshSkeleton.SkeletonRendering.Synthetic MeshSkeleton.SkeletonRendering.Dino
+  PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering)
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")
