@@ -106,6 +106,15 @@ GeodesicMethod ToGeodesicMethod(int method)
   }
 }
 
+SegmentationArrays::SegmentationArrays(int numberOfVertices, int numberOfTriangles)
+  : SegmentId(numberOfVertices, -1)
+  , FeaturePoint(numberOfVertices, 0)
+  , ConnectingRing(numberOfVertices, 0)
+  , GeodesicSum(numberOfVertices, 0.0)
+  , CellSegmentId(numberOfTriangles, -1)
+{
+}
+
 void StoreSegmentation(const ProminentSegmentationResult& segmentation,
   const std::vector<int>& vertices, const std::vector<int>& triangles, int branchOffset,
   SegmentationArrays& arrays)
@@ -122,6 +131,12 @@ void StoreSegmentation(const ProminentSegmentationResult& segmentation,
   for (std::size_t k = 0; k < triangles.size(); ++k)
   {
     arrays.CellSegmentId[triangles[k]] = global(segmentation.TriangleSegmentIds[k]);
+  }
+  for (std::size_t i = 0; i < segmentation.FeaturePointIds.size(); ++i)
+  {
+    arrays.FeaturePointIds.push_back(vertices[segmentation.FeaturePointIds[i]]);
+    arrays.FeaturePointSegments.push_back(branchOffset + static_cast<int>(i) + 1);
+    arrays.FeaturePointSums.push_back(segmentation.FeaturePointSums[i]);
   }
 }
 
@@ -157,6 +172,24 @@ ArrayType* GetOrAddArray(vtkDataSetAttributes* attributes, const char* name)
 }
 
 } // namespace
+
+void WriteFeaturePoints(
+  const TriangleMesh& mesh, const SegmentationArrays& arrays, vtkPolyData* featurePoints)
+{
+  vtkNew<vtkPoints> positions;
+  positions->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> vertices;
+  for (int vertex : arrays.FeaturePointIds)
+  {
+    const vtkIdType id = positions->InsertNextPoint(mesh.GetPoint(vertex).data());
+    vertices->InsertNextCell(1, &id);
+  }
+  featurePoints->SetPoints(positions);
+  featurePoints->SetVerts(vertices);
+  AddArray<vtkIntArray>(featurePoints->GetPointData(), "PointId", arrays.FeaturePointIds);
+  AddArray<vtkIntArray>(featurePoints->GetPointData(), "SegmentId", arrays.FeaturePointSegments);
+  AddArray<vtkDoubleArray>(featurePoints->GetPointData(), "GeodesicSum", arrays.FeaturePointSums);
+}
 
 void AddSegmentationArrays(vtkPolyData* mesh, const SegmentationArrays& arrays)
 {

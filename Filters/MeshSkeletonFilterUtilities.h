@@ -54,15 +54,26 @@ GeodesicMethod ToGeodesicMethod(int method);
  */
 struct SegmentationArrays
 {
-  std::vector<int> SegmentId;      ///< point SegmentId
+  SegmentationArrays(int numberOfVertices, int numberOfTriangles);
+
+  std::vector<int> SegmentId;      ///< point SegmentId (-1 where no component was segmented)
   std::vector<int> FeaturePoint;   ///< point FeaturePoint (0/1)
   std::vector<int> ConnectingRing; ///< point ConnectingRing (branch id, 0 elsewhere)
   std::vector<double> GeodesicSum; ///< point GeodesicSum (normalised, per component)
   std::vector<int> CellSegmentId;  ///< cell SegmentId
+  /// The feature points of every component: mesh vertex, branch id, geodesic sum.
+  std::vector<int> FeaturePointIds;
+  std::vector<int> FeaturePointSegments;
+  std::vector<double> FeaturePointSums;
 };
 void StoreSegmentation(const ProminentSegmentationResult& segmentation,
   const std::vector<int>& vertices, const std::vector<int>& triangles, int branchOffset,
   SegmentationArrays& arrays);
+
+/// The feature points of `arrays` as vertices at their positions in `mesh`, with point arrays
+/// PointId, SegmentId and GeodesicSum.
+void WriteFeaturePoints(
+  const TriangleMesh& mesh, const SegmentationArrays& arrays, vtkPolyData* featurePoints);
 
 /// Adds the arrays of `arrays` to `mesh` (point SegmentId, FeaturePoint, ConnectingRing,
 /// GeodesicSum; cell SegmentId), and makes SegmentId the active scalars.

@@ -106,29 +106,10 @@ int vtkMeshSkeleton::RequestData(
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
-  meshskeleton::SegmentationArrays arrays;
-  arrays.SegmentId.assign(numberOfVertices, -1);
-  arrays.FeaturePoint.assign(numberOfVertices, 0);
-  arrays.ConnectingRing.assign(numberOfVertices, 0);
-  arrays.GeodesicSum.assign(numberOfVertices, 0.0);
-  arrays.CellSegmentId.assign(numberOfTriangles, -1);
-  vtkNew<vtkPoints> featurePositions;
-  featurePositions->SetDataTypeToDouble();
-  vtkNew<vtkIdTypeArray> featureIds;
-  featureIds->SetName("PointId");
-  vtkNew<vtkIntArray> featureSegments;
-  featureSegments->SetName("SegmentId");
-  vtkNew<vtkDoubleArray> featureSums;
-  featureSums->SetName("GeodesicSum");
+  meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
 
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
-  std::vector<std::vector<int>> componentTriangles(numberOfComponents);
-  for (int triangle = 0; triangle < numberOfTriangles; ++triangle)
-  {
-    componentTriangles[components.ComponentOfVertex[mesh.GetTriangle(triangle)[0]]].push_back(
-      triangle);
-  }
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
   double insideWeighted = 0.0, insideWeights = 0.0;
   int movedInside = 0;
@@ -175,17 +156,9 @@ int vtkMeshSkeleton::RequestData(
                       << warning);
     }
     meshskeleton::StoreSegmentation(
-      result.Segmentation, vertices, componentTriangles[component], branchOffset, arrays);
+      result.Segmentation, vertices, components.Triangles[component], branchOffset, arrays);
     meshskeleton::AppendSkeletonTree(result.Tree, branchOffset, component, skeleton);
     const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
-    for (std::size_t i = 0; i < segmentation.FeaturePointIds.size(); ++i)
-    {
-      const int vertex = vertices[segmentation.FeaturePointIds[i]];
-      featurePositions->InsertNextPoint(mesh.GetPoint(vertex).data());
-      featureIds->InsertNextValue(vertex);
-      featureSegments->InsertNextValue(branchOffset + static_cast<int>(i) + 1);
-      featureSums->InsertNextValue(segmentation.FeaturePointSums[i]);
-    }
     this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
     this->NumberOfBranches += segmentation.NumberOfBranches;
     ++this->NumberOfSkeletonComponents;
@@ -203,16 +176,7 @@ int vtkMeshSkeleton::RequestData(
   segmented->ShallowCopy(prepared);
   meshskeleton::AddSegmentationArrays(segmented, arrays);
 
-  featurePoints->SetPoints(featurePositions);
-  vtkNew<vtkCellArray> featureVertices;
-  for (vtkIdType i = 0; i < featurePositions->GetNumberOfPoints(); ++i)
-  {
-    featureVertices->InsertNextCell(1, &i);
-  }
-  featurePoints->SetVerts(featureVertices);
-  featurePoints->GetPointData()->AddArray(featureIds);
-  featurePoints->GetPointData()->AddArray(featureSegments);
-  featurePoints->GetPointData()->AddArray(featureSums);
+  meshskeleton::WriteFeaturePoints(mesh, arrays, featurePoints);
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
   meshskeleton::AddFieldValue(fieldData, "PreparationSeconds", preparationSeconds);

@@ -106,29 +106,10 @@ int vtkProminentSegmentation::RequestData(
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
-  meshskeleton::SegmentationArrays arrays;
-  arrays.SegmentId.assign(numberOfVertices, -1);
-  arrays.FeaturePoint.assign(numberOfVertices, 0);
-  arrays.ConnectingRing.assign(numberOfVertices, 0);
-  arrays.GeodesicSum.assign(numberOfVertices, 0.0);
-  arrays.CellSegmentId.assign(numberOfTriangles, -1);
-  vtkNew<vtkPoints> featurePositions;
-  featurePositions->SetDataTypeToDouble();
-  vtkNew<vtkIdTypeArray> featureIds;
-  featureIds->SetName("PointId");
-  vtkNew<vtkIntArray> featureSegments;
-  featureSegments->SetName("SegmentId");
-  vtkNew<vtkDoubleArray> featureSums;
-  featureSums->SetName("GeodesicSum");
+  meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
 
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
-  std::vector<std::vector<int>> componentTriangles(numberOfComponents);
-  for (int triangle = 0; triangle < numberOfTriangles; ++triangle)
-  {
-    componentTriangles[components.ComponentOfVertex[mesh.GetTriangle(triangle)[0]]].push_back(
-      triangle);
-  }
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0;
   int branchOffset = 0;
   double verticesDone = 0.0;
@@ -188,15 +169,7 @@ int vtkProminentSegmentation::RequestData(
     }
     const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
     meshskeleton::StoreSegmentation(
-      segmentation, vertices, componentTriangles[component], branchOffset, arrays);
-    for (std::size_t i = 0; i < segmentation.FeaturePointIds.size(); ++i)
-    {
-      const int vertex = vertices[segmentation.FeaturePointIds[i]];
-      featurePositions->InsertNextPoint(mesh.GetPoint(vertex).data());
-      featureIds->InsertNextValue(vertex);
-      featureSegments->InsertNextValue(branchOffset + static_cast<int>(i) + 1);
-      featureSums->InsertNextValue(segmentation.FeaturePointSums[i]);
-    }
+      segmentation, vertices, components.Triangles[component], branchOffset, arrays);
     this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
     this->NumberOfBranches += segmentation.NumberOfBranches;
     branchOffset += segmentation.NumberOfBranches;
@@ -209,16 +182,7 @@ int vtkProminentSegmentation::RequestData(
   segmented->ShallowCopy(original);
   meshskeleton::AddSegmentationArrays(segmented, arrays);
 
-  featurePoints->SetPoints(featurePositions);
-  vtkNew<vtkCellArray> featureVertices;
-  for (vtkIdType i = 0; i < featurePositions->GetNumberOfPoints(); ++i)
-  {
-    featureVertices->InsertNextCell(1, &i);
-  }
-  featurePoints->SetVerts(featureVertices);
-  featurePoints->GetPointData()->AddArray(featureIds);
-  featurePoints->GetPointData()->AddArray(featureSegments);
-  featurePoints->GetPointData()->AddArray(featureSums);
+  meshskeleton::WriteFeaturePoints(mesh, arrays, featurePoints);
   featurePoints->GetPointData()->SetActiveScalars("SegmentId");
 
   for (vtkPolyData* output : { segmented, featurePoints })

@@ -53,6 +53,12 @@ MeshComponents FindMeshComponents(const TriangleMesh& mesh)
     components.ComponentOfVertex[vertex] = componentOfRoot[root];
     components.Vertices[componentOfRoot[root]].push_back(vertex);
   }
+  components.Triangles.resize(components.Vertices.size());
+  for (int triangle = 0; triangle < mesh.GetNumberOfTriangles(); ++triangle)
+  {
+    components.Triangles[components.ComponentOfVertex[mesh.GetTriangle(triangle)[0]]].push_back(
+      triangle);
+  }
   return components;
 }
 

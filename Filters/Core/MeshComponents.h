@@ -21,6 +21,8 @@ struct MeshComponents
 {
   std::vector<int> ComponentOfVertex;
   std::vector<std::vector<int>> Vertices;
+  /// Triangles of each component, in increasing order.
+  std::vector<std::vector<int>> Triangles;
 };
 
 MeshComponents FindMeshComponents(const TriangleMesh& mesh);
