@@ -1,7 +1,7 @@
 """Prominent segmentation (vtkMeshSkeleton output 1, cell SegmentId) against the human
 segmentations of the Princeton segmentation benchmark (Chen, Golovinskiy, Funkhouser 2009).
 
-usage: /usr/bin/python3 BenchmarkPrincetonSegmentation.py [SEG_BENCHMARK_DIR] [MODEL_ID ...]
+usage: /usr/bin/python3 BenchmarkPrincetonSegmentation.py [--flipping] [SEG_BENCHMARK_DIR] [MODEL_ID ...]
        (PYTHONPATH holding the meshskeleton package; default directory ../shared/data/seg_benchmark
        beside the checkout, with off/<id>.off and seg/<id>/<id>_<k>.seg, one label per face)
 
@@ -24,6 +24,11 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
+
+# --flipping: find the core by spherical flipping (vtkMeshSkeleton.SetMirrorMethod(FLIPPING)).
+FLIPPING = "--flipping" in sys.argv
+if FLIPPING:
+    sys.argv.remove("--flipping")
 
 MODELS = [1, 81, 181, 281, 381]
 
@@ -117,6 +122,8 @@ def main():
         reader.SetFileName(path)
         skeleton = vtkMeshSkeleton()
         skeleton.SetInputConnection(reader.GetOutputPort())
+        if FLIPPING:
+            skeleton.SetMirrorMethod(vtkMeshSkeleton.FLIPPING)
         start = time.time()
         skeleton.Update()
         seconds = time.time() - start
