@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshPreparation.h"
 
+#include "Core/DisjointSets.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -28,30 +29,6 @@ vtkStandardNewMacro(vtkMeshPreparation);
 
 namespace
 {
-
-/// Disjoint sets over vertex ids, for components and boundary loops.
-class DisjointSets
-{
-public:
-  explicit DisjointSets(vtkIdType size)
-    : Parent(static_cast<std::size_t>(size))
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
-  }
-  vtkIdType Find(vtkIdType element)
-  {
-    while (this->Parent[element] != element)
-    {
-      this->Parent[element] = this->Parent[this->Parent[element]];
-      element = this->Parent[element];
-    }
-    return element;
-  }
-  void Union(vtkIdType a, vtkIdType b) { this->Parent[this->Find(a)] = this->Find(b); }
-
-private:
-  std::vector<vtkIdType> Parent;
-};
 
 void AddCount(vtkFieldData* fieldData, const char* name, vtkIdType value)
 {
@@ -230,7 +207,7 @@ int vtkMeshPreparation::RequestData(
   const vtkIdType numberOfTriangles = mesh->GetNumberOfPolys();
   std::vector<std::pair<vtkIdType, vtkIdType>> edges;
   edges.reserve(static_cast<std::size_t>(3 * numberOfTriangles));
-  DisjointSets components(numberOfPoints);
+  meshskeleton::DisjointSets<vtkIdType> components(numberOfPoints);
   {
     auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
     for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
@@ -248,7 +225,7 @@ int vtkMeshPreparation::RequestData(
     }
   }
   std::sort(edges.begin(), edges.end());
-  DisjointSets boundary(numberOfPoints);
+  meshskeleton::DisjointSets<vtkIdType> boundary(numberOfPoints);
   std::vector<char> onBoundary(static_cast<std::size_t>(numberOfPoints), 0);
   vtkIdType numberOfEdges = 0;
   for (std::size_t first = 0; first < edges.size();)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HeatGeodesics.h"
 
+#include "DisjointSets.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/SparseCore>
@@ -295,34 +296,6 @@ struct IntrinsicTriangulation
       }
     }
     return flips;
-  }
-};
-
-struct UnionFind
-{
-  std::vector<int> Parent;
-  explicit UnionFind(int size)
-    : Parent(static_cast<std::size_t>(size))
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  int Find(int x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  void Unite(int x, int y)
-  {
-    x = this->Find(x);
-    y = this->Find(y);
-    if (x != y)
-    {
-      this->Parent[std::max(x, y)] = std::min(x, y);
-    }
   }
 };
 
@@ -809,11 +782,11 @@ void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& mesh, const Geodes
 
   // Components through triangles; one pinned vertex (the smallest index) per component.
   {
-    UnionFind components(numberOfVertices);
+    DisjointSets<int> components(numberOfVertices);
     for (const auto& triangle : this->Triangles)
     {
-      components.Unite(triangle[0], triangle[1]);
-      components.Unite(triangle[0], triangle[2]);
+      components.Union(triangle[0], triangle[1]);
+      components.Union(triangle[0], triangle[2]);
     }
     this->Component.assign(static_cast<std::size_t>(numberOfVertices), -1);
     this->PinnedVertex.assign(static_cast<std::size_t>(numberOfVertices), 0);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshComponents.h"
 
+#include "DisjointSets.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -10,29 +12,14 @@ namespace meshskeleton
 MeshComponents FindMeshComponents(const TriangleMesh& mesh)
 {
   const int numberOfVertices = mesh.GetNumberOfVertices();
-  std::vector<int> parent(numberOfVertices);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&parent](int vertex)
-  {
-    while (parent[vertex] != vertex)
-    {
-      parent[vertex] = parent[parent[vertex]];
-      vertex = parent[vertex];
-    }
-    return vertex;
-  };
+  DisjointSets<int> sets(numberOfVertices); // roots are the smallest vertex ids
   std::vector<char> used(numberOfVertices, 0);
   for (const std::array<int, 3>& triangle : mesh.GetTriangles())
   {
     for (int corner = 0; corner < 3; ++corner)
     {
       used[triangle[corner]] = 1;
-      const int a = find(triangle[corner]);
-      const int b = find(triangle[(corner + 1) % 3]);
-      if (a != b)
-      {
-        parent[std::max(a, b)] = std::min(a, b); // the root is the smallest vertex id
-      }
+      sets.Union(triangle[corner], triangle[(corner + 1) % 3]);
     }
   }
   MeshComponents components;
@@ -44,7 +31,7 @@ MeshComponents FindMeshComponents(const TriangleMesh& mesh)
     {
       continue;
     }
-    const int root = find(vertex);
+    const int root = sets.Find(vertex);
     if (componentOfRoot[root] < 0)
     {
       componentOfRoot[root] = static_cast<int>(components.Vertices.size());

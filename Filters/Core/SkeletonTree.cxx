@@ -2,6 +2,7 @@
 #include "SkeletonTree.h"
 
 #include "BranchSkeleton.h"
+#include "DisjointSets.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,40 +15,6 @@ namespace meshskeleton
 
 namespace
 {
-
-class UnionFind
-{
-public:
-  explicit UnionFind(int size)
-    : Parent(size)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  int Find(int x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  /// Joins the sets; the smaller root index survives (earlier nodes keep their position).
-  bool Union(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    this->Parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-
-private:
-  std::vector<int> Parent;
-};
 
 struct WorkNode
 {
@@ -370,7 +337,7 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
   }
   std::stable_sort(candidates.begin(), candidates.end(),
     [](const CandidateEdge& x, const CandidateEdge& y) { return x.Length < y.Length; });
-  UnionFind forest(tree.GetNumberOfNodes());
+  DisjointSets<int> forest(tree.GetNumberOfNodes());
   for (const CandidateEdge& candidate : candidates)
   {
     if (forest.Union(candidate.A, candidate.B))
@@ -445,7 +412,7 @@ SkeletonTreeStatistics ComputeSkeletonTreeStatistics(
   statistics.NumberOfNodes = tree.GetNumberOfNodes();
   statistics.NumberOfEdges = static_cast<int>(tree.Edges.size());
   std::vector<int> degree(tree.Points.size(), 0);
-  UnionFind components(tree.GetNumberOfNodes());
+  DisjointSets<int> components(tree.GetNumberOfNodes());
   for (const auto& edge : tree.Edges)
   {
     ++degree[edge[0]];
