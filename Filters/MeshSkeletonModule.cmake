@@ -13,6 +13,7 @@ set(_meshskeleton_core_sources
   Core/DijkstraGeodesics.cxx
   Core/HeatGeodesics.cxx
   Core/ExactGeodesics.cxx
+  Core/FastMarchingGeodesics.cxx
   Core/GeodesicSolver.cxx
   Core/MultiSourceGeodesics.cxx
   Core/SurfacePaths.cxx

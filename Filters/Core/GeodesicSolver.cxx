@@ -2,6 +2,7 @@
 #include "GeodesicSolver.h"
 
 #include "DijkstraGeodesics.h"
+#include "FastMarchingGeodesics.h"
 #include "HeatGeodesics.h"
 
 #ifdef MESHSKELETON_HAVE_EXACT
@@ -21,6 +22,8 @@ const char* GetGeodesicMethodName(GeodesicMethod method)
       return "heat";
     case GeodesicMethod::Exact:
       return "exact";
+    case GeodesicMethod::FastMarching:
+      return "fastmarching";
   }
   return "unknown";
 }
@@ -41,6 +44,8 @@ std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
 #else
       return nullptr;
 #endif
+    case GeodesicMethod::FastMarching:
+      return std::make_unique<FastMarchingGeodesicSolver>(mesh);
   }
   return nullptr;
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file GeodesicSolver.h
- * @brief Common interface of the geodesic-distance methods (Dijkstra, heat, exact) and a factory.
+ * @brief Common interface of the geodesic-distance methods (Dijkstra, heat, exact, fast
+ * marching) and a factory.
  *
  * A solver is built once for a mesh (set-up: graph, factorisations, ...) and then answers any
  * number of distance queries. Compute() is const and must be safe to call concurrently from
@@ -29,9 +30,10 @@ class TriangleMesh;
 
 enum class GeodesicMethod
 {
-  Dijkstra, ///< shortest paths along mesh edges (fast, over-estimates, metrication error)
-  Heat,     ///< heat method of Crane, Weischedel and Wardetzky (2013), approximate, smooth
-  Exact     ///< exact polyhedral geodesics (Filters/Core/ExactGeodesics.*)
+  Dijkstra,    ///< shortest paths along mesh edges (fast, over-estimates, metrication error)
+  Heat,        ///< heat method of Crane, Weischedel and Wardetzky (2013), approximate, smooth
+  Exact,       ///< exact polyhedral geodesics (Filters/Core/ExactGeodesics.*)
+  FastMarching ///< fast marching with point-source updates (Filters/Core/FastMarchingGeodesics.*)
 };
 
 /// Boundary condition of the heat flow on meshes with boundary (heat method only).
@@ -80,7 +82,7 @@ protected:
   GeodesicSolver& operator=(const GeodesicSolver&) = delete;
 };
 
-/// Short lowercase name of a method ("dijkstra", "heat", "exact").
+/// Short lowercase name of a method ("dijkstra", "heat", "exact", "fastmarching").
 const char* GetGeodesicMethodName(GeodesicMethod method);
 
 /**

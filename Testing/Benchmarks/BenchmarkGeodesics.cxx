@@ -163,7 +163,7 @@ bool WriteVTP(const TriangleMesh& mesh, int seed, const std::string& fileName)
 struct BenchmarkSettings
 {
   std::vector<GeodesicMethod> Methods = { GeodesicMethod::Dijkstra, GeodesicMethod::Heat,
-    GeodesicMethod::Exact };
+    GeodesicMethod::FastMarching, GeodesicMethod::Exact };
   GeodesicOptions Options;
   int NumberOfSources = 3;
   bool Parallel = true;
@@ -306,8 +306,8 @@ int main(int argc, char** argv)
       std::string name;
       while (std::getline(list, name, ','))
       {
-        for (GeodesicMethod method :
-          { GeodesicMethod::Dijkstra, GeodesicMethod::Heat, GeodesicMethod::Exact })
+        for (GeodesicMethod method : { GeodesicMethod::Dijkstra, GeodesicMethod::Heat,
+               GeodesicMethod::Exact, GeodesicMethod::FastMarching })
         {
           if (name == GetGeodesicMethodName(method))
           {

@@ -1,0 +1,388 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FastMarchingGeodesics.h"
+
+#include "TriangleMesh.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+
+namespace meshskeleton
+{
+
+namespace
+{
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/// Below this sine (about 1e-10 radians) a corner is treated as degenerate: its triangle has
+/// (numerically) zero area and only its edges relax.
+constexpr double DegenerateSine = 1e-10;
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/**
+ * Point-source update of the corner at the origin from P (distance a) and Q (distance b), Q
+ * counter-clockwise of P (the origin lies left of the directed line P -> Q). The source s is
+ * the intersection of the circles |s - P| = a and |s - Q| = b on the far side of PQ; returns
+ * |s| when the segment from s to the origin crosses PQ (s inside the wedge P O Q), else +inf.
+ */
+double PointSourceUpdate(const Eigen::Vector2d& p, double a, const Eigen::Vector2d& q, double b)
+{
+  const Eigen::Vector2d edge = q - p;
+  const double length2 = edge.squaredNorm();
+  if (!(length2 > 0.0))
+  {
+    return Infinity;
+  }
+  const double length = std::sqrt(length2);
+  // Abscissa of s along PQ from P, and its squared height above the line.
+  const double x = (a * a - b * b + length2) / (2.0 * length);
+  double height2 = a * a - x * x;
+  if (height2 < 0.0)
+  {
+    // |a - b| > |PQ| (up to round-off): the circles do not meet, the wave does not come
+    // through this edge as one point source.
+    if (height2 < -1e-12 * a * a)
+    {
+      return Infinity;
+    }
+    height2 = 0.0;
+  }
+  const Eigen::Vector2d along = edge / length;
+  const Eigen::Vector2d away(along.y(), -along.x()); // right normal: away from the origin
+  const Eigen::Vector2d source = p + x * along + std::sqrt(height2) * away;
+  if (Cross(p, source) < 0.0 || Cross(source, q) < 0.0)
+  {
+    return Infinity;
+  }
+  return source.norm();
+}
+
+} // namespace
+
+FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
+  const TriangleMesh& mesh, const FastMarchingOptions& options)
+  : Mesh(mesh)
+  , Options(options)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const int numberOfTriangles = mesh.GetNumberOfTriangles();
+  const std::size_t numberOfCorners = 3 * static_cast<std::size_t>(numberOfTriangles);
+  this->EdgeLengths.resize(numberOfCorners);
+  this->Corners.resize(numberOfCorners);
+  this->VirtualIndex.assign(numberOfCorners, -1);
+  for (int t = 0; t < numberOfTriangles; ++t)
+  {
+    const std::array<int, 3>& triangle = mesh.GetTriangle(t);
+    for (int i = 0; i < 3; ++i)
+    {
+      const Eigen::Vector3d& c = mesh.GetPoint(triangle[i]);
+      const Eigen::Vector3d toP = mesh.GetPoint(triangle[(i + 1) % 3]) - c;
+      const Eigen::Vector3d toQ = mesh.GetPoint(triangle[(i + 2) % 3]) - c;
+      const double lp = toP.norm();
+      const double lq = toQ.norm();
+      this->EdgeLengths[3 * static_cast<std::size_t>(t) + i] = lp;
+      Corner& corner = this->Corners[3 * static_cast<std::size_t>(t) + i];
+      corner.Cos = 0.0;
+      corner.Sin = 0.0;
+      // Cross and dot products rather than the law of cosines: accurate for needle triangles.
+      const double scale = lp * lq;
+      if (scale > 0.0)
+      {
+        const double sine = toP.cross(toQ).norm() / scale;
+        if (sine > DegenerateSine)
+        {
+          corner.Sin = sine;
+          corner.Cos = toP.dot(toQ) / scale;
+        }
+      }
+    }
+  }
+  if (this->Options.MaximumUnfoldings > 0)
+  {
+    for (std::size_t k = 0; k < numberOfCorners; ++k)
+    {
+      if (this->Corners[k].Sin > 0.0 && this->Corners[k].Cos < 0.0)
+      {
+        ++this->NumberOfObtuseCorners;
+        this->FindVirtualVertex(static_cast<int>(k));
+      }
+    }
+  }
+  // Reverse index: accepting a virtual vertex w revisits the corners that use it.
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  this->UserOffsets.assign(static_cast<std::size_t>(numberOfVertices) + 1, 0);
+  for (const VirtualVertex& virtualVertex : this->Virtuals)
+  {
+    ++this->UserOffsets[virtualVertex.Vertex + 1];
+  }
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    this->UserOffsets[v + 1] += this->UserOffsets[v];
+  }
+  this->Users.resize(this->Virtuals.size());
+  std::vector<std::int64_t> fill(this->UserOffsets.begin(), this->UserOffsets.end() - 1);
+  for (const VirtualVertex& virtualVertex : this->Virtuals)
+  {
+    this->Users[fill[virtualVertex.Vertex]++] = virtualVertex.Corner;
+  }
+  this->SetupSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+FastMarchingGeodesicSolver::~FastMarchingGeodesicSolver() = default;
+
+void FastMarchingGeodesicSolver::FindVirtualVertex(int corner)
+{
+  // Kimmel-Sethian's obtuse-angle treatment: unfold the triangles beyond pq into the corner's
+  // plane, always across the edge that the acute section of c crosses, until a vertex lies
+  // inside the section (directions at most 90 degrees from both cp and cq).
+  const int triangleId = corner / 3;
+  const int i = corner % 3;
+  const std::array<int, 3>& triangle = this->Mesh.GetTriangle(triangleId);
+  const int c = triangle[i];
+  const Corner& geometry = this->Corners[corner];
+  const Eigen::Vector2d pDirection(1.0, 0.0);
+  const Eigen::Vector2d qDirection(geometry.Cos, geometry.Sin);
+  int vertexA = triangle[(i + 1) % 3];
+  int vertexB = triangle[(i + 2) % 3];
+  Eigen::Vector2d a = this->EdgeLengths[corner] * pDirection;
+  Eigen::Vector2d b = this->EdgeLengths[3 * triangleId + (i + 2) % 3] * qDirection;
+  int current = triangleId;
+  for (int step = 0; step < this->Options.MaximumUnfoldings; ++step)
+  {
+    // The one other triangle across edge (A, B); stop at boundaries and non-manifold edges.
+    int next = -1;
+    int count = 0;
+    for (const int* t = this->Mesh.TrianglesBegin(vertexA); t != this->Mesh.TrianglesEnd(vertexA);
+         ++t)
+    {
+      const std::array<int, 3>& candidate = this->Mesh.GetTriangle(*t);
+      if (*t != current &&
+        (candidate[0] == vertexB || candidate[1] == vertexB || candidate[2] == vertexB))
+      {
+        next = *t;
+        ++count;
+      }
+    }
+    if (count != 1)
+    {
+      return;
+    }
+    const std::array<int, 3>& across = this->Mesh.GetTriangle(next);
+    int vertexD = -1;
+    for (int j = 0; j < 3; ++j)
+    {
+      if (across[j] != vertexA && across[j] != vertexB)
+      {
+        vertexD = across[j];
+      }
+    }
+    if (vertexD < 0 || vertexD == c)
+    {
+      return;
+    }
+    const Eigen::Vector3d& pointD = this->Mesh.GetPoint(vertexD);
+    const double ad = (pointD - this->Mesh.GetPoint(vertexA)).norm();
+    const double bd = (pointD - this->Mesh.GetPoint(vertexB)).norm();
+    const Eigen::Vector2d edge = b - a;
+    const double length = edge.norm();
+    if (!(length > 0.0))
+    {
+      return;
+    }
+    const double x = (ad * ad - bd * bd + length * length) / (2.0 * length);
+    const double height2 = ad * ad - x * x;
+    if (!(height2 > 0.0))
+    {
+      return; // degenerate triangle across: no reliable unfolding
+    }
+    const Eigen::Vector2d along = edge / length;
+    const Eigen::Vector2d d =
+      a + x * along + std::sqrt(height2) * Eigen::Vector2d(along.y(), -along.x());
+    const double tolerance = 1e-12 * d.norm();
+    const double towardP = d.dot(pDirection);
+    const double towardQ = d.dot(qDirection);
+    if (towardP > tolerance && towardQ > tolerance)
+    {
+      this->VirtualIndex[corner] = static_cast<int>(this->Virtuals.size());
+      this->Virtuals.push_back({ corner, vertexD, d.x(), d.y() });
+      return;
+    }
+    if (towardP <= tolerance && towardQ <= tolerance)
+    {
+      return; // behind c: the strip folded back
+    }
+    if (towardP <= tolerance)
+    {
+      // D lies beyond the section on q's side: the section leaves through edge (A, D).
+      if (Cross(a, d) <= 0.0)
+      {
+        return;
+      }
+      vertexB = vertexD;
+      b = d;
+    }
+    else
+    {
+      if (Cross(d, b) <= 0.0)
+      {
+        return;
+      }
+      vertexA = vertexD;
+      a = d;
+    }
+    current = next;
+  }
+}
+
+double FastMarchingGeodesicSolver::UpdateCorner(int corner, const std::vector<double>& distances,
+  const std::vector<unsigned char>& accepted, FastMarchingStatistics& statistics) const
+{
+  const int triangleId = corner / 3;
+  const int i = corner % 3;
+  const std::array<int, 3>& triangle = this->Mesh.GetTriangle(triangleId);
+  const int p = triangle[(i + 1) % 3];
+  const int q = triangle[(i + 2) % 3];
+  const double lp = this->EdgeLengths[corner];
+  const double lq = this->EdgeLengths[3 * triangleId + (i + 2) % 3];
+  const double tp = accepted[p] ? distances[p] : Infinity;
+  const double tq = accepted[q] ? distances[q] : Infinity;
+  double best = std::min(tp + lp, tq + lq);
+  const Corner& geometry = this->Corners[corner];
+  const Eigen::Vector2d pointP(lp, 0.0);
+  const Eigen::Vector2d pointQ(lq * geometry.Cos, lq * geometry.Sin);
+  if (geometry.Sin > 0.0 && tp < Infinity && tq < Infinity)
+  {
+    const double value = PointSourceUpdate(pointP, tp, pointQ, tq);
+    if (value < Infinity)
+    {
+      ++statistics.TriangleUpdates;
+      best = std::min(best, value);
+    }
+  }
+  const int virtualIndex = this->VirtualIndex[corner];
+  if (virtualIndex >= 0)
+  {
+    const VirtualVertex& virtualVertex = this->Virtuals[virtualIndex];
+    if (accepted[virtualVertex.Vertex])
+    {
+      const double tw = distances[virtualVertex.Vertex];
+      const Eigen::Vector2d pointW(virtualVertex.X, virtualVertex.Y);
+      best = std::min(best, tw + pointW.norm());
+      if (tp < Infinity)
+      {
+        best = std::min(best, PointSourceUpdate(pointP, tp, pointW, tw));
+      }
+      if (tq < Infinity)
+      {
+        best = std::min(best, PointSourceUpdate(pointW, tw, pointQ, tq));
+      }
+    }
+  }
+  return best;
+}
+
+std::vector<double> FastMarchingGeodesicSolver::Compute(const std::vector<int>& seeds) const
+{
+  return this->Compute(seeds, nullptr);
+}
+
+std::vector<double> FastMarchingGeodesicSolver::Compute(
+  const std::vector<int>& seeds, FastMarchingStatistics* statistics) const
+{
+  FastMarchingStatistics counters;
+  const int numberOfVertices = this->Mesh.GetNumberOfVertices();
+  std::vector<double> distances(static_cast<std::size_t>(numberOfVertices), Infinity);
+  std::vector<unsigned char> accepted(static_cast<std::size_t>(numberOfVertices), 0);
+  std::vector<unsigned char> reopenings(static_cast<std::size_t>(numberOfVertices), 0);
+  using HeapEntry = std::pair<double, int>;
+  std::vector<HeapEntry> storage;
+  storage.reserve(static_cast<std::size_t>(numberOfVertices) / 8 + 16);
+  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap(
+    std::greater<HeapEntry>(), std::move(storage));
+  for (int seed : seeds)
+  {
+    if (seed >= 0 && seed < numberOfVertices && distances[seed] != 0.0)
+    {
+      distances[seed] = 0.0;
+      heap.emplace(0.0, seed);
+    }
+  }
+  const int reopenLimit = std::clamp(this->Options.ReopenLimit, 0, 255);
+
+  // Lowers corner `corner`'s vertex to its update if that improves it; re-opens it (bounded)
+  // when it was already accepted.
+  auto relax = [&](int corner)
+  {
+    const int c = this->Mesh.GetTriangle(corner / 3)[corner % 3];
+    const double current = distances[c];
+    if (accepted[c] && reopenings[c] >= reopenLimit)
+    {
+      return;
+    }
+    const double value = this->UpdateCorner(corner, distances, accepted, counters);
+    if (accepted[c])
+    {
+      // Only a real improvement is worth propagating again.
+      if (!(value < current * (1.0 - 1e-10)))
+      {
+        return;
+      }
+      accepted[c] = 0;
+      ++reopenings[c];
+      ++counters.Reopened;
+    }
+    else if (!(value < current))
+    {
+      return;
+    }
+    distances[c] = value;
+    heap.emplace(value, c);
+  };
+
+  while (!heap.empty())
+  {
+    const auto [distance, vertex] = heap.top();
+    heap.pop();
+    if (distance > distances[vertex] || accepted[vertex])
+    {
+      continue;
+    }
+    accepted[vertex] = 1;
+    ++counters.Accepted;
+    for (const int* t = this->Mesh.TrianglesBegin(vertex); t != this->Mesh.TrianglesEnd(vertex);
+         ++t)
+    {
+      const std::array<int, 3>& triangle = this->Mesh.GetTriangle(*t);
+      for (int j = 0; j < 3; ++j)
+      {
+        if (triangle[j] != vertex)
+        {
+          relax(3 * *t + j);
+        }
+      }
+    }
+    for (std::int64_t u = this->UserOffsets[vertex]; u < this->UserOffsets[vertex + 1]; ++u)
+    {
+      relax(this->Users[u]);
+    }
+  }
+  if (statistics)
+  {
+    *statistics = counters;
+  }
+  return distances;
+}
+
+} // namespace meshskeleton

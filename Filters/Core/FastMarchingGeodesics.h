@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FastMarchingGeodesics.h
+ * @brief Fast marching on triangle meshes (Kimmel and Sethian, "Computing geodesic paths on
+ * manifolds", PNAS 1998) with the obtuse-angle treatment and a point-source update.
+ *
+ * Algorithm. Vertices are accepted in increasing order of their tentative distance T (binary
+ * heap with lazy deletion, O(N log N)). When a vertex is accepted, every corner c of its incident
+ * triangles is updated from the triangle's two other vertices p, q (accepted values only):
+ *  - edge updates T_p + |cp| and T_q + |cq| (Dijkstra's, always valid upper bounds);
+ *  - the triangle update. Kimmel-Sethian solve for a *plane* wave through (p, T_p), (q, T_q);
+ *    here the wave is taken as a *point* source s instead, unfolded in the plane of the
+ *    triangle: |s - p| = T_p, |s - q| = T_q, s on the far side of pq from c (intersection of two
+ *    circles, as in Novotni and Klein 2002). T_c = |s - c| when the segment s c crosses pq (the
+ *    ray enters the triangle through pq), else only the edge updates count. A point source is
+ *    exact in the plane wherever the shortest path crosses the triangle, so the error no longer
+ *    comes from the wavefront's curvature (which dominates a first-order plane-wave FMM near the
+ *    seeds) but only from the unfolding of a curved surface.
+ *  - obtuse corners (angle at c > 90 degrees, Kimmel-Sethian section 3.3): in set-up, the
+ *    triangles beyond pq are unfolded one after the other, following the "acute section" of c
+ *    (the directions making at most 90 degrees with both cp and cq), until a vertex w falls
+ *    inside it (at most MaximumUnfoldings triangles; the search stops at boundaries and
+ *    non-manifold edges). The corner then also updates from the two virtual acute triangles
+ *    (p, w) and (w, q), with w at its unfolded position. w is not a neighbour of c, so accepting
+ *    w also revisits the corners that use it.
+ * Set-up is one pass over the triangles (edge lengths and corner angles, 72 bytes per triangle,
+ * plus 4 bytes per corner for the virtual-vertex index) and the unfolding of the obtuse corners.
+ *
+ * Causality. A point-source update through an obtuse corner can be smaller than T_p or T_q
+ * (the ray passes close to c), so a vertex may get a lower value after it was accepted. It is
+ * then re-opened (queued again and its neighbours updated again), at most ReopenLimit times per
+ * vertex, which keeps the cost O(N log N). Values only decrease and stay >= the exact polyhedral
+ * distance wherever the updates are planar-exact.
+ *
+ * Accuracy (mean / max relative error against the great circle on the unit icosphere, and the
+ * Euclidean distance on the irregular unit square, 3 sources, vertices >= 3 mean edge lengths
+ * from the source excluded, Testing/Benchmarks/BenchmarkGeodesics):
+ *   mesh                    fast marching (this)       ParaView 5.11 FMM     heat     exact
+ *   see the table in DESIGN.md "Geodesics" (filled from the measured run).
+ *
+ * Limits.
+ *  - The error is first order in the edge length on curved surfaces (unfolding error), smaller
+ *    than a plane-wave FMM's by a constant factor; on flat meshes it is exact up to the
+ *    places where the point-source ray misses every triangle (then an edge update is used).
+ *  - Saddle vertices and boundaries: paths bending around them are followed through the edge
+ *    updates of the vertex they bend at (the point source is re-seeded there implicitly, since
+ *    the neighbours' circles then intersect at the saddle), exactly like the exact method's
+ *    pseudo-sources but without their windows.
+ *  - Degenerate (zero-area) triangles and corners with a zero-length edge only relax their
+ *    edges. Unreachable vertices (other components, isolated vertices) get +infinity; seeds out
+ *    of range are ignored.
+ * Compute() is const and thread-safe: all per-query state (distances, flags, heap) is local.
+ */
+#ifndef MeshSkeleton_FastMarchingGeodesics_h
+#define MeshSkeleton_FastMarchingGeodesics_h
+
+#include "GeodesicSolver.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace meshskeleton
+{
+
+class TriangleMesh;
+
+/// Options of the fast-marching solver.
+struct FastMarchingOptions
+{
+  /// Obtuse corners: at most this many triangles are unfolded to find the virtual vertex
+  /// (Kimmel-Sethian's bounded search); 0 disables the obtuse-angle treatment.
+  int MaximumUnfoldings = 10;
+  /// A vertex lowered after its acceptance is re-opened at most this many times (0: never,
+  /// the classical single-pass fast marching).
+  int ReopenLimit = 2;
+};
+
+/// Counters of one query (diagnostics and benchmarks).
+struct FastMarchingStatistics
+{
+  std::int64_t Accepted = 0;        ///< heap pops that propagated (including re-openings)
+  std::int64_t Reopened = 0;        ///< accepted vertices lowered and queued again
+  std::int64_t TriangleUpdates = 0; ///< point-source updates whose ray crossed the edge
+};
+
+/// Fast-marching geodesic distances, see the file documentation.
+class FastMarchingGeodesicSolver : public GeodesicSolver
+{
+public:
+  /// Precomputes edge lengths and corner angles and the obtuse corners' virtual vertices.
+  /// `mesh` must outlive the solver.
+  explicit FastMarchingGeodesicSolver(
+    const TriangleMesh& mesh, const FastMarchingOptions& options = {});
+  ~FastMarchingGeodesicSolver() override;
+
+  /// Distance to the nearest seed; +inf when unreachable. Const and thread-safe.
+  std::vector<double> Compute(const std::vector<int>& seeds) const override;
+  /// Same, filling `statistics` (may be nullptr).
+  std::vector<double> Compute(
+    const std::vector<int>& seeds, FastMarchingStatistics* statistics) const;
+
+  GeodesicMethod GetMethod() const override { return GeodesicMethod::FastMarching; }
+  double GetSetupSeconds() const override { return this->SetupSeconds; }
+
+  /// Number of obtuse corners, and of those for which a virtual vertex was found.
+  std::int64_t GetNumberOfObtuseCorners() const { return this->NumberOfObtuseCorners; }
+  std::int64_t GetNumberOfVirtualVertices() const
+  {
+    return static_cast<std::int64_t>(this->Virtuals.size());
+  }
+
+private:
+  /// Geometry of the corner 3 t + i (vertex c = triangle[i], p = triangle[i + 1],
+  /// q = triangle[i + 2]) in its own plane: c at the origin, p on the positive x axis at
+  /// (|cp|, 0), q at |cq| (Cos, Sin) with Sin > 0. Sin == 0 marks a degenerate corner.
+  struct Corner
+  {
+    double Cos;
+    double Sin;
+  };
+  /// Virtual vertex of an obtuse corner, unfolded in the corner's frame.
+  struct VirtualVertex
+  {
+    int Corner;
+    int Vertex;
+    double X;
+    double Y;
+  };
+
+  void FindVirtualVertex(int corner);
+  double UpdateCorner(int corner, const std::vector<double>& distances,
+    const std::vector<unsigned char>& accepted, FastMarchingStatistics& statistics) const;
+
+  const TriangleMesh& Mesh;
+  FastMarchingOptions Options;
+  std::vector<double> EdgeLengths; ///< 3 t + i: length of edge (triangle[i], triangle[i + 1])
+  std::vector<Corner> Corners;
+  std::vector<int> VirtualIndex;         ///< per corner: index into Virtuals, or -1
+  std::vector<VirtualVertex> Virtuals;   ///< sorted by corner
+  std::vector<std::int64_t> UserOffsets; ///< CSR per vertex: corners using it as virtual vertex
+  std::vector<int> Users;
+  std::int64_t NumberOfObtuseCorners = 0;
+  double SetupSeconds = 0.0;
+};
+
+} // namespace meshskeleton
+
+#endif
