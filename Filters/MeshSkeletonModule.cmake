@@ -8,6 +8,9 @@ set(_meshskeleton_filters_dir "${CMAKE_CURRENT_LIST_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # qhull's reentrant library computes the convex hulls of S_MDS and of its mirror image.
 find_package(Qhull CONFIG REQUIRED)
+# Boost.Graph's boykov_kolmogorov_max_flow (header-only) cuts the bands of the boundary
+# refinement (BoundaryRefinement.h).
+find_package(Boost REQUIRED)
 set(_meshskeleton_core_sources
   Core/TriangleMesh.cxx
   Core/DijkstraGeodesics.cxx
@@ -27,6 +30,7 @@ set(_meshskeleton_core_sources
   Core/ConvexHull.cxx
   Core/FeaturePoints.cxx
   Core/ProminentSegmentation.cxx
+  Core/BoundaryRefinement.cxx
   Core/PrincipalCurve.cxx
   Core/CentralRings.cxx
   Core/InsideMesh.cxx
@@ -39,6 +43,7 @@ if (NOT TARGET MeshSkeletonCore)
   target_include_directories(MeshSkeletonCore PUBLIC "${_meshskeleton_filters_dir}/Core")
   # PUBLIC: the core is static, so its users link what it uses.
   target_link_libraries(MeshSkeletonCore PUBLIC Eigen3::Eigen Qhull::qhull_r)
+  target_link_libraries(MeshSkeletonCore PRIVATE Boost::headers)
   find_package(Threads REQUIRED)
   target_link_libraries(MeshSkeletonCore PUBLIC Threads::Threads)
   set_target_properties(MeshSkeletonCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

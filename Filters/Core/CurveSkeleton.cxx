@@ -33,11 +33,14 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   segmentationParameters.GeodesicParameters = parameters.GeodesicParameters;
   segmentationParameters.MDS = parameters.MDS;
   segmentationParameters.Segmentation = parameters.Segmentation;
+  segmentationParameters.RefineBoundaries = parameters.RefineBoundaries;
+  segmentationParameters.Refinement = parameters.Refinement;
   SegmentationStageResult segmentation = ComputeSegmentationStage(mesh, segmentationParameters,
     parallelFor, [&](double fraction) { return !progress || progress(0.7 * fraction); });
   result.GeodesicSeconds = segmentation.GeodesicSeconds;
   result.MDSSeconds = segmentation.MDSSeconds;
   result.SegmentationSeconds = segmentation.SegmentationSeconds;
+  result.RefinementSeconds = segmentation.RefinementSeconds;
   if (!segmentation.Success)
   {
     return fail(segmentation.Error);
@@ -47,6 +50,7 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   result.NormalizedStressBefore = segmentation.NormalizedStressBefore;
   result.NormalizedStressAfter = segmentation.NormalizedStressAfter;
   result.Segmentation = std::move(segmentation.Segmentation);
+  result.Refinement = std::move(segmentation.Refinement);
 
   // Node rings, branch polylines, the core's curve and the tree (sections 5.2, 5.3 and 7).
   SkeletonStageParameters skeletonParameters;

@@ -24,6 +24,7 @@
 #ifndef MeshSkeleton_CurveSkeleton_h
 #define MeshSkeleton_CurveSkeleton_h
 
+#include "BoundaryRefinement.h"
 #include "BranchSkeleton.h"
 #include "CentralRings.h"
 #include "GeodesicSolver.h"
@@ -48,6 +49,9 @@ struct CurveSkeletonParameters
   GeodesicOptions GeodesicParameters;
   LandmarkMDSParameters MDS;
   ProminentSegmentationParameters Segmentation;
+  /// Minimum-cut refinement of the connecting rings (BoundaryRefinement.h); off by default.
+  bool RefineBoundaries = false;
+  BoundaryRefinementParameters Refinement;
   NodeRingOptions NodeRings;
   BranchSkeletonOptions Branches;
   CentralRingsParameters CentralRings;
@@ -74,6 +78,8 @@ struct CurveSkeletonResult
   double NormalizedStressAfter = 0.0;
 
   ProminentSegmentationResult Segmentation;
+  /// The boundary refinement's counts and ring lengths (Success false when it did not run).
+  BoundaryRefinementResult Refinement;
   /// One per branch S_i that got a skeleton (invalid ones are left out, with a warning).
   std::vector<BranchPolyline> Branches;
   /// The core's curve before joining.
@@ -89,7 +95,8 @@ struct CurveSkeletonResult
 
   double GeodesicSeconds = 0.0; ///< solver set-up
   double MDSSeconds = 0.0;
-  double SegmentationSeconds = 0.0;
+  double SegmentationSeconds = 0.0; ///< including the boundary refinement
+  double RefinementSeconds = 0.0;
   double SkeletonSeconds = 0.0;
 };
 

@@ -62,6 +62,18 @@ bool Segment(const TriangleMesh& mesh, const Eigen::MatrixXf& landmarkDistances,
     Fail(result, "The segmentation failed: " + result.Segmentation.Error);
     return false;
   }
+  if (parameters.RefineBoundaries)
+  {
+    // Jagged rings of the mirror hull -> minimum cuts along the creases (BoundaryRefinement.h).
+    result.Refinement =
+      RefineSegmentationBoundaries(mesh, result.Segmentation, parameters.Refinement);
+    if (!result.Refinement.Success)
+    {
+      Fail(result, "The boundary refinement failed: " + result.Refinement.Error);
+      return false;
+    }
+    result.RefinementSeconds = result.Refinement.Seconds;
+  }
   result.SegmentationSeconds = SecondsSince(start);
   return true;
 }

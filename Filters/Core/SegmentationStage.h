@@ -17,6 +17,7 @@
 #ifndef MeshSkeleton_SegmentationStage_h
 #define MeshSkeleton_SegmentationStage_h
 
+#include "BoundaryRefinement.h"
 #include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
 #include "MultiSourceGeodesics.h"
@@ -37,6 +38,10 @@ struct SegmentationStageParameters
   GeodesicOptions GeodesicParameters;
   LandmarkMDSParameters MDS;
   ProminentSegmentationParameters Segmentation;
+  /// After the segmentation, move each connecting ring to a minimum cut in a band around it
+  /// (BoundaryRefinement.h). Off by default (see DESIGN.md, Segmentation, for the measurements).
+  bool RefineBoundaries = false;
+  BoundaryRefinementParameters Refinement;
 };
 
 struct SegmentationStageResult
@@ -55,10 +60,13 @@ struct SegmentationStageResult
   double NormalizedStressAfter = 0.0;
 
   ProminentSegmentationResult Segmentation;
+  /// Counts and ring lengths of the boundary refinement (Success false when it did not run).
+  BoundaryRefinementResult Refinement;
 
   double GeodesicSeconds = 0.0;     ///< solver set-up
   double MDSSeconds = 0.0;          ///< embedding, or the landmark rows when it was given
-  double SegmentationSeconds = 0.0; ///< ComputeProminentSegmentation
+  double SegmentationSeconds = 0.0; ///< ComputeProminentSegmentation and the refinement
+  double RefinementSeconds = 0.0;   ///< the boundary refinement alone (0 when off)
 };
 
 /**

@@ -1,0 +1,664 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "BoundaryRefinement.h"
+
+#include "ProminentSegmentation.h"
+#include "TriangleMesh.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+#include <utility>
+
+namespace meshskeleton
+{
+namespace
+{
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/// The flow network of one band: band faces plus source and sink, each undirected dual edge as
+/// two arcs that are each other's reverse (what boykov_kolmogorov_max_flow expects).
+using FlowTraits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+using FlowGraph =
+  boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+    boost::property<boost::edge_capacity_t, double,
+      boost::property<boost::edge_residual_capacity_t, double,
+        boost::property<boost::edge_reverse_t, FlowTraits::edge_descriptor>>>>;
+
+/// Face adjacency across edges: Neighbour[3 t + j] is the triangle across edge (c_j, c_{j+1})
+/// of triangle t, or -1 on a boundary or non-manifold edge.
+std::vector<int> ComputeFaceNeighbours(const TriangleMesh& mesh)
+{
+  const int count = mesh.GetNumberOfTriangles();
+  std::vector<int> neighbours(3 * static_cast<std::size_t>(count), -1);
+  for (int t = 0; t < count; ++t)
+  {
+    const auto& corners = mesh.GetTriangle(t);
+    for (int j = 0; j < 3; ++j)
+    {
+      const int a = corners[j];
+      const int b = corners[(j + 1) % 3];
+      int found = -1;
+      int others = 0;
+      for (const int* u = mesh.TrianglesBegin(a); u != mesh.TrianglesEnd(a); ++u)
+      {
+        if (*u == t)
+        {
+          continue;
+        }
+        const auto& other = mesh.GetTriangle(*u);
+        if (other[0] == b || other[1] == b || other[2] == b)
+        {
+          found = *u;
+          ++others;
+        }
+      }
+      neighbours[3 * static_cast<std::size_t>(t) + j] = others == 1 ? found : -1;
+    }
+  }
+  return neighbours;
+}
+
+/// Unit normal of triangle t (zero for a degenerate one).
+Eigen::Vector3d FaceNormal(const TriangleMesh& mesh, int t)
+{
+  const auto& c = mesh.GetTriangle(t);
+  const Eigen::Vector3d n =
+    (mesh.GetPoint(c[1]) - mesh.GetPoint(c[0])).cross(mesh.GetPoint(c[2]) - mesh.GetPoint(c[0]));
+  const double length = n.norm();
+  return length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+}
+
+/// The corner of triangle t that is not on edge (a, b).
+int OppositeCorner(const TriangleMesh& mesh, int t, int a, int b)
+{
+  for (int corner : mesh.GetTriangle(t))
+  {
+    if (corner != a && corner != b)
+    {
+      return corner;
+    }
+  }
+  return mesh.GetTriangle(t)[0];
+}
+
+/// Length of the face boundary between the faces labelled `branch` and those labelled 0.
+double BoundaryLength(const TriangleMesh& mesh, const std::vector<int>& faceNeighbours,
+  const std::vector<int>& triangleLabels, int branch)
+{
+  double length = 0.0;
+  for (int t = 0; t < mesh.GetNumberOfTriangles(); ++t)
+  {
+    if (triangleLabels[t] != branch)
+    {
+      continue;
+    }
+    const auto& c = mesh.GetTriangle(t);
+    for (int j = 0; j < 3; ++j)
+    {
+      const int g = faceNeighbours[3 * static_cast<std::size_t>(t) + j];
+      if (g >= 0 && triangleLabels[g] == 0)
+      {
+        length += (mesh.GetPoint(c[(j + 1) % 3]) - mesh.GetPoint(c[j])).norm();
+      }
+    }
+  }
+  return length;
+}
+
+/// Number of connected pieces (mesh edges) of the vertices labelled `label`.
+int CountPieces(const TriangleMesh& mesh, const std::vector<int>& labels, int label)
+{
+  const int count = mesh.GetNumberOfVertices();
+  std::vector<char> seen(count, 0);
+  std::vector<int> stack;
+  int pieces = 0;
+  for (int seed = 0; seed < count; ++seed)
+  {
+    if (labels[seed] != label || seen[seed])
+    {
+      continue;
+    }
+    ++pieces;
+    seen[seed] = 1;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (labels[*n] == label && !seen[*n])
+        {
+          seen[*n] = 1;
+          stack.push_back(*n);
+        }
+      }
+    }
+  }
+  return pieces;
+}
+
+/// The invariants of ProminentSegmentation's step 4 that a refined branch must keep (see the
+/// header's step 5).
+bool KeepsInvariants(const TriangleMesh& mesh, const std::vector<int>& featurePointIds,
+  const std::vector<int>& labels, int branch, const std::vector<int>& ringsBefore)
+{
+  const int numberOfBranches = static_cast<int>(featurePointIds.size());
+  for (int b = 1; b <= numberOfBranches; ++b)
+  {
+    if (labels[featurePointIds[b - 1]] != b)
+    {
+      return false;
+    }
+  }
+  if (CountPieces(mesh, labels, branch) != 1 || CountPieces(mesh, labels, 0) != 1)
+  {
+    return false;
+  }
+  const std::vector<int> rings =
+    CountConnectingRings(mesh, ComputeConnectingRings(mesh, labels), numberOfBranches);
+  for (int b = 1; b <= numberOfBranches; ++b)
+  {
+    const int before = ringsBefore[b - 1];
+    if (b == branch ? (rings[b - 1] > std::max(before, 1) || rings[b - 1] < 1)
+                    : rings[b - 1] != before)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+std::vector<int> ComputeConnectingRings(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  const int count = mesh.GetNumberOfVertices();
+  std::vector<int> ring(count, 0);
+  for (int v = 0; v < count; ++v)
+  {
+    if (labels[v] <= 0)
+    {
+      continue;
+    }
+    for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+    {
+      if (labels[*n] == 0)
+      {
+        ring[v] = labels[v];
+        break;
+      }
+    }
+  }
+  return ring;
+}
+
+std::vector<int> CountConnectingRings(
+  const TriangleMesh& mesh, const std::vector<int>& connectingRing, int numberOfBranches)
+{
+  std::vector<int> counts(std::max(0, numberOfBranches), 0);
+  const int count = mesh.GetNumberOfVertices();
+  std::vector<char> seen(count, 0);
+  std::vector<int> stack;
+  for (int seed = 0; seed < count; ++seed)
+  {
+    const int branch = connectingRing[seed];
+    if (branch <= 0 || seen[seed])
+    {
+      continue;
+    }
+    if (branch <= numberOfBranches)
+    {
+      ++counts[branch - 1];
+    }
+    seen[seed] = 1;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (connectingRing[*n] == branch && !seen[*n])
+        {
+          seen[*n] = 1;
+          stack.push_back(*n);
+        }
+      }
+    }
+  }
+  return counts;
+}
+
+BoundaryRefinementResult RefineBoundaries(const TriangleMesh& mesh,
+  const std::vector<int>& featurePointIds, std::vector<int>& vertexLabels,
+  std::vector<int>& triangleLabels, const BoundaryRefinementParameters& parameters)
+{
+  const auto start = std::chrono::steady_clock::now();
+  BoundaryRefinementResult result;
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  const int numberOfTriangles = mesh.GetNumberOfTriangles();
+  const int numberOfBranches = static_cast<int>(featurePointIds.size());
+  if (static_cast<int>(vertexLabels.size()) != numberOfVertices)
+  {
+    result.Error = "The vertex labels must have one value per mesh vertex.";
+    return result;
+  }
+  if (!(parameters.BandWidth > 0.0) || !(parameters.BranchFraction > 0.0) ||
+    !(parameters.ConvexWeight >= 0.0) || !(parameters.MinimumBandEdges >= 0.0) ||
+    !(parameters.DisplacementCost >= 0.0))
+  {
+    result.Error = "BandWidth and BranchFraction must be positive, ConvexWeight, "
+                   "MinimumBandEdges and DisplacementCost non-negative.";
+    return result;
+  }
+  for (int b = 1; b <= numberOfBranches; ++b)
+  {
+    const int feature = featurePointIds[b - 1];
+    if (feature < 0 || feature >= numberOfVertices || vertexLabels[feature] != b)
+    {
+      result.Error = "Feature point " + std::to_string(b) + " is not a vertex of its branch.";
+      return result;
+    }
+  }
+  for (int label : vertexLabels)
+  {
+    if (label < 0 || label > numberOfBranches)
+    {
+      result.Error = "A vertex label lies outside 0.." + std::to_string(numberOfBranches) + ".";
+      return result;
+    }
+  }
+  if (triangleLabels.empty())
+  {
+    triangleLabels.resize(numberOfTriangles);
+    for (int t = 0; t < numberOfTriangles; ++t)
+    {
+      const auto& c = mesh.GetTriangle(t);
+      const int a = vertexLabels[c[0]];
+      const int b = vertexLabels[c[1]];
+      const int d = vertexLabels[c[2]];
+      triangleLabels[t] = (a == b || a == d) ? a : (b == d ? b : std::min({ a, b, d }));
+    }
+  }
+  else if (static_cast<int>(triangleLabels.size()) != numberOfTriangles)
+  {
+    result.Error = "The triangle labels must have one value per triangle.";
+    return result;
+  }
+
+  const std::vector<int> faceNeighbours = ComputeFaceNeighbours(mesh);
+  const double meanEdge = mesh.GetMeanEdgeLength();
+  std::vector<int> ringsBefore =
+    CountConnectingRings(mesh, ComputeConnectingRings(mesh, vertexLabels), numberOfBranches);
+  result.RingLengthsBefore.assign(numberOfBranches, 0.0);
+  result.RingLengthsAfter.assign(numberOfBranches, 0.0);
+
+  // Scratch per band, reset after each branch so that the cost stays proportional to the band.
+  std::vector<double> distance(numberOfVertices, Infinity);
+  std::vector<int> node(numberOfTriangles, -1); // band face -> flow node
+  using Entry = std::pair<double, int>;
+
+  for (int branch = 1; branch <= numberOfBranches; ++branch)
+  {
+    const double lengthBefore = BoundaryLength(mesh, faceNeighbours, triangleLabels, branch);
+    result.RingLengthsBefore[branch - 1] = lengthBefore;
+    result.RingLengthsAfter[branch - 1] = lengthBefore;
+    if (!(lengthBefore > 0.0))
+    {
+      continue;
+    }
+
+    // Step 2: distances from LOOP_i over S_i and S_0, up to the band's half-width.
+    // r_i: mean distance of the ring's vertices from their centroid (see the header).
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    int ringSize = 0;
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      if (vertexLabels[v] != branch)
+      {
+        continue;
+      }
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (vertexLabels[*n] == 0)
+        {
+          centroid += mesh.GetPoint(v);
+          ++ringSize;
+          break;
+        }
+      }
+    }
+    centroid /= std::max(1, ringSize);
+    double radius = 0.0;
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      if (vertexLabels[v] != branch)
+      {
+        continue;
+      }
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (vertexLabels[*n] == 0)
+        {
+          radius += (mesh.GetPoint(v) - centroid).norm() / ringSize;
+          break;
+        }
+      }
+    }
+    const double width =
+      std::max(parameters.BandWidth * radius, parameters.MinimumBandEdges * meanEdge);
+    const int feature = featurePointIds[branch - 1];
+    std::vector<int> touched;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      if (vertexLabels[v] != branch)
+      {
+        continue;
+      }
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (vertexLabels[*n] == 0)
+        {
+          distance[v] = 0.0;
+          touched.push_back(v);
+          queue.emplace(0.0, v);
+          break;
+        }
+      }
+    }
+    double branchWidth = width;
+    // The branch side is searched far enough to meet PF_i whenever it limits the band.
+    const double branchSearch = std::max(width, width / parameters.BranchFraction);
+    double coreReach = 0.0;    // largest settled core distance
+    bool coreExhausted = true; // every core vertex was settled below the width
+    while (!queue.empty())
+    {
+      const auto [value, v] = queue.top();
+      queue.pop();
+      if (value > distance[v])
+      {
+        continue;
+      }
+      if (v == feature)
+      {
+        // The band stops short of the tip: the cut is a junction, not a thin place of the limb.
+        branchWidth = std::min(branchWidth, parameters.BranchFraction * value);
+      }
+      if (vertexLabels[v] == 0)
+      {
+        coreReach = std::max(coreReach, value);
+      }
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        const int label = vertexLabels[*n];
+        if (label != 0 && label != branch)
+        {
+          continue;
+        }
+        const double candidate = value + (mesh.GetPoint(*n) - mesh.GetPoint(v)).norm();
+        if (candidate >= distance[*n])
+        {
+          continue;
+        }
+        if (candidate > (label == 0 ? width : branchSearch))
+        {
+          coreExhausted = coreExhausted && label != 0;
+          continue;
+        }
+        if (distance[*n] == Infinity)
+        {
+          touched.push_back(*n);
+        }
+        distance[*n] = candidate;
+        queue.emplace(candidate, *n);
+      }
+    }
+    const double coreWidth = coreExhausted ? 0.5 * coreReach : width;
+    auto inBand = [&](int v)
+    {
+      const int label = vertexLabels[v];
+      return (label == branch && distance[v] < branchWidth) ||
+        (label == 0 && distance[v] < coreWidth);
+    };
+
+    // The band's faces: S_i or S_0 faces with three corners inside.
+    std::vector<int> band;
+    for (int v : touched)
+    {
+      for (const int* u = mesh.TrianglesBegin(v); u != mesh.TrianglesEnd(v); ++u)
+      {
+        const int t = *u;
+        const int label = triangleLabels[t];
+        if (node[t] >= 0 || (label != 0 && label != branch))
+        {
+          continue;
+        }
+        const auto& c = mesh.GetTriangle(t);
+        if (inBand(c[0]) && inBand(c[1]) && inBand(c[2]))
+        {
+          node[t] = static_cast<int>(band.size());
+          band.push_back(t);
+        }
+      }
+    }
+    for (int v : touched)
+    {
+      distance[v] = Infinity;
+    }
+
+    // Step 3: capacities from the dihedral angles, then the minimum cut.
+    struct DualEdge
+    {
+      int From;
+      int To; // -1 source, -2 sink
+      double Length;
+      double AngularDistance;
+    };
+    std::vector<DualEdge> edges;
+    double angularSum = 0.0;
+    bool touchesSource = false;
+    bool touchesSink = false;
+    for (int f : band)
+    {
+      const Eigen::Vector3d normal = FaceNormal(mesh, f);
+      const auto& c = mesh.GetTriangle(f);
+      for (int j = 0; j < 3; ++j)
+      {
+        const int g = faceNeighbours[3 * static_cast<std::size_t>(f) + j];
+        if (g < 0)
+        {
+          continue;
+        }
+        int to;
+        if (node[g] >= 0)
+        {
+          if (g < f)
+          {
+            continue; // each band-band edge once
+          }
+          to = node[g];
+        }
+        else if (triangleLabels[g] == branch)
+        {
+          to = -1;
+          touchesSource = true;
+        }
+        else if (triangleLabels[g] == 0)
+        {
+          to = -2;
+          touchesSink = true;
+        }
+        else
+        {
+          continue; // another branch: not part of this cut
+        }
+        const int a = c[j];
+        const int b = c[(j + 1) % 3];
+        const double cosine = std::clamp(normal.dot(FaceNormal(mesh, g)), -1.0, 1.0);
+        const bool concave =
+          normal.dot(mesh.GetPoint(OppositeCorner(mesh, g, a, b)) - mesh.GetPoint(a)) > 0.0;
+        const double angular = (concave ? 1.0 : parameters.ConvexWeight) * (1.0 - cosine);
+        edges.push_back({ node[f], to, (mesh.GetPoint(b) - mesh.GetPoint(a)).norm(), angular });
+        angularSum += angular;
+      }
+    }
+    bool changed = false;
+    std::vector<int> previousTriangle;
+    std::vector<std::pair<int, int>> previousVertex;
+    if (!band.empty() && touchesSource && touchesSink)
+    {
+      const double meanAngular = angularSum / static_cast<double>(edges.size());
+      const int bandSize = static_cast<int>(band.size());
+      FlowGraph graph(bandSize + 2);
+      const int source = bandSize;
+      const int sink = bandSize + 1;
+      auto capacity = boost::get(boost::edge_capacity, graph);
+      auto reverse = boost::get(boost::edge_reverse, graph);
+      auto residual = boost::get(boost::edge_residual_capacity, graph);
+      auto addArc = [&](int from, int to, double forward, double backward)
+      {
+        const auto arc = boost::add_edge(from, to, graph).first;
+        const auto back = boost::add_edge(to, from, graph).first;
+        capacity[arc] = forward;
+        capacity[back] = backward;
+        reverse[arc] = back;
+        reverse[back] = arc;
+      };
+      for (const DualEdge& edge : edges)
+      {
+        const double c = meanAngular > 0.0
+          ? edge.Length / (1.0 + edge.AngularDistance / meanAngular)
+          : edge.Length;
+        if (edge.To == -1)
+        {
+          addArc(source, edge.From, c, 0.0);
+        }
+        else if (edge.To == -2)
+        {
+          addArc(edge.From, sink, c, 0.0);
+        }
+        else
+        {
+          addArc(edge.From, edge.To, c, c);
+        }
+      }
+      // The data term: a face leaving its initial side costs DisplacementCost / r_i per unit
+      // of area, so the ring moves only where a crease (or a much shorter loop) pays for it.
+      const double displacement = parameters.DisplacementCost / std::max(radius, 1e-300);
+      if (displacement > 0.0)
+      {
+        for (int k = 0; k < bandSize; ++k)
+        {
+          const auto& c = mesh.GetTriangle(band[k]);
+          const double area = 0.5 *
+            (mesh.GetPoint(c[1]) - mesh.GetPoint(c[0]))
+              .cross(mesh.GetPoint(c[2]) - mesh.GetPoint(c[0]))
+              .norm();
+          if (triangleLabels[band[k]] == branch)
+          {
+            addArc(source, k, displacement * area, 0.0);
+          }
+          else
+          {
+            addArc(k, sink, displacement * area, 0.0);
+          }
+        }
+      }
+      std::vector<boost::default_color_type> colour(bandSize + 2);
+      boost::boykov_kolmogorov_max_flow(graph, capacity, residual, reverse, colour.data(),
+        boost::get(boost::vertex_index, graph), source, sink);
+
+      // Step 4: faces take the side of the cut (the source tree is black).
+      previousTriangle.reserve(band.size());
+      for (int k = 0; k < bandSize; ++k)
+      {
+        const int t = band[k];
+        previousTriangle.push_back(triangleLabels[t]);
+        const int side = colour[k] == boost::black_color ? branch : 0;
+        changed = changed || side != triangleLabels[t];
+        triangleLabels[t] = side;
+      }
+      if (changed)
+      {
+        for (int k = 0; k < bandSize; ++k)
+        {
+          if (triangleLabels[band[k]] == previousTriangle[k])
+          {
+            continue;
+          }
+          for (int v : mesh.GetTriangle(band[k]))
+          {
+            bool toBranch = false;
+            for (const int* u = mesh.TrianglesBegin(v); u != mesh.TrianglesEnd(v); ++u)
+            {
+              toBranch = toBranch || triangleLabels[*u] == branch;
+            }
+            const int label = toBranch ? branch : 0;
+            if (label != vertexLabels[v])
+            {
+              previousVertex.emplace_back(v, vertexLabels[v]);
+              vertexLabels[v] = label;
+            }
+          }
+        }
+      }
+    }
+
+    // Step 5: keep the cut only if the invariants hold.
+    if (changed)
+    {
+      if (KeepsInvariants(mesh, featurePointIds, vertexLabels, branch, ringsBefore))
+      {
+        ++result.NumberOfRefinedBranches;
+        ringsBefore =
+          CountConnectingRings(mesh, ComputeConnectingRings(mesh, vertexLabels), numberOfBranches);
+        result.RingLengthsAfter[branch - 1] =
+          BoundaryLength(mesh, faceNeighbours, triangleLabels, branch);
+      }
+      else
+      {
+        ++result.NumberOfRejectedBranches;
+        for (std::size_t k = 0; k < band.size(); ++k)
+        {
+          triangleLabels[band[k]] = previousTriangle[k];
+        }
+        for (auto it = previousVertex.rbegin(); it != previousVertex.rend(); ++it)
+        {
+          vertexLabels[it->first] = it->second;
+        }
+      }
+    }
+    for (int t : band)
+    {
+      node[t] = -1;
+    }
+  }
+  result.Success = true;
+  result.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+BoundaryRefinementResult RefineSegmentationBoundaries(const TriangleMesh& mesh,
+  ProminentSegmentationResult& segmentation, const BoundaryRefinementParameters& parameters)
+{
+  BoundaryRefinementResult result = RefineBoundaries(mesh, segmentation.FeaturePointIds,
+    segmentation.SegmentIds, segmentation.TriangleSegmentIds, parameters);
+  if (result.Success)
+  {
+    segmentation.ConnectingRing = ComputeConnectingRings(mesh, segmentation.SegmentIds);
+    segmentation.NumberOfRings =
+      CountConnectingRings(mesh, segmentation.ConnectingRing, segmentation.NumberOfBranches);
+  }
+  return result;
+}
+
+} // namespace meshskeleton
