@@ -101,6 +101,8 @@ GeodesicMethod ToGeodesicMethod(int method)
       return GeodesicMethod::Dijkstra;
     case 2:
       return GeodesicMethod::Exact;
+    case 3:
+      return GeodesicMethod::FastMarching;
     default:
       return GeodesicMethod::Heat;
   }

@@ -43,7 +43,8 @@ inline void AddFieldValue(vtkFieldData* fieldData, const char* name, double valu
   AddFieldValues(fieldData, name, { value });
 }
 
-/// The filters' method numbering (DIJKSTRA 0, HEAT 1, EXACT 2) as the cores' enumeration.
+/// The filters' method numbering (DIJKSTRA 0, HEAT 1, EXACT 2, FASTMARCHING 3) as the cores'
+/// enumeration.
 GeodesicMethod ToGeodesicMethod(int method);
 
 /**

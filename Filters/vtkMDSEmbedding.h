@@ -64,7 +64,8 @@ public:
   {
     DIJKSTRA = 0,
     HEAT = 1,
-    EXACT = 2
+    EXACT = 2,
+    FASTMARCHING = 3
   };
 
   ///@{
@@ -88,11 +89,12 @@ public:
   /// wolf (4k vertices) heat 1.7%, exact 1.8%, Dijkstra 2.1%; centaur (16k) heat 3.6%, exact
   /// 4.7%, Dijkstra 4.3%, at 0.6-1.2 s for heat against 9-16 s for exact (two cores). The heat
   /// method's slight smoothing helps more than exactness; Dijkstra depends on the triangulation.
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, EXACT);
+  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
   vtkGetMacro(GeodesicMethod, int);
   void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
   void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
   void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
+  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
   ///@}
 
   ///@{

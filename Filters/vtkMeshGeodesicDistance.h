@@ -4,12 +4,16 @@
  * @brief   Geodesic distance on a triangle mesh from one or several seeds, and shortest paths on
  *          the surface from the seeds to target vertices.
  *
- * The distance of every vertex to the nearest seed is computed by one of three methods:
+ * The distance of every vertex to the nearest seed is computed by one of four methods:
  * - Heat (default): the heat method of Crane, Weischedel and Wardetzky (2013) on the intrinsic
  *   Delaunay cotangent Laplacian; one sparse factorisation per mesh, then two back-substitutions
  *   per query. Smooth and fast on large meshes; a slight over-smoothing near the seed.
  * - Exact: exact polyhedral geodesics by window propagation (the paper's reference [26]); the
  *   accurate method.
+ * - FastMarching: fast marching on triangles (Kimmel-Sethian) with the obtuse-angle treatment and
+ *   point-source updates; no factorisation (set-up ~0.1 s at 160k vertices), ~0.1 s per source
+ *   at 100k vertices, and 5-10 times more accurate than the heat method or ParaView's fast
+ *   marching on spheres (mean relative error 0.12% at 10k vertices, 0.03% at 160k).
  * - Dijkstra: shortest paths along edges; the fastest, but over-estimates distances (metrication).
  *
  * Input port 0: a triangle mesh (see vtkMeshPreparation). Input port 1 (optional): a data set
@@ -47,16 +51,18 @@ public:
   {
     DIJKSTRA = 0,
     HEAT = 1,
-    EXACT = 2
+    EXACT = 2,
+    FASTMARCHING = 3
   };
 
   ///@{
   /// The method (see the class description). Default HEAT.
-  vtkSetClampMacro(Method, int, DIJKSTRA, EXACT);
+  vtkSetClampMacro(Method, int, DIJKSTRA, FASTMARCHING);
   vtkGetMacro(Method, int);
   void SetMethodToDijkstra() { this->SetMethod(DIJKSTRA); }
   void SetMethodToHeat() { this->SetMethod(HEAT); }
   void SetMethodToExact() { this->SetMethod(EXACT); }
+  void SetMethodToFastMarching() { this->SetMethod(FASTMARCHING); }
   ///@}
 
   ///@{

@@ -43,7 +43,8 @@ public:
   {
     DIJKSTRA = 0,
     HEAT = 1,
-    EXACT = 2
+    EXACT = 2,
+    FASTMARCHING = 3
   };
   enum MirrorMethods
   {
@@ -59,8 +60,9 @@ public:
   ///@{
   /// Geodesic method of every stage. Default HEAT: smooth, and the fastest accurate method on
   /// large meshes (see vtkMeshGeodesicDistance).
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, EXACT);
+  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
   vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
   ///@}
 
   ///@{

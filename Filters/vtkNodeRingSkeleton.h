@@ -43,7 +43,8 @@ public:
   {
     DIJKSTRA = 0,
     HEAT = 1,
-    EXACT = 2
+    EXACT = 2,
+    FASTMARCHING = 3
   };
   enum NodeRingMethods
   {
@@ -72,8 +73,9 @@ public:
   ///@{
   /// Geodesic method of the distances from PF_i inside each branch (default HEAT, which falls
   /// back to Dijkstra with a warning when its set-up fails).
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, EXACT);
+  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
   vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
   ///@}
 
   ///@{

@@ -55,14 +55,16 @@ public:
   {
     DIJKSTRA = 0,
     HEAT = 1,
-    EXACT = 2
+    EXACT = 2,
+    FASTMARCHING = 3
   };
 
   ///@{
   /// Geodesic method of the solver (landmark rows, MDS, Voronoi split of shared pieces).
   /// Default HEAT, as vtkMeshSkeleton.
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, EXACT);
+  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
   vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
   ///@}
 
   ///@{

@@ -94,10 +94,13 @@
           <Entry value="0" text="Dijkstra" />
           <Entry value="1" text="Heat" />
           <Entry value="2" text="Exact" />
+          <Entry value="3" text="Fast Marching" />
         </EnumerationDomain>
         <Documentation>
           Heat: heat method on the intrinsic Delaunay Laplacian (fast, about 0.2% error on a 40k
-          sphere). Exact: exact polyhedral geodesics (window propagation). Dijkstra: along edges.
+          sphere). Exact: exact polyhedral geodesics (window propagation). Fast Marching: fast
+          marching on triangles with point-source updates (no factorisation, about 0.06% error on
+          a 40k sphere). Dijkstra: along edges.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="HeatTimeFactor"

@@ -51,6 +51,7 @@
           <Entry value="0" text="Dijkstra" />
           <Entry value="1" text="Heat" />
           <Entry value="2" text="Exact" />
+          <Entry value="3" text="Fast Marching" />
         </EnumerationDomain>
         <Documentation>
           How geodesic distances are computed. Heat (default) is fast and the most pose-invariant

@@ -33,6 +33,7 @@
           <Entry value="0" text="Dijkstra" />
           <Entry value="1" text="Heat" />
           <Entry value="2" text="Exact" />
+          <Entry value="3" text="Fast Marching" />
         </EnumerationDomain>
         <Documentation>
           How geodesic distances are computed in every stage. Heat (default) is fast and the most
@@ -203,6 +204,7 @@
           <Entry value="0" text="Dijkstra" />
           <Entry value="1" text="Heat" />
           <Entry value="2" text="Exact" />
+          <Entry value="3" text="Fast Marching" />
         </EnumerationDomain>
         <Documentation>
           Geodesic method of the distances from each feature point inside its branch, whose level
@@ -255,6 +257,7 @@
           <Entry value="0" text="Dijkstra" />
           <Entry value="1" text="Heat" />
           <Entry value="2" text="Exact" />
+          <Entry value="3" text="Fast Marching" />
         </EnumerationDomain>
         <Documentation>
           How geodesic distances are computed in every stage. Heat (default) is fast and the most

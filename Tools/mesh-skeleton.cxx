@@ -69,7 +69,7 @@ const std::vector<OptionDescription>& OptionTable()
       "render the skeleton over the translucent mesh (needs X or offscreen VTK)" },
     { "--prepared", "MESH.vtp", "write the prepared triangle mesh (with ComponentId arrays)" },
     { "--report-only", nullptr, "only check and prepare the mesh and report it; no skeleton" },
-    { "--geodesic", "METHOD", "heat (default), exact or dijkstra" },
+    { "--geodesic", "METHOD", "heat (default), fastmarching, exact or dijkstra" },
     { "--landmarks", "N", "landmarks of the MDS embedding (default 64, 4..4096)" },
     { "--node-rings", "N", "node rings per branch (default 25, 2..200)" },
     { "--mirror", "METHOD",
@@ -236,9 +236,14 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
       {
         options.GeodesicMethod = vtkMeshSkeleton::DIJKSTRA;
       }
+      else if (method == "fastmarching")
+      {
+        options.GeodesicMethod = vtkMeshSkeleton::FASTMARCHING;
+      }
       else
       {
-        return usageError("--geodesic takes heat, exact or dijkstra, not '" + method + "'");
+        return usageError(
+          "--geodesic takes heat, fastmarching, exact or dijkstra, not '" + method + "'");
       }
     }
     else if (argument == "--mirror")

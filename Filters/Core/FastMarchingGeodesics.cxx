@@ -36,15 +36,16 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
  * the intersection of the circles |s - P| = a and |s - Q| = b on the far side of PQ; returns
  * |s| when the segment from s to the origin crosses PQ (s inside the wedge P O Q), else +inf.
  */
-double PointSourceUpdate(const Eigen::Vector2d& p, double a, const Eigen::Vector2d& q, double b)
+double PointSourceUpdate(
+  const Eigen::Vector2d& p, double a, const Eigen::Vector2d& q, double b, double length)
 {
-  const Eigen::Vector2d edge = q - p;
-  const double length2 = edge.squaredNorm();
-  if (!(length2 > 0.0))
+  // `length` = |PQ|, known from set-up for the triangle's own edge.
+  if (!(length > 0.0))
   {
     return Infinity;
   }
-  const double length = std::sqrt(length2);
+  const Eigen::Vector2d edge = q - p;
+  const double length2 = length * length;
   // Abscissa of s along PQ from P, and its squared height above the line.
   const double x = (a * a - b * b + length2) / (2.0 * length);
   double height2 = a * a - x * x;
@@ -246,14 +247,12 @@ void FastMarchingGeodesicSolver::FindVirtualVertex(int corner)
   }
 }
 
-double FastMarchingGeodesicSolver::UpdateCorner(int corner, const std::vector<double>& distances,
-  const std::vector<unsigned char>& accepted, FastMarchingStatistics& statistics) const
+double FastMarchingGeodesicSolver::UpdateCorner(int corner, int p, int q,
+  const std::vector<double>& distances, const std::vector<unsigned char>& accepted,
+  FastMarchingStatistics& statistics) const
 {
   const int triangleId = corner / 3;
   const int i = corner % 3;
-  const std::array<int, 3>& triangle = this->Mesh.GetTriangle(triangleId);
-  const int p = triangle[(i + 1) % 3];
-  const int q = triangle[(i + 2) % 3];
   const double lp = this->EdgeLengths[corner];
   const double lq = this->EdgeLengths[3 * triangleId + (i + 2) % 3];
   const double tp = accepted[p] ? distances[p] : Infinity;
@@ -264,7 +263,8 @@ double FastMarchingGeodesicSolver::UpdateCorner(int corner, const std::vector<do
   const Eigen::Vector2d pointQ(lq * geometry.Cos, lq * geometry.Sin);
   if (geometry.Sin > 0.0 && tp < Infinity && tq < Infinity)
   {
-    const double value = PointSourceUpdate(pointP, tp, pointQ, tq);
+    const double value =
+      PointSourceUpdate(pointP, tp, pointQ, tq, this->EdgeLengths[3 * triangleId + (i + 1) % 3]);
     if (value < Infinity)
     {
       ++statistics.TriangleUpdates;
@@ -282,11 +282,11 @@ double FastMarchingGeodesicSolver::UpdateCorner(int corner, const std::vector<do
       best = std::min(best, tw + pointW.norm());
       if (tp < Infinity)
       {
-        best = std::min(best, PointSourceUpdate(pointP, tp, pointW, tw));
+        best = std::min(best, PointSourceUpdate(pointP, tp, pointW, tw, (pointW - pointP).norm()));
       }
       if (tq < Infinity)
       {
-        best = std::min(best, PointSourceUpdate(pointW, tw, pointQ, tq));
+        best = std::min(best, PointSourceUpdate(pointW, tw, pointQ, tq, (pointQ - pointW).norm()));
       }
     }
   }
@@ -306,11 +306,15 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
   std::vector<double> distances(static_cast<std::size_t>(numberOfVertices), Infinity);
   std::vector<unsigned char> accepted(static_cast<std::size_t>(numberOfVertices), 0);
   std::vector<unsigned char> reopenings(static_cast<std::size_t>(numberOfVertices), 0);
+  // Lazy-deletion binary min-heap on the distance only (stale entries are skipped on pop).
   using HeapEntry = std::pair<double, int>;
+  struct Later
+  {
+    bool operator()(const HeapEntry& a, const HeapEntry& b) const { return a.first > b.first; }
+  };
   std::vector<HeapEntry> storage;
   storage.reserve(static_cast<std::size_t>(numberOfVertices) / 8 + 16);
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap(
-    std::greater<HeapEntry>(), std::move(storage));
+  std::priority_queue<HeapEntry, std::vector<HeapEntry>, Later> heap(Later(), std::move(storage));
   for (int seed : seeds)
   {
     if (seed >= 0 && seed < numberOfVertices && distances[seed] != 0.0)
@@ -323,15 +327,16 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
 
   // Lowers corner `corner`'s vertex to its update if that improves it; re-opens it (bounded)
   // when it was already accepted.
-  auto relax = [&](int corner)
+  auto relax = [&](int corner, int c, int p, int q)
   {
-    const int c = this->Mesh.GetTriangle(corner / 3)[corner % 3];
     const double current = distances[c];
-    if (accepted[c] && reopenings[c] >= reopenLimit)
+    // Only an obtuse corner can lower a vertex below its accepted neighbours (see the header),
+    // so accepted vertices are reconsidered through obtuse corners only: this halves the work.
+    if (accepted[c] && (reopenings[c] >= reopenLimit || !(this->Corners[corner].Cos < 0.0)))
     {
       return;
     }
-    const double value = this->UpdateCorner(corner, distances, accepted, counters);
+    const double value = this->UpdateCorner(corner, p, q, distances, accepted, counters);
     if (accepted[c])
     {
       // Only a real improvement is worth propagating again.
@@ -369,13 +374,16 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
       {
         if (triangle[j] != vertex)
         {
-          relax(3 * *t + j);
+          relax(3 * *t + j, triangle[j], triangle[(j + 1) % 3], triangle[(j + 2) % 3]);
         }
       }
     }
     for (std::int64_t u = this->UserOffsets[vertex]; u < this->UserOffsets[vertex + 1]; ++u)
     {
-      relax(this->Users[u]);
+      const int corner = this->Users[u];
+      const std::array<int, 3>& triangle = this->Mesh.GetTriangle(corner / 3);
+      const int j = corner % 3;
+      relax(corner, triangle[j], triangle[(j + 1) % 3], triangle[(j + 2) % 3]);
     }
   }
   if (statistics)

@@ -129,7 +129,8 @@ private:
   };
 
   void FindVirtualVertex(int corner);
-  double UpdateCorner(int corner, const std::vector<double>& distances,
+  /// Best update of the corner's vertex from its opposite vertices p, q (and the virtual one).
+  double UpdateCorner(int corner, int p, int q, const std::vector<double>& distances,
     const std::vector<unsigned char>& accepted, FastMarchingStatistics& statistics) const;
 
   const TriangleMesh& Mesh;

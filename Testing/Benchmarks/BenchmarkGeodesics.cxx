@@ -7,7 +7,9 @@
 //           edge lengths), plane100k, plane1m (irregular unit squares); default ico5 ico6 ico7
 //           plane100k; torusN (torus R = 1, r = 0.4, 2.5 N x N vertices; reference from the
 //           exact solver).
-//   --methods LIST      comma-separated subset of dijkstra,heat,exact (default: all)
+//   --methods LIST      comma-separated subset of dijkstra,heat,fastmarching,exact (default: all)
+//   --fmm-unfoldings K  fast marching: obtuse-corner unfolding bound (default FastMarchingOptions)
+//   --fmm-reopen K      fast marching: re-openings per vertex (default FastMarchingOptions)
 //   --time-factor M     heat time step t = M h^2 (default: GeodesicOptions)
 //   --sources K         number of sources for the per-source timing and the errors (default 3;
 //                       source i is vertex N (2i+1) / 7 for i < 3, then spread evenly)
@@ -18,12 +20,13 @@
 //   --write-vtp DIR     write each mesh as DIR/<mesh>.vtp (ASCII VTK XML poly data with a point
 //                       array "Seed" = 1 at the first source, for
 //                       Testing/Benchmarks/CompareParaViewGeodesics.py) and continue
-// For each mesh and method (dijkstra, heat, and exact
+// For each mesh and method (dijkstra, heat, fastmarching, and exact
 // when the factory provides it): set-up seconds, mean seconds per single-source solve,
 // seconds for 200 sources through the default parallel-for (skipped above ~120 s), mean/max
 // relative error against the analytic distance (great circle on the unit sphere, Euclidean on the
 // unit square; vertices within 3 mean edge lengths of the source excluded), and the process peak
 // resident memory (VmHWM, cumulative over the run).
+#include "FastMarchingGeodesics.h"
 #include "GeodesicSolver.h"
 #include "HeatGeodesics.h"
 #include "MultiSourceGeodesics.h"
@@ -165,6 +168,7 @@ struct BenchmarkSettings
   std::vector<GeodesicMethod> Methods = { GeodesicMethod::Dijkstra, GeodesicMethod::Heat,
     GeodesicMethod::FastMarching, GeodesicMethod::Exact };
   GeodesicOptions Options;
+  FastMarchingOptions FastMarching;
   int NumberOfSources = 3;
   bool Parallel = true;
   bool Csv = false;
@@ -202,8 +206,10 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
       continue;
     }
     auto start = std::chrono::steady_clock::now();
-    const std::unique_ptr<GeodesicSolver> solver =
-      CreateGeodesicSolver(method, mesh, settings.Options);
+    // Fast marching is built directly so that the benchmark can vary its options.
+    const std::unique_ptr<GeodesicSolver> solver = method == GeodesicMethod::FastMarching
+      ? std::make_unique<FastMarchingGeodesicSolver>(mesh, settings.FastMarching)
+      : CreateGeodesicSolver(method, mesh, settings.Options);
     const double setupSeconds = Seconds(start);
     if (!solver)
     {
@@ -267,15 +273,26 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
         { rowMaxima[row] = *std::max_element(distances.begin(), distances.end()); });
       parallelSeconds = Seconds(start);
     }
-    std::printf("  %-8s setup %8.3f s | per source %8.4f s | 200 sources parallel %8.3f s | "
+    std::printf("  %-8s setup %8.3f s | per source %8.4f s | set-up + 1 source %8.3f s | "
+                "200 sources parallel %8.3f s | "
                 "rel. error mean %6.3f%% max %7.3f%% | peak RSS %7.0f MiB",
       GetGeodesicMethodName(method), std::max(setupSeconds, solver->GetSetupSeconds()), perSource,
-      parallelSeconds, 100.0 * meanError, 100.0 * maximumError, PeakMemoryMiB());
+      std::max(setupSeconds, solver->GetSetupSeconds()) + perSource, parallelSeconds,
+      100.0 * meanError, 100.0 * maximumError, PeakMemoryMiB());
     if (const auto* heat = dynamic_cast<const HeatGeodesicSolver*>(solver.get()))
     {
       std::printf(" | flips %lld, factor nnz %lld",
         static_cast<long long>(heat->GetNumberOfFlips()),
         static_cast<long long>(heat->GetNumberOfFactorNonZeros()));
+    }
+    if (const auto* marching = dynamic_cast<const FastMarchingGeodesicSolver*>(solver.get()))
+    {
+      FastMarchingStatistics statistics;
+      marching->Compute({ accuracySources.front() }, &statistics);
+      std::printf(" | obtuse corners %lld, virtual vertices %lld, re-opened %lld",
+        static_cast<long long>(marching->GetNumberOfObtuseCorners()),
+        static_cast<long long>(marching->GetNumberOfVirtualVertices()),
+        static_cast<long long>(statistics.Reopened));
     }
     std::printf("\n");
     if (settings.Csv)
@@ -319,6 +336,14 @@ int main(int argc, char** argv)
     else if (argument == "--time-factor" && hasValue)
     {
       settings.Options.HeatTimeFactor = std::stod(argv[++i]);
+    }
+    else if (argument == "--fmm-unfoldings" && hasValue)
+    {
+      settings.FastMarching.MaximumUnfoldings = std::stoi(argv[++i]);
+    }
+    else if (argument == "--fmm-reopen" && hasValue)
+    {
+      settings.FastMarching.ReopenLimit = std::stoi(argv[++i]);
     }
     else if (argument == "--sources" && hasValue)
     {

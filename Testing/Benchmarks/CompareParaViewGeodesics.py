@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Side-by-side geodesic distances: MeshSkeleton's heat method vs ParaView's fast marching.
+"""Side-by-side geodesic distances: MeshSkeleton's heat method and fast marching vs ParaView's
+fast marching.
 
 Run with ParaView's pvbatch (5.11 ships the GeodesicMeasurement plugin):
 
@@ -8,13 +9,14 @@ Run with ParaView's pvbatch (5.11 ships the GeodesicMeasurement plugin):
 
 For each icosphere the script
   1. runs BenchmarkGeodesics --write-vtp (the mesh as .vtp with a "Seed" point array set at the
-     benchmark's first source) and reads its machine-readable RESULT line for the heat method
-     (set-up seconds, seconds per source after set-up, mean/max relative error, same seed);
+     benchmark's first source) and reads its machine-readable RESULT lines for our methods
+     (--methods, default heat and fastmarching: set-up seconds, seconds per source after set-up,
+     mean/max relative error, same seed);
   2. reads the .vtp, runs ParaView's FastMarchingGeodesicDistanceField from the same seed and
      times it (the filter has no reusable set-up: every run includes it);
   3. computes ParaView's mean/max relative error against the great-circle distance acos(p.q),
      excluding vertices within 3 mean edge lengths of the seed, exactly as the benchmark does;
-and prints a table with the ratios.
+and prints a table with the ratios (one row per mesh and method).
 """
 import argparse
 import csv
@@ -48,17 +50,20 @@ def load_plugin():
     return globals()[names[0]]
 
 
-def run_benchmark(benchmark, mesh, work_dir):
-    """Writes the mesh and returns the heat RESULT fields of BenchmarkGeodesics."""
-    command = [benchmark, "--methods", "heat", "--sources", "1", "--no-parallel", "--csv",
+def run_benchmark(benchmark, mesh, work_dir, methods):
+    """Writes the mesh and returns {method: RESULT fields} of BenchmarkGeodesics."""
+    command = [benchmark, "--methods", methods, "--sources", "1", "--no-parallel", "--csv",
                "--write-vtp", work_dir, mesh]
     output = subprocess.run(command, check=True, capture_output=True, text=True).stdout
+    results = {}
     for row in csv.reader(io.StringIO(output)):
         if row and row[0] == "RESULT":
-            return {"setup": float(row[4]), "per_source": float(row[5]),
-                    "mean": float(row[7]), "max": float(row[8]), "seed": int(row[10]),
-                    "vertices": int(row[3])}
-    sys.exit("no RESULT line from: " + " ".join(command) + "\n" + output)
+            results[row[2]] = {"setup": float(row[4]), "per_source": float(row[5]),
+                               "mean": float(row[7]), "max": float(row[8]),
+                               "seed": int(row[10]), "vertices": int(row[3])}
+    if not results:
+        sys.exit("no RESULT line from: " + " ".join(command) + "\n" + output)
+    return results
 
 
 def relative_errors(points, triangles, distances, seed):
@@ -103,6 +108,8 @@ def main():
                         help="BenchmarkGeodesics executable (default: build/bin/...)")
     parser.add_argument("--work-dir", default="/tmp/meshskeleton-pv-geodesics",
                         help="where the .vtp meshes are written")
+    parser.add_argument("--methods", default="heat,fastmarching",
+                        help="our methods to compare (BenchmarkGeodesics --methods)")
     parser.add_argument("meshes", nargs="*", default=["ico5", "ico6", "ico7"])
     arguments = parser.parse_args()
     os.makedirs(arguments.work_dir, exist_ok=True)
@@ -110,23 +117,27 @@ def main():
 
     rows = []
     for mesh in arguments.meshes:
-        ours = run_benchmark(arguments.benchmark, mesh, arguments.work_dir)
+        results = run_benchmark(arguments.benchmark, mesh, arguments.work_dir, arguments.methods)
+        seed = next(iter(results.values()))["seed"]
         pv_seconds, pv_mean, pv_max = run_paraview(
-            fast_marching, os.path.join(arguments.work_dir, mesh + ".vtp"), ours["seed"])
-        rows.append((mesh, ours, pv_seconds, pv_mean, pv_max))
+            fast_marching, os.path.join(arguments.work_dir, mesh + ".vtp"), seed)
+        for method, ours in results.items():
+            rows.append((mesh, method, ours, pv_seconds, pv_mean, pv_max))
         print("%s done" % mesh, flush=True)
 
-    header = ("mesh", "vertices", "PV FMM s", "heat setup s", "heat solve s",
-              "heat total s", "speed-up total", "speed-up solve",
-              "PV mean %", "heat mean %", "PV max %", "heat max %")
+    header = ("mesh", "vertices", "method", "PV FMM s", "setup s", "solve s",
+              "total s", "speed-up total", "speed-up solve",
+              "PV mean %", "our mean %", "PV/our mean", "PV max %", "our max %")
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
-    for mesh, ours, pv_seconds, pv_mean, pv_max in rows:
+    for mesh, method, ours, pv_seconds, pv_mean, pv_max in rows:
         total = ours["setup"] + ours["per_source"]
-        print("| %s | %d | %.3f | %.3f | %.4f | %.3f | %.1fx | %.0fx | %.3f | %.3f | %.2f | %.2f |" % (
-            mesh, ours["vertices"], pv_seconds, ours["setup"], ours["per_source"], total,
-            pv_seconds / total, pv_seconds / ours["per_source"], 100 * pv_mean,
-            100 * ours["mean"], 100 * pv_max, 100 * ours["max"]))
+        print("| %s | %d | %s | %.3f | %.3f | %.4f | %.3f | %.1fx | %.0fx | %.3f | %.3f | %.1fx "
+              "| %.2f | %.2f |" % (
+                  mesh, ours["vertices"], method, pv_seconds, ours["setup"], ours["per_source"],
+                  total, pv_seconds / total, pv_seconds / ours["per_source"], 100 * pv_mean,
+                  100 * ours["mean"], pv_mean / max(ours["mean"], 1e-300), 100 * pv_max,
+                  100 * ours["max"]))
 
 
 if __name__ == "__main__":

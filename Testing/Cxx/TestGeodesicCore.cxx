@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Checks of the geodesic core (Dijkstra, heat method, multi-source rows, surface paths) on
+// Checks of the geodesic core (Dijkstra, heat method, fast marching, multi-source rows, surface
+// paths) on
 // synthetic meshes with known distances. Returns 0 when every check passes, 1 otherwise.
 //
 // Relative errors exclude vertices closer to the source than 3 mean edge lengths: there the
 // exact distance is of the order of the discretisation and relative errors are meaningless.
 // Tolerances are ~1.5x the values measured when the test was written (see the printed values).
 #include "DijkstraGeodesics.h"
+#include "FastMarchingGeodesics.h"
 #include "GeodesicSolver.h"
 #include "HeatGeodesics.h"
 #include "MultiSourceGeodesics.h"
@@ -19,6 +21,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 using namespace meshskeleton;
@@ -423,6 +426,264 @@ void TestFactoryAndEdgeCases()
     "empty mesh -> invalid heat solver", 0, 0);
 }
 
+/// Fast marching: analytic accuracy, metric properties, boundaries, components, degeneracies.
+void TestFastMarching()
+{
+  std::printf("-- fast marching (point-source updates, obtuse unfolding)\n");
+  // Unit spheres: error well below the heat method's and ParaView's first-order fast marching
+  // (0.75% / 0.47% at these sizes), and decreasing with refinement.
+  double previousMean = 1.0;
+  for (int level : { 5, 6 })
+  {
+    const TriangleMesh mesh = synthetic::MakeIcosphere(level);
+    const FastMarchingGeodesicSolver solver(mesh);
+    const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
+    double mean = 0.0;
+    double maximum = 0.0;
+    const std::vector<int> sources = { 0, 1000, 5000, 10241 };
+    for (int source : sources)
+    {
+      const ErrorStatistics error = RelativeError(
+        solver.Compute({ source }), [&](int v) { return GreatCircle(mesh, source, v); }, exclusion);
+      mean += error.Mean / sources.size();
+      maximum = std::max(maximum, error.Maximum);
+    }
+    const double meanLimit = level == 5 ? 0.0018 : 0.0009;
+    const double maximumLimit = level == 5 ? 0.010 : 0.006;
+    Check(mean < meanLimit,
+      level == 5 ? "fmm sphere 10242: mean rel. error" : "fmm sphere 40962: mean rel. error", mean,
+      meanLimit);
+    Check(maximum < maximumLimit,
+      level == 5 ? "fmm sphere 10242: max rel. error" : "fmm sphere 40962: max rel. error", maximum,
+      maximumLimit);
+    if (level > 5)
+    {
+      Check(mean < 0.7 * previousMean, "fmm sphere: error decreases with refinement (ratio)",
+        mean / previousMean, 0.7);
+    }
+    previousMean = mean;
+  }
+  // Jittered sphere: obtuse triangles, virtual vertices found by unfolding.
+  {
+    const TriangleMesh mesh = synthetic::MakeJitteredIcosphere(5, 0.45, 7);
+    const FastMarchingGeodesicSolver solver(mesh);
+    const ErrorStatistics error = RelativeError(
+      solver.Compute({ 0 }), [&](int v) { return GreatCircle(mesh, 0, v); },
+      3.0 * mesh.GetMeanEdgeLength());
+    std::printf("   jittered sphere: %lld obtuse corners, %lld virtual vertices\n",
+      static_cast<long long>(solver.GetNumberOfObtuseCorners()),
+      static_cast<long long>(solver.GetNumberOfVirtualVertices()));
+    Check(solver.GetNumberOfVirtualVertices() > 0, "fmm jittered sphere: virtual vertices found",
+      static_cast<double>(solver.GetNumberOfVirtualVertices()), 1);
+    Check(error.Mean < 0.0025, "fmm jittered sphere: mean rel. error", error.Mean, 0.0025);
+    Check(error.Maximum < 0.015, "fmm jittered sphere: max rel. error", error.Maximum, 0.015);
+  }
+  // Irregular plane (boundary): the point-source update is exact in the plane.
+  {
+    const TriangleMesh mesh = synthetic::MakeIrregularPlane(80, 80, 0.3, 42);
+    const FastMarchingGeodesicSolver solver(mesh);
+    const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
+    const int center = 40 * 81 + 40;
+    const std::vector<double> distances = solver.Compute({ center });
+    const ErrorStatistics error = RelativeError(
+      distances, [&](int v) { return (mesh.GetPoint(v) - mesh.GetPoint(center)).norm(); },
+      exclusion);
+    const ErrorStatistics corner = RelativeError(
+      solver.Compute({ 0 }), [&](int v) { return mesh.GetPoint(v).norm(); }, exclusion);
+    // Exact up to round-off on this mesh (1e-15 measured); on larger planes a few vertices whose
+    // rays miss every unfolded triangle get an edge update (max ~0.1-0.4% at 100k vertices).
+    Check(error.Mean < 1e-6, "fmm plane: mean rel. error (center source)", error.Mean, 1e-6);
+    Check(error.Maximum < 1e-3, "fmm plane: max rel. error (center source)", error.Maximum, 1e-3);
+    Check(corner.Mean < 1e-6, "fmm plane: mean rel. error (corner source, on the boundary)",
+      corner.Mean, 1e-6);
+    // Surface path along the fast-marching field.
+    const int target = 10 * 81 + 70;
+    const SurfacePath path = TraceSurfacePath(mesh, distances, { center }, target);
+    const double straight = (mesh.GetPoint(target) - mesh.GetPoint(center)).norm();
+    const double pathError = std::abs(path.ComputeLength() - straight) / straight;
+    Check(path.ReachedSeed && pathError < 0.002, "fmm plane: |path length - Euclidean| / Euclidean",
+      pathError, 0.002);
+  }
+  // Strongly obtuse flat strip (apex ~157 degrees): the classic failure case of plane-wave FMM.
+  {
+    const TriangleMesh mesh = synthetic::MakeObtuseStrip(60, 300, 1.0, 0.5);
+    const int source = mesh.GetNumberOfVertices() / 2;
+    const FastMarchingGeodesicSolver solver(mesh);
+    FastMarchingOptions noUnfolding;
+    noUnfolding.MaximumUnfoldings = 0;
+    noUnfolding.ReopenLimit = 0;
+    const FastMarchingGeodesicSolver plain(mesh, noUnfolding);
+    auto exact = [&](int v) { return (mesh.GetPoint(v) - mesh.GetPoint(source)).norm(); };
+    const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
+    const ErrorStatistics error = RelativeError(solver.Compute({ source }), exact, exclusion);
+    const ErrorStatistics plainError = RelativeError(plain.Compute({ source }), exact, exclusion);
+    std::printf("   strip: %lld virtual vertices; without unfolding and re-opening mean %.5f, "
+                "max %.5f\n",
+      static_cast<long long>(solver.GetNumberOfVirtualVertices()), plainError.Mean,
+      plainError.Maximum);
+    // Exact up to round-off (the unfolded virtual vertices carry the point source across).
+    Check(error.Mean < 1e-6, "fmm strip: mean rel. error", error.Mean, 1e-6);
+    Check(error.Maximum < 1e-3, "fmm strip: max rel. error", error.Maximum, 1e-3);
+    Check(plainError.Mean > 100 * error.Mean + 1e-3,
+      "fmm strip: unfolding and re-opening matter (mean error without)", plainError.Mean, 1e-3);
+  }
+  // Metric properties on a torus (negative curvature inside: saddle-like regions).
+  {
+    const TriangleMesh mesh = synthetic::MakeTorus(1.0, 0.4, 120, 48);
+    const FastMarchingGeodesicSolver solver(mesh);
+    const int numberOfVertices = mesh.GetNumberOfVertices();
+    std::mt19937 generator(3);
+    std::uniform_int_distribution<int> pick(0, numberOfVertices - 1);
+    std::vector<int> samples;
+    for (int i = 0; i < 12; ++i)
+    {
+      samples.push_back(pick(generator));
+    }
+    const DistanceMatrix rows = ComputeSourceDistanceMatrix(solver, samples);
+    const std::vector<double> direct = solver.Compute({ samples[5] });
+    double rowDifference = 0.0;
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      rowDifference = std::max(rowDifference, std::abs(direct[v] - rows(5, v)));
+    }
+    Check(rowDifference == 0.0, "fmm parallel rows == sequential Compute (thread-safe)",
+      rowDifference, 0.0);
+    const double h = mesh.GetMeanEdgeLength();
+    double asymmetry = 0.0;
+    double worstAsymmetry = 0.0;
+    double worstViolation = -std::numeric_limits<double>::infinity();
+    int pairs = 0;
+    for (std::size_t a = 0; a < samples.size(); ++a)
+    {
+      for (std::size_t b = 0; b < samples.size(); ++b)
+      {
+        const double ab = rows(a, samples[b]);
+        const double ba = rows(b, samples[a]);
+        if (a < b && ab > 3 * h)
+        {
+          const double difference = std::abs(ab - ba) / std::max(ab, ba);
+          asymmetry += difference;
+          worstAsymmetry = std::max(worstAsymmetry, difference);
+          ++pairs;
+        }
+        for (std::size_t c = 0; c < samples.size(); ++c)
+        {
+          const double ac = rows(a, samples[c]);
+          if (ac > 3 * h)
+          {
+            worstViolation = std::max(worstViolation, (ac - ab - rows(b, samples[c])) / ac);
+          }
+        }
+      }
+    }
+    asymmetry /= std::max(1, pairs);
+    Check(asymmetry < 0.0025, "fmm symmetry: mean |d(a,b)-d(b,a)| / d", asymmetry, 0.0025);
+    Check(worstAsymmetry < 0.009, "fmm symmetry: max |d(a,b)-d(b,a)| / d", worstAsymmetry, 0.009);
+    Check(worstViolation < 0.006, "fmm triangle inequality: worst relative violation",
+      worstViolation, 0.006);
+    // Multi-source = minimum of single sources (up to the error of the method where two fronts
+    // meet).
+    const std::vector<double> multi = solver.Compute({ samples[0], samples[1], samples[2] });
+    double meanDifference = 0.0;
+    double worstDifference = 0.0;
+    int counted = 0;
+    for (int v = 0; v < numberOfVertices; ++v)
+    {
+      const double minimum = std::min({ rows(0, v), rows(1, v), rows(2, v) });
+      if (minimum > 3 * h)
+      {
+        const double difference = std::abs(multi[v] - minimum) / minimum;
+        meanDifference += difference;
+        worstDifference = std::max(worstDifference, difference);
+        ++counted;
+      }
+    }
+    meanDifference /= std::max(1, counted);
+    Check(meanDifference < 4e-5, "fmm multi-source vs min of singles (mean rel. diff)",
+      meanDifference, 4e-5);
+    Check(worstDifference < 0.015, "fmm multi-source vs min of singles (max rel. diff)",
+      worstDifference, 0.015);
+  }
+  // Open cylinder: geodesics along and across the two boundary loops.
+  {
+    const int around = 96;
+    const int along = 48;
+    const double height = 3.0;
+    const TriangleMesh mesh = synthetic::MakeOpenCylinder(1.0, height, around, along);
+    auto unrolled = [&](int from, int v)
+    {
+      double angle = std::abs(2.0 * Pi * (v % around - from % around) / around);
+      angle = std::min(angle, 2.0 * Pi - angle);
+      return std::hypot(angle, height * (v / around - from / around) / along);
+    };
+    const FastMarchingGeodesicSolver solver(mesh);
+    const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
+    const int source = (along / 2) * around;
+    const ErrorStatistics middle = RelativeError(
+      solver.Compute({ source }), [&](int v) { return unrolled(source, v); }, exclusion);
+    const ErrorStatistics bottom = RelativeError(
+      solver.Compute({ 0 }), [&](int v) { return unrolled(0, v); }, exclusion);
+    Check(middle.Mean < 2e-4, "fmm cylinder: interior seed mean rel. error", middle.Mean, 2e-4);
+    Check(bottom.Mean < 1.5e-4, "fmm cylinder: boundary seed mean rel. error", bottom.Mean, 1.5e-4);
+  }
+  // Disconnected: the other component stays +inf; each seed measures its own sphere.
+  {
+    const TriangleMesh mesh = synthetic::MakeTwoSpheres(3);
+    const int half = mesh.GetNumberOfVertices() / 2;
+    const auto solver = CreateGeodesicSolver(GeodesicMethod::FastMarching, mesh);
+    const std::vector<double> one = solver->Compute({ 5 });
+    const std::vector<double> both = solver->Compute({ 5, half + 5 });
+    bool firstFinite = true;
+    bool secondInfinite = true;
+    double mirrorDifference = 0.0;
+    for (int v = 0; v < half; ++v)
+    {
+      firstFinite = firstFinite && std::isfinite(one[v]);
+      secondInfinite = secondInfinite && std::isinf(one[v + half]);
+      mirrorDifference = std::max(mirrorDifference, std::abs(both[v] - both[v + half]));
+    }
+    Check(firstFinite && secondInfinite && mirrorDifference < 1e-12,
+      "fmm disconnected: own component finite, other +inf, same per component", mirrorDifference,
+      1e-12);
+  }
+  // Degenerate input: a zero-area triangle (collinear), a repeated-vertex triangle, a
+  // non-manifold edge shared by three triangles and an isolated vertex; out-of-range seeds.
+  {
+    std::vector<Eigen::Vector3d> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 1, 1, 0 },
+      { 1, -1, 0 }, { 1, 0, 1 }, { 5, 5, 5 } };
+    std::vector<std::array<int, 3>> triangles = { { 0, 1, 3 }, { 1, 2, 3 }, { 0, 4, 1 },
+      { 1, 4, 2 }, { 0, 1, 2 } /* zero area */, { 1, 1, 3 } /* repeated vertex */,
+      { 0, 1, 5 } /* third triangle on edge 0-1 */ };
+    const TriangleMesh mesh(points, triangles);
+    const FastMarchingGeodesicSolver solver(mesh);
+    const std::vector<double> distances = solver.Compute({ 0, -4, 99 });
+    const std::vector<double> graph = DijkstraGeodesicSolver(mesh).Compute({ 0 });
+    bool bounded = true;
+    for (int v = 0; v < 6; ++v)
+    {
+      const double euclidean = (mesh.GetPoint(v) - mesh.GetPoint(0)).norm();
+      bounded = bounded && std::isfinite(distances[v]) && distances[v] <= graph[v] + 1e-12 &&
+        distances[v] >= euclidean - 1e-12;
+    }
+    Check(bounded, "fmm degenerate mesh: Euclidean <= distance <= Dijkstra, finite", bounded, 1);
+    Check(std::isinf(distances[6]), "fmm degenerate mesh: isolated vertex +inf", distances[6],
+      std::numeric_limits<double>::infinity());
+    Check(std::abs(distances[2] - 2.0) < 1e-12, "fmm degenerate mesh: d(0, 2) along the line",
+      distances[2], 2.0);
+    const std::vector<double> none = solver.Compute({ -1, 7 });
+    Check(std::all_of(none.begin(), none.end(), [](double d) { return std::isinf(d); }),
+      "fmm: no valid seed -> all +inf", 1, 1);
+    const TriangleMesh empty;
+    const FastMarchingGeodesicSolver emptySolver(empty);
+    Check(emptySolver.Compute({ 0 }).empty(), "fmm: empty mesh -> empty result", 0, 0);
+  }
+  const TriangleMesh small = synthetic::MakeIcosphere(2);
+  const auto generic = CreateGeodesicSolver(GeodesicMethod::FastMarching, small);
+  Check(generic && generic->GetMethod() == GeodesicMethod::FastMarching && generic->IsValid() &&
+      std::string(GetGeodesicMethodName(GeodesicMethod::FastMarching)) == "fastmarching",
+    "factory: fastmarching", 1, 1);
+}
+
 } // namespace
 
 int main()
@@ -435,6 +696,7 @@ int main()
   TestCylinder();
   TestDisconnected();
   TestFactoryAndEdgeCases();
+  TestFastMarching();
   std::printf(
     "%s (%d failure%s)\n", Failures == 0 ? "PASSED" : "FAILED", Failures, Failures == 1 ? "" : "s");
   return Failures == 0 ? 0 : 1;

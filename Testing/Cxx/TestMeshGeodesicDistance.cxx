@@ -86,8 +86,8 @@ int TestMeshGeodesicDistance(int, char*[])
   double previousError = 1.0;
 
   // Measured on this UV sphere (14,162 vertices, long thin triangles near the poles) from a seed
-  // on the equator: Dijkstra 8.0%, heat 1.6%, exact 0.016% (the faceting, not the solver); the
-  // tolerances are 1.5 times those, so each method must stay as good as it is.
+  // on the equator: Dijkstra 8.0%, heat 1.6%, fast marching 0.12%, exact 0.016% (the faceting, not
+  // the solver); the tolerances are 1.5 times those, so each method must stay as good as it is.
   const struct
   {
     int Method;
@@ -95,6 +95,7 @@ int TestMeshGeodesicDistance(int, char*[])
     double Tolerance;
   } methods[] = { { vtkMeshGeodesicDistance::DIJKSTRA, "Dijkstra", 0.12 },
     { vtkMeshGeodesicDistance::HEAT, "heat", 0.025 },
+    { vtkMeshGeodesicDistance::FASTMARCHING, "fast marching", 0.0018 },
     { vtkMeshGeodesicDistance::EXACT, "exact", 0.00024 } };
   for (const auto& method : methods)
   {
