@@ -8,9 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 
 namespace meshskeleton
@@ -20,6 +18,105 @@ namespace
 {
 
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/**
+ * Binary min-heap of vertices keyed by their tentative distance, with decrease-key (each vertex
+ * is queued at most once, so the heap stays the size of the front instead of collecting a stale
+ * entry per improvement). Keys are stored next to the ids so sifting does not chase the
+ * distance array.
+ */
+class VertexHeap
+{
+public:
+  explicit VertexHeap(int numberOfVertices)
+    : Position(static_cast<std::size_t>(numberOfVertices), -1)
+  {
+  }
+  bool Empty() const { return this->Entries.empty(); }
+  /// Inserts `vertex` or lowers its key.
+  void Push(int vertex, double key)
+  {
+    int index = this->Position[vertex];
+    if (index < 0)
+    {
+      index = static_cast<int>(this->Entries.size());
+      this->Entries.push_back({ key, vertex });
+    }
+    else
+    {
+      this->Entries[index].Key = key;
+    }
+    this->SiftUp(index);
+  }
+  /// Removes and returns the vertex of smallest key.
+  int Pop()
+  {
+    const int top = this->Entries.front().Vertex;
+    this->Position[top] = -1;
+    const Entry last = this->Entries.back();
+    this->Entries.pop_back();
+    if (!this->Entries.empty())
+    {
+      this->Entries.front() = last;
+      this->Position[last.Vertex] = 0;
+      this->SiftDown(0);
+    }
+    return top;
+  }
+
+private:
+  struct Entry
+  {
+    double Key;
+    int Vertex;
+  };
+  void SiftUp(int index)
+  {
+    const Entry moving = this->Entries[index];
+    while (index > 0)
+    {
+      const int parent = (index - 1) / 2;
+      if (!(moving.Key < this->Entries[parent].Key))
+      {
+        break;
+      }
+      this->Entries[index] = this->Entries[parent];
+      this->Position[this->Entries[index].Vertex] = index;
+      index = parent;
+    }
+    this->Entries[index] = moving;
+    this->Position[moving.Vertex] = index;
+  }
+  void SiftDown(int index)
+  {
+    const Entry moving = this->Entries[index];
+    const int size = static_cast<int>(this->Entries.size());
+    while (true)
+    {
+      int child = 2 * index + 1;
+      if (child >= size)
+      {
+        break;
+      }
+      if (child + 1 < size && this->Entries[child + 1].Key < this->Entries[child].Key)
+      {
+        ++child;
+      }
+      if (!(this->Entries[child].Key < moving.Key))
+      {
+        break;
+      }
+      this->Entries[index] = this->Entries[child];
+      this->Position[this->Entries[index].Vertex] = index;
+      index = child;
+    }
+    this->Entries[index] = moving;
+    this->Position[moving.Vertex] = index;
+  }
+
+  std::vector<Entry> Entries;
+  std::vector<int> Position; ///< index in Entries, -1 when not queued
+};
 
 /// Below this sine (about 1e-10 radians) a corner is treated as degenerate: its triangle has
 /// (numerically) zero area and only its edges relax.
@@ -306,21 +403,13 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
   std::vector<double> distances(static_cast<std::size_t>(numberOfVertices), Infinity);
   std::vector<unsigned char> accepted(static_cast<std::size_t>(numberOfVertices), 0);
   std::vector<unsigned char> reopenings(static_cast<std::size_t>(numberOfVertices), 0);
-  // Lazy-deletion binary min-heap on the distance only (stale entries are skipped on pop).
-  using HeapEntry = std::pair<double, int>;
-  struct Later
-  {
-    bool operator()(const HeapEntry& a, const HeapEntry& b) const { return a.first > b.first; }
-  };
-  std::vector<HeapEntry> storage;
-  storage.reserve(static_cast<std::size_t>(numberOfVertices) / 8 + 16);
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, Later> heap(Later(), std::move(storage));
+  VertexHeap heap(numberOfVertices);
   for (int seed : seeds)
   {
     if (seed >= 0 && seed < numberOfVertices && distances[seed] != 0.0)
     {
       distances[seed] = 0.0;
-      heap.emplace(0.0, seed);
+      heap.Push(seed, 0.0);
     }
   }
   const int reopenLimit = std::clamp(this->Options.ReopenLimit, 0, 255);
@@ -353,17 +442,12 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
       return;
     }
     distances[c] = value;
-    heap.emplace(value, c);
+    heap.Push(c, value);
   };
 
-  while (!heap.empty())
+  while (!heap.Empty())
   {
-    const auto [distance, vertex] = heap.top();
-    heap.pop();
-    if (distance > distances[vertex] || accepted[vertex])
-    {
-      continue;
-    }
+    const int vertex = heap.Pop();
     accepted[vertex] = 1;
     ++counters.Accepted;
     for (const int* t = this->Mesh.TrianglesBegin(vertex); t != this->Mesh.TrianglesEnd(vertex);

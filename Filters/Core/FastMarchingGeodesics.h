@@ -5,7 +5,7 @@
  * manifolds", PNAS 1998) with the obtuse-angle treatment and a point-source update.
  *
  * Algorithm. Vertices are accepted in increasing order of their tentative distance T (binary
- * heap with lazy deletion, O(N log N)). When a vertex is accepted, every corner c of its incident
+ * heap with decrease-key, O(N log N)). When a vertex is accepted, every corner c of its incident
  * triangles is updated from the triangle's two other vertices p, q (accepted values only):
  *  - edge updates T_p + |cp| and T_q + |cq| (Dijkstra's, always valid upper bounds);
  *  - the triangle update. Kimmel-Sethian solve for a *plane* wave through (p, T_p), (q, T_q);
