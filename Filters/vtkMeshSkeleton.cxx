@@ -50,6 +50,7 @@ int vtkMeshSkeleton::RequestData(
   vtkPolyData* segmented = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* featurePoints = vtkPolyData::GetData(outputVector, 2);
   this->NumberOfFeaturePoints = this->NumberOfBranches = this->NumberOfSkeletonComponents = 0;
+  this->NumberOfRefinedBranches = this->NumberOfRejectedRefinements = 0;
   this->InsideFraction = 0.0;
 
   // Preparation; its error is reported as this filter's.
@@ -95,6 +96,8 @@ int vtkMeshSkeleton::RequestData(
     parameters.Segmentation.CoreTolerance = 0.02;
     parameters.Segmentation.SeparateFeaturePoints = true;
   }
+  parameters.RefineBoundaries = this->RefineBoundaries;
+  parameters.Refinement.BandWidth = this->RefinementBandWidth;
   parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
   parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
     ? meshskeleton::NodeRingMethod::VertexBands
@@ -111,6 +114,7 @@ int vtkMeshSkeleton::RequestData(
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
+  double refinementSeconds = 0.0;
   double insideWeighted = 0.0, insideWeights = 0.0;
   int movedInside = 0;
   int branchOffset = 0;
@@ -166,6 +170,9 @@ int vtkMeshSkeleton::RequestData(
     geodesicSeconds += result.GeodesicSeconds;
     mdsSeconds += result.MDSSeconds;
     segmentationSeconds += result.SegmentationSeconds;
+    refinementSeconds += result.RefinementSeconds;
+    this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
+    this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
     skeletonSeconds += result.SkeletonSeconds;
     insideWeighted += result.InsideFraction * result.TreeStatistics.TotalLength;
     insideWeights += result.TreeStatistics.TotalLength;
@@ -183,6 +190,7 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::AddFieldValue(fieldData, "GeodesicSeconds", geodesicSeconds);
   meshskeleton::AddFieldValue(fieldData, "MDSSeconds", mdsSeconds);
   meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
+  meshskeleton::AddFieldValue(fieldData, "RefinementSeconds", refinementSeconds);
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", skeletonSeconds);
   meshskeleton::AddFieldValue(fieldData, "TotalSeconds", SecondsSince(totalStart));
   meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
@@ -204,6 +212,8 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
   os << indent << "FineFeatures: " << this->FineFeatures << "\n";
   os << indent << "MirrorMethod: " << this->MirrorMethod << "\n";
+  os << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n";
+  os << indent << "RefinementBandWidth: " << this->RefinementBandWidth << "\n";
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
@@ -212,4 +222,6 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
   os << indent << "InsideFraction: " << this->InsideFraction << "\n";
+  os << indent << "NumberOfRefinedBranches: " << this->NumberOfRefinedBranches << "\n";
+  os << indent << "NumberOfRejectedRefinements: " << this->NumberOfRejectedRefinements << "\n";
 }

@@ -18,7 +18,8 @@
  * `Radius` (mean distance from a ring centre to its ring: the local thickness), `SegmentId` (0
  * core, i branch), `NodeType` (0 interior, 1 end, 2 junction), `ComponentId`; cell array
  * `BranchId`. Field data: `PreparationSeconds`, `GeodesicSeconds`, `MDSSeconds`,
- * `SegmentationSeconds`, `SkeletonSeconds`, `TotalSeconds`, `NumberOfFeaturePoints`,
+ * `SegmentationSeconds` (with the boundary refinement), `RefinementSeconds`, `SkeletonSeconds`,
+ * `TotalSeconds`, `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
  * `NumberOfPointsMovedInside`. Output port 1, the segmented mesh (prepared, original coordinates):
  * point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`, `ComponentId`; cell
@@ -101,6 +102,20 @@ public:
   ///@}
 
   ///@{
+  /// Boundary refinement (default off): each connecting ring is moved to a minimum cut on
+  /// dihedral-angle capacities in a band around it, so that it follows the concave crease where
+  /// the branch meets the core (Katz and Tal 2003; Filters/Core/BoundaryRefinement.h); a branch
+  /// whose cut would break the segmentation's invariants keeps its unrefined ring.
+  /// RefinementBandWidth: half-width of the band as a fraction of the ring's radius (mean
+  /// distance of its vertices from their centroid), default 2.
+  vtkSetMacro(RefineBoundaries, bool);
+  vtkGetMacro(RefineBoundaries, bool);
+  vtkBooleanMacro(RefineBoundaries, bool);
+  vtkSetClampMacro(RefinementBandWidth, double, 0.05, 4.0);
+  vtkGetMacro(RefinementBandWidth, double);
+  ///@}
+
+  ///@{
   /// Node rings per branch (default 25; the paper uses 20-30) and how they are built:
   /// ISO_CONTOURS (default) cuts iso-lines of the geodesic distance across the triangles;
   /// VERTEX_BANDS is the paper's vertex sets.
@@ -133,6 +148,10 @@ public:
   vtkGetMacro(NumberOfBranches, int);
   vtkGetMacro(NumberOfSkeletonComponents, int);
   vtkGetMacro(InsideFraction, double);
+  /// Branches whose ring the refinement moved, and those that kept theirs because the cut broke
+  /// an invariant.
+  vtkGetMacro(NumberOfRefinedBranches, int);
+  vtkGetMacro(NumberOfRejectedRefinements, int);
   ///@}
 
 protected:
@@ -149,6 +168,8 @@ protected:
   double MinimumProminence = 0.05;
   bool FineFeatures = false;
   int MirrorMethod = INVERSION;
+  bool RefineBoundaries = false;
+  double RefinementBandWidth = 2.0;
   int NumberOfNodeRings = 25;
   int NodeRingMethod = ISO_CONTOURS;
   bool KeepInside = true;
@@ -159,6 +180,8 @@ protected:
   int NumberOfBranches = 0;
   int NumberOfSkeletonComponents = 0;
   double InsideFraction = 0.0;
+  int NumberOfRefinedBranches = 0;
+  int NumberOfRejectedRefinements = 0;
 
 private:
   vtkMeshSkeleton(const vtkMeshSkeleton&) = delete;

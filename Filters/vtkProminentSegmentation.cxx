@@ -35,6 +35,7 @@ int vtkProminentSegmentation::RequestData(
   vtkPolyData* segmented = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* featurePoints = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfFeaturePoints = this->NumberOfBranches = 0;
+  this->NumberOfRefinedBranches = this->NumberOfRejectedRefinements = 0;
   this->UsedInputEmbedding = false;
   if (!input)
   {
@@ -103,6 +104,8 @@ int vtkProminentSegmentation::RequestData(
   parameters.Segmentation.FeaturePoints.NeighbourhoodFraction = this->FeatureNeighbourhoodFraction;
   parameters.Segmentation.FeaturePoints.MinimumProminence = this->MinimumProminence;
   parameters.Segmentation.FeaturePoints.FineFeatures = this->FineFeatures;
+  parameters.RefineBoundaries = this->RefineBoundaries;
+  parameters.Refinement.BandWidth = this->RefinementBandWidth;
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
@@ -111,6 +114,7 @@ int vtkProminentSegmentation::RequestData(
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0;
+  double refinementSeconds = 0.0;
   int branchOffset = 0;
   double verticesDone = 0.0;
   std::vector<int> localIndex;
@@ -176,6 +180,9 @@ int vtkProminentSegmentation::RequestData(
     geodesicSeconds += result.GeodesicSeconds;
     mdsSeconds += result.MDSSeconds;
     segmentationSeconds += result.SegmentationSeconds;
+    refinementSeconds += result.RefinementSeconds;
+    this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
+    this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
   }
   this->UsedInputEmbedding = fromEmbedding;
 
@@ -193,6 +200,7 @@ int vtkProminentSegmentation::RequestData(
     meshskeleton::AddFieldValue(fieldData, "GeodesicSeconds", geodesicSeconds);
     meshskeleton::AddFieldValue(fieldData, "MDSSeconds", mdsSeconds);
     meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
+    meshskeleton::AddFieldValue(fieldData, "RefinementSeconds", refinementSeconds);
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -208,8 +216,12 @@ void vtkProminentSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
   os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
   os << indent << "FineFeatures: " << this->FineFeatures << "\n";
+  os << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n";
+  os << indent << "RefinementBandWidth: " << this->RefinementBandWidth << "\n";
   os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
   os << indent << "UsedInputEmbedding: " << this->UsedInputEmbedding << "\n";
+  os << indent << "NumberOfRefinedBranches: " << this->NumberOfRefinedBranches << "\n";
+  os << indent << "NumberOfRejectedRefinements: " << this->NumberOfRejectedRefinements << "\n";
 }

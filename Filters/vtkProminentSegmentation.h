@@ -35,7 +35,7 @@
  * `SegmentId`. Output port 1, the feature points: vertices with point arrays `PointId` (in the
  * mesh), `SegmentId` and `GeodesicSum`. Both carry the field data `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `GeodesicSeconds`, `MDSSeconds` (the embedding, or the landmark rows for an
- * MDS input) and `SegmentationSeconds`.
+ * MDS input), `SegmentationSeconds` (with the refinement) and `RefinementSeconds`.
  */
 #ifndef vtkProminentSegmentation_h
 #define vtkProminentSegmentation_h
@@ -93,6 +93,20 @@ public:
   ///@}
 
   ///@{
+  /// Boundary refinement (default off): each connecting ring is moved to a minimum cut on
+  /// dihedral-angle capacities in a band around it, so that it follows the concave crease where
+  /// the branch meets the core (Katz and Tal 2003; Filters/Core/BoundaryRefinement.h). A branch
+  /// whose cut would break the segmentation's invariants keeps its unrefined ring.
+  /// RefinementBandWidth: half-width of the band as a fraction of the ring's radius (mean
+  /// distance of its vertices from their centroid), default 2.
+  vtkSetMacro(RefineBoundaries, bool);
+  vtkGetMacro(RefineBoundaries, bool);
+  vtkBooleanMacro(RefineBoundaries, bool);
+  vtkSetClampMacro(RefinementBandWidth, double, 0.05, 4.0);
+  vtkGetMacro(RefinementBandWidth, double);
+  ///@}
+
+  ///@{
   /// The smallest component that is segmented (default 50 vertices).
   vtkSetClampMacro(MinimumComponentVertices, int, 4, VTK_INT_MAX);
   vtkGetMacro(MinimumComponentVertices, int);
@@ -104,6 +118,10 @@ public:
   vtkGetMacro(NumberOfFeaturePoints, int);
   vtkGetMacro(NumberOfBranches, int);
   vtkGetMacro(UsedInputEmbedding, bool);
+  /// Branches whose ring the refinement moved, and those that kept theirs because the cut broke
+  /// an invariant.
+  vtkGetMacro(NumberOfRefinedBranches, int);
+  vtkGetMacro(NumberOfRejectedRefinements, int);
   ///@}
 
 protected:
@@ -119,11 +137,15 @@ protected:
   double FeatureNeighbourhoodFraction = 0.1;
   double MinimumProminence = 0.05;
   bool FineFeatures = false;
+  bool RefineBoundaries = false;
+  double RefinementBandWidth = 2.0;
   int MinimumComponentVertices = 50;
 
   int NumberOfFeaturePoints = 0;
   int NumberOfBranches = 0;
   bool UsedInputEmbedding = false;
+  int NumberOfRefinedBranches = 0;
+  int NumberOfRejectedRefinements = 0;
 
 private:
   vtkProminentSegmentation(const vtkProminentSegmentation&) = delete;

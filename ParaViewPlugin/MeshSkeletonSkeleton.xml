@@ -104,6 +104,33 @@
           larger neighbours mask (the paper's section 6).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RefineBoundaries"
+                         command="SetRefineBoundaries"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Move each connecting ring to a minimum cut on dihedral-angle capacities in a band around
+          it, so that it follows the concave crease where the branch meets the core instead of the
+          jagged boundary of the mirror hull (Katz and Tal 2003). A branch whose cut would break the
+          segmentation (branch or core in pieces, several rings) keeps its ring.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RefinementBandWidth"
+                            command="SetRefinementBandWidth"
+                            number_of_elements="1"
+                            default_values="2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="4" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="RefineBoundaries" value="1" />
+        </Hints>
+        <Documentation>
+          Boundary refinement: half-width of the band around each ring, as a fraction of the ring's
+          radius (mean distance of its vertices from their centroid).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MinimumComponentVertices"
                          command="SetMinimumComponentVertices"
                          number_of_elements="1"
@@ -125,6 +152,10 @@
         <Property name="FeatureNeighbourhoodFraction" />
         <Property name="MinimumProminence" />
         <Property name="FineFeatures" />
+      </PropertyGroup>
+      <PropertyGroup label="Boundary Refinement">
+        <Property name="RefineBoundaries" />
+        <Property name="RefinementBandWidth" />
       </PropertyGroup>
       <PropertyGroup label="Components">
         <Property name="MinimumComponentVertices" />
@@ -344,6 +375,33 @@
           junctions can leave parts of the skeleton outside the mesh.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RefineBoundaries"
+                         command="SetRefineBoundaries"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Move each connecting ring to a minimum cut on dihedral-angle capacities in a band around
+          it, so that it follows the concave crease where the branch meets the core instead of the
+          jagged boundary of the mirror hull (Katz and Tal 2003). A branch whose cut would break the
+          segmentation (branch or core in pieces, several rings) keeps its ring.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RefinementBandWidth"
+                            command="SetRefinementBandWidth"
+                            number_of_elements="1"
+                            default_values="2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="4" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="RefineBoundaries" value="1" />
+        </Hints>
+        <Documentation>
+          Boundary refinement: half-width of the band around each ring, as a fraction of the ring's
+          radius (mean distance of its vertices from their centroid).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfNodeRings"
                          command="SetNumberOfNodeRings"
                          number_of_elements="1"
@@ -412,6 +470,10 @@
         <Property name="MinimumProminence" />
         <Property name="FineFeatures" />
         <Property name="MirrorMethod" />
+      </PropertyGroup>
+      <PropertyGroup label="Boundary Refinement">
+        <Property name="RefineBoundaries" />
+        <Property name="RefinementBandWidth" />
       </PropertyGroup>
       <PropertyGroup label="Node Rings">
         <Property name="NumberOfNodeRings" />

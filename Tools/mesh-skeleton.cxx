@@ -43,6 +43,7 @@ struct Options
   bool Force = false;
   bool ReportOnly = false;
   bool FineFeatures = false;
+  bool RefineBoundaries = false;
   bool KeepInside = true;
   double MergeTolerance = 0.0;
   int GeodesicMethod = vtkMeshSkeleton::HEAT;
@@ -75,6 +76,8 @@ const std::vector<OptionDescription>& OptionTable()
     { "--mirror", "METHOD",
       "core by inversion (default, the paper's) or flipping (better on real meshes)" },
     { "--fine-features", nullptr, "also find small features (ears, beaks) that larger ones mask" },
+    { "--refine-boundaries", nullptr,
+      "move each connecting ring to a short cut along the concave crease (minimum cut)" },
     { "--no-keep-inside", nullptr, "do not move skeleton points that fall outside the mesh" },
     { "--json", nullptr, "print one JSON object on standard output instead of the text report" },
     { "--merge-tolerance", "FRACTION",
@@ -212,6 +215,10 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
     else if (argument == "--fine-features")
     {
       options.FineFeatures = true;
+    }
+    else if (argument == "--refine-boundaries")
+    {
+      options.RefineBoundaries = true;
     }
     else if (argument == "--no-keep-inside")
     {
@@ -416,6 +423,7 @@ int main(int argc, char* argv[])
     skeleton->SetNumberOfNodeRings(options.NumberOfNodeRings);
     skeleton->SetFineFeatures(options.FineFeatures);
     skeleton->SetMirrorMethod(options.MirrorMethod);
+    skeleton->SetRefineBoundaries(options.RefineBoundaries);
     skeleton->SetKeepInside(options.KeepInside);
     skeleton->AddObserver(vtkCommand::ErrorEvent, errors);
     skeleton->AddObserver(vtkCommand::WarningEvent, errors);
@@ -502,6 +510,8 @@ int main(int argc, char* argv[])
     {
       std::cout << ", \"feature_points\": " << skeleton->GetNumberOfFeaturePoints()
                 << ", \"branches\": " << skeleton->GetNumberOfBranches()
+                << ", \"refined_branches\": " << skeleton->GetNumberOfRefinedBranches()
+                << ", \"rejected_refinements\": " << skeleton->GetNumberOfRejectedRefinements()
                 << ", \"skeleton_points\": " << lines->GetNumberOfPoints()
                 << ", \"skeleton_lines\": " << lines->GetNumberOfLines() << ", \"ends\": " << ends
                 << ", \"junctions\": " << junctions
@@ -536,6 +546,11 @@ int main(int argc, char* argv[])
   }
   std::cout << "  feature points       " << skeleton->GetNumberOfFeaturePoints() << "\n"
             << "  branches             " << skeleton->GetNumberOfBranches() << "\n"
+            << (options.RefineBoundaries ? "  refined rings        " +
+                     std::to_string(skeleton->GetNumberOfRefinedBranches()) + " (" +
+                     std::to_string(skeleton->GetNumberOfRejectedRefinements()) +
+                     " kept: the cut broke the segmentation)\n"
+                                         : std::string())
             << "  skeleton points      " << lines->GetNumberOfPoints() << " (" << ends << " ends, "
             << junctions << " junctions)\n"
             << "  inside the mesh      " << std::setprecision(3)

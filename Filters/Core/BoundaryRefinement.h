@@ -59,9 +59,12 @@ struct ProminentSegmentationResult;
 struct BoundaryRefinementParameters
 {
   /// Half-width of the band on each side of the ring, as a fraction of the ring's radius r_i.
-  /// 1: the synthetic crease test needs 0.75 (a saw-tooth ring 0.15-0.55 above the crease of
-  /// a limb of radius 0.35); 0.5 leaves the ring there.
-  double BandWidth = 1.0;
+  /// 2, measured on the Princeton models 1, 81, 181, 281, 381 with the flipping core (mean
+  /// Rand index error 0.166, 0.156, 0.156, 0.154 at 0.5, 2, 3, 4; 0.169 unrefined): wider bands
+  /// change nothing more, as the data term and BranchFraction hold the cut. The synthetic
+  /// crease test needs 0.75 (a saw-tooth ring 0.15-0.55 above the crease of a limb of radius
+  /// 0.35).
+  double BandWidth = 2.0;
   /// Least half-width in mean edge lengths, so that a tiny ring still gets a band of a few
   /// face rings to move in.
   double MinimumBandEdges = 3.0;

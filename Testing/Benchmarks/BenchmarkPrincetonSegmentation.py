@@ -1,7 +1,8 @@
 """Prominent segmentation (vtkMeshSkeleton output 1, cell SegmentId) against the human
 segmentations of the Princeton segmentation benchmark (Chen, Golovinskiy, Funkhouser 2009).
 
-usage: /usr/bin/python3 BenchmarkPrincetonSegmentation.py [--flipping] [SEG_BENCHMARK_DIR] [MODEL_ID ...]
+usage: /usr/bin/python3 BenchmarkPrincetonSegmentation.py [--flipping] [--refine-boundaries]
+           [--band-width W] [SEG_BENCHMARK_DIR] [MODEL_ID ...]
        (PYTHONPATH holding the meshskeleton package; default directory ../shared/data/seg_benchmark
        beside the checkout, with off/<id>.off and seg/<id>/<id>_<k>.seg, one label per face)
 
@@ -29,6 +30,17 @@ from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
 FLIPPING = "--flipping" in sys.argv
 if FLIPPING:
     sys.argv.remove("--flipping")
+
+# --refine-boundaries: move the connecting rings to minimum cuts (SetRefineBoundaries), with
+# --band-width W the band's half-width as a fraction of the ring radius (default the filter's).
+REFINE = "--refine-boundaries" in sys.argv
+if REFINE:
+    sys.argv.remove("--refine-boundaries")
+BAND_WIDTH = None
+if "--band-width" in sys.argv:
+    _at = sys.argv.index("--band-width")
+    BAND_WIDTH = float(sys.argv[_at + 1])
+    del sys.argv[_at:_at + 2]
 
 MODELS = [1, 81, 181, 281, 381]
 
@@ -111,7 +123,8 @@ def main():
     directory = arguments.pop(0) if arguments and not arguments[0].isdigit() else default
     models = [int(a) for a in arguments] or MODELS
     header = f"{'model':>6} {'faces':>6} {'humans':>6} {'features':>8} {'segments':>8} " \
-             f"{'unmatched':>9} {'RandErr':>8} {'Rm':>6} {'Rf':>6} {'Hamming':>7} {'seconds':>7}"
+             f"{'unmatched':>9} {'RandErr':>8} {'Rm':>6} {'Rf':>6} {'Hamming':>7} {'seconds':>7}" \
+             f"{' refined rejected refineSec' if REFINE else ''}"
     print(header)
     rows = []
     for model in models:
@@ -124,6 +137,10 @@ def main():
         skeleton.SetInputConnection(reader.GetOutputPort())
         if FLIPPING:
             skeleton.SetMirrorMethod(vtkMeshSkeleton.FLIPPING)
+        if REFINE:
+            skeleton.SetRefineBoundaries(True)
+            if BAND_WIDTH is not None:
+                skeleton.SetRefinementBandWidth(BAND_WIDTH)
         start = time.time()
         skeleton.Update()
         seconds = time.time() - start
@@ -140,7 +157,11 @@ def main():
         rows.append(mean)
         print(f"{model:>6} {len(faces):>6} {len(scores):>6} {skeleton.GetNumberOfFeaturePoints():>8} "
               f"{len(np.unique(ours)):>8} {unmatched:>9} {mean[0]:>8.3f} {mean[1]:>6.3f} "
-              f"{mean[2]:>6.3f} {mean[3]:>7.3f} {seconds:>7.2f}")
+              f"{mean[2]:>6.3f} {mean[3]:>7.3f} {seconds:>7.2f}" + (
+                  f" {skeleton.GetNumberOfRefinedBranches():>7} "
+                  f"{skeleton.GetNumberOfRejectedRefinements():>8} "
+                  f"{skeleton.GetOutput(0).GetFieldData().GetArray('RefinementSeconds').GetValue(0):>10.4f}"
+                  if REFINE else ""))
     mean = np.mean(rows, axis=0)
     print(f"{'mean':>6} {'':>6} {'':>6} {'':>8} {'':>8} {'':>9} {mean[0]:>8.3f} {mean[1]:>6.3f} "
           f"{mean[2]:>6.3f} {mean[3]:>7.3f}")
