@@ -176,12 +176,13 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
   const auto start = std::chrono::steady_clock::now();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
   const std::size_t numberOfCorners = 3 * static_cast<std::size_t>(numberOfTriangles);
-  this->EdgeLengths.resize(numberOfCorners);
-  this->Corners.resize(numberOfCorners);
-  this->VirtualIndex.assign(numberOfCorners, -1);
+  this->Geometry.resize(static_cast<std::size_t>(numberOfTriangles));
   for (int t = 0; t < numberOfTriangles; ++t)
   {
     const std::array<int, 3>& triangle = mesh.GetTriangle(t);
+    TriangleGeometry& geometry = this->Geometry[t];
+    geometry.Vertices = triangle;
+    geometry.Virtual = { -1, -1, -1 };
     for (int i = 0; i < 3; ++i)
     {
       const Eigen::Vector3d& c = mesh.GetPoint(triangle[i]);
@@ -189,10 +190,9 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
       const Eigen::Vector3d toQ = mesh.GetPoint(triangle[(i + 2) % 3]) - c;
       const double lp = toP.norm();
       const double lq = toQ.norm();
-      this->EdgeLengths[3 * static_cast<std::size_t>(t) + i] = lp;
-      Corner& corner = this->Corners[3 * static_cast<std::size_t>(t) + i];
-      corner.Cos = 0.0;
-      corner.Sin = 0.0;
+      geometry.Length[i] = lp;
+      geometry.Cos[i] = 0.0;
+      geometry.Sin[i] = 0.0;
       // Cross and dot products rather than the law of cosines: accurate for needle triangles.
       const double scale = lp * lq;
       if (scale > 0.0)
@@ -200,8 +200,8 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
         const double sine = toP.cross(toQ).norm() / scale;
         if (sine > DegenerateSine)
         {
-          corner.Sin = sine;
-          corner.Cos = toP.dot(toQ) / scale;
+          geometry.Sin[i] = sine;
+          geometry.Cos[i] = toP.dot(toQ) / scale;
         }
       }
     }
@@ -210,7 +210,8 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
   {
     for (std::size_t k = 0; k < numberOfCorners; ++k)
     {
-      if (this->Corners[k].Sin > 0.0 && this->Corners[k].Cos < 0.0)
+      const TriangleGeometry& geometry = this->Geometry[k / 3];
+      if (geometry.Sin[k % 3] > 0.0 && geometry.Cos[k % 3] < 0.0)
       {
         ++this->NumberOfObtuseCorners;
         this->FindVirtualVertex(static_cast<int>(k));
@@ -249,13 +250,13 @@ void FastMarchingGeodesicSolver::FindVirtualVertex(int corner)
   const int i = corner % 3;
   const std::array<int, 3>& triangle = this->Mesh.GetTriangle(triangleId);
   const int c = triangle[i];
-  const Corner& geometry = this->Corners[corner];
+  const TriangleGeometry& geometry = this->Geometry[triangleId];
   const Eigen::Vector2d pDirection(1.0, 0.0);
-  const Eigen::Vector2d qDirection(geometry.Cos, geometry.Sin);
+  const Eigen::Vector2d qDirection(geometry.Cos[i], geometry.Sin[i]);
   int vertexA = triangle[(i + 1) % 3];
   int vertexB = triangle[(i + 2) % 3];
-  Eigen::Vector2d a = this->EdgeLengths[corner] * pDirection;
-  Eigen::Vector2d b = this->EdgeLengths[3 * triangleId + (i + 2) % 3] * qDirection;
+  Eigen::Vector2d a = geometry.Length[i] * pDirection;
+  Eigen::Vector2d b = geometry.Length[(i + 2) % 3] * qDirection;
   int current = triangleId;
   for (int step = 0; step < this->Options.MaximumUnfoldings; ++step)
   {
@@ -313,7 +314,7 @@ void FastMarchingGeodesicSolver::FindVirtualVertex(int corner)
     const double towardQ = d.dot(qDirection);
     if (towardP > tolerance && towardQ > tolerance)
     {
-      this->VirtualIndex[corner] = static_cast<int>(this->Virtuals.size());
+      this->Geometry[triangleId].Virtual[i] = static_cast<int>(this->Virtuals.size());
       this->Virtuals.push_back({ corner, vertexD, d.x(), d.y() });
       return;
     }
@@ -344,37 +345,37 @@ void FastMarchingGeodesicSolver::FindVirtualVertex(int corner)
   }
 }
 
-double FastMarchingGeodesicSolver::UpdateCorner(int corner, int p, int q,
-  const std::vector<double>& distances, const std::vector<unsigned char>& accepted,
-  FastMarchingStatistics& statistics) const
+double FastMarchingGeodesicSolver::UpdateCorner(const TriangleGeometry& triangle, int i,
+  const std::vector<VertexState>& states, FastMarchingStatistics& statistics) const
 {
-  const int triangleId = corner / 3;
-  const int i = corner % 3;
-  const double lp = this->EdgeLengths[corner];
-  const double lq = this->EdgeLengths[3 * triangleId + (i + 2) % 3];
-  const double tp = accepted[p] ? distances[p] : Infinity;
-  const double tq = accepted[q] ? distances[q] : Infinity;
+  const int next = i == 2 ? 0 : i + 1;
+  const int previous = i == 0 ? 2 : i - 1;
+  const VertexState& stateP = states[triangle.Vertices[next]];
+  const VertexState& stateQ = states[triangle.Vertices[previous]];
+  const double lp = triangle.Length[i];
+  const double lq = triangle.Length[previous];
+  const double tp = stateP.Accepted ? stateP.Distance : Infinity;
+  const double tq = stateQ.Accepted ? stateQ.Distance : Infinity;
   double best = std::min(tp + lp, tq + lq);
-  const Corner& geometry = this->Corners[corner];
   const Eigen::Vector2d pointP(lp, 0.0);
-  const Eigen::Vector2d pointQ(lq * geometry.Cos, lq * geometry.Sin);
-  if (geometry.Sin > 0.0 && tp < Infinity && tq < Infinity)
+  const Eigen::Vector2d pointQ(lq * triangle.Cos[i], lq * triangle.Sin[i]);
+  if (triangle.Sin[i] > 0.0 && tp < Infinity && tq < Infinity)
   {
-    const double value =
-      PointSourceUpdate(pointP, tp, pointQ, tq, this->EdgeLengths[3 * triangleId + (i + 1) % 3]);
+    const double value = PointSourceUpdate(pointP, tp, pointQ, tq, triangle.Length[next]);
     if (value < Infinity)
     {
       ++statistics.TriangleUpdates;
       best = std::min(best, value);
     }
   }
-  const int virtualIndex = this->VirtualIndex[corner];
+  const int virtualIndex = triangle.Virtual[i];
   if (virtualIndex >= 0)
   {
     const VirtualVertex& virtualVertex = this->Virtuals[virtualIndex];
-    if (accepted[virtualVertex.Vertex])
+    const VertexState& stateW = states[virtualVertex.Vertex];
+    if (stateW.Accepted)
     {
-      const double tw = distances[virtualVertex.Vertex];
+      const double tw = stateW.Distance;
       const Eigen::Vector2d pointW(virtualVertex.X, virtualVertex.Y);
       best = std::min(best, tw + pointW.norm());
       if (tp < Infinity)
@@ -400,79 +401,84 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
 {
   FastMarchingStatistics counters;
   const int numberOfVertices = this->Mesh.GetNumberOfVertices();
-  std::vector<double> distances(static_cast<std::size_t>(numberOfVertices), Infinity);
-  std::vector<unsigned char> accepted(static_cast<std::size_t>(numberOfVertices), 0);
-  std::vector<unsigned char> reopenings(static_cast<std::size_t>(numberOfVertices), 0);
+  // Distance and flags side by side: an update reads both for each of its vertices.
+  std::vector<VertexState> states(
+    static_cast<std::size_t>(numberOfVertices), VertexState{ Infinity, 0, 0 });
   VertexHeap heap(numberOfVertices);
   for (int seed : seeds)
   {
-    if (seed >= 0 && seed < numberOfVertices && distances[seed] != 0.0)
+    if (seed >= 0 && seed < numberOfVertices && states[seed].Distance != 0.0)
     {
-      distances[seed] = 0.0;
+      states[seed].Distance = 0.0;
       heap.Push(seed, 0.0);
     }
   }
   const int reopenLimit = std::clamp(this->Options.ReopenLimit, 0, 255);
 
-  // Lowers corner `corner`'s vertex to its update if that improves it; re-opens it (bounded)
-  // when it was already accepted.
-  auto relax = [&](int corner, int c, int p, int q)
+  // Lowers the vertex of corner i of `triangle` to its update if that improves it; re-opens it
+  // (bounded) when it was already accepted.
+  auto relax = [&](const TriangleGeometry& triangle, int i)
   {
-    const double current = distances[c];
+    const int c = triangle.Vertices[i];
+    VertexState& state = states[c];
     // Only an obtuse corner can lower a vertex below its accepted neighbours (see the header),
     // so accepted vertices are reconsidered through obtuse corners only: this halves the work.
-    if (accepted[c] && (reopenings[c] >= reopenLimit || !(this->Corners[corner].Cos < 0.0)))
+    if (state.Accepted && (state.Reopenings >= reopenLimit || !(triangle.Cos[i] < 0.0)))
     {
       return;
     }
-    const double value = this->UpdateCorner(corner, p, q, distances, accepted, counters);
-    if (accepted[c])
+    const double current = state.Distance;
+    const double value = this->UpdateCorner(triangle, i, states, counters);
+    if (state.Accepted)
     {
       // Only a real improvement is worth propagating again.
       if (!(value < current * (1.0 - 1e-10)))
       {
         return;
       }
-      accepted[c] = 0;
-      ++reopenings[c];
+      state.Accepted = 0;
+      ++state.Reopenings;
       ++counters.Reopened;
     }
     else if (!(value < current))
     {
       return;
     }
-    distances[c] = value;
+    state.Distance = value;
     heap.Push(c, value);
   };
 
   while (!heap.Empty())
   {
     const int vertex = heap.Pop();
-    accepted[vertex] = 1;
+    states[vertex].Accepted = 1;
     ++counters.Accepted;
     for (const int* t = this->Mesh.TrianglesBegin(vertex); t != this->Mesh.TrianglesEnd(vertex);
          ++t)
     {
-      const std::array<int, 3>& triangle = this->Mesh.GetTriangle(*t);
+      const TriangleGeometry& triangle = this->Geometry[*t];
       for (int j = 0; j < 3; ++j)
       {
-        if (triangle[j] != vertex)
+        if (triangle.Vertices[j] != vertex)
         {
-          relax(3 * *t + j, triangle[j], triangle[(j + 1) % 3], triangle[(j + 2) % 3]);
+          relax(triangle, j);
         }
       }
     }
     for (std::int64_t u = this->UserOffsets[vertex]; u < this->UserOffsets[vertex + 1]; ++u)
     {
       const int corner = this->Users[u];
-      const std::array<int, 3>& triangle = this->Mesh.GetTriangle(corner / 3);
-      const int j = corner % 3;
-      relax(corner, triangle[j], triangle[(j + 1) % 3], triangle[(j + 2) % 3]);
+      relax(this->Geometry[corner / 3], corner % 3);
     }
   }
   if (statistics)
   {
     *statistics = counters;
+  }
+  std::vector<double> distances(static_cast<std::size_t>(numberOfVertices));
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    distances[v] = states[v].Distance;
   }
   return distances;
 }

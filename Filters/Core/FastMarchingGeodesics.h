@@ -56,6 +56,7 @@
 
 #include "GeodesicSolver.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -111,13 +112,24 @@ public:
   }
 
 private:
-  /// Geometry of the corner 3 t + i (vertex c = triangle[i], p = triangle[i + 1],
-  /// q = triangle[i + 2]) in its own plane: c at the origin, p on the positive x axis at
-  /// (|cp|, 0), q at |cq| (Cos, Sin) with Sin > 0. Sin == 0 marks a degenerate corner.
-  struct Corner
+  /// Per-triangle data, packed so that one update touches one or two cache lines. Corner i
+  /// (vertex c = Vertices[i], p = Vertices[i + 1], q = Vertices[i + 2]) lies in its own plane
+  /// with c at the origin, p on the positive x axis at (|cp|, 0), q at |cq| (Cos[i], Sin[i]),
+  /// Sin[i] > 0; Sin[i] == 0 marks a degenerate corner. Length[i] = |Vertices[i] Vertices[i+1]|.
+  struct TriangleGeometry
   {
-    double Cos;
-    double Sin;
+    std::array<int, 3> Vertices;
+    std::array<int, 3> Virtual; ///< index into Virtuals, or -1
+    std::array<double, 3> Length;
+    std::array<double, 3> Cos;
+    std::array<double, 3> Sin;
+  };
+  /// Per-query state of a vertex (one cache line holds four).
+  struct VertexState
+  {
+    double Distance;
+    unsigned char Accepted;
+    unsigned char Reopenings;
   };
   /// Virtual vertex of an obtuse corner, unfolded in the corner's frame.
   struct VirtualVertex
@@ -130,14 +142,12 @@ private:
 
   void FindVirtualVertex(int corner);
   /// Best update of the corner's vertex from its opposite vertices p, q (and the virtual one).
-  double UpdateCorner(int corner, int p, int q, const std::vector<double>& distances,
-    const std::vector<unsigned char>& accepted, FastMarchingStatistics& statistics) const;
+  double UpdateCorner(const TriangleGeometry& triangle, int i,
+    const std::vector<VertexState>& states, FastMarchingStatistics& statistics) const;
 
   const TriangleMesh& Mesh;
   FastMarchingOptions Options;
-  std::vector<double> EdgeLengths; ///< 3 t + i: length of edge (triangle[i], triangle[i + 1])
-  std::vector<Corner> Corners;
-  std::vector<int> VirtualIndex;         ///< per corner: index into Virtuals, or -1
+  std::vector<TriangleGeometry> Geometry;
   std::vector<VirtualVertex> Virtuals;   ///< sorted by corner
   std::vector<std::int64_t> UserOffsets; ///< CSR per vertex: corners using it as virtual vertex
   std::vector<int> Users;
