@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -38,12 +39,21 @@ Eigen::Index NumberOfBlocks(Eigen::Index count)
   return (count + BlockSize - 1) / BlockSize;
 }
 
-/// Calls function(block, threadIndex) for block in [0, numberOfBlocks), interleaved over threads.
+// Least work (vertex-landmark pairs) worth a thread of its own: starting and joining a thread
+// costs tens of microseconds, and far more when the other core is busy, while a pair costs about
+// a nanosecond; a 3k-vertex mesh with 64 landmarks (0.2M pairs per pass) runs faster on one.
+constexpr double MinimumPairsPerThread = 1 << 20;
+
+/// Calls function(block, threadIndex) for block in [0, numberOfBlocks), interleaved over threads;
+/// `pairsPerBlock` (the work of one block) limits the threads to those worth starting.
 template <typename Function>
-void ParallelForBlocks(Eigen::Index numberOfBlocks, int numberOfThreads, const Function& function)
+void ParallelForBlocks(
+  Eigen::Index numberOfBlocks, int numberOfThreads, double pairsPerBlock, const Function& function)
 {
-  const int threads =
-    static_cast<int>(std::min<Eigen::Index>(std::max(1, numberOfThreads), numberOfBlocks));
+  const double worthwhile =
+    std::max(1.0, static_cast<double>(numberOfBlocks) * pairsPerBlock / MinimumPairsPerThread);
+  const int threads = static_cast<int>(std::min<double>(
+    std::min<Eigen::Index>(std::max(1, numberOfThreads), numberOfBlocks), worthwhile));
   if (threads <= 1)
   {
     for (Eigen::Index block = 0; block < numberOfBlocks; ++block)
@@ -69,6 +79,11 @@ void ParallelForBlocks(Eigen::Index numberOfBlocks, int numberOfThreads, const F
   {
     worker.join();
   }
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 /// Deterministic pseudo-random number in [-0.5, 0.5) (mt19937 is specified bit for bit,
@@ -160,7 +175,9 @@ public:
       this->Buffer.resize(this->NumberOfVertices);
       for (std::size_t k = 0; k < sources.size(); ++k)
       {
+        const auto start = std::chrono::steady_clock::now();
         this->RowFunction(sources[k], this->Buffer.data());
+        this->OracleSeconds += SecondsSince(start);
         std::string error = this->Check(sources[k], this->Buffer.data(), 1);
         if (!error.empty())
         {
@@ -179,7 +196,9 @@ public:
       const std::size_t last = std::min(sources.size(), first + this->MaximumRowsPerBatch);
       const std::vector<int> chunk(sources.begin() + first, sources.begin() + last);
       this->Rows.resize(0, 0);
+      const auto start = std::chrono::steady_clock::now();
       this->RowsFunction(chunk, this->Rows);
+      this->OracleSeconds += SecondsSince(start);
       if (this->Rows.rows() != static_cast<Eigen::Index>(chunk.size()) ||
         this->Rows.cols() != this->NumberOfVertices)
       {
@@ -204,6 +223,9 @@ public:
     return {};
   }
 
+  /// Wall-clock seconds spent inside the oracles so far.
+  double GetOracleSeconds() const { return this->OracleSeconds; }
+
 private:
   std::string Check(int source, const double* row, Eigen::Index stride) const
   {
@@ -227,6 +249,7 @@ private:
   std::size_t MaximumRowsPerBatch;
   std::vector<double> Buffer;
   Eigen::MatrixXd Rows;
+  double OracleSeconds = 0.0;
 };
 
 /// Index of the largest value (lowest index among equals), skipping `taken` vertices.
@@ -372,6 +395,7 @@ Eigen::MatrixX3d EmbedByLandmarks(
 
   Eigen::MatrixX3d points(numberOfVertices, 3);
   ParallelForBlocks(NumberOfBlocks(numberOfVertices), numberOfThreads,
+    static_cast<double>(BlockSize) * numberOfLandmarks,
     [&](Eigen::Index block, int)
     {
       const Eigen::Index begin = block * BlockSize;
@@ -428,7 +452,7 @@ public:
   /// One iteration; returns the normalised stress of the configuration it started from.
   double Iterate()
   {
-    ParallelForBlocks(this->Blocks, this->NumberOfThreads,
+    ParallelForBlocks(this->Blocks, this->NumberOfThreads, this->PairsPerBlock(),
       [this](Eigen::Index block, int thread)
       { this->UpdateBlock(block, this->Scratch[thread], true); });
     for (int k = 0; k < 3; ++k)
@@ -447,7 +471,7 @@ public:
   /// Normalised objective of the current configuration (no update).
   double Stress()
   {
-    ParallelForBlocks(this->Blocks, this->NumberOfThreads,
+    ParallelForBlocks(this->Blocks, this->NumberOfThreads, this->PairsPerBlock(),
       [this](Eigen::Index block, int thread)
       { this->UpdateBlock(block, this->Scratch[thread], false); });
     return this->SumBlockStress();
@@ -464,21 +488,30 @@ public:
   }
 
 private:
-  /// Per-thread arrays over the landmarks.
+  /// Landmarks per step of the inner loops: fixed-size arrays of this many floats stay in
+  /// registers (two SSE or one AVX vector), so one pass over a vertex's column computes the
+  /// distances, the stress and the Guttman sums without temporaries; a scalar loop takes the
+  /// remainder when L is not a multiple.
+  static constexpr Eigen::Index ChunkSize = 8;
+  using Chunk = Eigen::Array<float, ChunkSize, 1>;
+
+  /// Per-thread sums over the block's vertices, one array per axis over the landmarks.
   struct Workspace
   {
-    Eigen::ArrayXf Offset[3], Distance, Ratio, Sum[3];
+    Eigen::ArrayXf Sum[3];
     void Resize(Eigen::Index size)
     {
       for (int k = 0; k < 3; ++k)
       {
-        this->Offset[k].resize(size);
         this->Sum[k].resize(size);
       }
-      this->Distance.resize(size);
-      this->Ratio.resize(size);
     }
   };
+
+  double PairsPerBlock() const
+  {
+    return static_cast<double>(BlockSize) * static_cast<double>(this->NumberOfLandmarks);
+  }
 
   double SumBlockStress() const { return this->BlockStress.sum() / this->SquaredDistanceSum; }
 
@@ -486,53 +519,102 @@ private:
   {
     const Eigen::Index begin = block * BlockSize;
     const Eigen::Index end = std::min(this->NumberOfVertices, begin + BlockSize);
+    const Eigen::Index count = this->NumberOfLandmarks;
+    const Eigen::Index chunkEnd = count - count % ChunkSize;
     const float minimumSquaredDistance = this->MinimumDistance * this->MinimumDistance;
-    const float inverseCount = 1.0f / static_cast<float>(this->NumberOfLandmarks);
+    const float inverseCount = 1.0f / static_cast<float>(count);
+    const float* landmark[3];
+    float* sum[3];
     float landmarkSum[3];
+    double positionSum[3] = { 0.0, 0.0, 0.0 };
     for (int k = 0; k < 3; ++k)
     {
+      landmark[k] = this->Landmarks[k].data();
       landmarkSum[k] = this->Landmarks[k].sum();
       work.Sum[k].setZero();
+      sum[k] = work.Sum[k].data();
     }
     double stress = 0.0;
     for (Eigen::Index i = begin; i < end; ++i)
     {
-      const auto delta = this->Distances.col(i).array();
+      const float* delta = this->Distances.data() + i * count; // column i: delta_il over l
+      const float x[3] = { this->Coordinates[0](i), this->Coordinates[1](i),
+        this->Coordinates[2](i) };
       // Vertex half-step: x_i <- mean_l [ y_l + delta_il (x_i - y_l) / ||x_i - y_l|| ].
-      for (int k = 0; k < 3; ++k)
+      // One reciprocal square root r gives both d = s r (s = squared distance) and delta / d.
+      Chunk stressChunk = Chunk::Zero();
+      Chunk guttman[3] = { Chunk::Zero(), Chunk::Zero(), Chunk::Zero() };
+      for (Eigen::Index l = 0; l < chunkEnd; l += ChunkSize)
       {
-        work.Offset[k] = this->Coordinates[k](i) - this->Landmarks[k];
+        const Eigen::Map<const Chunk> target(delta + l);
+        const Chunk offset0 = x[0] - Eigen::Map<const Chunk>(landmark[0] + l);
+        const Chunk offset1 = x[1] - Eigen::Map<const Chunk>(landmark[1] + l);
+        const Chunk offset2 = x[2] - Eigen::Map<const Chunk>(landmark[2] + l);
+        const Chunk squared = offset0 * offset0 + offset1 * offset1 + offset2 * offset2;
+        const Chunk inverse = squared.max(minimumSquaredDistance).rsqrt();
+        const Chunk residual = squared * inverse - target;
+        stressChunk += residual * residual;
+        const Chunk ratio = target * inverse;
+        guttman[0] += ratio * offset0;
+        guttman[1] += ratio * offset1;
+        guttman[2] += ratio * offset2;
       }
-      // One reciprocal square root gives both d = s / sqrt(s) and delta / d (no division).
-      work.Distance = work.Offset[0].square() + work.Offset[1].square() + work.Offset[2].square();
-      work.Ratio = work.Distance.max(minimumSquaredDistance).rsqrt();
-      work.Distance *= work.Ratio;
-      stress += static_cast<double>((work.Distance - delta).square().sum());
+      float vertexStress = stressChunk.sum();
+      float vertexGuttman[3] = { guttman[0].sum(), guttman[1].sum(), guttman[2].sum() };
+      for (Eigen::Index l = chunkEnd; l < count; ++l)
+      {
+        const float offset[3] = { x[0] - landmark[0][l], x[1] - landmark[1][l],
+          x[2] - landmark[2][l] };
+        const float squared = offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2];
+        const float inverse = 1.0f / std::sqrt(std::max(squared, minimumSquaredDistance));
+        const float residual = squared * inverse - delta[l];
+        vertexStress += residual * residual;
+        for (int k = 0; k < 3; ++k)
+        {
+          vertexGuttman[k] += delta[l] * inverse * offset[k];
+        }
+      }
+      stress += static_cast<double>(vertexStress);
       if (!update)
       {
         continue;
       }
-      work.Ratio *= delta;
       float position[3];
       for (int k = 0; k < 3; ++k)
       {
-        position[k] = (landmarkSum[k] + (work.Ratio * work.Offset[k]).sum()) * inverseCount;
+        position[k] = (landmarkSum[k] + vertexGuttman[k]) * inverseCount;
         this->Coordinates[k](i) = position[k];
+        positionSum[k] += static_cast<double>(position[k]);
       }
 
       // This vertex's share of the landmark half-step:
-      // y_l <- (1/N) sum_i [ x_i + delta_il (y_l - x_i) / ||y_l - x_i|| ].
-      for (int k = 0; k < 3; ++k)
+      // y_l <- (1/N) sum_i [ x_i + delta_il (y_l - x_i) / ||y_l - x_i|| ]; the x_i part is
+      // summed once per block (positionSum).
+      for (Eigen::Index l = 0; l < chunkEnd; l += ChunkSize)
       {
-        work.Offset[k] = this->Landmarks[k] - position[k];
+        const Eigen::Map<const Chunk> target(delta + l);
+        const Chunk offset0 = Eigen::Map<const Chunk>(landmark[0] + l) - position[0];
+        const Chunk offset1 = Eigen::Map<const Chunk>(landmark[1] + l) - position[1];
+        const Chunk offset2 = Eigen::Map<const Chunk>(landmark[2] + l) - position[2];
+        const Chunk ratio = (offset0 * offset0 + offset1 * offset1 + offset2 * offset2)
+                              .max(minimumSquaredDistance)
+                              .rsqrt() *
+          target;
+        Eigen::Map<Chunk>(sum[0] + l) += ratio * offset0;
+        Eigen::Map<Chunk>(sum[1] + l) += ratio * offset1;
+        Eigen::Map<Chunk>(sum[2] + l) += ratio * offset2;
       }
-      work.Ratio = (work.Offset[0].square() + work.Offset[1].square() + work.Offset[2].square())
-                     .max(minimumSquaredDistance)
-                     .rsqrt() *
-        delta;
-      for (int k = 0; k < 3; ++k)
+      for (Eigen::Index l = chunkEnd; l < count; ++l)
       {
-        work.Sum[k] += position[k] + work.Ratio * work.Offset[k];
+        const float offset[3] = { landmark[0][l] - position[0], landmark[1][l] - position[1],
+          landmark[2][l] - position[2] };
+        const float ratio = delta[l] /
+          std::sqrt(std::max(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2],
+            minimumSquaredDistance));
+        for (int k = 0; k < 3; ++k)
+        {
+          sum[k][l] += ratio * offset[k];
+        }
       }
     }
     this->BlockStress(block) = stress;
@@ -540,8 +622,8 @@ private:
     {
       for (int k = 0; k < 3; ++k)
       {
-        this->BlockLandmarkSums.col(block).segment(k * this->NumberOfLandmarks,
-          this->NumberOfLandmarks) = work.Sum[k].cast<double>().matrix();
+        this->BlockLandmarkSums.col(block).segment(k * count, count) =
+          (work.Sum[k].cast<double>() + positionSum[k]).matrix();
       }
     }
   }
@@ -571,6 +653,7 @@ double IterateFullSMACOF(const Eigen::MatrixXd& distances, Eigen::MatrixX3d& poi
   const double minimumDistance = std::max(1e-300, 1e-12 * distances.maxCoeff());
   Eigen::VectorXd rowStress(size);
   ParallelForBlocks(NumberOfBlocks(size), numberOfThreads,
+    static_cast<double>(BlockSize) * static_cast<double>(size),
     [&](Eigen::Index block, int)
     {
       const Eigen::Index end = std::min(size, (block + 1) * BlockSize);
@@ -610,6 +693,7 @@ bool AppendStress(LandmarkMDSResult& result, double stress, double tolerance)
 LandmarkMDSResult RunFullMatrix(int numberOfVertices, RowFetcher& fetcher,
   const LandmarkMDSParameters& parameters, int numberOfThreads, const ProgressFunction& progress)
 {
+  const auto start = std::chrono::steady_clock::now();
   LandmarkMDSResult result;
   result.UsedFullMatrix = true;
   result.LandmarkIds.resize(numberOfVertices);
@@ -637,6 +721,9 @@ LandmarkMDSResult RunFullMatrix(int numberOfVertices, RowFetcher& fetcher,
   {
     return Fail(std::move(result), error);
   }
+  result.RowsSeconds = fetcher.GetOracleSeconds();
+  result.SelectionSeconds = SecondsSince(start) - result.RowsSeconds;
+  const auto embeddingStart = std::chrono::steady_clock::now();
   distances = 0.5 * (distances + distances.transpose()).eval();
   result.LandmarkDistances = distances.cast<float>();
 
@@ -663,6 +750,8 @@ LandmarkMDSResult RunFullMatrix(int numberOfVertices, RowFetcher& fetcher,
 
   result.NormalizedStressBefore =
     ComputeNormalizedStress(result.Points, result.LandmarkIds, result.LandmarkDistances);
+  result.EmbeddingSeconds = SecondsSince(embeddingStart);
+  const auto refinementStart = std::chrono::steady_clock::now();
   const double squaredSum = std::max(distances.squaredNorm(), std::numeric_limits<double>::min());
   for (int iteration = 0; iteration < parameters.NumberOfIterations; ++iteration)
   {
@@ -682,6 +771,7 @@ LandmarkMDSResult RunFullMatrix(int numberOfVertices, RowFetcher& fetcher,
   result.NormalizedStressAfter =
     ComputeNormalizedStress(result.Points, result.LandmarkIds, result.LandmarkDistances);
   result.StressHistory.push_back(result.NormalizedStressAfter);
+  result.RefinementSeconds = SecondsSince(refinementStart);
   result.Success = true;
   return result;
 }
@@ -689,6 +779,7 @@ LandmarkMDSResult RunFullMatrix(int numberOfVertices, RowFetcher& fetcher,
 LandmarkMDSResult RunLandmarks(int numberOfVertices, RowFetcher& fetcher,
   const LandmarkMDSParameters& parameters, int numberOfThreads, const ProgressFunction& progress)
 {
+  const auto start = std::chrono::steady_clock::now();
   LandmarkMDSResult result;
   std::string error;
   if (!parameters.LandmarkIds.empty())
@@ -727,14 +818,18 @@ LandmarkMDSResult RunLandmarks(int numberOfVertices, RowFetcher& fetcher,
       parameters.LandmarksPerRound, fetcher, result.LandmarkIds, result.LandmarkDistances,
       progress);
   }
+  result.RowsSeconds = fetcher.GetOracleSeconds();
+  result.SelectionSeconds = SecondsSince(start) - result.RowsSeconds;
   if (!error.empty())
   {
     return Fail(std::move(result), error);
   }
 
+  const auto embeddingStart = std::chrono::steady_clock::now();
   result.Points = EmbedByLandmarks(result.LandmarkIds, result.LandmarkDistances, numberOfThreads);
   result.NormalizedStressBefore =
     ComputeNormalizedStress(result.Points, result.LandmarkIds, result.LandmarkDistances);
+  result.EmbeddingSeconds = SecondsSince(embeddingStart);
   if (parameters.NumberOfIterations <= 0)
   {
     result.NormalizedStressAfter = result.NormalizedStressBefore;
@@ -742,6 +837,7 @@ LandmarkMDSResult RunLandmarks(int numberOfVertices, RowFetcher& fetcher,
     return result;
   }
 
+  const auto refinementStart = std::chrono::steady_clock::now();
   BipartiteRefinement refinement(
     result.LandmarkDistances, result.LandmarkIds, result.Points, numberOfThreads);
   for (int iteration = 0; iteration < parameters.NumberOfIterations; ++iteration)
@@ -763,6 +859,7 @@ LandmarkMDSResult RunLandmarks(int numberOfVertices, RowFetcher& fetcher,
   result.Points = refinement.GetPoints();
   result.NormalizedStressAfter =
     ComputeNormalizedStress(result.Points, result.LandmarkIds, result.LandmarkDistances);
+  result.RefinementSeconds = SecondsSince(refinementStart);
   result.Success = true;
   return result;
 }
@@ -819,6 +916,7 @@ double ComputeNormalizedStress(
   Eigen::ArrayXd stress = Eigen::ArrayXd::Zero(blocks);
   Eigen::ArrayXd squared = Eigen::ArrayXd::Zero(blocks);
   ParallelForBlocks(blocks, ResolveThreadCount(0),
+    static_cast<double>(BlockSize) * static_cast<double>(numberOfSources),
     [&](Eigen::Index block, int)
     {
       Eigen::ArrayXd squaredDistance(numberOfSources), delta(numberOfSources);

@@ -12,7 +12,8 @@
  * 1. Landmarks by farthest-point sampling on the geodesic metric. The first landmark is the
  *    vertex chosen by RandomSeed; every further landmark is the vertex farthest from all
  *    landmarks so far. Each new landmark's distance row serves both the next sampling step and
- *    the embedding, so no row is computed twice.
+ *    the embedding, so no row is computed twice. (ComputeMeshEmbedding, which knows the mesh,
+ *    can sample on the edge graph instead and then compute all rows at once: see Sampling.)
  * 2. Classical MDS of the landmark-to-landmark matrix (double centring, top three eigenpairs),
  *    then Nystrom triangulation of every vertex from its squared landmark distances
  *    (de Silva & Tenenbaum, "Sparse multidimensional scaling using landmark points", 2004).
@@ -66,6 +67,21 @@ using DistanceRowsFunction =
 /// Receives the completed fraction in [0, 1]; returning false aborts the run.
 using ProgressFunction = std::function<bool(double fraction)>;
 
+/// How the farthest-point landmarks are sampled (ComputeMeshEmbedding; see MeshEmbedding.h).
+enum class LandmarkSampling
+{
+  /// EdgeGraph for meshes of at least EdgeGraphSamplingMinimumVertices vertices when the mesh
+  /// is known (ComputeMeshEmbedding with a TriangleMesh), Rows otherwise.
+  Automatic,
+  /// Farthest point on the oracle's own rows, LandmarksPerRound rows at a time (exact
+  /// farthest-point order of the geodesic metric, but rows in sequence).
+  Rows,
+  /// Farthest point on the mesh's edge graph (incremental Dijkstra, a few sweeps in all), then
+  /// the rows of all landmarks in one parallel batch. Only ComputeMeshEmbedding with a
+  /// TriangleMesh can do it; ComputeLandmarkMDS alone always samples on the rows.
+  EdgeGraph,
+};
+
 /// How the embedding is computed.
 enum class MDSMethod
 {
@@ -96,6 +112,10 @@ struct LandmarkMDSParameters
   /// call of the batched oracle, so a serial geodesic solver can run several rows at once.
   /// The first 8 landmarks are always chosen one at a time (the bound is weak before that).
   int LandmarksPerRound = 1;
+  /// Landmark sampling metric (ComputeMeshEmbedding only).
+  LandmarkSampling Sampling = LandmarkSampling::Automatic;
+  /// Automatic samples on the edge graph from this many vertices on.
+  int EdgeGraphSamplingMinimumVertices = 50000;
   /// Maximum number of rows passed to one call of the batched oracle (bounds its memory:
   /// rows are double, 16 x 1M x 8 B = 128 MB).
   int MaximumRowsPerBatch = 16;
@@ -134,6 +154,13 @@ struct LandmarkMDSResult
   std::vector<double> StressHistory;
   int IterationsDone = 0;
   bool UsedFullMatrix = false;
+  /// Wall-clock seconds per phase: waiting for the distance oracles (rows); choosing the
+  /// landmarks, outside the oracles (selection); classical MDS + Nystrom with the initial stress
+  /// (embedding); the stress iterations with the final stress (refinement).
+  double RowsSeconds = 0.0;
+  double SelectionSeconds = 0.0;
+  double EmbeddingSeconds = 0.0;
+  double RefinementSeconds = 0.0;
 };
 
 /**

@@ -1,15 +1,31 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Time and peak memory of the MDS core (LandmarkMDS) on UV spheres of 3k, 100k and 1M vertices
-// with 32, 64 and 128 landmarks.
+// Time and peak memory of the MDS stage.
 //
-// Distance rows come from the exact great-circle distance (cheap, O(N) per row) so that the
-// figures are those of the MDS part; the time spent inside the oracle is measured and reported
-// separately, together with the time of one edge-graph Dijkstra row for scale. Each
-// configuration runs in a child process so that VmHWM (peak resident memory) is its own.
+// Core mode (default): the MDS core (LandmarkMDS) alone on UV spheres of 3k, 100k and 1M
+// vertices with 32, 64 and 128 landmarks. Distance rows come from the exact great-circle
+// distance (cheap, O(N) per row) so that the figures are those of the MDS part; the time spent
+// inside the oracle is measured and reported separately, together with the time of one
+// edge-graph Dijkstra row for scale.
+//
+// Pipeline mode (--pipeline): the path vtkMDSEmbedding takes for one connected mesh, geodesics
+// included: solver set-up (CreateGeodesicSolver), landmark selection, the landmarks' distance
+// rows, landmark MDS + Nystrom, SMACOF (ComputeMeshEmbedding), with the time of each phase as
+// the core reports it. Meshes are `sphere:N` (UV sphere of about N vertices) or OFF files (e.g.
+// /tmp/cgal/data/meshes/armadillo.off, or synthetic stars written by WriteArticulatedShape).
+//
+// Each configuration runs in a child process so that VmHWM (peak resident memory) is its own.
 //
 // Usage: BenchmarkMDS [N ...]   (default 3000 100000 1000000)
+//        BenchmarkMDS --pipeline [--method heat|dijkstra|exact|fastmarching] [--landmarks
+//        16,32,64,128]
+//                     [--iterations K] [--threads T] [--sampling rows|graph|auto]
+//                     [--history] MESH ...
+//        BenchmarkMDS --pose [same options] POSE_A POSE_B [POSE_A POSE_B ...]
 #include "DijkstraGeodesics.h"
+#include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
+#include "MeshEmbedding.h"
+#include "ProcrustesAlignment.h"
 #include "TriangleMesh.h"
 
 #include <chrono>
@@ -20,9 +36,11 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <sstream>
 #include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -145,10 +163,272 @@ void RunConfiguration(int targetVertices, int numberOfLandmarks)
   std::fflush(stdout);
 }
 
+/// Reads a triangle OFF file (polygons with more corners are fanned); empty mesh on error.
+TriangleMesh ReadOff(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string header;
+  long vertices = 0, faces = 0, edges = 0;
+  if (!(in >> header >> vertices >> faces >> edges) || header != "OFF")
+  {
+    return {};
+  }
+  std::vector<Eigen::Vector3d> points(vertices);
+  for (auto& point : points)
+  {
+    in >> point.x() >> point.y() >> point.z();
+  }
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(faces);
+  for (long face = 0; face < faces && in; ++face)
+  {
+    int corners = 0;
+    in >> corners;
+    std::vector<int> ids(std::max(0, corners));
+    for (int& id : ids)
+    {
+      in >> id;
+    }
+    for (int k = 1; k + 1 < corners; ++k)
+    {
+      triangles.push_back({ ids[0], ids[k], ids[k + 1] });
+    }
+  }
+  return in ? TriangleMesh(std::move(points), std::move(triangles)) : TriangleMesh();
+}
+
+TriangleMesh LoadMesh(const std::string& name)
+{
+  if (name.compare(0, 7, "sphere:") == 0)
+  {
+    return MakeSphere(std::atoi(name.c_str() + 7));
+  }
+  return ReadOff(name);
+}
+
+struct PipelineOptions
+{
+  GeodesicMethod Method = GeodesicMethod::Heat;
+  std::vector<int> Landmarks{ 64 };
+  int Iterations = LandmarkMDSParameters().NumberOfIterations;
+  int Threads = 0;
+  bool History = false;
+  LandmarkSampling Sampling = LandmarkSampling::Automatic;
+};
+
+LandmarkMDSParameters MakeParameters(const PipelineOptions& options, int numberOfLandmarks)
+{
+  LandmarkMDSParameters parameters; // the filter's defaults but the ones given
+  parameters.NumberOfLandmarks = numberOfLandmarks;
+  parameters.NumberOfIterations = options.Iterations;
+  parameters.NumberOfThreads = options.Threads;
+  parameters.LandmarksPerRound = 8; // vtkMDSEmbedding's default
+  parameters.Sampling = options.Sampling;
+  return parameters;
+}
+
+Eigen::MatrixX3d MeshPoints(const TriangleMesh& mesh)
+{
+  Eigen::MatrixX3d points(mesh.GetNumberOfVertices(), 3);
+  for (int i = 0; i < mesh.GetNumberOfVertices(); ++i)
+  {
+    points.row(i) = mesh.GetPoint(i).transpose();
+  }
+  return points;
+}
+
+/// Pose invariance: both poses embedded with the same parameters, aligned by Procrustes
+/// (rotation, reflection, translation), RMS point distance over the first pose's diagonal.
+void RunPose(const std::string& first, const std::string& second, const PipelineOptions& options,
+  int numberOfLandmarks)
+{
+  const TriangleMesh meshA = LoadMesh(first), meshB = LoadMesh(second);
+  if (meshA.GetNumberOfVertices() == 0 ||
+    meshA.GetNumberOfVertices() != meshB.GetNumberOfVertices())
+  {
+    std::printf("%s / %s: unreadable or different vertex counts\n", first.c_str(), second.c_str());
+    return;
+  }
+  const LandmarkMDSParameters parameters = MakeParameters(options, numberOfLandmarks);
+  const auto start = Clock::now();
+  const auto solverA = CreateGeodesicSolver(options.Method, meshA);
+  const LandmarkMDSResult a = ComputeMeshEmbedding(*solverA, meshA, parameters);
+  const auto solverB = CreateGeodesicSolver(options.Method, meshB);
+  const LandmarkMDSResult b = ComputeMeshEmbedding(*solverB, meshB, parameters);
+  const double seconds = Seconds(start);
+  const double diagonal = meshA.GetBoundingBoxDiagonal();
+  const double inputRms =
+    AlignProcrustes(MeshPoints(meshB), MeshPoints(meshA)).RootMeanSquareDistance / diagonal;
+  const double embeddingRms = a.Success && b.Success
+    ? AlignProcrustes(b.Points, a.Points).RootMeanSquareDistance / diagonal
+    : std::numeric_limits<double>::quiet_NaN();
+  const std::string label = first.substr(first.find_last_of('/') + 1);
+  std::printf("%-22s %8d %4d  poses %.4f  embeddings %.4f  stress %.5f %.5f  (%.2f s, %d it)\n",
+    label.c_str(), meshA.GetNumberOfVertices(), numberOfLandmarks, inputRms, embeddingRms,
+    a.NormalizedStressAfter, b.NormalizedStressAfter, seconds, a.IterationsDone);
+  std::fflush(stdout);
+}
+
+void RunPipeline(const std::string& name, const PipelineOptions& options, int numberOfLandmarks)
+{
+  const auto loadStart = Clock::now();
+  const TriangleMesh mesh = LoadMesh(name);
+  const double loadSeconds = Seconds(loadStart);
+  const int count = mesh.GetNumberOfVertices();
+  if (count == 0)
+  {
+    std::printf("%s: could not be read\n", name.c_str());
+    return;
+  }
+  const double residentBefore = StatusMegabytes("VmRSS");
+
+  const auto start = Clock::now();
+  const std::unique_ptr<GeodesicSolver> solver = CreateGeodesicSolver(options.Method, mesh);
+  const double setupSeconds = Seconds(start);
+  if (!solver || !solver->IsValid())
+  {
+    std::printf("%s: solver set-up failed: %s\n", name.c_str(),
+      solver ? solver->GetError().c_str() : "method not available");
+    return;
+  }
+  const LandmarkMDSParameters parameters = MakeParameters(options, numberOfLandmarks);
+  const LandmarkMDSResult result = ComputeMeshEmbedding(*solver, mesh, parameters);
+  const double totalSeconds = Seconds(start);
+  const double peak = StatusMegabytes("VmHWM");
+  std::string label = name.substr(name.find_last_of('/') + 1);
+  std::printf("%-22s %8d %4d %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %7.0f %7.0f %8.5f %8.5f %3d "
+              "(load %.1f s) %s\n",
+    label.c_str(), count, numberOfLandmarks, setupSeconds, result.SelectionSeconds,
+    result.RowsSeconds, result.EmbeddingSeconds, result.RefinementSeconds, totalSeconds, peak,
+    peak - residentBefore, result.NormalizedStressBefore, result.NormalizedStressAfter,
+    result.IterationsDone, loadSeconds, result.Success ? "" : result.Error.c_str());
+  if (options.History)
+  {
+    std::printf("  stress history:");
+    for (double stress : result.StressHistory)
+    {
+      std::printf(" %.5f", stress);
+    }
+    std::printf("\n");
+  }
+  std::fflush(stdout);
+}
+
+std::vector<int> ParseList(const std::string& text)
+{
+  std::vector<int> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    values.push_back(std::atoi(item.c_str()));
+  }
+  return values;
+}
+
+template <typename Function>
+void RunInChild(const Function& function)
+{
+  std::fflush(stdout); // the child would print the parent's buffered lines again
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    function();
+    std::_Exit(0);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+}
+
+int PipelineMain(int argc, char** argv, bool pose)
+{
+  PipelineOptions options;
+  std::vector<std::string> meshes;
+  for (int k = 2; k < argc; ++k)
+  {
+    const std::string argument = argv[k];
+    const bool hasValue = k + 1 < argc;
+    if (argument == "--method" && hasValue)
+    {
+      const std::string method = argv[++k];
+      options.Method = method == "dijkstra" ? GeodesicMethod::Dijkstra
+        : method == "exact"                 ? GeodesicMethod::Exact
+        : method == "fastmarching"          ? GeodesicMethod::FastMarching
+                                            : GeodesicMethod::Heat;
+    }
+    else if (argument == "--landmarks" && hasValue)
+    {
+      options.Landmarks = ParseList(argv[++k]);
+    }
+    else if (argument == "--iterations" && hasValue)
+    {
+      options.Iterations = std::atoi(argv[++k]);
+    }
+    else if (argument == "--sampling" && hasValue)
+    {
+      const std::string sampling = argv[++k];
+      options.Sampling = sampling == "rows" ? LandmarkSampling::Rows
+        : sampling == "graph"               ? LandmarkSampling::EdgeGraph
+                                            : LandmarkSampling::Automatic;
+    }
+    else if (argument == "--history")
+    {
+      options.History = true;
+    }
+    else if (argument == "--threads" && hasValue)
+    {
+      options.Threads = std::atoi(argv[++k]);
+    }
+    else
+    {
+      meshes.push_back(argument);
+    }
+  }
+  if (pose)
+  {
+    std::printf("Pose invariance, geodesic method %s, %d stress iterations: Procrustes RMS / "
+                "diagonal of the inputs and of the embeddings.\n",
+      GetGeodesicMethodName(options.Method), options.Iterations);
+    for (std::size_t k = 0; k + 1 < meshes.size(); k += 2)
+    {
+      for (int landmarks : options.Landmarks)
+      {
+        RunInChild([&]() { RunPose(meshes[k], meshes[k + 1], options, landmarks); });
+      }
+    }
+    return 0;
+  }
+  if (meshes.empty())
+  {
+    meshes = { "sphere:3000", "sphere:100000", "sphere:1000000" };
+  }
+  std::printf("Pipeline of vtkMDSEmbedding on one connected mesh, geodesic method %s, %d stress "
+              "iterations, %u hardware threads. Seconds per phase: set-up of the solver, landmark "
+              "selection (outside the oracle), rows (inside the oracle), MDS (classical + "
+              "Nystrom), SMACOF; total = set-up to result. peak = VmHWM, +MB = VmHWM - VmRSS "
+              "after loading the mesh.\n",
+    GetGeodesicMethodName(options.Method), options.Iterations, std::thread::hardware_concurrency());
+  std::printf("%-22s %8s %4s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %3s\n", "mesh", "N", "L",
+    "set-up", "select", "rows", "MDS", "SMACOF", "total", "peakMB", "+MB", "stress0", "stress",
+    "it");
+  for (const std::string& mesh : meshes)
+  {
+    for (int landmarks : options.Landmarks)
+    {
+      RunInChild([&]() { RunPipeline(mesh, options, landmarks); });
+    }
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  if (argc > 1 && (std::string(argv[1]) == "--pipeline" || std::string(argv[1]) == "--pose"))
+  {
+    return PipelineMain(argc, argv, std::string(argv[1]) == "--pose");
+  }
   std::vector<int> sizes;
   for (int k = 1; k < argc; ++k)
   {

@@ -2,18 +2,22 @@
 // Tests of the MDS numerical core (LandmarkMDS, ProcrustesAlignment) without VTK.
 // Prints the measured values; returns 0 when every check passes.
 #include "DijkstraGeodesics.h"
+#include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
+#include "MeshEmbedding.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "ProcrustesAlignment.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <random>
 #include <string>
@@ -480,6 +484,60 @@ void TestDeterminismAndErrors()
   Check(!aborted.Success && aborted.Error == "aborted" && calls == 10, "progress callback aborts");
 }
 
+void TestEdgeGraphSampling()
+{
+  std::printf("(5) farthest-point landmarks on the edge graph, rows in one batch\n");
+  const TriangleMesh mesh = MakeCapsule(10.0, 0.5, 24, 60.0 * M_PI / 180.0, 2.0);
+  const int count = mesh.GetNumberOfVertices();
+  const std::vector<int> landmarks = SampleLandmarksOnEdgeGraph(mesh, 32, 5u);
+  // Brute force: landmark k is the vertex farthest (lowest index among equals) from landmarks
+  // 0..k-1 by full single-source Dijkstra rows.
+  std::vector<double> nearest(count, std::numeric_limits<double>::infinity());
+  bool farthestOrder = landmarks.size() == 32 &&
+    landmarks[0] == static_cast<int>(std::mt19937(5u)() % static_cast<std::uint32_t>(count));
+  for (std::size_t k = 0; k < landmarks.size() && farthestOrder; ++k)
+  {
+    if (k > 0)
+    {
+      const int expected =
+        static_cast<int>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+      // Equal distances up to rounding may pick another vertex at the same distance.
+      farthestOrder = landmarks[k] == expected ||
+        std::abs(nearest[landmarks[k]] - nearest[expected]) <= 1e-6 * nearest[expected];
+    }
+    const std::vector<double> row = ComputeDijkstraDistances(mesh, { landmarks[k] });
+    for (int i = 0; i < count; ++i)
+    {
+      nearest[i] = std::min(nearest[i], row[i]);
+    }
+  }
+  Check(farthestOrder, "edge-graph landmarks follow farthest-point order of full Dijkstra rows");
+
+  const std::unique_ptr<GeodesicSolver> solver =
+    CreateGeodesicSolver(GeodesicMethod::Dijkstra, mesh);
+  LandmarkMDSParameters parameters;
+  parameters.Method = MDSMethod::Landmark;
+  parameters.Sampling = LandmarkSampling::Rows;
+  const LandmarkMDSResult rows = ComputeMeshEmbedding(*solver, mesh, parameters);
+  parameters.Sampling = LandmarkSampling::EdgeGraph;
+  const LandmarkMDSResult graph = ComputeMeshEmbedding(*solver, mesh, parameters);
+  const LandmarkMDSResult again = ComputeMeshEmbedding(*solver, mesh, parameters);
+  parameters.NumberOfThreads = 1;
+  const LandmarkMDSResult single =
+    ComputeMeshEmbedding(*solver, mesh, parameters, GetSerialParallelFor());
+  std::printf("  stress on the rows: rows sampling %.5f, edge-graph sampling %.5f; embeddings "
+              "differ by %.4f of the diagonal\n",
+    rows.NormalizedStressAfter, graph.NormalizedStressAfter,
+    AlignProcrustes(graph.Points, rows.Points).RootMeanSquareDistance /
+      mesh.GetBoundingBoxDiagonal());
+  Check(graph.Success && graph.LandmarkIds == SampleLandmarksOnEdgeGraph(mesh, 64, 0u),
+    "the embedding uses the edge-graph landmarks");
+  Check(graph.Points == again.Points && graph.Points == single.Points,
+    "edge-graph sampling is deterministic and independent of the threads");
+  Check(graph.NormalizedStressAfter < 1.2 * rows.NormalizedStressAfter,
+    "edge-graph landmarks embed as well as landmarks sampled on the rows");
+}
+
 } // namespace
 
 // Optional argument: the shared data folder (default ../shared/data, as seen from the repository).
@@ -491,6 +549,7 @@ int main(int argc, char** argv)
   TestToscaPoses(argc > 1 ? argv[1] : "../shared/data");
   TestLandmarkVersusFull();
   TestDeterminismAndErrors();
+  TestEdgeGraphSampling();
   std::printf("%s (%d failure%s)\n", FailureCount() == 0 ? "PASS" : "FAIL", FailureCount(),
     FailureCount() == 1 ? "" : "s");
   return FailureCount() == 0 ? 0 : 1;
