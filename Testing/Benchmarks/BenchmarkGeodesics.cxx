@@ -16,7 +16,8 @@
 //   --no-parallel       skip the 200-source run
 //   --csv               also print one machine-readable line per row:
 //                       RESULT,mesh,method,vertices,setup_s,per_source_s,200_sources_s,
-//                       mean_rel_error,max_rel_error,peak_MiB,first_source
+//                       mean_rel_error,max_rel_error,peak_MiB,first_source,setup_cpu_s,
+//                       per_source_cpu_s,200_sources_cpu_s
 //   --write-vtp DIR     write each mesh as DIR/<mesh>.vtp (ASCII VTK XML poly data with a point
 //                       array "Seed" = 1 at the first source, for
 //                       Testing/Benchmarks/CompareParaViewGeodesics.py) and continue
@@ -39,6 +40,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -52,6 +54,14 @@ namespace
 double Seconds(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// CPU seconds of the calling thread, or of the whole process (all threads).
+double CpuSeconds(bool wholeProcess)
+{
+  timespec time{};
+  clock_gettime(wholeProcess ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_THREAD_CPUTIME_ID, &time);
+  return static_cast<double>(time.tv_sec) + 1e-9 * static_cast<double>(time.tv_nsec);
 }
 
 /// Peak resident set size in MiB from /proc/self/status (0 when unavailable).
@@ -206,11 +216,13 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
       continue;
     }
     auto start = std::chrono::steady_clock::now();
+    const double setupCpuStart = CpuSeconds(false);
     // Fast marching is built directly so that the benchmark can vary its options.
     const std::unique_ptr<GeodesicSolver> solver = method == GeodesicMethod::FastMarching
       ? std::make_unique<FastMarchingGeodesicSolver>(mesh, settings.FastMarching)
       : CreateGeodesicSolver(method, mesh, settings.Options);
     const double setupSeconds = Seconds(start);
+    const double setupCpuSeconds = CpuSeconds(false) - setupCpuStart;
     if (!solver)
     {
       std::printf("  %-8s not available in this build\n", GetGeodesicMethodName(method));
@@ -223,13 +235,16 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
       continue;
     }
     double solveSeconds = 0.0;
+    double solveCpuSeconds = 0.0;
     double meanError = 0.0;
     double maximumError = 0.0;
     for (int source : accuracySources)
     {
       start = std::chrono::steady_clock::now();
+      const double cpuStart = CpuSeconds(false);
       const std::vector<double> distances = solver->Compute({ source });
       solveSeconds += Seconds(start);
+      solveCpuSeconds += CpuSeconds(false) - cpuStart;
       const std::vector<double> reference =
         benchmark.ExactReference ? exactSolver->Compute({ source }) : std::vector<double>();
       double sum = 0.0;
@@ -257,6 +272,7 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
     // 200 sources through the default parallel-for; rows are reduced, not stored, so the
     // figure measures the solves (a 200 x N double table would be 1.6 GB at 1M vertices).
     double parallelSeconds = -1.0;
+    double parallelCpuSeconds = -1.0;
     const int numberOfParallelSources = 200;
     if (settings.Parallel && perSource * numberOfParallelSources < 120.0)
     {
@@ -268,10 +284,12 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
       }
       std::vector<double> rowMaxima(sources.size(), 0.0);
       start = std::chrono::steady_clock::now();
+      const double cpuStart = CpuSeconds(true);
       ForEachSourceDistances(*solver, sources,
         [&](std::int64_t row, const std::vector<double>& distances)
         { rowMaxima[row] = *std::max_element(distances.begin(), distances.end()); });
       parallelSeconds = Seconds(start);
+      parallelCpuSeconds = CpuSeconds(true) - cpuStart;
     }
     std::printf("  %-8s setup %8.3f s | per source %8.4f s | set-up + 1 source %8.3f s | "
                 "200 sources parallel %8.3f s | "
@@ -294,13 +312,20 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
         static_cast<long long>(marching->GetNumberOfVirtualVertices()),
         static_cast<long long>(statistics.Reopened));
     }
-    std::printf("\n");
+    // CPU seconds beside the wall-clock ones: on a loaded machine (other jobs on the two cores)
+    // the wall clock is inflated, the CPU time much less; CPU / 2 is the 200 sources' time on
+    // two free cores.
+    std::printf("\n           cpu: setup %.3f s, per source %.4f s, 200 sources %.3f s (/2 cores "
+                "%.3f s)\n",
+      setupCpuSeconds, solveCpuSeconds / accuracySources.size(), parallelCpuSeconds,
+      parallelCpuSeconds / 2.0);
     if (settings.Csv)
     {
-      std::printf("RESULT,%s,%s,%d,%.4f,%.5f,%.3f,%.6g,%.6g,%.0f,%d\n", benchmark.Name.c_str(),
-        GetGeodesicMethodName(method), numberOfVertices,
+      std::printf("RESULT,%s,%s,%d,%.4f,%.5f,%.3f,%.6g,%.6g,%.0f,%d,%.4f,%.5f,%.3f\n",
+        benchmark.Name.c_str(), GetGeodesicMethodName(method), numberOfVertices,
         std::max(setupSeconds, solver->GetSetupSeconds()), perSource, parallelSeconds, meanError,
-        maximumError, PeakMemoryMiB(), accuracySources.front());
+        maximumError, PeakMemoryMiB(), accuracySources.front(), setupCpuSeconds,
+        solveCpuSeconds / accuracySources.size(), parallelCpuSeconds);
     }
     std::fflush(stdout);
   }
