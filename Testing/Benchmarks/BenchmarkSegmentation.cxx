@@ -5,10 +5,14 @@
 //
 // The geodesic rows (heat method) and the embedding (ComputeLandmarkMDS, 64 landmarks) are
 // computed first and timed separately; the segmentation is then run three times and the best
-// time is reported with its per-step split, the feature and branch counts.
+// time is reported with its per-step split, the feature and branch counts. Then the optional
+// boundary refinement (RefineSegmentationBoundaries, BoundaryRefinement.h) runs three times on
+// copies of that segmentation: its best time, the refined and rejected branches and the total
+// ring length before and after.
 //
 // Usage: BenchmarkSegmentation [N ...]   (default 3000 100000)
 #include "ArticulatedShapes.h"
+#include "BoundaryRefinement.h"
 #include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
 #include "MultiSourceGeodesics.h"
@@ -92,6 +96,30 @@ void Run(int targetVertices, int numberOfLimbs, synthetic::LimbPose pose, double
     shapeSeconds, mdsSeconds, best, result.FeatureSeconds, result.CoreSeconds, result.BranchSeconds,
     target, best <= target ? "met" : "MISSED", result.FeaturePointIds.size(),
     result.NumberOfBranches, result.DiscardedFeaturePointIds.size(), result.NumberOfCoreCandidates);
+
+  double bestRefinement = 1e300;
+  BoundaryRefinementResult refinement;
+  for (int repeat = 0; repeat < 3; ++repeat)
+  {
+    ProminentSegmentationResult copy = result;
+    BoundaryRefinementResult run = RefineSegmentationBoundaries(mesh, copy);
+    if (run.Success && run.Seconds < bestRefinement)
+    {
+      bestRefinement = run.Seconds;
+      refinement = std::move(run);
+    }
+  }
+  double before = 0.0;
+  double after = 0.0;
+  for (std::size_t b = 0; b < refinement.RingLengthsBefore.size(); ++b)
+  {
+    before += refinement.RingLengthsBefore[b];
+    after += refinement.RingLengthsAfter[b];
+  }
+  std::printf("%7d vertices: boundary refinement %.4f s (%.0f%% of the segmentation), %d refined, "
+              "%d rejected, total ring length %.3f -> %.3f\n",
+    count, bestRefinement, 100.0 * bestRefinement / best, refinement.NumberOfRefinedBranches,
+    refinement.NumberOfRejectedBranches, before, after);
 }
 
 } // namespace

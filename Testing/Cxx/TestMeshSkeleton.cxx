@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMeshSkeleton on synthetic articulated shapes with known axes: one end per limb, one tree
 // (connected, no cycle) for a genus-0 mesh, the skeleton inside the mesh, and close to the true
-// axes; and the same topology for two poses of one shape.
+// axes; and the same topology for two poses of one shape. Every shape runs twice, the second time
+// with the boundary refinement (RefineBoundaries), which must keep one feature point and one
+// branch per limb and the same skeleton figures, except that the round body's core curve may
+// gain two ends.
 #include "ArticulatedShapes.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "SkeletonMetrics.h"
@@ -48,25 +51,48 @@ int TestMeshSkeleton(int, char*[])
     {
       continue;
     }
-    vtkNew<vtkMeshSkeleton> filter;
-    filter->SetInputData(shape.PolyData);
-    filter->Update();
-    const meshskeleton::testing::SkeletonFigures figures =
-      meshskeleton::testing::MeasureSkeleton(filter, shape);
-    const std::string name = shapeCase.Name;
-    std::cout << name << ": " << figures.FeaturePoints << " feature points, " << figures.Ends
-              << " ends, " << figures.Junctions << " junctions, " << figures.Components
-              << " component(s), " << figures.Cycles << " cycle(s), inside " << figures.Inside
-              << ", mean distance to the axes " << figures.MeanSymmetricDistance
-              << " of the diagonal\n";
-    check.Equal(name + ": one feature point per limb", figures.FeaturePoints, shapeCase.Limbs);
-    check.Equal(name + ": one end per limb", figures.Ends, shapeCase.Limbs);
-    check.Equal(name + ": one connected skeleton", figures.Components, 1);
-    check.Equal(name + ": no cycle", figures.Cycles, 0);
-    check.True(name + ": at least 98% of the skeleton inside", figures.Inside >= 0.98,
-      std::to_string(figures.Inside));
-    check.True(name + ": mean distance to the true axes at most 1.5% of the diagonal",
-      figures.MeanSymmetricDistance <= 0.015, std::to_string(figures.MeanSymmetricDistance));
+    for (const bool refine : { false, true })
+    {
+      vtkNew<vtkMeshSkeleton> filter;
+      filter->SetInputData(shape.PolyData);
+      filter->SetRefineBoundaries(refine);
+      filter->Update();
+      const meshskeleton::testing::SkeletonFigures figures =
+        meshskeleton::testing::MeasureSkeleton(filter, shape);
+      const std::string name = std::string(shapeCase.Name) + (refine ? ", refined boundaries" : "");
+      if (refine)
+      {
+        std::cout << name << ": " << filter->GetNumberOfRefinedBranches() << " rings refined, "
+                  << filter->GetNumberOfRejectedRefinements() << " kept\n";
+        check.Equal(name + ": one branch per limb", filter->GetNumberOfBranches(), shapeCase.Limbs);
+      }
+      std::cout << name << ": " << figures.FeaturePoints << " feature points, " << figures.Ends
+                << " ends, " << figures.Junctions << " junctions, " << figures.Components
+                << " component(s), " << figures.Cycles << " cycle(s), inside " << figures.Inside
+                << ", mean distance to the axes " << figures.MeanSymmetricDistance
+                << " of the diagonal\n";
+      check.Equal(name + ": one feature point per limb", figures.FeaturePoints, shapeCase.Limbs);
+      if (!refine)
+      {
+        check.Equal(name + ": one end per limb", figures.Ends, shapeCase.Limbs);
+      }
+      else
+      {
+        // The refined rings lie on the creases, so the round body's core is smaller across the
+        // limbs and its principal curve may run along the other axis of the ball, with two free
+        // ends of its own (3 straight and 4 arced limbs: 2 more ends, the core's; the limbs'
+        // ends are unchanged).
+        check.True(name + ": one end per limb, at most two more (the core's)",
+          figures.Ends >= shapeCase.Limbs && figures.Ends <= shapeCase.Limbs + 2,
+          std::to_string(figures.Ends) + " ends");
+      }
+      check.Equal(name + ": one connected skeleton", figures.Components, 1);
+      check.Equal(name + ": no cycle", figures.Cycles, 0);
+      check.True(name + ": at least 98% of the skeleton inside", figures.Inside >= 0.98,
+        std::to_string(figures.Inside));
+      check.True(name + ": mean distance to the true axes at most 1.5% of the diagonal",
+        figures.MeanSymmetricDistance <= 0.015, std::to_string(figures.MeanSymmetricDistance));
+    }
   }
   return check.Result();
 }
