@@ -40,9 +40,18 @@
  *    ring (or no more pieces than before) and no other branch's ring count changed; otherwise
  *    the branch keeps its unrefined labels and is counted in NumberOfRejectedBranches.
  *
- * Measured effect (DESIGN.md, Segmentation): on the synthetic limb with a jagged initial
- * boundary (TestBoundaryRefinement) the ring moves to the crease; on the Princeton benchmark see
- * the figures in BoundaryRefinementParameters::BandWidth.
+ * Measured effect (defaults; DESIGN.md, Segmentation):
+ * - TestBoundaryRefinement, a limb (radius 0.35) on a unit sphere with a sharp crease, labelled
+ *   with a saw-tooth ring 0.15-0.55 above it (6k vertices): the ring lands on the crease, mean
+ *   offset 0.3 edges, worst 0.8; its length 7.3 -> 2.5 (crease circle 2.2). A jagged cap on a
+ *   sphere (no concavity) keeps its size (761 -> 759 vertices) while its ring is smoothed
+ *   (8.9 -> 6.3). Star shapes of 3-6 limbs: total ring length 40-60% shorter, invariants kept.
+ * - Princeton segmentation benchmark, models 1, 81, 181, 281, 381 (mean Rand index error /
+ *   Hamming distance): flipping core 0.169 / 0.225 -> 0.156 / 0.194 (ant 81: 0.120 -> 0.057);
+ *   inversion core (the default) 0.451 / 0.309 -> 0.450 / 0.312, its errors being missed
+ *   limbs, not rings. No branch rejected except one of model 81 at BandWidth 1.
+ * - Time (BenchmarkSegmentation, star shapes, loaded machine): 8 ms at 3k vertices, 0.25 s
+ *   (5 limbs) and 0.39 s (8 limbs) at 100k.
  */
 #ifndef MeshSkeleton_BoundaryRefinement_h
 #define MeshSkeleton_BoundaryRefinement_h
