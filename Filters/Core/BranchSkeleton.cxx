@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace meshskeleton
 {
@@ -89,7 +90,6 @@ BranchPolyline BuildBranchSkeleton(
   {
     result.Direction = towardsTip.normalized();
   }
-  const double loopDistance = towardsTip.norm(); // |loop centre - PF_i|
 
   // Rings are stored by increasing level, i.e. already ordered from the tip to the loop.
   std::vector<int> order(rings.Rings.size());
@@ -100,7 +100,7 @@ BranchPolyline BuildBranchSkeleton(
   std::stable_sort(order.begin(), order.end(),
     [&](int a, int b) { return rings.Rings[a].Level < rings.Rings[b].Level; });
 
-  double farthestKept = 0.0; // max |centre - PF_i| over the kept centres
+  Eigen::Vector3d lastStep = Eigen::Vector3d::Zero(); // step between the last two kept centres
   for (int t : order)
   {
     const NodeRing& ring = rings.Rings[t];
@@ -109,15 +109,21 @@ BranchPolyline BuildBranchSkeleton(
       ++result.NumberOfInvalidRings;
       continue;
     }
-    const double distance = (ring.Center - result.FeaturePointPosition).norm();
-    const double tolerance = options.BacktrackTolerance * ring.Radius;
-    if (options.RejectBacktrackingCenters &&
-      (distance < farthestKept - tolerance || distance > loopDistance + tolerance))
+    if (options.RejectBacktrackingCenters && !result.Points.empty())
     {
-      ++result.NumberOfBacktrackingRings;
-      continue;
+      const Eigen::Vector3d step = ring.Center - result.Points.back();
+      const double levelStep = std::abs(ring.Level - result.Levels.back());
+      const bool jumps = step.norm() > options.MaximumStepFactor * (levelStep + ring.Radius);
+      const double against = lastStep.norm() > 0.0 ? -step.dot(lastStep.normalized())
+                                                   : -std::numeric_limits<double>::infinity();
+      const bool turnsBack = against > options.BacktrackTolerance * ring.Radius;
+      if (jumps || turnsBack)
+      {
+        ++result.NumberOfBacktrackingRings;
+        continue;
+      }
+      lastStep = step;
     }
-    farthestKept = std::max(farthestKept, distance);
     result.Points.push_back(ring.Center);
     result.Radii.push_back(ring.Radius);
     result.Levels.push_back(ring.Level);

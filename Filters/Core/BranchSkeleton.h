@@ -8,11 +8,16 @@
  * ring, not at the feature point on the surface (section 6/7: "the skeleton of the prominent
  * branch starts not from the feature point PF_i").
  *
- * The paper's unused hint (section 7) is used for validation: PF_i and the loop centre give the
- * branch direction, and along a branch that curls by less than a half turn the Euclidean distance
- * from PF_i grows monotonically from the tip to the loop. Ring centres that go back towards PF_i
- * (a contour piece on the wrong side of a fork, noise) or beyond the loop centre are dropped, and
- * the agreement of the polyline with the direction is reported.
+ * Validation of the ring centres: successive centres of a genuine branch move steadily along its
+ * axis, about one level spacing per ring. A centre is dropped when it jumps (farther from the last
+ * kept centre than MaximumStepFactor times the level step plus the ring radius: a contour piece
+ * on the wrong side of a fork) or turns back (its step runs against the previous kept step by
+ * more than BacktrackTolerance ring radii: noise). The test is local on purpose: the paper's
+ * hint (section 7) that the Euclidean distance from PF_i grows from the tip to the loop holds
+ * only for branches that curl by less than a half turn, and judging by it dropped every centre
+ * past the elbow of a limb folded by 150 degrees (the skeleton then cut across the fold, outside
+ * the mesh). The hint is still reported: the agreement of the polyline with the direction from
+ * the loop centre to PF_i.
  */
 #ifndef MeshSkeleton_BranchSkeleton_h
 #define MeshSkeleton_BranchSkeleton_h
@@ -29,10 +34,14 @@ struct BranchRings;
 
 struct BranchSkeletonOptions
 {
-  /// Drop ring centres closer to PF_i than an earlier kept centre, or farther than the loop
-  /// centre, by more than BacktrackTolerance times the ring radius (see the file comment).
+  /// Drop ring centres that jump or turn back (see the file comment).
   bool RejectBacktrackingCenters = true;
+  /// A centre whose step from the last kept centre has a component against the previous kept
+  /// step longer than BacktrackTolerance times its ring radius turns back.
   double BacktrackTolerance = 0.25;
+  /// A centre farther from the last kept centre than MaximumStepFactor * (level step + ring
+  /// radius) jumps. Around a tight elbow the centres move up to ~1.5 level steps per ring.
+  double MaximumStepFactor = 2.0;
   /// End at the paper's vertex mean of LOOP_i instead of the boundary-curve centroid.
   bool UseLoopVertexCenter = false;
   /// Laplacian smoothing of the polyline (Jacobi, factor SmoothingFactor per iteration); the
@@ -62,7 +71,7 @@ struct BranchPolyline
   /// negative when the polyline runs against the hint (then Warning is set).
   double DirectionAgreement = 0.0;
   int NumberOfInvalidRings = 0;      ///< empty rings skipped
-  int NumberOfBacktrackingRings = 0; ///< rings dropped by RejectBacktrackingCenters
+  int NumberOfBacktrackingRings = 0; ///< rings dropped by RejectBacktrackingCenters (jump, turn)
   bool Valid = false;
   std::string Error;
   std::string Warning;

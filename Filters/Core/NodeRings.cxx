@@ -220,8 +220,41 @@ void ComputeVertexBandRings(const TriangleMesh& subMesh, const std::vector<doubl
   }
 }
 
+/// Marks the vertices of the components of { distances >= level } (edge graph of `mesh`) that
+/// hold one of `loopVertices`: the part of the branch that still leads to the connecting ring.
+std::vector<char> MarkLiveSuperLevelSet(const TriangleMesh& mesh,
+  const std::vector<double>& distances, double level, const std::vector<int>& loopVertices)
+{
+  std::vector<char> live(distances.size(), 0);
+  std::vector<int> stack;
+  for (int start : loopVertices)
+  {
+    if (live[start] || !(distances[start] >= level))
+    {
+      continue;
+    }
+    live[start] = 1;
+    stack.push_back(start);
+    while (!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (!live[*n] && distances[*n] >= level)
+        {
+          live[*n] = 1;
+          stack.push_back(*n);
+        }
+      }
+    }
+  }
+  return live;
+}
+
 void ComputeContourRings(const TriangleMesh& subMesh, const std::vector<double>& distances,
-  int numberOfRings, double upperLevel, std::vector<NodeRing>& rings)
+  int numberOfRings, double upperLevel, const std::vector<int>& localLoopVertices,
+  std::vector<NodeRing>& rings)
 {
   for (int t = 1; t <= numberOfRings; ++t)
   {
@@ -231,10 +264,31 @@ void ComputeContourRings(const TriangleMesh& subMesh, const std::vector<double>&
     ring.UpperLevel = ring.Level;
     const std::vector<ContourPolyline> pieces = ExtractIsoContours(subMesh, distances, ring.Level);
     ring.NumberOfPieces = static_cast<int>(pieces.size());
-    // Split contours (a level crossing a fork, or noise): keep the longest piece.
-    double bestLength = 0.0;
-    for (const ContourPolyline& piece : pieces)
+    // Split contours (a level crossing a fork, a folded elbow, noise): keep the longest piece
+    // that bounds the part leading to the loop; the longest of all when none does.
+    std::vector<char> leadsToLoop(pieces.size(), 0);
+    bool anyLeadsToLoop = false;
+    if (pieces.size() > 1)
     {
+      const std::vector<char> live =
+        MarkLiveSuperLevelSet(subMesh, distances, ring.Level, localLoopVertices);
+      for (std::size_t k = 0; k < pieces.size(); ++k)
+      {
+        for (int above : pieces[k].AboveVertices)
+        {
+          if (live[above])
+          {
+            leadsToLoop[k] = 1;
+            anyLeadsToLoop = true;
+            break;
+          }
+        }
+      }
+    }
+    double bestLength = 0.0;
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+    {
+      const ContourPolyline& piece = pieces[k];
       Eigen::Vector3d center;
       double radius = 0.0;
       double length = 0.0;
@@ -243,6 +297,10 @@ void ComputeContourRings(const TriangleMesh& subMesh, const std::vector<double>&
         continue;
       }
       ring.TotalLength += length;
+      if (anyLeadsToLoop && !leadsToLoop[k])
+      {
+        continue;
+      }
       if (length > bestLength)
       {
         bestLength = length;
@@ -289,6 +347,7 @@ std::vector<ContourPolyline> ExtractIsoContours(
   // edge produce the same point, which chains the segments.
   std::unordered_map<std::uint64_t, int> pointOfEdge;
   std::vector<Eigen::Vector3d> points;
+  std::vector<int> aboveVertices;
   std::vector<std::array<int, 2>> links;
   auto crossing = [&](int a, int b)
   {
@@ -302,6 +361,7 @@ std::vector<ContourPolyline> ExtractIsoContours(
     const double parameter = (level - field[a]) / (field[b] - field[a]);
     const int id = static_cast<int>(points.size());
     points.push_back((1.0 - parameter) * mesh.GetPoint(a) + parameter * mesh.GetPoint(b));
+    aboveVertices.push_back(field[a] >= level ? a : b);
     links.push_back({ -1, -1 });
     pointOfEdge.emplace(key, id);
     return id;
@@ -355,6 +415,7 @@ std::vector<ContourPolyline> ExtractIsoContours(
     {
       visited[current] = 1;
       piece.Points.push_back(points[current]);
+      piece.AboveVertices.push_back(aboveVertices[current]);
       const auto& next = links[current];
       const int candidate = next[0] != previous ? next[0] : next[1];
       previous = current;
@@ -503,8 +564,17 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   else
   {
     const double blend = std::clamp(options.ContourLevelBlend, 0.0, 1.0);
+    std::vector<int> localLoop;
+    for (int v : loop)
+    {
+      const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
+      if (local >= 0 && std::isfinite(distances[local]))
+      {
+        localLoop.push_back(local);
+      }
+    }
     ComputeContourRings(sub.Mesh, distances, options.NumberOfNodeRings,
-      minimum + blend * (maximum - minimum), result.Rings);
+      minimum + blend * (maximum - minimum), localLoop, result.Rings);
   }
   result.Valid = true;
   return result;

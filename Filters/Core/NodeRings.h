@@ -17,8 +17,13 @@
  *   overlap when the loop is tilted and are empty when the loop is a level set (sp_max = sp_min),
  *   and the vertex mean is biased by the mesh density. Implemented exactly, for fidelity.
  * - IsoContours (default, better conditioned): the iso-line sp = level_t cut across the triangles
- *   (sp linear per triangle), chained into polylines; the largest piece gives a length-weighted
- *   centroid and a mean radius, independent of the vertex density.
+ *   (sp linear per triangle), chained into polylines; one piece gives a length-weighted
+ *   centroid and a mean radius, independent of the vertex density. When a level splits into
+ *   several pieces, the ring is the longest piece that bounds the part of the branch still
+ *   leading to LOOP_i (the component of { sp >= level } holding loop vertices); pieces around a
+ *   dead end (the cap of a folded elbow, a bump) are skipped. Choosing the longest piece alone
+ *   followed the elbow cap of a limb folded by 150 degrees instead of the arm going on to the
+ *   core.
  */
 #ifndef MeshSkeleton_NodeRings_h
 #define MeshSkeleton_NodeRings_h
@@ -129,6 +134,8 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
 struct ContourPolyline
 {
   std::vector<Eigen::Vector3d> Points;
+  /// Per point, the end of its crossed edge that lies above the level (field >= level).
+  std::vector<int> AboveVertices;
   bool Closed = false;
 };
 
