@@ -523,4 +523,25 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
   return result;
 }
 
+bool PushPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point, double depth)
+{
+  Eigen::Vector3d closest;
+  const double distance = tester.ComputeDistance(point, &closest);
+  if (!std::isfinite(distance) || !(distance > 0.0) || !(depth > 0.0))
+  {
+    return false;
+  }
+  const Eigen::Vector3d inward = (closest - point) / distance;
+  for (double d = depth; d > 1e-3 * depth; d *= 0.5)
+  {
+    const Eigen::Vector3d candidate = closest + d * inward;
+    if (tester.IsInside(candidate))
+    {
+      point = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace meshskeleton

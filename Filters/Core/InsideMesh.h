@@ -98,11 +98,11 @@ struct MovePointInsideParameters
   /// ring's mean radius is returned unchanged. 0.3: a round section's centre has depth 1.
   double MinimumRelativeDepth = 0.3;
   /// Candidates per ray from the point and from the ring centroid to each ring vertex.
-  int SamplesPerRay = 8;
+  int SamplesPerRay = 6;
   /// At most this many ring vertices (evenly strided) spawn rays.
-  int MaximumNumberOfRays = 64;
+  int MaximumNumberOfRays = 32;
   /// The in-plane pattern search stops when its step falls below this fraction of the radius.
-  double RelativeTolerance = 1e-3;
+  double RelativeTolerance = 1e-2;
 };
 
 struct MovePointInsideResult
@@ -133,6 +133,15 @@ struct MovePointInsideResult
  */
 MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eigen::Vector3d& point,
   const std::vector<int>& ringVertexIds, const MovePointInsideParameters& parameters = {});
+
+/**
+ * Moves `point` to `depth` below its nearest surface point, on the line from the point through
+ * that surface point (inwards for an outside point), halving the depth until the result is
+ * inside. On a tube of radius r, depth r lands on the axis. Returns false (point unchanged) when
+ * no inside position is found. Used on skeleton nodes that the joining left outside, which have
+ * no ring to search in.
+ */
+bool PushPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point, double depth);
 
 } // namespace meshskeleton
 

@@ -35,6 +35,76 @@ bool KeepPointInside(
 /// The progress share of the branches; the core and the joining take the rest.
 constexpr double BranchShare = 2.0 / 3.0;
 
+/// Nodes the joining left outside (a loop centre off the axis of a limb that leaves the body
+/// obliquely, a junction smoothed over a concave gap) are pushed back inside by their radius;
+/// then every edge whose samples leave the mesh is split at its middle, pushed inside too, up to
+/// `maximumDepth` times. Returns the number of nodes moved or added.
+int RepairTreeOutside(
+  SkeletonTree& tree, const InsideMeshTester& tester, double sampleSpacing, int maximumDepth = 3)
+{
+  int repaired = 0;
+  auto radiusOf = [&tree](int node)
+  { return node < static_cast<int>(tree.Radii.size()) ? tree.Radii[node] : 0.0; };
+  for (int node = 0; node < tree.GetNumberOfNodes(); ++node)
+  {
+    if (!tester.IsInside(tree.Points[node]) &&
+      PushPointInside(tester, tree.Points[node], radiusOf(node)))
+    {
+      ++repaired;
+    }
+  }
+  auto edgeLeaves = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+  {
+    const int samples = std::min(1000, static_cast<int>((b - a).norm() / sampleSpacing));
+    for (int k = 1; k < samples; ++k)
+    {
+      if (!tester.IsInside(a + (static_cast<double>(k) / samples) * (b - a)))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // Edges to check, with their remaining split depth.
+  std::vector<std::pair<std::size_t, int>> pending;
+  for (std::size_t e = 0; e < tree.Edges.size(); ++e)
+  {
+    pending.emplace_back(e, maximumDepth);
+  }
+  while (!pending.empty())
+  {
+    const auto [edge, depth] = pending.back();
+    pending.pop_back();
+    const int a = tree.Edges[edge][0];
+    const int b = tree.Edges[edge][1];
+    if (depth <= 0 || !edgeLeaves(tree.Points[a], tree.Points[b]))
+    {
+      continue;
+    }
+    Eigen::Vector3d middle = 0.5 * (tree.Points[a] + tree.Points[b]);
+    const double radius = 0.5 * (radiusOf(a) + radiusOf(b));
+    if (!tester.IsInside(middle) && !PushPointInside(tester, middle, radius))
+    {
+      continue;
+    }
+    const int added = tree.GetNumberOfNodes();
+    tree.Points.push_back(middle);
+    if (!tree.Radii.empty())
+    {
+      tree.Radii.push_back(radius);
+    }
+    tree.SegmentIds.push_back(tree.EdgeSegmentIds[edge]);
+    tree.NodeTypes.push_back(SkeletonNodeInterior);
+    tree.Edges[edge] = { a, added };
+    tree.Edges.push_back({ added, b });
+    tree.EdgeSegmentIds.push_back(tree.EdgeSegmentIds[edge]);
+    pending.emplace_back(edge, depth - 1);
+    pending.emplace_back(tree.Edges.size() - 1, depth - 1);
+    ++repaired;
+  }
+  return repaired;
+}
+
 } // namespace
 
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
@@ -219,9 +289,14 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
 
   // One tree (section 5.3's joining, with the trimming and smoothing section 7 asks for).
   result.Tree = JoinSkeleton(branchCurves, core, parameters.Tree);
+  const double sampleSpacing =
+    std::max(1e-12, parameters.InsideSampleSpacing * mesh.GetBoundingBoxDiagonal());
+  if (parameters.KeepInside)
+  {
+    result.NumberOfPointsMovedInside += RepairTreeOutside(result.Tree, tester, sampleSpacing);
+  }
   result.TreeStatistics = ComputeSkeletonTreeStatistics(result.Tree, parameters.Tree);
-  const SkeletonSamples samples = ResampleSkeletonTree(
-    result.Tree, std::max(1e-12, parameters.InsideSampleSpacing * mesh.GetBoundingBoxDiagonal()));
+  const SkeletonSamples samples = ResampleSkeletonTree(result.Tree, sampleSpacing);
   if (!samples.Points.empty())
   {
     const std::vector<double> winding = tester.ComputeWindingNumbers(samples.Points, 0);
