@@ -3,7 +3,8 @@
 // noisy), the skeleton's figures against the targets (ends = limbs, one tree, >= 98%
 // inside, <= 1.5% mean distance to the axes) and the time, then the pose invariance of a pair of
 // poses with the same connectivity, and the time at about 3k and 100k vertices. Asserts nothing.
-// usage: BenchmarkSkeleton [--large]   (--large adds the 100k-vertex run)
+// usage: BenchmarkSkeleton [--large] [--flipping]   (--large adds the 100k-vertex run;
+//        --flipping finds the cores by spherical flipping instead of inversion)
 #include "ArticulatedShapes.h"
 #include "SkeletonMetrics.h"
 #include "vtkDataArray.h"
@@ -29,10 +30,14 @@ struct Run
   int Vertices = 0;
 };
 
+/// Mirror method of every run (--flipping selects vtkMeshSkeleton::FLIPPING).
+int MirrorMethod = vtkMeshSkeleton::INVERSION;
+
 Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape)
 {
   vtkNew<vtkMeshSkeleton> filter;
   filter->SetInputData(shape.PolyData);
+  filter->SetMirrorMethod(MirrorMethod);
   const auto start = std::chrono::steady_clock::now();
   filter->Update();
   Run run;
@@ -56,7 +61,23 @@ void Print(const char* name, int limbs, const Run& run)
 
 int main(int argc, char* argv[])
 {
-  const bool large = argc > 1 && std::strcmp(argv[1], "--large") == 0;
+  bool large = false;
+  for (int a = 1; a < argc; ++a)
+  {
+    if (std::strcmp(argv[a], "--large") == 0)
+    {
+      large = true;
+    }
+    else if (std::strcmp(argv[a], "--flipping") == 0)
+    {
+      MirrorMethod = vtkMeshSkeleton::FLIPPING;
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: BenchmarkSkeleton [--large] [--flipping]\n");
+      return 2;
+    }
+  }
   std::printf("%-28s %6s %5s %5s %4s %5s %4s %6s %7s %8s %7s\n", "shape", "verts", "limbs", "feat",
     "ends", "junct", "comp", "cycles", "inside", "axisdist", "seconds");
   const struct

@@ -2,6 +2,7 @@
 // Writes a synthetic articulated shape as OFF, for the tool's tests (generated at test time, so
 // no mesh is stored in the repository).
 // usage: WriteArticulatedShape NUMBER_OF_LIMBS straight|joint|arc ANGLE_DEGREES VERTICES OUT.off
+//        [JOINT_BLEND_FRACTION]   (1 rounds the crease of a folded limb, as BenchmarkSkeleton does)
 #include "ArticulatedShapes.h"
 #include "vtkCellArray.h"
 #include "vtkPolyData.h"
@@ -14,9 +15,10 @@
 
 int main(int argc, char* argv[])
 {
-  if (argc != 6)
+  if (argc != 6 && argc != 7)
   {
-    std::cerr << "usage: WriteArticulatedShape LIMBS straight|joint|arc ANGLE VERTICES OUT.off\n";
+    std::cerr << "usage: WriteArticulatedShape LIMBS straight|joint|arc ANGLE VERTICES OUT.off "
+                 "[JOINT_BLEND]\n";
     return 2;
   }
   const std::string pose = argv[2];
@@ -24,9 +26,17 @@ int main(int argc, char* argv[])
     ? meshskeleton::synthetic::LimbPose::Joint
     : (pose == "arc" ? meshskeleton::synthetic::LimbPose::Arc
                      : meshskeleton::synthetic::LimbPose::Straight);
+  auto parameters = meshskeleton::synthetic::MakeStarParameters(
+    std::atoi(argv[1]), limbPose, std::atof(argv[3]), std::atoi(argv[4]));
+  if (argc == 7)
+  {
+    for (auto& limb : parameters.Limbs)
+    {
+      limb.JointBlendFraction = std::atof(argv[6]);
+    }
+  }
   const meshskeleton::synthetic::ArticulatedShape shape =
-    meshskeleton::synthetic::MakeArticulatedShape(meshskeleton::synthetic::MakeStarParameters(
-      std::atoi(argv[1]), limbPose, std::atof(argv[3]), std::atoi(argv[4])));
+    meshskeleton::synthetic::MakeArticulatedShape(parameters);
   if (!shape.Success)
   {
     std::cerr << "WriteArticulatedShape: " << shape.Error << "\n";
