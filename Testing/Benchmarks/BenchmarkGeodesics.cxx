@@ -56,11 +56,12 @@ double Seconds(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// CPU seconds of the calling thread, or of the whole process (all threads).
-double CpuSeconds(bool wholeProcess)
+/// CPU seconds of the whole process (all threads: the heat set-up factorises on worker threads;
+/// nothing else runs in the process meanwhile).
+double ProcessCpuSeconds()
 {
   timespec time{};
-  clock_gettime(wholeProcess ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_THREAD_CPUTIME_ID, &time);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &time);
   return static_cast<double>(time.tv_sec) + 1e-9 * static_cast<double>(time.tv_nsec);
 }
 
@@ -216,13 +217,13 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
       continue;
     }
     auto start = std::chrono::steady_clock::now();
-    const double setupCpuStart = CpuSeconds(false);
+    const double setupCpuStart = ProcessCpuSeconds();
     // Fast marching is built directly so that the benchmark can vary its options.
     const std::unique_ptr<GeodesicSolver> solver = method == GeodesicMethod::FastMarching
       ? std::make_unique<FastMarchingGeodesicSolver>(mesh, settings.FastMarching)
       : CreateGeodesicSolver(method, mesh, settings.Options);
     const double setupSeconds = Seconds(start);
-    const double setupCpuSeconds = CpuSeconds(false) - setupCpuStart;
+    const double setupCpuSeconds = ProcessCpuSeconds() - setupCpuStart;
     if (!solver)
     {
       std::printf("  %-8s not available in this build\n", GetGeodesicMethodName(method));
@@ -241,10 +242,10 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
     for (int source : accuracySources)
     {
       start = std::chrono::steady_clock::now();
-      const double cpuStart = CpuSeconds(false);
+      const double cpuStart = ProcessCpuSeconds();
       const std::vector<double> distances = solver->Compute({ source });
       solveSeconds += Seconds(start);
-      solveCpuSeconds += CpuSeconds(false) - cpuStart;
+      solveCpuSeconds += ProcessCpuSeconds() - cpuStart;
       const std::vector<double> reference =
         benchmark.ExactReference ? exactSolver->Compute({ source }) : std::vector<double>();
       double sum = 0.0;
@@ -284,12 +285,12 @@ void Run(const BenchmarkMesh& benchmark, const BenchmarkSettings& settings)
       }
       std::vector<double> rowMaxima(sources.size(), 0.0);
       start = std::chrono::steady_clock::now();
-      const double cpuStart = CpuSeconds(true);
+      const double cpuStart = ProcessCpuSeconds();
       ForEachSourceDistances(*solver, sources,
         [&](std::int64_t row, const std::vector<double>& distances)
         { rowMaxima[row] = *std::max_element(distances.begin(), distances.end()); });
       parallelSeconds = Seconds(start);
-      parallelCpuSeconds = CpuSeconds(true) - cpuStart;
+      parallelCpuSeconds = ProcessCpuSeconds() - cpuStart;
     }
     std::printf("  %-8s setup %8.3f s | per source %8.4f s | set-up + 1 source %8.3f s | "
                 "200 sources parallel %8.3f s | "
