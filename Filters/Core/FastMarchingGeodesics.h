@@ -32,23 +32,45 @@
  * vertex, which keeps the cost O(N log N). Values only decrease and stay >= the exact polyhedral
  * distance wherever the updates are planar-exact.
  *
- * Accuracy (mean / max relative error against the great circle on the unit icosphere, and the
- * Euclidean distance on the irregular unit square, 3 sources, vertices >= 3 mean edge lengths
- * from the source excluded, Testing/Benchmarks/BenchmarkGeodesics):
- *   mesh                    fast marching (this)       ParaView 5.11 FMM     heat     exact
- *   see the table in DESIGN.md "Geodesics" (filled from the measured run).
+ * Accuracy (mean / max relative error in %, 3 sources, vertices within 3 mean edge lengths of
+ * the source excluded; reference: great circle on the unit icosphere, Euclidean distance on the
+ * irregular unit square, the exact solver on the torus; Testing/Benchmarks/BenchmarkGeodesics and
+ * CompareParaViewGeodesics.py for ParaView 5.11's fast marching, GeodesicMeasurement plugin):
+ *   mesh (vertices)          this          ParaView FMM   heat          Dijkstra
+ *   icosphere 10,242         0.117 / 0.68  0.75           0.41 / 2.7    6.5 / 21
+ *   icosphere 40,962         0.060 / 0.40  0.47           0.43 / 2.9    6.7 / 22
+ *   icosphere 163,842        0.033 / 0.23  0.29           0.42          7.2 / 23
+ *   jittered sphere 40,962   0.066 / 0.43
+ *   irregular plane 100,489  0.0001 / 0.08                0.68 / 3.6    5.5 / 35
+ *   irregular plane 10^6     0.0001 / 0.26                1.84 / 27     4.9 / 27
+ *   torus 25,000 (exact)     0.14 / 0.59                  1.29
+ *   (exact: 0.015% on the 10k icosphere, 0.004% on the 41k one: the faceting, not the solver.)
+ * The error is first order in the edge length (it halves with each subdivision), 6-9 times below
+ * ParaView's plane-wave fast marching and 4-13 times below the heat method on spheres. What each
+ * ingredient buys (irregular plane 100k, mean / max %): plain single-pass point-source FMM
+ * 0.21 / 5.4; + obtuse unfolding 0.001 / 1.7; + re-opening 0.0001 / 0.08 (re-opening alone gives
+ * the same on this mesh, unfolding matters on the strongly obtuse strip of the tests, where the
+ * plain variant is 40% off and this one exact). Exact initialisation of a neighbourhood of the
+ * seed was not needed: near the seed the point-source update is already exact to round-off (the
+ * wavefront's curvature, the dominant near-source error of a plane-wave FMM, is represented).
+ *
+ * Cost: set-up is one pass over the triangles plus the unfolding of obtuse corners (~0.1 s at
+ * 100k vertices, ~1 s CPU at 1M); memory 96 bytes per triangle + 28 per virtual vertex. A query
+ * is O(N log N) with ~12 corner updates per vertex: 16 bytes of state per vertex, a heap index
+ * (4 bytes) and the output (8 bytes). See DESIGN.md "Geodesics" for the measured times.
  *
  * Limits.
- *  - The error is first order in the edge length on curved surfaces (unfolding error), smaller
- *    than a plane-wave FMM's by a constant factor; on flat meshes it is exact up to the
- *    places where the point-source ray misses every triangle (then an edge update is used).
- *  - Saddle vertices and boundaries: paths bending around them are followed through the edge
- *    updates of the vertex they bend at (the point source is re-seeded there implicitly, since
- *    the neighbours' circles then intersect at the saddle), exactly like the exact method's
- *    pseudo-sources but without their windows.
+ *  - On curved surfaces the error is the unfolding's: distances of one edge's two vertices come
+ *    from rays unfolded through different triangle strips, so their circles' intersection is not
+ *    exactly the source. It is first order in h, not second.
+ *  - Where the shortest path bends at a vertex (saddles, boundary corners, non-convex holes) the
+ *    two distances of an edge do not come from one point source; the update is then approximate
+ *    (the torus, with its negatively curved inner half, is the worst case measured: 0.14%) and
+ *    the edge updates keep it an upper bound of the graph distance locally.
  *  - Degenerate (zero-area) triangles and corners with a zero-length edge only relax their
- *    edges. Unreachable vertices (other components, isolated vertices) get +infinity; seeds out
- *    of range are ignored.
+ *    edges; the unfolding stops at boundaries, non-manifold edges and degenerate triangles.
+ *    Unreachable vertices (other components, isolated vertices) get +infinity; seeds out of
+ *    range are ignored.
  * Compute() is const and thread-safe: all per-query state (distances, flags, heap) is local.
  */
 #ifndef MeshSkeleton_FastMarchingGeodesics_h
