@@ -103,6 +103,10 @@ int vtkMDSEmbedding::RequestData(
   parameters.NumberOfIterations = this->NumberOfStressIterations;
   parameters.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
   parameters.LandmarksPerRound = this->LandmarksPerRound;
+  parameters.Sampling = this->LandmarkSampling == ROW_SAMPLING
+    ? meshskeleton::LandmarkSampling::Rows
+    : (this->LandmarkSampling == EDGE_GRAPH_SAMPLING ? meshskeleton::LandmarkSampling::EdgeGraph
+                                                     : meshskeleton::LandmarkSampling::Automatic);
   // After MakeSMPParallelFor, which may switch vtkSMPTools from the Sequential backend.
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
@@ -131,8 +135,15 @@ int vtkMDSEmbedding::RequestData(
       return !this->GetAbortExecute();
     };
 
-    std::unique_ptr<meshskeleton::GeodesicSolver> solver = meshskeleton::CreateGeodesicSolver(
-      meshskeleton::ToGeodesicMethod(this->GeodesicMethod), part);
+    // Heat's set-up grows faster than the mesh: large components take fast marching.
+    meshskeleton::GeodesicMethod method = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
+    if (method == meshskeleton::GeodesicMethod::Heat && this->HeatMaximumVertices > 0 &&
+      count > this->HeatMaximumVertices)
+    {
+      method = meshskeleton::GeodesicMethod::FastMarching;
+    }
+    std::unique_ptr<meshskeleton::GeodesicSolver> solver =
+      meshskeleton::CreateGeodesicSolver(method, part);
     if (!solver || !solver->IsValid())
     {
       vtkErrorMacro(<< "The geodesic solver could not be set up"
@@ -150,7 +161,7 @@ int vtkMDSEmbedding::RequestData(
     }
 
     const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeMeshEmbedding(
-      *solver, count, parameters, parallelFor,
+      *solver, part, parameters, parallelFor,
       [&](double fraction) { return reportProgress(SetupShare + (1.0 - SetupShare) * fraction); },
       [this]() { return this->GetAbortExecute() != 0; });
     if (!result.Success)
@@ -285,6 +296,8 @@ void vtkMDSEmbedding::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "FullMatrixMaximumVertices: " << this->FullMatrixMaximumVertices << "\n";
   os << indent << "LandmarksPerRound: " << this->LandmarksPerRound << "\n";
+  os << indent << "HeatMaximumVertices: " << this->HeatMaximumVertices << "\n";
+  os << indent << "LandmarkSampling: " << this->LandmarkSampling << "\n";
   os << indent << "AlignToInput: " << (this->AlignToInput ? "on" : "off") << "\n";
   os << indent << "NormalizedStress: " << this->NormalizedStressBefore << " before, "
      << this->NormalizedStressAfter << " after\n";

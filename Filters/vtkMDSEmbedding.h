@@ -6,7 +6,8 @@
  *
  * The paper's first stage (Sun, Pan, Wei, section 3.1): bent limbs are straightened and every
  * pose of the same shape maps to nearly the same embedding (up to a rigid motion). Geodesic
- * distance rows come from the method of GeodesicMethod; the embedding from the MDS core
+ * distance rows come from the method of GeodesicMethod (HEAT switches to FASTMARCHING above
+ * HeatMaximumVertices, where its set-up would dominate); the embedding from the MDS core
  * (Filters/Core/LandmarkMDS.h): farthest-point landmarks, landmark MDS with Nystrom
  * triangulation, then NumberOfStressIterations iterations of stress majorisation (SMACOF). Meshes
  * of at most FullMatrixMaximumVertices vertices take the reference path instead: classical MDS and
@@ -41,7 +42,8 @@
  * which keeps the straightened shape in place in a view; otherwise each component is centred.
  *
  * The result is deterministic for a given input, parameters and RandomSeed, whatever the number of
- * threads. Geodesic rows are computed in parallel (vtkSMPTools), LandmarksPerRound at a time.
+ * threads. Geodesic rows are computed in parallel (vtkSMPTools): all at once after edge-graph
+ * sampling, LandmarksPerRound at a time when sampling on the rows (see LandmarkSampling).
  * Progress is reported after every geodesic row and stress iteration, and AbortExecute is polled
  * there: an aborted update leaves an empty output without an error (VTK 9.2 does not reset the
  * flag; set it back to 0 before the next update).
@@ -98,6 +100,42 @@ public:
   ///@}
 
   ///@{
+  /// When GeodesicMethod is HEAT, components with more vertices than this are measured by
+  /// FASTMARCHING instead. The heat method's set-up (sparse Cholesky factorisations) grows faster
+  /// than the mesh: on two cores 1.4 s and 0.2 GB at 100k vertices, about 7 s at 300k, 67 s and
+  /// 2.7 GB at 1M, beyond the minute a million-vertex embedding is allowed; fast marching needs
+  /// no set-up (about 1 s of one core per row at 1M). Heat embeds the TOSCA pairs more
+  /// pose-invariantly (centaur 3.7% against 4.5%), so it is kept wherever it is affordable.
+  /// Default 200,000; 0 never switches.
+  vtkSetClampMacro(HeatMaximumVertices, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(HeatMaximumVertices, vtkIdType);
+  ///@}
+
+  /// How the farthest-point landmarks are sampled (see LandmarkSampling in LandmarkMDS.h).
+  enum LandmarkSamplings
+  {
+    AUTOMATIC_SAMPLING = 0, ///< EDGE_GRAPH from 50,000 vertices on, ROWS below
+    ROW_SAMPLING = 1,       ///< on the geodesic rows, LandmarksPerRound rows at a time
+    EDGE_GRAPH_SAMPLING = 2 ///< on the edge graph (Dijkstra), then every row at once
+  };
+
+  ///@{
+  /// Landmark sampling. ROW_SAMPLING takes the farthest point of the geodesic metric itself, but
+  /// its rows come in sequence (the first 8 one by one, then LandmarksPerRound at a time).
+  /// EDGE_GRAPH_SAMPLING takes the farthest point of the edge-graph metric (incremental Dijkstra,
+  /// about 0.1 s at 100k vertices, 1.5 s at 1M) and then computes all rows in parallel: at 1M
+  /// vertices with fast marching that saves the several seconds of the sequential rows. Both
+  /// embed the TOSCA pairs equally well (heat: wolf 1.6% and 1.7%, centaur 3.8% and 3.7%).
+  /// Default AUTOMATIC_SAMPLING: rows below 50,000 vertices, so that smaller meshes keep the
+  /// landmarks vtkMeshSkeleton chooses.
+  vtkSetClampMacro(LandmarkSampling, int, AUTOMATIC_SAMPLING, EDGE_GRAPH_SAMPLING);
+  vtkGetMacro(LandmarkSampling, int);
+  void SetLandmarkSamplingToAutomatic() { this->SetLandmarkSampling(AUTOMATIC_SAMPLING); }
+  void SetLandmarkSamplingToRows() { this->SetLandmarkSampling(ROW_SAMPLING); }
+  void SetLandmarkSamplingToEdgeGraph() { this->SetLandmarkSampling(EDGE_GRAPH_SAMPLING); }
+  ///@}
+
+  ///@{
   /// Chooses the first landmark of each component (vertex mt19937(seed)() mod N; every further
   /// landmark is the farthest one). Same seed, same output. Default 0.
   vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
@@ -151,6 +189,8 @@ protected:
   int RandomSeed = 0;
   int FullMatrixMaximumVertices = 500;
   int LandmarksPerRound = 8;
+  vtkIdType HeatMaximumVertices = 200000;
+  int LandmarkSampling = AUTOMATIC_SAMPLING;
   bool AlignToInput = true;
 
   double NormalizedStressBefore = 0.0;

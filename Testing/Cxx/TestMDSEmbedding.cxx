@@ -126,11 +126,14 @@ vtkSmartPointer<vtkPolyData> BendNeedle(vtkPolyData* straight)
   return bent;
 }
 
-vtkSmartPointer<vtkPolyData> Embed(vtkPolyData* mesh, int method = vtkMDSEmbedding::HEAT)
+vtkSmartPointer<vtkPolyData> Embed(vtkPolyData* mesh, int method = vtkMDSEmbedding::HEAT,
+  int sampling = vtkMDSEmbedding::AUTOMATIC_SAMPLING, vtkIdType heatMaximumVertices = 200000)
 {
   vtkNew<vtkMDSEmbedding> embedding;
   embedding->SetInputData(mesh);
   embedding->SetGeodesicMethod(method);
+  embedding->SetLandmarkSampling(sampling);
+  embedding->SetHeatMaximumVertices(heatMaximumVertices);
   embedding->Update();
   auto output = vtkSmartPointer<vtkPolyData>::New();
   output->ShallowCopy(embedding->GetOutput());
@@ -291,6 +294,37 @@ int TestMDSEmbedding(int, char*[])
     vtkSMPTools::Initialize(0);
     check.True("one thread gives the same points", LargestDifference(serial, bentEmbedding) == 0.0,
       std::to_string(LargestDifference(serial, bentEmbedding)));
+  }
+
+  // (e) Landmarks sampled on the edge graph (rows then computed at once): as pose invariant,
+  // deterministic, and other landmarks than those sampled on the heat rows.
+  {
+    const int edgeGraph = vtkMDSEmbedding::EDGE_GRAPH_SAMPLING;
+    vtkSmartPointer<vtkPolyData> straightGraph = Embed(straight, vtkMDSEmbedding::HEAT, edgeGraph);
+    vtkSmartPointer<vtkPolyData> bentGraph = Embed(bent, vtkMDSEmbedding::HEAT, edgeGraph);
+    const double rms = RmsAfterAlignment(GetPoints(bentGraph), GetPoints(straightGraph)) / diagonal;
+    std::cout << "edge-graph sampling: embeddings RMS / diagonal " << rms << "\n";
+    check.True("edge-graph sampling: pose invariant within 2%", rms <= 0.02, std::to_string(rms));
+    vtkSMPTools::Initialize(1);
+    vtkSmartPointer<vtkPolyData> serial = Embed(bent, vtkMDSEmbedding::HEAT, edgeGraph);
+    vtkSMPTools::Initialize(0);
+    check.True("edge-graph sampling: one thread gives the same points",
+      LargestDifference(serial, bentGraph) == 0.0);
+    vtkDataArray* graphIds = bentGraph->GetFieldData()->GetArray("LandmarkIds");
+    vtkDataArray* rowIds = bentEmbedding->GetFieldData()->GetArray("LandmarkIds");
+    check.True("edge-graph sampling: 64 landmarks, the first one the seed's",
+      graphIds && rowIds && graphIds->GetNumberOfTuples() == 64 &&
+        graphIds->GetTuple1(0) == rowIds->GetTuple1(0));
+  }
+
+  // (f) Above HeatMaximumVertices, HEAT is replaced by fast marching.
+  {
+    const vtkIdType below = straight->GetNumberOfPoints() - 1;
+    const double difference = LargestDifference(
+      Embed(bent, vtkMDSEmbedding::HEAT, vtkMDSEmbedding::AUTOMATIC_SAMPLING, below),
+      Embed(bent, vtkMDSEmbedding::FASTMARCHING));
+    check.True("a component above HeatMaximumVertices is embedded by fast marching",
+      difference == 0.0, std::to_string(difference));
   }
 
   // Dijkstra's edge metric is coarser but must still straighten the needle.
