@@ -7,7 +7,8 @@
 //  - a sphere with a jagged cap (no concavity anywhere): the refinement is harmless (invariants
 //    hold, the cap keeps its feature point and most of its area, the ring does not get longer);
 //  - bad input: an error, no crash;
-//  - the segmentation stage with RefineBoundaries on star shapes (straight, bent, noisy): as
+//  - the segmentation stage with RefineBoundaries on star shapes (straight, bent, noisy; the
+//    inversion and the flipping core): as
 //    many feature points and branches as limbs, each limb tip in its own branch, the core and
 //    every branch connected, one ring per branch, and the rings not longer than before.
 #include "ArticulatedShapes.h"
@@ -288,7 +289,7 @@ void CheckBadInput(testing::Checker& check)
 
 /// The segmentation stage with and without the refinement on a star shape.
 void CheckStage(testing::Checker& check, const std::string& name, int limbs,
-  synthetic::LimbPose pose, double angle, double noise)
+  synthetic::LimbPose pose, double angle, double noise, bool flipping = false)
 {
   std::printf("stage with RefineBoundaries: %s\n", name.c_str());
   const synthetic::ArticulatedShape shape =
@@ -300,6 +301,13 @@ void CheckStage(testing::Checker& check, const std::string& name, int limbs,
   const TriangleMesh mesh = synthetic::ToTriangleMesh(shape.PolyData);
   SegmentationStageParameters parameters;
   parameters.RefineBoundaries = true;
+  if (flipping)
+  {
+    // vtkMeshSkeleton's FLIPPING settings.
+    parameters.Segmentation.Mirror = MirrorMethod::Flipping;
+    parameters.Segmentation.CoreTolerance = 0.02;
+    parameters.Segmentation.SeparateFeaturePoints = true;
+  }
   const SegmentationStageResult stage = ComputeSegmentationStage(mesh, parameters);
   if (!check.True("stage ran", stage.Success && stage.Refinement.Success, stage.Error))
   {
@@ -367,5 +375,9 @@ int main()
   CheckStage(check, "3 straight limbs", 3, synthetic::LimbPose::Straight, 0.0, 0.0);
   CheckStage(check, "5 limbs bent 60 degrees", 5, synthetic::LimbPose::Joint, 60.0, 0.0);
   CheckStage(check, "6 straight limbs, noise 0.3", 6, synthetic::LimbPose::Straight, 0.0, 0.3);
+  CheckStage(check, "5 limbs bent 60 degrees, flipping core", 5, synthetic::LimbPose::Joint, 60.0,
+    0.0, true);
+  CheckStage(
+    check, "8 straight limbs, flipping core", 8, synthetic::LimbPose::Straight, 0.0, 0.0, true);
   return check.Result();
 }
