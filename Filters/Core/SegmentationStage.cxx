@@ -105,7 +105,7 @@ SegmentationStageResult ComputeSegmentationStage(const TriangleMesh& mesh,
   // S -> S_MDS (section 4).
   auto start = std::chrono::steady_clock::now();
   const LandmarkMDSResult embedding = ComputeMeshEmbedding(
-    *result.Solver, mesh.GetNumberOfVertices(), parameters.MDS, parallelFor,
+    *result.Solver, mesh, parameters.MDS, parallelFor,
     [&](double fraction) { return report(SolverShare + EmbeddingShare * fraction); },
     [&]() { return stopped; });
   if (stopped)
