@@ -49,7 +49,7 @@
  * - Princeton segmentation benchmark, models 1, 81, 181, 281, 381 (mean Rand index error /
  *   Hamming distance): flipping core 0.169 / 0.225 -> 0.156 / 0.194 (ant 81: 0.120 -> 0.057);
  *   inversion core (the default) 0.451 / 0.309 -> 0.450 / 0.312, its errors being missed
- *   limbs, not rings. No branch rejected except one of model 81 at BandWidth 1.
+ *   limbs, not rings. One of the 53 branches (model 281, inversion) rejected its cut.
  * - Time (BenchmarkSegmentation, star shapes, loaded machine): 8 ms at 3k vertices, 0.25 s
  *   (5 limbs) and 0.39 s (8 limbs) at 100k.
  */
