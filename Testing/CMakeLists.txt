@@ -112,7 +112,7 @@ meshskeleton_tool_test(ReportOnlyConflicts 2
   ARGS "${_data}/cube-awkward.off" --report-only -o "${_temp}/skeleton.vtp"
   STDERR "cannot be combined")
 meshskeleton_tool_test(BadGeodesic 2 ARGS "${_data}/cube-awkward.off" --geodesic fast
-  STDERR "heat, exact or dijkstra")
+  STDERR "heat, fastmarching, exact or dijkstra")
 meshskeleton_tool_test(BadLandmarks 2 ARGS "${_data}/cube-awkward.off" --landmarks 2
   STDERR "needs an integer in \\[4, 4096\\]")
 
