@@ -124,11 +124,16 @@ meshskeleton_tool_test(Skeleton 0
   ARGS "${_temp}/star5.off" --json --force -o "${_temp}/star5-skeleton.vtp"
     --segmentation "${_temp}/star5-segmentation.vtp"
   STDOUT "\"skeleton\": true, \"feature_points\": 5, \"branches\": 5, .*\"ends\": 5, .*\"stage_seconds\": {\"preparation\": [0-9.e-]+, \"geodesic\"")
+# The same skeleton with fast-marching geodesics in every stage.
+meshskeleton_tool_test(SkeletonFastMarching 0
+  ARGS "${_temp}/star5.off" --json --force --geodesic fastmarching
+    -o "${_temp}/star5-skeleton-fastmarching.vtp"
+  STDOUT "\"skeleton\": true, \"feature_points\": 5, \"branches\": 5, .*\"ends\": 5")
 meshskeleton_tool_test(SkeletonPicture 0
   ARGS "${_temp}/star5.off" --force --png "${_temp}/star5.png"
   STDOUT "wrote +[^\n]*star5.png")
-set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonPicture PROPERTIES
-  FIXTURES_REQUIRED star5)
+set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMarching
+  MeshSkeleton.Tool.SkeletonPicture PROPERTIES FIXTURES_REQUIRED star5)
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering)
