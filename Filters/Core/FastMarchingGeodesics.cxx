@@ -176,11 +176,13 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
   const auto start = std::chrono::steady_clock::now();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
   const std::size_t numberOfCorners = 3 * static_cast<std::size_t>(numberOfTriangles);
-  this->Geometry.resize(static_cast<std::size_t>(numberOfTriangles));
+  // reserve + push_back: every field is written below, so no zero-filling pass over ~100 bytes
+  // per triangle (0.2 GB at a million vertices).
+  this->Geometry.reserve(static_cast<std::size_t>(numberOfTriangles));
   for (int t = 0; t < numberOfTriangles; ++t)
   {
     const std::array<int, 3>& triangle = mesh.GetTriangle(t);
-    TriangleGeometry& geometry = this->Geometry[t];
+    TriangleGeometry geometry;
     geometry.Vertices = triangle;
     geometry.Virtual = { -1, -1, -1 };
     for (int i = 0; i < 3; ++i)
@@ -205,6 +207,7 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
         }
       }
     }
+    this->Geometry.push_back(geometry);
   }
   if (this->Options.MaximumUnfoldings > 0)
   {
@@ -453,6 +456,19 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
     const int vertex = heap.Pop();
     states[vertex].Accepted = 1;
     ++counters.Accepted;
+    // The incident triangles are scattered in memory: request them all before the first is used,
+    // so that their cache misses overlap instead of queueing (the loop below is memory-bound).
+    for (const int* t = this->Mesh.TrianglesBegin(vertex); t != this->Mesh.TrianglesEnd(vertex);
+         ++t)
+    {
+#if defined(__GNUC__) || defined(__clang__)
+      const char* address = reinterpret_cast<const char*>(&this->Geometry[*t]);
+      __builtin_prefetch(address);
+      __builtin_prefetch(address + sizeof(TriangleGeometry) - 1);
+#else
+      static_cast<void>(t);
+#endif
+    }
     for (const int* t = this->Mesh.TrianglesBegin(vertex); t != this->Mesh.TrianglesEnd(vertex);
          ++t)
     {
