@@ -22,6 +22,8 @@ struct WorkNode
   double Radius = 0.0;
   int SegmentId = 0;
   bool IsCore = false;
+  /// First point of a branch: the end at its feature point, never pruned.
+  bool IsTip = false;
   bool Removed = false;
 };
 
@@ -104,6 +106,100 @@ void PruneCoreSpurs(std::vector<WorkNode>& nodes, std::vector<WorkEdge>& edges,
       }
     }
   }
+}
+
+/// After merging: removes the short ends that the merge and the spanning tree leave (a branch
+/// polyline passing a core node, the core running on past the last attachment) wherever they
+/// are, not only on the core. An end that is not a branch tip is pruned with its path up to the
+/// nearest junction when that path is shorter than `spurFraction` times the largest radius on it
+/// (the junction's included). Repeats until stable, then compacts the tree; `isTip` and
+/// `isAttachment` are compacted with it.
+void PruneTreeSpurs(SkeletonTree& tree, std::vector<char>& isTip, std::vector<char>& isAttachment,
+  double spurFraction)
+{
+  const int numberOfNodes = tree.GetNumberOfNodes();
+  std::vector<char> removedNode(numberOfNodes, 0);
+  std::vector<char> removedEdge(tree.Edges.size(), 0);
+  bool changed = true;
+  while (changed)
+  {
+    changed = false;
+    std::vector<std::vector<int>> incidence(numberOfNodes);
+    for (std::size_t e = 0; e < tree.Edges.size(); ++e)
+    {
+      if (!removedEdge[e])
+      {
+        incidence[tree.Edges[e][0]].push_back(static_cast<int>(e));
+        incidence[tree.Edges[e][1]].push_back(static_cast<int>(e));
+      }
+    }
+    for (int start = 0; start < numberOfNodes; ++start)
+    {
+      if (removedNode[start] || isTip[start] || incidence[start].size() != 1)
+      {
+        continue;
+      }
+      std::vector<int> path{ start };
+      std::vector<int> pathEdges{ incidence[start][0] };
+      double length = 0.0;
+      double largestRadius = tree.Radii[start];
+      int previous = start;
+      int current = tree.Edges[pathEdges.back()][0] == start ? tree.Edges[pathEdges.back()][1]
+                                                             : tree.Edges[pathEdges.back()][0];
+      length += (tree.Points[current] - tree.Points[previous]).norm();
+      while (incidence[current].size() == 2 && !isTip[current])
+      {
+        largestRadius = std::max(largestRadius, tree.Radii[current]);
+        path.push_back(current);
+        const int edge =
+          incidence[current][0] != pathEdges.back() ? incidence[current][0] : incidence[current][1];
+        pathEdges.push_back(edge);
+        previous = current;
+        current = tree.Edges[edge][0] == current ? tree.Edges[edge][1] : tree.Edges[edge][0];
+        length += (tree.Points[current] - tree.Points[previous]).norm();
+      }
+      largestRadius = std::max(largestRadius, tree.Radii[current]);
+      if (incidence[current].size() >= 3 && length < spurFraction * largestRadius)
+      {
+        for (int node : path)
+        {
+          removedNode[node] = 1;
+        }
+        for (int e : pathEdges)
+        {
+          removedEdge[e] = 1;
+        }
+        changed = true;
+        break; // degrees changed: rebuild the incidence
+      }
+    }
+  }
+  std::vector<int> newIndex(numberOfNodes, -1);
+  SkeletonTree pruned;
+  std::vector<char> prunedTip, prunedAttachment;
+  for (int v = 0; v < numberOfNodes; ++v)
+  {
+    if (!removedNode[v])
+    {
+      newIndex[v] = pruned.GetNumberOfNodes();
+      pruned.Points.push_back(tree.Points[v]);
+      pruned.Radii.push_back(tree.Radii[v]);
+      pruned.SegmentIds.push_back(tree.SegmentIds[v]);
+      prunedTip.push_back(isTip[v]);
+      prunedAttachment.push_back(isAttachment[v]);
+    }
+  }
+  for (std::size_t e = 0; e < tree.Edges.size(); ++e)
+  {
+    if (!removedEdge[e])
+    {
+      pruned.Edges.push_back({ newIndex[tree.Edges[e][0]], newIndex[tree.Edges[e][1]] });
+      pruned.EdgeSegmentIds.push_back(tree.EdgeSegmentIds[e]);
+    }
+  }
+  tree = std::move(pruned);
+  isTip = std::move(prunedTip);
+  isAttachment = std::move(prunedAttachment);
 }
 
 } // namespace
@@ -260,6 +356,7 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
     for (std::size_t i = 0; i < kept; ++i)
     {
       const int node = addNode(branch.Points[i], radiusOf(branch, i), branch.SegmentId, false);
+      nodes[node].IsTip = i == 0;
       if (previous >= 0)
       {
         addEdge(previous, node, branch.SegmentId, false);
@@ -346,10 +443,27 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
       tree.EdgeSegmentIds.push_back(candidate.SegmentId);
     }
   }
-  std::set<int> attachmentSet;
+  std::vector<char> isTip(tree.Points.size(), 0);
+  std::vector<char> isAttachment(tree.Points.size(), 0);
+  for (int v = 0; v < numberOfWorkNodes; ++v)
+  {
+    if (!nodes[v].Removed && nodes[v].IsTip)
+    {
+      isTip[newIndex[representative[v]]] = 1;
+    }
+  }
   for (int a : attachments)
   {
-    attachmentSet.insert(newIndex[representative[a]]);
+    isAttachment[newIndex[representative[a]]] = 1;
+  }
+  PruneTreeSpurs(tree, isTip, isAttachment, options.SpurRadiusFraction);
+  std::set<int> attachmentSet;
+  for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+  {
+    if (isAttachment[v])
+    {
+      attachmentSet.insert(v);
+    }
   }
   tree.AttachmentNodes.assign(attachmentSet.begin(), attachmentSet.end());
 

@@ -14,7 +14,9 @@
  *    and the last remaining one is joined to the attachment point: no gap, no kink inside the
  *    core.
  * 3. Core spurs (core ends whose path to the nearest junction is shorter than
- *    SpurRadiusFraction times the junction radius) are pruned.
+ *    SpurRadiusFraction times the junction radius) are pruned; after step 4 every other end that
+ *    is not a branch tip is pruned by the same rule (with the largest radius along its path),
+ *    since merging and the spanning tree can leave short pieces of branches hanging.
  * 4. Nodes closer than MergeRadiusFraction times the smaller of their radii (or
  *    MinimumMergeDistance) are merged, greedily around the earliest node (core first, then the
  *    branches in order; no transitive chaining, so a densely sampled polyline does not collapse).
@@ -77,10 +79,12 @@ struct SkeletonTreeOptions
   /// Trim branch points closer to the attachment point than this fraction of the junction
   /// radius (max of the core radius there and the branch's loop radius).
   double TrimRadiusFraction = 0.5;
-  /// Prune core ends whose path to a junction is shorter than this fraction of its radius.
-  /// 2: a core end within the body's diameter of its junction lies in the body's blob, not along
-  /// a part of it (on a four-limbed synthetic shape, 1 left such a spur as a fifth end).
-  double SpurRadiusFraction = 2.0;
+  /// Prune ends that are not branch tips (core ends, pieces the merging leaves) whose path to a
+  /// junction is shorter than this fraction of the largest radius along it. 3: such an end lies
+  /// in the blob around the junction, not along a part of the shape (on a four-limbed synthetic
+  /// shape 1 left a spur as a fifth end; on TOSCA's wolf with the flipping core 2 left the core
+  /// running 2.5 neck radii past the head's attachment).
+  double SpurRadiusFraction = 3.0;
   /// Nodes smoothed on each arm of an attachment point, iterations and factor.
   int JunctionSmoothingNeighbourhood = 3;
   int JunctionSmoothingIterations = 5;

@@ -395,9 +395,10 @@ void TestTrees()
       "resampling: samples >= length / spacing, max gap", maximumGap, 0.1);
   }
   // Core curve with three branches: one in the middle, one near the end of the core (spur to
-  // prune), one with a duplicated point and an offset loop centre.
+  // prune), one with a duplicated point and an offset loop centre. The far core end runs 2.9
+  // (3.6 radii, more than SpurRadiusFraction = 3) past its junction: a part of the shape, kept.
   {
-    const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 3, 0, 0 }, 7, 0.8, 0);
+    const SkeletonCurve core = StraightCurve({ -4, 0, 0 }, { 3, 0, 0 }, 8, 0.8, 0);
     std::vector<SkeletonCurve> branches;
     branches.push_back(StraightCurve({ 0.3, 0, 5 }, { 0.3, 0, 1.2 }, 6, 0.5, 1));
     branches.push_back(StraightCurve({ 2.7, 0, 4 }, { 2.7, 0, 1.0 }, 6, 0.5, 2));
@@ -424,6 +425,28 @@ void TestTrees()
       }
     }
     Check(maximumX < 2.75, "core spur beyond the last branch pruned (max core x)", maximumX, 2.75);
+  }
+  // The core running 2.5 radii past its only branch (TOSCA wolf's neck with the flipping core)
+  // is a spur; 5 radii on the other side is a part of the shape.
+  {
+    const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 3, 0, 0 }, 13, 0.8, 0);
+    const std::vector<SkeletonCurve> branches{ StraightCurve(
+      { 1.0, 0, 5 }, { 1.0, 0, 1.2 }, 6, 0.5, 1) };
+    const SkeletonTree tree = JoinSkeleton(branches, core);
+    const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
+    double minimumX = 1e9, maximumX = -1e9;
+    for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+    {
+      if (tree.SegmentIds[v] == 0)
+      {
+        minimumX = std::min(minimumX, tree.Points[v].x());
+        maximumX = std::max(maximumX, tree.Points[v].x());
+      }
+    }
+    std::printf("   core past its branch: core x in [%.2f, %.2f], %d ends\n", minimumX, maximumX,
+      s.NumberOfEnds);
+    Check(s.IsTree() && s.NumberOfEnds == 2 && maximumX < 1.0 + 1e-9 && minimumX < -2.9,
+      "2.5 radii of core past the branch pruned, 5 radii kept (ends)", s.NumberOfEnds, 2);
   }
   // A branch meeting the core obliquely: junction smoothing spreads the kink.
   {
