@@ -135,12 +135,12 @@ int vtkMDSEmbedding::RequestData(
       return !this->GetAbortExecute();
     };
 
-    // Heat's set-up grows faster than the mesh: large components take fast marching.
+    // Heat's set-up grows faster than the mesh: large components take another method.
     meshskeleton::GeodesicMethod method = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
     if (method == meshskeleton::GeodesicMethod::Heat && this->HeatMaximumVertices > 0 &&
       count > this->HeatMaximumVertices)
     {
-      method = meshskeleton::GeodesicMethod::FastMarching;
+      method = meshskeleton::ToGeodesicMethod(this->LargeMeshGeodesicMethod);
     }
     std::unique_ptr<meshskeleton::GeodesicSolver> solver =
       meshskeleton::CreateGeodesicSolver(method, part);
@@ -297,6 +297,7 @@ void vtkMDSEmbedding::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FullMatrixMaximumVertices: " << this->FullMatrixMaximumVertices << "\n";
   os << indent << "LandmarksPerRound: " << this->LandmarksPerRound << "\n";
   os << indent << "HeatMaximumVertices: " << this->HeatMaximumVertices << "\n";
+  os << indent << "LargeMeshGeodesicMethod: " << this->LargeMeshGeodesicMethod << "\n";
   os << indent << "LandmarkSampling: " << this->LandmarkSampling << "\n";
   os << indent << "AlignToInput: " << (this->AlignToInput ? "on" : "off") << "\n";
   os << indent << "NormalizedStress: " << this->NormalizedStressBefore << " before, "

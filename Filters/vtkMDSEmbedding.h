@@ -6,8 +6,8 @@
  *
  * The paper's first stage (Sun, Pan, Wei, section 3.1): bent limbs are straightened and every
  * pose of the same shape maps to nearly the same embedding (up to a rigid motion). Geodesic
- * distance rows come from the method of GeodesicMethod (HEAT switches to FASTMARCHING above
- * HeatMaximumVertices, where its set-up would dominate); the embedding from the MDS core
+ * distance rows come from the method of GeodesicMethod (HEAT switches to LargeMeshGeodesicMethod
+ * above HeatMaximumVertices, where its set-up would dominate); the embedding from the MDS core
  * (Filters/Core/LandmarkMDS.h): farthest-point landmarks, landmark MDS with Nystrom
  * triangulation, then NumberOfStressIterations iterations of stress majorisation (SMACOF). Meshes
  * of at most FullMatrixMaximumVertices vertices take the reference path instead: classical MDS and
@@ -101,14 +101,26 @@ public:
 
   ///@{
   /// When GeodesicMethod is HEAT, components with more vertices than this are measured by
-  /// FASTMARCHING instead. The heat method's set-up (sparse Cholesky factorisations) grows faster
-  /// than the mesh: on two cores 1.4 s and 0.2 GB at 100k vertices, about 7 s at 300k, 67 s and
-  /// 2.7 GB at 1M, beyond the minute a million-vertex embedding is allowed; fast marching needs
-  /// no set-up (about 1 s of one core per row at 1M). Heat embeds the TOSCA pairs more
-  /// pose-invariantly (centaur 3.7% against 4.5%), so it is kept wherever it is affordable.
-  /// Default 200,000; 0 never switches.
+  /// LargeMeshGeodesicMethod instead. The heat method's set-up (sparse Cholesky factorisations)
+  /// grows faster than the mesh: on two cores 1.4 s and 0.2 GB at 100k vertices, about 7 s at
+  /// 300k, 67 s and 2.7 GB at 1M, beyond the minute a million-vertex embedding is allowed. Heat
+  /// embeds the TOSCA pairs the most pose-invariantly (centaur 3.7% against 4.4-4.5% for
+  /// Dijkstra and fast marching), so it is kept wherever it is affordable. Default 200,000; 0
+  /// never switches.
   vtkSetClampMacro(HeatMaximumVertices, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(HeatMaximumVertices, vtkIdType);
+  ///@}
+
+  ///@{
+  /// The method that replaces HEAT above HeatMaximumVertices (one of GeodesicMethods). Default
+  /// DIJKSTRA: on a 1M-vertex star (64 landmarks, two loaded cores) the whole embedding takes
+  /// 27 s wall and 29 s of CPU with Dijkstra rows (0.2 s of one core each) against 144 s wall and
+  /// 86 s of CPU with FASTMARCHING rows (1.1 s each), which cannot meet the minute even on idle
+  /// cores; on TOSCA both are as pose invariant (wolf 2.1% and 1.8%, centaur 4.4% and 4.5%).
+  /// FASTMARCHING has the more accurate distances (Dijkstra's follow the edges, a few percent
+  /// long), at five times the cost.
+  vtkSetClampMacro(LargeMeshGeodesicMethod, int, DIJKSTRA, FASTMARCHING);
+  vtkGetMacro(LargeMeshGeodesicMethod, int);
   ///@}
 
   /// How the farthest-point landmarks are sampled (see LandmarkSampling in LandmarkMDS.h).
@@ -190,6 +202,7 @@ protected:
   int FullMatrixMaximumVertices = 500;
   int LandmarksPerRound = 8;
   vtkIdType HeatMaximumVertices = 200000;
+  int LargeMeshGeodesicMethod = DIJKSTRA;
   int LandmarkSampling = AUTOMATIC_SAMPLING;
   bool AlignToInput = true;
 

@@ -283,6 +283,7 @@ void RunPipeline(const std::string& name, const PipelineOptions& options, int nu
   const double residentBefore = StatusMegabytes("VmRSS");
 
   const auto start = Clock::now();
+  const double cpuStart = ProcessCpuSeconds();
   const std::unique_ptr<GeodesicSolver> solver = CreateGeodesicSolver(options.Method, mesh);
   const double setupSeconds = Seconds(start);
   if (!solver || !solver->IsValid())
@@ -294,12 +295,14 @@ void RunPipeline(const std::string& name, const PipelineOptions& options, int nu
   const LandmarkMDSParameters parameters = MakeParameters(options, numberOfLandmarks);
   const LandmarkMDSResult result = ComputeMeshEmbedding(*solver, mesh, parameters);
   const double totalSeconds = Seconds(start);
+  const double cpuSeconds = ProcessCpuSeconds() - cpuStart;
   const double peak = StatusMegabytes("VmHWM");
   std::string label = name.substr(name.find_last_of('/') + 1);
-  std::printf("%-22s %8d %4d %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %7.0f %7.0f %8.5f %8.5f %3d "
-              "(load %.1f s) %s\n",
+  std::printf("%-22s %8d %4d %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %7.0f %7.0f %8.5f %8.5f "
+              "%3d (load %.1f s) %s\n",
     label.c_str(), count, numberOfLandmarks, setupSeconds, result.SelectionSeconds,
-    result.RowsSeconds, result.EmbeddingSeconds, result.RefinementSeconds, totalSeconds, peak,
+    result.RowsSeconds, result.EmbeddingSeconds, result.RefinementSeconds, totalSeconds,
+    cpuSeconds, peak,
     peak - residentBefore, result.NormalizedStressBefore, result.NormalizedStressAfter,
     result.IterationsDone, loadSeconds, result.Success ? "" : result.Error.c_str());
   if (options.History)
@@ -405,12 +408,12 @@ int PipelineMain(int argc, char** argv, bool pose)
   std::printf("Pipeline of vtkMDSEmbedding on one connected mesh, geodesic method %s, %d stress "
               "iterations, %u hardware threads. Seconds per phase: set-up of the solver, landmark "
               "selection (outside the oracle), rows (inside the oracle), MDS (classical + "
-              "Nystrom), SMACOF; total = set-up to result. peak = VmHWM, +MB = VmHWM - VmRSS "
+              "Nystrom), SMACOF; total = set-up to result (wall), cpu = CPU seconds of all threads over that span. peak = VmHWM, +MB = VmHWM - VmRSS "
               "after loading the mesh.\n",
     GetGeodesicMethodName(options.Method), options.Iterations, std::thread::hardware_concurrency());
-  std::printf("%-22s %8s %4s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %3s\n", "mesh", "N", "L",
-    "set-up", "select", "rows", "MDS", "SMACOF", "total", "peakMB", "+MB", "stress0", "stress",
-    "it");
+  std::printf("%-22s %8s %4s %7s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %3s\n", "mesh", "N",
+    "L", "set-up", "select", "rows", "MDS", "SMACOF", "total", "cpu", "peakMB", "+MB", "stress0",
+    "stress", "it");
   for (const std::string& mesh : meshes)
   {
     for (int landmarks : options.Landmarks)

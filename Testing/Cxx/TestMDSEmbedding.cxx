@@ -317,14 +317,23 @@ int TestMDSEmbedding(int, char*[])
         graphIds->GetTuple1(0) == rowIds->GetTuple1(0));
   }
 
-  // (f) Above HeatMaximumVertices, HEAT is replaced by fast marching.
+  // (f) Above HeatMaximumVertices, HEAT is replaced by LargeMeshGeodesicMethod (Dijkstra).
   {
     const vtkIdType below = straight->GetNumberOfPoints() - 1;
     const double difference = LargestDifference(
       Embed(bent, vtkMDSEmbedding::HEAT, vtkMDSEmbedding::AUTOMATIC_SAMPLING, below),
-      Embed(bent, vtkMDSEmbedding::FASTMARCHING));
-    check.True("a component above HeatMaximumVertices is embedded by fast marching",
+      Embed(bent, vtkMDSEmbedding::DIJKSTRA));
+    check.True("a component above HeatMaximumVertices is embedded by Dijkstra rows",
       difference == 0.0, std::to_string(difference));
+    vtkNew<vtkMDSEmbedding> marching;
+    marching->SetInputData(bent);
+    marching->SetHeatMaximumVertices(below);
+    marching->SetLargeMeshGeodesicMethod(vtkMDSEmbedding::FASTMARCHING);
+    marching->Update();
+    const double marchingDifference =
+      LargestDifference(marching->GetOutput(), Embed(bent, vtkMDSEmbedding::FASTMARCHING));
+    check.True("LargeMeshGeodesicMethod FASTMARCHING gives the fast-marching embedding",
+      marchingDifference == 0.0, std::to_string(marchingDifference));
   }
 
   // Dijkstra's edge metric is coarser but must still straighten the needle.
