@@ -11,9 +11,10 @@
  * - Exact: exact polyhedral geodesics by window propagation (the paper's reference [26]); the
  *   accurate method.
  * - FastMarching: fast marching on triangles (Kimmel-Sethian) with the obtuse-angle treatment and
- *   point-source updates; no factorisation (set-up ~0.1 s at 160k vertices), ~0.1 s per source
- *   at 100k vertices, and 5-10 times more accurate than the heat method or ParaView's fast
- *   marching on spheres (mean relative error 0.12% at 10k vertices, 0.03% at 160k).
+ *   point-source updates; no factorisation (set-up ~0.15 s at 160k vertices), 0.05-0.07 s per
+ *   source at 100k vertices, and on spheres 4-13 times more accurate than the heat method and
+ *   6-9 times more than ParaView's fast marching (mean relative error 0.12% at 10k vertices,
+ *   0.03% at 160k; exact to round-off on flat meshes).
  * - Dijkstra: shortest paths along edges; the fastest, but over-estimates distances (metrication).
  *
  * Input port 0: a triangle mesh (see vtkMeshPreparation). Input port 1 (optional): a data set
