@@ -114,7 +114,10 @@ struct LandmarkMDSParameters
   int LandmarksPerRound = 1;
   /// Landmark sampling metric (ComputeMeshEmbedding only).
   LandmarkSampling Sampling = LandmarkSampling::Automatic;
-  /// Automatic samples on the edge graph from this many vertices on.
+  /// Automatic samples on the edge graph from this many vertices on. 50,000: below it a heat
+  /// row costs under 20 ms, so the sequential rows cost little, and smaller meshes keep their
+  /// landmarks sampled on the geodesic metric itself; above it, and with dearer rows (fast
+  /// marching: 1 s per row at 1M vertices), computing every row in one parallel batch pays.
   int EdgeGraphSamplingMinimumVertices = 50000;
   /// Maximum number of rows passed to one call of the batched oracle (bounds its memory:
   /// rows are double, 16 x 1M x 8 B = 128 MB).
