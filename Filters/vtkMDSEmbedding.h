@@ -42,8 +42,8 @@
  * which keeps the straightened shape in place in a view; otherwise each component is centred.
  *
  * The result is deterministic for a given input, parameters and RandomSeed, whatever the number of
- * threads. Geodesic rows are computed in parallel (vtkSMPTools): all at once after edge-graph
- * sampling, LandmarksPerRound at a time when sampling on the rows (see LandmarkSampling).
+ * threads. Geodesic rows are computed in parallel (vtkSMPTools): LandmarksPerRound at a time when
+ * sampling on the rows (the default), all at once after edge-graph sampling (LandmarkSampling).
  * Progress is reported after every geodesic row and stress iteration, and AbortExecute is polled
  * there: an aborted update leaves an empty output without an error (VTK 9.2 does not reset the
  * flag; set it back to 0 before the next update).
@@ -135,11 +135,12 @@ public:
   /// Landmark sampling. ROW_SAMPLING takes the farthest point of the geodesic metric itself, but
   /// its rows come in sequence (the first 8 one by one, then LandmarksPerRound at a time).
   /// EDGE_GRAPH_SAMPLING takes the farthest point of the edge-graph metric (incremental Dijkstra,
-  /// about 0.1 s at 100k vertices, 1.5 s at 1M) and then computes all rows in parallel: at 1M
-  /// vertices with fast marching that saves the several seconds of the sequential rows. Both
-  /// embed the TOSCA pairs equally well (heat: wolf 1.6% and 1.7%, centaur 3.8% and 3.7%).
-  /// Default AUTOMATIC_SAMPLING: rows below 50,000 vertices, so that smaller meshes keep the
-  /// landmarks vtkMeshSkeleton chooses.
+  /// 0.2-0.4 s at 100k vertices, 3-5 s at 1M on loaded cores) and then computes all rows in
+  /// parallel. Both embed the TOSCA pairs equally well (heat: wolf 1.6% and 1.7%, centaur 3.8%
+  /// and 3.7%), but on two shared cores the edge graph measured no faster (100k-vertex star,
+  /// heat: 4.6-5.0 s against 4.3 s for the whole filter), since the sampling costs what the
+  /// parallel rows save; it pays with more cores or dear rows (EXACT, FASTMARCHING at 1M).
+  /// Default ROW_SAMPLING, the landmarks vtkMeshSkeleton chooses.
   vtkSetClampMacro(LandmarkSampling, int, AUTOMATIC_SAMPLING, EDGE_GRAPH_SAMPLING);
   vtkGetMacro(LandmarkSampling, int);
   void SetLandmarkSamplingToAutomatic() { this->SetLandmarkSampling(AUTOMATIC_SAMPLING); }
@@ -203,7 +204,7 @@ protected:
   int LandmarksPerRound = 8;
   vtkIdType HeatMaximumVertices = 200000;
   int LargeMeshGeodesicMethod = DIJKSTRA;
-  int LandmarkSampling = AUTOMATIC_SAMPLING;
+  int LandmarkSampling = ROW_SAMPLING;
   bool AlignToInput = true;
 
   double NormalizedStressBefore = 0.0;

@@ -112,8 +112,11 @@ struct LandmarkMDSParameters
   /// call of the batched oracle, so a serial geodesic solver can run several rows at once.
   /// The first 8 landmarks are always chosen one at a time (the bound is weak before that).
   int LandmarksPerRound = 1;
-  /// Landmark sampling metric (ComputeMeshEmbedding only).
-  LandmarkSampling Sampling = LandmarkSampling::Automatic;
+  /// Landmark sampling metric (ComputeMeshEmbedding only). Default Rows: on two shared cores
+  /// the edge-graph sampling measured no faster (star of 100k vertices, heat rows: 4.4-5.0 s
+  /// against 4.2-4.6 s; 1M, Dijkstra rows: 47.3 s against 47.6 s), since the sampling itself
+  /// costs what the parallel batch saves, so the landmarks stay those of the geodesic metric.
+  LandmarkSampling Sampling = LandmarkSampling::Rows;
   /// Automatic samples on the edge graph from this many vertices on. 50,000: below it a heat
   /// row costs under 20 ms, so the sequential rows cost little, and smaller meshes keep their
   /// landmarks sampled on the geodesic metric itself; above it, and with dearer rows (fast

@@ -19,7 +19,7 @@
 //        BenchmarkMDS --pipeline [--method heat|dijkstra|exact|fastmarching] [--landmarks
 //        16,32,64,128]
 //                     [--iterations K] [--threads T] [--sampling rows|graph|auto]
-//                     [--history] MESH ...
+//                     [--rounds LANDMARKS_PER_ROUND] [--history] MESH ...
 //        BenchmarkMDS --pose [same options] POSE_A POSE_B [POSE_A POSE_B ...]
 #include "DijkstraGeodesics.h"
 #include "GeodesicSolver.h"
@@ -213,7 +213,8 @@ struct PipelineOptions
   int Iterations = LandmarkMDSParameters().NumberOfIterations;
   int Threads = 0;
   bool History = false;
-  LandmarkSampling Sampling = LandmarkSampling::Automatic;
+  LandmarkSampling Sampling = LandmarkSampling::Rows; // the filter's default
+  int LandmarksPerRound = 8; // vtkMDSEmbedding's default; vtkMeshSkeleton's is 1
 };
 
 LandmarkMDSParameters MakeParameters(const PipelineOptions& options, int numberOfLandmarks)
@@ -222,7 +223,7 @@ LandmarkMDSParameters MakeParameters(const PipelineOptions& options, int numberO
   parameters.NumberOfLandmarks = numberOfLandmarks;
   parameters.NumberOfIterations = options.Iterations;
   parameters.NumberOfThreads = options.Threads;
-  parameters.LandmarksPerRound = 8; // vtkMDSEmbedding's default
+  parameters.LandmarksPerRound = options.LandmarksPerRound;
   parameters.Sampling = options.Sampling;
   return parameters;
 }
@@ -301,9 +302,8 @@ void RunPipeline(const std::string& name, const PipelineOptions& options, int nu
   std::printf("%-22s %8d %4d %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %7.0f %7.0f %8.5f %8.5f "
               "%3d (load %.1f s) %s\n",
     label.c_str(), count, numberOfLandmarks, setupSeconds, result.SelectionSeconds,
-    result.RowsSeconds, result.EmbeddingSeconds, result.RefinementSeconds, totalSeconds,
-    cpuSeconds, peak,
-    peak - residentBefore, result.NormalizedStressBefore, result.NormalizedStressAfter,
+    result.RowsSeconds, result.EmbeddingSeconds, result.RefinementSeconds, totalSeconds, cpuSeconds,
+    peak, peak - residentBefore, result.NormalizedStressBefore, result.NormalizedStressAfter,
     result.IterationsDone, loadSeconds, result.Success ? "" : result.Error.c_str());
   if (options.History)
   {
@@ -374,6 +374,10 @@ int PipelineMain(int argc, char** argv, bool pose)
         : sampling == "graph"               ? LandmarkSampling::EdgeGraph
                                             : LandmarkSampling::Automatic;
     }
+    else if (argument == "--rounds" && hasValue)
+    {
+      options.LandmarksPerRound = std::atoi(argv[++k]);
+    }
     else if (argument == "--history")
     {
       options.History = true;
@@ -408,11 +412,12 @@ int PipelineMain(int argc, char** argv, bool pose)
   std::printf("Pipeline of vtkMDSEmbedding on one connected mesh, geodesic method %s, %d stress "
               "iterations, %u hardware threads. Seconds per phase: set-up of the solver, landmark "
               "selection (outside the oracle), rows (inside the oracle), MDS (classical + "
-              "Nystrom), SMACOF; total = set-up to result (wall), cpu = CPU seconds of all threads over that span. peak = VmHWM, +MB = VmHWM - VmRSS "
+              "Nystrom), SMACOF; total = set-up to result (wall), cpu = CPU seconds of all threads "
+              "over that span. peak = VmHWM, +MB = VmHWM - VmRSS "
               "after loading the mesh.\n",
     GetGeodesicMethodName(options.Method), options.Iterations, std::thread::hardware_concurrency());
-  std::printf("%-22s %8s %4s %7s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %3s\n", "mesh", "N",
-    "L", "set-up", "select", "rows", "MDS", "SMACOF", "total", "cpu", "peakMB", "+MB", "stress0",
+  std::printf("%-22s %8s %4s %7s %7s %7s %7s %7s %7s %7s %7s %7s %8s %8s %3s\n", "mesh", "N", "L",
+    "set-up", "select", "rows", "MDS", "SMACOF", "total", "cpu", "peakMB", "+MB", "stress0",
     "stress", "it");
   for (const std::string& mesh : meshes)
   {

@@ -127,7 +127,7 @@ vtkSmartPointer<vtkPolyData> BendNeedle(vtkPolyData* straight)
 }
 
 vtkSmartPointer<vtkPolyData> Embed(vtkPolyData* mesh, int method = vtkMDSEmbedding::HEAT,
-  int sampling = vtkMDSEmbedding::AUTOMATIC_SAMPLING, vtkIdType heatMaximumVertices = 200000)
+  int sampling = vtkMDSEmbedding::ROW_SAMPLING, vtkIdType heatMaximumVertices = 200000)
 {
   vtkNew<vtkMDSEmbedding> embedding;
   embedding->SetInputData(mesh);
@@ -320,9 +320,9 @@ int TestMDSEmbedding(int, char*[])
   // (f) Above HeatMaximumVertices, HEAT is replaced by LargeMeshGeodesicMethod (Dijkstra).
   {
     const vtkIdType below = straight->GetNumberOfPoints() - 1;
-    const double difference = LargestDifference(
-      Embed(bent, vtkMDSEmbedding::HEAT, vtkMDSEmbedding::AUTOMATIC_SAMPLING, below),
-      Embed(bent, vtkMDSEmbedding::DIJKSTRA));
+    const double difference =
+      LargestDifference(Embed(bent, vtkMDSEmbedding::HEAT, vtkMDSEmbedding::ROW_SAMPLING, below),
+        Embed(bent, vtkMDSEmbedding::DIJKSTRA));
     check.True("a component above HeatMaximumVertices is embedded by Dijkstra rows",
       difference == 0.0, std::to_string(difference));
     vtkNew<vtkMDSEmbedding> marching;
