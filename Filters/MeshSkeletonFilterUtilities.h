@@ -14,6 +14,7 @@
 #include "Core/SkeletonTree.h"
 #include "Core/TriangleMesh.h"
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -46,6 +47,30 @@ inline void AddFieldValue(vtkFieldData* fieldData, const char* name, double valu
 /// The filters' method numbering (DIJKSTRA 0, HEAT 1, EXACT 2, FASTMARCHING 3) as the cores'
 /// enumeration.
 GeodesicMethod ToGeodesicMethod(int method);
+
+/**
+ * Copies the settings that vtkProminentSegmentation and vtkMeshSkeleton share (geodesic method,
+ * MDS landmarks, iterations and seed, feature points, the mirroring with the defaults measured
+ * for it, boundary refinement) from `filter` onto the cores' `parameters`
+ * (SegmentationStageParameters or CurveSkeletonParameters): one mapping for both filters.
+ */
+template <typename Filter, typename Parameters>
+void CopySegmentationSettings(Filter* filter, Parameters& parameters)
+{
+  parameters.Geodesic = ToGeodesicMethod(filter->GetGeodesicMethod());
+  parameters.MDS.NumberOfLandmarks = filter->GetNumberOfLandmarks();
+  parameters.MDS.NumberOfIterations = filter->GetNumberOfStressIterations();
+  parameters.MDS.RandomSeed = static_cast<std::uint32_t>(filter->GetRandomSeed());
+  parameters.Segmentation = MakeProminentSegmentationParameters(
+    filter->GetMirrorMethod() == Filter::INVERSION ? MirrorMethod::Inversion
+                                                   : MirrorMethod::Flipping);
+  parameters.Segmentation.FeaturePoints.NeighbourhoodFraction =
+    filter->GetFeatureNeighbourhoodFraction();
+  parameters.Segmentation.FeaturePoints.MinimumProminence = filter->GetMinimumProminence();
+  parameters.Segmentation.FeaturePoints.FineFeatures = filter->GetFineFeatures();
+  parameters.RefineBoundaries = filter->GetRefineBoundaries();
+  parameters.Refinement.BandWidth = filter->GetRefinementBandWidth();
+}
 
 /**
  * Per-vertex segmentation arrays of the segmented mesh, filled for the vertices `vertices` (the

@@ -83,21 +83,7 @@ int vtkMeshSkeleton::RequestData(
   const double preparationSeconds = SecondsSince(start);
 
   meshskeleton::CurveSkeletonParameters parameters;
-  parameters.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
-  parameters.MDS.NumberOfLandmarks = this->NumberOfLandmarks;
-  parameters.MDS.NumberOfIterations = this->NumberOfStressIterations;
-  parameters.MDS.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
-  parameters.Segmentation.FeaturePoints.NeighbourhoodFraction = this->FeatureNeighbourhoodFraction;
-  parameters.Segmentation.FeaturePoints.MinimumProminence = this->MinimumProminence;
-  parameters.Segmentation.FeaturePoints.FineFeatures = this->FineFeatures;
-  if (this->MirrorMethod == FLIPPING)
-  {
-    parameters.Segmentation.Mirror = meshskeleton::MirrorMethod::Flipping;
-    parameters.Segmentation.CoreTolerance = 0.02;
-    parameters.Segmentation.SeparateFeaturePoints = true;
-  }
-  parameters.RefineBoundaries = this->RefineBoundaries;
-  parameters.Refinement.BandWidth = this->RefinementBandWidth;
+  meshskeleton::CopySegmentationSettings(this, parameters);
   parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
   parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
     ? meshskeleton::NodeRingMethod::VertexBands

@@ -92,11 +92,10 @@ public:
   ///@}
 
   ///@{
-  /// How the core is found: INVERSION (default), the paper's spherical mirroring r -> R^2/r;
-  /// FLIPPING, r -> 2R - r with a 0.02 core tolerance and the separation of feature points that
-  /// share a piece (see Filters/Core/ProminentSegmentation.h): better on real meshes (Princeton
-  /// mean Rand index error 0.17 against 0.45), not yet the default because its junctions leave
-  /// parts of the skeleton outside some synthetic shapes.
+  /// How the core is found: FLIPPING (default), r -> 2R - r with a 0.02 core tolerance and the
+  /// separation of feature points that share a piece (see Filters/Core/ProminentSegmentation.h),
+  /// which finds the limbs of real meshes (Princeton mean Rand index error 0.17, CGAL man 5
+  /// feature points); INVERSION, the paper's spherical mirroring r -> R^2/r (0.45, man 1).
   vtkSetClampMacro(MirrorMethod, int, INVERSION, FLIPPING);
   vtkGetMacro(MirrorMethod, int);
   ///@}
@@ -167,7 +166,7 @@ protected:
   double FeatureNeighbourhoodFraction = 0.1;
   double MinimumProminence = 0.05;
   bool FineFeatures = false;
-  int MirrorMethod = INVERSION;
+  int MirrorMethod = FLIPPING;
   bool RefineBoundaries = false;
   double RefinementBandWidth = 2.0;
   int NumberOfNodeRings = 25;

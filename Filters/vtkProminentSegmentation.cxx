@@ -97,15 +97,7 @@ int vtkProminentSegmentation::RequestData(
   }
 
   meshskeleton::SegmentationStageParameters parameters;
-  parameters.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
-  parameters.MDS.NumberOfLandmarks = this->NumberOfLandmarks;
-  parameters.MDS.NumberOfIterations = this->NumberOfStressIterations;
-  parameters.MDS.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
-  parameters.Segmentation.FeaturePoints.NeighbourhoodFraction = this->FeatureNeighbourhoodFraction;
-  parameters.Segmentation.FeaturePoints.MinimumProminence = this->MinimumProminence;
-  parameters.Segmentation.FeaturePoints.FineFeatures = this->FineFeatures;
-  parameters.RefineBoundaries = this->RefineBoundaries;
-  parameters.Refinement.BandWidth = this->RefinementBandWidth;
+  meshskeleton::CopySegmentationSettings(this, parameters);
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
@@ -216,6 +208,8 @@ void vtkProminentSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
   os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
   os << indent << "FineFeatures: " << this->FineFeatures << "\n";
+  os << indent << "MirrorMethod: " << (this->MirrorMethod == INVERSION ? "Inversion" : "Flipping")
+     << "\n";
   os << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n";
   os << indent << "RefinementBandWidth: " << this->RefinementBandWidth << "\n";
   os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";

@@ -49,7 +49,7 @@ struct Options
   int GeodesicMethod = vtkMeshSkeleton::HEAT;
   int NumberOfLandmarks = 64;
   int NumberOfNodeRings = 25;
-  int MirrorMethod = vtkMeshSkeleton::INVERSION;
+  int MirrorMethod = vtkMeshSkeleton::FLIPPING;
 };
 
 struct OptionDescription
@@ -74,7 +74,7 @@ const std::vector<OptionDescription>& OptionTable()
     { "--landmarks", "N", "landmarks of the MDS embedding (default 64, 4..4096)" },
     { "--node-rings", "N", "node rings per branch (default 25, 2..200)" },
     { "--mirror", "METHOD",
-      "core by inversion (default, the paper's) or flipping (better on real meshes)" },
+      "core by flipping (default, finds the limbs of real meshes) or inversion (the paper's)" },
     { "--fine-features", nullptr, "also find small features (ears, beaks) that larger ones mask" },
     { "--refine-boundaries", nullptr,
       "move each connecting ring to a short cut along the concave crease (minimum cut)" },

@@ -377,6 +377,18 @@ int SeparateFeaturePoints(const TriangleMesh& mesh, const std::vector<double>& g
 
 } // namespace
 
+ProminentSegmentationParameters MakeProminentSegmentationParameters(MirrorMethod mirror)
+{
+  ProminentSegmentationParameters parameters;
+  parameters.Mirror = mirror;
+  if (mirror == MirrorMethod::Inversion)
+  {
+    parameters.CoreTolerance = 0.05;
+    parameters.SeparateFeaturePoints = false;
+  }
+  return parameters;
+}
+
 ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mesh,
   const Eigen::MatrixX3d& embedding, const Eigen::MatrixXf& landmarkDistances,
   const GeodesicSolver* solver, const ProminentSegmentationParameters& parameters)

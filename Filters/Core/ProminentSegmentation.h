@@ -74,23 +74,24 @@ enum class MirrorMethod
 struct ProminentSegmentationParameters
 {
   FeaturePointParameters FeaturePoints;
-  /// Default Inversion, the paper's (and Katz et al. 2005's) mirroring, for which the skeleton
-  /// tests pass today. Flipping, with CoreTolerance 0.02 and SeparateFeaturePoints, finds the
-  /// limbs of real meshes that inversion loses (Princeton mean Rand index error 0.17 against
-  /// 0.45; CGAL man 5 feature points against 1), but its junctions still leave parts of the
-  /// skeleton outside some synthetic shapes; it becomes the default once they do not.
-  MirrorMethod Mirror = MirrorMethod::Inversion;
+  /// Default Flipping, with CoreTolerance 0.02 and SeparateFeaturePoints: it finds the limbs of
+  /// real meshes that the paper's inversion loses (Princeton mean Rand index error 0.17 against
+  /// 0.45; CGAL man 5 feature points against 1, armadillo 8 against 1), and the synthetic
+  /// skeleton targets hold with it as with inversion. Inversion (the paper's and Katz et al.
+  /// 2005's mirroring) stays available; MakeProminentSegmentationParameters gives the settings
+  /// measured for each.
+  MirrorMethod Mirror = MirrorMethod::Flipping;
   /// R = MirrorRadiusFactor * (largest distance from the centre); see step 3. With inversion a
   /// scale only; with flipping a larger R flattens the radial differences, so that more of the
   /// body reaches the hull.
   double MirrorRadiusFactor = 1.0;
   /// A vertex is a core candidate when its mirror is a hull vertex or lies within this
   /// relative depth below the hull (gauge >= 1 - CoreTolerance, see ComputeHullGauge). 0 =
-  /// hull vertices only, as in the paper. Default 0.05 (inversion); 0.02 with flipping, measured on
+  /// hull vertices only, as in the paper. 0.05 with inversion; 0.02 with flipping, measured on
   /// the Princeton benchmark models 1, 81, 181, 281, 381 (mean Rand index error 0.17 against 0.31
   /// at 0.1): a larger tolerance lets the core creep up the limbs; the cracks a small one leaves
   /// are closed by step 3b and by the absorption of featureless pieces in step 4.
-  double CoreTolerance = 0.05;
+  double CoreTolerance = 0.02;
   /// Step 4: a branch joins the neighbouring branch it shares most edges with when it shares
   /// fewer than BranchJoinRatio times as many edges with the core. 1 = the historical rule.
   double BranchJoinRatio = 1.0;
@@ -106,7 +107,8 @@ struct ProminentSegmentationParameters
   /// two bumps (ears on a head: 1.9-3.5; the elbow and tip of the folded test limbs: 1.27-1.78)
   /// and is left to step 4; a piece with three or more is a second junction (the centaur's
   /// head and arms above the horse: 1.14-1.32). Repeated until no piece grows.
-  bool SeparateFeaturePoints = false;
+  /// On by default (with flipping); off with inversion, for which it was not measured.
+  bool SeparateFeaturePoints = true;
   double SeparationDistanceRatio = 1.0;
   double SeparationJunctionRatio = 1.5;
 };
@@ -151,6 +153,11 @@ struct ProminentSegmentationResult
  * rows (L x N, LandmarkMDSResult::LandmarkDistances). `solver` (may be null) supplies the
  * distances of the Voronoi split of step 4. The mesh must be connected.
  */
+/// The defaults measured for each mirroring: flipping with CoreTolerance 0.02 and
+/// SeparateFeaturePoints (the struct's defaults); inversion with CoreTolerance 0.05 and no
+/// separation, the settings its synthetic and Princeton figures were measured with.
+ProminentSegmentationParameters MakeProminentSegmentationParameters(MirrorMethod mirror);
+
 ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mesh,
   const Eigen::MatrixX3d& embedding, const Eigen::MatrixXf& landmarkDistances,
   const GeodesicSolver* solver = nullptr, const ProminentSegmentationParameters& parameters = {});

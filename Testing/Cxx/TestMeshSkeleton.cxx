@@ -72,20 +72,9 @@ int TestMeshSkeleton(int, char*[])
                 << ", mean distance to the axes " << figures.MeanSymmetricDistance
                 << " of the diagonal\n";
       check.Equal(name + ": one feature point per limb", figures.FeaturePoints, shapeCase.Limbs);
-      if (!refine)
-      {
-        check.Equal(name + ": one end per limb", figures.Ends, shapeCase.Limbs);
-      }
-      else
-      {
-        // The refined rings lie on the creases, so the round body's core is smaller across the
-        // limbs and its principal curve may run along the other axis of the ball, with two free
-        // ends of its own (3 straight and 4 arced limbs: 2 more ends, the core's; the limbs'
-        // ends are unchanged).
-        check.True(name + ": one end per limb, at most two more (the core's)",
-          figures.Ends >= shapeCase.Limbs && figures.Ends <= shapeCase.Limbs + 2,
-          std::to_string(figures.Ends) + " ends");
-      }
+      // With refinement too: the smaller core of a round body can turn its principal curve, and
+      // the free ends that gave are pruned as spurs (SkeletonTree.h, step 3).
+      check.Equal(name + ": one end per limb", figures.Ends, shapeCase.Limbs);
       check.Equal(name + ": one connected skeleton", figures.Components, 1);
       check.Equal(name + ": no cycle", figures.Cycles, 0);
       check.True(name + ": at least 98% of the skeleton inside", figures.Inside >= 0.98,
