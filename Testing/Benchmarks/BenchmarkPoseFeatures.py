@@ -20,10 +20,11 @@ from vtkmodules.vtkCommonCore import vtkIdList
 
 from meshskeleton import vtkMeshFileReader, vtkMeshGeodesicDistance, vtkMeshSkeleton
 
-# --flipping: find the core by spherical flipping (vtkMeshSkeleton.SetMirrorMethod(FLIPPING)).
-FLIPPING = "--flipping" in sys.argv
-if FLIPPING:
-    sys.argv.remove("--flipping")
+# --inversion: find the core by the paper's spherical inversion (vtkMeshSkeleton.INVERSION)
+# instead of the default flipping.
+INVERSION = "--inversion" in sys.argv
+if INVERSION:
+    sys.argv.remove("--inversion")
 
 PAIRS = [("centaur0", "centaur1"), ("wolf0", "wolf1")]
 RADIUS = 0.05
@@ -34,8 +35,8 @@ def features_of(path):
     reader.SetFileName(path)
     skeleton = vtkMeshSkeleton()
     skeleton.SetInputConnection(reader.GetOutputPort())
-    if FLIPPING:
-        skeleton.SetMirrorMethod(vtkMeshSkeleton.FLIPPING)
+    if INVERSION:
+        skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
     skeleton.Update()
     ids = vtk_to_numpy(skeleton.GetOutput(2).GetPointData().GetArray("PointId")).astype(np.int64)
     return reader, ids

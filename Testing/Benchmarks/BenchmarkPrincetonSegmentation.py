@@ -1,7 +1,7 @@
 """Prominent segmentation (vtkMeshSkeleton output 1, cell SegmentId) against the human
 segmentations of the Princeton segmentation benchmark (Chen, Golovinskiy, Funkhouser 2009).
 
-usage: /usr/bin/python3 BenchmarkPrincetonSegmentation.py [--flipping] [--refine-boundaries]
+usage: /usr/bin/python3 BenchmarkPrincetonSegmentation.py [--inversion] [--refine-boundaries]
            [--band-width W] [SEG_BENCHMARK_DIR] [MODEL_ID ...]
        (PYTHONPATH holding the meshskeleton package; default directory ../shared/data/seg_benchmark
        beside the checkout, with off/<id>.off and seg/<id>/<id>_<k>.seg, one label per face)
@@ -26,10 +26,11 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
 
-# --flipping: find the core by spherical flipping (vtkMeshSkeleton.SetMirrorMethod(FLIPPING)).
-FLIPPING = "--flipping" in sys.argv
-if FLIPPING:
-    sys.argv.remove("--flipping")
+# --inversion: find the core by the paper's spherical inversion (vtkMeshSkeleton.INVERSION)
+# instead of the default flipping.
+INVERSION = "--inversion" in sys.argv
+if INVERSION:
+    sys.argv.remove("--inversion")
 
 # --refine-boundaries: move the connecting rings to minimum cuts (SetRefineBoundaries), with
 # --band-width W the band's half-width as a fraction of the ring radius (default the filter's).
@@ -135,8 +136,8 @@ def main():
         reader.SetFileName(path)
         skeleton = vtkMeshSkeleton()
         skeleton.SetInputConnection(reader.GetOutputPort())
-        if FLIPPING:
-            skeleton.SetMirrorMethod(vtkMeshSkeleton.FLIPPING)
+        if INVERSION:
+            skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
         if REFINE:
             skeleton.SetRefineBoundaries(True)
             if BAND_WIDTH is not None:

@@ -1,11 +1,11 @@
 """vtkMeshSkeleton with default parameters on real meshes: feature points, branches, skeleton
 ends (NodeType == 1 in output 0), inside fraction and total seconds (field data).
 
-usage: /usr/bin/python3 BenchmarkRealMeshes.py [--flipping] [MESH.off ...]
+usage: /usr/bin/python3 BenchmarkRealMeshes.py [--inversion] [MESH.off ...]
        (PYTHONPATH holding the meshskeleton package). Without arguments: the CGAL demo meshes in
        $CGAL_MESHES (default /tmp/cgal/data/meshes, extracted from libcgal-demo's data.tar.gz) and
        the TOSCA meshes in ../shared/data/tosca beside the checkout; missing files are skipped.
---flipping finds the core by spherical flipping (vtkMeshSkeleton.SetMirrorMethod(FLIPPING)).
+--inversion finds the core by the paper's spherical inversion instead of the default flipping.
 It prints figures and asserts nothing.
 """
 import os
@@ -35,8 +35,8 @@ def field(data, name):
 
 def main():
     arguments = sys.argv[1:]
-    flipping = "--flipping" in arguments
-    arguments = [a for a in arguments if a != "--flipping"]
+    inversion = "--inversion" in arguments
+    arguments = [a for a in arguments if a != "--inversion"]
     paths = arguments or default_paths()
     print(f"{'mesh':>10} {'vertices':>8} {'features':>8} {'branches':>8} {'ends':>5} "
           f"{'inside':>7} {'seconds':>7}")
@@ -48,8 +48,8 @@ def main():
         reader.SetFileName(path)
         skeleton = vtkMeshSkeleton()
         skeleton.SetInputConnection(reader.GetOutputPort())
-        if flipping:
-            skeleton.SetMirrorMethod(vtkMeshSkeleton.FLIPPING)
+        if inversion:
+            skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
         skeleton.Update()
         tree = skeleton.GetOutput(0)
         node_type = tree.GetPointData().GetArray("NodeType")

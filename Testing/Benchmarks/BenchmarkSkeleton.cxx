@@ -3,8 +3,8 @@
 // noisy), the skeleton's figures against the targets (ends = limbs, one tree, >= 98%
 // inside, <= 1.5% mean distance to the axes) and the time, then the pose invariance of a pair of
 // poses with the same connectivity, and the time at about 3k and 100k vertices. Asserts nothing.
-// usage: BenchmarkSkeleton [--large] [--flipping]   (--large adds the 100k-vertex run;
-//        --flipping finds the cores by spherical flipping instead of inversion)
+// usage: BenchmarkSkeleton [--large] [--inversion]   (--large adds the 100k-vertex run;
+//        --inversion finds the cores by the paper's inversion instead of flipping)
 #include "ArticulatedShapes.h"
 #include "SkeletonMetrics.h"
 #include "vtkDataArray.h"
@@ -30,8 +30,8 @@ struct Run
   int Vertices = 0;
 };
 
-/// Mirror method of every run (--flipping selects vtkMeshSkeleton::FLIPPING).
-int MirrorMethod = vtkMeshSkeleton::INVERSION;
+/// Mirror method of every run (--inversion selects vtkMeshSkeleton::INVERSION).
+int MirrorMethod = vtkMeshSkeleton::FLIPPING;
 
 Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape)
 {
@@ -68,13 +68,13 @@ int main(int argc, char* argv[])
     {
       large = true;
     }
-    else if (std::strcmp(argv[a], "--flipping") == 0)
+    else if (std::strcmp(argv[a], "--inversion") == 0)
     {
-      MirrorMethod = vtkMeshSkeleton::FLIPPING;
+      MirrorMethod = vtkMeshSkeleton::INVERSION;
     }
     else
     {
-      std::fprintf(stderr, "usage: BenchmarkSkeleton [--large] [--flipping]\n");
+      std::fprintf(stderr, "usage: BenchmarkSkeleton [--large] [--inversion]\n");
       return 2;
     }
   }
