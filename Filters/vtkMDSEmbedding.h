@@ -102,11 +102,13 @@ public:
   ///@{
   /// When GeodesicMethod is HEAT, components with more vertices than this are measured by
   /// LargeMeshGeodesicMethod instead. The heat method's set-up (sparse Cholesky factorisations)
-  /// grows faster than the mesh: on two cores 1.4 s and 0.2 GB at 100k vertices, about 7 s at
-  /// 300k, 67 s and 2.7 GB at 1M, beyond the minute a million-vertex embedding is allowed. Heat
-  /// embeds the TOSCA pairs the most pose-invariantly (centaur 3.7% against 4.4-4.5% for
-  /// Dijkstra and fast marching), so it is kept wherever it is affordable. Default 200,000; 0
-  /// never switches.
+  /// grows faster than the mesh: on two cores 1.5 s and 0.2 GB at 100k vertices, about 7 s at
+  /// 300k, 23-67 s and 2.2-2.7 GB at 1M (a 1M-vertex star: 55 s and 2.2 GB for the embedding
+  /// with heat, 33 s and 1 GB with Dijkstra), and its far-field distances degrade on such fine
+  /// meshes (heat decays over a few hundred edge lengths; the star's stress is 0.0047 with heat
+  /// rows, 0.0028 with Dijkstra rows). Heat embeds the TOSCA pairs the most pose-invariantly
+  /// (centaur 3.7% against 4.4-4.5% for Dijkstra and fast marching), so it is kept wherever it
+  /// is affordable. Default 200,000; 0 never switches.
   vtkSetClampMacro(HeatMaximumVertices, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(HeatMaximumVertices, vtkIdType);
   ///@}
