@@ -93,6 +93,51 @@
           number of threads.
         </Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="HeatMaximumVertices"
+                            command="SetHeatMaximumVertices"
+                            number_of_elements="1"
+                            default_values="200000"
+                            panel_visibility="advanced">
+        <Documentation>
+          With the Heat method, components with more vertices than this are measured with the
+          Large Mesh Geodesic Method instead: the heat set-up grows faster than the mesh (1.5 s at
+          100k vertices, 23-67 s and over 2 GB at 1M). 0 never switches.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="LargeMeshGeodesicMethod"
+                         command="SetLargeMeshGeodesicMethod"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Dijkstra" />
+          <Entry value="1" text="Heat" />
+          <Entry value="2" text="Exact" />
+          <Entry value="3" text="Fast Marching" />
+        </EnumerationDomain>
+        <Documentation>
+          The method that replaces Heat above Heat Maximum Vertices. Dijkstra (default) embeds a
+          1M-vertex mesh in about half a minute on two cores; Fast Marching has more accurate
+          distances at about five times the cost.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LandmarkSampling"
+                         command="SetLandmarkSampling"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Geodesic Rows" />
+          <Entry value="2" text="Edge Graph" />
+        </EnumerationDomain>
+        <Documentation>
+          How the farthest-point landmarks are chosen: on the geodesic rows themselves (default,
+          the landmarks Mesh Skeleton chooses), or on the edge graph and then all rows at once in
+          parallel (pays with more cores or costly rows); Automatic uses the edge graph from 50,000
+          vertices on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AlignToInput"
                          command="SetAlignToInput"
                          number_of_elements="1"
