@@ -43,8 +43,9 @@
  *      S_0 (ConnectingRing = i). Branches are numbered 1..k in the order of decreasing geodesic
  *      sum of their feature points; PF_i is the feature point of largest sum in S_i, the others
  *      (and those lying in the core) are listed as discarded.
- * 5.   Boundary refinement (minimum cut of Katz & Tal 2003) is not implemented: rings follow
- *      the mirror hull's boundary, as the paper's ("we ... leave the jaggy boundaries").
+ * 5.   The rings follow the mirror hull's boundary, as the paper's ("we ... leave the jaggy
+ *      boundaries"). The optional minimum-cut refinement (Katz & Tal 2003) is a separate step,
+ *      Filters/Core/BoundaryRefinement.h, run by SegmentationStage after this one.
  */
 #ifndef MeshSkeleton_ProminentSegmentation_h
 #define MeshSkeleton_ProminentSegmentation_h
@@ -120,6 +121,7 @@ struct ProminentSegmentationResult
   /// Per vertex: 0 core S_0, i in 1..k branch S_i.
   std::vector<int> SegmentIds;
   /// Per triangle: the label of at least two of its corners, else the smallest of the three.
+  /// After BoundaryRefinement, the faces of a refined band take the side of the cut instead.
   std::vector<int> TriangleSegmentIds;
   /// Per vertex: 1 for feature points.
   std::vector<unsigned char> FeaturePointFlags;
