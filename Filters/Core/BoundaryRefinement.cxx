@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "BoundaryRefinement.h"
 
+#include "MeshComponents.h"
 #include "ProminentSegmentation.h"
 #include "TriangleMesh.h"
 
@@ -112,39 +113,6 @@ double BoundaryLength(const TriangleMesh& mesh, const std::vector<int>& faceNeig
   return length;
 }
 
-/// Number of connected pieces (mesh edges) of the vertices labelled `label`.
-int CountPieces(const TriangleMesh& mesh, const std::vector<int>& labels, int label)
-{
-  const int count = mesh.GetNumberOfVertices();
-  std::vector<char> seen(count, 0);
-  std::vector<int> stack;
-  int pieces = 0;
-  for (int seed = 0; seed < count; ++seed)
-  {
-    if (labels[seed] != label || seen[seed])
-    {
-      continue;
-    }
-    ++pieces;
-    seen[seed] = 1;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int v = stack.back();
-      stack.pop_back();
-      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
-      {
-        if (labels[*n] == label && !seen[*n])
-        {
-          seen[*n] = 1;
-          stack.push_back(*n);
-        }
-      }
-    }
-  }
-  return pieces;
-}
-
 /// The invariants of ProminentSegmentation's step 4 that a refined branch must keep (see the
 /// header's step 5).
 bool KeepsInvariants(const TriangleMesh& mesh, const std::vector<int>& featurePointIds,
@@ -158,7 +126,7 @@ bool KeepsInvariants(const TriangleMesh& mesh, const std::vector<int>& featurePo
       return false;
     }
   }
-  if (CountPieces(mesh, labels, branch) != 1 || CountPieces(mesh, labels, 0) != 1)
+  if (CountLabelPieces(mesh, labels, branch) != 1 || CountLabelPieces(mesh, labels, 0) != 1)
   {
     return false;
   }

@@ -9,6 +9,38 @@
 namespace meshskeleton
 {
 
+int CountLabelPieces(const TriangleMesh& mesh, const std::vector<int>& labels, int label)
+{
+  const int count = mesh.GetNumberOfVertices();
+  std::vector<char> seen(count, 0);
+  std::vector<int> stack;
+  int pieces = 0;
+  for (int seed = 0; seed < count; ++seed)
+  {
+    if (labels[seed] != label || seen[seed])
+    {
+      continue;
+    }
+    ++pieces;
+    seen[seed] = 1;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (labels[*n] == label && !seen[*n])
+        {
+          seen[*n] = 1;
+          stack.push_back(*n);
+        }
+      }
+    }
+  }
+  return pieces;
+}
+
 MeshComponents FindMeshComponents(const TriangleMesh& mesh)
 {
   const int numberOfVertices = mesh.GetNumberOfVertices();

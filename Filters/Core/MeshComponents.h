@@ -27,6 +27,10 @@ struct MeshComponents
 
 MeshComponents FindMeshComponents(const TriangleMesh& mesh);
 
+/// Number of connected pieces (through mesh edges) of the vertices whose `labels` entry is
+/// `label`: a segment should be one piece.
+int CountLabelPieces(const TriangleMesh& mesh, const std::vector<int>& labels, int label);
+
 /// The triangles of component `component`, renumbered to its vertex list; `localIndex` (resized
 /// to the mesh's vertex count) maps a mesh vertex of the component to its index there.
 TriangleMesh ExtractMeshComponent(const TriangleMesh& mesh, const MeshComponents& components,

@@ -13,6 +13,7 @@
 //    every branch connected, one ring per branch, and the rings not longer than before.
 #include "ArticulatedShapes.h"
 #include "BoundaryRefinement.h"
+#include "MeshComponents.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "ProminentSegmentation.h"
 #include "SegmentationStage.h"
@@ -35,37 +36,6 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-int CountPieces(const TriangleMesh& mesh, const std::vector<int>& label, int value)
-{
-  std::vector<char> seen(mesh.GetNumberOfVertices(), 0);
-  int pieces = 0;
-  std::vector<int> stack;
-  for (int seed = 0; seed < mesh.GetNumberOfVertices(); ++seed)
-  {
-    if (seen[seed] || label[seed] != value)
-    {
-      continue;
-    }
-    ++pieces;
-    seen[seed] = 1;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int v = stack.back();
-      stack.pop_back();
-      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
-      {
-        if (!seen[*n] && label[*n] == value)
-        {
-          seen[*n] = 1;
-          stack.push_back(*n);
-        }
-      }
-    }
-  }
-  return pieces;
-}
-
 /// Core and every branch connected, one ring per branch, each feature point in its branch.
 void CheckInvariants(testing::Checker& check, const std::string& prefix, const TriangleMesh& mesh,
   const std::vector<int>& featurePointIds, const std::vector<int>& labels)
@@ -73,11 +43,11 @@ void CheckInvariants(testing::Checker& check, const std::string& prefix, const T
   const int branches = static_cast<int>(featurePointIds.size());
   const std::vector<int> rings =
     CountConnectingRings(mesh, ComputeConnectingRings(mesh, labels), branches);
-  bool ok = CountPieces(mesh, labels, 0) == 1;
-  std::string detail = "core pieces " + std::to_string(CountPieces(mesh, labels, 0));
+  bool ok = CountLabelPieces(mesh, labels, 0) == 1;
+  std::string detail = "core pieces " + std::to_string(CountLabelPieces(mesh, labels, 0));
   for (int b = 1; b <= branches; ++b)
   {
-    const int pieces = CountPieces(mesh, labels, b);
+    const int pieces = CountLabelPieces(mesh, labels, b);
     ok = ok && pieces == 1 && rings[b - 1] == 1 && labels[featurePointIds[b - 1]] == b;
     detail += "; branch " + std::to_string(b) + ": " + std::to_string(pieces) + " piece(s), " +
       std::to_string(rings[b - 1]) + " ring(s)";

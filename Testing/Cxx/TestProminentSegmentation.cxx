@@ -13,6 +13,7 @@
 #include "ConvexHull.h"
 #include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
+#include "MeshComponents.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "MultiSourceGeodesics.h"
 #include "ProminentSegmentation.h"
@@ -90,38 +91,6 @@ struct ShapeCase
   int TargetNumberOfVertices;
   double NoiseAmplitude;
 };
-
-/// Vertices of each label, connected pieces of one label.
-int CountPieces(const TriangleMesh& mesh, const std::vector<int>& label, int value)
-{
-  std::vector<char> seen(mesh.GetNumberOfVertices(), 0);
-  int pieces = 0;
-  std::vector<int> stack;
-  for (int seed = 0; seed < mesh.GetNumberOfVertices(); ++seed)
-  {
-    if (seen[seed] || label[seed] != value)
-    {
-      continue;
-    }
-    ++pieces;
-    seen[seed] = 1;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int v = stack.back();
-      stack.pop_back();
-      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
-      {
-        if (!seen[*n] && label[*n] == value)
-        {
-          seen[*n] = 1;
-          stack.push_back(*n);
-        }
-      }
-    }
-  }
-  return pieces;
-}
 
 /// S_MDS of `mesh` from heat-method rows: 64 landmarks, two per farthest-point round.
 LandmarkMDSResult EmbedMesh(const TriangleMesh& mesh, const GeodesicSolver& solver)
@@ -279,12 +248,12 @@ ProminentSegmentationResult CheckSegmentation(testing::Checker& check,
   }
   std::printf(
     "  body vertices in the core: %.0f%%\n", 100.0 * bodyInCore / std::max(1, bodyVertices));
-  check.Equal("core connected", CountPieces(mesh, label, 0), 1);
+  check.Equal("core connected", CountLabelPieces(mesh, label, 0), 1);
   bool branchesConnected = true;
   bool oneRing = true;
   for (int branch = 1; branch <= segmentation.NumberOfBranches; ++branch)
   {
-    branchesConnected = branchesConnected && CountPieces(mesh, label, branch) == 1;
+    branchesConnected = branchesConnected && CountLabelPieces(mesh, label, branch) == 1;
     oneRing = oneRing && segmentation.NumberOfRings[branch - 1] == 1;
   }
   check.True("every branch connected", branchesConnected);
