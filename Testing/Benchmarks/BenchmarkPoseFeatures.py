@@ -18,25 +18,18 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from meshskeleton import vtkMeshFileReader, vtkMeshGeodesicDistance, vtkMeshSkeleton
+from meshskeleton import vtkMeshGeodesicDistance
+from skeleton_runs import skeleton_pipeline, take_options
 
-# --inversion: find the core by the paper's spherical inversion (vtkMeshSkeleton.INVERSION)
-# instead of the default flipping.
-INVERSION = "--inversion" in sys.argv
-if INVERSION:
-    sys.argv.remove("--inversion")
+# --inversion, --refine-boundaries: see skeleton_runs.py.
+OPTIONS = take_options()
 
 PAIRS = [("centaur0", "centaur1"), ("wolf0", "wolf1")]
 RADIUS = 0.05
 
 
 def features_of(path):
-    reader = vtkMeshFileReader()
-    reader.SetFileName(path)
-    skeleton = vtkMeshSkeleton()
-    skeleton.SetInputConnection(reader.GetOutputPort())
-    if INVERSION:
-        skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
+    reader, skeleton = skeleton_pipeline(path, OPTIONS)
     skeleton.Update()
     ids = vtk_to_numpy(skeleton.GetOutput(2).GetPointData().GetArray("PointId")).astype(np.int64)
     return reader, ids

@@ -21,11 +21,9 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
+from skeleton_runs import skeleton_pipeline, take_options
 
-INVERSION = "--inversion" in sys.argv
-REFINE = "--refine-boundaries" in sys.argv
-sys.argv = [a for a in sys.argv if a not in ("--inversion", "--refine-boundaries")]
+OPTIONS = take_options()
 
 PAIRS = [("wolf0", "wolf1"), ("centaur0", "centaur1"), ("cat0", "cat1")]
 RADIUS = 0.05
@@ -33,13 +31,7 @@ RADIUS = 0.05
 
 def skeletonize(path):
     """Mesh points, ends, junctions, {branch id: length} and {branch id: feature vertex}."""
-    reader = vtkMeshFileReader()
-    reader.SetFileName(path)
-    skeleton = vtkMeshSkeleton()
-    skeleton.SetInputConnection(reader.GetOutputPort())
-    if INVERSION:
-        skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
-    skeleton.SetRefineBoundaries(REFINE)
+    reader, skeleton = skeleton_pipeline(path, OPTIONS)
     skeleton.Update()
     lines = skeleton.GetOutput(0)
     points = vtk_to_numpy(lines.GetPoints().GetData())

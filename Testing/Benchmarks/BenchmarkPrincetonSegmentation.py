@@ -24,24 +24,10 @@ import time
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
+from skeleton_runs import skeleton_pipeline, take_options
 
-# --inversion: find the core by the paper's spherical inversion (vtkMeshSkeleton.INVERSION)
-# instead of the default flipping.
-INVERSION = "--inversion" in sys.argv
-if INVERSION:
-    sys.argv.remove("--inversion")
-
-# --refine-boundaries: move the connecting rings to minimum cuts (SetRefineBoundaries), with
-# --band-width W the band's half-width as a fraction of the ring radius (default the filter's).
-REFINE = "--refine-boundaries" in sys.argv
-if REFINE:
-    sys.argv.remove("--refine-boundaries")
-BAND_WIDTH = None
-if "--band-width" in sys.argv:
-    _at = sys.argv.index("--band-width")
-    BAND_WIDTH = float(sys.argv[_at + 1])
-    del sys.argv[_at:_at + 2]
+# --inversion, --refine-boundaries, --band-width W: see skeleton_runs.py.
+OPTIONS = take_options()
 
 MODELS = [1, 81, 181, 281, 381]
 
@@ -125,23 +111,14 @@ def main():
     models = [int(a) for a in arguments] or MODELS
     header = f"{'model':>6} {'faces':>6} {'humans':>6} {'features':>8} {'segments':>8} " \
              f"{'unmatched':>9} {'RandErr':>8} {'Rm':>6} {'Rf':>6} {'Hamming':>7} {'seconds':>7}" \
-             f"{' refined rejected refineSec' if REFINE else ''}"
+             f"{' refined rejected refineSec' if OPTIONS.refine else ''}"
     print(header)
     rows = []
     for model in models:
         path = os.path.join(directory, "off", f"{model}.off")
         points, faces = read_off_faces(path)
         areas = face_areas(points, faces)
-        reader = vtkMeshFileReader()
-        reader.SetFileName(path)
-        skeleton = vtkMeshSkeleton()
-        skeleton.SetInputConnection(reader.GetOutputPort())
-        if INVERSION:
-            skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
-        if REFINE:
-            skeleton.SetRefineBoundaries(True)
-            if BAND_WIDTH is not None:
-                skeleton.SetRefinementBandWidth(BAND_WIDTH)
+        _, skeleton = skeleton_pipeline(path, OPTIONS)
         start = time.time()
         skeleton.Update()
         seconds = time.time() - start
@@ -162,7 +139,7 @@ def main():
                   f" {skeleton.GetNumberOfRefinedBranches():>7} "
                   f"{skeleton.GetNumberOfRejectedRefinements():>8} "
                   f"{skeleton.GetOutput(0).GetFieldData().GetArray('RefinementSeconds').GetValue(0):>10.4f}"
-                  if REFINE else ""))
+                  if OPTIONS.refine else ""))
     mean = np.mean(rows, axis=0)
     print(f"{'mean':>6} {'':>6} {'':>6} {'':>8} {'':>8} {'':>9} {mean[0]:>8.3f} {mean[1]:>6.3f} "
           f"{mean[2]:>6.3f} {mean[3]:>7.3f}")

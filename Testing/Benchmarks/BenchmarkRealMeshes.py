@@ -14,7 +14,7 @@ import sys
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
+from skeleton_runs import skeleton_pipeline, take_options
 
 CGAL = ["hand", "man", "dino", "armadillo", "camel", "cactus"]
 TOSCA = ["wolf0", "wolf1", "centaur0", "centaur1", "cat0", "cat1"]
@@ -34,9 +34,8 @@ def field(data, name):
 
 
 def main():
+    options = take_options()
     arguments = sys.argv[1:]
-    inversion = "--inversion" in arguments
-    arguments = [a for a in arguments if a != "--inversion"]
     paths = arguments or default_paths()
     print(f"{'mesh':>10} {'vertices':>8} {'features':>8} {'branches':>8} {'ends':>5} "
           f"{'inside':>7} {'seconds':>7}")
@@ -44,12 +43,7 @@ def main():
         if not os.path.isfile(path):
             print(f"{os.path.basename(path):>10} missing, skipped")
             continue
-        reader = vtkMeshFileReader()
-        reader.SetFileName(path)
-        skeleton = vtkMeshSkeleton()
-        skeleton.SetInputConnection(reader.GetOutputPort())
-        if inversion:
-            skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
+        _, skeleton = skeleton_pipeline(path, options)
         skeleton.Update()
         tree = skeleton.GetOutput(0)
         node_type = tree.GetPointData().GetArray("NodeType")

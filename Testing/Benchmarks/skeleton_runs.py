@@ -1,0 +1,46 @@
+"""What the Python benchmarks share: the vtkMeshSkeleton options they all take on the command
+line, and a reader + vtkMeshSkeleton pipeline set up with them.
+
+Options (removed from sys.argv by take_options()):
+  --inversion            find the core by the paper's spherical inversion instead of the
+                         default flipping (vtkMeshSkeleton.INVERSION)
+  --refine-boundaries    move the connecting rings to minimum cuts (SetRefineBoundaries)
+  --band-width W         with it, the band's half-width as a fraction of the ring radius
+"""
+import sys
+
+from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
+
+
+class Options:
+    inversion = False
+    refine = False
+    band_width = None
+
+
+def take_options(argv=sys.argv):
+    """Parses and removes the shared options from `argv` (in place)."""
+    options = Options()
+    options.inversion = "--inversion" in argv
+    options.refine = "--refine-boundaries" in argv
+    if "--band-width" in argv:
+        at = argv.index("--band-width")
+        options.band_width = float(argv[at + 1])
+        del argv[at:at + 2]
+    argv[:] = [a for a in argv if a not in ("--inversion", "--refine-boundaries")]
+    return options
+
+
+def skeleton_pipeline(path, options):
+    """(reader, skeleton) for the mesh file `path`, not updated yet."""
+    reader = vtkMeshFileReader()
+    reader.SetFileName(path)
+    skeleton = vtkMeshSkeleton()
+    skeleton.SetInputConnection(reader.GetOutputPort())
+    if options.inversion:
+        skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
+    if options.refine:
+        skeleton.SetRefineBoundaries(True)
+        if options.band_width is not None:
+            skeleton.SetRefinementBandWidth(options.band_width)
+    return reader, skeleton
