@@ -380,7 +380,15 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
   // 4. Merge near-coincident nodes, then keep a minimum spanning forest (no cycles). Greedy
   // clustering around the earliest node (core first), not transitive closure: a densely sampled
   // polyline must not collapse link by link.
+  // Attachment points closer than JunctionMergeRadiusFraction times the larger radius are one
+  // junction, placed at their mean: two limbs leaving the body side by side meet the core at one
+  // node, whichever of the two points the pose happened to give first.
   const int numberOfWorkNodes = static_cast<int>(nodes.size());
+  std::vector<char> isAttachmentNode(numberOfWorkNodes, 0);
+  for (int a : attachments)
+  {
+    isAttachmentNode[a] = 1;
+  }
   std::vector<int> representative(numberOfWorkNodes, -1);
   for (int i = 0; i < numberOfWorkNodes; ++i)
   {
@@ -391,9 +399,17 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
     representative[i] = i;
     for (int j = i + 1; j < numberOfWorkNodes; ++j)
     {
-      if (!nodes[j].Removed && representative[j] < 0 &&
-        (nodes[i].Position - nodes[j].Position).norm() <
-          MergeDistance(nodes[i].Radius, nodes[j].Radius, options))
+      if (nodes[j].Removed || representative[j] >= 0)
+      {
+        continue;
+      }
+      double limit = MergeDistance(nodes[i].Radius, nodes[j].Radius, options);
+      if (isAttachmentNode[i] && isAttachmentNode[j])
+      {
+        limit = std::max(
+          limit, options.JunctionMergeRadiusFraction * std::max(nodes[i].Radius, nodes[j].Radius));
+      }
+      if ((nodes[i].Position - nodes[j].Position).norm() < limit)
       {
         representative[j] = i;
       }
@@ -409,6 +425,26 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
       tree.Points.push_back(nodes[v].Position);
       tree.Radii.push_back(nodes[v].Radius);
       tree.SegmentIds.push_back(nodes[v].SegmentId);
+    }
+  }
+  {
+    std::vector<Eigen::Vector3d> attachmentSum(tree.Points.size(), Eigen::Vector3d::Zero());
+    std::vector<int> attachmentCount(tree.Points.size(), 0);
+    for (int v = 0; v < numberOfWorkNodes; ++v)
+    {
+      if (!nodes[v].Removed && isAttachmentNode[v])
+      {
+        const int t = newIndex[representative[v]];
+        attachmentSum[t] += nodes[v].Position;
+        ++attachmentCount[t];
+      }
+    }
+    for (std::size_t t = 0; t < tree.Points.size(); ++t)
+    {
+      if (attachmentCount[t] >= 2)
+      {
+        tree.Points[t] = attachmentSum[t] / attachmentCount[t];
+      }
     }
   }
   struct CandidateEdge

@@ -17,11 +17,12 @@
  *    SpurRadiusFraction times the junction radius) are pruned; after step 4 every other end that
  *    is not a branch tip is pruned by the same rule (with the largest radius along its path),
  *    since merging and the spanning tree can leave short pieces of branches hanging.
- * 4. Nodes closer than MergeRadiusFraction times the smaller of their radii (or
- *    MinimumMergeDistance) are merged, greedily around the earliest node (core first, then the
- *    branches in order; no transitive chaining, so a densely sampled polyline does not collapse).
- *    Cycles this could create are broken by keeping the minimum spanning forest of the edges, so
- *    the result is a tree.
+ * 4. Attachment points closer than JunctionMergeRadiusFraction times the larger radius become
+ *    one junction at their mean. Nodes closer than MergeRadiusFraction times the smaller of
+ *    their radii (or MinimumMergeDistance) are merged, greedily around the earliest node (core
+ * first, then the branches in order; no transitive chaining, so a densely sampled polyline does not
+ * collapse). Cycles this could create are broken by keeping the minimum spanning forest of the
+ * edges, so the result is a tree.
  * 5. Around every attachment point, the first JunctionSmoothingNeighbourhood nodes of each arm
  *    are Laplacian-smoothed with the junction fixed.
  *
@@ -85,6 +86,10 @@ struct SkeletonTreeOptions
   /// shape 1 left a spur as a fifth end; on TOSCA's wolf with the flipping core 2 left the core
   /// running 2.5 neck radii past the head's attachment).
   double SpurRadiusFraction = 3.0;
+  /// Attachment points closer than this fraction of the larger of their radii become one
+  /// junction at their mean (limbs leaving the body side by side: on TOSCA's centaur two poses
+  /// gave 6 and 5 junctions, pairs 0.2-0.8 radii apart; merged, 3 and 3).
+  double JunctionMergeRadiusFraction = 1.5;
   /// Nodes smoothed on each arm of an attachment point, iterations and factor.
   int JunctionSmoothingNeighbourhood = 3;
   int JunctionSmoothingIterations = 5;
