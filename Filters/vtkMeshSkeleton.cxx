@@ -120,8 +120,15 @@ int vtkMeshSkeleton::RequestData(
     const meshskeleton::TriangleMesh part = numberOfComponents == 1 && count == numberOfVertices
       ? mesh
       : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
+    meshskeleton::CurveSkeletonParameters componentParameters = parameters;
+    if (parameters.Geodesic == meshskeleton::GeodesicMethod::Heat &&
+      this->HeatMaximumVertices > 0 && count > this->HeatMaximumVertices)
+    {
+      componentParameters.Geodesic = meshskeleton::ToGeodesicMethod(this->LargeMeshGeodesicMethod);
+      componentParameters.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
+    }
     const meshskeleton::CurveSkeletonResult result =
-      meshskeleton::ComputeCurveSkeleton(part, parameters, parallelFor,
+      meshskeleton::ComputeCurveSkeleton(part, componentParameters, parallelFor,
         [&](double fraction)
         {
           this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
@@ -198,6 +205,8 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
   os << indent << "FineFeatures: " << this->FineFeatures << "\n";
   os << indent << "MirrorMethod: " << this->MirrorMethod << "\n";
+  os << indent << "HeatMaximumVertices: " << this->HeatMaximumVertices << "\n";
+  os << indent << "LargeMeshGeodesicMethod: " << this->LargeMeshGeodesicMethod << "\n";
   os << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n";
   os << indent << "RefinementBandWidth: " << this->RefinementBandWidth << "\n";
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";

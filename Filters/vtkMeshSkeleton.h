@@ -125,6 +125,19 @@ public:
   ///@}
 
   ///@{
+  /// When GeodesicMethod is HEAT, a component with more vertices than HeatMaximumVertices
+  /// (default 200,000; 0 never switches) is measured with LargeMeshGeodesicMethod (default
+  /// DIJKSTRA) for the embedding and the segmentation, and with FASTMARCHING for its node rings:
+  /// the heat set-up grows faster than the mesh (36 s and 3 GB of the 174 s a 1M-vertex star took
+  /// with heat everywhere), while the rows of the landmarks only need to be cheap
+  /// (vtkMDSEmbedding makes the same switch) and the rings smooth and accurate.
+  vtkSetClampMacro(HeatMaximumVertices, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(HeatMaximumVertices, vtkIdType);
+  vtkSetClampMacro(LargeMeshGeodesicMethod, int, DIJKSTRA, FASTMARCHING);
+  vtkGetMacro(LargeMeshGeodesicMethod, int);
+  ///@}
+
+  ///@{
   /// Move ring centres and core points that fall outside the mesh to the centre of the largest
   /// inscribed ball in their ring's plane (default on; the paper's section 7 limitation).
   vtkSetMacro(KeepInside, bool);
@@ -171,6 +184,8 @@ protected:
   double RefinementBandWidth = 2.0;
   int NumberOfNodeRings = 25;
   int NodeRingMethod = ISO_CONTOURS;
+  vtkIdType HeatMaximumVertices = 200000;
+  int LargeMeshGeodesicMethod = DIJKSTRA;
   bool KeepInside = true;
   double MergeTolerance = 0.0;
   int MinimumComponentVertices = 50;

@@ -313,6 +313,34 @@
           Dijkstra follows edges and depends on the triangulation.
         </Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="HeatMaximumVertices"
+                            command="SetHeatMaximumVertices"
+                            number_of_elements="1"
+                            default_values="200000"
+                            panel_visibility="advanced">
+        <Documentation>
+          With the Heat method, a component with more vertices than this is measured with the
+          Large Mesh Geodesic Method for the embedding and the segmentation, and with Fast Marching
+          for its node rings: the heat set-up grows faster than the mesh (36 s and 3 GB of the
+          174 s a 1M-vertex shape took with heat everywhere). 0 never switches.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="LargeMeshGeodesicMethod"
+                         command="SetLargeMeshGeodesicMethod"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Dijkstra" />
+          <Entry value="1" text="Heat" />
+          <Entry value="2" text="Exact" />
+          <Entry value="3" text="Fast Marching" />
+        </EnumerationDomain>
+        <Documentation>
+          The method of the landmark rows above Heat Maximum Vertices (default Dijkstra, the
+          cheapest rows; Fast Marching is more accurate at about five times the cost).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfLandmarks"
                          command="SetNumberOfLandmarks"
                          number_of_elements="1"
@@ -478,6 +506,8 @@
       </IntVectorProperty>
       <PropertyGroup label="Geodesics and Embedding">
         <Property name="GeodesicMethod" />
+        <Property name="HeatMaximumVertices" />
+        <Property name="LargeMeshGeodesicMethod" />
         <Property name="NumberOfLandmarks" />
         <Property name="NumberOfStressIterations" />
         <Property name="RandomSeed" />

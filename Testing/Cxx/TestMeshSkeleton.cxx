@@ -83,5 +83,25 @@ int TestMeshSkeleton(int, char*[])
         figures.MeanSymmetricDistance <= 0.015, std::to_string(figures.MeanSymmetricDistance));
     }
   }
+  // The large-mesh path (Dijkstra rows, fast-marching rings), forced on a small shape.
+  {
+    const auto shape = meshskeleton::synthetic::MakeArticulatedShape(
+      meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 60.0, 4000, 0.0));
+    vtkNew<vtkMeshSkeleton> filter;
+    filter->SetInputData(shape.PolyData);
+    filter->SetHeatMaximumVertices(1000);
+    filter->Update();
+    const meshskeleton::testing::SkeletonFigures figures =
+      meshskeleton::testing::MeasureSkeleton(filter, shape);
+    const std::string name = "5 limbs, large-mesh geodesics";
+    std::cout << name << ": " << figures.Ends << " ends, inside " << figures.Inside
+              << ", mean distance to the axes " << figures.MeanSymmetricDistance << "\n";
+    check.Equal(name + ": one end per limb", figures.Ends, 5);
+    check.Equal(name + ": one connected skeleton", figures.Components, 1);
+    check.True(name + ": at least 98% of the skeleton inside", figures.Inside >= 0.98,
+      std::to_string(figures.Inside));
+    check.True(name + ": mean distance to the true axes at most 1.5% of the diagonal",
+      figures.MeanSymmetricDistance <= 0.015, std::to_string(figures.MeanSymmetricDistance));
+  }
   return check.Result();
 }
