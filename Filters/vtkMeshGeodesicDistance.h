@@ -5,7 +5,8 @@
  *          the surface from the seeds to target vertices.
  *
  * The distance of every vertex to the nearest seed is computed by one of four methods:
- * - Heat (default): the heat method of Crane, Weischedel and Wardetzky (2013) on the intrinsic
+ * - FastMarching (default): see below; the most accurate for its cost, with no set-up to speak of.
+ * - Heat: the heat method of Crane, Weischedel and Wardetzky (2013) on the intrinsic
  *   Delaunay cotangent Laplacian; one sparse factorisation per mesh, then two back-substitutions
  *   per query. Smooth and fast on large meshes; a slight over-smoothing near the seed.
  * - Exact: exact polyhedral geodesics by window propagation (the paper's reference [26]); the
@@ -99,7 +100,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Method = HEAT;
+  int Method = FASTMARCHING;
   double HeatTimeFactor = 1.0;
   vtkSmartPointer<vtkIdList> SeedIds;
   vtkSmartPointer<vtkIdList> TargetIds;
