@@ -2,6 +2,7 @@
 // vtkMDSEmbedding: pose invariance on a straight and a bent needle with the same connectivity,
 // the output's arrays and cells, stress, determinism, orientation, components and errors.
 #include "Core/ProcrustesAlignment.h"
+#include "FilterTestUtilities.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
@@ -453,25 +454,10 @@ int TestMDSEmbedding(int, char*[])
     {
       vtkNew<vtkMDSEmbedding> embedding;
       embedding->SetInputData(input);
-      vtkNew<vtkErrorMessageObserver> errors;
-      embedding->AddObserver(vtkCommand::ErrorEvent, errors);
-      embedding->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-      embedding->Update();
-      check.True(what, std::string(errors->GetErrorMessage()).find(expected) != std::string::npos,
-        errors->GetErrorMessage());
+      const std::string error = meshskeleton::testing::UpdateAndCollectError(embedding);
+      check.True(what, error.find(expected) != std::string::npos, error);
     };
-    vtkNew<vtkPolyData> quadMesh;
-    vtkNew<vtkPoints> quadPoints;
-    quadPoints->InsertNextPoint(0, 0, 0);
-    quadPoints->InsertNextPoint(1, 0, 0);
-    quadPoints->InsertNextPoint(1, 1, 0);
-    quadPoints->InsertNextPoint(0, 1, 0);
-    vtkNew<vtkCellArray> quad;
-    const vtkIdType corners[4] = { 0, 1, 2, 3 };
-    quad->InsertNextCell(4, corners);
-    quadMesh->SetPoints(quadPoints);
-    quadMesh->SetPolys(quad);
-    expectError(quadMesh, "quads refused", "vtkMeshPreparation");
+    expectError(meshskeleton::testing::MakeUnitSquareQuad(), "quads refused", "vtkMeshPreparation");
     vtkNew<vtkPolyData> empty;
     expectError(empty, "empty input refused", "no points");
     vtkNew<vtkPolyData> nan;

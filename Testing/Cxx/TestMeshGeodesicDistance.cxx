@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMeshGeodesicDistance: accuracy of each method on the unit sphere against the great-circle
 // distance, seeds given as ids or as points, unreachable components, surface paths and errors.
+#include "FilterTestUtilities.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
@@ -210,12 +211,8 @@ int TestMeshGeodesicDistance(int, char*[])
     auto expectError = [&check](vtkMeshGeodesicDistance* geodesic, const std::string& what,
                          const std::string& expected)
     {
-      vtkNew<vtkErrorMessageObserver> errors;
-      geodesic->AddObserver(vtkCommand::ErrorEvent, errors);
-      geodesic->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-      geodesic->Update();
-      check.True(what, std::string(errors->GetErrorMessage()).find(expected) != std::string::npos,
-        errors->GetErrorMessage());
+      const std::string error = meshskeleton::testing::UpdateAndCollectError(geodesic);
+      check.True(what, error.find(expected) != std::string::npos, error);
     };
     vtkNew<vtkMeshGeodesicDistance> noSeed;
     noSeed->SetInputConnection(preparation->GetOutputPort());
@@ -225,18 +222,7 @@ int TestMeshGeodesicDistance(int, char*[])
     outside->AddSeedId(1000000);
     expectError(outside, "seed id outside the mesh refused", "is not a point of the mesh");
     vtkNew<vtkMeshGeodesicDistance> quads;
-    vtkNew<vtkPolyData> quadMesh;
-    vtkNew<vtkPoints> quadPoints;
-    quadPoints->InsertNextPoint(0, 0, 0);
-    quadPoints->InsertNextPoint(1, 0, 0);
-    quadPoints->InsertNextPoint(1, 1, 0);
-    quadPoints->InsertNextPoint(0, 1, 0);
-    vtkNew<vtkCellArray> quad;
-    const vtkIdType corners[4] = { 0, 1, 2, 3 };
-    quad->InsertNextCell(4, corners);
-    quadMesh->SetPoints(quadPoints);
-    quadMesh->SetPolys(quad);
-    quads->SetInputData(quadMesh);
+    quads->SetInputData(meshskeleton::testing::MakeUnitSquareQuad());
     quads->AddSeedId(0);
     expectError(quads, "non-triangle input refused", "vtkMeshPreparation");
   }
