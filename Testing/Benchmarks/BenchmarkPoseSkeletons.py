@@ -12,7 +12,10 @@ and its feature point (output 2, PointId). Branches of the two poses correspond 
 feature points, both placed on pose 0's surface by vertex id, are mutual nearest neighbours
 within RADIUS times pose 0's bounding-box diagonal. Printed: ends and junctions of both poses,
 the corresponding branches, and the ratio of their lengths (pose 1 / pose 0: worst and mean
-|ratio - 1|, the issue's target is within 10%), the core's length ratio. Asserts nothing.
+|ratio - 1|, the issue's target is within 10%), the core's length ratio, and the same for the
+branches' own polylines ("own": the node-ring skeleton of S_i from its first ring to its loop
+centre, without the link that joins it to the core's curve, which moves with the core's pose).
+Asserts nothing.
 """
 import os
 import sys
@@ -37,18 +40,24 @@ def skeletonize(path):
     points = vtk_to_numpy(lines.GetPoints().GetData())
     node_types = vtk_to_numpy(lines.GetPointData().GetArray("NodeType"))
     branch_ids = vtk_to_numpy(lines.GetCellData().GetArray("BranchId"))
-    lengths = {}
+    segment_ids = vtk_to_numpy(lines.GetPointData().GetArray("SegmentId"))
+    lengths, own_lengths = {}, {}
     ids = vtkIdList()
     for cell in range(lines.GetNumberOfCells()):
         lines.GetCellPoints(cell, ids)
-        chain = points[[ids.GetId(k) for k in range(ids.GetNumberOfIds())]]
-        length = float(np.linalg.norm(np.diff(chain, axis=0), axis=1).sum())
-        lengths[int(branch_ids[cell])] = lengths.get(int(branch_ids[cell]), 0.0) + length
+        chain = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+        branch = int(branch_ids[cell])
+        for a, b in zip(chain[:-1], chain[1:]):
+            step = float(np.linalg.norm(points[b] - points[a]))
+            lengths[branch] = lengths.get(branch, 0.0) + step
+            if segment_ids[a] == branch and segment_ids[b] == branch:
+                own_lengths[branch] = own_lengths.get(branch, 0.0) + step
     features = skeleton.GetOutput(2).GetPointData()
     feature_of = dict(zip(vtk_to_numpy(features.GetArray("SegmentId")).astype(int).tolist(),
                           vtk_to_numpy(features.GetArray("PointId")).astype(int).tolist()))
     mesh = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
-    return mesh, int((node_types == 1).sum()), int((node_types == 2).sum()), lengths, feature_of
+    return (mesh, int((node_types == 1).sum()), int((node_types == 2).sum()), lengths, own_lengths,
+            feature_of)
 
 
 def correspond(mesh0, features0, features1, limit):
@@ -72,23 +81,26 @@ def main():
                            "data", "tosca")
     directory = sys.argv[1] if len(sys.argv) > 1 else default
     print(f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'worst':>7} {'mean':>7} "
-          f"{'core':>6}  branch length ratios (pose 1 / pose 0)")
+          f"{'core':>6} {'own worst':>9} {'own mean':>8}  branch length ratios (pose 1 / pose 0)")
     for first, second in PAIRS:
         paths = [os.path.join(directory, name + ".off") for name in (first, second)]
         if not all(os.path.exists(p) for p in paths):
             print(f"{first + '/' + second:>18} missing, skipped")
             continue
-        mesh0, ends0, junctions0, lengths0, features0 = skeletonize(paths[0])
-        _, ends1, junctions1, lengths1, features1 = skeletonize(paths[1])
+        mesh0, ends0, junctions0, lengths0, own0, features0 = skeletonize(paths[0])
+        _, ends1, junctions1, lengths1, own1, features1 = skeletonize(paths[1])
         diagonal = float(np.linalg.norm(mesh0.max(axis=0) - mesh0.min(axis=0)))
         pairs = correspond(mesh0, features0, features1, RADIUS * diagonal)
         ratios = [lengths1.get(b1, 0.0) / lengths0[b0] for b0, b1 in pairs if lengths0.get(b0)]
         deviations = [abs(r - 1.0) for r in ratios]
+        own = [abs(own1.get(b1, 0.0) / own0[b0] - 1.0) for b0, b1 in pairs if own0.get(b0)]
         core = lengths1.get(0, 0.0) / lengths0[0] if lengths0.get(0) else float("nan")
         print(f"{first + '/' + second:>18} {ends0:>3}/{ends1:<3} {junctions0:>3}/{junctions1:<3} "
               f"{len(pairs):>3}/{max(len(features0), len(features1)):<4} "
               f"{max(deviations, default=float('nan')):>7.3f} "
-              f"{np.mean(deviations) if deviations else float('nan'):>7.3f} {core:>6.3f}  "
+              f"{np.mean(deviations) if deviations else float('nan'):>7.3f} {core:>6.3f} "
+              f"{max(own, default=float('nan')):>9.3f} "
+              f"{np.mean(own) if own else float('nan'):>8.3f}  "
               + " ".join(f"{r:.3f}" for r in ratios))
 
 
