@@ -111,9 +111,9 @@ void PruneCoreSpurs(std::vector<WorkNode>& nodes, std::vector<WorkEdge>& edges,
 /// After merging: removes the short ends that the merge and the spanning tree leave (a branch
 /// polyline passing a core node, the core running on past the last attachment) wherever they
 /// are, not only on the core. An end that is not a branch tip is pruned with its path up to the
-/// nearest junction when that path is shorter than `spurFraction` times the largest radius on it
-/// (the junction's included). Repeats until stable, then compacts the tree; `isTip` and
-/// `isAttachment` are compacted with it.
+/// nearest junction when that path, or the end's straight distance to the junction, is shorter
+/// than `spurFraction` times the largest radius on it (the junction's included). Repeats until
+/// stable, then compacts the tree; `isTip` and `isAttachment` are compacted with it.
 void PruneTreeSpurs(SkeletonTree& tree, std::vector<char>& isTip, std::vector<char>& isAttachment,
   double spurFraction)
 {
@@ -159,7 +159,10 @@ void PruneTreeSpurs(SkeletonTree& tree, std::vector<char>& isTip, std::vector<ch
         length += (tree.Points[current] - tree.Points[previous]).norm();
       }
       largestRadius = std::max(largestRadius, tree.Radii[current]);
-      if (incidence[current].size() >= 3 && length < spurFraction * largestRadius)
+      // The straight distance as well as the path: ring centres that crowd where a branch
+      // widens into the body (a cat's tail root) zigzag, and their path overstates the spur.
+      const double reach = std::min(length, (tree.Points[current] - tree.Points[start]).norm());
+      if (incidence[current].size() >= 3 && reach < spurFraction * largestRadius)
       {
         for (int node : path)
         {
