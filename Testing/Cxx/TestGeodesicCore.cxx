@@ -76,6 +76,60 @@ double GreatCircle(const TriangleMesh& mesh, int a, int b)
   return std::acos(std::clamp(mesh.GetPoint(a).dot(mesh.GetPoint(b)), -1.0, 1.0));
 }
 
+/// `count` vertices drawn with a fixed seed (the same samples in every run).
+std::vector<int> PickSampleVertices(int numberOfVertices, int count, unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::uniform_int_distribution<int> pick(0, numberOfVertices - 1);
+  std::vector<int> samples;
+  for (int i = 0; i < count; ++i)
+  {
+    samples.push_back(pick(generator));
+  }
+  return samples;
+}
+
+/// Symmetry and triangle inequality of distance rows between sample vertices (row r from
+/// samples[r]), over the pairs farther apart than 3 mean edge lengths `h`.
+struct MetricFigures
+{
+  double MeanAsymmetry = 0.0;  ///< mean |d(a,b) - d(b,a)| / max
+  double WorstAsymmetry = 0.0; ///< largest of the same
+  /// Worst (d(a,c) - d(a,b) - d(b,c)) / d(a,c): <= 0 for a metric.
+  double WorstViolation = -std::numeric_limits<double>::infinity();
+};
+MetricFigures MeasureMetric(const DistanceMatrix& rows, const std::vector<int>& samples, double h)
+{
+  MetricFigures figures;
+  int pairs = 0;
+  for (std::size_t a = 0; a < samples.size(); ++a)
+  {
+    for (std::size_t b = 0; b < samples.size(); ++b)
+    {
+      const double ab = rows(a, samples[b]);
+      const double ba = rows(b, samples[a]);
+      if (a < b && ab > 3 * h)
+      {
+        const double difference = std::abs(ab - ba) / std::max(ab, ba);
+        figures.MeanAsymmetry += difference;
+        figures.WorstAsymmetry = std::max(figures.WorstAsymmetry, difference);
+        ++pairs;
+      }
+      for (std::size_t c = 0; c < samples.size(); ++c)
+      {
+        const double ac = rows(a, samples[c]);
+        if (ac > 3 * h)
+        {
+          figures.WorstViolation =
+            std::max(figures.WorstViolation, (ac - ab - rows(b, samples[c])) / ac);
+        }
+      }
+    }
+  }
+  figures.MeanAsymmetry /= std::max(1, pairs);
+  return figures;
+}
+
 void TestSphere()
 {
   std::printf("-- unit icosphere, 10242 vertices: analytic great-circle distance\n");
@@ -208,13 +262,7 @@ void TestMetricProperties()
   const HeatGeodesicSolver heat(mesh);
   const DijkstraGeodesicSolver dijkstra(mesh);
   const int numberOfVertices = mesh.GetNumberOfVertices();
-  std::mt19937 generator(3);
-  std::uniform_int_distribution<int> pick(0, numberOfVertices - 1);
-  std::vector<int> samples;
-  for (int i = 0; i < 12; ++i)
-  {
-    samples.push_back(pick(generator));
-  }
+  const std::vector<int> samples = PickSampleVertices(numberOfVertices, 12, 3);
   const DistanceMatrix heatRows = ComputeSourceDistanceMatrix(heat, samples);
   const DistanceMatrix dijkstraRows = ComputeSourceDistanceMatrix(dijkstra, samples);
 
@@ -229,41 +277,14 @@ void TestMetricProperties()
     1e-12);
 
   const double h = mesh.GetMeanEdgeLength();
-  double asymmetry = 0.0;
-  double worstViolation = -std::numeric_limits<double>::infinity();
-  double dijkstraWorstViolation = -std::numeric_limits<double>::infinity();
-  int pairs = 0;
-  for (std::size_t a = 0; a < samples.size(); ++a)
-  {
-    for (std::size_t b = 0; b < samples.size(); ++b)
-    {
-      const double ab = heatRows(a, samples[b]);
-      const double ba = heatRows(b, samples[a]);
-      if (a < b && ab > 3 * h)
-      {
-        asymmetry += std::abs(ab - ba) / std::max(ab, ba);
-        ++pairs;
-      }
-      for (std::size_t c = 0; c < samples.size(); ++c)
-      {
-        // Violation of d(a,c) <= d(a,b) + d(b,c), relative to d(a,c).
-        const double ac = heatRows(a, samples[c]);
-        if (ac > 3 * h)
-        {
-          worstViolation = std::max(worstViolation, (ac - ab - heatRows(b, samples[c])) / ac);
-          const double dijkstraAc = dijkstraRows(a, samples[c]);
-          dijkstraWorstViolation = std::max(dijkstraWorstViolation,
-            (dijkstraAc - dijkstraRows(a, samples[b]) - dijkstraRows(b, samples[c])) / dijkstraAc);
-        }
-      }
-    }
-  }
-  asymmetry /= std::max(1, pairs);
-  Check(asymmetry < 0.02, "heat symmetry: mean |d(a,b)-d(b,a)| / d", asymmetry, 0.02);
-  Check(worstViolation < 0.03, "heat triangle inequality: worst relative violation", worstViolation,
-    0.03);
-  Check(dijkstraWorstViolation < 1e-12, "dijkstra triangle inequality: worst violation",
-    dijkstraWorstViolation, 1e-12);
+  const MetricFigures heatMetric = MeasureMetric(heatRows, samples, h);
+  const MetricFigures dijkstraMetric = MeasureMetric(dijkstraRows, samples, h);
+  Check(heatMetric.MeanAsymmetry < 0.02, "heat symmetry: mean |d(a,b)-d(b,a)| / d",
+    heatMetric.MeanAsymmetry, 0.02);
+  Check(heatMetric.WorstViolation < 0.03, "heat triangle inequality: worst relative violation",
+    heatMetric.WorstViolation, 0.03);
+  Check(dijkstraMetric.WorstViolation < 1e-12, "dijkstra triangle inequality: worst violation",
+    dijkstraMetric.WorstViolation, 1e-12);
 
   // Multi-source = min over single sources.
   const std::vector<int> seeds = { samples[0], samples[1], samples[2] };
@@ -532,13 +553,7 @@ void TestFastMarching()
     const TriangleMesh mesh = synthetic::MakeTorus(1.0, 0.4, 120, 48);
     const FastMarchingGeodesicSolver solver(mesh);
     const int numberOfVertices = mesh.GetNumberOfVertices();
-    std::mt19937 generator(3);
-    std::uniform_int_distribution<int> pick(0, numberOfVertices - 1);
-    std::vector<int> samples;
-    for (int i = 0; i < 12; ++i)
-    {
-      samples.push_back(pick(generator));
-    }
+    const std::vector<int> samples = PickSampleVertices(numberOfVertices, 12, 3);
     const DistanceMatrix rows = ComputeSourceDistanceMatrix(solver, samples);
     const std::vector<double> direct = solver.Compute({ samples[5] });
     double rowDifference = 0.0;
@@ -549,38 +564,13 @@ void TestFastMarching()
     Check(rowDifference == 0.0, "fmm parallel rows == sequential Compute (thread-safe)",
       rowDifference, 0.0);
     const double h = mesh.GetMeanEdgeLength();
-    double asymmetry = 0.0;
-    double worstAsymmetry = 0.0;
-    double worstViolation = -std::numeric_limits<double>::infinity();
-    int pairs = 0;
-    for (std::size_t a = 0; a < samples.size(); ++a)
-    {
-      for (std::size_t b = 0; b < samples.size(); ++b)
-      {
-        const double ab = rows(a, samples[b]);
-        const double ba = rows(b, samples[a]);
-        if (a < b && ab > 3 * h)
-        {
-          const double difference = std::abs(ab - ba) / std::max(ab, ba);
-          asymmetry += difference;
-          worstAsymmetry = std::max(worstAsymmetry, difference);
-          ++pairs;
-        }
-        for (std::size_t c = 0; c < samples.size(); ++c)
-        {
-          const double ac = rows(a, samples[c]);
-          if (ac > 3 * h)
-          {
-            worstViolation = std::max(worstViolation, (ac - ab - rows(b, samples[c])) / ac);
-          }
-        }
-      }
-    }
-    asymmetry /= std::max(1, pairs);
-    Check(asymmetry < 0.0025, "fmm symmetry: mean |d(a,b)-d(b,a)| / d", asymmetry, 0.0025);
-    Check(worstAsymmetry < 0.009, "fmm symmetry: max |d(a,b)-d(b,a)| / d", worstAsymmetry, 0.009);
-    Check(worstViolation < 0.006, "fmm triangle inequality: worst relative violation",
-      worstViolation, 0.006);
+    const MetricFigures metric = MeasureMetric(rows, samples, h);
+    Check(metric.MeanAsymmetry < 0.0025, "fmm symmetry: mean |d(a,b)-d(b,a)| / d",
+      metric.MeanAsymmetry, 0.0025);
+    Check(metric.WorstAsymmetry < 0.009, "fmm symmetry: max |d(a,b)-d(b,a)| / d",
+      metric.WorstAsymmetry, 0.009);
+    Check(metric.WorstViolation < 0.006, "fmm triangle inequality: worst relative violation",
+      metric.WorstViolation, 0.006);
     // Multi-source = minimum of single sources (up to the error of the method where two fronts
     // meet).
     const std::vector<double> multi = solver.Compute({ samples[0], samples[1], samples[2] });

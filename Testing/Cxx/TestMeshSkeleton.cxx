@@ -28,6 +28,18 @@ using meshskeleton::synthetic::LimbPose;
 int TestMeshSkeleton(int, char*[])
 {
   meshskeleton::testing::Checker check("TestMeshSkeleton");
+  // The targets for a genus-0 articulated shape.
+  auto checkSkeleton = [&check](const std::string& name,
+                         const meshskeleton::testing::SkeletonFigures& figures, int limbs)
+  {
+    check.Equal(name + ": one end per limb", figures.Ends, limbs);
+    check.Equal(name + ": one connected skeleton", figures.Components, 1);
+    check.Equal(name + ": no cycle", figures.Cycles, 0);
+    check.True(name + ": at least 98% of the skeleton inside", figures.Inside >= 0.98,
+      std::to_string(figures.Inside));
+    check.True(name + ": mean distance to the true axes at most 1.5% of the diagonal",
+      figures.MeanSymmetricDistance <= 0.015, std::to_string(figures.MeanSymmetricDistance));
+  };
   const struct
   {
     int Limbs;
@@ -74,13 +86,7 @@ int TestMeshSkeleton(int, char*[])
       check.Equal(name + ": one feature point per limb", figures.FeaturePoints, shapeCase.Limbs);
       // With refinement too: the smaller core of a round body can turn its principal curve, and
       // the free ends that gave are pruned as spurs (SkeletonTree.h, step 3).
-      check.Equal(name + ": one end per limb", figures.Ends, shapeCase.Limbs);
-      check.Equal(name + ": one connected skeleton", figures.Components, 1);
-      check.Equal(name + ": no cycle", figures.Cycles, 0);
-      check.True(name + ": at least 98% of the skeleton inside", figures.Inside >= 0.98,
-        std::to_string(figures.Inside));
-      check.True(name + ": mean distance to the true axes at most 1.5% of the diagonal",
-        figures.MeanSymmetricDistance <= 0.015, std::to_string(figures.MeanSymmetricDistance));
+      checkSkeleton(name, figures, shapeCase.Limbs);
     }
   }
   // The large-mesh path (Dijkstra rows, fast-marching rings), forced on a small shape.
@@ -96,12 +102,7 @@ int TestMeshSkeleton(int, char*[])
     const std::string name = "5 limbs, large-mesh geodesics";
     std::cout << name << ": " << figures.Ends << " ends, inside " << figures.Inside
               << ", mean distance to the axes " << figures.MeanSymmetricDistance << "\n";
-    check.Equal(name + ": one end per limb", figures.Ends, 5);
-    check.Equal(name + ": one connected skeleton", figures.Components, 1);
-    check.True(name + ": at least 98% of the skeleton inside", figures.Inside >= 0.98,
-      std::to_string(figures.Inside));
-    check.True(name + ": mean distance to the true axes at most 1.5% of the diagonal",
-      figures.MeanSymmetricDistance <= 0.015, std::to_string(figures.MeanSymmetricDistance));
+    checkSkeleton(name, figures, 5);
   }
   return check.Result();
 }
