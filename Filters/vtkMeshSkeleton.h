@@ -59,8 +59,10 @@ public:
   };
 
   ///@{
-  /// Geodesic method of every stage. Default HEAT: smooth, and the fastest accurate method on
-  /// large meshes (see vtkMeshGeodesicDistance).
+  /// Geodesic method of every stage. Default HEAT: the stages' parameters were measured with it
+  /// and it embeds the TOSCA poses the most pose-invariantly (vtkMDSEmbedding); FASTMARCHING has
+  /// ten times smaller errors (vtkMeshGeodesicDistance) but, with the same parameters, finds 4
+  /// feature points on CGAL's armadillo where heat finds 8. Above HeatMaximumVertices, see below.
   vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
   vtkGetMacro(GeodesicMethod, int);
   void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }

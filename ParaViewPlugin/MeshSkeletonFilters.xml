@@ -51,8 +51,9 @@
         short_help="Geodesic distance on a triangle mesh from seed vertices."
         long_help="Distance along the surface from the nearest seed, by fast marching, the heat method, exact window propagation or Dijkstra, and shortest paths on the surface to target vertices.">
         Computes the point array GeodesicDistance: the distance along the surface from every
-        vertex to the nearest seed. Heat (default) is fast and smooth, Exact is exact on the
-        polyhedral surface (slower on large meshes), Dijkstra follows edges (fastest, over-estimates).
+        vertex to the nearest seed. Fast Marching (default) is accurate with no set-up, Heat is
+        smooth with one factorisation, Exact is exact on the polyhedral surface (slower on large
+        meshes), Dijkstra follows edges (fastest, over-estimates).
         Unreachable vertices get NaN. The second output holds the shortest paths on the surface from
         the seeds to the target vertices, as polylines across the triangles.
       </Documentation>
