@@ -62,7 +62,13 @@ if (MESHSKELETON_BUILD_PLUGIN)
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${MESHSKELETON_SHARED_DATA_DIR}"
         "${_plugin_dir}/MeshSkeleton.so")
-    set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125)
+    # It shows its outputs in render views, so it needs the display like the image tests. The
+    # tests that open X windows take the display one at a time (RESOURCE_LOCK xdisplay): once, in
+    # a fresh Debian root, this test could not connect to Xvfb ("bad X server connection") while
+    # the other render tests of the same run passed; the cause is unknown, and serialising the X
+    # clients removes the one interaction between tests that ctest controls.
+    set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125
+      LABELS Rendering RESOURCE_LOCK xdisplay)
   endif ()
 endif ()
 
@@ -136,7 +142,7 @@ set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMa
   MeshSkeleton.Tool.SkeletonPicture PROPERTIES FIXTURES_REQUIRED star5)
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
-  SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering)
+  SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)
 file(WRITE "${_temp}/existing.vtp" "keep me")
 meshskeleton_tool_test(KeepsExistingOutput 2
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/existing.vtp"

@@ -51,12 +51,13 @@ add_test(NAME MeshSkeleton.SkeletonRendering.Dino
     -V "${_baseline}/TestSkeletonRendering-dino.png" -T "${_temp}")
 set_tests_properties(MeshSkeleton.SkeletonRendering.Dino PROPERTIES FIXTURES_REQUIRED cgal_dino)
 set_tests_properties(MeshSkeleton.SkeletonRendering.Synthetic MeshSkeleton.SkeletonRendering.Dino
-  PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering)
+  PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering RESOURCE_LOCK xdisplay)
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")
 set_tests_properties(MeshSkeleton.OFFReader PROPERTIES SKIP_RETURN_CODE 125)
-set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering)
+set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering
+  RESOURCE_LOCK xdisplay)
 
 
 # Tests of the numerical cores: plain executables on MeshSkeletonCore, without VTK.
