@@ -371,14 +371,13 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
   }
 
   // 3. Core spurs.
+  const int numberOfWorkNodes = static_cast<int>(nodes.size());
+  std::vector<char> isAttachmentNode(numberOfWorkNodes, 0);
+  for (int a : attachments)
   {
-    std::vector<char> isAttachment(nodes.size(), 0);
-    for (int a : attachments)
-    {
-      isAttachment[a] = 1;
-    }
-    PruneCoreSpurs(nodes, edges, isAttachment, options.SpurRadiusFraction);
+    isAttachmentNode[a] = 1;
   }
+  PruneCoreSpurs(nodes, edges, isAttachmentNode, options.SpurRadiusFraction);
 
   // 4. Merge near-coincident nodes, then keep a minimum spanning forest (no cycles). Greedy
   // clustering around the earliest node (core first), not transitive closure: a densely sampled
@@ -386,12 +385,6 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
   // Attachment points closer than JunctionMergeRadiusFraction times the larger radius are one
   // junction, placed at their mean: two limbs leaving the body side by side meet the core at one
   // node, whichever of the two points the pose happened to give first.
-  const int numberOfWorkNodes = static_cast<int>(nodes.size());
-  std::vector<char> isAttachmentNode(numberOfWorkNodes, 0);
-  for (int a : attachments)
-  {
-    isAttachmentNode[a] = 1;
-  }
   std::vector<int> representative(numberOfWorkNodes, -1);
   for (int i = 0; i < numberOfWorkNodes; ++i)
   {
@@ -496,15 +489,13 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
     isAttachment[newIndex[representative[a]]] = 1;
   }
   PruneTreeSpurs(tree, isTip, isAttachment, options.SpurRadiusFraction);
-  std::set<int> attachmentSet;
   for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
   {
     if (isAttachment[v])
     {
-      attachmentSet.insert(v);
+      tree.AttachmentNodes.push_back(v);
     }
   }
-  tree.AttachmentNodes.assign(attachmentSet.begin(), attachmentSet.end());
 
   // 5. Smooth the first nodes of every arm around each attachment point, junction fixed.
   std::vector<std::vector<int>> neighbors(tree.Points.size());
@@ -524,7 +515,7 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
       while (static_cast<int>(chain.size()) <= neighbourhood + 1)
       {
         chain.push_back(current);
-        if (neighbors[current].size() != 2 || attachmentSet.count(current))
+        if (neighbors[current].size() != 2 || isAttachment[current])
         {
           break;
         }
