@@ -13,9 +13,11 @@
 #include "Core/ProminentSegmentation.h"
 #include "Core/SkeletonTree.h"
 #include "Core/TriangleMesh.h"
+#include "vtkIndent.h"
 
 #include <cstdint>
 #include <initializer_list>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,18 @@ inline void AddFieldValue(vtkFieldData* fieldData, const char* name, double valu
 /// enumeration.
 GeodesicMethod ToGeodesicMethod(int method);
 
+/// The method that measures a component of `numberOfVertices`: `method`, except that HEAT gives
+/// way to `largeMeshMethod` above `heatMaximumVertices` (0: never), since heat's set-up grows
+/// faster than the mesh. The rule of vtkMDSEmbedding and vtkMeshSkeleton.
+inline GeodesicMethod ChooseGeodesicMethod(GeodesicMethod method, long long numberOfVertices,
+  long long heatMaximumVertices, int largeMeshMethod)
+{
+  return method == GeodesicMethod::Heat && heatMaximumVertices > 0 &&
+      numberOfVertices > heatMaximumVertices
+    ? ToGeodesicMethod(largeMeshMethod)
+    : method;
+}
+
 /**
  * Copies the settings that vtkProminentSegmentation and vtkMeshSkeleton share (geodesic method,
  * MDS landmarks, iterations and seed, feature points, the mirroring with the defaults measured
@@ -70,6 +84,25 @@ void CopySegmentationSettings(Filter* filter, Parameters& parameters)
   parameters.Segmentation.FeaturePoints.FineFeatures = filter->GetFineFeatures();
   parameters.RefineBoundaries = filter->GetRefineBoundaries();
   parameters.Refinement.BandWidth = filter->GetRefinementBandWidth();
+}
+
+/// PrintSelf lines of the settings CopySegmentationSettings maps (the two filters print them
+/// alike).
+template <typename Filter>
+void PrintSegmentationSettings(Filter* filter, std::ostream& os, vtkIndent indent)
+{
+  os << indent << "GeodesicMethod: " << filter->GetGeodesicMethod() << "\n";
+  os << indent << "NumberOfLandmarks: " << filter->GetNumberOfLandmarks() << "\n";
+  os << indent << "NumberOfStressIterations: " << filter->GetNumberOfStressIterations() << "\n";
+  os << indent << "RandomSeed: " << filter->GetRandomSeed() << "\n";
+  os << indent << "FeatureNeighbourhoodFraction: " << filter->GetFeatureNeighbourhoodFraction()
+     << "\n";
+  os << indent << "MinimumProminence: " << filter->GetMinimumProminence() << "\n";
+  os << indent << "FineFeatures: " << filter->GetFineFeatures() << "\n";
+  os << indent << "MirrorMethod: "
+     << (filter->GetMirrorMethod() == Filter::INVERSION ? "Inversion" : "Flipping") << "\n";
+  os << indent << "RefineBoundaries: " << filter->GetRefineBoundaries() << "\n";
+  os << indent << "RefinementBandWidth: " << filter->GetRefinementBandWidth() << "\n";
 }
 
 /**

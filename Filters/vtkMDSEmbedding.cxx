@@ -136,12 +136,9 @@ int vtkMDSEmbedding::RequestData(
     };
 
     // Heat's set-up grows faster than the mesh: large components take another method.
-    meshskeleton::GeodesicMethod method = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
-    if (method == meshskeleton::GeodesicMethod::Heat && this->HeatMaximumVertices > 0 &&
-      count > this->HeatMaximumVertices)
-    {
-      method = meshskeleton::ToGeodesicMethod(this->LargeMeshGeodesicMethod);
-    }
+    const meshskeleton::GeodesicMethod method =
+      meshskeleton::ChooseGeodesicMethod(meshskeleton::ToGeodesicMethod(this->GeodesicMethod),
+        count, this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
     std::unique_ptr<meshskeleton::GeodesicSolver> solver =
       meshskeleton::CreateGeodesicSolver(method, part);
     if (!solver || !solver->IsValid())

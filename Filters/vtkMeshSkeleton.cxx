@@ -121,10 +121,11 @@ int vtkMeshSkeleton::RequestData(
       ? mesh
       : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
     meshskeleton::CurveSkeletonParameters componentParameters = parameters;
-    if (parameters.Geodesic == meshskeleton::GeodesicMethod::Heat &&
-      this->HeatMaximumVertices > 0 && count > this->HeatMaximumVertices)
+    componentParameters.Geodesic = meshskeleton::ChooseGeodesicMethod(
+      parameters.Geodesic, count, this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
+    if (componentParameters.Geodesic != parameters.Geodesic)
     {
-      componentParameters.Geodesic = meshskeleton::ToGeodesicMethod(this->LargeMeshGeodesicMethod);
+      // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.
       componentParameters.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
     }
     const meshskeleton::CurveSkeletonResult result =
@@ -197,18 +198,9 @@ int vtkMeshSkeleton::RequestData(
 void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
-  os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
-  os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
-  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
-  os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
-  os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
-  os << indent << "FineFeatures: " << this->FineFeatures << "\n";
-  os << indent << "MirrorMethod: " << this->MirrorMethod << "\n";
+  meshskeleton::PrintSegmentationSettings(this, os, indent);
   os << indent << "HeatMaximumVertices: " << this->HeatMaximumVertices << "\n";
   os << indent << "LargeMeshGeodesicMethod: " << this->LargeMeshGeodesicMethod << "\n";
-  os << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n";
-  os << indent << "RefinementBandWidth: " << this->RefinementBandWidth << "\n";
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";

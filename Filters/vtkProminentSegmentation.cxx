@@ -201,17 +201,7 @@ int vtkProminentSegmentation::RequestData(
 void vtkProminentSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
-  os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
-  os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
-  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
-  os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
-  os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
-  os << indent << "FineFeatures: " << this->FineFeatures << "\n";
-  os << indent << "MirrorMethod: " << (this->MirrorMethod == INVERSION ? "Inversion" : "Flipping")
-     << "\n";
-  os << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n";
-  os << indent << "RefinementBandWidth: " << this->RefinementBandWidth << "\n";
+  meshskeleton::PrintSegmentationSettings(this, os, indent);
   os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
