@@ -62,13 +62,13 @@ if (MESHSKELETON_BUILD_PLUGIN)
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${MESHSKELETON_SHARED_DATA_DIR}"
         "${_plugin_dir}/MeshSkeleton.so")
-    # It shows its outputs in render views, so it needs the display like the image tests. The
-    # tests that open X windows take the display one at a time (RESOURCE_LOCK xdisplay): once, in
-    # a fresh Debian root, this test could not connect to Xvfb ("bad X server connection") while
-    # the other render tests of the same run passed; the cause is unknown, and serialising the X
-    # clients removes the one interaction between tests that ctest controls.
+    # It shows its outputs in render views, so it needs the display like the image tests. In
+    # fresh Debian roots it twice could not connect to Xvfb ("bad X server connection") while the
+    # other render tests of the same run passed, both times while MeshSkeleton.MDSEmbedding ran
+    # beside it, and also with the X clients serialised (RESOURCE_LOCK xdisplay). The cause is
+    # unknown; it now runs alone (RUN_SERIAL), which removes every interaction with other tests.
     set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125
-      LABELS Rendering RESOURCE_LOCK xdisplay)
+      LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE)
   endif ()
 endif ()
 
