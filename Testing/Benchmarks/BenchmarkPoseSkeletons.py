@@ -15,7 +15,10 @@ the corresponding branches, and the ratio of their lengths (pose 1 / pose 0: wor
 |ratio - 1|, the issue's target is within 10%), the core's length ratio, and the same for the
 branches' own polylines ("own": the node-ring skeleton of S_i from its first ring to its loop
 centre, without the link that joins it to the core's curve, which moves with the core's pose).
-Asserts nothing.
+"surface" tells how much the shape itself changes: per matched branch, the geodesic distance
+(fast marching) from PF_i to the vertices of LOOP_i in pose 1 over the same in pose 0, the same
+vertex ids in both (worst |ratio - 1|). A pose pair that is not isometric cannot give branch
+lengths closer than that. Asserts nothing.
 """
 import os
 import sys
@@ -24,6 +27,7 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList
 
+from meshskeleton import vtkMeshFileReader, vtkMeshGeodesicDistance
 from skeleton_runs import skeleton_pipeline, take_options
 
 OPTIONS = take_options()
@@ -56,8 +60,23 @@ def skeletonize(path):
     feature_of = dict(zip(vtk_to_numpy(features.GetArray("SegmentId")).astype(int).tolist(),
                           vtk_to_numpy(features.GetArray("PointId")).astype(int).tolist()))
     mesh = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
+    rings = vtk_to_numpy(skeleton.GetOutput(1).GetPointData().GetArray("ConnectingRing"))
+    loops = {branch: np.flatnonzero(rings == branch) for branch in feature_of}
     return (mesh, int((node_types == 1).sum()), int((node_types == 2).sum()), lengths, own_lengths,
-            feature_of)
+            feature_of, loops)
+
+
+def mean_loop_distance(path, feature, loop):
+    """Mean geodesic distance on the mesh `path` from vertex `feature` to the vertices `loop`."""
+    reader = vtkMeshFileReader()
+    reader.SetFileName(path)
+    geodesic = vtkMeshGeodesicDistance()
+    geodesic.SetInputConnection(reader.GetOutputPort())
+    geodesic.SetMethod(vtkMeshGeodesicDistance.FASTMARCHING)
+    geodesic.AddSeedId(int(feature))
+    geodesic.Update()
+    distances = vtk_to_numpy(geodesic.GetOutput().GetPointData().GetArray("GeodesicDistance"))
+    return float(np.mean(distances[loop]))
 
 
 def correspond(mesh0, features0, features1, limit):
@@ -81,26 +100,30 @@ def main():
                            "data", "tosca")
     directory = sys.argv[1] if len(sys.argv) > 1 else default
     print(f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'worst':>7} {'mean':>7} "
-          f"{'core':>6} {'own worst':>9} {'own mean':>8}  branch length ratios (pose 1 / pose 0)")
+          f"{'core':>6} {'own worst':>9} {'own mean':>8} {'surface':>7}  branch length ratios (pose 1 / pose 0)")
     for first, second in PAIRS:
         paths = [os.path.join(directory, name + ".off") for name in (first, second)]
         if not all(os.path.exists(p) for p in paths):
             print(f"{first + '/' + second:>18} missing, skipped")
             continue
-        mesh0, ends0, junctions0, lengths0, own0, features0 = skeletonize(paths[0])
-        _, ends1, junctions1, lengths1, own1, features1 = skeletonize(paths[1])
+        mesh0, ends0, junctions0, lengths0, own0, features0, loops0 = skeletonize(paths[0])
+        _, ends1, junctions1, lengths1, own1, features1, _ = skeletonize(paths[1])
         diagonal = float(np.linalg.norm(mesh0.max(axis=0) - mesh0.min(axis=0)))
         pairs = correspond(mesh0, features0, features1, RADIUS * diagonal)
         ratios = [lengths1.get(b1, 0.0) / lengths0[b0] for b0, b1 in pairs if lengths0.get(b0)]
         deviations = [abs(r - 1.0) for r in ratios]
         own = [abs(own1.get(b1, 0.0) / own0[b0] - 1.0) for b0, b1 in pairs if own0.get(b0)]
+        surface = [abs(mean_loop_distance(paths[1], features0[b0], loops0[b0]) /
+                       mean_loop_distance(paths[0], features0[b0], loops0[b0]) - 1.0)
+                   for b0, _ in pairs if len(loops0[b0])]
         core = lengths1.get(0, 0.0) / lengths0[0] if lengths0.get(0) else float("nan")
         print(f"{first + '/' + second:>18} {ends0:>3}/{ends1:<3} {junctions0:>3}/{junctions1:<3} "
               f"{len(pairs):>3}/{max(len(features0), len(features1)):<4} "
               f"{max(deviations, default=float('nan')):>7.3f} "
               f"{np.mean(deviations) if deviations else float('nan'):>7.3f} {core:>6.3f} "
               f"{max(own, default=float('nan')):>9.3f} "
-              f"{np.mean(own) if own else float('nan'):>8.3f}  "
+              f"{np.mean(own) if own else float('nan'):>8.3f} "
+              f"{max(surface, default=float('nan')):>7.3f}  "
               + " ".join(f"{r:.3f}" for r in ratios))
 
 
