@@ -67,6 +67,62 @@ void SmoothPolyline(std::vector<Eigen::Vector3d>& points, std::vector<double>& v
   }
 }
 
+int RecenterOnCrossSections(
+  const TriangleMesh& mesh, std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii)
+{
+  const std::size_t n = points.size();
+  if (n < 3 || radii.size() != n)
+  {
+    return 0;
+  }
+  const std::vector<Eigen::Vector3d> original = points;
+  std::vector<double> field(mesh.GetNumberOfVertices());
+  int moved = 0;
+  for (std::size_t i = 1; i + 1 < n; ++i)
+  {
+    const Eigen::Vector3d tangent = original[i + 1] - original[i - 1];
+    const double radius = radii[i];
+    if (tangent.norm() <= 0.0 || !(radius > 0.0))
+    {
+      continue;
+    }
+    const Eigen::Vector3d normal = tangent.normalized();
+    // Only the mesh near the centre: a plane through a limb also cuts the body and other limbs.
+    const double reach = 3.0 * radius;
+    for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+    {
+      const Eigen::Vector3d offset = mesh.GetPoint(v) - original[i];
+      field[v] = offset.squaredNorm() <= reach * reach ? offset.dot(normal)
+                                                       : std::numeric_limits<double>::quiet_NaN();
+    }
+    double bestDistance = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d bestCenter = original[i];
+    for (const ContourPolyline& piece : ExtractIsoContours(mesh, field, 0.0))
+    {
+      Eigen::Vector3d center;
+      double pieceRadius = 0.0;
+      double length = 0.0;
+      if (!piece.Closed || !ComputePolylineCentroid(piece, center, pieceRadius, length) ||
+        pieceRadius > 2.0 * radius)
+      {
+        continue;
+      }
+      const double distance = (center - original[i]).norm();
+      if (distance < bestDistance && distance < radius)
+      {
+        bestDistance = distance;
+        bestCenter = center;
+      }
+    }
+    if (bestDistance < std::numeric_limits<double>::infinity())
+    {
+      points[i] = bestCenter;
+      ++moved;
+    }
+  }
+  return moved;
+}
+
 BranchPolyline BuildBranchSkeleton(
   const TriangleMesh& mesh, const BranchRings& rings, const BranchSkeletonOptions& options)
 {
@@ -135,6 +191,10 @@ BranchPolyline BuildBranchSkeleton(
   result.Levels.push_back(0.5 * (rings.MinimumLoopDistance + rings.MaximumLoopDistance));
   result.RingIndices.push_back(-1);
 
+  if (options.RecenterOnCrossSections)
+  {
+    result.NumberOfRecenteredPoints = RecenterOnCrossSections(mesh, result.Points, result.Radii);
+  }
   if (result.Points.size() >= 3 && options.NumberOfSmoothingIterations > 0)
   {
     std::vector<double> unused;

@@ -18,6 +18,10 @@
  * past the elbow of a limb folded by 150 degrees (the skeleton then cut across the fold, outside
  * the mesh). The hint is still reported: the agreement of the polyline with the direction from
  * the loop centre to PF_i.
+ *
+ * The kept centres are then moved to the centroids of planar cross-sections across the polyline
+ * (RecenterOnCrossSections), which straightens the corner a tight elbow's level sets cut, and
+ * the polyline is smoothed.
  */
 #ifndef MeshSkeleton_BranchSkeleton_h
 #define MeshSkeleton_BranchSkeleton_h
@@ -42,6 +46,9 @@ struct BranchSkeletonOptions
   /// A centre farther from the last kept centre than MaximumStepFactor * (level step + ring
   /// radius) jumps. Around a tight elbow the centres move up to ~1.5 level steps per ring.
   double MaximumStepFactor = 2.0;
+  /// Move each ring centre to the centroid of the mesh's planar cross-section through it, across
+  /// the polyline's local direction (RecenterOnCrossSections), before the smoothing.
+  bool RecenterOnCrossSections = true;
   /// End at the paper's vertex mean of LOOP_i instead of the boundary-curve centroid.
   bool UseLoopVertexCenter = false;
   /// Laplacian smoothing of the polyline (Jacobi, factor SmoothingFactor per iteration); the
@@ -72,6 +79,7 @@ struct BranchPolyline
   double DirectionAgreement = 0.0;
   int NumberOfInvalidRings = 0;      ///< empty rings skipped
   int NumberOfBacktrackingRings = 0; ///< rings dropped by RejectBacktrackingCenters (jump, turn)
+  int NumberOfRecenteredPoints = 0;  ///< centres moved by RecenterOnCrossSections
   bool Valid = false;
   std::string Error;
   std::string Warning;
@@ -83,6 +91,22 @@ struct BranchPolyline
 /// Builds the branch polyline from `rings` (ComputeNodeRings); `mesh` gives PF_i's position.
 BranchPolyline BuildBranchSkeleton(
   const TriangleMesh& mesh, const BranchRings& rings, const BranchSkeletonOptions& options = {});
+
+/**
+ * Moves each interior point of `points` (not the first, not the last) to the length-weighted
+ * centroid of the planar cross-section of `mesh` through it, across the polyline's local
+ * direction (the chord of its two neighbours): of the closed section pieces within 3 radii,
+ * the one whose centroid is nearest, when that is within one radius and the piece's mean radius
+ * is at most twice `radii[i]`; otherwise the point stays. Returns the number of points moved.
+ *
+ * Why: a geodesic level set is a cross-section of a straight limb, but at a tight elbow all the
+ * levels crowd around the inner crease and their centroids cut the corner (a limb folded by
+ * 150 degrees: 1.98% of the diagonal from the true axes). Planes across the polyline's own
+ * direction cut the elbow along its bisector and bring the centres back towards the axis (1.70%).
+ * Costs one pass over the mesh per point.
+ */
+int RecenterOnCrossSections(
+  const TriangleMesh& mesh, std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii);
 
 /**
  * Laplacian smoothing of an open polyline in place (Jacobi iterations): each interior point moves

@@ -516,6 +516,37 @@ int main()
   TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
     GeodesicMethod::Heat, NodeRingMethod::VertexBands);
 
+  // Cross-section re-centring: points off the axis of the cylinder part, on a polyline tilted
+  // by about 20 degrees, move to the centres of its (elliptic) sections, i.e. onto the axis.
+  {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<double> radii;
+    for (int k = 0; k <= 6; ++k)
+    {
+      const double z = 0.8 + 0.2 * k;
+      points.emplace_back((0.3 - 0.35 * (z - 0.8)) * CapsuleRadius, 0.0, z);
+      radii.push_back(CapsuleRadius);
+    }
+    const std::vector<Eigen::Vector3d> before = points;
+    const int moved = RecenterOnCrossSections(mesh, points, radii);
+    Check(moved == 5, "re-centring moves the 5 interior points", moved, 5);
+    double worst = 0.0;
+    for (std::size_t k = 1; k + 1 < points.size(); ++k)
+    {
+      worst = std::max(worst, AxisDistance(points[k]) / CapsuleRadius);
+    }
+    std::printf("re-centring: worst distance to the axis %.4f radii (before %.4f)\n", worst,
+      AxisDistance(before[1]) / CapsuleRadius);
+    Check(worst < 0.03, "re-centred points lie on the axis (radii)", worst, 0.03);
+    Check(points.front() == before.front() && points.back() == before.back(),
+      "re-centring keeps both ends", 0.0, 0.0);
+    // A point whose neighbourhood holds no closed section (beyond the mesh) stays.
+    std::vector<Eigen::Vector3d> away{ { 10, 0, 1 }, { 10, 0, 1.2 }, { 10, 0, 1.4 } };
+    std::vector<double> awayRadii(3, CapsuleRadius);
+    Check(RecenterOnCrossSections(mesh, away, awayRadii) == 0 && away[1].x() == 10.0,
+      "a point away from the mesh stays", 0.0, 0.0);
+  }
+
   // Validation with the direction hint: a ring centre moved back towards the tip is dropped.
   {
     std::printf("-- backtracking ring centre\n");

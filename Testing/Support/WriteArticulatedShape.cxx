@@ -2,7 +2,9 @@
 // Writes a synthetic articulated shape as OFF, for the tool's tests (generated at test time, so
 // no mesh is stored in the repository).
 // usage: WriteArticulatedShape NUMBER_OF_LIMBS straight|joint|arc ANGLE_DEGREES VERTICES OUT.off
-//        [JOINT_BLEND_FRACTION]   (1 rounds the crease of a folded limb, as BenchmarkSkeleton does)
+//        [JOINT_BLEND_FRACTION [AXES.txt]]   (1 rounds the crease of a folded limb, as
+//        BenchmarkSkeleton does; AXES.txt gets the true axes, one "x y z" line per point and an
+//        empty line after each axis, body first)
 #include "ArticulatedShapes.h"
 #include "vtkCellArray.h"
 #include "vtkPolyData.h"
@@ -15,10 +17,10 @@
 
 int main(int argc, char* argv[])
 {
-  if (argc != 6 && argc != 7)
+  if (argc < 6 || argc > 8)
   {
     std::cerr << "usage: WriteArticulatedShape LIMBS straight|joint|arc ANGLE VERTICES OUT.off "
-                 "[JOINT_BLEND]\n";
+                 "[JOINT_BLEND [AXES.txt]]\n";
     return 2;
   }
   const std::string pose = argv[2];
@@ -28,7 +30,7 @@ int main(int argc, char* argv[])
                      : meshskeleton::synthetic::LimbPose::Straight);
   auto parameters = meshskeleton::synthetic::MakeStarParameters(
     std::atoi(argv[1]), limbPose, std::atof(argv[3]), std::atoi(argv[4]));
-  if (argc == 7)
+  if (argc >= 7)
   {
     for (auto& limb : parameters.Limbs)
     {
@@ -64,6 +66,23 @@ int main(int argc, char* argv[])
       out << " " << ids[k];
     }
     out << "\n";
+  }
+  if (argc == 8)
+  {
+    std::ofstream axes(argv[7]);
+    axes << std::setprecision(9);
+    for (const auto& axis : shape.Axes)
+    {
+      for (const Eigen::Vector3d& point : axis)
+      {
+        axes << point.x() << " " << point.y() << " " << point.z() << "\n";
+      }
+      axes << "\n";
+    }
+    if (!axes)
+    {
+      return 1;
+    }
   }
   return out ? 0 : 1;
 }
