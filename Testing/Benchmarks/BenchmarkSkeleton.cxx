@@ -3,6 +3,8 @@
 // noisy), the skeleton's figures against the targets (ends = limbs, one tree, >= 98%
 // inside, <= 1.5% mean distance to the axes) and the time, then the pose invariance of a pair of
 // poses with the same connectivity, and the time at about 3k and 100k vertices. Asserts nothing.
+// "joined" is the mean distance again with each limb axis carried on inside the body to the body's
+// axis, where a connected skeleton must run (the target is judged on "axisdist" alone).
 // usage: BenchmarkSkeleton [--large] [--inversion]   (--large adds the 100k-vertex run;
 //        --inversion finds the cores by the paper's inversion instead of flipping)
 #include "ArticulatedShapes.h"
@@ -52,9 +54,10 @@ void Print(const char* name, int limbs, const Run& run)
   const auto& f = run.Figures;
   const bool met = f.Ends == limbs && f.Components == 1 && f.Cycles == 0 && f.Inside >= 0.98 &&
     f.MeanSymmetricDistance <= 0.015;
-  std::printf("%-28s %6d %5d %5d %4d %5d %4d %6d %7.3f %8.4f %7.2f  %s\n", name, run.Vertices,
+  std::printf("%-28s %6d %5d %5d %4d %5d %4d %6d %7.3f %8.4f %7.4f %7.2f  %s\n", name, run.Vertices,
     limbs, f.FeaturePoints, f.Ends, f.Junctions, f.Components, f.Cycles, f.Inside,
-    f.MeanSymmetricDistance, run.Seconds, met ? "met" : "NOT met");
+    f.MeanSymmetricDistance, f.MeanSymmetricDistanceToJoinedAxes, run.Seconds,
+    met ? "met" : "NOT met");
 }
 
 } // namespace
@@ -78,8 +81,8 @@ int main(int argc, char* argv[])
       return 2;
     }
   }
-  std::printf("%-28s %6s %5s %5s %4s %5s %4s %6s %7s %8s %7s\n", "shape", "verts", "limbs", "feat",
-    "ends", "junct", "comp", "cycles", "inside", "axisdist", "seconds");
+  std::printf("%-28s %6s %5s %5s %4s %5s %4s %6s %7s %8s %7s %7s\n", "shape", "verts", "limbs",
+    "feat", "ends", "junct", "comp", "cycles", "inside", "axisdist", "joined", "seconds");
   const struct
   {
     int Limbs;

@@ -144,6 +144,41 @@ SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::Articu
   figures.MeanSymmetricDistance = skeletonSamples.empty() || axisSamples.empty()
     ? 1.0
     : 0.5 * (toAxes / skeletonSamples.size() + toSkeleton / axisSamples.size()) / diagonal;
+
+  // The same with every limb axis carried on inside the body to the nearest point of the body
+  // axis: the curve skeleton of the whole shape, whose links inside the body the figure above
+  // counts as errors.
+  std::vector<std::vector<Eigen::Vector3d>> joined = shape.Axes;
+  if (!joined.empty() && !joined[0].empty())
+  {
+    const Eigen::Vector3d a = joined[0].front();
+    const Eigen::Vector3d b = joined[0].back();
+    for (std::size_t axis = 1; axis < joined.size(); ++axis)
+    {
+      if (joined[axis].empty())
+      {
+        continue;
+      }
+      const Eigen::Vector3d root = joined[axis].front();
+      const double squared = (b - a).squaredNorm();
+      const double t = squared > 0.0 ? std::clamp((root - a).dot(b - a) / squared, 0.0, 1.0) : 0.0;
+      joined[axis].insert(joined[axis].begin(), a + t * (b - a));
+    }
+  }
+  double toJoined = 0.0, toSkeletonJoined = 0.0;
+  const std::vector<Eigen::Vector3d> joinedSamples = Sample(joined, spacing);
+  for (const auto& p : skeletonSamples)
+  {
+    toJoined += DistanceToPolylines(p, joined);
+  }
+  for (const auto& p : joinedSamples)
+  {
+    toSkeletonJoined += DistanceToPolylines(p, polylines);
+  }
+  figures.MeanSymmetricDistanceToJoinedAxes = skeletonSamples.empty() || joinedSamples.empty()
+    ? 1.0
+    : 0.5 * (toJoined / skeletonSamples.size() + toSkeletonJoined / joinedSamples.size()) /
+      diagonal;
   return figures;
 }
 

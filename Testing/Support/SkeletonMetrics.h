@@ -25,6 +25,8 @@ struct SkeletonFigures
   int Cycles = 0;
   double Inside = 0.0;
   double MeanSymmetricDistance = 0.0; ///< fraction of the bounding-box diagonal
+  /// The same against the limb axes carried on inside the body to the body's axis.
+  double MeanSymmetricDistanceToJoinedAxes = 0.0;
   int FeaturePoints = 0;
   double TotalLength = 0.0;
 };
