@@ -13,11 +13,10 @@
 #include "Core/ProminentSegmentation.h"
 #include "Core/SkeletonTree.h"
 #include "Core/TriangleMesh.h"
-#include "vtkIndent.h"
+#include "vtkSegmentationSettingsAlgorithm.h"
 
 #include <cstdint>
 #include <initializer_list>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -63,46 +62,29 @@ inline GeodesicMethod ChooseGeodesicMethod(GeodesicMethod method, long long numb
 }
 
 /**
- * Copies the settings that vtkProminentSegmentation and vtkMeshSkeleton share (geodesic method,
- * MDS landmarks, iterations and seed, feature points, the mirroring with the defaults measured
- * for it, boundary refinement) from `filter` onto the cores' `parameters`
- * (SegmentationStageParameters or CurveSkeletonParameters): one mapping for both filters.
+ * Copies the settings of `settings` (a vtkProminentSegmentation or vtkMeshSkeleton: geodesic
+ * method, MDS landmarks, iterations and seed, feature points, the mirroring with the defaults
+ * measured for it, boundary refinement) onto the cores' `parameters`: one mapping for both
+ * filters. A template on the parameters only, because the cores keep these fields in two structs
+ * (SegmentationStageParameters, CurveSkeletonParameters) that share no base.
  */
-template <typename Filter, typename Parameters>
-void CopySegmentationSettings(Filter* filter, Parameters& parameters)
+template <typename Parameters>
+void CopySegmentationSettings(vtkSegmentationSettingsAlgorithm* settings, Parameters& parameters)
 {
-  parameters.Geodesic = ToGeodesicMethod(filter->GetGeodesicMethod());
-  parameters.MDS.NumberOfLandmarks = filter->GetNumberOfLandmarks();
-  parameters.MDS.NumberOfIterations = filter->GetNumberOfStressIterations();
-  parameters.MDS.RandomSeed = static_cast<std::uint32_t>(filter->GetRandomSeed());
+  parameters.Geodesic = ToGeodesicMethod(settings->GetGeodesicMethod());
+  parameters.MDS.NumberOfLandmarks = settings->GetNumberOfLandmarks();
+  parameters.MDS.NumberOfIterations = settings->GetNumberOfStressIterations();
+  parameters.MDS.RandomSeed = static_cast<std::uint32_t>(settings->GetRandomSeed());
   parameters.Segmentation = MakeProminentSegmentationParameters(
-    filter->GetMirrorMethod() == Filter::INVERSION ? MirrorMethod::Inversion
-                                                   : MirrorMethod::Flipping);
+    settings->GetMirrorMethod() == vtkSegmentationSettingsAlgorithm::INVERSION
+      ? MirrorMethod::Inversion
+      : MirrorMethod::Flipping);
   parameters.Segmentation.FeaturePoints.NeighbourhoodFraction =
-    filter->GetFeatureNeighbourhoodFraction();
-  parameters.Segmentation.FeaturePoints.MinimumProminence = filter->GetMinimumProminence();
-  parameters.Segmentation.FeaturePoints.FineFeatures = filter->GetFineFeatures();
-  parameters.RefineBoundaries = filter->GetRefineBoundaries();
-  parameters.Refinement.BandWidth = filter->GetRefinementBandWidth();
-}
-
-/// PrintSelf lines of the settings CopySegmentationSettings maps (the two filters print them
-/// alike).
-template <typename Filter>
-void PrintSegmentationSettings(Filter* filter, std::ostream& os, vtkIndent indent)
-{
-  os << indent << "GeodesicMethod: " << filter->GetGeodesicMethod() << "\n";
-  os << indent << "NumberOfLandmarks: " << filter->GetNumberOfLandmarks() << "\n";
-  os << indent << "NumberOfStressIterations: " << filter->GetNumberOfStressIterations() << "\n";
-  os << indent << "RandomSeed: " << filter->GetRandomSeed() << "\n";
-  os << indent << "FeatureNeighbourhoodFraction: " << filter->GetFeatureNeighbourhoodFraction()
-     << "\n";
-  os << indent << "MinimumProminence: " << filter->GetMinimumProminence() << "\n";
-  os << indent << "FineFeatures: " << filter->GetFineFeatures() << "\n";
-  os << indent << "MirrorMethod: "
-     << (filter->GetMirrorMethod() == Filter::INVERSION ? "Inversion" : "Flipping") << "\n";
-  os << indent << "RefineBoundaries: " << filter->GetRefineBoundaries() << "\n";
-  os << indent << "RefinementBandWidth: " << filter->GetRefinementBandWidth() << "\n";
+    settings->GetFeatureNeighbourhoodFraction();
+  parameters.Segmentation.FeaturePoints.MinimumProminence = settings->GetMinimumProminence();
+  parameters.Segmentation.FeaturePoints.FineFeatures = settings->GetFineFeatures();
+  parameters.RefineBoundaries = settings->GetRefineBoundaries();
+  parameters.Refinement.BandWidth = settings->GetRefinementBandWidth();
 }
 
 /**

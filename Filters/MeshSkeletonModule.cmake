@@ -73,6 +73,7 @@ set(_meshskeleton_classes
   vtkMeshGeodesicDistance
   vtkNodeRingSkeleton
   vtkProminentSegmentation
+  vtkSegmentationSettingsAlgorithm
   vtkOFFReader)
 
 set(_meshskeleton_sources)

@@ -198,14 +198,12 @@ int vtkMeshSkeleton::RequestData(
 void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  meshskeleton::PrintSegmentationSettings(this, os, indent);
   os << indent << "HeatMaximumVertices: " << this->HeatMaximumVertices << "\n";
   os << indent << "LargeMeshGeodesicMethod: " << this->LargeMeshGeodesicMethod << "\n";
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
-  os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
   os << indent << "InsideFraction: " << this->InsideFraction << "\n";

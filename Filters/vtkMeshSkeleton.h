@@ -14,6 +14,11 @@
  * Input: a closed surface mesh (any polygons; it is prepared first). Components with fewer than
  * MinimumComponentVertices vertices are skipped with a warning.
  *
+ * The settings of the segmentation (geodesic method, MDS, feature points, mirroring, boundary
+ * refinement, MinimumComponentVertices) are the superclass's, vtkSegmentationSettingsAlgorithm,
+ * shared with vtkProminentSegmentation; this class adds those of the node rings, the large-mesh
+ * switch of the geodesics, KeepInside and the preparation.
+ *
  * Output port 0, the skeleton: polylines (one per chain between ends and junctions), point arrays
  * `Radius` (mean distance from a ring centre to its ring: the local thickness), `SegmentId` (0
  * core, i branch), `NodeType` (0 interior, 1 end, 2 junction), `ComponentId`; cell array
@@ -31,90 +36,22 @@
 #define vtkMeshSkeleton_h
 
 #include "MeshSkeletonFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSegmentationSettingsAlgorithm.h"
 
-class MESHSKELETONFILTERS_EXPORT vtkMeshSkeleton : public vtkPolyDataAlgorithm
+class MESHSKELETONFILTERS_EXPORT vtkMeshSkeleton : public vtkSegmentationSettingsAlgorithm
 {
 public:
   static vtkMeshSkeleton* New();
-  vtkTypeMacro(vtkMeshSkeleton, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSkeleton, vtkSegmentationSettingsAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum GeodesicMethods
-  {
-    DIJKSTRA = 0,
-    HEAT = 1,
-    EXACT = 2,
-    FASTMARCHING = 3
-  };
-  enum MirrorMethods
-  {
-    INVERSION = 0,
-    FLIPPING = 1
-  };
+  /// How the node rings are built (see NodeRingMethod). GeodesicMethods and MirrorMethods are
+  /// the superclass's.
   enum NodeRingMethods
   {
     VERTEX_BANDS = 0,
     ISO_CONTOURS = 1
   };
-
-  ///@{
-  /// Geodesic method of every stage. Default HEAT: the stages' parameters were measured with it
-  /// and it embeds the TOSCA poses the most pose-invariantly (vtkMDSEmbedding); FASTMARCHING has
-  /// ten times smaller errors (vtkMeshGeodesicDistance) but, with the same parameters, finds 4
-  /// feature points on CGAL's armadillo where heat finds 8. Above HeatMaximumVertices, see below.
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
-  ///@}
-
-  ///@{
-  /// MDS: number of landmarks (default 64) and stress iterations (default 40, the paper's 30-50),
-  /// and the seed of the first landmark (default 0).
-  vtkSetClampMacro(NumberOfLandmarks, int, 4, 4096);
-  vtkGetMacro(NumberOfLandmarks, int);
-  vtkSetClampMacro(NumberOfStressIterations, int, 0, 1000);
-  vtkGetMacro(NumberOfStressIterations, int);
-  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
-  vtkGetMacro(RandomSeed, int);
-  ///@}
-
-  ///@{
-  /// Feature points: radius of the neighbourhood in which a feature point is the maximum of the
-  /// geodesic sum, as a fraction of the largest geodesic distance (default 0.1); least relative
-  /// prominence (default 0.05); FineFeatures (default off) uses a 0.04 radius to find small
-  /// features such as ears that larger neighbours mask (the paper's section 6).
-  vtkSetClampMacro(FeatureNeighbourhoodFraction, double, 0.005, 0.5);
-  vtkGetMacro(FeatureNeighbourhoodFraction, double);
-  vtkSetClampMacro(MinimumProminence, double, 0.0, 1.0);
-  vtkGetMacro(MinimumProminence, double);
-  vtkSetMacro(FineFeatures, bool);
-  vtkGetMacro(FineFeatures, bool);
-  vtkBooleanMacro(FineFeatures, bool);
-  ///@}
-
-  ///@{
-  /// How the core is found: FLIPPING (default), r -> 2R - r with a 0.02 core tolerance and the
-  /// separation of feature points that share a piece (see Filters/Core/ProminentSegmentation.h),
-  /// which finds the limbs of real meshes (Princeton mean Rand index error 0.17, CGAL man 5
-  /// feature points); INVERSION, the paper's spherical mirroring r -> R^2/r (0.45, man 1).
-  vtkSetClampMacro(MirrorMethod, int, INVERSION, FLIPPING);
-  vtkGetMacro(MirrorMethod, int);
-  ///@}
-
-  ///@{
-  /// Boundary refinement (default off): each connecting ring is moved to a minimum cut on
-  /// dihedral-angle capacities in a band around it, so that it follows the concave crease where
-  /// the branch meets the core (Katz and Tal 2003; Filters/Core/BoundaryRefinement.h); a branch
-  /// whose cut would break the segmentation's invariants keeps its unrefined ring.
-  /// RefinementBandWidth: half-width of the band as a fraction of the ring's radius (mean
-  /// distance of its vertices from their centroid), default 2.
-  vtkSetMacro(RefineBoundaries, bool);
-  vtkGetMacro(RefineBoundaries, bool);
-  vtkBooleanMacro(RefineBoundaries, bool);
-  vtkSetClampMacro(RefinementBandWidth, double, 0.05, 4.0);
-  vtkGetMacro(RefinementBandWidth, double);
-  ///@}
 
   ///@{
   /// Node rings per branch (default 25; the paper uses 20-30) and how they are built:
@@ -148,12 +85,10 @@ public:
   ///@}
 
   ///@{
-  /// Preparation: merge tolerance (see vtkMeshPreparation, default 0) and the smallest
-  /// component that gets a skeleton (default 50 vertices).
+  /// Preparation: merge tolerance (see vtkMeshPreparation, default 0). The smallest component
+  /// that gets a skeleton is the superclass's MinimumComponentVertices.
   vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
   vtkGetMacro(MergeTolerance, double);
-  vtkSetClampMacro(MinimumComponentVertices, int, 4, VTK_INT_MAX);
-  vtkGetMacro(MinimumComponentVertices, int);
   ///@}
 
   ///@{
@@ -174,23 +109,12 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int GeodesicMethod = HEAT;
-  int NumberOfLandmarks = 64;
-  int NumberOfStressIterations = 40;
-  int RandomSeed = 0;
-  double FeatureNeighbourhoodFraction = 0.1;
-  double MinimumProminence = 0.05;
-  bool FineFeatures = false;
-  int MirrorMethod = FLIPPING;
-  bool RefineBoundaries = false;
-  double RefinementBandWidth = 2.0;
   int NumberOfNodeRings = 25;
   int NodeRingMethod = ISO_CONTOURS;
   vtkIdType HeatMaximumVertices = 200000;
   int LargeMeshGeodesicMethod = DIJKSTRA;
   bool KeepInside = true;
   double MergeTolerance = 0.0;
-  int MinimumComponentVertices = 50;
 
   int NumberOfFeaturePoints = 0;
   int NumberOfBranches = 0;

@@ -201,8 +201,6 @@ int vtkProminentSegmentation::RequestData(
 void vtkProminentSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  meshskeleton::PrintSegmentationSettings(this, os, indent);
-  os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
   os << indent << "UsedInputEmbedding: " << this->UsedInputEmbedding << "\n";

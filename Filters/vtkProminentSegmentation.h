@@ -13,8 +13,9 @@
  * Input: either the output of vtkMDSEmbedding (points = S_MDS, point array
  * `OriginalCoordinates`, field array `LandmarkIds`), or a plain triangle mesh (run
  * vtkMeshPreparation first), for which this filter computes the geodesics and the embedding
- * itself with the parameters below, exactly as vtkMeshSkeleton does. Which one is decided by the
- * presence of `OriginalCoordinates` (3 components, one tuple per point).
+ * itself with the settings of its superclass, vtkSegmentationSettingsAlgorithm, exactly as
+ * vtkMeshSkeleton (which shares them) does. Which one is decided by the presence of
+ * `OriginalCoordinates` (3 components, one tuple per point).
  *
  * With an MDS input the landmark distance rows that give the geodesic sums are not part of the
  * input: they are recomputed with the geodesic solver of GeodesicMethod on the original
@@ -41,93 +42,14 @@
 #define vtkProminentSegmentation_h
 
 #include "MeshSkeletonFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSegmentationSettingsAlgorithm.h"
 
-class MESHSKELETONFILTERS_EXPORT vtkProminentSegmentation : public vtkPolyDataAlgorithm
+class MESHSKELETONFILTERS_EXPORT vtkProminentSegmentation : public vtkSegmentationSettingsAlgorithm
 {
 public:
   static vtkProminentSegmentation* New();
-  vtkTypeMacro(vtkProminentSegmentation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkProminentSegmentation, vtkSegmentationSettingsAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// The geodesic methods, numbered as in vtkMeshGeodesicDistance.
-  enum GeodesicMethods
-  {
-    DIJKSTRA = 0,
-    HEAT = 1,
-    EXACT = 2,
-    FASTMARCHING = 3
-  };
-  /// The mirrorings of the core extraction, numbered as in vtkMeshSkeleton.
-  enum MirrorMethods
-  {
-    INVERSION = 0,
-    FLIPPING = 1
-  };
-
-  ///@{
-  /// Geodesic method of the solver (landmark rows, MDS, Voronoi split of shared pieces).
-  /// Default HEAT, as vtkMeshSkeleton.
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
-  ///@}
-
-  ///@{
-  /// MDS of a plain-mesh input (see vtkMDSEmbedding): number of landmarks (default 64; also the
-  /// number of farthest-point landmarks for an MDS input without `LandmarkIds`), stress
-  /// iterations (default 40) and the seed of the first landmark (default 0).
-  vtkSetClampMacro(NumberOfLandmarks, int, 4, 4096);
-  vtkGetMacro(NumberOfLandmarks, int);
-  vtkSetClampMacro(NumberOfStressIterations, int, 0, 1000);
-  vtkGetMacro(NumberOfStressIterations, int);
-  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
-  vtkGetMacro(RandomSeed, int);
-  ///@}
-
-  ///@{
-  /// Feature points, as in vtkMeshSkeleton: neighbourhood radius as a fraction of the largest
-  /// geodesic distance (default 0.1), least relative prominence (default 0.05), FineFeatures
-  /// (default off: a 0.04 radius that finds small features such as ears).
-  vtkSetClampMacro(FeatureNeighbourhoodFraction, double, 0.005, 0.5);
-  vtkGetMacro(FeatureNeighbourhoodFraction, double);
-  vtkSetClampMacro(MinimumProminence, double, 0.0, 1.0);
-  vtkGetMacro(MinimumProminence, double);
-  vtkSetMacro(FineFeatures, bool);
-  vtkGetMacro(FineFeatures, bool);
-  vtkBooleanMacro(FineFeatures, bool);
-  ///@}
-
-  ///@{
-  /// How the core is found: FLIPPING (default), r -> 2R - r with a 0.02 core tolerance and the
-  /// separation of feature points that share a piece (see Filters/Core/ProminentSegmentation.h),
-  /// which finds the limbs of real meshes (Princeton mean Rand index error 0.17); INVERSION, the
-  /// paper's spherical mirroring r -> R^2/r (0.45).
-  vtkSetClampMacro(MirrorMethod, int, INVERSION, FLIPPING);
-  vtkGetMacro(MirrorMethod, int);
-  void SetMirrorMethodToInversion() { this->SetMirrorMethod(INVERSION); }
-  void SetMirrorMethodToFlipping() { this->SetMirrorMethod(FLIPPING); }
-  ///@}
-
-  ///@{
-  /// Boundary refinement (default off): each connecting ring is moved to a minimum cut on
-  /// dihedral-angle capacities in a band around it, so that it follows the concave crease where
-  /// the branch meets the core (Katz and Tal 2003; Filters/Core/BoundaryRefinement.h). A branch
-  /// whose cut would break the segmentation's invariants keeps its unrefined ring.
-  /// RefinementBandWidth: half-width of the band as a fraction of the ring's radius (mean
-  /// distance of its vertices from their centroid), default 2.
-  vtkSetMacro(RefineBoundaries, bool);
-  vtkGetMacro(RefineBoundaries, bool);
-  vtkBooleanMacro(RefineBoundaries, bool);
-  vtkSetClampMacro(RefinementBandWidth, double, 0.05, 4.0);
-  vtkGetMacro(RefinementBandWidth, double);
-  ///@}
-
-  ///@{
-  /// The smallest component that is segmented (default 50 vertices).
-  vtkSetClampMacro(MinimumComponentVertices, int, 4, VTK_INT_MAX);
-  vtkGetMacro(MinimumComponentVertices, int);
-  ///@}
 
   ///@{
   /// Results of the last update: feature points with a branch, branches, and whether the input
@@ -146,18 +68,6 @@ protected:
   ~vtkProminentSegmentation() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  int GeodesicMethod = HEAT;
-  int NumberOfLandmarks = 64;
-  int NumberOfStressIterations = 40;
-  int RandomSeed = 0;
-  double FeatureNeighbourhoodFraction = 0.1;
-  double MinimumProminence = 0.05;
-  bool FineFeatures = false;
-  int MirrorMethod = FLIPPING;
-  bool RefineBoundaries = false;
-  double RefinementBandWidth = 2.0;
-  int MinimumComponentVertices = 50;
 
   int NumberOfFeaturePoints = 0;
   int NumberOfBranches = 0;

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSegmentationSettingsAlgorithm.h"
+
+// The shared settings, printed here once for both filters; their PrintSelf calls this one first
+// and adds their own settings and results.
+void vtkSegmentationSettingsAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
+  os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
+  os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
+  os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
+  os << indent << "FineFeatures: " << this->FineFeatures << "\n";
+  os << indent << "MirrorMethod: " << (this->MirrorMethod == INVERSION ? "Inversion" : "Flipping")
+     << "\n";
+  os << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n";
+  os << indent << "RefinementBandWidth: " << this->RefinementBandWidth << "\n";
+  os << indent << "MinimumComponentVertices: " << this->MinimumComponentVertices << "\n";
+}
