@@ -83,7 +83,7 @@ endforeach ()
 add_test(NAME MeshSkeleton.Core.Geodesics COMMAND TestGeodesicCore)
 # --quick leaves out the 163,842-vertex timing, which is a benchmark's job.
 add_test(NAME MeshSkeleton.Core.ExactGeodesics COMMAND TestExactGeodesics --quick)
-add_test(NAME MeshSkeleton.Core.MDS COMMAND TestMDSCore)
+add_test(NAME MeshSkeleton.Core.MDS COMMAND TestMDSCore "${MESHSKELETON_SHARED_DATA_DIR}")
 add_test(NAME MeshSkeleton.Core.BranchSkeleton COMMAND TestBranchSkeleton)
 add_test(NAME MeshSkeleton.Core.SkeletonCurves COMMAND TestSkeletonCurveCores)
 add_test(NAME MeshSkeleton.Core.ProminentSegmentation COMMAND TestProminentSegmentation)

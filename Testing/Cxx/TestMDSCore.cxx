@@ -27,6 +27,7 @@
 using namespace meshskeleton;
 using meshskeleton::testing::Check;
 using meshskeleton::testing::FailureCount;
+using meshskeleton::testing::IsContinuousIntegration;
 using meshskeleton::testing::SecondsSince;
 
 namespace
@@ -370,7 +371,9 @@ void TestToscaPoses(const std::string& dataDirectory)
     if (first.GetNumberOfVertices() == 0 ||
       first.GetNumberOfVertices() != second.GetNumberOfVertices())
     {
+      // The rest of the test still runs; under CI=true the missing data is a failure.
       std::printf("  %s: not found, skipped\n", name);
+      Check(!IsContinuousIntegration(), "TOSCA poses are there (CI=true requires ../shared/data)");
       continue;
     }
     LandmarkMDSParameters parameters;

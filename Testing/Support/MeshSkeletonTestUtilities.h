@@ -89,6 +89,13 @@ inline double SecondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// CI=true: shared data that is missing is a failure there, not a skip.
+inline bool IsContinuousIntegration()
+{
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
 /// True when `path` can be read. Otherwise says why: under CI=true a missing shared file is a
 /// failure (the caller must fail), elsewhere the test is skipped (exit with SkipReturnCode).
 inline bool RequireSharedFile(const std::string& path)
@@ -97,8 +104,7 @@ inline bool RequireSharedFile(const std::string& path)
   {
     return true;
   }
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true")
+  if (IsContinuousIntegration())
   {
     std::cerr << "FAILED: " << path << " is missing, and CI=true requires ../shared/data\n";
     std::exit(EXIT_FAILURE);
