@@ -130,20 +130,26 @@ SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::Articu
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double spacing = 0.002 * diagonal;
-  double toAxes = 0.0, toSkeleton = 0.0;
-  const std::vector<Eigen::Vector3d> skeletonSamples = Sample(polylines, spacing);
-  const std::vector<Eigen::Vector3d> axisSamples = Sample(shape.Axes, spacing);
-  for (const auto& p : skeletonSamples)
+  auto meanSymmetricDistance = [&](const std::vector<std::vector<Eigen::Vector3d>>& axes)
   {
-    toAxes += DistanceToPolylines(p, shape.Axes);
-  }
-  for (const auto& p : axisSamples)
-  {
-    toSkeleton += DistanceToPolylines(p, polylines);
-  }
-  figures.MeanSymmetricDistance = skeletonSamples.empty() || axisSamples.empty()
-    ? 1.0
-    : 0.5 * (toAxes / skeletonSamples.size() + toSkeleton / axisSamples.size()) / diagonal;
+    const std::vector<Eigen::Vector3d> skeletonSamples = Sample(polylines, spacing);
+    const std::vector<Eigen::Vector3d> axisSamples = Sample(axes, spacing);
+    if (skeletonSamples.empty() || axisSamples.empty())
+    {
+      return 1.0;
+    }
+    double toAxes = 0.0, toSkeleton = 0.0;
+    for (const auto& p : skeletonSamples)
+    {
+      toAxes += DistanceToPolylines(p, axes);
+    }
+    for (const auto& p : axisSamples)
+    {
+      toSkeleton += DistanceToPolylines(p, polylines);
+    }
+    return 0.5 * (toAxes / skeletonSamples.size() + toSkeleton / axisSamples.size()) / diagonal;
+  };
+  figures.MeanSymmetricDistance = meanSymmetricDistance(shape.Axes);
 
   // The same with every limb axis carried on inside the body to the nearest point of the body
   // axis: the curve skeleton of the whole shape, whose links inside the body the figure above
@@ -165,20 +171,7 @@ SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::Articu
       joined[axis].insert(joined[axis].begin(), a + t * (b - a));
     }
   }
-  double toJoined = 0.0, toSkeletonJoined = 0.0;
-  const std::vector<Eigen::Vector3d> joinedSamples = Sample(joined, spacing);
-  for (const auto& p : skeletonSamples)
-  {
-    toJoined += DistanceToPolylines(p, joined);
-  }
-  for (const auto& p : joinedSamples)
-  {
-    toSkeletonJoined += DistanceToPolylines(p, polylines);
-  }
-  figures.MeanSymmetricDistanceToJoinedAxes = skeletonSamples.empty() || joinedSamples.empty()
-    ? 1.0
-    : 0.5 * (toJoined / skeletonSamples.size() + toSkeletonJoined / joinedSamples.size()) /
-      diagonal;
+  figures.MeanSymmetricDistanceToJoinedAxes = meanSymmetricDistance(joined);
   return figures;
 }
 
