@@ -99,6 +99,7 @@ int main(int argc, char* argv[])
     { 8, LimbPose::Straight, 0.0, 0.3, "8 straight noisy" },
     { 5, LimbPose::Arc, 90.0, 0.3, "5 arc 90 noisy" },
     { 6, LimbPose::Arc, 90.0, 0.3, "6 arc 90 noisy" },
+    { 3, LimbPose::Joint, 120.0, 0.0, "3 folded 120" },
     { 3, LimbPose::Joint, 150.0, 0.0, "3 folded 150" },
   };
   for (const auto& c : cases)

@@ -53,6 +53,8 @@ int TestMeshSkeleton(int, char*[])
     { 5, LimbPose::Joint, 60.0, 4000, 0.0, "5 limbs bent 60 degrees" },
     { 8, LimbPose::Straight, 0.0, 6000, 0.3, "8 straight limbs, noisy" },
     { 4, LimbPose::Arc, 90.0, 5000, 0.0, "4 arced limbs" },
+    // Folded back past the elbow: the rings must follow the limb round the bend.
+    { 3, LimbPose::Joint, 120.0, 4000, 0.0, "3 limbs folded 120 degrees" },
   };
   for (const auto& shapeCase : cases)
   {
