@@ -377,7 +377,8 @@ double InsideMeshTester::ComputeDistance(
 }
 
 MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eigen::Vector3d& point,
-  const std::vector<int>& ringVertexIds, const MovePointInsideParameters& parameters)
+  const std::vector<int>& ringVertexIds, const MovePointInsideParameters& parameters,
+  const Eigen::Vector3d* hint)
 {
   MovePointInsideResult result;
   result.Point = point;
@@ -472,12 +473,17 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
   }
   // Of the candidates within 10% of the deepest, start from the one nearest the input point:
   // a flat ridge of maximal balls (a tube's axis) then resolves towards where the point was.
+  // With a hint (the previous point of a polyline), of those within half the deepest, the one
+  // nearest the hint: the ascent below then stays on the hint's side of a cavity (an open mouth
+  // whose jaws are about as thick) instead of alternating from one ring to the next.
+  const Eigen::Vector3d target = hint ? project(*hint) : origins[0];
+  const double share = hint ? 0.5 : 0.9;
   Eigen::Vector3d best = candidates[0];
   double bestDistance = std::numeric_limits<double>::infinity();
   for (std::size_t c = 0; c < candidates.size(); ++c)
   {
-    const double distance = (candidates[c] - origins[0]).squaredNorm();
-    if (depths[c] >= 0.9 * deepest && distance < bestDistance)
+    const double distance = (candidates[c] - target).squaredNorm();
+    if (depths[c] >= share * deepest && distance < bestDistance)
     {
       bestDistance = distance;
       best = candidates[c];

@@ -128,11 +128,16 @@ struct MovePointInsideResult
  * mesh, then climbs to the local maximum: the centre of the largest inscribed ball of the ring's
  * cross-section near the start. The start is, of the candidates within 10% of the deepest, the
  * one nearest the input point, so that a flat ridge of maximal balls (the axis of a tube)
- * resolves towards where the point was. Fails (Success false, Point = input) when the ring has
- * fewer than 3 distinct vertices or no candidate is inside.
+ * resolves towards where the point was. With a `hint` (the previous point of a polyline), the
+ * start is instead, of the candidates within half the deepest, the one nearest the hint: the
+ * centres of successive rings round a cavity (TOSCA's cat0 has an open mouth) then stay on one
+ * side of it instead of alternating between jaws (its head's polyline: 104 -> 52 units).
+ * Fails (Success false, Point = input) when the ring has fewer than 3 distinct vertices or no
+ * candidate is inside.
  */
 MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eigen::Vector3d& point,
-  const std::vector<int>& ringVertexIds, const MovePointInsideParameters& parameters = {});
+  const std::vector<int>& ringVertexIds, const MovePointInsideParameters& parameters = {},
+  const Eigen::Vector3d* hint = nullptr);
 
 /**
  * Moves `point` to `depth` below its nearest surface point, on the line from the point through

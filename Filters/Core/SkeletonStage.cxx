@@ -16,14 +16,14 @@ namespace
 
 /// Moves `point` inside when it is outside the mesh or nearer to the surface than the depth that
 /// MovePointInside accepts; returns true when it moved.
-bool KeepPointInside(
-  const InsideMeshTester& tester, Eigen::Vector3d& point, const std::vector<int>& ringVertices)
+bool KeepPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point,
+  const std::vector<int>& ringVertices, const Eigen::Vector3d* hint = nullptr)
 {
   if (ringVertices.size() < 3)
   {
     return false;
   }
-  const MovePointInsideResult moved = MovePointInside(tester, point, ringVertices);
+  const MovePointInsideResult moved = MovePointInside(tester, point, ringVertices, {}, hint);
   if (moved.Success && moved.Moved)
   {
     point = moved.Point;
@@ -195,8 +195,10 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
             }
           }
         }
+        // The previous centre hints where to go, so that successive moves stay on one side.
+        const Eigen::Vector3d* hint = point > 0 ? &polyline.Points[point - 1] : nullptr;
         result.NumberOfPointsMovedInside +=
-          KeepPointInside(tester, polyline.Points[point], ringVertices) ? 1 : 0;
+          KeepPointInside(tester, polyline.Points[point], ringVertices, hint) ? 1 : 0;
       }
     }
     SkeletonCurve curve;

@@ -762,6 +762,16 @@ void TestMovePointInside()
   const MovePointInsideResult deep = report("from a deep point", Eigen::Vector3d(-1.45, 0.1, 2));
   Check(deep.Success && !deep.Moved && deep.Point == Eigen::Vector3d(-1.45, 0.1, 2),
     "a deep enough point is left alone");
+  // With a hint (the previous point of a polyline) on the ridge at +y, the move stays on that
+  // side (within 45 degrees of it; the ascent drifts along the faceted ridge, measured 18
+  // degrees) rather than going to the ball nearest the centroid at -x.
+  const Eigen::Vector3d hint(0.0, 1.5, 2.0);
+  const MovePointInsideResult hinted = MovePointInside(tester, centroid, ring, {}, &hint);
+  std::printf("  with a hint at (0, 1.5, 2): -> (%.3f, %.3f, %.3f), depth %.4f\n", hinted.Point.x(),
+    hinted.Point.y(), hinted.Point.z(), hinted.Depth);
+  Check(hinted.Success && hinted.Moved && std::abs(hinted.Depth - 0.5) < 0.02 &&
+      std::abs(std::atan2(hinted.Point.y(), hinted.Point.x()) - 0.5 * Pi) < 0.25 * Pi,
+    "a hint picks the inscribed ball on its side");
   Check(!MovePointInside(tester, centroid, { ring[0], ring[1] }).Success,
     "a ring of fewer than 3 vertices fails");
 }
