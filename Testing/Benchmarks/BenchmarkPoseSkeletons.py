@@ -66,17 +66,24 @@ def skeletonize(path):
             feature_of, loops)
 
 
-def mean_loop_distance(path, feature, loop):
-    """Mean geodesic distance on the mesh `path` from vertex `feature` to the vertices `loop`."""
-    reader = vtkMeshFileReader()
-    reader.SetFileName(path)
-    geodesic = vtkMeshGeodesicDistance()
-    geodesic.SetInputConnection(reader.GetOutputPort())
-    geodesic.SetMethod(vtkMeshGeodesicDistance.FASTMARCHING)
-    geodesic.AddSeedId(int(feature))
-    geodesic.Update()
-    distances = vtk_to_numpy(geodesic.GetOutput().GetPointData().GetArray("GeodesicDistance"))
-    return float(np.mean(distances[loop]))
+class SurfaceDistances:
+    """Geodesic distances (fast marching) on the mesh file `path`, read and set up once."""
+
+    def __init__(self, path):
+        self.reader = vtkMeshFileReader()
+        self.reader.SetFileName(path)
+        self.geodesic = vtkMeshGeodesicDistance()
+        self.geodesic.SetInputConnection(self.reader.GetOutputPort())
+        self.geodesic.SetMethod(vtkMeshGeodesicDistance.FASTMARCHING)
+
+    def mean(self, feature, loop):
+        """Mean distance from vertex `feature` to the vertices `loop`."""
+        self.geodesic.RemoveAllSeedIds()
+        self.geodesic.AddSeedId(int(feature))
+        self.geodesic.Update()
+        output = self.geodesic.GetOutput()
+        distances = vtk_to_numpy(output.GetPointData().GetArray("GeodesicDistance"))
+        return float(np.mean(distances[loop]))
 
 
 def correspond(mesh0, features0, features1, limit):
@@ -113,8 +120,9 @@ def main():
         ratios = [lengths1.get(b1, 0.0) / lengths0[b0] for b0, b1 in pairs if lengths0.get(b0)]
         deviations = [abs(r - 1.0) for r in ratios]
         own = [abs(own1.get(b1, 0.0) / own0[b0] - 1.0) for b0, b1 in pairs if own0.get(b0)]
-        surface = [abs(mean_loop_distance(paths[1], features0[b0], loops0[b0]) /
-                       mean_loop_distance(paths[0], features0[b0], loops0[b0]) - 1.0)
+        surfaces = [SurfaceDistances(p) for p in paths]
+        surface = [abs(surfaces[1].mean(features0[b0], loops0[b0]) /
+                       surfaces[0].mean(features0[b0], loops0[b0]) - 1.0)
                    for b0, _ in pairs if len(loops0[b0])]
         core = lengths1.get(0, 0.0) / lengths0[0] if lengths0.get(0) else float("nan")
         print(f"{first + '/' + second:>18} {ends0:>3}/{ends1:<3} {junctions0:>3}/{junctions1:<3} "
