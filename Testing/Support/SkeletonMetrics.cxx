@@ -130,9 +130,9 @@ SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::Articu
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double spacing = 0.002 * diagonal;
+  const std::vector<Eigen::Vector3d> skeletonSamples = Sample(polylines, spacing);
   auto meanSymmetricDistance = [&](const std::vector<std::vector<Eigen::Vector3d>>& axes)
   {
-    const std::vector<Eigen::Vector3d> skeletonSamples = Sample(polylines, spacing);
     const std::vector<Eigen::Vector3d> axisSamples = Sample(axes, spacing);
     if (skeletonSamples.empty() || axisSamples.empty())
     {
