@@ -193,7 +193,7 @@ BranchPolyline BuildBranchSkeleton(
 
   if (options.RecenterOnCrossSections)
   {
-    result.NumberOfRecenteredPoints = RecenterOnCrossSections(mesh, result.Points, result.Radii);
+    RecenterOnCrossSections(mesh, result.Points, result.Radii);
   }
   if (result.Points.size() >= 3 && options.NumberOfSmoothingIterations > 0)
   {

@@ -79,7 +79,6 @@ struct BranchPolyline
   double DirectionAgreement = 0.0;
   int NumberOfInvalidRings = 0;      ///< empty rings skipped
   int NumberOfBacktrackingRings = 0; ///< rings dropped by RejectBacktrackingCenters (jump, turn)
-  int NumberOfRecenteredPoints = 0;  ///< centres moved by RecenterOnCrossSections
   bool Valid = false;
   std::string Error;
   std::string Warning;
