@@ -90,6 +90,7 @@ int main(int argc, char* argv[])
     double Angle;
     double Noise;
     const char* Name;
+    bool Quadruped = false; ///< MakeQuadrupedParameters (6 limbs) instead of a star
   } cases[] = {
     { 3, LimbPose::Straight, 0.0, 0.0, "3 straight" },
     { 4, LimbPose::Straight, 0.0, 0.0, "4 straight" },
@@ -101,11 +102,15 @@ int main(int argc, char* argv[])
     { 6, LimbPose::Arc, 90.0, 0.3, "6 arc 90 noisy" },
     { 3, LimbPose::Joint, 120.0, 0.0, "3 folded 120" },
     { 3, LimbPose::Joint, 150.0, 0.0, "3 folded 150" },
+    { 6, LimbPose::Straight, 0.0, 0.0, "quadruped straight", true },
+    { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60", true },
+    { 6, LimbPose::Arc, 90.0, 0.3, "quadruped arc 90 noisy", true },
   };
   for (const auto& c : cases)
   {
-    auto parameters =
-      meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, c.Angle, 4000, c.Noise);
+    auto parameters = c.Quadruped
+      ? meshskeleton::synthetic::MakeQuadrupedParameters(c.Pose, c.Angle, 6000, c.Noise)
+      : meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, c.Angle, 4000, c.Noise);
     if (c.Angle >= 150.0)
     {
       for (auto& limb : parameters.Limbs)
@@ -123,21 +128,55 @@ int main(int argc, char* argv[])
     Print(c.Name, c.Limbs, Skeletonize(shape));
   }
 
-  // Pose invariance: the same mesh skinned into a second pose.
-  const auto poseA = meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 20.0, 4000);
-  const auto poseB = meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 80.0, 4000);
-  const auto pair = meshskeleton::synthetic::MakePosePair(poseA, poseB);
-  if (pair.Success)
+  // Pose invariance: the same mesh skinned into a second pose (same vertex order, so a feature
+  // vertex names one surface point in both). Target: same ends and junctions, branch lengths
+  // within 10%.
+  struct PoseCase
   {
+    int Limbs;
+    LimbPose Pose;
+    double AngleA, AngleB;
+    const char* Name;
+    bool Quadruped = false;
+  };
+  const PoseCase poseCases[] = {
+    { 5, LimbPose::Joint, 20.0, 80.0, "5 joint 20/80" },
+    { 3, LimbPose::Joint, 0.0, 90.0, "3 joint 0/90" },
+    { 4, LimbPose::Joint, 30.0, 100.0, "4 joint 30/100" },
+    { 6, LimbPose::Joint, 10.0, 60.0, "6 joint 10/60" },
+    { 4, LimbPose::Arc, 30.0, 90.0, "4 arc 30/90" },
+    { 7, LimbPose::Arc, 20.0, 70.0, "7 arc 20/70" },
+    { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70", true },
+    { 6, LimbPose::Arc, 0.0, 90.0, "quadruped arc 0/90", true },
+  };
+  std::printf("\n%-18s %9s %9s %8s %7s %7s %7s\n", "pose pair", "ends", "junctions", "matched",
+    "worst", "mean", "total");
+  for (const PoseCase& c : poseCases)
+  {
+    auto make = [&c](double angle)
+    {
+      return c.Quadruped
+        ? meshskeleton::synthetic::MakeQuadrupedParameters(c.Pose, angle, 6000)
+        : meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, angle, 4000);
+    };
+    const auto pair = meshskeleton::synthetic::MakePosePair(make(c.AngleA), make(c.AngleB));
+    if (!pair.Success)
+    {
+      std::printf("%-18s pose pair failed: %s\n", c.Name, pair.Error.c_str());
+      continue;
+    }
     const Run a = Skeletonize(pair.PoseA);
     const Run b = Skeletonize(pair.PoseB);
-    Print("pose pair: 20 degrees", 5, a);
-    Print("pose pair: 80 degrees", 5, b);
-    std::printf("pose pair: same ends %s, same junctions %s, total length ratio %.3f\n",
-      a.Figures.Ends == b.Figures.Ends ? "yes" : "no",
-      a.Figures.Junctions == b.Figures.Junctions ? "yes" : "no",
-      b.Figures.TotalLength / a.Figures.TotalLength);
+    const meshskeleton::testing::PoseComparison comparison =
+      meshskeleton::testing::ComparePoses(a.Figures, b.Figures, pair.PoseA);
+    const bool met = comparison.SameEnds && comparison.SameJunctions &&
+      comparison.MatchedBranches == c.Limbs && comparison.WorstLengthDeviation <= 0.1;
+    std::printf("%-18s %4d/%-4d %4d/%-4d %4d/%-3d %7.3f %7.3f %7.3f  %s\n", c.Name, a.Figures.Ends,
+      b.Figures.Ends, a.Figures.Junctions, b.Figures.Junctions, comparison.MatchedBranches,
+      comparison.Branches, comparison.WorstLengthDeviation, comparison.MeanLengthDeviation,
+      b.Figures.TotalLength / a.Figures.TotalLength, met ? "met" : "NOT met");
   }
+  std::printf("\n");
 
   // Speed, end to end (targets: 0.2 s at 3k vertices, 10 s at 100k).
   for (int vertices : { 3000, large ? 100000 : 0 })

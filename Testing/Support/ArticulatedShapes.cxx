@@ -648,6 +648,47 @@ ArticulatedShapeParameters MakeStarParameters(int numberOfLimbs, LimbPose pose,
   return parameters;
 }
 
+ArticulatedShapeParameters MakeQuadrupedParameters(
+  LimbPose pose, double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude)
+{
+  ArticulatedShapeParameters parameters;
+  parameters.TargetNumberOfVertices = targetNumberOfVertices;
+  parameters.NoiseAmplitude = noiseAmplitude;
+  parameters.BodyAxis = Eigen::Vector3d::UnitX();
+  parameters.BodyHalfLength = 1.6;
+  parameters.BodyRadius = 0.7;
+  for (const double end : { -0.8, 0.8 })
+  {
+    for (const double side : { -0.45, 0.45 })
+    {
+      LimbSpecification leg;
+      leg.Direction = Eigen::Vector3d(0.0, side, -1.0);
+      leg.BodyAxisParameter = end;
+      leg.Length = 2.0;
+      leg.RootRadius = 0.28;
+      leg.TipRadius = 0.22;
+      leg.Pose = pose;
+      leg.JointAngleDegrees = jointAngleDegrees;
+      parameters.Limbs.push_back(leg);
+    }
+  }
+  LimbSpecification tail;
+  tail.Direction = Eigen::Vector3d(1.0, 0.0, 0.4);
+  tail.BodyAxisParameter = 1.0;
+  tail.Length = 2.4;
+  tail.RootRadius = 0.18;
+  tail.TipRadius = 0.12;
+  parameters.Limbs.push_back(tail);
+  LimbSpecification head;
+  head.Direction = Eigen::Vector3d(-1.0, 0.0, 0.7);
+  head.BodyAxisParameter = -1.0;
+  head.Length = 1.6;
+  head.RootRadius = 0.4;
+  head.TipRadius = 0.35;
+  parameters.Limbs.push_back(head);
+  return parameters;
+}
+
 PosePair MakePosePair(
   const ArticulatedShapeParameters& poseA, const ArticulatedShapeParameters& poseB)
 {

@@ -158,6 +158,14 @@ ArticulatedShape MakeArticulatedShape(const ArticulatedShapeParameters& paramete
 ArticulatedShapeParameters MakeStarParameters(int numberOfLimbs, LimbPose pose,
   double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude = 0.0);
 
+/// A four-legged animal: a capsule body along x (half length 1.6, radius 0.7) with four legs
+/// hanging down near its ends, a thin tail rising from the back end and a short head from the
+/// front end; the legs take `pose` and `jointAngleDegrees` (knees bend along the body), the tail
+/// and the head stay straight. Its core is elongated (axis ratio about 2), where the star's
+/// spherical body is round.
+ArticulatedShapeParameters MakeQuadrupedParameters(
+  LimbPose pose, double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude = 0.0);
+
 /// Same connectivity in two poses.
 struct PosePair
 {

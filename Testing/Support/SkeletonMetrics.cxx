@@ -2,6 +2,7 @@
 #include "SkeletonMetrics.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkMeshSkeleton.h"
 #include "vtkPointData.h"
@@ -120,6 +121,38 @@ SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::Articu
     figures.Components += find(v) == v ? 1 : 0;
   }
   figures.Cycles = static_cast<int>(edges - numberOfPoints + figures.Components);
+
+  // Per-branch lengths (cell BranchId) and feature vertices (output 2).
+  vtkPolyData* features = filter->GetOutput(2);
+  vtkDataArray* featureSegments = features->GetPointData()->GetArray("SegmentId");
+  vtkDataArray* featureVertices = features->GetPointData()->GetArray("PointId");
+  vtkDataArray* branchIds = skeleton->GetCellData()->GetArray("BranchId");
+  for (vtkIdType i = 0; featureSegments && featureVertices && i < features->GetNumberOfPoints();
+       ++i)
+  {
+    const int branch = static_cast<int>(featureSegments->GetTuple1(i));
+    if (branch >= 1 && branch <= 1000)
+    {
+      if (static_cast<int>(figures.BranchFeatureVertices.size()) < branch)
+      {
+        figures.BranchFeatureVertices.resize(branch, -1);
+        figures.BranchLengths.resize(branch, 0.0);
+      }
+      figures.BranchFeatureVertices[branch - 1] = static_cast<int>(featureVertices->GetTuple1(i));
+    }
+  }
+  for (vtkIdType cell = 0; branchIds && cell < static_cast<vtkIdType>(polylines.size()); ++cell)
+  {
+    const int branch = static_cast<int>(branchIds->GetTuple1(cell));
+    if (branch >= 1 && branch <= static_cast<int>(figures.BranchLengths.size()))
+    {
+      const std::vector<Eigen::Vector3d>& line = polylines[cell];
+      for (std::size_t k = 1; k < line.size(); ++k)
+      {
+        figures.BranchLengths[branch - 1] += (line[k] - line[k - 1]).norm();
+      }
+    }
+  }
   figures.Inside = filter->GetInsideFraction();
   figures.FeaturePoints = filter->GetNumberOfFeaturePoints();
 
@@ -173,6 +206,64 @@ SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::Articu
   }
   figures.MeanSymmetricDistanceToJoinedAxes = meanSymmetricDistance(joined);
   return figures;
+}
+
+PoseComparison ComparePoses(
+  const SkeletonFigures& a, const SkeletonFigures& b, const synthetic::ArticulatedShape& poseA)
+{
+  PoseComparison comparison;
+  comparison.SameEnds = a.Ends == b.Ends;
+  comparison.SameJunctions = a.Junctions == b.Junctions;
+  comparison.Branches =
+    static_cast<int>(std::max(a.BranchFeatureVertices.size(), b.BranchFeatureVertices.size()));
+  vtkPolyData* mesh = poseA.PolyData;
+  const vtkIdType numberOfPoints = mesh->GetNumberOfPoints();
+  auto position = [&](int vertex)
+  {
+    Eigen::Vector3d p = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (vertex >= 0 && vertex < numberOfPoints)
+    {
+      mesh->GetPoint(vertex, p.data());
+    }
+    return p;
+  };
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  const double limit = 0.05 *
+    Eigen::Vector3d(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]).norm();
+  // Nearest branch of `to` for branch i of `from`, by feature positions on pose A (-1: none).
+  auto nearest = [&](const SkeletonFigures& from, std::size_t i, const SkeletonFigures& to)
+  {
+    int best = -1;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d p = position(from.BranchFeatureVertices[i]);
+    for (std::size_t j = 0; j < to.BranchFeatureVertices.size(); ++j)
+    {
+      const double distance = (position(to.BranchFeatureVertices[j]) - p).norm();
+      if (distance < bestDistance)
+      {
+        bestDistance = distance;
+        best = static_cast<int>(j);
+      }
+    }
+    return bestDistance <= limit ? best : -1;
+  };
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.BranchFeatureVertices.size(); ++i)
+  {
+    const int j = nearest(a, i, b);
+    if (j < 0 || nearest(b, j, a) != static_cast<int>(i) || !(a.BranchLengths[i] > 0.0))
+    {
+      continue;
+    }
+    const double deviation = std::abs(b.BranchLengths[j] / a.BranchLengths[i] - 1.0);
+    comparison.WorstLengthDeviation = std::max(comparison.WorstLengthDeviation, deviation);
+    sum += deviation;
+    ++comparison.MatchedBranches;
+  }
+  comparison.MeanLengthDeviation =
+    comparison.MatchedBranches > 0 ? sum / comparison.MatchedBranches : 0.0;
+  return comparison;
 }
 
 } // namespace testing

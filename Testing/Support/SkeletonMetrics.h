@@ -10,6 +10,8 @@
 
 #include "ArticulatedShapes.h"
 
+#include <vector>
+
 class vtkMeshSkeleton;
 
 namespace meshskeleton
@@ -29,10 +31,31 @@ struct SkeletonFigures
   double MeanSymmetricDistanceToJoinedAxes = 0.0;
   int FeaturePoints = 0;
   double TotalLength = 0.0;
+  /// Per branch S_i (i = 1..k, index i - 1): its feature point's vertex id (output 2's PointId,
+  /// -1 when missing) and the length of the skeleton lines with BranchId i.
+  std::vector<int> BranchFeatureVertices;
+  std::vector<double> BranchLengths;
 };
 
 /// Figures of `filter`'s skeleton (after an update) against `shape`'s axes.
 SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::ArticulatedShape& shape);
+
+/// How two skeletons of one mesh in two poses (same vertex order) compare.
+struct PoseComparison
+{
+  bool SameEnds = false;
+  bool SameJunctions = false;
+  /// Branches whose feature points are mutual nearest neighbours (positions of pose A), within
+  /// 5% of pose A's bounding-box diagonal, and the larger of the two branch counts.
+  int MatchedBranches = 0;
+  int Branches = 0;
+  /// Worst and mean |length in B / length in A - 1| over the matched branches.
+  double WorstLengthDeviation = 0.0;
+  double MeanLengthDeviation = 0.0;
+};
+
+PoseComparison ComparePoses(
+  const SkeletonFigures& a, const SkeletonFigures& b, const synthetic::ArticulatedShape& poseA);
 
 } // namespace testing
 } // namespace meshskeleton
