@@ -550,4 +550,23 @@ bool PushPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point, dou
   return false;
 }
 
+bool SlidePointInside(const InsideMeshTester& tester, Eigen::Vector3d& point,
+  const Eigen::Vector3d& towards, double minimumDepth, double maximumFraction)
+{
+  constexpr int Steps = 32;
+  const Eigen::Vector3d step = (towards - point) / static_cast<double>(Steps);
+  const int maximumSteps =
+    static_cast<int>(std::floor(std::clamp(maximumFraction, 0.0, 1.0) * Steps));
+  for (int k = 1; k <= maximumSteps; ++k)
+  {
+    const Eigen::Vector3d candidate = point + static_cast<double>(k) * step;
+    if (tester.IsInside(candidate) && tester.ComputeDistance(candidate) >= minimumDepth)
+    {
+      point = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace meshskeleton

@@ -148,6 +148,17 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
  */
 bool PushPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point, double depth);
 
+/**
+ * Slides `point` along the segment towards `towards`, at most `maximumFraction` of the way, to
+ * the first of 32 evenly spaced positions that lies inside with at least `minimumDepth` to the
+ * surface. Returns false (point unchanged) when none does. Used on an end of the core's curve
+ * that lies outside: a straight curve through a bent core (TOSCA's cat torso, lower in the middle
+ * than at the neck and the hips) leaves it at both ends, and moving such an end within its end
+ * ring's plane (MovePointInside) would swing the whole line up to the back.
+ */
+bool SlidePointInside(const InsideMeshTester& tester, Eigen::Vector3d& point,
+  const Eigen::Vector3d& towards, double minimumDepth, double maximumFraction = 0.5);
+
 } // namespace meshskeleton
 
 #endif

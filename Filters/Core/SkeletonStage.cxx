@@ -247,7 +247,8 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     core.Points =
       curve.Success && curve.Polyline.size() >= 2 ? curve.Polyline : centralRings.Centers;
     // Each core point takes the radius and the vertices of its nearest central ring.
-    for (Eigen::Vector3d& point : core.Points)
+    std::vector<std::size_t> nearestRings;
+    for (const Eigen::Vector3d& point : core.Points)
     {
       std::size_t nearest = 0;
       for (std::size_t ring = 1; ring < centralRings.Centers.size(); ++ring)
@@ -258,7 +259,29 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
           nearest = ring;
         }
       }
+      nearestRings.push_back(nearest);
       core.Radii.push_back(centralRings.Radii[nearest]);
+    }
+    if (parameters.KeepInside && core.Points.size() >= 2)
+    {
+      // An end outside slides back along the curve rather than across it (SlidePointInside),
+      // to the depth MovePointInside asks of a centre.
+      const MovePointInsideParameters moveParameters;
+      for (const std::size_t end : { std::size_t(0), core.Points.size() - 1 })
+      {
+        const std::size_t neighbour = end == 0 ? 1 : end - 1;
+        if (!tester.IsInside(core.Points[end]) &&
+          SlidePointInside(tester, core.Points[end], core.Points[neighbour],
+            moveParameters.MinimumRelativeDepth * core.Radii[end]))
+        {
+          ++result.NumberOfPointsMovedInside;
+        }
+      }
+    }
+    for (std::size_t index = 0; index < core.Points.size(); ++index)
+    {
+      Eigen::Vector3d& point = core.Points[index];
+      const std::size_t nearest = nearestRings[index];
       if (parameters.KeepInside)
       {
         std::vector<int> ringVertices;

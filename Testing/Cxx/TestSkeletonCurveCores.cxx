@@ -776,6 +776,32 @@ void TestMovePointInside()
     "a ring of fewer than 3 vertices fails");
 }
 
+void TestSlidePointInside()
+{
+  std::printf("SlidePointInside (C-shaped prism)\n");
+  std::vector<int> ring;
+  const TriangleMesh prism = MakeCPrism(4.0, 54, 8, ring);
+  const InsideMeshTester tester(prism);
+  // 1 above the top face, sliding down the middle circle's vertical: steps of 4/32; the first
+  // point 0.3 deep is z = 3.625 (0.375 below the top, 0.5 from the walls).
+  Eigen::Vector3d point(-1.5, 0.0, 5.0);
+  const bool slid = SlidePointInside(tester, point, Eigen::Vector3d(-1.5, 0.0, 1.0), 0.3);
+  std::printf(
+    "  from (-1.5, 0, 5) down: %d -> (%.3f, %.3f, %.3f)\n", slid, point.x(), point.y(), point.z());
+  Check(slid && std::abs(point.z() - 3.625) < 1e-12 && point.x() == -1.5 && point.y() == 0.0,
+    "an outside end slides along its segment to the first point deep enough");
+  Eigen::Vector3d shortSlide(-1.5, 0.0, 5.0);
+  Check(!SlidePointInside(tester, shortSlide, Eigen::Vector3d(-1.5, 0.0, 1.0), 0.3, 0.25) &&
+      shortSlide == Eigen::Vector3d(-1.5, 0.0, 5.0),
+    "no deep point within the allowed fraction: the point stays");
+  // Across the gap of the C towards its arm at +y: the chord only reaches the arm's end face
+  // half way, never 0.3 deep.
+  Eigen::Vector3d inGap(1.5, 0.0, 2.0);
+  Check(!SlidePointInside(tester, inGap, Eigen::Vector3d(0.0, 1.5, 2.0), 0.3) &&
+      inGap == Eigen::Vector3d(1.5, 0.0, 2.0),
+    "a chord that stays outside leaves the point where it was");
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -787,6 +813,7 @@ int main(int argc, char* argv[])
   TestCentralRings();
   TestWindingNumber();
   TestMovePointInside();
+  TestSlidePointInside();
   std::printf(
     "TestSkeletonCurveCores: %d check(s) failed, %.2f s\n", FailureCount(), SecondsSince(start));
   return FailureCount() == 0 ? 0 : 1;
