@@ -87,7 +87,8 @@ int vtkMeshSkeleton::RequestData(
   parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
   parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
     ? meshskeleton::NodeRingMethod::VertexBands
-    : meshskeleton::NodeRingMethod::IsoContours;
+    : this->NodeRingMethod == ISO_CONTOURS ? meshskeleton::NodeRingMethod::IsoContours
+                                           : meshskeleton::NodeRingMethod::LoopBlendedContours;
   parameters.NodeRings.Geodesic = parameters.Geodesic;
   parameters.KeepInside = this->KeepInside;
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();

@@ -50,16 +50,19 @@ public:
   enum NodeRingMethods
   {
     VERTEX_BANDS = 0,
-    ISO_CONTOURS = 1
+    ISO_CONTOURS = 1,
+    LOOP_BLENDED_CONTOURS = 2
   };
 
   ///@{
   /// Node rings per branch (default 25; the paper uses 20-30) and how they are built:
-  /// ISO_CONTOURS (default) cuts iso-lines of the geodesic distance across the triangles;
-  /// VERTEX_BANDS is the paper's vertex sets.
+  /// LOOP_BLENDED_CONTOURS (default) cuts iso-lines of the geodesic distance from the feature
+  /// point blended with the distance from the connecting ring, so that the rings reach a ring
+  /// that is tilted across its limb; ISO_CONTOURS cuts iso-lines of the distance alone, which
+  /// stop at the ring's nearest point; VERTEX_BANDS is the paper's vertex sets.
   vtkSetClampMacro(NumberOfNodeRings, int, 2, 200);
   vtkGetMacro(NumberOfNodeRings, int);
-  vtkSetClampMacro(NodeRingMethod, int, VERTEX_BANDS, ISO_CONTOURS);
+  vtkSetClampMacro(NodeRingMethod, int, VERTEX_BANDS, LOOP_BLENDED_CONTOURS);
   vtkGetMacro(NodeRingMethod, int);
   ///@}
 
@@ -110,7 +113,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfNodeRings = 25;
-  int NodeRingMethod = ISO_CONTOURS;
+  int NodeRingMethod = LOOP_BLENDED_CONTOURS;
   vtkIdType HeatMaximumVertices = 200000;
   int LargeMeshGeodesicMethod = DIJKSTRA;
   bool KeepInside = true;

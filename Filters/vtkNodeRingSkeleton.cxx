@@ -77,7 +77,8 @@ int vtkNodeRingSkeleton::RequestData(
   parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
   parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
     ? meshskeleton::NodeRingMethod::VertexBands
-    : meshskeleton::NodeRingMethod::IsoContours;
+    : this->NodeRingMethod == ISO_CONTOURS ? meshskeleton::NodeRingMethod::IsoContours
+                                           : meshskeleton::NodeRingMethod::LoopBlendedContours;
   parameters.NodeRings.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
   parameters.KeepInside = this->KeepInside;
 

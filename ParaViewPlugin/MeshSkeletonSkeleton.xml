@@ -221,16 +221,19 @@
       <IntVectorProperty name="NodeRingMethod"
                          command="SetNodeRingMethod"
                          number_of_elements="1"
-                         default_values="1"
+                         default_values="2"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Vertex Bands" />
           <Entry value="1" text="Iso-Contours" />
+          <Entry value="2" text="Loop-Blended Contours" />
         </EnumerationDomain>
         <Documentation>
-          How node rings are built: Iso-Contours (default) cuts iso-lines of the geodesic distance
-          from the feature point across the triangles; Vertex Bands takes the paper's sets of
-          vertices in a distance band.
+          How node rings are built: Loop-Blended Contours (default) cuts iso-lines of the geodesic
+          distance from the feature point blended with the distance from the connecting ring, so
+          that the rings reach a connecting ring tilted across its limb; Iso-Contours cuts
+          iso-lines of the distance from the feature point alone, which stop at the connecting
+          ring's nearest point; Vertex Bands takes the paper's sets of vertices in a distance band.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="KeepInside"
@@ -460,16 +463,19 @@
       <IntVectorProperty name="NodeRingMethod"
                          command="SetNodeRingMethod"
                          number_of_elements="1"
-                         default_values="1"
+                         default_values="2"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Vertex Bands" />
           <Entry value="1" text="Iso-Contours" />
+          <Entry value="2" text="Loop-Blended Contours" />
         </EnumerationDomain>
         <Documentation>
-          How node rings are built: Iso-Contours (default) cuts iso-lines of the geodesic distance
-          from the feature point across the triangles; Vertex Bands takes the paper's sets of
-          vertices in a distance band.
+          How node rings are built: Loop-Blended Contours (default) cuts iso-lines of the geodesic
+          distance from the feature point blended with the distance from the connecting ring, so
+          that the rings reach a connecting ring tilted across its limb; Iso-Contours cuts
+          iso-lines of the distance from the feature point alone, which stop at the connecting
+          ring's nearest point; Vertex Bands takes the paper's sets of vertices in a distance band.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="KeepInside"

@@ -188,7 +188,7 @@ BranchPolyline BuildBranchSkeleton(
   // The (m+1)-th point: the centre of LOOP_i.
   result.Points.push_back(loopCenter);
   result.Radii.push_back(rings.LoopRadius);
-  result.Levels.push_back(0.5 * (rings.MinimumLoopDistance + rings.MaximumLoopDistance));
+  result.Levels.push_back(rings.LoopLevel);
   result.RingIndices.push_back(-1);
 
   if (options.RecenterOnCrossSections)

@@ -519,18 +519,10 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   }
   const std::vector<double> distances = solver->Compute({ localFeature });
 
-  for (int local = 0; local < sub.Mesh.GetNumberOfVertices(); ++local)
-  {
-    if (std::isfinite(distances[local]))
-    {
-      result.BranchVertices.push_back(sub.ToOriginal[local]);
-      result.BranchDistances.push_back(distances[local]);
-    }
-  }
-
   double minimum = Infinity;
   double maximum = -Infinity;
   int unreachable = 0;
+  std::vector<int> localLoop;
   for (int v : loop)
   {
     const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
@@ -540,6 +532,7 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
       ++unreachable;
       continue;
     }
+    localLoop.push_back(local);
     minimum = std::min(minimum, d);
     maximum = std::max(maximum, d);
   }
@@ -555,26 +548,43 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   }
   result.MinimumLoopDistance = minimum;
   result.MaximumLoopDistance = maximum;
+  const int m = options.NumberOfNodeRings;
+
+  // The ring field: sp itself, or its blend with the distance from the loop.
+  std::vector<double> field = distances;
+  result.LoopLevel = 0.5 * (minimum + maximum);
+  if (options.Method == NodeRingMethod::LoopBlendedContours)
+  {
+    const std::vector<double> fromLoop = solver->Compute(localLoop);
+    for (std::size_t local = 0; local < field.size(); ++local)
+    {
+      const double sum = distances[local] + fromLoop[local];
+      field[local] = std::isfinite(sum) && sum > 0.0 ? result.LoopLevel * distances[local] / sum
+                                                     : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  for (int local = 0; local < sub.Mesh.GetNumberOfVertices(); ++local)
+  {
+    if (std::isfinite(distances[local]))
+    {
+      result.BranchVertices.push_back(sub.ToOriginal[local]);
+      result.BranchDistances.push_back(distances[local]);
+      result.RingField.push_back(field[local]);
+    }
+  }
 
   if (options.Method == NodeRingMethod::VertexBands)
   {
-    ComputeVertexBandRings(
-      sub.Mesh, distances, options.NumberOfNodeRings, minimum, maximum, result.Rings);
+    ComputeVertexBandRings(sub.Mesh, distances, m, minimum, maximum, result.Rings);
+    result.RingSpacing = minimum / (m + 1);
   }
   else
   {
-    const double blend = std::clamp(options.ContourLevelBlend, 0.0, 1.0);
-    std::vector<int> localLoop;
-    for (int v : loop)
-    {
-      const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
-      if (local >= 0 && std::isfinite(distances[local]))
-      {
-        localLoop.push_back(local);
-      }
-    }
-    ComputeContourRings(sub.Mesh, distances, options.NumberOfNodeRings,
-      minimum + blend * (maximum - minimum), localLoop, result.Rings);
+    const double upperLevel = options.Method == NodeRingMethod::LoopBlendedContours
+      ? result.LoopLevel
+      : minimum + std::clamp(options.ContourLevelBlend, 0.0, 1.0) * (maximum - minimum);
+    ComputeContourRings(sub.Mesh, field, m, upperLevel, localLoop, result.Rings);
+    result.RingSpacing = upperLevel / (m + 1);
   }
   result.Valid = true;
   return result;

@@ -16,7 +16,7 @@
  *   the vertices (the paper's Center(H_t)). The bands have width t (sp_max - sp_min) / m: they
  *   overlap when the loop is tilted and are empty when the loop is a level set (sp_max = sp_min),
  *   and the vertex mean is biased by the mesh density. Implemented exactly, for fidelity.
- * - IsoContours (default, better conditioned): the iso-line sp = level_t cut across the triangles
+ * - IsoContours (better conditioned): the iso-line sp = level_t cut across the triangles
  *   (sp linear per triangle), chained into polylines; one piece gives a length-weighted
  *   centroid and a mean radius, independent of the vertex density. When a level splits into
  *   several pieces, the ring is the longest piece that bounds the part of the branch still
@@ -24,6 +24,15 @@
  *   dead end (the cap of a folded elbow, a bump) are skipped. Choosing the longest piece alone
  *   followed the elbow cap of a limb folded by 150 degrees instead of the arm going on to the
  *   core.
+ * - LoopBlendedContours (default): the same iso-lines, of the field
+ *   b(v) = L sp(v) / (sp(v) + sp_loop(v)), where sp_loop is the geodesic distance to LOOP_i inside
+ *   the branch and L = (sp_min + sp_max) / 2; levels L t / (m + 1). b is 0 at PF_i, L on the whole
+ *   loop and close to sp near the tip, so its level sets turn from circles round the tip into the
+ *   loop's own shape. Why: the levels of sp stop short of sp_min, and a loop tilted across its
+ *   limb (sp_max - sp_min is 0.4 of sp_max on a synthetic star) left the last stretch of the branch
+ *   without rings: the polyline jumped from the last ring to the loop centre, straight in one pose
+ *   and across an elbow in another (a pose pair's branch lengths differed by 31%). Costs one more
+ *   geodesic solve per branch, from the loop.
  */
 #ifndef MeshSkeleton_NodeRings_h
 #define MeshSkeleton_NodeRings_h
@@ -43,14 +52,16 @@ class TriangleMesh;
 enum class NodeRingMethod
 {
   VertexBands, ///< paper section 5.2: vertex sets dsp*t <= sp(v) <= asp*t, vertex-mean centre
-  IsoContours  ///< iso-lines of sp across the triangles, length-weighted centroid (default)
+  IsoContours, ///< iso-lines of sp across the triangles, length-weighted centroid
+  /// iso-lines of the tip-to-loop blend L sp / (sp + sp_loop), which reach the loop (default)
+  LoopBlendedContours
 };
 
 struct NodeRingOptions
 {
   /// Number m of node rings (paper: 20-30).
   int NumberOfNodeRings = 25;
-  NodeRingMethod Method = NodeRingMethod::IsoContours;
+  NodeRingMethod Method = NodeRingMethod::LoopBlendedContours;
   /// Geodesic method on the branch sub-mesh. Heat gives smooth level sets; when its set-up fails
   /// (IsValid() false) the computation falls back to Dijkstra and says so in Warning.
   GeodesicMethod Geodesic = GeodesicMethod::Heat;
@@ -97,6 +108,11 @@ struct BranchRings
   /// sp_min, sp_max: extreme sp over LOOP_i (loop vertices unreachable in S_i are ignored).
   double MinimumLoopDistance = 0.0;
   double MaximumLoopDistance = 0.0;
+  /// The field whose levels are the rings (sp, or b for LoopBlendedContours), parallel to
+  /// BranchVertices; the spacing of the ring levels; the level that stands for LOOP_i.
+  std::vector<double> RingField;
+  double RingSpacing = 0.0;
+  double LoopLevel = 0.0;
   /// m rings ordered by increasing level, i.e. from the tip towards LOOP_i (invalid ones kept).
   std::vector<NodeRing> Rings;
   /// Length-weighted centroid of the S_i / S_0 boundary curve (the polyline through the

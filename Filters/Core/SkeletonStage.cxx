@@ -173,9 +173,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     if (parameters.KeepInside)
     {
       // The vertices of the branch in the band of each ring's level stand for the ring.
-      const int numberOfRings = static_cast<int>(rings.Rings.size());
-      const double spacing =
-        numberOfRings > 0 ? rings.MinimumLoopDistance / (numberOfRings + 1) : 0.0;
+      const double spacing = rings.RingSpacing;
       for (std::size_t point = 0; point < polyline.Points.size(); ++point)
       {
         const int ring = polyline.RingIndices[point];
@@ -189,7 +187,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
           const double level = rings.Rings[ring].Level;
           for (std::size_t k = 0; k < rings.BranchVertices.size(); ++k)
           {
-            if (std::abs(rings.BranchDistances[k] - level) <= 0.5 * spacing)
+            if (std::abs(rings.RingField[k] - level) <= 0.5 * spacing)
             {
               ringVertices.push_back(rings.BranchVertices[k]);
             }
