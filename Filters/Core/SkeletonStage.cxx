@@ -38,9 +38,14 @@ constexpr double BranchShare = 2.0 / 3.0;
 /// Nodes the joining left outside (a loop centre off the axis of a limb that leaves the body
 /// obliquely, a junction smoothed over a concave gap) are pushed back inside by their radius;
 /// then every edge whose samples leave the mesh is split at its middle, pushed inside too, up to
-/// `maximumDepth` times. Returns the number of nodes moved or added.
+/// `maximumDepth` times (6: at 3, the chords across the dino's tight knees left 2.5% of its
+/// skeleton outside, with the rings that reach the loop; at 6, 1.0%). A middle is pushed only 0.3
+/// radii deep (the depth MovePointInside asks of a centre): an edge that grazes the crease between
+/// a limb and the body needs no more, and a middle pushed a whole radius went to the far side of
+/// the body's junction (a synthetic pose pair's link zigzagged over 1.05 units instead of 0.46).
+/// Returns the number of nodes moved or added.
 int RepairTreeOutside(
-  SkeletonTree& tree, const InsideMeshTester& tester, double sampleSpacing, int maximumDepth = 3)
+  SkeletonTree& tree, const InsideMeshTester& tester, double sampleSpacing, int maximumDepth = 6)
 {
   int repaired = 0;
   auto radiusOf = [&tree](int node)
@@ -83,7 +88,7 @@ int RepairTreeOutside(
     }
     Eigen::Vector3d middle = 0.5 * (tree.Points[a] + tree.Points[b]);
     const double radius = 0.5 * (radiusOf(a) + radiusOf(b));
-    if (!tester.IsInside(middle) && !PushPointInside(tester, middle, radius))
+    if (!tester.IsInside(middle) && !PushPointInside(tester, middle, 0.3 * radius))
     {
       continue;
     }
