@@ -57,6 +57,7 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   skeletonParameters.NodeRings = parameters.NodeRings;
   skeletonParameters.Branches = parameters.Branches;
   skeletonParameters.CentralRings = parameters.CentralRings;
+  skeletonParameters.RoundCoreAxisRatio = parameters.RoundCoreAxisRatio;
   skeletonParameters.CoreCurve = parameters.CoreCurve;
   skeletonParameters.Tree = parameters.Tree;
   skeletonParameters.KeepInside = parameters.KeepInside;

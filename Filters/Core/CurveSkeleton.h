@@ -14,12 +14,16 @@
  * rings cut along its longest PCA axis. Here the second construction is used for every core,
  * because it follows the core's own shape whether or not its centre is inside (the centre is
  * still tested and reported): the principal curve is fitted to the central-ring centres weighted
- * by their vertex counts. A core too small for central rings is represented by its centroid.
+ * by their vertex counts. A core too small for central rings, or round (its longest principal
+ * axis less than 1.15 times the second: a ball has no axis of its own), is represented by its
+ * centroid.
  *
  * Staying inside (paper section 7): every ring centre and core-curve point is tested with the
- * generalised winding number of the mesh; one that lies outside, or nearer to the surface than a
- * third of its ring's radius, is moved to the centre of the largest inscribed ball in its ring's
- * plane (MovePointInside), and the moves are counted.
+ * generalised winding number of the mesh; one that lies outside, or nearer to the surface than
+ * 0.3 of its ring's radius, is moved to the centre of the largest inscribed ball in its ring's
+ * plane (MovePointInside), and the moves are counted. An end of the core's curve that lies
+ * outside slides back along the curve first (SlidePointInside), so that a straight curve through
+ * a bent core is not swung across it.
  */
 #ifndef MeshSkeleton_CurveSkeleton_h
 #define MeshSkeleton_CurveSkeleton_h
@@ -55,6 +59,9 @@ struct CurveSkeletonParameters
   NodeRingOptions NodeRings;
   BranchSkeletonOptions Branches;
   CentralRingsParameters CentralRings;
+  /// A core whose longest principal axis is less than this times the second is round and
+  /// represented by its centre (see SkeletonStage.h).
+  double RoundCoreAxisRatio = 1.15;
   PrincipalCurveParameters CoreCurve;
   SkeletonTreeOptions Tree;
   /// Move ring centres and core-curve points that fall outside the mesh to its inside.

@@ -242,7 +242,11 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   core.SegmentId = 0;
   const CentralRingsResult centralRings =
     ComputeCentralRings(corePositions, parameters.CentralRings);
-  if (centralRings.Success && centralRings.Centers.size() >= 2)
+  // A round core has no axis of its own: its longest principal axis is picked by the few
+  // vertices the branches' loops happen to leave, and changes from one pose to the next.
+  const bool roundCore = centralRings.Success &&
+    centralRings.AxisDeviations(0) < parameters.RoundCoreAxisRatio * centralRings.AxisDeviations(1);
+  if (centralRings.Success && centralRings.Centers.size() >= 2 && !roundCore)
   {
     std::vector<double> weights(centralRings.VertexCounts.begin(), centralRings.VertexCounts.end());
     const PrincipalCurveResult curve =

@@ -9,9 +9,12 @@
  * Branches: node rings from the feature point PF_i towards LOOP_i (NodeRings.h), their centres
  * joined into a polyline (BranchSkeleton.h). Core: a principal curve through the centres of
  * central rings cut along its longest PCA axis, weighted by their vertex counts, or its centroid
- * when it is too small for rings (see CurveSkeleton.h). With KeepInside, every ring centre and
- * core point outside the mesh, or nearer to the surface than a third of its ring's radius, is
- * moved to the centre of the largest inscribed ball in its ring's plane. The curves are joined
+ * when it is too small for rings or round (RoundCoreAxisRatio; see CurveSkeleton.h).
+ *
+ * With KeepInside, every ring centre and core point outside the mesh, or nearer to the surface
+ * than 0.3 of its ring's radius, is moved to the centre of the largest inscribed ball in its
+ * ring's plane; an end of the core's curve that lies outside first slides back along the curve
+ * (SlidePointInside). The curves are joined
  * into one tree (SkeletonTree.h), whose samples are tested against the mesh for InsideFraction.
  */
 #ifndef MeshSkeleton_SkeletonStage_h
@@ -40,6 +43,11 @@ struct SkeletonStageParameters
   CentralRingsParameters CentralRings;
   PrincipalCurveParameters CoreCurve;
   SkeletonTreeOptions Tree;
+  /// A core whose longest principal axis (standard deviation of its vertices along it) is less
+  /// than this times the second one is round, and its skeleton is its centre. 1.15: synthetic
+  /// spherical bodies measure 1.01-1.03, the CGAL hand's palm 1.12, armadillo's torso 1.26 and
+  /// TOSCA's and CGAL's animals 1.59-2.57.
+  double RoundCoreAxisRatio = 1.15;
   /// Move ring centres and core-curve points that fall outside the mesh to its inside.
   bool KeepInside = true;
   /// Spacing of the samples along the skeleton for the inside fraction, as a fraction of the
