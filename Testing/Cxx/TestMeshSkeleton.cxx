@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMeshSkeleton on synthetic articulated shapes with known axes: one end per limb, one tree
 // (connected, no cycle) for a genus-0 mesh, the skeleton inside the mesh, and close to the true
-// axes; and the same topology for two poses of one shape. Every shape runs twice, the second time
-// with the boundary refinement (RefineBoundaries), which must keep one feature point and one
-// branch per limb and the same skeleton figures, except that the round body's core curve may
-// gain two ends.
+// axes; and the same topology and branch lengths for two poses of one shape. Every shape runs
+// twice, the second time with the boundary refinement (RefineBoundaries), which must keep one
+// feature point and one branch per limb and the same skeleton figures, except that the round body's
+// core curve may gain two ends.
 #include "ArticulatedShapes.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "SkeletonMetrics.h"
@@ -105,6 +105,52 @@ int TestMeshSkeleton(int, char*[])
     std::cout << name << ": " << figures.Ends << " ends, inside " << figures.Inside
               << ", mean distance to the axes " << figures.MeanSymmetricDistance << "\n";
     checkSkeleton(name, figures, 5);
+  }
+  // Pose invariance: one mesh skinned into two poses (same vertex order) gives the same ends and
+  // junctions, and every branch (matched by feature vertex) keeps its length within 10%.
+  const struct
+  {
+    int Limbs;
+    LimbPose Pose;
+    double AngleA, AngleB;
+    const char* Name;
+  } poseCases[] = {
+    { 3, LimbPose::Joint, 0.0, 90.0, "3 limbs straight and bent 90 degrees" },
+    { 4, LimbPose::Arc, 30.0, 90.0, "4 limbs arced 30 and 90 degrees" },
+  };
+  for (const auto& poseCase : poseCases)
+  {
+    const std::string name = poseCase.Name;
+    const auto pair =
+      meshskeleton::synthetic::MakePosePair(meshskeleton::synthetic::MakeStarParameters(
+                                              poseCase.Limbs, poseCase.Pose, poseCase.AngleA, 4000),
+        meshskeleton::synthetic::MakeStarParameters(
+          poseCase.Limbs, poseCase.Pose, poseCase.AngleB, 4000));
+    if (!check.True(name + ": pose pair generated", pair.Success, pair.Error))
+    {
+      continue;
+    }
+    meshskeleton::testing::SkeletonFigures figures[2];
+    for (int pose = 0; pose < 2; ++pose)
+    {
+      vtkNew<vtkMeshSkeleton> filter;
+      filter->SetInputData(pose == 0 ? pair.PoseA.PolyData : pair.PoseB.PolyData);
+      filter->Update();
+      figures[pose] =
+        meshskeleton::testing::MeasureSkeleton(filter, pose == 0 ? pair.PoseA : pair.PoseB);
+    }
+    const meshskeleton::testing::PoseComparison comparison =
+      meshskeleton::testing::ComparePoses(figures[0], figures[1], pair.PoseA);
+    std::cout << name << ": ends " << figures[0].Ends << "/" << figures[1].Ends << ", junctions "
+              << figures[0].Junctions << "/" << figures[1].Junctions << ", "
+              << comparison.MatchedBranches << " of " << comparison.Branches
+              << " branches matched, worst length deviation " << comparison.WorstLengthDeviation
+              << "\n";
+    check.True(name + ": same ends", comparison.SameEnds);
+    check.True(name + ": same junctions", comparison.SameJunctions);
+    check.Equal(name + ": every branch matched", comparison.MatchedBranches, poseCase.Limbs);
+    check.True(name + ": branch lengths within 10%", comparison.WorstLengthDeviation <= 0.1,
+      std::to_string(comparison.WorstLengthDeviation));
   }
   return check.Result();
 }
