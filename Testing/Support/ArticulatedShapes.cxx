@@ -654,6 +654,9 @@ ArticulatedShapeParameters MakeQuadrupedParameters(
   ArticulatedShapeParameters parameters;
   parameters.TargetNumberOfVertices = targetNumberOfVertices;
   parameters.NoiseAmplitude = noiseAmplitude;
+  // No decimation: the quadric error of a cylinder is zero along its axis, and decimating the
+  // body left no vertex within 0.7 of its middle (triangles spanning the whole trunk).
+  parameters.OversamplingFactor = 1.0;
   parameters.BodyAxis = Eigen::Vector3d::UnitX();
   parameters.BodyHalfLength = 1.6;
   parameters.BodyRadius = 0.7;
