@@ -14,6 +14,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 
@@ -119,8 +120,24 @@ SegmentationArrays::SegmentationArrays(int numberOfVertices, int numberOfTriangl
 
 void StoreSegmentation(const ProminentSegmentationResult& segmentation,
   const std::vector<int>& vertices, const std::vector<int>& triangles, int branchOffset,
-  SegmentationArrays& arrays)
+  SegmentationArrays& arrays, const Eigen::MatrixX3d* embedding)
 {
+  if (embedding && embedding->rows() == static_cast<Eigen::Index>(vertices.size()))
+  {
+    if (arrays.EmbeddedCoordinates.empty())
+    {
+      arrays.EmbeddedCoordinates.assign(
+        3 * arrays.SegmentId.size(), std::numeric_limits<double>::quiet_NaN());
+    }
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        arrays.EmbeddedCoordinates[3 * static_cast<std::size_t>(vertices[k]) + c] =
+          (*embedding)(static_cast<Eigen::Index>(k), c);
+      }
+    }
+  }
   auto global = [branchOffset](int segment) { return segment > 0 ? segment + branchOffset : 0; };
   for (std::size_t k = 0; k < vertices.size(); ++k)
   {
@@ -193,8 +210,42 @@ void WriteFeaturePoints(
   AddArray<vtkDoubleArray>(featurePoints->GetPointData(), "GeodesicSum", arrays.FeaturePointSums);
 }
 
+Eigen::MatrixX3d ReadEmbeddedCoordinates(vtkPolyData* mesh, const std::vector<int>& vertices)
+{
+  vtkDataArray* array = mesh->GetPointData()->GetArray("EmbeddedCoordinates");
+  if (!array || array->GetNumberOfComponents() != 3 ||
+    array->GetNumberOfTuples() != mesh->GetNumberOfPoints())
+  {
+    return Eigen::MatrixX3d();
+  }
+  Eigen::MatrixX3d rows(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+  {
+    double value[3];
+    array->GetTuple(vertices[k], value);
+    if (!std::isfinite(value[0]) || !std::isfinite(value[1]) || !std::isfinite(value[2]))
+    {
+      return Eigen::MatrixX3d();
+    }
+    rows.row(static_cast<Eigen::Index>(k)) << value[0], value[1], value[2];
+  }
+  return rows;
+}
+
 void AddSegmentationArrays(vtkPolyData* mesh, const SegmentationArrays& arrays)
 {
+  if (!arrays.EmbeddedCoordinates.empty())
+  {
+    vtkNew<vtkDoubleArray> embedded;
+    embedded->SetName("EmbeddedCoordinates");
+    embedded->SetNumberOfComponents(3);
+    embedded->SetNumberOfTuples(static_cast<vtkIdType>(arrays.SegmentId.size()));
+    for (std::size_t i = 0; i < arrays.EmbeddedCoordinates.size(); ++i)
+    {
+      embedded->SetValue(static_cast<vtkIdType>(i), arrays.EmbeddedCoordinates[i]);
+    }
+    mesh->GetPointData()->AddArray(embedded);
+  }
   AddArray<vtkIntArray>(mesh->GetPointData(), "SegmentId", arrays.SegmentId);
   AddArray<vtkIntArray>(mesh->GetPointData(), "FeaturePoint", arrays.FeaturePoint);
   AddArray<vtkIntArray>(mesh->GetPointData(), "ConnectingRing", arrays.ConnectingRing);

@@ -102,6 +102,9 @@ struct SegmentationArrays
   std::vector<int> ConnectingRing; ///< point ConnectingRing (branch id, 0 elsewhere)
   std::vector<double> GeodesicSum; ///< point GeodesicSum (normalised, per component)
   std::vector<int> CellSegmentId;  ///< cell SegmentId
+  /// point EmbeddedCoordinates: S_MDS, 3 per vertex (NaN where no component was segmented); left
+  /// empty until a component stores an embedding.
+  std::vector<double> EmbeddedCoordinates;
   /// The feature points of every component: mesh vertex, branch id, geodesic sum.
   std::vector<int> FeaturePointIds;
   std::vector<int> FeaturePointSegments;
@@ -109,7 +112,11 @@ struct SegmentationArrays
 };
 void StoreSegmentation(const ProminentSegmentationResult& segmentation,
   const std::vector<int>& vertices, const std::vector<int>& triangles, int branchOffset,
-  SegmentationArrays& arrays);
+  SegmentationArrays& arrays, const Eigen::MatrixX3d* embedding = nullptr);
+
+/// The rows of point array EmbeddedCoordinates (3 components) for `vertices`, or an empty matrix
+/// when `mesh` has no such array or a row is not finite.
+Eigen::MatrixX3d ReadEmbeddedCoordinates(vtkPolyData* mesh, const std::vector<int>& vertices);
 
 /// The feature points of `arrays` as vertices at their positions in `mesh`, with point arrays
 /// PointId, SegmentId and GeodesicSum.
@@ -117,7 +124,8 @@ void WriteFeaturePoints(
   const TriangleMesh& mesh, const SegmentationArrays& arrays, vtkPolyData* featurePoints);
 
 /// Adds the arrays of `arrays` to `mesh` (point SegmentId, FeaturePoint, ConnectingRing,
-/// GeodesicSum; cell SegmentId), and makes SegmentId the active scalars.
+/// GeodesicSum and, when stored, EmbeddedCoordinates; cell SegmentId), and makes SegmentId the
+/// active scalars.
 void AddSegmentationArrays(vtkPolyData* mesh, const SegmentationArrays& arrays);
 
 /**

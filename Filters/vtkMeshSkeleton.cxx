@@ -154,8 +154,8 @@ int vtkMeshSkeleton::RequestData(
                                                  : std::string())
                       << warning);
     }
-    meshskeleton::StoreSegmentation(
-      result.Segmentation, vertices, components.Triangles[component], branchOffset, arrays);
+    meshskeleton::StoreSegmentation(result.Segmentation, vertices, components.Triangles[component],
+      branchOffset, arrays, &result.Embedding);
     meshskeleton::AppendSkeletonTree(result.Tree, branchOffset, component, skeleton);
     const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
     this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());

@@ -27,8 +27,8 @@
  * `TotalSeconds`, `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
  * `NumberOfPointsMovedInside`. Output port 1, the segmented mesh (prepared, original coordinates):
- * point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`, `ComponentId`; cell
- * array `SegmentId`. Output port 2, the feature points: vertices with point arrays `PointId` (in
+ * point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
+ * `EmbeddedCoordinates` (S_MDS), `ComponentId`; cell array `SegmentId`. Output port 2, the feature points: vertices with point arrays `PointId` (in
  * the segmented mesh), `SegmentId` and `GeodesicSum`. Branch ids are unique over components; the
  * cores of all components are segment 0.
  */

@@ -156,13 +156,16 @@ int vtkNodeRingSkeleton::RequestData(
       }
     }
 
-    const meshskeleton::SkeletonStageResult result =
-      meshskeleton::ComputeSkeletonStage(part, segmentation, parameters,
-        [&](double fraction)
-        {
-          this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-          return !this->GetAbortExecute();
-        });
+    // S_MDS, when the segmentation left it (vtkProminentSegmentation, vtkMeshSkeleton port 1).
+    const Eigen::MatrixX3d embedding = meshskeleton::ReadEmbeddedCoordinates(input, vertices);
+    const meshskeleton::SkeletonStageResult result = meshskeleton::ComputeSkeletonStage(
+      part, segmentation, parameters,
+      [&](double fraction)
+      {
+        this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
+        return !this->GetAbortExecute();
+      },
+      embedding.rows() == count ? &embedding : nullptr);
     verticesDone += count;
     if (this->GetAbortExecute())
     {

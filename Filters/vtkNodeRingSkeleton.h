@@ -15,7 +15,10 @@
  * output port 0 (or vtkMeshSkeleton's port 1) writes it: point arrays `SegmentId` (0 core, i
  * branch; required), `FeaturePoint` (1 at feature points; required), `ConnectingRing` (optional:
  * recomputed as the branch vertices next to the core when missing) and `GeodesicSum` (optional:
- * when a branch holds several feature points, the one of largest sum is PF_i, else the first).
+ * when a branch holds several feature points, the one of largest sum is PF_i, else the first)
+ * and `EmbeddedCoordinates` (optional: S_MDS, 3 components; when present the core's central
+ * rings are cut across its long axis there, so that a bent core keeps its centres on its axis,
+ * else in the mesh's own coordinates as the paper does).
  * Each connected component with a core vertex is skeletonised on its own (others are skipped
  * with a warning); a branch without a feature point gets no skeleton (warning).
  *

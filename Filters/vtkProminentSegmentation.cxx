@@ -164,8 +164,8 @@ int vtkProminentSegmentation::RequestData(
       return 0;
     }
     const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
-    meshskeleton::StoreSegmentation(
-      segmentation, vertices, components.Triangles[component], branchOffset, arrays);
+    meshskeleton::StoreSegmentation(segmentation, vertices, components.Triangles[component],
+      branchOffset, arrays, &result.Embedding);
     this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
     this->NumberOfBranches += segmentation.NumberOfBranches;
     branchOffset += segmentation.NumberOfBranches;

@@ -32,8 +32,9 @@
  * Output port 0, the segmented mesh in original coordinates (the input's cells and data, without
  * `OriginalCoordinates`): point arrays `SegmentId` (0 core, 1..k branches; the active scalars),
  * `FeaturePoint` (0/1), `ConnectingRing` (the branch whose connecting ring LOOP_i the vertex lies
- * on, on the branch side, else 0), `GeodesicSum` (normalised per component); cell array
- * `SegmentId`. Output port 1, the feature points: vertices with point arrays `PointId` (in the
+ * on, on the branch side, else 0), `GeodesicSum` (normalised per component),
+ * `EmbeddedCoordinates` (S_MDS, 3 components; NaN on unsegmented components), which
+ * vtkNodeRingSkeleton cuts the core's central rings on; cell array `SegmentId`. Output port 1, the feature points: vertices with point arrays `PointId` (in the
  * mesh), `SegmentId` and `GeodesicSum`. Both carry the field data `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `GeodesicSeconds`, `MDSSeconds` (the embedding, or the landmark rows for an
  * MDS input), `SegmentationSeconds` (with the refinement) and `RefinementSeconds`.

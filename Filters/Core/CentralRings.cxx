@@ -9,11 +9,19 @@
 namespace meshskeleton
 {
 
-CentralRingsResult ComputeCentralRings(
-  const std::vector<Eigen::Vector3d>& vertices, const CentralRingsParameters& parameters)
+CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& positions,
+  const CentralRingsParameters& parameters, const std::vector<Eigen::Vector3d>* centerPositions)
 {
   CentralRingsResult result;
-  const int n = static_cast<int>(vertices.size());
+  const int n = static_cast<int>(positions.size());
+  if (centerPositions && static_cast<int>(centerPositions->size()) != n)
+  {
+    result.Error = "centerPositions must hold one position per vertex";
+    return result;
+  }
+  // The slabs are cut on `positions`; the centres are means of `centerPositions` when given.
+  const std::vector<Eigen::Vector3d>& vertices = positions;
+  const std::vector<Eigen::Vector3d>& centered = centerPositions ? *centerPositions : positions;
   const int minimumPerRing = std::max(1, parameters.MinimumVerticesPerRing);
   if (n < minimumPerRing || n == 0)
   {
@@ -22,14 +30,14 @@ CentralRingsResult ComputeCentralRings(
   }
   // First moments (m_100, m_010, m_001): the gravity centre O.
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& vertex : vertices)
+  for (int i = 0; i < n; ++i)
   {
-    if (!vertex.allFinite())
+    if (!vertices[i].allFinite() || !centered[i].allFinite())
     {
       result.Error = "non-finite vertex";
       return result;
     }
-    centre += vertex;
+    centre += vertices[i];
   }
   centre /= n;
   // Central second moments: the covariance whose eigenvectors are the PCA axes.
@@ -110,7 +118,7 @@ CentralRingsResult ComputeCentralRings(
   {
     const int ring = ringOfSlab[slabOfVertex[i]];
     result.RingOfVertex[i] = ring;
-    result.Centers[ring] += vertices[i];
+    result.Centers[ring] += centered[i];
     ++result.VertexCounts[ring];
   }
   for (int ring = 0; ring < rings; ++ring)
@@ -120,7 +128,7 @@ CentralRingsResult ComputeCentralRings(
   for (int i = 0; i < n; ++i)
   {
     const int ring = result.RingOfVertex[i];
-    result.Radii[ring] += (vertices[i] - result.Centers[ring]).norm();
+    result.Radii[ring] += (centered[i] - result.Centers[ring]).norm();
   }
   for (int ring = 0; ring < rings; ++ring)
   {

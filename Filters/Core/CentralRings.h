@@ -20,8 +20,10 @@
  * only on the shape's proportions and vertex count, never on its units.
  *
  * Limitation (the paper's own): the centres stay inside the core only if each slab cuts it once;
- * a core bent by more than about 180 degrees along A puts two arms in one slab. Check the centres
- * with InsideMesh.h when that matters.
+ * a bent core (a centaur's upright torso on its horse body) puts two arms in one slab and its
+ * centres on the chord. Cutting on the pose-invariant S_MDS, where geodesic distances straighten
+ * the bend, and measuring the centres in the posed mesh (centerPositions) avoids that. Check the
+ * centres with InsideMesh.h when that matters.
  */
 #ifndef MeshSkeleton_CentralRings_h
 #define MeshSkeleton_CentralRings_h
@@ -63,10 +65,17 @@ struct CentralRingsResult
   double SlabThickness = 0.0;
 };
 
-/// Central rings of the vertex set `vertices` (the core's vertex positions). Fails for fewer
-/// than MinimumVerticesPerRing vertices or non-finite input.
-CentralRingsResult ComputeCentralRings(
-  const std::vector<Eigen::Vector3d>& vertices, const CentralRingsParameters& parameters = {});
+/**
+ * Central rings of the vertex set `positions` (the core's vertex positions). With
+ * `centerPositions` (one per vertex, e.g. the core's original coordinates when `positions` are
+ * its S_MDS coordinates), the slabs, gravity centre, axes, deviations and thickness are those of
+ * `positions` but each ring's centre and radius are measured on `centerPositions`: the rings are
+ * cut across the core's intrinsic long axis and their centres sit in the posed mesh. Fails for
+ * fewer than MinimumVerticesPerRing vertices, non-finite input or a size mismatch.
+ */
+CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& positions,
+  const CentralRingsParameters& parameters = {},
+  const std::vector<Eigen::Vector3d>* centerPositions = nullptr);
 
 } // namespace meshskeleton
 

@@ -62,8 +62,10 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   skeletonParameters.Tree = parameters.Tree;
   skeletonParameters.KeepInside = parameters.KeepInside;
   skeletonParameters.InsideSampleSpacing = parameters.InsideSampleSpacing;
-  SkeletonStageResult skeleton = ComputeSkeletonStage(mesh, result.Segmentation, skeletonParameters,
-    [&](double fraction) { return !progress || progress(0.7 + 0.3 * fraction); });
+  SkeletonStageResult skeleton = ComputeSkeletonStage(
+    mesh, result.Segmentation, skeletonParameters,
+    [&](double fraction) { return !progress || progress(0.7 + 0.3 * fraction); },
+    &result.Embedding);
   result.Warnings = std::move(skeleton.Warnings);
   result.SkeletonSeconds = skeleton.SkeletonSeconds;
   if (!skeleton.Success)

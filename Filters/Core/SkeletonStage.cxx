@@ -114,7 +114,7 @@ int RepairTreeOutside(
 
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
-  const ProgressFunction& progress)
+  const ProgressFunction& progress, const Eigen::MatrixX3d* embedding)
 {
   SkeletonStageResult result;
   auto fail = [&result](const std::string& error)
@@ -240,8 +240,19 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   result.CoreCenterInside = tester.IsInside(coreCenter);
   SkeletonCurve& core = result.Core;
   core.SegmentId = 0;
-  const CentralRingsResult centralRings =
-    ComputeCentralRings(corePositions, parameters.CentralRings);
+  // Cut on S_MDS, the rings cross the core's intrinsic long axis in every pose (a centaur's
+  // L-shaped core otherwise gets slabs across its chord, centres on a straight line).
+  std::vector<Eigen::Vector3d> embeddedCore;
+  if (embedding && embedding->rows() == numberOfVertices)
+  {
+    for (int vertex : coreVertices)
+    {
+      embeddedCore.push_back(embedding->row(vertex).transpose());
+    }
+  }
+  const CentralRingsResult centralRings = embeddedCore.empty()
+    ? ComputeCentralRings(corePositions, parameters.CentralRings)
+    : ComputeCentralRings(embeddedCore, parameters.CentralRings, &corePositions);
   // A round core has no axis of its own: its longest principal axis is picked by the few
   // vertices the branches' loops happen to leave, and changes from one pose to the next.
   const bool roundCore = centralRings.Success &&

@@ -8,8 +8,9 @@
  *
  * Branches: node rings from the feature point PF_i towards LOOP_i (NodeRings.h), their centres
  * joined into a polyline (BranchSkeleton.h). Core: a principal curve through the centres of
- * central rings cut along its longest PCA axis, weighted by their vertex counts, or its centroid
- * when it is too small for rings or round (RoundCoreAxisRatio; see CurveSkeleton.h).
+ * central rings cut along its longest PCA axis (in S_MDS when the embedding is given), weighted
+ * by their vertex counts, or its centroid when it is too small for rings or round
+ * (RoundCoreAxisRatio; see CurveSkeleton.h).
  *
  * With KeepInside, every ring centre and core point outside the mesh, or nearer to the surface
  * than 0.3 of its ring's radius, is moved to the centre of the largest inscribed ball in its
@@ -44,9 +45,10 @@ struct SkeletonStageParameters
   PrincipalCurveParameters CoreCurve;
   SkeletonTreeOptions Tree;
   /// A core whose longest principal axis (standard deviation of its vertices along it) is less
-  /// than this times the second one is round, and its skeleton is its centre. 1.15: synthetic
-  /// spherical bodies measure 1.01-1.03, the CGAL hand's palm 1.12, armadillo's torso 1.26 and
-  /// TOSCA's and CGAL's animals 1.59-2.57.
+  /// than this times the second one is round, and its skeleton is its centre. 1.15: in S_MDS
+  /// (in original coordinates) synthetic spherical bodies measure 1.01-1.08 (1.01-1.03), the CGAL
+  /// hand's palm 1.05 (1.12), dino 1.31 (1.59), armadillo 1.40 (1.26) and TOSCA's and CGAL's other
+  /// animals 1.47-2.65 (1.59-3.92).
   double RoundCoreAxisRatio = 1.15;
   /// Move ring centres and core-curve points that fall outside the mesh to its inside.
   bool KeepInside = true;
@@ -80,12 +82,16 @@ struct SkeletonStageResult
  * these fields of `segmentation` are read: SegmentIds (per vertex, 0 core, 1..NumberOfBranches),
  * ConnectingRing (per vertex, the branch whose LOOP_i the vertex is on, else 0), FeaturePointIds
  * (PF_i of branch i at index i - 1; a negative id leaves the branch out with a warning) and
- * NumberOfBranches. `progress` receives the fraction done after each branch and at the end, and
- * returns false to abort (Error "aborted").
+ * NumberOfBranches. `embedding` (optional: S_MDS, one row per vertex of `mesh`) cuts the core's
+ * central rings across its intrinsic long axis and decides whether it is round (see
+ * CentralRings.h); without it the rings are cut in `mesh`'s own coordinates, as the paper does.
+ * `progress` receives the fraction done after each branch and at the end, and returns false to
+ * abort (Error "aborted").
  */
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
-  const ProgressFunction& progress = ProgressFunction());
+  const ProgressFunction& progress = ProgressFunction(),
+  const Eigen::MatrixX3d* embedding = nullptr);
 
 } // namespace meshskeleton
 

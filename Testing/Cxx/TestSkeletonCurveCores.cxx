@@ -382,6 +382,61 @@ void TestCentralRings()
     "too few vertices fail");
 }
 
+void TestCentralRingsOnStraightenedCore()
+{
+  std::printf("Central rings cut on a straightened copy (L-shaped core)\n");
+  // A tube of radius 0.5 along an L: arm 1 from (0, 0, 0) to (4, 0, 0), arm 2 on to (4, 4, 0).
+  // The straightened copy lays the tube along x by arc length, as S_MDS lays out a bent part.
+  const double arm = 4.0, tube = 0.5;
+  std::vector<Eigen::Vector3d> posed, straightened;
+  const int along = 160, around = 24;
+  for (int i = 0; i <= along; ++i)
+  {
+    const double s = 2.0 * arm * i / along;
+    const bool first = s <= arm;
+    const Eigen::Vector3d axis =
+      first ? Eigen::Vector3d(s, 0, 0) : Eigen::Vector3d(arm, s - arm, 0);
+    const Eigen::Vector3d across = first ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(-1, 0, 0);
+    for (int j = 0; j < around; ++j)
+    {
+      const double b = 2.0 * Pi * j / around;
+      posed.push_back(
+        axis + tube * (std::cos(b) * across + std::sin(b) * Eigen::Vector3d::UnitZ()));
+      straightened.push_back(Eigen::Vector3d(s, tube * std::cos(b), tube * std::sin(b)));
+    }
+  }
+  auto distanceToL = [&](const Eigen::Vector3d& p)
+  {
+    // Nearest points of the two arms.
+    const Eigen::Vector3d a(std::clamp(p.x(), 0.0, arm), 0.0, 0.0);
+    const Eigen::Vector3d b(arm, std::clamp(p.y(), 0.0, arm), 0.0);
+    return std::min((p - a).norm(), (p - b).norm());
+  };
+  auto worst = [&](const CentralRingsResult& rings)
+  {
+    double offset = 0.0;
+    for (const Eigen::Vector3d& centre : rings.Centers)
+    {
+      offset = std::max(offset, distanceToL(centre));
+    }
+    return offset;
+  };
+  const CentralRingsResult inPlace = ComputeCentralRings(posed);
+  const CentralRingsResult straight = ComputeCentralRings(straightened, {}, &posed);
+  std::printf("  worst ring centre from the L's axis: cut in place %.3f, cut on the straightened "
+              "copy %.3f (tube radius %.2f); axis ratio %.2f and %.2f\n",
+    worst(inPlace), worst(straight), tube, inPlace.AxisDeviations(0) / inPlace.AxisDeviations(1),
+    straight.AxisDeviations(0) / straight.AxisDeviations(1));
+  // Measured 0.80 and 0.00 tube radii.
+  Check(inPlace.Success && worst(inPlace) > 0.5 * tube,
+    "cut in place, slabs across both arms pull centres half a radius off the L's axis");
+  Check(straight.Success && worst(straight) < 0.1 * tube,
+    "cut on the straightened copy, every centre stays on the L's axis");
+  const std::vector<Eigen::Vector3d> fewer(posed.begin(), posed.end() - 1);
+  Check(!ComputeCentralRings(straightened, {}, &fewer).Success,
+    "centre positions of another size fail");
+}
+
 /// Closed cube [-1, 1]^3, each face an n x n grid of quads split into triangles, outward CCW.
 TriangleMesh MakeCube(int n)
 {
@@ -811,6 +866,7 @@ int main(int argc, char* argv[])
   const auto start = std::chrono::steady_clock::now();
   TestPrincipalCurve();
   TestCentralRings();
+  TestCentralRingsOnStraightenedCore();
   TestWindingNumber();
   TestMovePointInside();
   TestSlidePointInside();
