@@ -91,6 +91,8 @@ int main(int argc, char* argv[])
     double Noise;
     const char* Name;
     bool Quadruped = false; ///< MakeQuadrupedParameters (6 limbs) instead of a star
+    /// Decimated as the stars are: long triangles along the trunk, as modelling tools make them.
+    bool Decimated = false;
   } cases[] = {
     { 3, LimbPose::Straight, 0.0, 0.0, "3 straight" },
     { 4, LimbPose::Straight, 0.0, 0.0, "4 straight" },
@@ -105,12 +107,17 @@ int main(int argc, char* argv[])
     { 6, LimbPose::Straight, 0.0, 0.0, "quadruped straight", true },
     { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60", true },
     { 6, LimbPose::Arc, 90.0, 0.3, "quadruped arc 90 noisy", true },
+    { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60 decimated", true, true },
   };
   for (const auto& c : cases)
   {
     auto parameters = c.Quadruped
       ? meshskeleton::synthetic::MakeQuadrupedParameters(c.Pose, c.Angle, 6000, c.Noise)
       : meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, c.Angle, 4000, c.Noise);
+    if (c.Decimated)
+    {
+      parameters.OversamplingFactor = 2.0;
+    }
     if (c.Angle >= 150.0)
     {
       for (auto& limb : parameters.Limbs)
@@ -138,6 +145,7 @@ int main(int argc, char* argv[])
     double AngleA, AngleB;
     const char* Name;
     bool Quadruped = false;
+    bool Decimated = false;
   };
   const PoseCase poseCases[] = {
     { 5, LimbPose::Joint, 20.0, 80.0, "5 joint 20/80" },
@@ -148,21 +156,27 @@ int main(int argc, char* argv[])
     { 7, LimbPose::Arc, 20.0, 70.0, "7 arc 20/70" },
     { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70", true },
     { 6, LimbPose::Arc, 0.0, 90.0, "quadruped arc 0/90", true },
+    { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70 decimated", true, true },
   };
-  std::printf("\n%-18s %9s %9s %8s %7s %7s %7s\n", "pose pair", "ends", "junctions", "matched",
+  std::printf("\n%-26s %9s %9s %8s %7s %7s %7s\n", "pose pair", "ends", "junctions", "matched",
     "worst", "mean", "total");
   for (const PoseCase& c : poseCases)
   {
     auto make = [&c](double angle)
     {
-      return c.Quadruped
+      auto parameters = c.Quadruped
         ? meshskeleton::synthetic::MakeQuadrupedParameters(c.Pose, angle, 6000)
         : meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, angle, 4000);
+      if (c.Decimated)
+      {
+        parameters.OversamplingFactor = 2.0;
+      }
+      return parameters;
     };
     const auto pair = meshskeleton::synthetic::MakePosePair(make(c.AngleA), make(c.AngleB));
     if (!pair.Success)
     {
-      std::printf("%-18s pose pair failed: %s\n", c.Name, pair.Error.c_str());
+      std::printf("%-26s pose pair failed: %s\n", c.Name, pair.Error.c_str());
       continue;
     }
     const Run a = Skeletonize(pair.PoseA);
@@ -171,7 +185,7 @@ int main(int argc, char* argv[])
       meshskeleton::testing::ComparePoses(a.Figures, b.Figures, pair.PoseA);
     const bool met = comparison.SameEnds && comparison.SameJunctions &&
       comparison.MatchedBranches == c.Limbs && comparison.WorstLengthDeviation <= 0.1;
-    std::printf("%-18s %4d/%-4d %4d/%-4d %4d/%-3d %7.3f %7.3f %7.3f  %s\n", c.Name, a.Figures.Ends,
+    std::printf("%-26s %4d/%-4d %4d/%-4d %4d/%-3d %7.3f %7.3f %7.3f  %s\n", c.Name, a.Figures.Ends,
       b.Figures.Ends, a.Figures.Junctions, b.Figures.Junctions, comparison.MatchedBranches,
       comparison.Branches, comparison.WorstLengthDeviation, comparison.MeanLengthDeviation,
       b.Figures.TotalLength / a.Figures.TotalLength, met ? "met" : "NOT met");
