@@ -60,6 +60,27 @@ void Print(const char* name, int limbs, const Run& run)
     met ? "met" : "NOT met");
 }
 
+/// Which synthetic shape a row uses.
+struct ShapeKind
+{
+  bool Quadruped = false; ///< MakeQuadrupedParameters (6 limbs) instead of a star
+  /// Decimated as the stars are: long triangles along the trunk, as modelling tools make them.
+  bool Decimated = false;
+};
+
+meshskeleton::synthetic::ArticulatedShapeParameters MakeShape(
+  ShapeKind kind, int limbs, LimbPose pose, double angle, double noise)
+{
+  auto parameters = kind.Quadruped
+    ? meshskeleton::synthetic::MakeQuadrupedParameters(pose, angle, 6000, noise)
+    : meshskeleton::synthetic::MakeStarParameters(limbs, pose, angle, 4000, noise);
+  if (kind.Decimated)
+  {
+    parameters.OversamplingFactor = 2.0;
+  }
+  return parameters;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -90,9 +111,7 @@ int main(int argc, char* argv[])
     double Angle;
     double Noise;
     const char* Name;
-    bool Quadruped = false; ///< MakeQuadrupedParameters (6 limbs) instead of a star
-    /// Decimated as the stars are: long triangles along the trunk, as modelling tools make them.
-    bool Decimated = false;
+    ShapeKind Kind;
   } cases[] = {
     { 3, LimbPose::Straight, 0.0, 0.0, "3 straight" },
     { 4, LimbPose::Straight, 0.0, 0.0, "4 straight" },
@@ -104,20 +123,14 @@ int main(int argc, char* argv[])
     { 6, LimbPose::Arc, 90.0, 0.3, "6 arc 90 noisy" },
     { 3, LimbPose::Joint, 120.0, 0.0, "3 folded 120" },
     { 3, LimbPose::Joint, 150.0, 0.0, "3 folded 150" },
-    { 6, LimbPose::Straight, 0.0, 0.0, "quadruped straight", true },
-    { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60", true },
-    { 6, LimbPose::Arc, 90.0, 0.3, "quadruped arc 90 noisy", true },
-    { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60 decimated", true, true },
+    { 6, LimbPose::Straight, 0.0, 0.0, "quadruped straight", { true } },
+    { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60", { true } },
+    { 6, LimbPose::Arc, 90.0, 0.3, "quadruped arc 90 noisy", { true } },
+    { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60 decimated", { true, true } },
   };
   for (const auto& c : cases)
   {
-    auto parameters = c.Quadruped
-      ? meshskeleton::synthetic::MakeQuadrupedParameters(c.Pose, c.Angle, 6000, c.Noise)
-      : meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, c.Angle, 4000, c.Noise);
-    if (c.Decimated)
-    {
-      parameters.OversamplingFactor = 2.0;
-    }
+    auto parameters = MakeShape(c.Kind, c.Limbs, c.Pose, c.Angle, c.Noise);
     if (c.Angle >= 150.0)
     {
       for (auto& limb : parameters.Limbs)
@@ -144,8 +157,7 @@ int main(int argc, char* argv[])
     LimbPose Pose;
     double AngleA, AngleB;
     const char* Name;
-    bool Quadruped = false;
-    bool Decimated = false;
+    ShapeKind Kind;
   };
   const PoseCase poseCases[] = {
     { 5, LimbPose::Joint, 20.0, 80.0, "5 joint 20/80" },
@@ -154,25 +166,15 @@ int main(int argc, char* argv[])
     { 6, LimbPose::Joint, 10.0, 60.0, "6 joint 10/60" },
     { 4, LimbPose::Arc, 30.0, 90.0, "4 arc 30/90" },
     { 7, LimbPose::Arc, 20.0, 70.0, "7 arc 20/70" },
-    { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70", true },
-    { 6, LimbPose::Arc, 0.0, 90.0, "quadruped arc 0/90", true },
-    { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70 decimated", true, true },
+    { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70", { true } },
+    { 6, LimbPose::Arc, 0.0, 90.0, "quadruped arc 0/90", { true } },
+    { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70 decimated", { true, true } },
   };
   std::printf("\n%-26s %9s %9s %8s %7s %7s %7s\n", "pose pair", "ends", "junctions", "matched",
     "worst", "mean", "total");
   for (const PoseCase& c : poseCases)
   {
-    auto make = [&c](double angle)
-    {
-      auto parameters = c.Quadruped
-        ? meshskeleton::synthetic::MakeQuadrupedParameters(c.Pose, angle, 6000)
-        : meshskeleton::synthetic::MakeStarParameters(c.Limbs, c.Pose, angle, 4000);
-      if (c.Decimated)
-      {
-        parameters.OversamplingFactor = 2.0;
-      }
-      return parameters;
-    };
+    auto make = [&c](double angle) { return MakeShape(c.Kind, c.Limbs, c.Pose, angle, 0.0); };
     const auto pair = meshskeleton::synthetic::MakePosePair(make(c.AngleA), make(c.AngleB));
     if (!pair.Success)
     {
