@@ -168,8 +168,11 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
   const std::vector<int>& segmentIds, int tip, double loopTop, double loopRadius,
   GeodesicMethod method, NodeRingMethod ringMethod)
 {
+  const bool contours = ringMethod != NodeRingMethod::VertexBands;
   std::printf("-- %s branch, %s geodesics, %s\n", name, GetGeodesicMethodName(method),
-    ringMethod == NodeRingMethod::IsoContours ? "iso-contours" : "paper vertex bands");
+    ringMethod == NodeRingMethod::IsoContours     ? "iso-contours"
+      : ringMethod == NodeRingMethod::VertexBands ? "paper vertex bands"
+                                                  : "loop-blended contours");
   NodeRingOptions options;
   options.Geodesic = method;
   options.Method = ringMethod;
@@ -214,12 +217,21 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
     }
     ++validRings;
     splitRings += ring.NumberOfPieces > 1 ? 1 : 0;
-    openRings += (ringMethod == NodeRingMethod::IsoContours && !ring.Closed) ? 1 : 0;
+    openRings += (contours && !ring.Closed) ? 1 : 0;
     // Rings entirely on the cylinder: sp beyond the cap (pi r / 2) by a margin.
     if (ring.LowerLevel > 0.5 * Pi * CapsuleRadius + 0.3)
     {
       ++cylinderRings;
-      maximumRadiusError = std::max(maximumRadiusError, std::abs(ring.Radius - CapsuleRadius));
+      // Blended rings turn from the cylinder's cross-section into the loop's (tilted) shape:
+      // their radii lie between the two.
+      const double lowest = ringMethod == NodeRingMethod::LoopBlendedContours
+        ? std::min(CapsuleRadius, loopRadius)
+        : CapsuleRadius;
+      const double highest = ringMethod == NodeRingMethod::LoopBlendedContours
+        ? std::max(CapsuleRadius, loopRadius)
+        : CapsuleRadius;
+      maximumRadiusError = std::max(
+        maximumRadiusError, std::max({ ring.Radius - highest, lowest - ring.Radius, 0.0 }));
     }
   }
   std::printf("   valid rings %d of %d, split %d, open %d, rings on the cylinder %d\n", validRings,
@@ -247,7 +259,7 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
     branch.NumberOfInvalidRings, branch.ComputeLength(), maximumAxisDistance,
     branch.DirectionAgreement);
   // The paper's bands are ill-conditioned (see NodeRings.h): measured, not required.
-  if (ringMethod == NodeRingMethod::IsoContours)
+  if (contours)
   {
     Check(meanAxisDistance <= 0.02 * CapsuleLength, "mean distance of the polyline to the axis",
       meanAxisDistance, 0.02 * CapsuleLength);
@@ -278,7 +290,21 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
   Check(tipGap > 1e-3 * CapsuleLength, "gap between the first point and PF_1", tipGap,
     1e-3 * CapsuleLength);
 
-  if (ringMethod == NodeRingMethod::IsoContours)
+  // The last stretch, from the last ring centre to the loop centre: iso-contours of sp stop at
+  // sp_min, short of a tilted loop by up to (sp_max - sp_min) / 2 along the axis; the blended
+  // field's levels reach the loop, one level spacing before it.
+  const double lastStretch =
+    (branch.Points.back() - branch.Points[branch.Points.size() - 2]).norm();
+  std::printf("   last ring centre to loop centre %.4f (ring spacing %.4f)\n", lastStretch,
+    rings.RingSpacing);
+  if (ringMethod == NodeRingMethod::LoopBlendedContours)
+  {
+    Check(lastStretch <= 2.0 * rings.RingSpacing,
+      "blended rings reach the loop: last stretch in ring spacings",
+      lastStretch / rings.RingSpacing, 2.0);
+  }
+
+  if (contours)
   {
     Check(validRings == options.NumberOfNodeRings, "valid iso-contour rings", validRings,
       options.NumberOfNodeRings);
@@ -515,6 +541,13 @@ int main()
     GeodesicMethod::Heat, NodeRingMethod::IsoContours);
   TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
     GeodesicMethod::Heat, NodeRingMethod::VertexBands);
+  for (GeodesicMethod method : { GeodesicMethod::Dijkstra, GeodesicMethod::Heat })
+  {
+    TestCapsuleBranch("capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, method,
+      NodeRingMethod::LoopBlendedContours);
+    TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
+      method, NodeRingMethod::LoopBlendedContours);
+  }
 
   // Cross-section re-centring: points off the axis of the cylinder part, on a polyline tilted
   // by about 20 degrees, move to the centres of its (elliptic) sections, i.e. onto the axis.
