@@ -157,6 +157,29 @@ BranchPolyline BuildBranchSkeleton(
     [&](int a, int b) { return rings.Rings[a].Level < rings.Rings[b].Level; });
 
   Eigen::Vector3d lastStep = Eigen::Vector3d::Zero(); // step between the last two kept centres
+  // Whether `ring` continues from `from` (a centre at level `fromLevel`) after a step `previous`.
+  auto continues = [&options](const NodeRing& ring, const Eigen::Vector3d& from, double fromLevel,
+                     const Eigen::Vector3d& previous)
+  {
+    const Eigen::Vector3d step = ring.Center - from;
+    const double levelStep = std::abs(ring.Level - fromLevel);
+    const bool jumps = step.norm() > options.MaximumStepFactor * (levelStep + ring.Radius);
+    const double against = previous.norm() > 0.0 ? -step.dot(previous.normalized())
+                                                 : -std::numeric_limits<double>::infinity();
+    return !jumps && !(against > options.BacktrackTolerance * ring.Radius);
+  };
+  auto keep = [&result, &rings](int t)
+  {
+    const NodeRing& ring = rings.Rings[t];
+    result.Points.push_back(ring.Center);
+    result.Radii.push_back(ring.Radius);
+    result.Levels.push_back(ring.Level);
+    result.RingIndices.push_back(t);
+  };
+  // The last dropped centre: when the next one continues from it, both are kept. A hairpin turns
+  // by more than the tolerance at one ring and then goes on steadily (a limb folded by 150
+  // degrees lost every centre past its elbow); noise is a single centre off the path.
+  int dropped = -1;
   for (int t : order)
   {
     const NodeRing& ring = rings.Rings[t];
@@ -165,25 +188,30 @@ BranchPolyline BuildBranchSkeleton(
       ++result.NumberOfInvalidRings;
       continue;
     }
-    if (options.RejectBacktrackingCenters && !result.Points.empty())
+    if (options.RejectBacktrackingCenters && !result.Points.empty() &&
+      !continues(ring, result.Points.back(), result.Levels.back(), lastStep))
     {
-      const Eigen::Vector3d step = ring.Center - result.Points.back();
-      const double levelStep = std::abs(ring.Level - result.Levels.back());
-      const bool jumps = step.norm() > options.MaximumStepFactor * (levelStep + ring.Radius);
-      const double against = lastStep.norm() > 0.0 ? -step.dot(lastStep.normalized())
-                                                   : -std::numeric_limits<double>::infinity();
-      const bool turnsBack = against > options.BacktrackTolerance * ring.Radius;
-      if (jumps || turnsBack)
+      const NodeRing* previous = dropped >= 0 ? &rings.Rings[dropped] : nullptr;
+      if (previous &&
+        continues(ring, previous->Center, previous->Level, previous->Center - result.Points.back()))
       {
-        ++result.NumberOfBacktrackingRings;
+        --result.NumberOfBacktrackingRings; // counted when it was dropped
+        keep(dropped);
+        lastStep = ring.Center - previous->Center;
+        keep(t);
+        dropped = -1;
         continue;
       }
-      lastStep = step;
+      ++result.NumberOfBacktrackingRings;
+      dropped = t;
+      continue;
     }
-    result.Points.push_back(ring.Center);
-    result.Radii.push_back(ring.Radius);
-    result.Levels.push_back(ring.Level);
-    result.RingIndices.push_back(t);
+    if (!result.Points.empty())
+    {
+      lastStep = ring.Center - result.Points.back();
+    }
+    keep(t);
+    dropped = -1;
   }
   // The (m+1)-th point: the centre of LOOP_i.
   result.Points.push_back(loopCenter);

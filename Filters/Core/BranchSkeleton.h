@@ -12,7 +12,11 @@
  * axis, about one level spacing per ring. A centre is dropped when it jumps (farther from the last
  * kept centre than MaximumStepFactor times the level step plus the ring radius: a contour piece
  * on the wrong side of a fork) or turns back (its step runs against the previous kept step by
- * more than BacktrackTolerance ring radii: noise). The test is local on purpose: the paper's
+ * more than BacktrackTolerance ring radii: noise). A dropped centre is kept after all when the
+ * next one continues from it: a hairpin turns by more than the tolerance at one ring and then
+ * goes on steadily (on a limb folded by 150 degrees every centre past the elbow was lost, 1.95%
+ * of the diagonal from the true axes; kept, 1.47%), while noise is one centre off the path. The
+ * test is local on purpose: the paper's
  * hint (section 7) that the Euclidean distance from PF_i grows from the tip to the loop holds
  * only for branches that curl by less than a half turn, and judging by it dropped every centre
  * past the elbow of a limb folded by 150 degrees (the skeleton then cut across the fold, outside

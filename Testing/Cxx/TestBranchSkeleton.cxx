@@ -590,6 +590,37 @@ int main()
       branch.NumberOfBacktrackingRings, 1);
   }
 
+  // A hairpin: ten centres out along x, then the way back 0.3 above. The first step back turns
+  // against the last one by half a radius and the next continues from it: both are kept, where a
+  // drop-only rule lost every centre after the turn (a limb folded by 150 degrees).
+  {
+    std::printf("-- hairpin of ring centres\n");
+    BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingOptions());
+    rings.Rings.resize(20);
+    for (int t = 0; t < 20; ++t)
+    {
+      NodeRing& ring = rings.Rings[t];
+      ring.Center =
+        t < 10 ? Eigen::Vector3d(0.1 * t, 0, 0) : Eigen::Vector3d(0.8 - 0.1 * (t - 10), 0.3, 0.0);
+      ring.Radius = 0.2;
+      ring.Level = 0.1 * (t + 1);
+      ring.Valid = true;
+    }
+    rings.LoopCenter = Eigen::Vector3d(-0.3, 0.3, 0.0);
+    BranchSkeletonOptions options;
+    options.RecenterOnCrossSections = false;
+    options.NumberOfSmoothingIterations = 0;
+    const BranchPolyline branch = BuildBranchSkeleton(mesh, rings, options);
+    std::printf("   kept %zu of 20 centres and the loop centre, dropped %d\n",
+      branch.Points.size() - 1, branch.NumberOfBacktrackingRings);
+    Check(branch.NumberOfBacktrackingRings == 0 && branch.Points.size() == 21,
+      "every centre of the hairpin kept", branch.NumberOfBacktrackingRings, 0);
+    rings.Rings[15].Center = Eigen::Vector3d(0.9, 0.3, 0.0); // one centre off the way back
+    const BranchPolyline noisy = BuildBranchSkeleton(mesh, rings, options);
+    Check(noisy.NumberOfBacktrackingRings == 1 && noisy.Points.size() == 20,
+      "a single centre off the way back is still dropped", noisy.NumberOfBacktrackingRings, 1);
+  }
+
   // Whole capsule: branch + core centre -> a path inside the capsule.
   {
     std::printf("-- capsule tree\n");
