@@ -86,11 +86,25 @@ int RepairTreeOutside(
     {
       continue;
     }
-    Eigen::Vector3d middle = 0.5 * (tree.Points[a] + tree.Points[b]);
+    const Eigen::Vector3d halfway = 0.5 * (tree.Points[a] + tree.Points[b]);
+    Eigen::Vector3d middle = halfway;
     const double radius = 0.5 * (radiusOf(a) + radiusOf(b));
-    if (!tester.IsInside(middle) && !PushPointInside(tester, middle, 0.3 * radius))
+    if (!tester.IsInside(middle))
     {
-      continue;
+      if (!PushPointInside(tester, middle, 0.3 * radius))
+      {
+        continue;
+      }
+      // Pushed next to an end (the nearest surface point is a crease by that end), the split
+      // would only repeat the edge: push a whole radius deep instead.
+      const double quarter = 0.25 * (tree.Points[b] - tree.Points[a]).norm();
+      Eigen::Vector3d deeper = halfway;
+      if (((middle - tree.Points[a]).norm() < quarter ||
+            (middle - tree.Points[b]).norm() < quarter) &&
+        PushPointInside(tester, deeper, radius))
+      {
+        middle = deeper;
+      }
     }
     const int added = tree.GetNumberOfNodes();
     tree.Points.push_back(middle);
