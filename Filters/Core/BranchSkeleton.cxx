@@ -213,6 +213,30 @@ BranchPolyline BuildBranchSkeleton(
     keep(t);
     dropped = -1;
   }
+  // Spikes: a kept centre whose neighbours are much nearer to each other than the way through
+  // it (TOSCA wolf0's neck: a ring 2.8 above its neighbours, a 6.8-unit detour for a 1.35-unit
+  // chord) passed the step test against its predecessor only. A hairpin's apex is no spike: its
+  // detour is less than twice the chord (1.67 on a limb folded by 150 degrees).
+  if (options.RejectBacktrackingCenters)
+  {
+    for (std::size_t i = 1; i + 1 < result.Points.size();)
+    {
+      const Eigen::Vector3d& before = result.Points[i - 1];
+      const Eigen::Vector3d& after = result.Points[i + 1];
+      const double chord = (after - before).norm();
+      const double detour = (result.Points[i] - before).norm() + (after - result.Points[i]).norm();
+      if (detour > 3.0 * chord && detour - chord > 0.25 * result.Radii[i])
+      {
+        result.Points.erase(result.Points.begin() + static_cast<std::ptrdiff_t>(i));
+        result.Radii.erase(result.Radii.begin() + static_cast<std::ptrdiff_t>(i));
+        result.Levels.erase(result.Levels.begin() + static_cast<std::ptrdiff_t>(i));
+        result.RingIndices.erase(result.RingIndices.begin() + static_cast<std::ptrdiff_t>(i));
+        ++result.NumberOfBacktrackingRings;
+        continue; // the next centre now follows `before`
+      }
+      ++i;
+    }
+  }
   // The (m+1)-th point: the centre of LOOP_i.
   result.Points.push_back(loopCenter);
   result.Radii.push_back(rings.LoopRadius);

@@ -15,8 +15,10 @@
  * more than BacktrackTolerance ring radii: noise). A dropped centre is kept after all when the
  * next one continues from it: a hairpin turns by more than the tolerance at one ring and then
  * goes on steadily (on a limb folded by 150 degrees every centre past the elbow was lost, 1.95%
- * of the diagonal from the true axes; kept, 1.47%), while noise is one centre off the path. The
- * test is local on purpose: the paper's
+ * of the diagonal from the true axes; kept, 1.47%), while noise is one centre off the path.
+ * Last, a kept centre is dropped as a spike when the way through it is more than 3 times its
+ * neighbours' distance and longer by a quarter of its radius (a hairpin's apex: 1.67 times). The
+ * tests are local on purpose: the paper's
  * hint (section 7) that the Euclidean distance from PF_i grows from the tip to the loop holds
  * only for branches that curl by less than a half turn, and judging by it dropped every centre
  * past the elbow of a limb folded by 150 degrees (the skeleton then cut across the fold, outside
@@ -81,8 +83,9 @@ struct BranchPolyline
   /// Cosine between (first point - last point) and Direction: near 1 for a straight branch,
   /// negative when the polyline runs against the hint (then Warning is set).
   double DirectionAgreement = 0.0;
-  int NumberOfInvalidRings = 0;      ///< empty rings skipped
-  int NumberOfBacktrackingRings = 0; ///< rings dropped by RejectBacktrackingCenters (jump, turn)
+  int NumberOfInvalidRings = 0; ///< empty rings skipped
+  /// Rings dropped by RejectBacktrackingCenters (jump, turn, spike).
+  int NumberOfBacktrackingRings = 0;
   bool Valid = false;
   std::string Error;
   std::string Warning;

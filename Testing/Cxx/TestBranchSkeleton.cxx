@@ -615,10 +615,22 @@ int main()
       branch.Points.size() - 1, branch.NumberOfBacktrackingRings);
     Check(branch.NumberOfBacktrackingRings == 0 && branch.Points.size() == 21,
       "every centre of the hairpin kept", branch.NumberOfBacktrackingRings, 0);
+    BranchRings spiked = rings;
     rings.Rings[15].Center = Eigen::Vector3d(0.9, 0.3, 0.0); // one centre off the way back
     const BranchPolyline noisy = BuildBranchSkeleton(mesh, rings, options);
     Check(noisy.NumberOfBacktrackingRings == 1 && noisy.Points.size() == 20,
       "a single centre off the way back is still dropped", noisy.NumberOfBacktrackingRings, 1);
+    // A spike on the way out, 2.5 radii aside: its step in is no turn back, so it is kept, and
+    // the next centre, dropped, comes back with the one after it; the spike test removes it.
+    spiked.Rings[5].Center = Eigen::Vector3d(0.5, -0.5, 0.0);
+    const BranchPolyline spike = BuildBranchSkeleton(mesh, spiked, options);
+    double farthest = 0.0;
+    for (std::size_t i = 0; i + 1 < spike.Points.size(); ++i)
+    {
+      farthest = std::max(farthest, -spike.Points[i].y());
+    }
+    Check(spike.NumberOfBacktrackingRings == 1 && spike.Points.size() == 20 && farthest < 1e-12,
+      "a spike kept by the step test is removed", farthest, 0.0);
   }
 
   // Whole capsule: branch + core centre -> a path inside the capsule.
