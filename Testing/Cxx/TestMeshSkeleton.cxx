@@ -12,8 +12,10 @@
 #include "vtkDataArray.h"
 #include "vtkMeshSkeleton.h"
 #include "vtkNew.h"
+#include "vtkNodeRingSkeleton.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProminentSegmentation.h"
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -151,6 +153,57 @@ int TestMeshSkeleton(int, char*[])
     check.Equal(name + ": every branch matched", comparison.MatchedBranches, poseCase.Limbs);
     check.True(name + ": branch lengths within 10%", comparison.WorstLengthDeviation <= 0.1,
       std::to_string(comparison.WorstLengthDeviation));
+  }
+  // The stages one by one give the composite's skeleton: vtkProminentSegmentation leaves S_MDS
+  // (EmbeddedCoordinates), on which vtkNodeRingSkeleton cuts the core's central rings, as
+  // vtkMeshSkeleton does. The quadruped's core is elongated, so the embedding matters there.
+  {
+    const std::string name = "quadruped by stages";
+    const auto shape = meshskeleton::synthetic::MakeArticulatedShape(
+      meshskeleton::synthetic::MakeQuadrupedParameters(LimbPose::Joint, 60.0, 6000));
+    if (check.True(name + ": shape generated", shape.Success, shape.Error))
+    {
+      vtkNew<vtkMeshSkeleton> composite;
+      composite->SetInputData(shape.PolyData);
+      composite->Update();
+      vtkNew<vtkProminentSegmentation> segmentation;
+      segmentation->SetInputData(shape.PolyData);
+      vtkNew<vtkNodeRingSkeleton> stages;
+      stages->SetInputConnection(segmentation->GetOutputPort());
+      stages->Update();
+      check.True(name + ": the segmentation carries EmbeddedCoordinates",
+        segmentation->GetOutput()->GetPointData()->GetArray("EmbeddedCoordinates") != nullptr);
+      vtkPolyData* a = composite->GetOutput(0);
+      vtkPolyData* b = stages->GetOutput();
+      double largest = a->GetNumberOfPoints() == b->GetNumberOfPoints() ? 0.0 : 1e300;
+      for (vtkIdType i = 0; largest < 1e300 && i < a->GetNumberOfPoints(); ++i)
+      {
+        double p[3], q[3];
+        a->GetPoint(i, p);
+        b->GetPoint(i, q);
+        largest = std::max(largest,
+          std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+            (p[2] - q[2]) * (p[2] - q[2])));
+      }
+      std::cout << name << ": " << a->GetNumberOfPoints() << " and " << b->GetNumberOfPoints()
+                << " skeleton points, largest difference " << largest << "\n";
+      check.True(name + ": the same skeleton as vtkMeshSkeleton",
+        largest <= 1e-9 * shape.PolyData->GetLength(), std::to_string(largest));
+      // Without the embedding the rings are cut in the mesh's coordinates, as the paper does.
+      vtkNew<vtkPolyData> plain;
+      plain->ShallowCopy(segmentation->GetOutput());
+      plain->GetPointData()->RemoveArray("EmbeddedCoordinates");
+      vtkNew<vtkNodeRingSkeleton> fallback;
+      fallback->SetInputData(plain);
+      fallback->Update();
+      int fallbackEnds = 0;
+      vtkDataArray* nodeTypes = fallback->GetOutput()->GetPointData()->GetArray("NodeType");
+      for (vtkIdType i = 0; nodeTypes && i < nodeTypes->GetNumberOfTuples(); ++i)
+      {
+        fallbackEnds += nodeTypes->GetTuple1(i) == 1 ? 1 : 0;
+      }
+      check.Equal(name + ": without the embedding, one end per limb too", fallbackEnds, 6);
+    }
   }
   return check.Result();
 }
