@@ -90,6 +90,7 @@ int vtkMeshSkeleton::RequestData(
     : this->NodeRingMethod == ISO_CONTOURS ? meshskeleton::NodeRingMethod::IsoContours
                                            : meshskeleton::NodeRingMethod::LoopBlendedContours;
   parameters.NodeRings.Geodesic = parameters.Geodesic;
+  parameters.RoundCoreAxisRatio = this->RoundCoreAxisRatio;
   parameters.KeepInside = this->KeepInside;
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
@@ -203,6 +204,7 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LargeMeshGeodesicMethod: " << this->LargeMeshGeodesicMethod << "\n";
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
+  os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";

@@ -28,9 +28,9 @@
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
  * `NumberOfPointsMovedInside`. Output port 1, the segmented mesh (prepared, original coordinates):
  * point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
- * `EmbeddedCoordinates` (S_MDS), `ComponentId`; cell array `SegmentId`. Output port 2, the feature points: vertices with point arrays `PointId` (in
- * the segmented mesh), `SegmentId` and `GeodesicSum`. Branch ids are unique over components; the
- * cores of all components are segment 0.
+ * `EmbeddedCoordinates` (S_MDS), `ComponentId`; cell array `SegmentId`. Output port 2, the feature
+ * points: vertices with point arrays `PointId` (in the segmented mesh), `SegmentId` and
+ * `GeodesicSum`. Branch ids are unique over components; the cores of all components are segment 0.
  */
 #ifndef vtkMeshSkeleton_h
 #define vtkMeshSkeleton_h
@@ -80,6 +80,15 @@ public:
   ///@}
 
   ///@{
+  /// A core whose longest principal axis (in S_MDS when the segmentation left it) is less than
+  /// this times the second is round, and its skeleton is its centre, where all branches meet
+  /// (default 1.15: spherical bodies measure 1.01-1.08, the CGAL hand's palm 1.05, elongated
+  /// bodies 1.3 and more). 1 always fits a curve.
+  vtkSetClampMacro(RoundCoreAxisRatio, double, 1.0, 10.0);
+  vtkGetMacro(RoundCoreAxisRatio, double);
+  ///@}
+
+  ///@{
   /// Move ring centres and core points that fall outside the mesh to the centre of the largest
   /// inscribed ball in their ring's plane (default on; the paper's section 7 limitation).
   vtkSetMacro(KeepInside, bool);
@@ -116,6 +125,7 @@ protected:
   int NodeRingMethod = LOOP_BLENDED_CONTOURS;
   vtkIdType HeatMaximumVertices = 200000;
   int LargeMeshGeodesicMethod = DIJKSTRA;
+  double RoundCoreAxisRatio = 1.15;
   bool KeepInside = true;
   double MergeTolerance = 0.0;
 

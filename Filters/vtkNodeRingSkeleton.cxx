@@ -80,6 +80,7 @@ int vtkNodeRingSkeleton::RequestData(
     : this->NodeRingMethod == ISO_CONTOURS ? meshskeleton::NodeRingMethod::IsoContours
                                            : meshskeleton::NodeRingMethod::LoopBlendedContours;
   parameters.NodeRings.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
+  parameters.RoundCoreAxisRatio = this->RoundCoreAxisRatio;
   parameters.KeepInside = this->KeepInside;
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
@@ -206,6 +207,7 @@ void vtkNodeRingSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
+  os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
   os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";

@@ -69,6 +69,15 @@ public:
   ///@}
 
   ///@{
+  /// A core whose longest principal axis (in S_MDS when the segmentation left it) is less than
+  /// this times the second is round, and its skeleton is its centre, where all branches meet
+  /// (default 1.15: spherical bodies measure 1.01-1.08, the CGAL hand's palm 1.05, elongated
+  /// bodies 1.3 and more). 1 always fits a curve.
+  vtkSetClampMacro(RoundCoreAxisRatio, double, 1.0, 10.0);
+  vtkGetMacro(RoundCoreAxisRatio, double);
+  ///@}
+
+  ///@{
   /// Move ring centres and core points that fall outside the mesh to the centre of the largest
   /// inscribed ball in their ring's plane (default on).
   vtkSetMacro(KeepInside, bool);
@@ -99,6 +108,7 @@ protected:
 
   int NumberOfNodeRings = 25;
   int NodeRingMethod = LOOP_BLENDED_CONTOURS;
+  double RoundCoreAxisRatio = 1.15;
   bool KeepInside = true;
   int GeodesicMethod = HEAT;
 

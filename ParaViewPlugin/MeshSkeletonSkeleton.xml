@@ -236,6 +236,18 @@
           ring's nearest point; Vertex Bands takes the paper's sets of vertices in a distance band.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RoundCoreAxisRatio"
+                            command="SetRoundCoreAxisRatio"
+                            number_of_elements="1"
+                            default_values="1.15"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>
+          A core whose longest principal axis is less than this times the second is round: its
+          skeleton is its centre, where all branches meet. 1.15 (default) takes spherical bodies
+          (1.01-1.08) and keeps a curve for elongated ones (1.3 and more); 1 always fits a curve.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="KeepInside"
                          command="SetKeepInside"
                          number_of_elements="1"
@@ -269,6 +281,7 @@
         <Property name="GeodesicMethod" />
       </PropertyGroup>
       <PropertyGroup label="Skeleton">
+        <Property name="RoundCoreAxisRatio" />
         <Property name="KeepInside" />
       </PropertyGroup>
       <OutputPort name="Skeleton" index="0" />
@@ -478,6 +491,18 @@
           ring's nearest point; Vertex Bands takes the paper's sets of vertices in a distance band.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RoundCoreAxisRatio"
+                            command="SetRoundCoreAxisRatio"
+                            number_of_elements="1"
+                            default_values="1.15"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>
+          A core whose longest principal axis is less than this times the second is round: its
+          skeleton is its centre, where all branches meet. 1.15 (default) takes spherical bodies
+          (1.01-1.08) and keeps a curve for elongated ones (1.3 and more); 1 always fits a curve.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="KeepInside"
                          command="SetKeepInside"
                          number_of_elements="1"
@@ -531,6 +556,7 @@
       <PropertyGroup label="Node Rings">
         <Property name="NumberOfNodeRings" />
         <Property name="NodeRingMethod" />
+        <Property name="RoundCoreAxisRatio" />
         <Property name="KeepInside" />
       </PropertyGroup>
       <PropertyGroup label="Preparation">

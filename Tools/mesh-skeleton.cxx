@@ -46,6 +46,7 @@ struct Options
   bool RefineBoundaries = false;
   bool KeepInside = true;
   double MergeTolerance = 0.0;
+  double RoundCoreAxisRatio = 1.15;
   int GeodesicMethod = vtkMeshSkeleton::HEAT;
   int NumberOfLandmarks = 64;
   int NumberOfNodeRings = 25;
@@ -78,6 +79,8 @@ const std::vector<OptionDescription>& OptionTable()
     { "--fine-features", nullptr, "also find small features (ears, beaks) that larger ones mask" },
     { "--refine-boundaries", nullptr,
       "move each connecting ring to a short cut along the concave crease (minimum cut)" },
+    { "--round-core-ratio", "R",
+      "a core whose longest axis is under R times the second is its centre (default 1.15, 1..10)" },
     { "--no-keep-inside", nullptr, "do not move skeleton points that fall outside the mesh" },
     { "--json", nullptr, "print one JSON object on standard output instead of the text report" },
     { "--merge-tolerance", "FRACTION",
@@ -295,20 +298,24 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
     {
       options.Force = true;
     }
-    else if (argument == "--merge-tolerance")
+    else if (argument == "--merge-tolerance" || argument == "--round-core-ratio")
     {
       std::string text;
       if (!value(text))
       {
         return false;
       }
+      const bool merge = argument == "--merge-tolerance";
+      const double lowest = merge ? 0.0 : 1.0;
+      const double highest = merge ? 0.1 : 10.0;
       char* end = nullptr;
-      options.MergeTolerance = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(options.MergeTolerance >= 0.0) ||
-        options.MergeTolerance > 0.1)
+      const double number = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(number >= lowest) || !(number <= highest))
       {
-        return usageError("--merge-tolerance needs a number in [0, 0.1], not '" + text + "'");
+        return usageError(argument + " needs a number in [" + (merge ? "0, 0.1" : "1, 10") +
+          "], not '" + text + "'");
       }
+      (merge ? options.MergeTolerance : options.RoundCoreAxisRatio) = number;
     }
     else if (!argument.empty() && argument[0] == '-' && argument != "-")
     {
@@ -424,6 +431,7 @@ int main(int argc, char* argv[])
     skeleton->SetFineFeatures(options.FineFeatures);
     skeleton->SetMirrorMethod(options.MirrorMethod);
     skeleton->SetRefineBoundaries(options.RefineBoundaries);
+    skeleton->SetRoundCoreAxisRatio(options.RoundCoreAxisRatio);
     skeleton->SetKeepInside(options.KeepInside);
     skeleton->AddObserver(vtkCommand::ErrorEvent, errors);
     skeleton->AddObserver(vtkCommand::WarningEvent, errors);

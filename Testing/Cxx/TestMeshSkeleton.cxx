@@ -154,6 +154,32 @@ int TestMeshSkeleton(int, char*[])
     check.True(name + ": branch lengths within 10%", comparison.WorstLengthDeviation <= 0.1,
       std::to_string(comparison.WorstLengthDeviation));
   }
+  // A round core is its centre; RoundCoreAxisRatio 1 fits a curve through it all the same.
+  {
+    const auto shape = meshskeleton::synthetic::MakeArticulatedShape(
+      meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 60.0, 4000, 0.0));
+    int corePoints[2] = { 0, 0 };
+    for (int variant = 0; variant < 2; ++variant)
+    {
+      vtkNew<vtkMeshSkeleton> filter;
+      filter->SetInputData(shape.PolyData);
+      if (variant == 1)
+      {
+        filter->SetRoundCoreAxisRatio(1.0);
+      }
+      filter->Update();
+      vtkDataArray* segments = filter->GetOutput(0)->GetPointData()->GetArray("SegmentId");
+      for (vtkIdType i = 0; segments && i < segments->GetNumberOfTuples(); ++i)
+      {
+        corePoints[variant] += segments->GetTuple1(i) == 0 ? 1 : 0;
+      }
+    }
+    std::cout << "round core: " << corePoints[0] << " core point(s) by default, " << corePoints[1]
+              << " with RoundCoreAxisRatio 1\n";
+    check.Equal("a spherical body's core is one point", corePoints[0], 1);
+    check.True("RoundCoreAxisRatio 1 gives the sphere a core curve", corePoints[1] > 1,
+      std::to_string(corePoints[1]));
+  }
   // The stages one by one give the composite's skeleton: vtkProminentSegmentation leaves S_MDS
   // (EmbeddedCoordinates), on which vtkNodeRingSkeleton cuts the core's central rings, as
   // vtkMeshSkeleton does. The quadruped's core is elongated, so the embedding matters there.
