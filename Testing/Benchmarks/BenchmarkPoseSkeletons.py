@@ -18,7 +18,9 @@ centre, without the link that joins it to the core's curve, which moves with the
 "surface" tells how much the shape itself changes: per matched branch, the geodesic distance
 (fast marching) from PF_i to the vertices of LOOP_i in pose 1 over the same in pose 0, the same
 vertex ids in both (worst |ratio - 1|). A pose pair that is not isometric cannot give branch
-lengths closer than that. Asserts nothing.
+lengths closer than that. "vs surface" is the worst |(length ratio) / (surface ratio) - 1| over
+the matched branches: how far the skeleton's change goes beyond the surface's own. Asserts
+nothing.
 """
 import os
 import sys
@@ -107,7 +109,8 @@ def main():
                            "data", "tosca")
     directory = sys.argv[1] if len(sys.argv) > 1 else default
     print(f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'worst':>7} {'mean':>7} "
-          f"{'core':>6} {'own worst':>9} {'own mean':>8} {'surface':>7}  branch length ratios (pose 1 / pose 0)")
+          f"{'core':>6} {'own worst':>9} {'own mean':>8} {'surface':>7} {'vs surface':>10}  "
+          "branch length ratios (pose 1 / pose 0)")
     for first, second in PAIRS:
         paths = [os.path.join(directory, name + ".off") for name in (first, second)]
         if not all(os.path.exists(p) for p in paths):
@@ -117,13 +120,15 @@ def main():
         _, ends1, junctions1, lengths1, own1, features1, _ = skeletonize(paths[1])
         diagonal = float(np.linalg.norm(mesh0.max(axis=0) - mesh0.min(axis=0)))
         pairs = correspond(mesh0, features0, features1, RADIUS * diagonal)
-        ratios = [lengths1.get(b1, 0.0) / lengths0[b0] for b0, b1 in pairs if lengths0.get(b0)]
+        pairs = [(b0, b1) for b0, b1 in pairs if lengths0.get(b0) and len(loops0[b0])]
+        ratios = [lengths1.get(b1, 0.0) / lengths0[b0] for b0, b1 in pairs]
         deviations = [abs(r - 1.0) for r in ratios]
         own = [abs(own1.get(b1, 0.0) / own0[b0] - 1.0) for b0, b1 in pairs if own0.get(b0)]
         surfaces = [SurfaceDistances(p) for p in paths]
-        surface = [abs(surfaces[1].mean(features0[b0], loops0[b0]) /
-                       surfaces[0].mean(features0[b0], loops0[b0]) - 1.0)
-                   for b0, _ in pairs if len(loops0[b0])]
+        surface_ratios = [surfaces[1].mean(features0[b0], loops0[b0]) /
+                          surfaces[0].mean(features0[b0], loops0[b0]) for b0, _ in pairs]
+        surface = [abs(r - 1.0) for r in surface_ratios]
+        beyond = [abs(r / q - 1.0) for r, q in zip(ratios, surface_ratios) if q > 0.0]
         core = lengths1.get(0, 0.0) / lengths0[0] if lengths0.get(0) else float("nan")
         print(f"{first + '/' + second:>18} {ends0:>3}/{ends1:<3} {junctions0:>3}/{junctions1:<3} "
               f"{len(pairs):>3}/{max(len(features0), len(features1)):<4} "
@@ -131,7 +136,8 @@ def main():
               f"{np.mean(deviations) if deviations else float('nan'):>7.3f} {core:>6.3f} "
               f"{max(own, default=float('nan')):>9.3f} "
               f"{np.mean(own) if own else float('nan'):>8.3f} "
-              f"{max(surface, default=float('nan')):>7.3f}  "
+              f"{max(surface, default=float('nan')):>7.3f} "
+              f"{max(beyond, default=float('nan')):>10.3f}  "
               + " ".join(f"{r:.3f}" for r in ratios))
 
 
