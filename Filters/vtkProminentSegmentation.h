@@ -34,10 +34,11 @@
  * `FeaturePoint` (0/1), `ConnectingRing` (the branch whose connecting ring LOOP_i the vertex lies
  * on, on the branch side, else 0), `GeodesicSum` (normalised per component),
  * `EmbeddedCoordinates` (S_MDS, 3 components; NaN on unsegmented components), which
- * vtkNodeRingSkeleton cuts the core's central rings on; cell array `SegmentId`. Output port 1, the feature points: vertices with point arrays `PointId` (in the
- * mesh), `SegmentId` and `GeodesicSum`. Both carry the field data `NumberOfFeaturePoints`,
- * `NumberOfBranches`, `GeodesicSeconds`, `MDSSeconds` (the embedding, or the landmark rows for an
- * MDS input), `SegmentationSeconds` (with the refinement) and `RefinementSeconds`.
+ * vtkNodeRingSkeleton cuts the core's central rings on; cell array `SegmentId`. Output port 1, the
+ * feature points: vertices with point arrays `PointId` (in the mesh), `SegmentId` and
+ * `GeodesicSum`. Both carry the field data `NumberOfFeaturePoints`, `NumberOfBranches`,
+ * `GeodesicSeconds`, `MDSSeconds` (the embedding, or the landmark rows for an MDS input),
+ * `SegmentationSeconds` (with the refinement) and `RefinementSeconds`.
  */
 #ifndef vtkProminentSegmentation_h
 #define vtkProminentSegmentation_h
