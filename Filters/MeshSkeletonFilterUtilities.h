@@ -10,6 +10,7 @@
 
 #include "Core/GeodesicSolver.h"
 #include "Core/MultiSourceGeodesics.h"
+#include "Core/NodeRings.h"
 #include "Core/ProminentSegmentation.h"
 #include "Core/SkeletonTree.h"
 #include "Core/TriangleMesh.h"
@@ -85,6 +86,24 @@ void CopySegmentationSettings(vtkSegmentationSettingsAlgorithm* settings, Parame
   parameters.Segmentation.FeaturePoints.FineFeatures = settings->GetFineFeatures();
   parameters.RefineBoundaries = settings->GetRefineBoundaries();
   parameters.Refinement.BandWidth = settings->GetRefinementBandWidth();
+}
+
+/**
+ * Copies the skeleton-stage settings that vtkNodeRingSkeleton and vtkMeshSkeleton both declare
+ * (number and method of the node rings, the round-core ratio, KeepInside) onto the cores'
+ * `parameters` (SkeletonStageParameters or CurveSkeletonParameters): one mapping for both, as
+ * CopySegmentationSettings is for the segmentation's.
+ */
+template <typename Filter, typename Parameters>
+void CopySkeletonSettings(Filter* filter, Parameters& parameters)
+{
+  parameters.NodeRings.NumberOfNodeRings = filter->GetNumberOfNodeRings();
+  const int method = filter->GetNodeRingMethod();
+  parameters.NodeRings.Method = method == Filter::VERTEX_BANDS ? NodeRingMethod::VertexBands
+    : method == Filter::ISO_CONTOURS                           ? NodeRingMethod::IsoContours
+                                     : NodeRingMethod::LoopBlendedContours;
+  parameters.RoundCoreAxisRatio = filter->GetRoundCoreAxisRatio();
+  parameters.KeepInside = filter->GetKeepInside();
 }
 
 /**

@@ -84,14 +84,8 @@ int vtkMeshSkeleton::RequestData(
 
   meshskeleton::CurveSkeletonParameters parameters;
   meshskeleton::CopySegmentationSettings(this, parameters);
-  parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
-  parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
-    ? meshskeleton::NodeRingMethod::VertexBands
-    : this->NodeRingMethod == ISO_CONTOURS ? meshskeleton::NodeRingMethod::IsoContours
-                                           : meshskeleton::NodeRingMethod::LoopBlendedContours;
+  meshskeleton::CopySkeletonSettings(this, parameters);
   parameters.NodeRings.Geodesic = parameters.Geodesic;
-  parameters.RoundCoreAxisRatio = this->RoundCoreAxisRatio;
-  parameters.KeepInside = this->KeepInside;
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 

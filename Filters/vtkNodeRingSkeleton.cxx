@@ -74,14 +74,8 @@ int vtkNodeRingSkeleton::RequestData(
   }
 
   meshskeleton::SkeletonStageParameters parameters;
-  parameters.NodeRings.NumberOfNodeRings = this->NumberOfNodeRings;
-  parameters.NodeRings.Method = this->NodeRingMethod == VERTEX_BANDS
-    ? meshskeleton::NodeRingMethod::VertexBands
-    : this->NodeRingMethod == ISO_CONTOURS ? meshskeleton::NodeRingMethod::IsoContours
-                                           : meshskeleton::NodeRingMethod::LoopBlendedContours;
+  meshskeleton::CopySkeletonSettings(this, parameters);
   parameters.NodeRings.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
-  parameters.RoundCoreAxisRatio = this->RoundCoreAxisRatio;
-  parameters.KeepInside = this->KeepInside;
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
