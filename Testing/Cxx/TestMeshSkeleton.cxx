@@ -168,11 +168,8 @@ int TestMeshSkeleton(int, char*[])
         filter->SetRoundCoreAxisRatio(1.0);
       }
       filter->Update();
-      vtkDataArray* segments = filter->GetOutput(0)->GetPointData()->GetArray("SegmentId");
-      for (vtkIdType i = 0; segments && i < segments->GetNumberOfTuples(); ++i)
-      {
-        corePoints[variant] += segments->GetTuple1(i) == 0 ? 1 : 0;
-      }
+      corePoints[variant] =
+        meshskeleton::testing::CountPointsWithValue(filter->GetOutput(0), "SegmentId", 0);
     }
     std::cout << "round core: " << corePoints[0] << " core point(s) by default, " << corePoints[1]
               << " with RoundCoreAxisRatio 1\n";
@@ -222,12 +219,8 @@ int TestMeshSkeleton(int, char*[])
       vtkNew<vtkNodeRingSkeleton> fallback;
       fallback->SetInputData(plain);
       fallback->Update();
-      int fallbackEnds = 0;
-      vtkDataArray* nodeTypes = fallback->GetOutput()->GetPointData()->GetArray("NodeType");
-      for (vtkIdType i = 0; nodeTypes && i < nodeTypes->GetNumberOfTuples(); ++i)
-      {
-        fallbackEnds += nodeTypes->GetTuple1(i) == 1 ? 1 : 0;
-      }
+      const int fallbackEnds =
+        meshskeleton::testing::CountPointsWithValue(fallback->GetOutput(), "NodeType", 1);
       check.Equal(name + ": without the embedding, one end per limb too", fallbackEnds, 6);
     }
   }

@@ -69,16 +69,23 @@ std::vector<Eigen::Vector3d> Sample(
 
 } // namespace
 
+int CountPointsWithValue(vtkPolyData* skeleton, const char* name, int value)
+{
+  int count = 0;
+  vtkDataArray* array = skeleton->GetPointData()->GetArray(name);
+  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+  {
+    count += array->GetTuple1(i) == value ? 1 : 0;
+  }
+  return count;
+}
+
 SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::ArticulatedShape& shape)
 {
   SkeletonFigures figures;
   vtkPolyData* skeleton = filter->GetOutput(0);
-  vtkDataArray* nodeType = skeleton->GetPointData()->GetArray("NodeType");
-  for (vtkIdType i = 0; nodeType && i < nodeType->GetNumberOfTuples(); ++i)
-  {
-    figures.Ends += nodeType->GetTuple1(i) == 1 ? 1 : 0;
-    figures.Junctions += nodeType->GetTuple1(i) == 2 ? 1 : 0;
-  }
+  figures.Ends = CountPointsWithValue(skeleton, "NodeType", 1);
+  figures.Junctions = CountPointsWithValue(skeleton, "NodeType", 2);
   // Components and cycles of the graph of the polylines' segments.
   const vtkIdType numberOfPoints = skeleton->GetNumberOfPoints();
   std::vector<vtkIdType> parent(numberOfPoints);

@@ -13,6 +13,7 @@
 #include <vector>
 
 class vtkMeshSkeleton;
+class vtkPolyData;
 
 namespace meshskeleton
 {
@@ -36,6 +37,10 @@ struct SkeletonFigures
   std::vector<int> BranchFeatureVertices;
   std::vector<double> BranchLengths;
 };
+
+/// Points of `skeleton` (a skeleton filter's lines) whose point array `name` equals `value`:
+/// ends (NodeType 1), junctions (NodeType 2), core points (SegmentId 0). 0 without the array.
+int CountPointsWithValue(vtkPolyData* skeleton, const char* name, int value);
 
 /// Figures of `filter`'s skeleton (after an update) against `shape`'s axes.
 SkeletonFigures MeasureSkeleton(vtkMeshSkeleton* filter, const synthetic::ArticulatedShape& shape);
