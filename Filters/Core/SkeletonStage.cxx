@@ -32,6 +32,9 @@ bool KeepPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point,
   return false;
 }
 
+/// An edge split by RepairTreeOutside may get at most this much longer.
+constexpr double MaximumSplitDetour = 1.5;
+
 /// The progress share of the branches; the core and the joining take the rest.
 constexpr double BranchShare = 2.0 / 3.0;
 
@@ -43,6 +46,9 @@ constexpr double BranchShare = 2.0 / 3.0;
 /// radii deep (the depth MovePointInside asks of a centre): an edge that grazes the crease between
 /// a limb and the body needs no more, and a middle pushed a whole radius went to the far side of
 /// the body's junction (a synthetic pose pair's link zigzagged over 1.05 units instead of 0.46).
+/// A split whose pushed middle would make its edge over MaximumSplitDetour times longer is not
+/// made: across a thin, curved part it starts a zigzag (the root of TOSCA centaur0's tail, 27
+/// units of zigzag over a 100-unit tail), and the edge grazing the surface is the lesser harm.
 /// Returns the number of nodes moved or added.
 int RepairTreeOutside(
   SkeletonTree& tree, const InsideMeshTester& tester, double sampleSpacing, int maximumDepth = 6)
@@ -105,6 +111,14 @@ int RepairTreeOutside(
       {
         middle = deeper;
       }
+    }
+    // A middle pushed to the far side of a thin, curved part starts a zigzag (see above).
+    const Eigen::Vector3d& pointA = tree.Points[a];
+    const Eigen::Vector3d& pointB = tree.Points[b];
+    if ((middle - pointA).norm() + (pointB - middle).norm() >
+      MaximumSplitDetour * (pointB - pointA).norm())
+    {
+      continue;
     }
     const int added = tree.GetNumberOfNodes();
     tree.Points.push_back(middle);

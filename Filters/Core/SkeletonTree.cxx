@@ -16,6 +16,9 @@ namespace meshskeleton
 namespace
 {
 
+/// At most this many pieces per link (a link is rarely over ten ring spacings long).
+constexpr int MaximumLinkPieces = 32;
+
 struct WorkNode
 {
   Eigen::Vector3d Position;
@@ -497,51 +500,112 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
     }
   }
 
-  // 5. Smooth the first nodes of every arm around each attachment point, junction fixed.
-  std::vector<std::vector<int>> neighbors(tree.Points.size());
-  for (const auto& edge : tree.Edges)
+  // 5. Round the corner where each arm meets its link to an attachment point. The link (the
+  // attachment point to the arm's first node, e.g. a loop centre) can be ten ring spacings long;
+  // it is first cut into pieces about as long as the arm's next edge, so that the smoothing
+  // bends the corner over a few spacings instead of dragging the loop centre towards the junction
+  // (on TOSCA's cat, 13 units of a 56-unit leg, and a different amount in each pose).
+  std::vector<std::vector<std::pair<int, int>>> incident(tree.Points.size()); // (node, edge)
+  for (int e = 0; e < static_cast<int>(tree.Edges.size()); ++e)
   {
-    neighbors[edge[0]].push_back(edge[1]);
-    neighbors[edge[1]].push_back(edge[0]);
+    incident[tree.Edges[e][0]].push_back({ tree.Edges[e][1], e });
+    incident[tree.Edges[e][1]].push_back({ tree.Edges[e][0], e });
   }
-  const int neighbourhood = std::max(0, options.JunctionSmoothingNeighbourhood);
-  for (int junction : tree.AttachmentNodes)
+  const int numberOfTreeNodes = tree.GetNumberOfNodes();
+  auto nextAlong = [&](int node, int previous)
   {
-    for (int first : neighbors[junction])
+    if (node >= numberOfTreeNodes || incident[node].size() != 2 || isAttachment[node])
     {
-      std::vector<int> chain{ junction };
-      int previous = junction;
-      int current = first;
-      while (static_cast<int>(chain.size()) <= neighbourhood + 1)
-      {
-        chain.push_back(current);
-        if (neighbors[current].size() != 2 || isAttachment[current])
-        {
-          break;
-        }
-        const int next =
-          neighbors[current][0] != previous ? neighbors[current][0] : neighbors[current][1];
-        previous = current;
-        current = next;
-      }
-      if (chain.size() < 3)
+      return -1;
+    }
+    return incident[node][0].first != previous ? incident[node][0].first : incident[node][1].first;
+  };
+  const int neighbourhood = std::max(0, options.JunctionSmoothingNeighbourhood);
+  const std::vector<int> junctions = tree.AttachmentNodes;
+  for (int junction : junctions)
+  {
+    const auto arms = incident[junction];
+    for (const auto& [first, linkEdge] : arms)
+    {
+      const int second = nextAlong(first, junction);
+      if (second < 0)
       {
         continue;
       }
-      std::vector<Eigen::Vector3d> positions;
-      std::vector<double> radii;
-      for (int node : chain)
+      const Eigen::Vector3d start = tree.Points[junction];
+      const Eigen::Vector3d end = tree.Points[first];
+      const double linkLength = (end - start).norm();
+      const double spacing = (tree.Points[second] - end).norm();
+      // Core arms keep their principal-curve nodes; only a branch's link is cut.
+      const bool isLink = tree.EdgeSegmentIds[linkEdge] != tree.SegmentIds[junction];
+      const int pieces = isLink && spacing > 0.0 && linkLength > 1.5 * spacing
+        ? std::min(MaximumLinkPieces, static_cast<int>(std::ceil(linkLength / spacing)))
+        : 1;
+      // The arm: its first node and `neighbourhood` more, the far end fixed.
+      std::vector<int> arm;
+      int previous = junction;
+      int current = first;
+      for (int step = 0; step <= neighbourhood && current >= 0; ++step)
+      {
+        arm.push_back(current);
+        const int next = nextAlong(current, previous);
+        previous = current;
+        current = next;
+      }
+      // Positions along the chain: the junction, the link's pieces, the arm.
+      std::vector<Eigen::Vector3d> positions{ start };
+      std::vector<double> radii{ tree.Radii[junction] };
+      for (int piece = 1; piece < pieces; ++piece)
+      {
+        const double t = static_cast<double>(piece) / pieces;
+        positions.push_back((1.0 - t) * start + t * end);
+        radii.push_back((1.0 - t) * tree.Radii[junction] + t * tree.Radii[first]);
+      }
+      for (int node : arm)
       {
         positions.push_back(tree.Points[node]);
         radii.push_back(tree.Radii[node]);
       }
+      if (positions.size() < 3)
+      {
+        continue;
+      }
       SmoothPolyline(positions, radii, options.JunctionSmoothingIterations,
         options.JunctionSmoothingFactor, true);
-      for (std::size_t i = 1; i + 1 < chain.size(); ++i)
+      const std::size_t firstArm = positions.size() - arm.size();
+      for (std::size_t i = 0; i + 1 < arm.size(); ++i)
       {
-        tree.Points[chain[i]] = positions[i];
-        tree.Radii[chain[i]] = radii[i];
+        tree.Points[arm[i]] = positions[firstArm + i];
+        tree.Radii[arm[i]] = radii[firstArm + i];
       }
+      // Only the link's pieces next to the corner bend; the rest stays one straight edge, so
+      // that a long link does not become a row of nodes for the outside repair to push apart.
+      const std::size_t keptPieces = std::min<std::size_t>(firstArm - 1, neighbourhood);
+      if (keptPieces == 0)
+      {
+        continue;
+      }
+      const int segmentId = tree.EdgeSegmentIds[linkEdge];
+      int last = junction;
+      for (std::size_t i = firstArm - keptPieces; i < firstArm; ++i)
+      {
+        const int node = tree.GetNumberOfNodes();
+        tree.Points.push_back(positions[i]);
+        tree.Radii.push_back(radii[i]);
+        tree.SegmentIds.push_back(segmentId);
+        if (last == junction)
+        {
+          tree.Edges[linkEdge] = { junction, node };
+        }
+        else
+        {
+          tree.Edges.push_back({ last, node });
+          tree.EdgeSegmentIds.push_back(segmentId);
+        }
+        last = node;
+      }
+      tree.Edges.push_back({ last, first });
+      tree.EdgeSegmentIds.push_back(segmentId);
     }
   }
 

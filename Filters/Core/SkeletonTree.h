@@ -23,8 +23,12 @@
  * first, then the branches in order; no transitive chaining, so a densely sampled polyline does not
  * collapse). Cycles this could create are broken by keeping the minimum spanning forest of the
  * edges, so the result is a tree.
- * 5. Around every attachment point, the first JunctionSmoothingNeighbourhood nodes of each arm
- *    are Laplacian-smoothed with the junction fixed.
+ * 5. Around every attachment point, the corner where each branch arm meets its link is rounded:
+ *    a link longer than 1.5 times the arm's next edge is cut into pieces of that edge's length,
+ *    and the link and the arm's first JunctionSmoothingNeighbourhood + 1 nodes are
+ *    Laplacian-smoothed with the junction and the far end fixed. Of the link's pieces, the
+ *    JunctionSmoothingNeighbourhood next to the corner stay as nodes (SegmentId of the branch);
+ *    the rest of the link is one straight edge. Core arms are smoothed without cutting.
  *
  * Merging compares all node pairs: O(n^2) in the number of skeleton nodes (a few hundred).
  */
@@ -90,7 +94,8 @@ struct SkeletonTreeOptions
   /// junction at their mean (limbs leaving the body side by side: on TOSCA's centaur two poses
   /// gave 6 and 5 junctions, pairs 0.2-0.8 radii apart; merged, 3 and 3).
   double JunctionMergeRadiusFraction = 1.5;
-  /// Nodes smoothed on each arm of an attachment point, iterations and factor.
+  /// Nodes smoothed on each arm of an attachment point beyond its first (also the link pieces
+  /// kept by the corner), iterations and factor.
   int JunctionSmoothingNeighbourhood = 3;
   int JunctionSmoothingIterations = 5;
   double JunctionSmoothingFactor = 0.5;

@@ -489,6 +489,35 @@ void TestTrees()
     Check(after < 0.75 * before && ComputeSkeletonTreeStatistics(tree).IsTree(),
       "junction smoothing lowers the max turning angle (deg)", after, 0.75 * before);
   }
+  // A loop centre 12 ring spacings above the core, the branch arriving at 45 degrees: smoothing
+  // rounds the corner at the loop centre and leaves the branch where it is: 0.46 spacings at most
+  // (smoothing the link as one edge dragged the loop centre 1.6 spacings towards the junction,
+  // more the longer the link).
+  {
+    const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 3, 0, 0 }, 7, 0.8, 0);
+    const std::vector<SkeletonCurve> branches{ StraightCurve(
+      { -4.0, 0, 10.0 }, { 0.0, 0, 6.0 }, 12, 0.5, 1) };
+    const double spacing = (branches[0].Points[1] - branches[0].Points[0]).norm();
+    const SkeletonTree tree = JoinSkeleton(branches, core);
+    double shift = 0.0; // farthest branch point from the nearest node of the tree
+    for (const Eigen::Vector3d& point : branches[0].Points)
+    {
+      double nearest = 1e300;
+      for (const Eigen::Vector3d& node : tree.Points)
+      {
+        nearest = std::min(nearest, (node - point).norm());
+      }
+      shift = std::max(shift, nearest);
+    }
+    const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
+    std::printf("   long link: branch points at most %.3f from the tree (ring spacing %.3f), "
+                "max turning angle %.2f deg, %d nodes\n",
+      shift, spacing, MaximumTurningAngle(tree), s.NumberOfNodes);
+    Check(s.IsTree() && shift < 0.75 * spacing,
+      "a long link's smoothing keeps the branch in place (max shift)", shift, 0.75 * spacing);
+    Check(MaximumTurningAngle(tree) < 30.0, "a long link's corner is rounded (max turning, deg)",
+      MaximumTurningAngle(tree), 30.0);
+  }
 }
 
 } // namespace
@@ -660,9 +689,12 @@ int main()
     Check(s.IsTree() && s.NumberOfEnds == 2 && s.NumberOfJunctions == 0,
       "capsule tree: a path (1 component, 2 ends, 0 junctions)", s.NumberOfEnds, 2);
     // Nothing merged away: ring centres are ~0.2 radius apart, well beyond the merge distance.
-    Check(s.NumberOfNodes == static_cast<int>(branch.Points.size()) + 1,
-      "capsule tree: nodes (branch points + core centre)", s.NumberOfNodes,
-      static_cast<double>(branch.Points.size() + 1));
+    // The link to the core centre gains at most JunctionSmoothingNeighbourhood nodes.
+    const int expected = static_cast<int>(branch.Points.size()) + 1;
+    Check(s.NumberOfNodes >= expected &&
+        s.NumberOfNodes <= expected + SkeletonTreeOptions().JunctionSmoothingNeighbourhood,
+      "capsule tree: nodes (branch points + core centre + link nodes)", s.NumberOfNodes,
+      static_cast<double>(expected));
     const SkeletonSamples samples = ResampleSkeletonTree(tree, 0.02 * CapsuleLength);
     int inside = 0;
     for (const auto& p : samples.Points)
