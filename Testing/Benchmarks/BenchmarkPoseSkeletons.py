@@ -12,9 +12,8 @@ and its feature point (output 2, PointId). Branches of the two poses correspond 
 feature points, both placed on pose 0's surface by vertex id, are mutual nearest neighbours
 within RADIUS times pose 0's bounding-box diagonal. Printed: ends and junctions of both poses,
 the corresponding branches, and the ratio of their lengths (pose 1 / pose 0: worst and mean
-|ratio - 1|, the issue's target is within 10%), the core's length ratio, and the same for the
-branches' own polylines ("own": the node-ring skeleton of S_i from its first ring to its loop
-centre, without the link that joins it to the core's curve, which moves with the core's pose).
+|ratio - 1|, the issue's target is within 10%) and the core's length ratio. A branch's length
+runs from its first ring to the junction with the core, its link to the core included.
 "surface" tells how much the shape itself changes: per matched branch, the geodesic distance
 (fast marching) from PF_i to the vertices of LOOP_i in pose 1 over the same in pose 0, the same
 vertex ids in both (worst |ratio - 1|). A pose pair that is not isometric cannot give branch
@@ -39,15 +38,15 @@ RADIUS = 0.05
 
 
 def skeletonize(path):
-    """Mesh points, ends, junctions, {branch id: length} and {branch id: feature vertex}."""
+    """Mesh points, ends, junctions, {branch id: length}, {branch id: feature vertex} and
+    {branch id: LOOP_i vertices}."""
     reader, skeleton = skeleton_pipeline(path, OPTIONS)
     skeleton.Update()
     lines = skeleton.GetOutput(0)
     points = vtk_to_numpy(lines.GetPoints().GetData())
     node_types = vtk_to_numpy(lines.GetPointData().GetArray("NodeType"))
     branch_ids = vtk_to_numpy(lines.GetCellData().GetArray("BranchId"))
-    segment_ids = vtk_to_numpy(lines.GetPointData().GetArray("SegmentId"))
-    lengths, own_lengths = {}, {}
+    lengths = {}
     ids = vtkIdList()
     for cell in range(lines.GetNumberOfCells()):
         lines.GetCellPoints(cell, ids)
@@ -56,16 +55,14 @@ def skeletonize(path):
         for a, b in zip(chain[:-1], chain[1:]):
             step = float(np.linalg.norm(points[b] - points[a]))
             lengths[branch] = lengths.get(branch, 0.0) + step
-            if segment_ids[a] == branch and segment_ids[b] == branch:
-                own_lengths[branch] = own_lengths.get(branch, 0.0) + step
     features = skeleton.GetOutput(2).GetPointData()
     feature_of = dict(zip(vtk_to_numpy(features.GetArray("SegmentId")).astype(int).tolist(),
                           vtk_to_numpy(features.GetArray("PointId")).astype(int).tolist()))
     mesh = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
     rings = vtk_to_numpy(skeleton.GetOutput(1).GetPointData().GetArray("ConnectingRing"))
     loops = {branch: np.flatnonzero(rings == branch) for branch in feature_of}
-    return (mesh, int((node_types == 1).sum()), int((node_types == 2).sum()), lengths, own_lengths,
-            feature_of, loops)
+    return (mesh, int((node_types == 1).sum()), int((node_types == 2).sum()), lengths, feature_of,
+            loops)
 
 
 class SurfaceDistances:
@@ -109,21 +106,20 @@ def main():
                            "data", "tosca")
     directory = sys.argv[1] if len(sys.argv) > 1 else default
     print(f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'worst':>7} {'mean':>7} "
-          f"{'core':>6} {'own worst':>9} {'own mean':>8} {'surface':>7} {'vs surface':>10}  "
+          f"{'core':>6} {'surface':>7} {'vs surface':>10}  "
           "branch length ratios (pose 1 / pose 0)")
     for first, second in PAIRS:
         paths = [os.path.join(directory, name + ".off") for name in (first, second)]
         if not all(os.path.exists(p) for p in paths):
             print(f"{first + '/' + second:>18} missing, skipped")
             continue
-        mesh0, ends0, junctions0, lengths0, own0, features0, loops0 = skeletonize(paths[0])
-        _, ends1, junctions1, lengths1, own1, features1, _ = skeletonize(paths[1])
+        mesh0, ends0, junctions0, lengths0, features0, loops0 = skeletonize(paths[0])
+        _, ends1, junctions1, lengths1, features1, _ = skeletonize(paths[1])
         diagonal = float(np.linalg.norm(mesh0.max(axis=0) - mesh0.min(axis=0)))
         pairs = correspond(mesh0, features0, features1, RADIUS * diagonal)
         pairs = [(b0, b1) for b0, b1 in pairs if lengths0.get(b0) and len(loops0[b0])]
         ratios = [lengths1.get(b1, 0.0) / lengths0[b0] for b0, b1 in pairs]
         deviations = [abs(r - 1.0) for r in ratios]
-        own = [abs(own1.get(b1, 0.0) / own0[b0] - 1.0) for b0, b1 in pairs if own0.get(b0)]
         surfaces = [SurfaceDistances(p) for p in paths]
         surface_ratios = [surfaces[1].mean(features0[b0], loops0[b0]) /
                           surfaces[0].mean(features0[b0], loops0[b0]) for b0, _ in pairs]
@@ -134,8 +130,6 @@ def main():
               f"{len(pairs):>3}/{max(len(features0), len(features1)):<4} "
               f"{max(deviations, default=float('nan')):>7.3f} "
               f"{np.mean(deviations) if deviations else float('nan'):>7.3f} {core:>6.3f} "
-              f"{max(own, default=float('nan')):>9.3f} "
-              f"{np.mean(own) if own else float('nan'):>8.3f} "
               f"{max(surface, default=float('nan')):>7.3f} "
               f"{max(beyond, default=float('nan')):>10.3f}  "
               + " ".join(f"{r:.3f}" for r in ratios))
