@@ -14,6 +14,9 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from meshskeleton import vtkMDSEmbedding, vtkMeshPreparation, vtkOFFReader
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks, require_files  # noqa: E402
+
 # Measured (4,344 vertices, heat, default parameters): the poses differ by 2.29% of the diagonal
 # after alignment, the embeddings by 1.71%. The wolves differ in head and tail more than in their
 # legs, so the gain is modest; the bound is the task's 4%.
@@ -22,22 +25,9 @@ TOLERANCE = 0.04
 default_shared = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data")
 shared = sys.argv[1] if len(sys.argv) > 1 else default_shared
 paths = [os.path.join(shared, "tosca", f"wolf{pose}.off") for pose in (0, 1)]
-missing = [path for path in paths if not os.path.isfile(path)]
-if missing:
-    if os.environ.get("CI") == "true":
-        print(f"FAILED: {missing[0]} is missing, and CI=true requires ../shared/data")
-        sys.exit(1)
-    print(f"SKIPPED: {missing[0]} is missing (../shared/data is not beside the checkout)")
-    sys.exit(125)
-
-failures = []
-
-
-def check(what, condition, detail=""):
-    print(("  ok     " if condition else "  FAILED ") + what + (f" [{detail}]" if detail else ""))
-    if not condition:
-        failures.append(what)
-
+require_files("TestMDSEmbedding", paths)
+checks = Checks("TestMDSEmbedding")
+check = checks.check
 
 def points_of(mesh):
     return vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
@@ -87,5 +77,4 @@ check(f"embeddings agree within {TOLERANCE:.0%} of the diagonal", embedded <= TO
       f"{embedded:.4f}")
 check("embeddings closer than the poses", embedded < poses, f"{embedded:.4f} < {poses:.4f}")
 
-print(f"TestMDSEmbedding: {len(failures)} check(s) failed")
-sys.exit(1 if failures else 0)
+checks.finish()

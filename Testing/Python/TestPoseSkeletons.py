@@ -17,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Benchmarks"))
 from BenchmarkPoseSkeletons import RADIUS, correspond, skeletonize  # noqa: E402
-from checks import Checks  # noqa: E402
+from checks import Checks, require_files  # noqa: E402
 
 # Measured with the defaults (worst |length ratio - 1| over the matched branches): wolf 0.022,
 # centaur 0.098, cat 0.117 (5 of 6 branches matched).
@@ -29,13 +29,7 @@ default_shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", 
 shared = sys.argv[1] if len(sys.argv) > 1 else default_shared
 paths = {name: os.path.join(shared, "tosca", name + ".off")
          for first, second, _ in PAIRS for name in (first, second)}
-missing = [path for path in paths.values() if not os.path.isfile(path)]
-if missing:
-    if os.environ.get("CI") == "true":
-        print(f"FAILED: {missing[0]} is missing, and CI=true requires ../shared/data")
-        sys.exit(1)
-    print(f"SKIPPED: {missing[0]} is missing (../shared/data is not beside the checkout)")
-    sys.exit(125)
+require_files("TestPoseSkeletons", paths.values())
 
 checks = Checks("TestPoseSkeletons")
 for first, second, assert_lengths in PAIRS:

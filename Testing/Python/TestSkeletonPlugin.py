@@ -9,15 +9,10 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import Checks  # noqa: E402
+from checks import Checks, require_files  # noqa: E402
 
 mesh_file = os.path.join(sys.argv[1], "tosca", "wolf0.off")
-if not os.path.isfile(mesh_file):
-    if os.environ.get("CI") == "true":
-        print(f"TestSkeletonPlugin: {mesh_file} is missing, and CI=true: failing")
-        sys.exit(1)
-    print(f"TestSkeletonPlugin: {mesh_file} is missing: skipped")
-    sys.exit(125)
+require_files("TestSkeletonPlugin", [mesh_file])
 
 from paraview import servermanager  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403

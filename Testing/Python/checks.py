@@ -1,5 +1,21 @@
-"""Named checks for the Python tests: each prints what it measured; `finish` exits 0 or 1."""
+"""Named checks for the Python tests: each prints what it measured; `finish` exits 0 or 1.
+`require_files` skips a test (exit 125) whose ../shared/data meshes are missing, or fails it
+under CI=true, where ../shared is always there."""
+import os
 import sys
+
+
+def require_files(test_name, paths):
+    """Exits 125 (skipped), or 1 under CI=true, when one of `paths` is not a file."""
+    missing = [path for path in paths if not os.path.isfile(path)]
+    if not missing:
+        return
+    if os.environ.get("CI") == "true":
+        print(f"{test_name}: FAILED: {missing[0]} is missing, and CI=true requires ../shared/data")
+        sys.exit(1)
+    print(f"{test_name}: SKIPPED: {missing[0]} is missing (../shared/data is not beside the "
+          "checkout)")
+    sys.exit(125)
 
 
 class Checks:
