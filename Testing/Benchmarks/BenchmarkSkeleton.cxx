@@ -5,8 +5,11 @@
 // poses with the same connectivity, and the time at about 3k and 100k vertices. Asserts nothing.
 // "joined" is the mean distance again with each limb axis carried on inside the body to the body's
 // axis, where a connected skeleton must run (the target is judged on "axisdist" alone).
-// usage: BenchmarkSkeleton [--large] [--inversion]   (--large adds the 100k-vertex run;
-//        --inversion finds the cores by the paper's inversion instead of flipping)
+// usage: BenchmarkSkeleton [--large] [--inversion] [--scale S]   (--large adds the 100k-vertex
+//        run; --inversion finds the cores by the paper's inversion instead of flipping; --scale
+//        multiplies the vertex counts of the shapes and pose pairs, 4000 and 6000 by default;
+//        --write DIR writes each run's skeleton and segmented mesh there as NAME-skeleton.vtp and
+//        NAME-segmentation.vtp, to be looked at in ParaView)
 #include "ArticulatedShapes.h"
 #include "SkeletonMetrics.h"
 #include "vtkDataArray.h"
@@ -14,9 +17,12 @@
 #include "vtkMeshSkeleton.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkXMLPolyDataWriter.h"
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -34,8 +40,26 @@ struct Run
 
 /// Mirror method of every run (--inversion selects vtkMeshSkeleton::INVERSION).
 int MirrorMethod = vtkMeshSkeleton::FLIPPING;
+/// Factor on the vertex counts of the shapes (--scale).
+double VertexScale = 1.0;
+/// Directory the outputs are written to (--write); empty: none.
+std::string OutputDirectory;
 
-Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape)
+/// "3 folded 150" -> "3_folded_150", for file names.
+std::string FileStem(const std::string& name)
+{
+  std::string stem = name;
+  for (char& c : stem)
+  {
+    if (!std::isalnum(static_cast<unsigned char>(c)))
+    {
+      c = '_';
+    }
+  }
+  return stem;
+}
+
+Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape, const std::string& name)
 {
   vtkNew<vtkMeshSkeleton> filter;
   filter->SetInputData(shape.PolyData);
@@ -45,6 +69,20 @@ Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape)
   Run run;
   run.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.Figures = meshskeleton::testing::MeasureSkeleton(filter, shape);
+  if (!OutputDirectory.empty())
+  {
+    const char* suffixes[2] = { "-skeleton.vtp", "-segmentation.vtp" };
+    for (int port = 0; port < 2; ++port)
+    {
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetInputData(filter->GetOutput(port));
+      writer->SetFileName((OutputDirectory + "/" + FileStem(name) + suffixes[port]).c_str());
+      if (!writer->Write())
+      {
+        std::fprintf(stderr, "could not write %s\n", writer->GetFileName());
+      }
+    }
+  }
   run.Vertices = static_cast<int>(shape.PolyData->GetNumberOfPoints());
   return run;
 }
@@ -71,9 +109,10 @@ struct ShapeKind
 meshskeleton::synthetic::ArticulatedShapeParameters MakeShape(
   ShapeKind kind, int limbs, LimbPose pose, double angle, double noise)
 {
-  auto parameters = kind.Quadruped
-    ? meshskeleton::synthetic::MakeQuadrupedParameters(pose, angle, 6000, noise)
-    : meshskeleton::synthetic::MakeStarParameters(limbs, pose, angle, 4000, noise);
+  auto parameters = kind.Quadruped ? meshskeleton::synthetic::MakeQuadrupedParameters(
+                                       pose, angle, static_cast<int>(6000 * VertexScale), noise)
+                                   : meshskeleton::synthetic::MakeStarParameters(limbs, pose, angle,
+                                       static_cast<int>(4000 * VertexScale), noise);
   if (kind.Decimated)
   {
     parameters.OversamplingFactor = 2.0;
@@ -96,9 +135,20 @@ int main(int argc, char* argv[])
     {
       MirrorMethod = vtkMeshSkeleton::INVERSION;
     }
+    else if (std::strcmp(argv[a], "--scale") == 0 && a + 1 < argc &&
+      std::atof(argv[a + 1]) >= 0.25 && std::atof(argv[a + 1]) <= 25.0)
+    {
+      VertexScale = std::atof(argv[++a]);
+    }
+    else if (std::strcmp(argv[a], "--write") == 0 && a + 1 < argc)
+    {
+      OutputDirectory = argv[++a];
+    }
     else
     {
-      std::fprintf(stderr, "usage: BenchmarkSkeleton [--large] [--inversion]\n");
+      std::fprintf(stderr,
+        "usage: BenchmarkSkeleton [--large] [--inversion] [--scale S] [--write DIR]"
+        "   (S in [0.25, 25])\n");
       return 2;
     }
   }
@@ -145,7 +195,7 @@ int main(int argc, char* argv[])
       std::printf("%-28s shape failed: %s\n", c.Name, shape.Error.c_str());
       continue;
     }
-    Print(c.Name, c.Limbs, Skeletonize(shape));
+    Print(c.Name, c.Limbs, Skeletonize(shape, c.Name));
   }
 
   // Pose invariance: the same mesh skinned into a second pose (same vertex order, so a feature
@@ -181,8 +231,8 @@ int main(int argc, char* argv[])
       std::printf("%-26s pose pair failed: %s\n", c.Name, pair.Error.c_str());
       continue;
     }
-    const Run a = Skeletonize(pair.PoseA);
-    const Run b = Skeletonize(pair.PoseB);
+    const Run a = Skeletonize(pair.PoseA, std::string(c.Name) + " A");
+    const Run b = Skeletonize(pair.PoseB, std::string(c.Name) + " B");
     const meshskeleton::testing::PoseComparison comparison =
       meshskeleton::testing::ComparePoses(a.Figures, b.Figures, pair.PoseA);
     const bool met = comparison.SameEnds && comparison.SameJunctions &&
@@ -203,7 +253,8 @@ int main(int argc, char* argv[])
     }
     const auto shape = meshskeleton::synthetic::MakeArticulatedShape(
       meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 60.0, vertices));
-    Print(("speed, " + std::to_string(vertices) + " target").c_str(), 5, Skeletonize(shape));
+    const std::string name = "speed, " + std::to_string(vertices) + " target";
+    Print(name.c_str(), 5, Skeletonize(shape, name));
   }
   return 0;
 }

@@ -8,3 +8,5 @@ foreach (_benchmark IN ITEMS BenchmarkSegmentation BenchmarkSkeleton)
   add_executable(${_benchmark} ${_benchmark}.cxx)
   target_link_libraries(${_benchmark} PRIVATE MeshSkeletonTestShapes)
 endforeach ()
+# --write: the skeleton benchmark writes its outputs as .vtp.
+target_link_libraries(BenchmarkSkeleton PRIVATE VTK::IOXML)
