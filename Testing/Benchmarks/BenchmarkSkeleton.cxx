@@ -5,11 +5,12 @@
 // poses with the same connectivity, and the time at about 3k and 100k vertices. Asserts nothing.
 // "joined" is the mean distance again with each limb axis carried on inside the body to the body's
 // axis, where a connected skeleton must run (the target is judged on "axisdist" alone).
-// usage: BenchmarkSkeleton [--large] [--inversion] [--scale S]   (--large adds the 100k-vertex
-//        run; --inversion finds the cores by the paper's inversion instead of flipping; --scale
-//        multiplies the vertex counts of the shapes and pose pairs, 4000 and 6000 by default;
-//        --write DIR writes each run's skeleton and segmented mesh there as NAME-skeleton.vtp and
-//        NAME-segmentation.vtp, to be looked at in ParaView)
+// usage: BenchmarkSkeleton [--large] [--inversion] [--refine-boundaries] [--scale S] [--write DIR]
+//   --large adds the 100k-vertex run; --inversion finds the cores by the paper's inversion
+//   instead of flipping; --refine-boundaries moves the connecting rings to minimum cuts; --scale
+//   multiplies the vertex counts of the shapes and pose pairs (4000 and 6000 by default);
+//   --write DIR writes each run's skeleton and segmented mesh there as NAME-skeleton.vtp and
+//   NAME-segmentation.vtp, to be looked at in ParaView.
 #include "ArticulatedShapes.h"
 #include "SkeletonMetrics.h"
 #include "vtkDataArray.h"
@@ -40,6 +41,8 @@ struct Run
 
 /// Mirror method of every run (--inversion selects vtkMeshSkeleton::INVERSION).
 int MirrorMethod = vtkMeshSkeleton::FLIPPING;
+/// Minimum-cut connecting rings (--refine-boundaries, vtkMeshSkeleton::SetRefineBoundaries).
+bool RefineBoundaries = false;
 /// Factor on the vertex counts of the shapes (--scale).
 double VertexScale = 1.0;
 /// Directory the outputs are written to (--write); empty: none.
@@ -64,6 +67,7 @@ Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape, const st
   vtkNew<vtkMeshSkeleton> filter;
   filter->SetInputData(shape.PolyData);
   filter->SetMirrorMethod(MirrorMethod);
+  filter->SetRefineBoundaries(RefineBoundaries);
   const auto start = std::chrono::steady_clock::now();
   filter->Update();
   Run run;
@@ -140,6 +144,10 @@ int main(int argc, char* argv[])
     {
       VertexScale = std::atof(argv[++a]);
     }
+    else if (std::strcmp(argv[a], "--refine-boundaries") == 0)
+    {
+      RefineBoundaries = true;
+    }
     else if (std::strcmp(argv[a], "--write") == 0 && a + 1 < argc)
     {
       OutputDirectory = argv[++a];
@@ -147,7 +155,8 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(stderr,
-        "usage: BenchmarkSkeleton [--large] [--inversion] [--scale S] [--write DIR]"
+        "usage: BenchmarkSkeleton [--large] [--inversion] [--refine-boundaries]"
+        " [--scale S] [--write DIR]"
         "   (S in [0.25, 25])\n");
       return 2;
     }
