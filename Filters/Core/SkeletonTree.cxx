@@ -321,6 +321,39 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
         bestParameter = parameter;
       }
     }
+    // A loop beyond an end of the core's curve: the curve goes on along its end edge to the
+    // loop centre's projection, so that the branch meets the core where its loop lies along the
+    // core's axis rather than where the principal curve happened to stop, which changes with
+    // the pose (a quadruped's tail: its link 12% longer in one pose than in the other).
+    if (bestEdge >= 0 && options.MaximumCoreExtensionRadiusFraction > 0.0 &&
+      (bestParameter == 0.0 || bestParameter == 1.0))
+    {
+      const int endNode = bestParameter == 0.0 ? edges[bestEdge].A : edges[bestEdge].B;
+      const int innerNode = bestParameter == 0.0 ? edges[bestEdge].B : edges[bestEdge].A;
+      int coreDegree = 0;
+      for (const WorkEdge& edge : edges)
+      {
+        coreDegree += !edge.Removed && edge.IsCore && (edge.A == endNode || edge.B == endNode);
+      }
+      const Eigen::Vector3d direction = nodes[endNode].Position - nodes[innerNode].Position;
+      const double length = direction.norm();
+      if (coreDegree == 1 && length > 0.0)
+      {
+        const Eigen::Vector3d unit = direction / length;
+        const double extension = std::min((loopCenter - nodes[endNode].Position).dot(unit),
+          options.MaximumCoreExtensionRadiusFraction * nodes[endNode].Radius);
+        const double endRadius = nodes[endNode].Radius;
+        if (extension > MergeDistance(endRadius, endRadius, options))
+        {
+          const int segmentId = edges[bestEdge].SegmentId;
+          const int extended =
+            addNode(nodes[endNode].Position + extension * unit, endRadius, segmentId, true);
+          addEdge(endNode, extended, segmentId, true);
+          bestEdge = static_cast<int>(edges.size()) - 1;
+          bestParameter = 1.0;
+        }
+      }
+    }
     if (bestEdge >= 0)
     {
       const WorkEdge split = edges[bestEdge];

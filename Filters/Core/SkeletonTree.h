@@ -13,6 +13,10 @@
  *    junction radius around the attachment point) are trimmed (at least the first point stays),
  *    and the last remaining one is joined to the attachment point: no gap, no kink inside the
  *    core.
+ *    A loop centre beyond an end of the core's curve (its nearest point is that end) gets the
+ *    curve carried on along its end edge to the loop centre's projection (at most
+ *    MaximumCoreExtensionRadiusFraction end radii): the branch then meets the core where its
+ *    loop lies along the core's axis, not where the principal curve happened to stop.
  * 3. Core spurs (core ends whose path to the nearest junction is shorter than
  *    SpurRadiusFraction times the junction radius) are pruned; after step 4 every other end that
  *    is not a branch tip is pruned by the same rule (with the largest radius along its path),
@@ -81,6 +85,10 @@ struct SkeletonTreeOptions
   double MergeRadiusFraction = 0.05;
   /// Absolute merge distance, used as well (nodes without radius only merge by this).
   double MinimumMergeDistance = 0.0;
+  /// A branch whose loop centre lies beyond an end of the core's curve attaches to the curve
+  /// carried on along its end edge to the loop centre's projection, by at most this fraction of
+  /// the end's radius (0: attach at the end).
+  double MaximumCoreExtensionRadiusFraction = 2.0;
   /// Trim branch points closer to the attachment point than this fraction of the junction
   /// radius (max of the core radius there and the branch's loop radius).
   double TrimRadiusFraction = 0.5;

@@ -489,6 +489,41 @@ void TestTrees()
     Check(after < 0.75 * before && ComputeSkeletonTreeStatistics(tree).IsTree(),
       "junction smoothing lowers the max turning angle (deg)", after, 0.75 * before);
   }
+  // A branch whose loop lies beyond the end of the core's curve (a tail): the curve goes on to
+  // the loop centre's projection, at most MaximumCoreExtensionRadiusFraction radii.
+  {
+    const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 1, 0, 0 }, 9, 0.8, 0);
+    auto coreReach = [&core](const std::vector<SkeletonCurve>& branches, double fraction)
+    {
+      SkeletonTreeOptions options;
+      options.MaximumCoreExtensionRadiusFraction = fraction;
+      const SkeletonTree tree = JoinSkeleton(branches, core, options);
+      double reach = -1e9;
+      for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
+      {
+        if (tree.SegmentIds[v] == 0)
+        {
+          reach = std::max(reach, tree.Points[v].x());
+        }
+      }
+      return std::make_pair(reach, ComputeSkeletonTreeStatistics(tree).IsTree());
+    };
+    const std::vector<SkeletonCurve> near{ StraightCurve(
+      { 5, 0, 0.2 }, { 2, 0, 0.2 }, 13, 0.3, 1) };
+    const std::vector<SkeletonCurve> far{ StraightCurve({ 7, 0, 0.2 }, { 4, 0, 0.2 }, 13, 0.3, 1) };
+    const auto [nearReach, nearTree] = coreReach(near, 2.0);
+    const auto [farReach, farTree] = coreReach(far, 2.0);
+    const auto [unextended, unextendedTree] = coreReach(near, 0.0);
+    std::printf("   core end at x = 1, loop centre at x = 2 (4): the core reaches x = %.3f (%.3f); "
+                "%.3f without extension\n",
+      nearReach, farReach, unextended);
+    Check(nearTree && std::abs(nearReach - 2.0) < 1e-9, "core curve carried on to a loop beyond it",
+      nearReach, 2.0);
+    Check(farTree && std::abs(farReach - (1.0 + 2.0 * 0.8)) < 1e-9,
+      "core extension capped at 2 end radii", farReach, 1.0 + 2.0 * 0.8);
+    Check(unextendedTree && std::abs(unextended - 1.0) < 1e-9,
+      "MaximumCoreExtensionRadiusFraction 0 attaches at the end", unextended, 1.0);
+  }
   // A loop centre 12 ring spacings above the core, the branch arriving at 45 degrees: smoothing
   // rounds the corner at the loop centre and leaves the branch where it is: 0.46 spacings at most
   // (smoothing the link as one edge dragged the loop centre 1.6 spacings towards the junction,
