@@ -1,10 +1,9 @@
 """vtkMeshSkeleton on real pose pairs: TOSCA's wolf, centaur and cat, each in two poses with the
-same connectivity. Asserted, per pair: the same number of ends and of junctions. For the wolf and
-the centaur also: every branch matched by its feature point (as BenchmarkPoseSkeletons matches
-them) and every matched branch's length within 10% of its length in the other pose (the issue's
-pose target). The cat's figures are printed, not asserted on lengths: its head's feature point is
-the mouth in one pose and an ear in the other, and its tail's surface itself shrinks by 10%
-between the poses (see BenchmarkPoseSkeletons' "surface" column).
+same connectivity. Asserted, per pair: the same number of ends and of junctions, the branches
+matched by their feature points (as BenchmarkPoseSkeletons matches them), and every matched
+branch's length within 10% of its length in the other pose (the issue's pose target). All
+branches must match, except on the cat, whose head's feature point is the mouth in one pose and
+an ear in the other (the segmentation's choice between two tips of nearly equal geodesic sum).
 
 usage: /usr/bin/python3 TestPoseSkeletons.py SHARED_DATA_DIR   (with PYTHONPATH holding the
        package). When the meshes are missing the test is skipped (exit 125), or fails under
@@ -20,9 +19,10 @@ from BenchmarkPoseSkeletons import RADIUS, correspond, skeletonize  # noqa: E402
 from checks import Checks, require_files  # noqa: E402
 
 # Measured with the defaults (worst |length ratio - 1| over the matched branches): wolf 0.022,
-# centaur 0.098, cat 0.117 (5 of 6 branches matched).
+# centaur 0.098, cat 0.070 (5 of 6 branches matched).
 LENGTH_TOLERANCE = 0.10
-PAIRS = [("wolf0", "wolf1", True), ("centaur0", "centaur1", True), ("cat0", "cat1", False)]
+# (pose 0, pose 1, branches that may go unmatched)
+PAIRS = [("wolf0", "wolf1", 0), ("centaur0", "centaur1", 0), ("cat0", "cat1", 1)]
 
 default_shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
                               "shared", "data")
@@ -32,7 +32,7 @@ paths = {name: os.path.join(shared, "tosca", name + ".off")
 require_files("TestPoseSkeletons", paths.values())
 
 checks = Checks("TestPoseSkeletons")
-for first, second, assert_lengths in PAIRS:
+for first, second, unmatched in PAIRS:
     mesh0, ends0, junctions0, lengths0, features0, _ = skeletonize(paths[first])
     _, ends1, junctions1, lengths1, features1, _ = skeletonize(paths[second])
     diagonal = float(np.linalg.norm(mesh0.max(axis=0) - mesh0.min(axis=0)))
@@ -46,10 +46,9 @@ for first, second, assert_lengths in PAIRS:
     checks.check(f"{first}/{second}: same number of ends", ends0 == ends1, f"{ends0} vs {ends1}")
     checks.check(f"{first}/{second}: same number of junctions", junctions0 == junctions1,
                  f"{junctions0} vs {junctions1}")
-    if assert_lengths:
-        checks.check(f"{first}/{second}: every branch matched",
-                     len(pairs) == branches and len(features0) == len(features1),
-                     f"{len(pairs)} of {branches}")
-        checks.check(f"{first}/{second}: branch lengths within {LENGTH_TOLERANCE:.0%}",
-                     worst <= LENGTH_TOLERANCE, f"worst {worst:.3f}")
+    checks.check(f"{first}/{second}: branches matched (at most {unmatched} not)",
+                 len(pairs) >= branches - unmatched and len(features0) == len(features1),
+                 f"{len(pairs)} of {branches}")
+    checks.check(f"{first}/{second}: matched branch lengths within {LENGTH_TOLERANCE:.0%}",
+                 worst <= LENGTH_TOLERANCE, f"worst {worst:.3f}")
 checks.finish()
