@@ -155,6 +155,33 @@ void AddSegmentationArrays(vtkPolyData* mesh, const SegmentationArrays& arrays);
 void AppendSkeletonTree(
   const SkeletonTree& tree, int branchOffset, int component, vtkPolyData* skeleton);
 
+/// The inside fraction of a skeleton of several components: their fractions weighted by their
+/// lengths, or their plain mean when every component is a single point (a round shape without
+/// branches, whose skeleton is its centre).
+class InsideFractionAccumulator
+{
+public:
+  void Add(double fraction, double length)
+  {
+    this->Weighted += fraction * length;
+    this->TotalLength += length;
+    this->Sum += fraction;
+    ++this->Count;
+  }
+  double Get() const
+  {
+    return this->TotalLength > 0.0 ? this->Weighted / this->TotalLength
+      : this->Count > 0            ? this->Sum / this->Count
+                                   : 0.0;
+  }
+
+private:
+  double Weighted = 0.0;
+  double TotalLength = 0.0;
+  double Sum = 0.0;
+  int Count = 0;
+};
+
 } // namespace meshskeleton
 
 #endif

@@ -97,7 +97,7 @@ int vtkMeshSkeleton::RequestData(
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
   double refinementSeconds = 0.0;
-  double insideWeighted = 0.0, insideWeights = 0.0;
+  meshskeleton::InsideFractionAccumulator inside;
   int movedInside = 0;
   int branchOffset = 0;
   double verticesDone = 0.0;
@@ -164,11 +164,10 @@ int vtkMeshSkeleton::RequestData(
     this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
     this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
     skeletonSeconds += result.SkeletonSeconds;
-    insideWeighted += result.InsideFraction * result.TreeStatistics.TotalLength;
-    insideWeights += result.TreeStatistics.TotalLength;
+    inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
     movedInside += result.NumberOfPointsMovedInside;
   }
-  this->InsideFraction = insideWeights > 0.0 ? insideWeighted / insideWeights : 0.0;
+  this->InsideFraction = inside.Get();
 
   segmented->ShallowCopy(prepared);
   meshskeleton::AddSegmentationArrays(segmented, arrays);

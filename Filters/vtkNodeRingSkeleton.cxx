@@ -80,7 +80,7 @@ int vtkNodeRingSkeleton::RequestData(
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
-  double insideWeighted = 0.0, insideWeights = 0.0;
+  meshskeleton::InsideFractionAccumulator inside;
   int movedInside = 0;
   double verticesDone = 0.0;
   std::vector<int> localIndex;
@@ -179,11 +179,10 @@ int vtkNodeRingSkeleton::RequestData(
     meshskeleton::AppendSkeletonTree(result.Tree, offset, component, skeleton);
     this->NumberOfBranches += static_cast<int>(result.Branches.size());
     ++this->NumberOfSkeletonComponents;
-    insideWeighted += result.InsideFraction * result.TreeStatistics.TotalLength;
-    insideWeights += result.TreeStatistics.TotalLength;
+    inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
     movedInside += result.NumberOfPointsMovedInside;
   }
-  this->InsideFraction = insideWeights > 0.0 ? insideWeighted / insideWeights : 0.0;
+  this->InsideFraction = inside.Get();
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds",
