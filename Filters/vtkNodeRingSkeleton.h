@@ -69,10 +69,10 @@ public:
   ///@}
 
   ///@{
-  /// A core whose longest principal axis (in S_MDS when the segmentation left it) is less than
-  /// this times the second is round, and its skeleton is its centre, where all branches meet
-  /// (default 1.15: spherical bodies measure 1.01-1.08, the CGAL hand's palm 1.05, elongated
-  /// bodies 1.3 and more). 1 always fits a curve.
+  /// A core whose longest principal axis (area-weighted, in S_MDS when the segmentation left it)
+  /// is less than this times the second is round, and its skeleton is its centre, where all
+  /// branches meet (default 1.15: spherical bodies measure 1.01-1.03, the CGAL hand's palm 1.13,
+  /// elongated bodies 1.2 and more). 1 always fits a curve.
   vtkSetClampMacro(RoundCoreAxisRatio, double, 1.0, 10.0);
   vtkGetMacro(RoundCoreAxisRatio, double);
   ///@}

@@ -243,9 +243,10 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="10" />
         <Documentation>
-          A core whose longest principal axis is less than this times the second is round: its
-          skeleton is its centre, where all branches meet. 1.15 (default) takes spherical bodies
-          (1.01-1.08) and keeps a curve for elongated ones (1.3 and more); 1 always fits a curve.
+          A core whose longest principal axis (area-weighted) is less than this times the second
+          is round: its skeleton is its centre, where all branches meet. 1.15 (default) takes
+          spherical bodies (1.01-1.03) and keeps a curve for elongated ones (1.2 and more); 1
+          always fits a curve.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="KeepInside"
@@ -498,9 +499,10 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="10" />
         <Documentation>
-          A core whose longest principal axis is less than this times the second is round: its
-          skeleton is its centre, where all branches meet. 1.15 (default) takes spherical bodies
-          (1.01-1.08) and keeps a curve for elongated ones (1.3 and more); 1 always fits a curve.
+          A core whose longest principal axis (area-weighted) is less than this times the second
+          is round: its skeleton is its centre, where all branches meet. 1.15 (default) takes
+          spherical bodies (1.01-1.03) and keeps a curve for elongated ones (1.2 and more); 1
+          always fits a curve.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="KeepInside"

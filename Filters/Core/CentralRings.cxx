@@ -9,6 +9,56 @@
 namespace meshskeleton
 {
 
+PrincipalAxes ComputePrincipalAxes(
+  const std::vector<Eigen::Vector3d>& positions, const std::vector<double>* weights)
+{
+  PrincipalAxes result;
+  const int n = static_cast<int>(positions.size());
+  if (n == 0 || (weights && static_cast<int>(weights->size()) != n))
+  {
+    return result;
+  }
+  auto weightOf = [weights](int i) { return weights ? (*weights)[i] : 1.0; };
+  // First moments (m_100, m_010, m_001): the gravity centre O.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double totalWeight = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    if (!positions[i].allFinite() || !std::isfinite(weightOf(i)) || weightOf(i) < 0.0)
+    {
+      return result;
+    }
+    centre += weightOf(i) * positions[i];
+    totalWeight += weightOf(i);
+  }
+  if (!(totalWeight > 0.0))
+  {
+    return result;
+  }
+  centre /= totalWeight;
+  // Central second moments: the covariance whose eigenvectors are the PCA axes.
+  Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d offset = positions[i] - centre;
+    moments.noalias() += weightOf(i) * offset * offset.transpose();
+  }
+  moments /= totalWeight;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moments);
+  for (int c = 0; c < 3; ++c)
+  {
+    Eigen::Vector3d axis = eigen.eigenvectors().col(2 - c); // decreasing eigenvalue
+    Eigen::Index largest = 0;
+    axis.cwiseAbs().maxCoeff(&largest);
+    result.Axes.col(c) = axis(largest) < 0.0 ? Eigen::Vector3d(-axis) : axis; // deterministic sign
+    result.Deviations(c) = std::sqrt(std::max(eigen.eigenvalues()(2 - c), 0.0));
+  }
+  result.Axes.col(2) = result.Axes.col(0).cross(result.Axes.col(1));
+  result.Center = centre;
+  result.Success = true;
+  return result;
+}
+
 CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& positions,
   const CentralRingsParameters& parameters, const std::vector<Eigen::Vector3d>* centerPositions)
 {
@@ -28,8 +78,6 @@ CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& posit
     result.Error = "fewer vertices than MinimumVerticesPerRing";
     return result;
   }
-  // First moments (m_100, m_010, m_001): the gravity centre O.
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (int i = 0; i < n; ++i)
   {
     if (!vertices[i].allFinite() || !centered[i].allFinite())
@@ -37,28 +85,12 @@ CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& posit
       result.Error = "non-finite vertex";
       return result;
     }
-    centre += vertices[i];
   }
-  centre /= n;
-  // Central second moments: the covariance whose eigenvectors are the PCA axes.
-  Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& vertex : vertices)
-  {
-    const Eigen::Vector3d offset = vertex - centre;
-    moments.noalias() += offset * offset.transpose();
-  }
-  moments /= n;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moments);
-  Eigen::Matrix3d axes;
-  for (int c = 0; c < 3; ++c)
-  {
-    Eigen::Vector3d axis = eigen.eigenvectors().col(2 - c); // decreasing eigenvalue
-    Eigen::Index largest = 0;
-    axis.cwiseAbs().maxCoeff(&largest);
-    axes.col(c) = axis(largest) < 0.0 ? Eigen::Vector3d(-axis) : axis; // deterministic sign
-    result.AxisDeviations(c) = std::sqrt(std::max(eigen.eigenvalues()(2 - c), 0.0));
-  }
-  axes.col(2) = axes.col(0).cross(axes.col(1));
+  // The gravity centre O and the axes A, B, C from the (unweighted, as the paper's) moments.
+  const PrincipalAxes principal = ComputePrincipalAxes(vertices);
+  const Eigen::Vector3d centre = principal.Center;
+  const Eigen::Matrix3d axes = principal.Axes;
+  result.AxisDeviations = principal.Deviations;
   result.GravityCenter = centre;
   result.Axes = axes;
 

@@ -43,6 +43,26 @@ struct CentralRingsParameters
   int MinimumVerticesPerRing = 8;
 };
 
+/// Gravity centre, principal axes (columns by decreasing second moment, deterministic signs,
+/// right-handed) and standard deviations along them.
+struct PrincipalAxes
+{
+  bool Success = false;
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d Axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d Deviations = Eigen::Vector3d::Zero();
+};
+
+/**
+ * Principal axes of `positions`, weighted by `weights` (one per position, e.g. lumped vertex
+ * areas) when given. Weighted by area, the deviations follow the surface rather than its
+ * sampling: a UV sphere's vertices crowd at its poles, and unweighted its deviations differ by a
+ * factor 1.4. Fails (Success false) on empty or non-finite input, negative weights, weights
+ * that sum to zero or a size mismatch.
+ */
+PrincipalAxes ComputePrincipalAxes(
+  const std::vector<Eigen::Vector3d>& positions, const std::vector<double>* weights = nullptr);
+
 struct CentralRingsResult
 {
   bool Success = false;

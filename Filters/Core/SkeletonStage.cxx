@@ -282,9 +282,19 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     ? ComputeCentralRings(corePositions, parameters.CentralRings)
     : ComputeCentralRings(embeddedCore, parameters.CentralRings, &corePositions);
   // A round core has no axis of its own: its longest principal axis is picked by the few
-  // vertices the branches' loops happen to leave, and changes from one pose to the next.
-  const bool roundCore = centralRings.Success &&
-    centralRings.AxisDeviations(0) < parameters.RoundCoreAxisRatio * centralRings.AxisDeviations(1);
+  // vertices the branches' loops happen to leave, and changes from one pose to the next. Its
+  // roundness is judged on area-weighted moments, so that the sampling does not decide (a UV
+  // sphere's crowded poles); the rings keep the paper's vertex moments.
+  std::vector<double> coreAreas;
+  for (int vertex : coreVertices)
+  {
+    coreAreas.push_back(areas[vertex]);
+  }
+  const PrincipalAxes shape =
+    ComputePrincipalAxes(embeddedCore.empty() ? corePositions : embeddedCore, &coreAreas);
+  const Eigen::Vector3d deviations = shape.Success ? shape.Deviations : centralRings.AxisDeviations;
+  const bool roundCore =
+    centralRings.Success && deviations(0) < parameters.RoundCoreAxisRatio * deviations(1);
   if (centralRings.Success && centralRings.Centers.size() >= 2 && !roundCore)
   {
     std::vector<double> weights(centralRings.VertexCounts.begin(), centralRings.VertexCounts.end());

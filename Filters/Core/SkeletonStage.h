@@ -44,11 +44,12 @@ struct SkeletonStageParameters
   CentralRingsParameters CentralRings;
   PrincipalCurveParameters CoreCurve;
   SkeletonTreeOptions Tree;
-  /// A core whose longest principal axis (standard deviation of its vertices along it) is less
-  /// than this times the second one is round, and its skeleton is its centre. 1.15: in S_MDS
-  /// (in original coordinates) synthetic spherical bodies measure 1.01-1.08 (1.01-1.03), the CGAL
-  /// hand's palm 1.05 (1.12), dino 1.31 (1.59), armadillo 1.40 (1.26) and TOSCA's and CGAL's other
-  /// animals 1.47-2.65 (1.59-3.92).
+  /// A core whose longest principal axis (area-weighted standard deviation of its vertices along
+  /// it, see ComputePrincipalAxes) is less than this times the second one is round, and its
+  /// skeleton is its centre. 1.15: in S_MDS, synthetic spherical bodies measure 1.01-1.03, the
+  /// CGAL hand's palm 1.13, dino 1.20, armadillo 1.35, camel 1.52, cactus 1.61, man 1.83 and
+  /// TOSCA's animals 1.78-2.02 (unweighted, as the paper's moments: 1.01-1.04, 1.05, 1.31, 1.40,
+  /// 1.69, 1.48, 1.83 and 1.90-2.40; a UV sphere 1.41).
   double RoundCoreAxisRatio = 1.15;
   /// Move ring centres and core-curve points that fall outside the mesh to its inside.
   bool KeepInside = true;

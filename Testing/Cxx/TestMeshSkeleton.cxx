@@ -16,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProminentSegmentation.h"
+#include "vtkSphereSource.h"
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -176,6 +177,24 @@ int TestMeshSkeleton(int, char*[])
     check.Equal("a spherical body's core is one point", corePoints[0], 1);
     check.True("RoundCoreAxisRatio 1 gives the sphere a core curve", corePoints[1] > 1,
       std::to_string(corePoints[1]));
+  }
+  // A sphere has no branch: its skeleton is its centre, a single point, which is inside (the
+  // length-weighted inside fraction of a skeleton without length used to read 0).
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(40);
+    sphere->SetPhiResolution(20);
+    vtkNew<vtkMeshSkeleton> filter;
+    filter->SetInputConnection(sphere->GetOutputPort());
+    filter->Update();
+    vtkPolyData* skeleton = filter->GetOutput(0);
+    std::cout << "sphere: " << filter->GetNumberOfBranches() << " branches, "
+              << skeleton->GetNumberOfPoints() << " skeleton point(s), inside fraction "
+              << filter->GetInsideFraction() << "\n";
+    check.Equal(
+      "a sphere's skeleton is one point", skeleton->GetNumberOfPoints(), static_cast<vtkIdType>(1));
+    check.True("a sphere's centre counts as inside", filter->GetInsideFraction() == 1.0,
+      std::to_string(filter->GetInsideFraction()));
   }
   // The stages one by one give the composite's skeleton: vtkProminentSegmentation leaves S_MDS
   // (EmbeddedCoordinates), on which vtkNodeRingSkeleton cuts the core's central rings, as

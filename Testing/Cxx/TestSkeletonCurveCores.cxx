@@ -382,6 +382,41 @@ void TestCentralRings()
     "too few vertices fail");
 }
 
+void TestPrincipalAxes()
+{
+  std::printf("Principal axes of a UV-sampled sphere, unweighted and area-weighted\n");
+  // A unit sphere sampled on a latitude-longitude grid: its rings of latitude crowd at the
+  // poles, so the vertex moments make it look elongated along z. Weighted by the area element
+  // sin(polar angle) it is round again.
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> areas;
+  const int latitudes = 40, longitudes = 80;
+  for (int i = 0; i < latitudes; ++i)
+  {
+    const double polar = Pi * (i + 0.5) / latitudes;
+    for (int j = 0; j < longitudes; ++j)
+    {
+      const double azimuth = 2.0 * Pi * j / longitudes;
+      points.emplace_back(
+        std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar));
+      areas.push_back(std::sin(polar));
+    }
+  }
+  const PrincipalAxes plain = ComputePrincipalAxes(points);
+  const PrincipalAxes weighted = ComputePrincipalAxes(points, &areas);
+  const double plainRatio = plain.Deviations(0) / plain.Deviations(1);
+  const double weightedRatio = weighted.Deviations(0) / weighted.Deviations(1);
+  std::printf("  longest / second deviation: %.3f unweighted, %.3f area-weighted\n", plainRatio,
+    weightedRatio);
+  Check(plain.Success && plainRatio > 1.3 && std::abs(plain.Axes.col(0).z()) > 0.99,
+    "unweighted: the crowded poles make the z axis the longest");
+  Check(weighted.Success && weightedRatio < 1.02, "area-weighted: the sphere is round");
+  Check(weighted.Center.norm() < 1e-9, "area-weighted centre at the sphere's centre");
+  const std::vector<double> zeros(points.size(), 0.0);
+  Check(!ComputePrincipalAxes(points, &zeros).Success, "weights summing to zero fail");
+  Check(!ComputePrincipalAxes({}).Success, "empty input fails");
+}
+
 void TestCentralRingsOnStraightenedCore()
 {
   std::printf("Central rings cut on a straightened copy (L-shaped core)\n");
@@ -866,6 +901,7 @@ int main(int argc, char* argv[])
   const auto start = std::chrono::steady_clock::now();
   TestPrincipalCurve();
   TestCentralRings();
+  TestPrincipalAxes();
   TestCentralRingsOnStraightenedCore();
   TestWindingNumber();
   TestMovePointInside();
