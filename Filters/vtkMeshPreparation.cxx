@@ -10,6 +10,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -51,6 +52,7 @@ int vtkMeshPreparation::RequestData(
   this->NumberOfComponents = this->NumberOfBoundaryLoops = this->NumberOfNonManifoldEdges = 0;
   this->EulerCharacteristic = this->Genus = 0;
   this->NumberOfRemovedPoints = this->NumberOfDroppedCells = 0;
+  this->NumberOfReorientedTriangles = 0;
 
   if (!input || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
@@ -282,6 +284,74 @@ int vtkMeshPreparation::RequestData(
     }
   }
 
+  // A closed component wound clockwise (normals inwards: signed volume < 0) is turned round, as
+  // every inside test and the concave-crease weights of later stages read the winding: on such a
+  // mesh the skeleton was "0% inside" and moving points inside pushed them out.
+  {
+    std::vector<char> componentIsOpen(static_cast<std::size_t>(this->NumberOfComponents), 0);
+    for (vtkIdType point = 0; point < numberOfPoints; ++point)
+    {
+      if (onBoundary[point])
+      {
+        componentIsOpen[pointComponent->GetValue(point)] = 1;
+      }
+    }
+    std::vector<double> signedVolume(static_cast<std::size_t>(this->NumberOfComponents), 0.0);
+    std::vector<vtkIdType> referencePoint(static_cast<std::size_t>(this->NumberOfComponents), -1);
+    for (vtkIdType point = 0; point < numberOfPoints; ++point)
+    {
+      vtkIdType& reference = referencePoint[pointComponent->GetValue(point)];
+      reference = reference < 0 ? point : reference;
+    }
+    auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      const vtkIdType component = pointComponent->GetValue(ids[0]);
+      // Relative to a point of the component, so that far-off coordinates cost no precision.
+      double origin[3], corner[3][3];
+      mesh->GetPoint(referencePoint[component], origin);
+      for (int k = 0; k < 3; ++k)
+      {
+        mesh->GetPoint(ids[k], corner[k]);
+        for (int c = 0; c < 3; ++c)
+        {
+          corner[k][c] -= origin[c];
+        }
+      }
+      signedVolume[component] += vtkMath::Determinant3x3(corner[0], corner[1], corner[2]) / 6.0;
+    }
+    std::vector<char> flip(static_cast<std::size_t>(this->NumberOfComponents), 0);
+    bool anyFlip = false;
+    for (vtkIdType component = 0; component < this->NumberOfComponents; ++component)
+    {
+      flip[component] = !componentIsOpen[component] && signedVolume[component] < 0.0;
+      anyFlip = anyFlip || flip[component];
+    }
+    if (anyFlip)
+    {
+      vtkNew<vtkCellArray> oriented;
+      oriented->AllocateEstimate(numberOfTriangles, 3);
+      for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        iterator->GetCurrentCell(size, ids);
+        const bool reverse = flip[pointComponent->GetValue(ids[0])] != 0;
+        const vtkIdType corners[3] = { ids[0], reverse ? ids[2] : ids[1],
+          reverse ? ids[1] : ids[2] };
+        oriented->InsertNextCell(3, corners);
+        this->NumberOfReorientedTriangles += reverse ? 1 : 0;
+      }
+      vtkNew<vtkPolyData> reoriented;
+      reoriented->ShallowCopy(mesh);
+      reoriented->SetPolys(oriented);
+      mesh = reoriented;
+    }
+  }
+
   this->EulerCharacteristic = numberOfPoints - numberOfEdges + numberOfTriangles;
   const vtkIdType twiceGenus =
     2 * this->NumberOfComponents - this->EulerCharacteristic - this->NumberOfBoundaryLoops;
@@ -300,6 +370,7 @@ int vtkMeshPreparation::RequestData(
   AddCount(fieldData, "Genus", this->Genus);
   AddCount(fieldData, "NumberOfRemovedPoints", this->NumberOfRemovedPoints);
   AddCount(fieldData, "NumberOfDroppedCells", this->NumberOfDroppedCells);
+  AddCount(fieldData, "NumberOfReorientedTriangles", this->NumberOfReorientedTriangles);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -316,4 +387,5 @@ void vtkMeshPreparation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Genus: " << this->Genus << "\n";
   os << indent << "NumberOfRemovedPoints: " << this->NumberOfRemovedPoints << "\n";
   os << indent << "NumberOfDroppedCells: " << this->NumberOfDroppedCells << "\n";
+  os << indent << "NumberOfReorientedTriangles: " << this->NumberOfReorientedTriangles << "\n";
 }

@@ -9,11 +9,14 @@
  * within MergeTolerance times the bounding-box diagonal; the order of the points is kept, so a mesh
  * that needs no cleaning keeps its point ids); triangles that became degenerate (a repeated corner,
  * or an area below DegenerateAreaTolerance times the squared diagonal) and repeated triangles are
- * dropped; vertices and lines are dropped; unused points are removed.
+ * dropped; vertices and lines are dropped; unused points are removed. A closed component wound
+ * clockwise (normals pointing inwards, negative signed volume) has its triangles turned round, so
+ * that inside tests and concave creases read right downstream; open components are left as they
+ * are.
  *
- * The report, computed on the cleaned mesh: connected components (vtkPolyDataConnectivityFilter),
- * boundary loops and non-manifold edges (vtkFeatureEdges; loops are the connected pieces of the
- * boundary edges), the Euler characteristic V - E + F, and the genus
+ * The report, computed on the cleaned mesh: connected components (union-find over the triangles'
+ * edges), boundary loops and non-manifold edges (from the sorted edge list; loops are the
+ * connected pieces of the boundary edges), the Euler characteristic V - E + F, and the genus
  * g = (2 C - chi - B) / 2, summed over components, which is -1 (undefined) when the mesh has
  * non-manifold edges.
  *
@@ -22,9 +25,9 @@
  * Output: vtkPolyData of triangles with the input's point data (of the kept points), the point and
  * cell array `ComponentId`, and field data `NumberOfComponents`, `NumberOfBoundaryLoops`,
  * `NumberOfNonManifoldEdges`, `EulerCharacteristic`, `Genus`, `NumberOfRemovedPoints`,
- * `NumberOfDroppedCells` (one value each; removed points are the merged and the unused ones,
- * dropped cells the degenerate and repeated triangles and the vertices and lines), also returned by
- * the getters after an update.
+ * `NumberOfDroppedCells`, `NumberOfReorientedTriangles` (one value each; removed points are the
+ * merged and the unused ones, dropped cells the degenerate and repeated triangles and the vertices
+ * and lines), also returned by the getters after an update.
  */
 #ifndef vtkMeshPreparation_h
 #define vtkMeshPreparation_h
@@ -62,6 +65,7 @@ public:
   vtkGetMacro(Genus, vtkIdType);
   vtkGetMacro(NumberOfRemovedPoints, vtkIdType);
   vtkGetMacro(NumberOfDroppedCells, vtkIdType);
+  vtkGetMacro(NumberOfReorientedTriangles, vtkIdType);
   ///@}
 
 protected:
@@ -80,6 +84,7 @@ protected:
   vtkIdType Genus = 0;
   vtkIdType NumberOfRemovedPoints = 0;
   vtkIdType NumberOfDroppedCells = 0;
+  vtkIdType NumberOfReorientedTriangles = 0;
 
 private:
   vtkMeshPreparation(const vtkMeshPreparation&) = delete;

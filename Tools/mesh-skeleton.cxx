@@ -513,6 +513,7 @@ int main(int argc, char* argv[])
               << ", \"genus\": " << preparation->GetGenus()
               << ", \"removed_points\": " << preparation->GetNumberOfRemovedPoints()
               << ", \"dropped_cells\": " << preparation->GetNumberOfDroppedCells()
+              << ", \"reoriented_triangles\": " << preparation->GetNumberOfReorientedTriangles()
               << ", \"skeleton\": " << (options.ReportOnly ? "false" : "true");
     if (!options.ReportOnly)
     {
@@ -545,7 +546,9 @@ int main(int argc, char* argv[])
                                             : std::to_string(preparation->GetGenus()))
             << "\n"
             << "  removed points       " << preparation->GetNumberOfRemovedPoints() << "\n"
-            << "  dropped cells        " << preparation->GetNumberOfDroppedCells() << "\n";
+            << "  dropped cells        " << preparation->GetNumberOfDroppedCells() << "\n"
+            << "  reoriented triangles " << preparation->GetNumberOfReorientedTriangles()
+            << " (closed components wound inwards, turned round)\n";
   if (options.ReportOnly)
   {
     std::cout << "  seconds              " << std::setprecision(3) << seconds << "\n"

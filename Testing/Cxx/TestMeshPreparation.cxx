@@ -7,6 +7,7 @@
 #include "vtkCylinderSource.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
+#include "vtkMath.h"
 #include "vtkMeshPreparation.h"
 #include "vtkNew.h"
 #include "vtkParametricFunctionSource.h"
@@ -159,6 +160,69 @@ int TestMeshPreparation(int, char*[])
     check.True("no polygons refused",
       std::string(errors->GetErrorMessage()).find("no polygons") != std::string::npos,
       errors->GetErrorMessage());
+  }
+  // Triangles wound clockwise (normals inwards): a closed component is turned round, an open one
+  // is left alone.
+  {
+    auto reversed = [](vtkPolyData* mesh, vtkIdType skip)
+    {
+      vtkNew<vtkCellArray> triangles;
+      vtkIdType cellId = 0;
+      mesh->GetPolys()->InitTraversal();
+      vtkIdType size;
+      const vtkIdType* ids;
+      while (mesh->GetPolys()->GetNextCell(size, ids))
+      {
+        if (cellId++ != skip)
+        {
+          const vtkIdType corners[3] = { ids[0], ids[2], ids[1] };
+          triangles->InsertNextCell(3, corners);
+        }
+      }
+      vtkNew<vtkPolyData> result;
+      result->SetPoints(mesh->GetPoints());
+      result->SetPolys(triangles);
+      return vtkSmartPointer<vtkPolyData>(result);
+    };
+    auto signedVolume = [](vtkPolyData* mesh)
+    {
+      double volume = 0.0;
+      mesh->GetPolys()->InitTraversal();
+      vtkIdType size;
+      const vtkIdType* ids;
+      while (mesh->GetPolys()->GetNextCell(size, ids))
+      {
+        double a[3], b[3], c[3];
+        mesh->GetPoint(ids[0], a);
+        mesh->GetPoint(ids[1], b);
+        mesh->GetPoint(ids[2], c);
+        volume += vtkMath::Determinant3x3(a, b, c) / 6.0;
+      }
+      return volume;
+    };
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(12);
+    sphere->Update();
+    vtkPolyData* outward = sphere->GetOutput();
+    const vtkIdType numberOfTriangles = outward->GetNumberOfPolys();
+    vtkNew<vtkMeshPreparation> preparation;
+    preparation->SetInputData(reversed(outward, -1));
+    preparation->Update();
+    const double volume = signedVolume(preparation->GetOutput());
+    std::cout << "inward sphere: " << preparation->GetNumberOfReorientedTriangles() << " of "
+              << numberOfTriangles << " triangles turned round, signed volume " << volume << "\n";
+    check.Equal("inward sphere: every triangle turned round",
+      preparation->GetNumberOfReorientedTriangles(), numberOfTriangles);
+    check.True("inward sphere: positive signed volume after", volume > 0.0, std::to_string(volume));
+    preparation->SetInputData(outward);
+    preparation->Update();
+    check.Equal("outward sphere: nothing turned round",
+      preparation->GetNumberOfReorientedTriangles(), static_cast<vtkIdType>(0));
+    preparation->SetInputData(reversed(outward, 0));
+    preparation->Update();
+    check.Equal("inward sphere with a hole: open, left alone",
+      preparation->GetNumberOfReorientedTriangles(), static_cast<vtkIdType>(0));
   }
   return check.Result();
 }
