@@ -16,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 
@@ -284,9 +285,55 @@ int vtkMeshPreparation::RequestData(
     }
   }
 
-  // A closed component wound clockwise (normals inwards: signed volume < 0) is turned round, as
-  // every inside test and the concave-crease weights of later stages read the winding: on such a
-  // mesh the skeleton was "0% inside" and moving points inside pushed them out.
+  // Every inside test (winding number) and the concave-crease weights of later stages read the
+  // triangles' winding, so it is made consistent and outward. The input's windings are kept to
+  // count the triangles turned round.
+  std::vector<std::array<vtkIdType, 3>> inputTriangles;
+  inputTriangles.reserve(static_cast<std::size_t>(numberOfTriangles));
+  {
+    auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    std::vector<std::pair<vtkIdType, vtkIdType>> directed;
+    directed.reserve(static_cast<std::size_t>(3 * numberOfTriangles));
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      inputTriangles.push_back({ ids[0], ids[1], ids[2] });
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        directed.emplace_back(ids[corner], ids[(corner + 1) % 3]);
+      }
+    }
+    // Two triangles crossing an edge the same way are wound against each other (files whose
+    // faces were shuffled): vtkPolyDataNormals makes each connected patch consistent, without
+    // splitting, so the points and the order of the triangles stay.
+    std::sort(directed.begin(), directed.end());
+    const bool inconsistent =
+      std::adjacent_find(directed.begin(), directed.end()) != directed.end();
+    if (inconsistent)
+    {
+      vtkNew<vtkPolyDataNormals> consistency;
+      consistency->SetInputData(mesh);
+      consistency->ConsistencyOn();
+      consistency->SplittingOff();
+      consistency->AutoOrientNormalsOff();
+      consistency->ComputePointNormalsOff();
+      consistency->ComputeCellNormalsOn(); // with no normals at all it passes the input through
+      consistency->Update();
+      vtkPolyData* consistent = consistency->GetOutput();
+      if (consistent->GetNumberOfPoints() == numberOfPoints &&
+        consistent->GetNumberOfPolys() == numberOfTriangles)
+      {
+        vtkNew<vtkPolyData> copy;
+        copy->ShallowCopy(mesh);
+        copy->SetPolys(consistent->GetPolys());
+        mesh = copy;
+      }
+    }
+  }
+  // A closed component wound clockwise (normals inwards: signed volume < 0) is turned round: on
+  // such a mesh the skeleton was "0% inside" and moving points inside pushed them out.
   {
     std::vector<char> componentIsOpen(static_cast<std::size_t>(this->NumberOfComponents), 0);
     for (vtkIdType point = 0; point < numberOfPoints; ++point)
@@ -343,12 +390,26 @@ int vtkMeshPreparation::RequestData(
         const vtkIdType corners[3] = { ids[0], reverse ? ids[2] : ids[1],
           reverse ? ids[1] : ids[2] };
         oriented->InsertNextCell(3, corners);
-        this->NumberOfReorientedTriangles += reverse ? 1 : 0;
       }
       vtkNew<vtkPolyData> reoriented;
       reoriented->ShallowCopy(mesh);
       reoriented->SetPolys(oriented);
       mesh = reoriented;
+    }
+  }
+  {
+    // A triangle is turned round when its corners no longer follow the input's cyclic order.
+    auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    std::size_t index = 0;
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+         iterator->GoToNextCell(), ++index)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      const std::array<vtkIdType, 3>& before = inputTriangles[index];
+      const int start = before[0] == ids[0] ? 0 : before[1] == ids[0] ? 1 : 2;
+      this->NumberOfReorientedTriangles += before[(start + 1) % 3] != ids[1] ? 1 : 0;
     }
   }
 

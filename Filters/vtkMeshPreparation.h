@@ -9,10 +9,12 @@
  * within MergeTolerance times the bounding-box diagonal; the order of the points is kept, so a mesh
  * that needs no cleaning keeps its point ids); triangles that became degenerate (a repeated corner,
  * or an area below DegenerateAreaTolerance times the squared diagonal) and repeated triangles are
- * dropped; vertices and lines are dropped; unused points are removed. A closed component wound
+ * dropped; vertices and lines are dropped; unused points are removed. Windings are made
+ * consistent where two triangles cross an edge the same way (vtkPolyDataNormals' consistency
+ * traversal, without splitting: points and triangle order are kept), and a closed component wound
  * clockwise (normals pointing inwards, negative signed volume) has its triangles turned round, so
- * that inside tests and concave creases read right downstream; open components are left as they
- * are.
+ * that inside tests and concave creases read right downstream; an open component keeps its
+ * overall winding.
  *
  * The report, computed on the cleaned mesh: connected components (union-find over the triangles'
  * edges), boundary loops and non-manifold edges (from the sorted edge list; loops are the

@@ -19,6 +19,7 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -164,7 +165,8 @@ int TestMeshPreparation(int, char*[])
   // Triangles wound clockwise (normals inwards): a closed component is turned round, an open one
   // is left alone.
   {
-    auto reversed = [](vtkPolyData* mesh, vtkIdType skip)
+    // The triangles but `skip`, every `stride`-th one reversed.
+    auto reversed = [](vtkPolyData* mesh, vtkIdType skip, vtkIdType stride = 1)
     {
       vtkNew<vtkCellArray> triangles;
       vtkIdType cellId = 0;
@@ -173,9 +175,12 @@ int TestMeshPreparation(int, char*[])
       const vtkIdType* ids;
       while (mesh->GetPolys()->GetNextCell(size, ids))
       {
-        if (cellId++ != skip)
+        const vtkIdType id = cellId++;
+        if (id != skip)
         {
-          const vtkIdType corners[3] = { ids[0], ids[2], ids[1] };
+          const bool reverse = id % stride == 0;
+          const vtkIdType corners[3] = { ids[0], reverse ? ids[2] : ids[1],
+            reverse ? ids[1] : ids[2] };
           triangles->InsertNextCell(3, corners);
         }
       }
@@ -223,6 +228,20 @@ int TestMeshPreparation(int, char*[])
     preparation->Update();
     check.Equal("inward sphere with a hole: open, left alone",
       preparation->GetNumberOfReorientedTriangles(), static_cast<vtkIdType>(0));
+    // Every other triangle reversed (a file whose faces were shuffled): made consistent, outward.
+    preparation->SetInputData(reversed(outward, -1, 2));
+    preparation->Update();
+    const double mixedVolume = signedVolume(preparation->GetOutput());
+    std::cout << "mixed sphere: " << preparation->GetNumberOfReorientedTriangles()
+              << " triangles turned round, signed volume " << mixedVolume << " (outward "
+              << signedVolume(outward) << ")\n";
+    check.Equal("mixed sphere: the reversed half turned round",
+      preparation->GetNumberOfReorientedTriangles(), (numberOfTriangles + 1) / 2);
+    check.True("mixed sphere: the outward volume after",
+      std::abs(mixedVolume - signedVolume(outward)) < 1e-9 * std::abs(signedVolume(outward)),
+      std::to_string(mixedVolume));
+    check.Equal("mixed sphere: points kept", preparation->GetOutput()->GetNumberOfPoints(),
+      outward->GetNumberOfPoints());
   }
   return check.Result();
 }
