@@ -222,7 +222,9 @@ int vtkMeshPreparation::RequestData(
       {
         const vtkIdType from = ids[corner];
         const vtkIdType to = ids[(corner + 1) % 3];
-        edges.emplace_back(std::min(from, to), std::max(from, to));
+        // (smaller id, 2 * larger id + 1 when the triangle runs from the smaller to the larger):
+        // sorted, the crossings of one edge stay together and tell their directions.
+        edges.emplace_back(std::min(from, to), 2 * std::max(from, to) + (from < to ? 1 : 0));
         components.Union(from, to);
       }
     }
@@ -231,10 +233,14 @@ int vtkMeshPreparation::RequestData(
   meshskeleton::DisjointSets<vtkIdType> boundary(numberOfPoints);
   std::vector<char> onBoundary(static_cast<std::size_t>(numberOfPoints), 0);
   vtkIdType numberOfEdges = 0;
+  // Manifold edges that both their triangles cross the same way: windings against each other.
+  vtkIdType numberOfInconsistentEdges = 0;
   for (std::size_t first = 0; first < edges.size();)
   {
+    const vtkIdType smaller = edges[first].first;
+    const vtkIdType larger = edges[first].second / 2;
     std::size_t last = first;
-    while (last < edges.size() && edges[last] == edges[first])
+    while (last < edges.size() && edges[last].first == smaller && edges[last].second / 2 == larger)
     {
       ++last;
     }
@@ -242,10 +248,14 @@ int vtkMeshPreparation::RequestData(
     const std::size_t incidence = last - first;
     if (incidence == 1)
     {
-      boundary.Union(edges[first].first, edges[first].second);
-      onBoundary[edges[first].first] = onBoundary[edges[first].second] = 1;
+      boundary.Union(smaller, larger);
+      onBoundary[smaller] = onBoundary[larger] = 1;
     }
-    else if (incidence > 2)
+    else if (incidence == 2)
+    {
+      numberOfInconsistentEdges += edges[first].second == edges[first + 1].second ? 1 : 0;
+    }
+    else
     {
       ++this->NumberOfNonManifoldEdges;
     }
@@ -286,33 +296,25 @@ int vtkMeshPreparation::RequestData(
   }
 
   // Every inside test (winding number) and the concave-crease weights of later stages read the
-  // triangles' winding, so it is made consistent and outward. The input's windings are kept to
-  // count the triangles turned round.
+  // triangles' winding, so it is made consistent and outward.
   std::vector<std::array<vtkIdType, 3>> inputTriangles;
-  inputTriangles.reserve(static_cast<std::size_t>(numberOfTriangles));
+  const bool inconsistent = numberOfInconsistentEdges > 0;
   {
-    auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-    std::vector<std::pair<vtkIdType, vtkIdType>> directed;
-    directed.reserve(static_cast<std::size_t>(3 * numberOfTriangles));
-    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      iterator->GetCurrentCell(size, ids);
-      inputTriangles.push_back({ ids[0], ids[1], ids[2] });
-      for (int corner = 0; corner < 3; ++corner)
-      {
-        directed.emplace_back(ids[corner], ids[(corner + 1) % 3]);
-      }
-    }
     // Two triangles crossing an edge the same way are wound against each other (files whose
     // faces were shuffled): vtkPolyDataNormals makes each connected patch consistent, without
-    // splitting, so the points and the order of the triangles stay.
-    std::sort(directed.begin(), directed.end());
-    const bool inconsistent =
-      std::adjacent_find(directed.begin(), directed.end()) != directed.end();
+    // splitting, so the points and the order of the triangles stay. The input's windings are
+    // kept to count the triangles turned round.
     if (inconsistent)
     {
+      auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+      inputTriangles.reserve(static_cast<std::size_t>(numberOfTriangles));
+      for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        iterator->GetCurrentCell(size, ids);
+        inputTriangles.push_back({ ids[0], ids[1], ids[2] });
+      }
       vtkNew<vtkPolyDataNormals> consistency;
       consistency->SetInputData(mesh);
       consistency->ConsistencyOn();
@@ -390,6 +392,7 @@ int vtkMeshPreparation::RequestData(
         const vtkIdType corners[3] = { ids[0], reverse ? ids[2] : ids[1],
           reverse ? ids[1] : ids[2] };
         oriented->InsertNextCell(3, corners);
+        this->NumberOfReorientedTriangles += reverse && !inconsistent ? 1 : 0;
       }
       vtkNew<vtkPolyData> reoriented;
       reoriented->ShallowCopy(mesh);
@@ -397,6 +400,7 @@ int vtkMeshPreparation::RequestData(
       mesh = reoriented;
     }
   }
+  if (inconsistent)
   {
     // A triangle is turned round when its corners no longer follow the input's cyclic order.
     auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
