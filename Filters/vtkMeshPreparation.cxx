@@ -296,62 +296,60 @@ int vtkMeshPreparation::RequestData(
   }
 
   // Every inside test (winding number) and the concave-crease weights of later stages read the
-  // triangles' winding, so it is made consistent and outward.
-  std::vector<std::array<vtkIdType, 3>> inputTriangles;
-  const bool inconsistent = numberOfInconsistentEdges > 0;
+  // triangles' winding, so it is made consistent and outward. turned[t]: triangle t is wound
+  // against the input (empty while no triangle is).
+  std::vector<char> turned;
+  if (numberOfInconsistentEdges > 0)
   {
     // Two triangles crossing an edge the same way are wound against each other (files whose
     // faces were shuffled): vtkPolyDataNormals makes each connected patch consistent, without
-    // splitting, so the points and the order of the triangles stay. The input's windings are
-    // kept to count the triangles turned round.
-    if (inconsistent)
+    // splitting, so the points and the order of the triangles stay.
+    vtkNew<vtkPolyDataNormals> consistency;
+    consistency->SetInputData(mesh);
+    consistency->ConsistencyOn();
+    consistency->SplittingOff();
+    consistency->AutoOrientNormalsOff();
+    consistency->ComputePointNormalsOff();
+    consistency->ComputeCellNormalsOn(); // with no normals at all it passes the input through
+    consistency->Update();
+    vtkPolyData* consistent = consistency->GetOutput();
+    if (consistent->GetNumberOfPoints() == numberOfPoints &&
+      consistent->GetNumberOfPolys() == numberOfTriangles)
     {
-      auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-      inputTriangles.reserve(static_cast<std::size_t>(numberOfTriangles));
-      for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+      turned.assign(static_cast<std::size_t>(numberOfTriangles), 0);
+      auto before = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+      auto after = vtk::TakeSmartPointer(consistent->GetPolys()->NewIterator());
+      std::size_t index = 0;
+      for (before->GoToFirstCell(), after->GoToFirstCell(); !before->IsDoneWithTraversal();
+           before->GoToNextCell(), after->GoToNextCell(), ++index)
       {
         vtkIdType size;
-        const vtkIdType* ids;
-        iterator->GetCurrentCell(size, ids);
-        inputTriangles.push_back({ ids[0], ids[1], ids[2] });
+        const vtkIdType* old;
+        const vtkIdType* now;
+        before->GetCurrentCell(size, old);
+        after->GetCurrentCell(size, now);
+        // Same corners: turned when the corner after now[0] is not the one after it in `old`.
+        const int start = old[0] == now[0] ? 0 : old[1] == now[0] ? 1 : 2;
+        turned[index] = old[(start + 1) % 3] != now[1] ? 1 : 0;
       }
-      vtkNew<vtkPolyDataNormals> consistency;
-      consistency->SetInputData(mesh);
-      consistency->ConsistencyOn();
-      consistency->SplittingOff();
-      consistency->AutoOrientNormalsOff();
-      consistency->ComputePointNormalsOff();
-      consistency->ComputeCellNormalsOn(); // with no normals at all it passes the input through
-      consistency->Update();
-      vtkPolyData* consistent = consistency->GetOutput();
-      if (consistent->GetNumberOfPoints() == numberOfPoints &&
-        consistent->GetNumberOfPolys() == numberOfTriangles)
-      {
-        vtkNew<vtkPolyData> copy;
-        copy->ShallowCopy(mesh);
-        copy->SetPolys(consistent->GetPolys());
-        mesh = copy;
-      }
+      vtkNew<vtkPolyData> copy;
+      copy->ShallowCopy(mesh);
+      copy->SetPolys(consistent->GetPolys());
+      mesh = copy;
     }
   }
   // A closed component wound clockwise (normals inwards: signed volume < 0) is turned round: on
   // such a mesh the skeleton was "0% inside" and moving points inside pushed them out.
   {
     std::vector<char> componentIsOpen(static_cast<std::size_t>(this->NumberOfComponents), 0);
-    for (vtkIdType point = 0; point < numberOfPoints; ++point)
-    {
-      if (onBoundary[point])
-      {
-        componentIsOpen[pointComponent->GetValue(point)] = 1;
-      }
-    }
-    std::vector<double> signedVolume(static_cast<std::size_t>(this->NumberOfComponents), 0.0);
     std::vector<vtkIdType> referencePoint(static_cast<std::size_t>(this->NumberOfComponents), -1);
     for (vtkIdType point = 0; point < numberOfPoints; ++point)
     {
-      vtkIdType& reference = referencePoint[pointComponent->GetValue(point)];
-      reference = reference < 0 ? point : reference;
+      const vtkIdType component = pointComponent->GetValue(point);
+      componentIsOpen[component] = componentIsOpen[component] || onBoundary[point];
+      referencePoint[component] = referencePoint[component] < 0 ? point : referencePoint[component];
     }
+    std::vector<double> signedVolume(static_cast<std::size_t>(this->NumberOfComponents), 0.0);
     auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
     for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
     {
@@ -379,11 +377,13 @@ int vtkMeshPreparation::RequestData(
       flip[component] = !componentIsOpen[component] && signedVolume[component] < 0.0;
       anyFlip = anyFlip || flip[component];
     }
-    if (anyFlip)
+    if (anyFlip || !turned.empty())
     {
       vtkNew<vtkCellArray> oriented;
       oriented->AllocateEstimate(numberOfTriangles, 3);
-      for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+      std::size_t index = 0;
+      for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+           iterator->GoToNextCell(), ++index)
       {
         vtkIdType size;
         const vtkIdType* ids;
@@ -392,28 +392,16 @@ int vtkMeshPreparation::RequestData(
         const vtkIdType corners[3] = { ids[0], reverse ? ids[2] : ids[1],
           reverse ? ids[1] : ids[2] };
         oriented->InsertNextCell(3, corners);
-        this->NumberOfReorientedTriangles += reverse && !inconsistent ? 1 : 0;
+        const bool turnedBefore = !turned.empty() && turned[index];
+        this->NumberOfReorientedTriangles += reverse != turnedBefore ? 1 : 0;
       }
-      vtkNew<vtkPolyData> reoriented;
-      reoriented->ShallowCopy(mesh);
-      reoriented->SetPolys(oriented);
-      mesh = reoriented;
-    }
-  }
-  if (inconsistent)
-  {
-    // A triangle is turned round when its corners no longer follow the input's cyclic order.
-    auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-    std::size_t index = 0;
-    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
-         iterator->GoToNextCell(), ++index)
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      iterator->GetCurrentCell(size, ids);
-      const std::array<vtkIdType, 3>& before = inputTriangles[index];
-      const int start = before[0] == ids[0] ? 0 : before[1] == ids[0] ? 1 : 2;
-      this->NumberOfReorientedTriangles += before[(start + 1) % 3] != ids[1] ? 1 : 0;
+      if (anyFlip)
+      {
+        vtkNew<vtkPolyData> reoriented;
+        reoriented->ShallowCopy(mesh);
+        reoriented->SetPolys(oriented);
+        mesh = reoriented;
+      }
     }
   }
 
