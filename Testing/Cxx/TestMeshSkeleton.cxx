@@ -10,6 +10,7 @@
 #include "SkeletonMetrics.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkMeshSkeleton.h"
 #include "vtkNew.h"
 #include "vtkNodeRingSkeleton.h"
@@ -223,9 +224,7 @@ int TestMeshSkeleton(int, char*[])
         double p[3], q[3];
         a->GetPoint(i, p);
         b->GetPoint(i, q);
-        largest = std::max(largest,
-          std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-            (p[2] - q[2]) * (p[2] - q[2])));
+        largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
       }
       std::cout << name << ": " << a->GetNumberOfPoints() << " and " << b->GetNumberOfPoints()
                 << " skeleton points, largest difference " << largest << "\n";
