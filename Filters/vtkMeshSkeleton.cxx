@@ -99,6 +99,7 @@ int vtkMeshSkeleton::RequestData(
   double refinementSeconds = 0.0;
   meshskeleton::InsideFractionAccumulator inside;
   int movedInside = 0;
+  int cavityRings = 0; // rings left out at branch tips inside a cavity
   int branchOffset = 0;
   double verticesDone = 0.0;
   std::vector<int> localIndex;
@@ -166,6 +167,7 @@ int vtkMeshSkeleton::RequestData(
     skeletonSeconds += result.SkeletonSeconds;
     inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
     movedInside += result.NumberOfPointsMovedInside;
+    cavityRings += result.NumberOfCavityRings;
   }
   this->InsideFraction = inside.Get();
 
@@ -186,6 +188,7 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
   meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
   meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfCavityRings", cavityRings);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   return 1;
 }

@@ -26,8 +26,9 @@
  * `SegmentationSeconds` (with the boundary refinement), `RefinementSeconds`, `SkeletonSeconds`,
  * `TotalSeconds`, `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
- * `NumberOfPointsMovedInside`. Output port 1, the segmented mesh (prepared, original coordinates):
- * point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
+ * `NumberOfPointsMovedInside`, `NumberOfCavityRings` (rings left out at branch tips because their
+ * centres lie in a cavity, such as an open mouth). Output port 1, the segmented mesh (prepared,
+ * original coordinates): point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
  * `EmbeddedCoordinates` (S_MDS), `ComponentId`; cell array `SegmentId`. Output port 2, the feature
  * points: vertices with point arrays `PointId` (in the segmented mesh), `SegmentId` and
  * `GeodesicSum`. Branch ids are unique over components; the cores of all components are segment 0.

@@ -82,6 +82,7 @@ int vtkNodeRingSkeleton::RequestData(
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
   meshskeleton::InsideFractionAccumulator inside;
   int movedInside = 0;
+  int cavityRings = 0; // rings left out at branch tips inside a cavity
   double verticesDone = 0.0;
   std::vector<int> localIndex;
   for (int component = 0; component < numberOfComponents; ++component)
@@ -181,6 +182,7 @@ int vtkNodeRingSkeleton::RequestData(
     ++this->NumberOfSkeletonComponents;
     inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
     movedInside += result.NumberOfPointsMovedInside;
+    cavityRings += result.NumberOfCavityRings;
   }
   this->InsideFraction = inside.Get();
 
@@ -190,6 +192,7 @@ int vtkNodeRingSkeleton::RequestData(
   meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
   meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
   meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfCavityRings", cavityRings);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   this->UpdateProgress(1.0);
   return 1;

@@ -25,8 +25,10 @@
  * Output: the skeleton as vtkMeshSkeleton's port 0: polylines with point arrays `Radius`,
  * `SegmentId` (the input's ids), `NodeType` (0 interior, 1 end, 2 junction), `ComponentId` and
  * cell array `BranchId`; field data `SkeletonSeconds`, `NumberOfBranches`, `InsideFraction`
- * (samples of the skeleton inside the mesh, length-weighted over components) and
- * `NumberOfPointsMovedInside`.
+ * (samples of the skeleton inside the mesh, length-weighted over components),
+ * `NumberOfPointsMovedInside` and `NumberOfCavityRings` (rings left out at branch tips because
+ * their centres lie in a cavity, such as an open mouth: with KeepInside, a branch starts at the
+ * first of three successive rings whose centres are inside).
  */
 #ifndef vtkNodeRingSkeleton_h
 #define vtkNodeRingSkeleton_h

@@ -195,8 +195,8 @@
         ConnectingRing and GeodesicSum. The output is the skeleton as polylines with the point
         arrays Radius (local thickness), SegmentId, NodeType (0 interior, 1 end, 2 junction) and
         ComponentId, the cell array BranchId, and field data InsideFraction (samples of the
-        skeleton inside the mesh), NumberOfBranches, NumberOfPointsMovedInside and
-        SkeletonSeconds.
+        skeleton inside the mesh), NumberOfBranches, NumberOfPointsMovedInside,
+        NumberOfCavityRings and SkeletonSeconds.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -256,7 +256,9 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Move ring centres and core points that fall outside the mesh to the centre of the largest
-          inscribed ball in their ring's plane, so that the skeleton stays inside.
+          inscribed ball in their ring's plane, so that the skeleton stays inside. A branch whose
+          feature point lies in a cavity (an open mouth) starts at its first rings that enclose
+          the solid.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GeodesicMethod"
@@ -299,7 +301,8 @@
         geodesic solver, the MDS landmark rows reused for the geodesic sums), on each connected
         component. Outputs: the skeleton (polylines with Radius, SegmentId, NodeType, ComponentId
         and the cell array BranchId; field data with the seconds of each stage,
-        NumberOfFeaturePoints, NumberOfBranches, InsideFraction and NumberOfPointsMovedInside),
+        NumberOfFeaturePoints, NumberOfBranches, InsideFraction, NumberOfPointsMovedInside and
+        NumberOfCavityRings),
         the segmented mesh (prepared, in original coordinates, with SegmentId, FeaturePoint,
         ConnectingRing, GeodesicSum and ComponentId; coloured by SegmentId) and the feature points
         (PointId, SegmentId, GeodesicSum).
@@ -512,7 +515,9 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Move ring centres and core points that fall outside the mesh to the centre of the largest
-          inscribed ball in their ring's plane, so that the skeleton stays inside.
+          inscribed ball in their ring's plane, so that the skeleton stays inside. A branch whose
+          feature point lies in a cavity (an open mouth) starts at its first rings that enclose
+          the solid.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MergeTolerance"

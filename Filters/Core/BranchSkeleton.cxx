@@ -123,8 +123,38 @@ int RecenterOnCrossSections(
   return moved;
 }
 
-BranchPolyline BuildBranchSkeleton(
-  const TriangleMesh& mesh, const BranchRings& rings, const BranchSkeletonOptions& options)
+int FindFirstSolidRing(const BranchRings& rings,
+  const std::function<bool(const Eigen::Vector3d&)>& isInside, int runLength)
+{
+  const int numberOfRings = static_cast<int>(rings.Rings.size());
+  int runStart = 0;
+  int run = 0;
+  for (int t = 0; t < numberOfRings; ++t)
+  {
+    const NodeRing& ring = rings.Rings[t];
+    if (!ring.Valid)
+    {
+      continue; // an empty ring neither starts nor breaks a run
+    }
+    if (!isInside(ring.Center))
+    {
+      run = 0;
+      continue;
+    }
+    if (run == 0)
+    {
+      runStart = t;
+    }
+    if (++run >= std::max(runLength, 1))
+    {
+      return runStart;
+    }
+  }
+  return 0;
+}
+
+BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& rings,
+  const BranchSkeletonOptions& options, int firstRing)
 {
   BranchPolyline result;
   result.SegmentId = rings.SegmentId;
@@ -186,6 +216,11 @@ BranchPolyline BuildBranchSkeleton(
     if (!ring.Valid)
     {
       ++result.NumberOfInvalidRings;
+      continue;
+    }
+    if (t < firstRing)
+    {
+      ++result.NumberOfCavityRings;
       continue;
     }
     if (options.RejectBacktrackingCenters && !result.Points.empty() &&

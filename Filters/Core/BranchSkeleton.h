@@ -33,6 +33,7 @@
 #define MeshSkeleton_BranchSkeleton_h
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,8 @@ struct BranchPolyline
   /// negative when the polyline runs against the hint (then Warning is set).
   double DirectionAgreement = 0.0;
   int NumberOfInvalidRings = 0; ///< empty rings skipped
+  /// Rings before the first solid ring (FindFirstSolidRing), left out: they encircle a cavity.
+  int NumberOfCavityRings = 0;
   /// Rings dropped by RejectBacktrackingCenters (jump, turn, spike).
   int NumberOfBacktrackingRings = 0;
   bool Valid = false;
@@ -95,8 +98,23 @@ struct BranchPolyline
 };
 
 /// Builds the branch polyline from `rings` (ComputeNodeRings); `mesh` gives PF_i's position.
-BranchPolyline BuildBranchSkeleton(
-  const TriangleMesh& mesh, const BranchRings& rings, const BranchSkeletonOptions& options = {});
+/// The rings before index `firstRing` (FindFirstSolidRing) are left out.
+BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& rings,
+  const BranchSkeletonOptions& options = {}, int firstRing = 0);
+
+/**
+ * Where a branch's skeleton starts: the index of the first of `runLength` successive valid rings
+ * (by level, from the tip) whose centres `isInside` accepts; 0 when there is no such run.
+ *
+ * Why: a feature point can lie at the bottom of a cavity, as in an animal's open mouth (TOSCA
+ * cat0: PF_i is on the palate, 13 of the 25 rings run round the inside of the mouth and their
+ * centres lie in the air). Moved inside one by one, those centres zigzagged through the head.
+ * The branch then starts where its rings first enclose the solid, which is the section 7 rule
+ * that a branch skeleton begins at its first ring, not at the surface. Requiring a run skips a
+ * single ring inside a tongue or a tooth on the way.
+ */
+int FindFirstSolidRing(const BranchRings& rings,
+  const std::function<bool(const Eigen::Vector3d&)>& isInside, int runLength = 3);
 
 /**
  * Moves each interior point of `points` (not the first, not the last) to the length-weighted

@@ -78,6 +78,7 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   result.Tree = std::move(skeleton.Tree);
   result.TreeStatistics = skeleton.TreeStatistics;
   result.NumberOfPointsMovedInside = skeleton.NumberOfPointsMovedInside;
+  result.NumberOfCavityRings = skeleton.NumberOfCavityRings;
   result.InsideFraction = skeleton.InsideFraction;
   result.Success = true;
   return result;

@@ -98,6 +98,8 @@ struct CurveSkeletonResult
   SkeletonTreeStatistics TreeStatistics;
   /// Ring centres and core points moved inside, and samples of the final tree inside the mesh.
   int NumberOfPointsMovedInside = 0;
+  /// Rings left out at branch tips because they encircle a cavity (FindFirstSolidRing).
+  int NumberOfCavityRings = 0;
   double InsideFraction = 0.0;
 
   double GeodesicSeconds = 0.0; ///< solver set-up

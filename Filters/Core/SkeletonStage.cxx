@@ -193,7 +193,13 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       result.Warnings.push_back(name + " has no node rings: " + rings.Error);
       continue;
     }
-    BranchPolyline polyline = BuildBranchSkeleton(mesh, rings, parameters.Branches);
+    // A branch whose tip lies in a cavity starts where its rings first enclose the solid.
+    const int firstRing = parameters.KeepInside
+      ? FindFirstSolidRing(
+          rings, [&tester](const Eigen::Vector3d& p) { return tester.IsInside(p); })
+      : 0;
+    BranchPolyline polyline = BuildBranchSkeleton(mesh, rings, parameters.Branches, firstRing);
+    result.NumberOfCavityRings += polyline.NumberOfCavityRings;
     if (!polyline.Warning.empty())
     {
       result.Warnings.push_back(name + ": " + polyline.Warning);

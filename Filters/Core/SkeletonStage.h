@@ -12,7 +12,9 @@
  * by their vertex counts, or its centroid when it is too small for rings or round
  * (RoundCoreAxisRatio; see CurveSkeleton.h).
  *
- * With KeepInside, every ring centre and core point outside the mesh, or nearer to the surface
+ * With KeepInside, a branch starts at its first three successive rings whose centres are inside
+ * (FindFirstSolidRing: the rings before them encircle a cavity, such as an open mouth), and
+ * every ring centre and core point outside the mesh, or nearer to the surface
  * than 0.3 of its ring's radius, is moved to the centre of the largest inscribed ball in its
  * ring's plane; an end of the core's curve that lies outside first slides back along the curve
  * (SlidePointInside). The curves are joined
@@ -74,6 +76,8 @@ struct SkeletonStageResult
   SkeletonTreeStatistics TreeStatistics;
   /// Ring centres and core points moved inside, and samples of the final tree inside the mesh.
   int NumberOfPointsMovedInside = 0;
+  /// Rings left out at branch tips because they encircle a cavity (FindFirstSolidRing).
+  int NumberOfCavityRings = 0;
   double InsideFraction = 0.0;
   double SkeletonSeconds = 0.0;
 };

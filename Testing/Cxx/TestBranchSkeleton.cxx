@@ -9,6 +9,7 @@
 // Tolerances are ~1.5-2x the values measured when the test was written.
 #include "BranchSkeleton.h"
 #include "GeodesicSolver.h"
+#include "InsideMesh.h"
 #include "NodeRings.h"
 #include "SkeletonTree.h"
 #include "TriangleMesh.h"
@@ -52,34 +53,22 @@ double Jitter(std::uint32_t a, std::uint32_t b)
   return (h & 0xFFFFFF) / static_cast<double>(0x7FFFFF) - 1.0;
 }
 
-/// Closed capsule of axis z made of latitude rings (staggered by half a step, jittered by up to
-/// 15% of the spacing along the surface) and two poles: vertex 0 bottom pole, last top pole.
-TriangleMesh MakeCapsule(int numberAround, int numberAlongCylinder, int numberPerCap)
+/// A latitude ring of a surface of revolution about the z axis.
+struct LatitudeRing
 {
-  struct Ring
-  {
-    double Z, Radius;
-  };
-  std::vector<Ring> rings;
-  for (int j = 1; j < numberPerCap; ++j) // bottom cap, from the pole upwards
-  {
-    const double polar = 0.5 * Pi * j / numberPerCap;
-    rings.push_back({ -CapsuleRadius * std::cos(polar), CapsuleRadius * std::sin(polar) });
-  }
-  for (int k = 0; k <= numberAlongCylinder; ++k)
-  {
-    rings.push_back({ CylinderHeight * k / numberAlongCylinder, CapsuleRadius });
-  }
-  for (int j = numberPerCap - 1; j >= 1; --j) // top cap, towards the pole
-  {
-    const double polar = 0.5 * Pi * j / numberPerCap;
-    rings.push_back(
-      { CylinderHeight + CapsuleRadius * std::cos(polar), CapsuleRadius * std::sin(polar) });
-  }
+  double Z, Radius;
+};
+
+/// Closed surface of revolution about the z axis: the latitude `rings` from the bottom pole at
+/// z = `bottomZ` to the top pole at z = `topZ`, `numberAround` vertices each (staggered by half a
+/// step, jittered by up to 15% of the spacing; rings of radius CapsuleRadius, the cylinder, also
+/// by 15% of `heightStep` along z). Vertex 0 is the bottom pole, the last one the top pole.
+TriangleMesh MakeRevolution(const std::vector<LatitudeRing>& rings, int numberAround,
+  double heightStep, double bottomZ, double topZ)
+{
   const double angleStep = 2.0 * Pi / numberAround;
-  const double heightStep = CylinderHeight / numberAlongCylinder;
   std::vector<Eigen::Vector3d> points;
-  points.emplace_back(0.0, 0.0, -CapsuleRadius);
+  points.emplace_back(0.0, 0.0, bottomZ);
   for (int r = 0; r < static_cast<int>(rings.size()); ++r)
   {
     const bool onCylinder = rings[r].Radius >= CapsuleRadius;
@@ -91,7 +80,7 @@ TriangleMesh MakeCapsule(int numberAround, int numberAlongCylinder, int numberPe
       points.emplace_back(rings[r].Radius * std::cos(angle), rings[r].Radius * std::sin(angle), z);
     }
   }
-  points.emplace_back(0.0, 0.0, CylinderHeight + CapsuleRadius);
+  points.emplace_back(0.0, 0.0, topZ);
   const int top = static_cast<int>(points.size()) - 1;
   auto id = [&](int ring, int i) { return 1 + ring * numberAround + (i % numberAround); };
   std::vector<std::array<int, 3>> triangles;
@@ -122,6 +111,69 @@ TriangleMesh MakeCapsule(int numberAround, int numberAlongCylinder, int numberPe
     }
   }
   return TriangleMesh(std::move(points), std::move(triangles));
+}
+
+/// The bottom cap's latitude rings, from its pole upwards, and the cylinder's.
+std::vector<LatitudeRing> BottomCapAndCylinder(int numberAlongCylinder, int numberPerCap)
+{
+  std::vector<LatitudeRing> rings;
+  for (int j = 1; j < numberPerCap; ++j)
+  {
+    const double polar = 0.5 * Pi * j / numberPerCap;
+    rings.push_back({ -CapsuleRadius * std::cos(polar), CapsuleRadius * std::sin(polar) });
+  }
+  for (int k = 0; k <= numberAlongCylinder; ++k)
+  {
+    rings.push_back({ CylinderHeight * k / numberAlongCylinder, CapsuleRadius });
+  }
+  return rings;
+}
+
+/// Closed capsule of axis z: vertex 0 bottom pole, last top pole.
+TriangleMesh MakeCapsule(int numberAround, int numberAlongCylinder, int numberPerCap)
+{
+  std::vector<LatitudeRing> rings = BottomCapAndCylinder(numberAlongCylinder, numberPerCap);
+  for (int j = numberPerCap - 1; j >= 1; --j) // top cap, towards the pole
+  {
+    const double polar = 0.5 * Pi * j / numberPerCap;
+    rings.push_back(
+      { CylinderHeight + CapsuleRadius * std::cos(polar), CapsuleRadius * std::sin(polar) });
+  }
+  return MakeRevolution(rings, numberAround, CylinderHeight / numberAlongCylinder, -CapsuleRadius,
+    CylinderHeight + CapsuleRadius);
+}
+
+constexpr double PocketRadius = 0.5;
+constexpr double PocketBottom = CylinderHeight - 2.0; // z = 4
+
+/// The capsule with its top cap replaced by a flat rim and a pocket (an open mouth) of radius
+/// PocketRadius down to z = PocketBottom, whose bottom pole is the last vertex.
+TriangleMesh MakePocketCapsule(int numberAround, int numberAlongCylinder, int numberPerCap)
+{
+  std::vector<LatitudeRing> rings = BottomCapAndCylinder(numberAlongCylinder, numberPerCap);
+  const double step = CylinderHeight / numberAlongCylinder;
+  for (double radius = CapsuleRadius - step; radius > PocketRadius + 0.5 * step; radius -= step)
+  {
+    rings.push_back({ CylinderHeight, radius }); // the rim, inwards
+  }
+  for (double z = CylinderHeight; z > PocketBottom + 0.5 * step; z -= step)
+  {
+    rings.push_back({ z, PocketRadius }); // the pocket's wall, downwards
+  }
+  for (double radius = PocketRadius; radius > 0.5 * step; radius -= step)
+  {
+    rings.push_back({ PocketBottom, radius }); // its bottom, towards the pole
+  }
+  return MakeRevolution(rings, numberAround, step, -CapsuleRadius, PocketBottom);
+}
+
+/// Inside the pocket capsule's solid: inside the capsule below the rim, not in the pocket.
+bool InsidePocketCapsule(const Eigen::Vector3d& p)
+{
+  const double r = std::hypot(p.x(), p.y());
+  const bool inPocket = r < PocketRadius && p.z() > PocketBottom;
+  return p.z() < CylinderHeight && !inPocket &&
+    (p - Eigen::Vector3d(0.0, 0.0, std::max(p.z(), 0.0))).norm() < CapsuleRadius;
 }
 
 double SignedVolume(const TriangleMesh& mesh)
@@ -739,6 +791,57 @@ int main()
     const double insideFraction = static_cast<double>(inside) / samples.Points.size();
     Check(insideFraction == 1.0, "capsule tree: inside fraction of resampled points",
       insideFraction, 1.0);
+  }
+
+  // A feature point at the bottom of a pocket (an open mouth): the first rings run round the
+  // pocket's wall and rim, their centres in the air. The branch starts below the pocket.
+  {
+    std::printf("-- pocket at the tip\n");
+    const TriangleMesh pocket = MakePocketCapsule(40, 40, 10);
+    Check(
+      SignedVolume(pocket) > 0.0, "pocket capsule is oriented outwards", SignedVolume(pocket), 0.0);
+    std::vector<int> pocketIds(pocket.GetNumberOfVertices(), 0);
+    for (int v = 0; v < pocket.GetNumberOfVertices(); ++v)
+    {
+      pocketIds[v] = pocket.GetPoint(v).z() > BranchThreshold ? 1 : 0;
+    }
+    const int bottom = pocket.GetNumberOfVertices() - 1;
+    const BranchRings rings = ComputeNodeRings(pocket, pocketIds, 1, bottom, {}, NodeRingOptions());
+    const InsideMeshTester tester(pocket);
+    auto isInside = [&tester](const Eigen::Vector3d& p) { return tester.IsInside(p); };
+    const int first = FindFirstSolidRing(rings, isInside);
+    int airCentres = 0;
+    for (int t = 0; t < first; ++t)
+    {
+      airCentres += rings.Rings[t].Valid && !InsidePocketCapsule(rings.Rings[t].Center) ? 1 : 0;
+    }
+    std::printf("   first solid ring %d of %zu, %d of the centres before it in the air\n", first,
+      rings.Rings.size(), airCentres);
+    Check(
+      first >= 3 && airCentres >= first - 1, "the pocket's rings come first, in the air", first, 3);
+    const BranchPolyline fromPocket = BuildBranchSkeleton(pocket, rings);
+    const BranchPolyline skipped = BuildBranchSkeleton(pocket, rings, {}, first);
+    int outside = 0;
+    for (const Eigen::Vector3d& p : skipped.Points)
+    {
+      outside += InsidePocketCapsule(p) ? 0 : 1;
+    }
+    int fromPocketOutside = 0;
+    for (const Eigen::Vector3d& p : fromPocket.Points)
+    {
+      fromPocketOutside += InsidePocketCapsule(p) ? 0 : 1;
+    }
+    std::printf("   points outside the solid: %d of %zu without the skip, %d of %zu with it\n",
+      fromPocketOutside, fromPocket.Points.size(), outside, skipped.Points.size());
+    Check(fromPocketOutside >= first / 2, "without the skip the branch runs through the pocket",
+      fromPocketOutside, first / 2);
+    Check(skipped.NumberOfCavityRings == first && outside == 0 &&
+        skipped.Points.front().z() < PocketBottom,
+      "with it every point is in the solid, below the pocket (z)", skipped.Points.front().z(),
+      PocketBottom);
+    Check(FindFirstSolidRing(rings, [](const Eigen::Vector3d&) { return true; }) == 0 &&
+        FindFirstSolidRing(rings, [](const Eigen::Vector3d&) { return false; }) == 0,
+      "all inside or none inside: nothing skipped", 0.0, 0.0);
   }
 
   TestTrees();
