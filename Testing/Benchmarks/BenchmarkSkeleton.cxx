@@ -6,11 +6,13 @@
 // "joined" is the mean distance again with each limb axis carried on inside the body to the body's
 // axis, where a connected skeleton must run (the target is judged on "axisdist" alone).
 // usage: BenchmarkSkeleton [--large] [--inversion] [--refine-boundaries] [--scale S] [--write DIR]
+//                          [--geodesic heat|fastmarching|exact|dijkstra]
 //   --large adds the 100k-vertex run; --inversion finds the cores by the paper's inversion
 //   instead of flipping; --refine-boundaries moves the connecting rings to minimum cuts; --scale
 //   multiplies the vertex counts of the shapes and pose pairs (4000 and 6000 by default);
 //   --write DIR writes each run's skeleton and segmented mesh there as NAME-skeleton.vtp and
-//   NAME-segmentation.vtp, to be looked at in ParaView.
+//   NAME-segmentation.vtp, to be looked at in ParaView; --geodesic sets every run's geodesic
+//   method (default heat, vtkMeshSkeleton's).
 #include "ArticulatedShapes.h"
 #include "SkeletonMetrics.h"
 #include "vtkDataArray.h"
@@ -43,6 +45,8 @@ struct Run
 int MirrorMethod = vtkMeshSkeleton::FLIPPING;
 /// Minimum-cut connecting rings (--refine-boundaries, vtkMeshSkeleton::SetRefineBoundaries).
 bool RefineBoundaries = false;
+/// Geodesic method of every run (--geodesic; default vtkMeshSkeleton's own, HEAT).
+int GeodesicMethod = vtkMeshSkeleton::HEAT;
 /// Factor on the vertex counts of the shapes (--scale).
 double VertexScale = 1.0;
 /// Directory the outputs are written to (--write); empty: none.
@@ -62,12 +66,34 @@ std::string FileStem(const std::string& name)
   return stem;
 }
 
+/// "heat", "fastmarching", "exact" or "dijkstra" -> vtkMeshSkeleton's constant.
+bool ParseGeodesicMethod(const char* name, int& method)
+{
+  const struct
+  {
+    const char* Name;
+    int Method;
+  } methods[] = { { "heat", vtkMeshSkeleton::HEAT },
+    { "fastmarching", vtkMeshSkeleton::FASTMARCHING }, { "exact", vtkMeshSkeleton::EXACT },
+    { "dijkstra", vtkMeshSkeleton::DIJKSTRA } };
+  for (const auto& m : methods)
+  {
+    if (std::strcmp(name, m.Name) == 0)
+    {
+      method = m.Method;
+      return true;
+    }
+  }
+  return false;
+}
+
 Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape, const std::string& name)
 {
   vtkNew<vtkMeshSkeleton> filter;
   filter->SetInputData(shape.PolyData);
   filter->SetMirrorMethod(MirrorMethod);
   filter->SetRefineBoundaries(RefineBoundaries);
+  filter->SetGeodesicMethod(GeodesicMethod);
   const auto start = std::chrono::steady_clock::now();
   filter->Update();
   Run run;
@@ -148,6 +174,11 @@ int main(int argc, char* argv[])
     {
       RefineBoundaries = true;
     }
+    else if (std::strcmp(argv[a], "--geodesic") == 0 && a + 1 < argc &&
+      ParseGeodesicMethod(argv[a + 1], GeodesicMethod))
+    {
+      ++a;
+    }
     else if (std::strcmp(argv[a], "--write") == 0 && a + 1 < argc)
     {
       OutputDirectory = argv[++a];
@@ -156,7 +187,7 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: BenchmarkSkeleton [--large] [--inversion] [--refine-boundaries]"
-        " [--scale S] [--write DIR]"
+        " [--scale S] [--write DIR] [--geodesic heat|fastmarching|exact|dijkstra]"
         "   (S in [0.25, 25])\n");
       return 2;
     }
