@@ -73,6 +73,7 @@ template <typename Parameters>
 void CopySegmentationSettings(vtkSegmentationSettingsAlgorithm* settings, Parameters& parameters)
 {
   parameters.Geodesic = ToGeodesicMethod(settings->GetGeodesicMethod());
+  parameters.HeatAccuracyTolerance = settings->GetHeatAccuracyTolerance();
   parameters.MDS.NumberOfLandmarks = settings->GetNumberOfLandmarks();
   parameters.MDS.NumberOfIterations = settings->GetNumberOfStressIterations();
   parameters.MDS.RandomSeed = static_cast<std::uint32_t>(settings->GetRandomSeed());

@@ -149,6 +149,15 @@ int vtkMDSEmbedding::RequestData(
                     << ": " << (solver ? solver->GetError() : std::string("method not available")));
       return 0;
     }
+    const meshskeleton::HeatAccuracyCheck check = meshskeleton::CheckHeatAccuracy(*solver, part,
+      static_cast<int>(static_cast<unsigned>(this->RandomSeed) % static_cast<unsigned>(count)),
+      this->HeatAccuracyTolerance);
+    if (!check.Warning.empty())
+    {
+      vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
+                                                 : std::string())
+                      << check.Warning);
+    }
     // The solver's set-up counts as the first tenth of the component's share.
     constexpr double SetupShare = 0.1;
     if (!reportProgress(SetupShare))
@@ -295,6 +304,7 @@ void vtkMDSEmbedding::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LandmarksPerRound: " << this->LandmarksPerRound << "\n";
   os << indent << "HeatMaximumVertices: " << this->HeatMaximumVertices << "\n";
   os << indent << "LargeMeshGeodesicMethod: " << this->LargeMeshGeodesicMethod << "\n";
+  os << indent << "HeatAccuracyTolerance: " << this->HeatAccuracyTolerance << "\n";
   os << indent << "LandmarkSampling: " << this->LandmarkSampling << "\n";
   os << indent << "AlignToInput: " << (this->AlignToInput ? "on" : "off") << "\n";
   os << indent << "NormalizedStress: " << this->NormalizedStressBefore << " before, "

@@ -7,7 +7,8 @@
  * The paper's first stage (Sun, Pan, Wei, section 3.1): bent limbs are straightened and every
  * pose of the same shape maps to nearly the same embedding (up to a rigid motion). Geodesic
  * distance rows come from the method of GeodesicMethod (HEAT switches to LargeMeshGeodesicMethod
- * above HeatMaximumVertices, where its set-up would dominate); the embedding from the MDS core
+ * above HeatMaximumVertices, where its set-up would dominate, and warns when it fails its accuracy
+ * check, HeatAccuracyTolerance); the embedding from the MDS core
  * (Filters/Core/LandmarkMDS.h): farthest-point landmarks, landmark MDS with Nystrom
  * triangulation, then NumberOfStressIterations iterations of stress majorisation (SMACOF). Meshes
  * of at most FullMatrixMaximumVertices vertices take the reference path instead: classical MDS and
@@ -125,6 +126,15 @@ public:
   vtkGetMacro(LargeMeshGeodesicMethod, int);
   ///@}
 
+  ///@{
+  /// With HEAT: a warning when the heat distances from vertex RandomSeed mod N deviate from
+  /// fast marching's by more than this mean relative deviation (meshes with long thin triangles:
+  /// 8-15%, choose FASTMARCHING there; regular meshes: under 3%). Default 0.05, as
+  /// vtkMeshSkeleton's; 0 never checks.
+  vtkSetClampMacro(HeatAccuracyTolerance, double, 0.0, 1.0);
+  vtkGetMacro(HeatAccuracyTolerance, double);
+  ///@}
+
   /// How the farthest-point landmarks are sampled (see LandmarkSampling in LandmarkMDS.h).
   enum LandmarkSamplings
   {
@@ -206,6 +216,7 @@ protected:
   int LandmarksPerRound = 8;
   vtkIdType HeatMaximumVertices = 200000;
   int LargeMeshGeodesicMethod = DIJKSTRA;
+  double HeatAccuracyTolerance = 0.05;
   int LandmarkSampling = ROW_SAMPLING;
   bool AlignToInput = true;
 

@@ -163,6 +163,10 @@ int vtkProminentSegmentation::RequestData(
       vtkErrorMacro(<< prefix << result.Error);
       return 0;
     }
+    if (!result.HeatCheck.Warning.empty())
+    {
+      vtkWarningMacro(<< prefix << result.HeatCheck.Warning);
+    }
     const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
     meshskeleton::StoreSegmentation(segmentation, vertices, components.Triangles[component],
       branchOffset, arrays, &result.Embedding);

@@ -7,6 +7,7 @@ void vtkSegmentationSettingsAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
+  os << indent << "HeatAccuracyTolerance: " << this->HeatAccuracyTolerance << "\n";
   os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
   os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";

@@ -16,9 +16,10 @@
  * wrappers make it abstract in Python. Its enumerations are the subclasses' too, so that
  * `vtkMeshSkeleton::FLIPPING` (C++) and `vtkMeshSkeleton.FLIPPING` (Python) keep working.
  *
- * Defaults: GeodesicMethod HEAT, NumberOfLandmarks 64, NumberOfStressIterations 40, RandomSeed 0,
- * FeatureNeighbourhoodFraction 0.1, MinimumProminence 0.05, FineFeatures off, MirrorMethod
- * FLIPPING, RefineBoundaries off, RefinementBandWidth 2, MinimumComponentVertices 50.
+ * Defaults: GeodesicMethod HEAT, HeatAccuracyTolerance 0.05, NumberOfLandmarks 64,
+ * NumberOfStressIterations 40, RandomSeed 0, FeatureNeighbourhoodFraction 0.1, MinimumProminence
+ * 0.05, FineFeatures off, MirrorMethod FLIPPING, RefineBoundaries off, RefinementBandWidth 2,
+ * MinimumComponentVertices 50.
  *
  * @sa vtkProminentSegmentation vtkMeshSkeleton vtkMDSEmbedding
  */
@@ -59,6 +60,16 @@ public:
   vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
   vtkGetMacro(GeodesicMethod, int);
   void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
+  ///@}
+
+  ///@{
+  /// With GeodesicMethod HEAT: a warning when the heat distances from vertex RandomSeed mod N
+  /// deviate from fast marching's by more than this mean relative deviation (one fast-marching
+  /// solve). Heat is 8-15% off on meshes with long thin triangles (decimated, CAD-like), where
+  /// FASTMARCHING should be chosen, and within 3% on regular meshes. Default 0.05; 0 never
+  /// checks.
+  vtkSetClampMacro(HeatAccuracyTolerance, double, 0.0, 1.0);
+  vtkGetMacro(HeatAccuracyTolerance, double);
   ///@}
 
   ///@{
@@ -127,6 +138,7 @@ protected:
   ~vtkSegmentationSettingsAlgorithm() override = default;
 
   int GeodesicMethod = HEAT;
+  double HeatAccuracyTolerance = 0.05;
   int NumberOfLandmarks = 64;
   int NumberOfStressIterations = 40;
   int RandomSeed = 0;

@@ -121,6 +121,19 @@
           distances at about five times the cost.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="HeatAccuracyTolerance"
+                            command="SetHeatAccuracyTolerance"
+                            number_of_elements="1"
+                            default_values="0.05"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          With the Heat method: a warning when its distances from vertex Random Seed mod N deviate
+          from Fast Marching's by more than this mean relative deviation. Heat is 8-15% off on
+          meshes with long thin triangles (decimated or CAD-like meshes), where Fast Marching
+          should be chosen, and within 3% on regular ones. 0 never checks.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="LandmarkSampling"
                          command="SetLandmarkSampling"
                          number_of_elements="1"

@@ -31,6 +31,7 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   SegmentationStageParameters segmentationParameters;
   segmentationParameters.Geodesic = parameters.Geodesic;
   segmentationParameters.GeodesicParameters = parameters.GeodesicParameters;
+  segmentationParameters.HeatAccuracyTolerance = parameters.HeatAccuracyTolerance;
   segmentationParameters.MDS = parameters.MDS;
   segmentationParameters.Segmentation = parameters.Segmentation;
   segmentationParameters.RefineBoundaries = parameters.RefineBoundaries;
@@ -67,6 +68,11 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
     [&](double fraction) { return !progress || progress(0.7 + 0.3 * fraction); },
     &result.Embedding);
   result.Warnings = std::move(skeleton.Warnings);
+  result.HeatCheck = segmentation.HeatCheck;
+  if (!result.HeatCheck.Warning.empty())
+  {
+    result.Warnings.insert(result.Warnings.begin(), result.HeatCheck.Warning);
+  }
   result.SkeletonSeconds = skeleton.SkeletonSeconds;
   if (!skeleton.Success)
   {

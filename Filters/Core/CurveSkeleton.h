@@ -51,6 +51,8 @@ struct CurveSkeletonParameters
 {
   GeodesicMethod Geodesic = GeodesicMethod::Heat;
   GeodesicOptions GeodesicParameters;
+  /// Heat's accuracy warning (SegmentationStageParameters::HeatAccuracyTolerance).
+  double HeatAccuracyTolerance = 0.05;
   LandmarkMDSParameters MDS;
   ProminentSegmentationParameters Segmentation;
   /// Minimum-cut refinement of the connecting rings (BoundaryRefinement.h); off by default.
@@ -77,6 +79,8 @@ struct CurveSkeletonResult
   std::string Error;
   /// Non-fatal remarks (a branch without a skeleton, a fallback solver, ...).
   std::vector<std::string> Warnings;
+  /// Heat's measured deviation from fast marching (-1: unchecked) and its warning.
+  HeatAccuracyCheck HeatCheck;
 
   /// S_MDS, one row per vertex, and the MDS diagnostics.
   Eigen::MatrixX3d Embedding;

@@ -4,10 +4,14 @@
 #include "DijkstraGeodesics.h"
 #include "FastMarchingGeodesics.h"
 #include "HeatGeodesics.h"
+#include "TriangleMesh.h"
 
 #ifdef MESHSKELETON_HAVE_EXACT
 #include "ExactGeodesics.h"
 #endif
+
+#include <cmath>
+#include <cstdio>
 
 namespace meshskeleton
 {
@@ -48,6 +52,48 @@ std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
       return std::make_unique<FastMarchingGeodesicSolver>(mesh);
   }
   return nullptr;
+}
+
+HeatAccuracyCheck CheckHeatAccuracy(
+  const GeodesicSolver& solver, const TriangleMesh& mesh, int vertex, double tolerance)
+{
+  HeatAccuracyCheck check;
+  if (solver.GetMethod() != GeodesicMethod::Heat || !(tolerance > 0.0) || !solver.IsValid() ||
+    vertex < 0 || vertex >= mesh.GetNumberOfVertices())
+  {
+    return check;
+  }
+  const FastMarchingGeodesicSolver marching(mesh);
+  if (!marching.IsValid())
+  {
+    return check;
+  }
+  const std::vector<double> heat = solver.Compute({ vertex });
+  const std::vector<double> reference = marching.Compute({ vertex });
+  double deviation = 0.0;
+  double total = 0.0;
+  for (std::size_t v = 0; v < heat.size() && v < reference.size(); ++v)
+  {
+    if (std::isfinite(heat[v]) && std::isfinite(reference[v]))
+    {
+      deviation += std::abs(heat[v] - reference[v]);
+      total += reference[v];
+    }
+  }
+  if (!(total > 0.0))
+  {
+    return check;
+  }
+  check.Deviation = deviation / total;
+  if (check.Deviation > tolerance)
+  {
+    char percent[32];
+    std::snprintf(percent, sizeof(percent), "%.1f%%", 100.0 * check.Deviation);
+    check.Warning = std::string("Heat geodesics deviate by ") + percent +
+      " from fast marching on this mesh (long thin triangles?): fast marching (GeodesicMethod "
+      "FASTMARCHING, mesh-skeleton --geodesic fastmarching) gives accurate distances here.";
+  }
+  return check;
 }
 
 } // namespace meshskeleton

@@ -93,6 +93,32 @@ const char* GetGeodesicMethodName(GeodesicMethod method);
 std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
   GeodesicMethod method, const TriangleMesh& mesh, const GeodesicOptions& options = {});
 
+/// What CheckHeatAccuracy measured.
+struct HeatAccuracyCheck
+{
+  /// Mean relative deviation of the heat distances from fast marching's; -1 when not measured.
+  double Deviation = -1.0;
+  /// Set when Deviation exceeds the tolerance: says so, for the user, and what to do.
+  std::string Warning;
+};
+
+/**
+ * For a heat solver (`solver.GetMethod()` Heat; others are not checked): its distances from
+ * `vertex` against fast marching's on `mesh`, sum_v |heat(v) - fm(v)| / sum_v fm(v) over the
+ * vertices both reach. Above `tolerance` (<= 0: no check) Warning recommends fast marching.
+ *
+ * Why: the heat method's time step follows the mean edge length, so on meshes with long thin
+ * triangles (decimated or CAD-like: a trunk of 3-unit edges beside limbs of 0.06-unit ones) the
+ * heat hardly crosses the long triangles. There its distances were 8-15% off, against 0.6-1% for
+ * fast marching, and the two poses of a decimated quadruped got different segmentations. On the
+ * synthetic shapes, TOSCA and the Princeton models heat stays within 3% of fast marching, on
+ * coarse CGAL meshes of about 1000 vertices within 4.5%. The check costs one fast-marching solve.
+ * It only warns: switching methods at a threshold made two poses of one shape, measured at 5.0%
+ * and 5.7%, take different methods.
+ */
+HeatAccuracyCheck CheckHeatAccuracy(
+  const GeodesicSolver& solver, const TriangleMesh& mesh, int vertex, double tolerance);
+
 } // namespace meshskeleton
 
 #endif

@@ -47,6 +47,12 @@ bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& pa
     return false;
   }
   result.GeodesicSeconds = SecondsSince(start);
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  const int checkVertex = numberOfVertices > 0
+    ? static_cast<int>(parameters.MDS.RandomSeed % static_cast<std::uint32_t>(numberOfVertices))
+    : -1;
+  result.HeatCheck =
+    CheckHeatAccuracy(*result.Solver, mesh, checkVertex, parameters.HeatAccuracyTolerance);
   return true;
 }
 

@@ -36,6 +36,9 @@ struct SegmentationStageParameters
 {
   GeodesicMethod Geodesic = GeodesicMethod::Heat;
   GeodesicOptions GeodesicParameters;
+  /// Heat only: a warning when its distances from vertex MDS.RandomSeed mod N deviate from fast
+  /// marching's by more than this (CheckHeatAccuracy); 0 never checks.
+  double HeatAccuracyTolerance = 0.05;
   LandmarkMDSParameters MDS;
   ProminentSegmentationParameters Segmentation;
   /// After the segmentation, move each connecting ring to a minimum cut in a band around it
@@ -52,6 +55,8 @@ struct SegmentationStageResult
 
   /// The solver set up on the mesh (which it refers to), for later stages; null on failure.
   std::unique_ptr<GeodesicSolver> Solver;
+  /// Heat's deviation from fast marching (-1 when not checked) and the warning above tolerance.
+  HeatAccuracyCheck HeatCheck;
   /// S_MDS, one row per vertex (the given embedding for ComputeSegmentationFromEmbedding).
   Eigen::MatrixX3d Embedding;
   /// Sources of the landmark rows used for the geodesic sums.

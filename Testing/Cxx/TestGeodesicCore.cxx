@@ -16,6 +16,7 @@
 #include "TriangleMesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -386,6 +387,89 @@ void TestCylinder()
   }
 }
 
+/// Open cylinder of radius 1 about z with `numberAround` vertices on each ring at the heights
+/// `ringHeights` (ascending), every other ring shifted by half a step.
+TriangleMesh MakeRingCylinder(const std::vector<double>& ringHeights, int numberAround)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t r = 0; r < ringHeights.size(); ++r)
+  {
+    for (int i = 0; i < numberAround; ++i)
+    {
+      const double angle = 2.0 * Pi * (i + 0.5 * (r % 2)) / numberAround;
+      points.emplace_back(std::cos(angle), std::sin(angle), ringHeights[r]);
+    }
+  }
+  std::vector<std::array<int, 3>> triangles;
+  auto id = [&](std::size_t r, int i)
+  { return static_cast<int>(r) * numberAround + i % numberAround; };
+  for (std::size_t r = 0; r + 1 < ringHeights.size(); ++r)
+  {
+    for (int i = 0; i < numberAround; ++i)
+    {
+      if (r % 2 == 0)
+      {
+        triangles.push_back({ id(r, i), id(r, i + 1), id(r + 1, i) });
+        triangles.push_back({ id(r, i + 1), id(r + 1, i + 1), id(r + 1, i) });
+      }
+      else
+      {
+        triangles.push_back({ id(r, i), id(r + 1, i + 1), id(r + 1, i) });
+        triangles.push_back({ id(r, i), id(r, i + 1), id(r + 1, i + 1) });
+      }
+    }
+  }
+  return TriangleMesh(std::move(points), std::move(triangles));
+}
+
+void TestHeatAccuracyCheck()
+{
+  std::printf("-- heat accuracy check against fast marching\n");
+  // Uniform: 41 rings 0.05 apart. Decimated-like: the same first 21 rings, then one band of
+  // triangles 5 units long (a decimated trunk beside a finely meshed limb).
+  std::vector<double> uniform;
+  for (int k = 0; k <= 40; ++k)
+  {
+    uniform.push_back(0.05 * k);
+  }
+  std::vector<double> decimated(uniform.begin(), uniform.begin() + 21);
+  decimated.push_back(6.0);
+  const TriangleMesh fine = MakeRingCylinder(uniform, 64);
+  const TriangleMesh coarse = MakeRingCylinder(decimated, 64);
+  const HeatGeodesicSolver fineHeat(fine);
+  const HeatGeodesicSolver coarseHeat(coarse);
+  const HeatAccuracyCheck fineCheck = CheckHeatAccuracy(fineHeat, fine, 0, 0.05);
+  const HeatAccuracyCheck coarseCheck = CheckHeatAccuracy(coarseHeat, coarse, 0, 0.05);
+  std::printf("   deviation from fast marching: uniform %.4f, with a long band %.4f\n",
+    fineCheck.Deviation, coarseCheck.Deviation);
+  Check(fineCheck.Deviation >= 0.0 && fineCheck.Deviation < 0.05 && fineCheck.Warning.empty(),
+    "uniform cylinder: heat within 5% of fast marching, no warning", fineCheck.Deviation, 0.05);
+  Check(coarseCheck.Deviation > 0.05 && !coarseCheck.Warning.empty(),
+    "cylinder with a long band: heat over 5% off, warning", coarseCheck.Deviation, 0.05);
+  // Which one is off: both against the unrolled distance on the cylinder.
+  auto unrolled = [&coarse](int v)
+  {
+    const Eigen::Vector3d& p = coarse.GetPoint(v);
+    const Eigen::Vector3d& q = coarse.GetPoint(0);
+    double angle = std::abs(std::atan2(p.y(), p.x()) - std::atan2(q.y(), q.x()));
+    angle = std::min(angle, 2.0 * Pi - angle);
+    return std::hypot(angle, p.z() - q.z());
+  };
+  const double exclusion = 3.0 * 0.05;
+  const ErrorStatistics heatError = RelativeError(coarseHeat.Compute({ 0 }), unrolled, exclusion);
+  const ErrorStatistics marchingError =
+    RelativeError(FastMarchingGeodesicSolver(coarse).Compute({ 0 }), unrolled, exclusion);
+  std::printf("   long band, mean relative error: heat %.4f, fast marching %.4f\n", heatError.Mean,
+    marchingError.Mean);
+  Check(marchingError.Mean < 0.02 && heatError.Mean > 2.0 * marchingError.Mean,
+    "long band: fast marching is the accurate one", marchingError.Mean, 0.02);
+  const DijkstraGeodesicSolver dijkstra(coarse);
+  const HeatAccuracyCheck notHeat = CheckHeatAccuracy(dijkstra, coarse, 0, 0.05);
+  const HeatAccuracyCheck off = CheckHeatAccuracy(coarseHeat, coarse, 0, 0.0);
+  Check(notHeat.Deviation == -1.0 && off.Deviation == -1.0 && off.Warning.empty(),
+    "no check for other methods or tolerance 0", notHeat.Deviation, -1.0);
+}
+
 void TestDisconnected()
 {
   std::printf("-- two disjoint spheres: unreachable vertices are +inf\n");
@@ -684,6 +768,7 @@ int main()
   TestMetricProperties();
   TestSpherePaths();
   TestCylinder();
+  TestHeatAccuracyCheck();
   TestDisconnected();
   TestFactoryAndEdgeCases();
   TestFastMarching();
