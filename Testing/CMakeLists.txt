@@ -135,7 +135,7 @@ set_tests_properties(MeshSkeleton.Tool.GenerateStar PROPERTIES FIXTURES_SETUP st
 meshskeleton_tool_test(Skeleton 0
   ARGS "${_temp}/star5.off" --json --force -o "${_temp}/star5-skeleton.vtp"
     --segmentation "${_temp}/star5-segmentation.vtp"
-  STDOUT "\"skeleton\": true, \"feature_points\": 5, \"branches\": 5, .*\"ends\": 5, .*\"stage_seconds\": {\"preparation\": [0-9.e-]+, \"geodesic\"")
+  STDOUT "\"skeleton\": true, \"feature_points\": 5, \"branches\": 5, .*\"ends\": 5, .*\"stage_seconds\": {\"preparation\": [0-9.e-]+, \"geodesic\".*}, \"warnings\": \\[\\], \"seconds\"")
 # The same skeleton with fast-marching geodesics in every stage.
 meshskeleton_tool_test(SkeletonFastMarching 0
   ARGS "${_temp}/star5.off" --json --force --geodesic fastmarching

@@ -529,7 +529,12 @@ int main(int argc, char* argv[])
                 << ", \"geodesic\": " << field("GeodesicSeconds")
                 << ", \"mds\": " << field("MDSSeconds")
                 << ", \"segmentation\": " << field("SegmentationSeconds")
-                << ", \"skeleton\": " << field("SkeletonSeconds") << "}";
+                << ", \"skeleton\": " << field("SkeletonSeconds") << "}, \"warnings\": [";
+      for (int i = 0; i < errors->GetNumberOfWarnings(); ++i)
+      {
+        std::cout << (i > 0 ? ", " : "") << JsonString(errors->GetWarning(i));
+      }
+      std::cout << "]";
     }
     std::cout << ", \"seconds\": " << seconds << "}\n";
     return ExitSuccess;
