@@ -68,7 +68,7 @@ struct SegmentationStageResult
   /// Counts and ring lengths of the boundary refinement (Success false when it did not run).
   BoundaryRefinementResult Refinement;
 
-  double GeodesicSeconds = 0.0;     ///< solver set-up
+  double GeodesicSeconds = 0.0;     ///< solver set-up and heat's accuracy check
   double MDSSeconds = 0.0;          ///< embedding, or the landmark rows when it was given
   double SegmentationSeconds = 0.0; ///< ComputeProminentSegmentation and the refinement
   double RefinementSeconds = 0.0;   ///< the boundary refinement alone (0 when off)
