@@ -15,6 +15,7 @@ set(_meshskeleton_core_sources
   Core/TriangleMesh.cxx
   Core/DijkstraGeodesics.cxx
   Core/HeatGeodesics.cxx
+  Core/LongEdgeSplitting.cxx
   Core/ExactGeodesics.cxx
   Core/FastMarchingGeodesics.cxx
   Core/GeodesicSolver.cxx

@@ -54,6 +54,10 @@ struct GeodesicOptions
   bool HeatIntrinsicDelaunay = true;
   /// Heat method: boundary condition of the heat flow (ignored for closed meshes).
   HeatBoundaryCondition HeatBoundary = HeatBoundaryCondition::Average;
+  /// Heat method: edges longer than this many mean edge lengths are split at their midpoints
+  /// before the set-up (LongEdgeSplitting.h), so that the heat crosses long thin triangles; the
+  /// distances are those of the original vertices. 0 never splits.
+  double HeatLongEdgeFactor = 8.0;
 };
 
 /// Abstract geodesic-distance solver.

@@ -2,6 +2,7 @@
 #include "HeatGeodesics.h"
 
 #include "DisjointSets.h"
+#include "LongEdgeSplitting.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/SparseCore>
@@ -699,7 +700,9 @@ private:
 
 struct HeatGeodesicSolver::Internals
 {
-  int NumberOfVertices = 0;
+  int NumberOfVertices = 0;         ///< of the triangulation solved on (with split edges)
+  int OriginalNumberOfVertices = 0; ///< of the input mesh: the distances returned
+  int NumberOfAddedVertices = 0;    ///< midpoints of split long edges
   double TimeStep = 0.0;
   double SetupSeconds = 0.0;
   std::int64_t Flips = 0;
@@ -728,26 +731,35 @@ struct HeatGeodesicSolver::Internals
   void Setup(const TriangleMesh& mesh, const GeodesicOptions& options);
 };
 
-void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& mesh, const GeodesicOptions& options)
+void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& input, const GeodesicOptions& options)
 {
-  const int numberOfVertices = mesh.GetNumberOfVertices();
-  this->NumberOfVertices = numberOfVertices;
-  if (numberOfVertices == 0)
+  this->OriginalNumberOfVertices = input.GetNumberOfVertices();
+  if (input.GetNumberOfVertices() == 0)
   {
     this->Error = "empty mesh";
     return;
   }
-  for (const auto& triangle : mesh.GetTriangles())
+  for (const auto& triangle : input.GetTriangles())
   {
     for (int corner : triangle)
     {
-      if (corner < 0 || corner >= numberOfVertices)
+      if (corner < 0 || corner >= input.GetNumberOfVertices())
       {
         this->Error = "triangle refers to a vertex out of range";
         return;
       }
     }
   }
+  // Long thin triangles: their edges are split, the original vertices keep their indices.
+  LongEdgeSplittingResult split;
+  if (options.HeatLongEdgeFactor > 0.0 && input.GetMeanEdgeLength() > 0.0)
+  {
+    split = SplitLongEdges(input, options.HeatLongEdgeFactor * input.GetMeanEdgeLength());
+  }
+  this->NumberOfAddedVertices = split.NumberOfAddedVertices;
+  const TriangleMesh& mesh = split.NumberOfAddedVertices > 0 ? split.Mesh : input;
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  this->NumberOfVertices = numberOfVertices;
 
   IntrinsicTriangulation intrinsic;
   intrinsic.Build(mesh);
@@ -828,7 +840,8 @@ void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& mesh, const Geodes
   }
 
   // h = mean edge length, not the maximum: one long edge must not inflate t (see the header).
-  const double meanEdgeLength = mesh.GetMeanEdgeLength();
+  // The input's, so that splitting a few long edges leaves t as it was.
+  const double meanEdgeLength = input.GetMeanEdgeLength();
   this->TimeStep = options.HeatTimeFactor * meanEdgeLength * meanEdgeLength;
   if (!(this->TimeStep > 0.0) || !std::isfinite(this->TimeStep))
   {
@@ -946,6 +959,11 @@ double HeatGeodesicSolver::GetTimeStep() const
   return this->Impl->TimeStep;
 }
 
+int HeatGeodesicSolver::GetNumberOfAddedVertices() const
+{
+  return this->Impl->NumberOfAddedVertices;
+}
+
 std::int64_t HeatGeodesicSolver::GetNumberOfFlips() const
 {
   return this->Impl->Flips;
@@ -994,6 +1012,7 @@ std::vector<double> HeatGeodesicSolver::Compute(const std::vector<int>& seeds) c
   }
   if (!this->IsValid() || !anySeed)
   {
+    distances.resize(static_cast<std::size_t>(impl.OriginalNumberOfVertices), infinity);
     return distances;
   }
 
@@ -1137,6 +1156,7 @@ std::vector<double> HeatGeodesicSolver::Compute(const std::vector<int>& seeds) c
       distances[v] = isSeed[v] ? 0.0 : std::max(0.0, potential[v] - componentShift);
     }
   }
+  distances.resize(static_cast<std::size_t>(impl.OriginalNumberOfVertices)); // midpoints out
   return distances;
 }
 

@@ -31,6 +31,11 @@
  * the maximum error by ~25%.
  *
  * Robustness choices (documented in GeodesicOptions):
+ * - Long edges (default): edges longer than HeatLongEdgeFactor (8) mean edge lengths are split
+ *   at their midpoints first (LongEdgeSplitting.h) and the solver runs on that triangulation of
+ *   the same surface; Compute returns the original vertices' distances, and t keeps the input's
+ *   mean edge length. On a decimated quadruped (edges up to 40 mean lengths along its trunk) the
+ *   heat distances were 8-15% off without it, while regular meshes have no edge that long.
  * - Intrinsic Delaunay triangulation (default): the extrinsic edge lengths are kept and edges
  *   whose two opposite angles sum to more than pi are flipped intrinsically (Bobenko-Springborn,
  *   Fisher et al. 2007). Its cotangent Laplacian has non-negative edge weights (an M-matrix), so
@@ -97,6 +102,8 @@ public:
 
   /// Time step t actually used.
   double GetTimeStep() const;
+  /// Midpoints added by splitting long edges (GeodesicOptions::HeatLongEdgeFactor).
+  int GetNumberOfAddedVertices() const;
   /// Number of intrinsic edge flips performed during set-up.
   std::int64_t GetNumberOfFlips() const;
   /// Connected components (through triangles; isolated vertices count as components).

@@ -10,11 +10,13 @@
 #include "FastMarchingGeodesics.h"
 #include "GeodesicSolver.h"
 #include "HeatGeodesics.h"
+#include "LongEdgeSplitting.h"
 #include "MultiSourceGeodesics.h"
 #include "SurfacePaths.h"
 #include "SyntheticMeshes.h"
 #include "TriangleMesh.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -436,8 +438,10 @@ void TestHeatAccuracyCheck()
   decimated.push_back(6.0);
   const TriangleMesh fine = MakeRingCylinder(uniform, 64);
   const TriangleMesh coarse = MakeRingCylinder(decimated, 64);
-  const HeatGeodesicSolver fineHeat(fine);
-  const HeatGeodesicSolver coarseHeat(coarse);
+  GeodesicOptions unsplit; // the raw heat method, without splitting the long edges
+  unsplit.HeatLongEdgeFactor = 0.0;
+  const HeatGeodesicSolver fineHeat(fine, unsplit);
+  const HeatGeodesicSolver coarseHeat(coarse, unsplit);
   const HeatAccuracyCheck fineCheck = CheckHeatAccuracy(fineHeat, fine, 0, 0.05);
   const HeatAccuracyCheck coarseCheck = CheckHeatAccuracy(coarseHeat, coarse, 0, 0.05);
   std::printf("   deviation from fast marching: uniform %.4f, with a long band %.4f\n",
@@ -463,6 +467,62 @@ void TestHeatAccuracyCheck()
     marchingError.Mean);
   Check(marchingError.Mean < 0.02 && heatError.Mean > 2.0 * marchingError.Mean,
     "long band: fast marching is the accurate one", marchingError.Mean, 0.02);
+  // The default splits the band's long edges first: heat is then accurate there too.
+  const HeatGeodesicSolver splitHeat(coarse);
+  const HeatAccuracyCheck splitCheck = CheckHeatAccuracy(splitHeat, coarse, 0, 0.05);
+  const std::vector<double> splitDistances = splitHeat.Compute({ 0 });
+  const ErrorStatistics splitError = RelativeError(splitDistances, unrolled, exclusion);
+  std::printf("   long edges split: %d midpoints, deviation %.4f, error %.4f\n",
+    splitHeat.GetNumberOfAddedVertices(), splitCheck.Deviation, splitError.Mean);
+  Check(splitHeat.GetNumberOfAddedVertices() > 0 && splitError.Mean < 0.5 * heatError.Mean &&
+      splitCheck.Warning.empty() &&
+      static_cast<int>(splitDistances.size()) == coarse.GetNumberOfVertices(),
+    "long band split: heat error at least halved, no warning", splitError.Mean,
+    0.5 * heatError.Mean);
+  Check(HeatGeodesicSolver(fine).GetNumberOfAddedVertices() == 0, "uniform cylinder: no edge split",
+    HeatGeodesicSolver(fine).GetNumberOfAddedVertices(), 0);
+
+  // The splitting itself: original vertices kept, no edge left too long, same area, outward.
+  const double limit = 8.0 * coarse.GetMeanEdgeLength();
+  const LongEdgeSplittingResult split = SplitLongEdges(coarse, limit);
+  bool kept = true;
+  for (int v = 0; v < coarse.GetNumberOfVertices(); ++v)
+  {
+    kept = kept && split.Mesh.GetPoint(v) == coarse.GetPoint(v);
+  }
+  double longest = 0.0;
+  auto area = [](const TriangleMesh& m, Eigen::Vector3d& normalSum)
+  {
+    double total = 0.0;
+    normalSum.setZero();
+    for (const auto& t : m.GetTriangles())
+    {
+      const Eigen::Vector3d n =
+        (m.GetPoint(t[1]) - m.GetPoint(t[0])).cross(m.GetPoint(t[2]) - m.GetPoint(t[0]));
+      total += 0.5 * n.norm();
+      // Outward on the cylinder: the normal points away from the axis.
+      const Eigen::Vector3d centre = (m.GetPoint(t[0]) + m.GetPoint(t[1]) + m.GetPoint(t[2])) / 3.0;
+      normalSum.x() += n.dot(Eigen::Vector3d(centre.x(), centre.y(), 0.0)) > 0.0 ? 1.0 : -1.0;
+    }
+    return total;
+  };
+  for (const auto& t : split.Mesh.GetTriangles())
+  {
+    for (int side = 0; side < 3; ++side)
+    {
+      longest = std::max(
+        longest, (split.Mesh.GetPoint(t[side]) - split.Mesh.GetPoint(t[(side + 1) % 3])).norm());
+    }
+  }
+  Eigen::Vector3d before, after;
+  const double areaBefore = area(coarse, before);
+  const double areaAfter = area(split.Mesh, after);
+  std::printf(
+    "   split: %d vertices added in %d passes, longest edge %.3f (limit %.3f), area %.6f -> %.6f\n",
+    split.NumberOfAddedVertices, split.NumberOfPasses, longest, limit, areaBefore, areaAfter);
+  Check(kept && longest <= limit && std::abs(areaAfter - areaBefore) < 1e-9 * areaBefore &&
+      before.x() * after.x() > 0.0 && std::abs(after.x()) == split.Mesh.GetNumberOfTriangles(),
+    "split: vertices kept, edges within the limit, same area and winding", longest, limit);
   const DijkstraGeodesicSolver dijkstra(coarse);
   const HeatAccuracyCheck notHeat = CheckHeatAccuracy(dijkstra, coarse, 0, 0.05);
   const HeatAccuracyCheck off = CheckHeatAccuracy(coarseHeat, coarse, 0, 0.0);
