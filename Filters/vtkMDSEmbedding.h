@@ -129,7 +129,7 @@ public:
   ///@{
   /// With HEAT: a warning when the heat distances from vertex RandomSeed mod N deviate from
   /// fast marching's by more than this mean relative deviation (meshes with long thin triangles:
-  /// 8-15%, choose FASTMARCHING there; regular meshes: under 3%). Default 0.05, as
+  /// up to 4-7%, choose FASTMARCHING there; regular meshes: under 3%). Default 0.05, as
   /// vtkMeshSkeleton's; 0 never checks.
   vtkSetClampMacro(HeatAccuracyTolerance, double, 0.0, 1.0);
   vtkGetMacro(HeatAccuracyTolerance, double);

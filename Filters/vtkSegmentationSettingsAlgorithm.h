@@ -65,9 +65,9 @@ public:
   ///@{
   /// With GeodesicMethod HEAT: a warning when the heat distances from vertex RandomSeed mod N
   /// deviate from fast marching's by more than this mean relative deviation (one fast-marching
-  /// solve). Heat is 8-15% off on meshes with long thin triangles (decimated, CAD-like), where
-  /// FASTMARCHING should be chosen, and within 3% on regular meshes. Default 0.05; 0 never
-  /// checks.
+  /// solve). Heat can be 4-7% off on meshes with long thin triangles (decimated, CAD-like),
+  /// where FASTMARCHING should be chosen, and is within 3% on regular meshes. Default 0.05; 0
+  /// never checks.
   vtkSetClampMacro(HeatAccuracyTolerance, double, 0.0, 1.0);
   vtkGetMacro(HeatAccuracyTolerance, double);
   ///@}

@@ -49,9 +49,9 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           With the Heat method: a warning when its distances from vertex Random Seed mod N deviate
-          from Fast Marching's by more than this mean relative deviation. Heat is 8-15% off on
+          from Fast Marching's by more than this mean relative deviation. Heat can be 4-7% off on
           meshes with long thin triangles (decimated or CAD-like meshes), where Fast Marching
-          should be chosen, and within 3% on regular ones. 0 never checks.
+          should be chosen, and is within 3% on regular ones. 0 never checks.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfLandmarks"
@@ -383,9 +383,9 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           With the Heat method: a warning when its distances from vertex Random Seed mod N deviate
-          from Fast Marching's by more than this mean relative deviation. Heat is 8-15% off on
+          from Fast Marching's by more than this mean relative deviation. Heat can be 4-7% off on
           meshes with long thin triangles (decimated or CAD-like meshes), where Fast Marching
-          should be chosen, and within 3% on regular ones. 0 never checks.
+          should be chosen, and is within 3% on regular ones. 0 never checks.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfLandmarks"

@@ -113,12 +113,13 @@ struct HeatAccuracyCheck
  *
  * Why: the heat method's time step follows the mean edge length, so on meshes with long thin
  * triangles (decimated or CAD-like: a trunk of 3-unit edges beside limbs of 0.06-unit ones) the
- * heat hardly crosses the long triangles. There its distances were 8-15% off, against 0.6-1% for
- * fast marching, and the two poses of a decimated quadruped got different segmentations. On the
- * synthetic shapes, TOSCA and the Princeton models heat stays within 3% of fast marching, on
- * coarse CGAL meshes of about 1000 vertices within 4.5%. The check costs one fast-marching solve.
- * It only warns: switching methods at a threshold made two poses of one shape, measured at 5.0%
- * and 5.7%, take different methods.
+ * heat hardly crosses the long triangles. There its distances were 11-15% off (fast marching
+ * 0.6-1%), and the two poses of a decimated quadruped got different segmentations; splitting the
+ * long edges (GeodesicOptions::HeatLongEdgeFactor) brings that to 4-7%, not to fast marching's
+ * accuracy. On the synthetic shapes, TOSCA and the Princeton models heat stays within 3% of fast
+ * marching, on coarse CGAL meshes of about 1000 vertices within 4.5%. The check costs one
+ * fast-marching solve. It only warns: switching methods at a threshold made two poses of one
+ * shape, measured at 5.0% and 5.7% (before the splitting), take different methods.
  */
 HeatAccuracyCheck CheckHeatAccuracy(
   const GeodesicSolver& solver, const TriangleMesh& mesh, int vertex, double tolerance);

@@ -6,7 +6,7 @@
  *
  * The heat method's time step follows the mean edge length h (t = m h^2). On a mesh with long
  * thin triangles (decimated or CAD-like: a trunk of 3-unit edges beside limbs of 0.06-unit
- * ones) the heat hardly crosses the long triangles in that time, and the distances were 8-15%
+ * ones) the heat hardly crosses the long triangles in that time, and the distances were 11-15%
  * off. Splitting those edges at their midpoints until none is longer than a few h gives the
  * heat a mesh it can cross, on the same surface.
  *
