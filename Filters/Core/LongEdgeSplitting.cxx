@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LongEdgeSplitting.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <unordered_map>
@@ -23,9 +24,11 @@ std::uint64_t EdgeKey(int a, int b)
 } // namespace
 
 LongEdgeSplittingResult SplitLongEdges(
-  const TriangleMesh& mesh, double maximumLength, int maximumPasses)
+  const TriangleMesh& mesh, double maximumLength, int maximumPasses, long long maximumAddedVertices)
 {
   LongEdgeSplittingResult result;
+  const long long allowed =
+    maximumAddedVertices < 0 ? mesh.GetNumberOfVertices() : maximumAddedVertices;
   std::vector<Eigen::Vector3d> points = mesh.GetPoints();
   std::vector<std::array<int, 3>> triangles = mesh.GetTriangles();
   const double limit = maximumLength * maximumLength;
@@ -35,6 +38,7 @@ LongEdgeSplittingResult SplitLongEdges(
   {
     // Midpoints of this pass's long edges, shared by the two triangles of each edge.
     std::unordered_map<std::uint64_t, int> midpoints;
+    std::vector<std::uint64_t> order; // first-seen order: the numbering does not follow the hash
     for (const auto& triangle : triangles)
     {
       for (int side = 0; side < 3; ++side)
@@ -43,14 +47,26 @@ LongEdgeSplittingResult SplitLongEdges(
         const int b = triangle[(side + 1) % 3];
         if (tooLong(a, b) && midpoints.emplace(EdgeKey(a, b), -1).second)
         {
-          midpoints[EdgeKey(a, b)] = static_cast<int>(points.size());
-          points.push_back(0.5 * (points[a] + points[b]));
+          order.push_back(EdgeKey(a, b));
         }
       }
     }
     if (midpoints.empty())
     {
       break;
+    }
+    const long long added = static_cast<long long>(points.size()) - mesh.GetNumberOfVertices();
+    if (added + static_cast<long long>(midpoints.size()) > allowed)
+    {
+      result.Truncated = true;
+      break;
+    }
+    for (const std::uint64_t key : order)
+    {
+      const int a = static_cast<int>(key & 0xffffffffu);
+      const int b = static_cast<int>(key >> 32);
+      midpoints[key] = static_cast<int>(points.size());
+      points.push_back(0.5 * (points[a] + points[b]));
     }
     ++result.NumberOfPasses;
     std::vector<std::array<int, 3>> next;

@@ -30,14 +30,19 @@ struct LongEdgeSplittingResult
   TriangleMesh Mesh;
   int NumberOfAddedVertices = 0;
   int NumberOfPasses = 0;
+  /// A pass was left out because it would have added more than the allowed vertices.
+  bool Truncated = false;
 };
 
 /**
- * Splits the edges of `mesh` longer than `maximumLength` (> 0), at most `maximumPasses` times.
- * Returns the mesh unchanged (no added vertex) when no edge is that long.
+ * Splits the edges of `mesh` longer than `maximumLength` (> 0), at most `maximumPasses` times
+ * and without adding more than `maximumAddedVertices` vertices (< 0: as many as the mesh has):
+ * a pass that would exceed it is not made, so that one huge triangle among small ones cannot
+ * make the memory explode (each pass can quadruple it). Returns the mesh unchanged (no added
+ * vertex) when no edge is that long.
  */
-LongEdgeSplittingResult SplitLongEdges(
-  const TriangleMesh& mesh, double maximumLength, int maximumPasses = 16);
+LongEdgeSplittingResult SplitLongEdges(const TriangleMesh& mesh, double maximumLength,
+  int maximumPasses = 16, long long maximumAddedVertices = -1);
 
 } // namespace meshskeleton
 

@@ -523,6 +523,14 @@ void TestHeatAccuracyCheck()
   Check(kept && longest <= limit && std::abs(areaAfter - areaBefore) < 1e-9 * areaBefore &&
       before.x() * after.x() > 0.0 && std::abs(after.x()) == split.Mesh.GetNumberOfTriangles(),
     "split: vertices kept, edges within the limit, same area and winding", longest, limit);
+  // A limit far below every edge would quadruple the mesh at each pass: the vertices added
+  // stay within the mesh's own count.
+  const LongEdgeSplittingResult capped = SplitLongEdges(coarse, 1e-6);
+  std::printf("   limit 1e-6: %d vertices added (mesh %d), truncated %d\n",
+    capped.NumberOfAddedVertices, coarse.GetNumberOfVertices(), capped.Truncated ? 1 : 0);
+  Check(capped.Truncated && capped.NumberOfAddedVertices <= coarse.GetNumberOfVertices(),
+    "split: added vertices capped at the mesh's count", capped.NumberOfAddedVertices,
+    coarse.GetNumberOfVertices());
   const DijkstraGeodesicSolver dijkstra(coarse);
   const HeatAccuracyCheck notHeat = CheckHeatAccuracy(dijkstra, coarse, 0, 0.05);
   const HeatAccuracyCheck off = CheckHeatAccuracy(coarseHeat, coarse, 0, 0.0);
