@@ -1004,7 +1004,7 @@ std::vector<double> HeatGeodesicSolver::Compute(const std::vector<int>& seeds) c
   bool anySeed = false;
   for (int seed : seeds)
   {
-    if (seed >= 0 && seed < numberOfVertices)
+    if (seed >= 0 && seed < impl.OriginalNumberOfVertices) // midpoints are not the caller's
     {
       isSeed[seed] = 1;
       anySeed = true;

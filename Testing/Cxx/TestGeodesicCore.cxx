@@ -479,6 +479,9 @@ void TestHeatAccuracyCheck()
       static_cast<int>(splitDistances.size()) == coarse.GetNumberOfVertices(),
     "long band split: heat error at least halved, no warning", splitError.Mean,
     0.5 * heatError.Mean);
+  const std::vector<double> pastEnd = splitHeat.Compute({ coarse.GetNumberOfVertices() });
+  Check(std::all_of(pastEnd.begin(), pastEnd.end(), [](double d) { return std::isinf(d); }),
+    "a seed past the input's vertices (a midpoint's index) is ignored", 0.0, 0.0);
   Check(HeatGeodesicSolver(fine).GetNumberOfAddedVertices() == 0, "uniform cylinder: no edge split",
     HeatGeodesicSolver(fine).GetNumberOfAddedVertices(), 0);
 
