@@ -36,8 +36,8 @@
  *   the same surface; Compute returns the original vertices' distances, and t keeps the input's
  *   mean edge length. On a decimated quadruped (edges up to 40 mean lengths along its trunk) the
  *   heat distances were 11-15% off fast marching's without it and 4-7% with it (a factor of 4
- *   gave 2.8% but moved the TOSCA pose figures by up to 5 points), while regular meshes have no
- *   edge that long.
+ *   gave 2.8% but moved the TOSCA pose figures by up to 5 points). Regular meshes have few such
+ *   edges or none (longest edges of TOSCA, Princeton and CGAL's animals: 1.6-9.9 mean lengths).
  * - Intrinsic Delaunay triangulation (default): the extrinsic edge lengths are kept and edges
  *   whose two opposite angles sum to more than pi are flipped intrinsically (Bobenko-Springborn,
  *   Fisher et al. 2007). Its cotangent Laplacian has non-negative edge weights (an M-matrix), so
