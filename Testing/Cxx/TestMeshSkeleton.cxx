@@ -6,6 +6,8 @@
 // feature point and one branch per limb and the same skeleton figures, except that the round body's
 // core curve may gain two ends.
 #include "ArticulatedShapes.h"
+#include "GeodesicSolver.h"
+#include "HeatGeodesics.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "SkeletonMetrics.h"
 #include "vtkCellArray.h"
@@ -109,6 +111,36 @@ int TestMeshSkeleton(int, char*[])
     std::cout << name << ": " << figures.Ends << " ends, inside " << figures.Inside
               << ", mean distance to the axes " << figures.MeanSymmetricDistance << "\n";
     checkSkeleton(name, figures, 5);
+  }
+  // A decimated quadruped: its trunk is long thin triangles (edges up to 40 mean lengths), which
+  // the heat method cannot cross without splitting them (HeatGeodesics.h).
+  {
+    auto parameters =
+      meshskeleton::synthetic::MakeQuadrupedParameters(LimbPose::Joint, 60.0, 6000, 0.0);
+    parameters.OversamplingFactor = 2.0;
+    const auto shape = meshskeleton::synthetic::MakeArticulatedShape(parameters);
+    const meshskeleton::TriangleMesh mesh = meshskeleton::synthetic::ToTriangleMesh(shape.PolyData);
+    meshskeleton::GeodesicOptions unsplit;
+    unsplit.HeatLongEdgeFactor = 0.0;
+    const double before = meshskeleton::CheckHeatAccuracy(
+      meshskeleton::HeatGeodesicSolver(mesh, unsplit), mesh, 0, 0.05)
+                            .Deviation;
+    const double after =
+      meshskeleton::CheckHeatAccuracy(meshskeleton::HeatGeodesicSolver(mesh), mesh, 0, 0.05)
+        .Deviation;
+    std::cout << "decimated quadruped: heat deviates " << before << " from fast marching, " << after
+              << " with its long edges split\n";
+    check.True("decimated quadruped: splitting brings heat within 5% of fast marching",
+      after < 0.05 && before > 1.5 * after,
+      std::to_string(before) + " -> " + std::to_string(after));
+    vtkNew<vtkMeshSkeleton> filter;
+    filter->SetInputData(shape.PolyData);
+    filter->Update();
+    const meshskeleton::testing::SkeletonFigures figures =
+      meshskeleton::testing::MeasureSkeleton(filter, shape);
+    std::cout << "decimated quadruped: " << figures.Ends << " ends, inside " << figures.Inside
+              << ", mean distance to the axes " << figures.MeanSymmetricDistance << "\n";
+    checkSkeleton("decimated quadruped", figures, 6);
   }
   // Pose invariance: one mesh skinned into two poses (same vertex order) gives the same ends and
   // junctions, and every branch (matched by feature vertex) keeps its length within 10%.
