@@ -377,7 +377,7 @@ int vtkMeshPreparation::RequestData(
       flip[component] = !componentIsOpen[component] && signedVolume[component] < 0.0;
       anyFlip = anyFlip || flip[component];
     }
-    if (anyFlip || !turned.empty())
+    if (anyFlip)
     {
       vtkNew<vtkCellArray> oriented;
       oriented->AllocateEstimate(numberOfTriangles, 3);
@@ -395,13 +395,14 @@ int vtkMeshPreparation::RequestData(
         const bool turnedBefore = !turned.empty() && turned[index];
         this->NumberOfReorientedTriangles += reverse != turnedBefore ? 1 : 0;
       }
-      if (anyFlip)
-      {
-        vtkNew<vtkPolyData> reoriented;
-        reoriented->ShallowCopy(mesh);
-        reoriented->SetPolys(oriented);
-        mesh = reoriented;
-      }
+      vtkNew<vtkPolyData> reoriented;
+      reoriented->ShallowCopy(mesh);
+      reoriented->SetPolys(oriented);
+      mesh = reoriented;
+    }
+    else
+    {
+      this->NumberOfReorientedTriangles = std::count(turned.begin(), turned.end(), 1);
     }
   }
 
