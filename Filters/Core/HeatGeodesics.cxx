@@ -113,9 +113,7 @@ struct IntrinsicTriangulation
     {
       const int from = this->Vertices[h / 3][h % 3];
       const int to = this->Vertices[h / 3][(h % 3 + 1) % 3];
-      const auto low = static_cast<std::uint64_t>(std::min(from, to));
-      const auto high = static_cast<std::uint64_t>(std::max(from, to));
-      keys[h] = { (low << 32) | high, h };
+      keys[h] = { UndirectedEdgeKey(from, to), h };
     }
     std::sort(keys.begin(), keys.end());
     this->Twin.assign(static_cast<std::size_t>(numberOfHalfEdges), -1);

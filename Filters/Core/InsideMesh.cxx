@@ -92,9 +92,7 @@ std::vector<std::array<int, 2>> CancelEdges(const std::vector<std::array<int, 2>
   keyed.reserve(edges.size());
   for (const auto& e : edges)
   {
-    const std::uint32_t low = static_cast<std::uint32_t>(std::min(e[0], e[1]));
-    const std::uint32_t high = static_cast<std::uint32_t>(std::max(e[0], e[1]));
-    keyed.emplace_back((std::uint64_t(low) << 32) | high, e[0] < e[1] ? 1 : -1);
+    keyed.emplace_back(UndirectedEdgeKey(e[0], e[1]), e[0] < e[1] ? 1 : -1);
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<std::array<int, 2>> boundary;

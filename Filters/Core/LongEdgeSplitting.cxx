@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LongEdgeSplitting.h"
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <unordered_map>
@@ -10,18 +9,6 @@
 
 namespace meshskeleton
 {
-
-namespace
-{
-
-std::uint64_t EdgeKey(int a, int b)
-{
-  const auto low = static_cast<std::uint32_t>(std::min(a, b));
-  const auto high = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(high) << 32) | low;
-}
-
-} // namespace
 
 LongEdgeSplittingResult SplitLongEdges(
   const TriangleMesh& mesh, double maximumLength, int maximumPasses, long long maximumAddedVertices)
@@ -45,9 +32,9 @@ LongEdgeSplittingResult SplitLongEdges(
       {
         const int a = triangle[side];
         const int b = triangle[(side + 1) % 3];
-        if (tooLong(a, b) && midpoints.emplace(EdgeKey(a, b), -1).second)
+        if (tooLong(a, b) && midpoints.emplace(UndirectedEdgeKey(a, b), -1).second)
         {
-          order.push_back(EdgeKey(a, b));
+          order.push_back(UndirectedEdgeKey(a, b));
         }
       }
     }
@@ -63,8 +50,8 @@ LongEdgeSplittingResult SplitLongEdges(
     }
     for (const std::uint64_t key : order)
     {
-      const int a = static_cast<int>(key & 0xffffffffu);
-      const int b = static_cast<int>(key >> 32);
+      const int a = static_cast<int>(key >> 32);
+      const int b = static_cast<int>(key & 0xffffffffu);
       midpoints[key] = static_cast<int>(points.size());
       points.push_back(0.5 * (points[a] + points[b]));
     }
@@ -77,7 +64,8 @@ LongEdgeSplittingResult SplitLongEdges(
       int splits = 0;
       for (int side = 0; side < 3; ++side)
       {
-        const auto found = midpoints.find(EdgeKey(triangle[side], triangle[(side + 1) % 3]));
+        const auto found =
+          midpoints.find(UndirectedEdgeKey(triangle[side], triangle[(side + 1) % 3]));
         if (found != midpoints.end())
         {
           middle[side] = found->second;

@@ -351,8 +351,7 @@ std::vector<ContourPolyline> ExtractIsoContours(
   std::vector<std::array<int, 2>> links;
   auto crossing = [&](int a, int b)
   {
-    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-      static_cast<std::uint32_t>(std::max(a, b));
+    const std::uint64_t key = UndirectedEdgeKey(a, b);
     const auto found = pointOfEdge.find(key);
     if (found != pointOfEdge.end())
     {

@@ -11,12 +11,21 @@
 #define MeshSkeleton_TriangleMesh_h
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
 
 namespace meshskeleton
 {
+
+/// 64-bit key of the undirected edge {a, b} (non-negative indices): the smaller index in the high
+/// half, so that sorted keys run by the smaller vertex, then the larger.
+inline std::uint64_t UndirectedEdgeKey(int a, int b)
+{
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+    static_cast<std::uint32_t>(std::max(a, b));
+}
 
 class TriangleMesh
 {
