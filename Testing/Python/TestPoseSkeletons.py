@@ -3,7 +3,8 @@ same connectivity. Asserted, per pair: the same number of ends and of junctions,
 matched by their feature points (as BenchmarkPoseSkeletons matches them), and every matched
 branch's length within 10% of its length in the other pose (the issue's pose target). All
 branches must match, except on the cat, whose head's feature point is the mouth in one pose and
-an ear in the other (the segmentation's choice between two tips of nearly equal geodesic sum).
+an ear in the other: the two cat meshes are not isometric (from cat0 to cat1 the mean geodesic
+distance from the mouth drops by 11%, from the ear it rises by 2%), and the larger one wins.
 
 usage: /usr/bin/python3 TestPoseSkeletons.py SHARED_DATA_DIR   (with PYTHONPATH holding the
        package). When the meshes are missing the test is skipped (exit 125), or fails under
@@ -19,7 +20,7 @@ from BenchmarkPoseSkeletons import RADIUS, correspond, skeletonize  # noqa: E402
 from checks import Checks, require_files  # noqa: E402
 
 # Measured with the defaults (worst |length ratio - 1| over the matched branches): wolf 0.022,
-# centaur 0.098, cat 0.070 (5 of 6 branches matched).
+# centaur 0.086, cat 0.059 (5 of 6 branches matched).
 LENGTH_TOLERANCE = 0.10
 # (pose 0, pose 1, branches that may go unmatched)
 PAIRS = [("wolf0", "wolf1", 0), ("centaur0", "centaur1", 0), ("cat0", "cat1", 1)]
