@@ -60,24 +60,6 @@ double RmsAfterAlignment(const Eigen::MatrixX3d& moving, const Eigen::MatrixX3d&
   return meshskeleton::AlignProcrustes(moving, fixed).RootMeanSquareDistance;
 }
 
-double SignedVolume(vtkPolyData* mesh)
-{
-  double volume = 0.0;
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType size;
-  const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(size, ids);)
-  {
-    double a[3], b[3], c[3];
-    mesh->GetPoint(ids[0], a);
-    mesh->GetPoint(ids[1], b);
-    mesh->GetPoint(ids[2], c);
-    volume += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
-  }
-  return volume / 6.0;
-}
-
 /**
  * A needle along z (ellipsoid of radii Radius, Radius, 2) and the same mesh bent by 90 degrees at
  * a joint in its middle: the centre line c(s) keeps its length (unit speed, turning by
@@ -279,7 +261,8 @@ int TestMDSEmbedding(int, char*[])
     }
     // Orientation: triangles keep their outward normals.
     check.True(name + "orientation kept (signed volumes agree)",
-      (SignedVolume(embedded) > 0.0) == (SignedVolume(input) > 0.0));
+      (meshskeleton::testing::SignedVolume(embedded) > 0.0) ==
+        (meshskeleton::testing::SignedVolume(input) > 0.0));
     // Aligned to the input: the embedding lies where the input does.
     check.True(name + "aligned to the input (centroids within 1% of the diagonal)",
       (GetPoints(embedded).colwise().mean() - GetPoints(input).colwise().mean()).norm() <

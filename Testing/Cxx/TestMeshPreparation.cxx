@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMeshPreparation's report on meshes of known topology, and its cleaning.
+#include "FilterTestUtilities.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
@@ -7,7 +8,6 @@
 #include "vtkCylinderSource.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
-#include "vtkMath.h"
 #include "vtkMeshPreparation.h"
 #include "vtkNew.h"
 #include "vtkParametricFunctionSource.h"
@@ -189,22 +189,7 @@ int TestMeshPreparation(int, char*[])
       result->SetPolys(triangles);
       return vtkSmartPointer<vtkPolyData>(result);
     };
-    auto signedVolume = [](vtkPolyData* mesh)
-    {
-      double volume = 0.0;
-      mesh->GetPolys()->InitTraversal();
-      vtkIdType size;
-      const vtkIdType* ids;
-      while (mesh->GetPolys()->GetNextCell(size, ids))
-      {
-        double a[3], b[3], c[3];
-        mesh->GetPoint(ids[0], a);
-        mesh->GetPoint(ids[1], b);
-        mesh->GetPoint(ids[2], c);
-        volume += vtkMath::Determinant3x3(a, b, c) / 6.0;
-      }
-      return volume;
-    };
+    using meshskeleton::testing::SignedVolume;
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(24);
     sphere->SetPhiResolution(12);
@@ -214,7 +199,7 @@ int TestMeshPreparation(int, char*[])
     vtkNew<vtkMeshPreparation> preparation;
     preparation->SetInputData(reversed(outward, -1));
     preparation->Update();
-    const double volume = signedVolume(preparation->GetOutput());
+    const double volume = SignedVolume(preparation->GetOutput());
     std::cout << "inward sphere: " << preparation->GetNumberOfReorientedTriangles() << " of "
               << numberOfTriangles << " triangles turned round, signed volume " << volume << "\n";
     check.Equal("inward sphere: every triangle turned round",
@@ -231,14 +216,14 @@ int TestMeshPreparation(int, char*[])
     // Every other triangle reversed (a file whose faces were shuffled): made consistent, outward.
     preparation->SetInputData(reversed(outward, -1, 2));
     preparation->Update();
-    const double mixedVolume = signedVolume(preparation->GetOutput());
+    const double mixedVolume = SignedVolume(preparation->GetOutput());
     std::cout << "mixed sphere: " << preparation->GetNumberOfReorientedTriangles()
               << " triangles turned round, signed volume " << mixedVolume << " (outward "
-              << signedVolume(outward) << ")\n";
+              << SignedVolume(outward) << ")\n";
     check.Equal("mixed sphere: the reversed half turned round",
       preparation->GetNumberOfReorientedTriangles(), (numberOfTriangles + 1) / 2);
     check.True("mixed sphere: the outward volume after",
-      std::abs(mixedVolume - signedVolume(outward)) < 1e-9 * std::abs(signedVolume(outward)),
+      std::abs(mixedVolume - SignedVolume(outward)) < 1e-9 * std::abs(SignedVolume(outward)),
       std::to_string(mixedVolume));
     check.Equal("mixed sphere: points kept", preparation->GetOutput()->GetNumberOfPoints(),
       outward->GetNumberOfPoints());

@@ -12,6 +12,7 @@
 #include "vtkCommand.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -33,6 +34,24 @@ inline std::string UpdateAndCollectError(vtkAlgorithm* algorithm)
   algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   algorithm->Update();
   return errors->GetErrorMessage();
+}
+
+/// Signed volume enclosed by the triangles of `mesh` (positive when they face outwards).
+inline double SignedVolume(vtkPolyData* mesh)
+{
+  double volume = 0.0;
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType size;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(size, ids);)
+  {
+    double a[3], b[3], c[3];
+    mesh->GetPoint(ids[0], a);
+    mesh->GetPoint(ids[1], b);
+    mesh->GetPoint(ids[2], c);
+    volume += vtkMath::Determinant3x3(a, b, c) / 6.0;
+  }
+  return volume;
 }
 
 /// The unit square as one quad: a mesh that is not made of triangles.
