@@ -91,7 +91,7 @@ void CopySegmentationSettings(vtkSegmentationSettingsAlgorithm* settings, Parame
 
 /**
  * Copies the skeleton-stage settings that vtkNodeRingSkeleton and vtkMeshSkeleton both declare
- * (number and method of the node rings, the round-core ratio, KeepInside) onto the cores'
+ * (number, method and source of the node rings, the round-core ratio, KeepInside) onto the cores'
  * `parameters` (SkeletonStageParameters or CurveSkeletonParameters): one mapping for both, as
  * CopySegmentationSettings is for the segmentation's.
  */
@@ -103,6 +103,7 @@ void CopySkeletonSettings(Filter* filter, Parameters& parameters)
   parameters.NodeRings.Method = method == Filter::VERTEX_BANDS ? NodeRingMethod::VertexBands
     : method == Filter::ISO_CONTOURS                           ? NodeRingMethod::IsoContours
                                      : NodeRingMethod::LoopBlendedContours;
+  parameters.NodeRings.RingsFromMainTip = filter->GetRingsFromMainTip();
   parameters.RoundCoreAxisRatio = filter->GetRoundCoreAxisRatio();
   parameters.KeepInside = filter->GetKeepInside();
 }

@@ -99,7 +99,8 @@ int vtkMeshSkeleton::RequestData(
   double refinementSeconds = 0.0;
   meshskeleton::InsideFractionAccumulator inside;
   int movedInside = 0;
-  int cavityRings = 0; // rings left out at branch tips inside a cavity
+  int cavityRings = 0;  // rings left out at branch tips inside a cavity
+  int movedSources = 0; // branches whose rings start off PF_i's part (FindMainTip)
   int branchOffset = 0;
   double verticesDone = 0.0;
   std::vector<int> localIndex;
@@ -168,6 +169,7 @@ int vtkMeshSkeleton::RequestData(
     inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
     movedInside += result.NumberOfPointsMovedInside;
     cavityRings += result.NumberOfCavityRings;
+    movedSources += result.NumberOfMovedRingSources;
   }
   this->InsideFraction = inside.Get();
 
@@ -189,6 +191,7 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
   meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
   meshskeleton::AddFieldValue(fieldData, "NumberOfCavityRings", cavityRings);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfMovedRingSources", movedSources);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   return 1;
 }
@@ -200,6 +203,7 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LargeMeshGeodesicMethod: " << this->LargeMeshGeodesicMethod << "\n";
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
+  os << indent << "RingsFromMainTip: " << this->RingsFromMainTip << "\n";
   os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";

@@ -27,7 +27,8 @@
  * `TotalSeconds`, `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
  * `NumberOfPointsMovedInside`, `NumberOfCavityRings` (rings left out at branch tips because their
- * centres lie in a cavity, such as an open mouth). Output port 1, the segmented mesh (prepared,
+ * centres lie in a cavity, such as an open mouth), `NumberOfMovedRingSources` (branches whose
+ * rings start off PF_i, see RingsFromMainTip). Output port 1, the segmented mesh (prepared,
  * original coordinates): point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
  * `EmbeddedCoordinates` (S_MDS), `ComponentId`; cell array `SegmentId`. Output port 2, the feature
  * points: vertices with point arrays `PointId` (in the segmented mesh), `SegmentId` and
@@ -65,6 +66,16 @@ public:
   vtkGetMacro(NumberOfNodeRings, int);
   vtkSetClampMacro(NodeRingMethod, int, VERTEX_BANDS, LOOP_BLENDED_CONTOURS);
   vtkGetMacro(NodeRingMethod, int);
+  ///@}
+
+  ///@{
+  /// Measure the node rings from the tip of each branch's largest sub-branch instead of from its
+  /// feature point PF_i (default on). Following the larger part at every fork of the distance
+  /// from the connecting ring, the tip of a head is its snout in every pose, whereas PF_i can be
+  /// the snout in one pose and an ear in the other when their prominences are close.
+  vtkSetMacro(RingsFromMainTip, bool);
+  vtkGetMacro(RingsFromMainTip, bool);
+  vtkBooleanMacro(RingsFromMainTip, bool);
   ///@}
 
   ///@{
@@ -124,6 +135,7 @@ protected:
 
   int NumberOfNodeRings = 25;
   int NodeRingMethod = LOOP_BLENDED_CONTOURS;
+  bool RingsFromMainTip = true;
   vtkIdType HeatMaximumVertices = 200000;
   int LargeMeshGeodesicMethod = DIJKSTRA;
   double RoundCoreAxisRatio = 1.15;

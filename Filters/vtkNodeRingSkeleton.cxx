@@ -82,7 +82,8 @@ int vtkNodeRingSkeleton::RequestData(
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
   meshskeleton::InsideFractionAccumulator inside;
   int movedInside = 0;
-  int cavityRings = 0; // rings left out at branch tips inside a cavity
+  int cavityRings = 0;  // rings left out at branch tips inside a cavity
+  int movedSources = 0; // branches whose rings start off PF_i's part (FindMainTip)
   double verticesDone = 0.0;
   std::vector<int> localIndex;
   for (int component = 0; component < numberOfComponents; ++component)
@@ -183,6 +184,7 @@ int vtkNodeRingSkeleton::RequestData(
     inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
     movedInside += result.NumberOfPointsMovedInside;
     cavityRings += result.NumberOfCavityRings;
+    movedSources += result.NumberOfMovedRingSources;
   }
   this->InsideFraction = inside.Get();
 
@@ -193,6 +195,7 @@ int vtkNodeRingSkeleton::RequestData(
   meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
   meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
   meshskeleton::AddFieldValue(fieldData, "NumberOfCavityRings", cavityRings);
+  meshskeleton::AddFieldValue(fieldData, "NumberOfMovedRingSources", movedSources);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   this->UpdateProgress(1.0);
   return 1;
@@ -203,6 +206,7 @@ void vtkNodeRingSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfNodeRings: " << this->NumberOfNodeRings << "\n";
   os << indent << "NodeRingMethod: " << this->NodeRingMethod << "\n";
+  os << indent << "RingsFromMainTip: " << this->RingsFromMainTip << "\n";
   os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
   os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";

@@ -7,9 +7,10 @@
  *
  * The paper's sections 5.2 and 5.3 (see Filters/Core/SkeletonStage.h): each branch S_i gets
  * NumberOfNodeRings rings of equal geodesic distance from its feature point PF_i towards its
- * connecting ring LOOP_i, whose centres form the branch's polyline; the core S_0 gets a principal
- * curve through the centres of central rings; the curves are joined into a tree. With KeepInside,
- * centres outside the mesh are moved inside.
+ * connecting ring LOOP_i, whose centres form the branch's polyline (with RingsFromMainTip, from
+ * the top of the branch's largest part instead when PF_i lies on a small appendage of it); the core
+ * S_0 gets a principal curve through the centres of central rings; the curves are joined into a
+ * tree. With KeepInside, centres outside the mesh are moved inside.
  *
  * Input: a segmented closed triangle mesh in original coordinates, as vtkProminentSegmentation's
  * output port 0 (or vtkMeshSkeleton's port 1) writes it: point arrays `SegmentId` (0 core, i
@@ -28,7 +29,8 @@
  * (samples of the skeleton inside the mesh, length-weighted over components),
  * `NumberOfPointsMovedInside` and `NumberOfCavityRings` (rings left out at branch tips because
  * their centres lie in a cavity, such as an open mouth: with KeepInside, a branch starts at the
- * first of three successive rings whose centres are inside).
+ * first of three successive rings whose centres are inside) and `NumberOfMovedRingSources`
+ * (branches whose rings start off PF_i, see RingsFromMainTip).
  */
 #ifndef vtkNodeRingSkeleton_h
 #define vtkNodeRingSkeleton_h
@@ -71,6 +73,16 @@ public:
   ///@}
 
   ///@{
+  /// Measure the node rings from the tip of each branch's largest sub-branch instead of from its
+  /// feature point PF_i (default on). Following the larger part at every fork of the distance
+  /// from the connecting ring, the tip of a head is its snout in every pose, whereas PF_i can be
+  /// the snout in one pose and an ear in the other when their prominences are close.
+  vtkSetMacro(RingsFromMainTip, bool);
+  vtkGetMacro(RingsFromMainTip, bool);
+  vtkBooleanMacro(RingsFromMainTip, bool);
+  ///@}
+
+  ///@{
   /// A core whose longest principal axis (area-weighted, in S_MDS when the segmentation left it)
   /// is less than this times the second is round, and its skeleton is its centre, where all
   /// branches meet (default 1.15: spherical bodies measure 1.01-1.03, the CGAL hand's palm 1.13,
@@ -110,6 +122,7 @@ protected:
 
   int NumberOfNodeRings = 25;
   int NodeRingMethod = LOOP_BLENDED_CONTOURS;
+  bool RingsFromMainTip = true;
   double RoundCoreAxisRatio = 1.15;
   bool KeepInside = true;
   int GeodesicMethod = HEAT;

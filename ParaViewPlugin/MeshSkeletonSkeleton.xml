@@ -210,7 +210,7 @@
         arrays Radius (local thickness), SegmentId, NodeType (0 interior, 1 end, 2 junction) and
         ComponentId, the cell array BranchId, and field data InsideFraction (samples of the
         skeleton inside the mesh), NumberOfBranches, NumberOfPointsMovedInside,
-        NumberOfCavityRings and SkeletonSeconds.
+        NumberOfCavityRings, NumberOfMovedRingSources and SkeletonSeconds.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -248,6 +248,19 @@
           that the rings reach a connecting ring tilted across its limb; Iso-Contours cuts
           iso-lines of the distance from the feature point alone, which stop at the connecting
           ring's nearest point; Vertex Bands takes the paper's sets of vertices in a distance band.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RingsFromMainTip"
+                         command="SetRingsFromMainTip"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Measure each branch's node rings from the tip of its largest sub-branch (default) instead
+          of from its feature point. At every fork of the distance from the connecting ring the
+          larger part is followed, so a head's rings run to its snout in every pose, whereas the
+          feature point can be the snout in one pose and an ear in the other.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RoundCoreAxisRatio"
@@ -295,6 +308,7 @@
       <PropertyGroup label="Node Rings">
         <Property name="NumberOfNodeRings" />
         <Property name="NodeRingMethod" />
+        <Property name="RingsFromMainTip" />
         <Property name="GeodesicMethod" />
       </PropertyGroup>
       <PropertyGroup label="Skeleton">
@@ -315,8 +329,8 @@
         geodesic solver, the MDS landmark rows reused for the geodesic sums), on each connected
         component. Outputs: the skeleton (polylines with Radius, SegmentId, NodeType, ComponentId
         and the cell array BranchId; field data with the seconds of each stage,
-        NumberOfFeaturePoints, NumberOfBranches, InsideFraction, NumberOfPointsMovedInside and
-        NumberOfCavityRings),
+        NumberOfFeaturePoints, NumberOfBranches, InsideFraction, NumberOfPointsMovedInside,
+        NumberOfCavityRings and NumberOfMovedRingSources),
         the segmented mesh (prepared, in original coordinates, with SegmentId, FeaturePoint,
         ConnectingRing, GeodesicSum and ComponentId; coloured by SegmentId) and the feature points
         (PointId, SegmentId, GeodesicSum).
@@ -522,6 +536,19 @@
           ring's nearest point; Vertex Bands takes the paper's sets of vertices in a distance band.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RingsFromMainTip"
+                         command="SetRingsFromMainTip"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Measure each branch's node rings from the tip of its largest sub-branch (default) instead
+          of from its feature point. At every fork of the distance from the connecting ring the
+          larger part is followed, so a head's rings run to its snout in every pose, whereas the
+          feature point can be the snout in one pose and an ear in the other.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="RoundCoreAxisRatio"
                             command="SetRoundCoreAxisRatio"
                             number_of_elements="1"
@@ -591,6 +618,7 @@
       <PropertyGroup label="Node Rings">
         <Property name="NumberOfNodeRings" />
         <Property name="NodeRingMethod" />
+        <Property name="RingsFromMainTip" />
         <Property name="RoundCoreAxisRatio" />
         <Property name="KeepInside" />
       </PropertyGroup>

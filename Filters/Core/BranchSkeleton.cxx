@@ -171,7 +171,10 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
   result.FeaturePointPosition = mesh.GetPoint(rings.FeaturePoint);
   const Eigen::Vector3d loopCenter =
     options.UseLoopVertexCenter ? rings.LoopVertexCenter : rings.LoopCenter;
-  const Eigen::Vector3d towardsTip = result.FeaturePointPosition - loopCenter;
+  // The hint points at the rings' source: PF_i or the main tip.
+  const bool hasSource = rings.RingSource >= 0 && rings.RingSource < mesh.GetNumberOfVertices();
+  const Eigen::Vector3d towardsTip =
+    (hasSource ? mesh.GetPoint(rings.RingSource) : result.FeaturePointPosition) - loopCenter;
   if (towardsTip.norm() > 0.0)
   {
     result.Direction = towardsTip.normalized();

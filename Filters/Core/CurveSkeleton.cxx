@@ -85,6 +85,7 @@ CurveSkeletonResult ComputeCurveSkeleton(const TriangleMesh& mesh,
   result.TreeStatistics = skeleton.TreeStatistics;
   result.NumberOfPointsMovedInside = skeleton.NumberOfPointsMovedInside;
   result.NumberOfCavityRings = skeleton.NumberOfCavityRings;
+  result.NumberOfMovedRingSources = skeleton.NumberOfMovedRingSources;
   result.InsideFraction = skeleton.InsideFraction;
   result.Success = true;
   return result;

@@ -104,6 +104,8 @@ struct CurveSkeletonResult
   int NumberOfPointsMovedInside = 0;
   /// Rings left out at branch tips because they encircle a cavity (FindFirstSolidRing).
   int NumberOfCavityRings = 0;
+  /// Branches whose rings start at the tip of another part than PF_i's (FindMainTip).
+  int NumberOfMovedRingSources = 0;
   double InsideFraction = 0.0;
 
   double GeodesicSeconds = 0.0; ///< solver set-up

@@ -318,6 +318,115 @@ void ComputeContourRings(const TriangleMesh& subMesh, const std::vector<double>&
 
 } // namespace
 
+int FindMainTip(const TriangleMesh& mesh, const std::vector<double>& fromLoop,
+  const std::vector<double>& vertexAreas, int numberOfLevels, int preferredVertex,
+  double preferredAreaFraction)
+{
+  const int numberOfVertices = mesh.GetNumberOfVertices();
+  std::vector<int> kept; // the vertices of the component followed so far
+  double maximum = -Infinity;
+  int tip = -1;
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    if (std::isfinite(fromLoop[v]))
+    {
+      kept.push_back(v);
+      if (fromLoop[v] > maximum)
+      {
+        maximum = fromLoop[v];
+        tip = v;
+      }
+    }
+  }
+  if (tip < 0 || !(maximum > 0.0))
+  {
+    return tip;
+  }
+  int preferred = preferredVertex >= 0 && preferredVertex < numberOfVertices ? preferredVertex : -1;
+  // label[v]: component of v at the current level, -1 outside; inKept marks the followed part.
+  std::vector<int> label(numberOfVertices, -1);
+  std::vector<char> inKept(numberOfVertices, 0);
+  std::vector<int> stack;
+  std::vector<double> areas;
+  std::vector<int> farthest;
+  for (int k = 1; k <= numberOfLevels; ++k)
+  {
+    const double level = maximum * k / (numberOfLevels + 1);
+    if (preferred >= 0 && !(fromLoop[preferred] >= level))
+    {
+      break; // PF_i's part was kept up to PF_i itself
+    }
+    for (int v : kept)
+    {
+      inKept[v] = 1;
+      label[v] = -1;
+    }
+    areas.clear();
+    farthest.clear();
+    for (int seed : kept)
+    {
+      if (label[seed] >= 0 || !(fromLoop[seed] >= level))
+      {
+        continue;
+      }
+      const int component = static_cast<int>(areas.size());
+      areas.push_back(0.0);
+      farthest.push_back(seed);
+      label[seed] = component;
+      stack.assign(1, seed);
+      while (!stack.empty())
+      {
+        const int v = stack.back();
+        stack.pop_back();
+        areas[component] += vertexAreas[v];
+        if (fromLoop[v] > fromLoop[farthest[component]])
+        {
+          farthest[component] = v;
+        }
+        for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+        {
+          if (inKept[*n] && label[*n] < 0 && fromLoop[*n] >= level)
+          {
+            label[*n] = component;
+            stack.push_back(*n);
+          }
+        }
+      }
+    }
+    for (int v : kept)
+    {
+      inKept[v] = 0;
+    }
+    if (areas.empty())
+    {
+      break;
+    }
+    int chosen = static_cast<int>(std::max_element(areas.begin(), areas.end()) - areas.begin());
+    // The preferred vertex's part is kept unless it is a small appendage of the largest.
+    const int own = preferred >= 0 ? label[preferred] : -1;
+    if (own >= 0 && areas[own] >= preferredAreaFraction * areas[chosen])
+    {
+      chosen = own;
+    }
+    else
+    {
+      preferred = -1;
+    }
+    tip = farthest[chosen];
+    std::vector<int> next;
+    for (int v : kept)
+    {
+      if (label[v] == chosen)
+      {
+        next.push_back(v);
+      }
+    }
+    kept.swap(next);
+  }
+  // PF_i itself when its part was never left: it is the branch's most prominent point there.
+  return preferred >= 0 ? preferred : tip;
+}
+
 std::vector<int> ComputeBranchLoopVertices(
   const TriangleMesh& mesh, const std::vector<int>& segmentIds, int segmentId)
 {
@@ -516,7 +625,30 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
     solver = CreateGeodesicSolver(GeodesicMethod::Dijkstra, sub.Mesh);
     result.UsedGeodesic = GeodesicMethod::Dijkstra;
   }
-  const std::vector<double> distances = solver->Compute({ localFeature });
+  // The ring source: PF_i, or the tip of the branch's largest sub-branch.
+  int localSource = localFeature;
+  std::vector<int> allLocalLoop;
+  std::vector<double> fromAllLoop;
+  if (options.RingsFromMainTip)
+  {
+    for (int v : loop)
+    {
+      const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
+      if (local >= 0)
+      {
+        allLocalLoop.push_back(local);
+      }
+    }
+    if (!allLocalLoop.empty())
+    {
+      fromAllLoop = solver->Compute(allLocalLoop);
+      const int tip = FindMainTip(sub.Mesh, fromAllLoop, sub.Mesh.ComputeVertexAreas(),
+        options.NumberOfMainTipLevels, localFeature, options.MainTipAreaFraction);
+      localSource = tip >= 0 ? tip : localFeature;
+    }
+  }
+  result.RingSource = sub.ToOriginal[localSource];
+  const std::vector<double> distances = solver->Compute({ localSource });
 
   double minimum = Infinity;
   double maximum = -Infinity;
@@ -554,7 +686,10 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   result.LoopLevel = 0.5 * (minimum + maximum);
   if (options.Method == NodeRingMethod::LoopBlendedContours)
   {
-    const std::vector<double> fromLoop = solver->Compute(localLoop);
+    // The distance from all of LOOP_i is already known when every loop vertex is reachable.
+    const std::vector<double> fromLoop =
+      !fromAllLoop.empty() && localLoop.size() == allLocalLoop.size() ? fromAllLoop
+                                                                      : solver->Compute(localLoop);
     for (std::size_t local = 0; local < field.size(); ++local)
     {
       const double sum = distances[local] + fromLoop[local];

@@ -71,6 +71,14 @@ struct NodeRingOptions
   /// the (m+1)-th point). 0 (default): contours stay below sp_min and are all closed; towards 1
   /// they reach the far side of a tilted loop but are cut open by the branch boundary.
   double ContourLevelBlend = 0.0;
+  /// Where the rings start: at PF_i, or (RingsFromMainTip) at the tip of the branch's main
+  /// sub-branch (FindMainTip), which does not depend on which of several near-equal tips the
+  /// segmentation chose as PF_i.
+  bool RingsFromMainTip = true;
+  /// FindMainTip: number of levels of the distance from LOOP_i at which the branch is probed,
+  /// and how small PF_i's part may be, against the largest part at a fork, to be kept.
+  int NumberOfMainTipLevels = 100;
+  double MainTipAreaFraction = 0.25;
 };
 
 /// One node ring H_t.
@@ -102,6 +110,8 @@ struct BranchRings
 {
   int SegmentId = -1;
   int FeaturePoint = -1; ///< PF_i (vertex of the full mesh)
+  /// The vertex sp(v) is measured from: PF_i, or the main tip (full-mesh index).
+  int RingSource = -1;
   /// Vertices of S_i reached from PF_i (full-mesh indices) and their sp(v), parallel arrays.
   std::vector<int> BranchVertices;
   std::vector<double> BranchDistances;
@@ -145,6 +155,30 @@ std::vector<int> ComputeBranchLoopVertices(
 BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& segmentIds,
   int segmentId, int featurePoint, const std::vector<int>& loopVertices,
   const NodeRingOptions& options = {});
+
+/**
+ * The tip of the main sub-branch of a branch: the vertex where the distance from the loop
+ * `fromLoop` (per vertex of `mesh`, non-finite = unreachable) peaks, choosing a part at every
+ * fork. The superlevel sets { fromLoop >= level } are probed at `numberOfLevels` levels up to the
+ * maximum; at each level one component inside the previous one is kept, until none is left:
+ * the one holding `preferredVertex` (PF_i) while its area (`vertexAreas`) is at least
+ * `preferredAreaFraction` times the largest's, else the largest, and from then on the largest.
+ * Returns `preferredVertex` when its part was kept to the end, else the vertex of largest
+ * fromLoop in the last component; -1 when no vertex is reachable.
+ *
+ * Why: a branch can end in several tips of near-equal prominence, such as an animal's head with
+ * its snout and two ears. The segmentation's PF_i is the one of largest geodesic sum, and a small
+ * change of the metric between two poses moves it to another tip (TOSCA cat0 / cat1: the mouth
+ * leads by 0.029 in one, an ear by 0.058 in the other), and the branch's skeleton with it: the
+ * head's length changed by 30%. Areas of the parts differ by far more: past the fork the cat's
+ * snout has 0.06 of the skull's. PF_i's part is kept when the two are of a size, because the
+ * distance from the loop alone can mislead: on a limb folded by 150 degrees, the web between the
+ * arm and the forearm shortens the way to the tip, and the elbow's part past the fork is
+ * slightly larger (0.91 against 0.84) than the tip's.
+ */
+int FindMainTip(const TriangleMesh& mesh, const std::vector<double>& fromLoop,
+  const std::vector<double>& vertexAreas, int numberOfLevels, int preferredVertex = -1,
+  double preferredAreaFraction = 0.25);
 
 /// A piece of an iso-contour: points in order; Closed when the last point joins the first.
 struct ContourPolyline

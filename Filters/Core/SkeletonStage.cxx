@@ -193,6 +193,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       result.Warnings.push_back(name + " has no node rings: " + rings.Error);
       continue;
     }
+    result.NumberOfMovedRingSources += rings.RingSource != featurePoint ? 1 : 0;
     // A branch whose tip lies in a cavity starts where its rings first enclose the solid.
     const int firstRing = parameters.KeepInside
       ? FindFirstSolidRing(

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Checks of the branch part of the skeleton stage (NodeRings, BranchSkeleton, SkeletonTree) on a
-// synthetic segmented capsule and on hand-made Y-shaped configurations. Returns 0 when every
+// synthetic segmented capsule, on hand-made Y-shaped configurations and, for FindMainTip, on
+// hills of a field over a plane. Returns 0 when every
 // check passes, 1 otherwise, and prints the measured values.
 //
 // The capsule: radius 1, cylinder z in [0, 6], hemispherical caps (z in [-1, 7], length 8),
@@ -12,6 +13,7 @@
 #include "InsideMesh.h"
 #include "NodeRings.h"
 #include "SkeletonTree.h"
+#include "SyntheticMeshes.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
@@ -607,10 +609,100 @@ void TestTrees()
   }
 }
 
+/// A cone of the field over the plane: height `peak` at `center`, falling to 0 at `radius`.
+struct Hill
+{
+  Eigen::Vector3d Center;
+  double Radius, Peak;
+  double At(const Eigen::Vector3d& p) const
+  {
+    return Peak * std::max(0.0, 1.0 - (p - Center).norm() / Radius);
+  }
+};
+
+/// FindMainTip on a field made of a low base cone (so that the low superlevel sets are one
+/// piece) and hills standing on it: which hill's top it returns, by vertex id.
+void TestMainTip()
+{
+  std::printf("-- main tip of a field with hills\n");
+  const TriangleMesh plane = synthetic::MakeIrregularPlane(80, 80, 0.2, 7u);
+  const std::vector<double> areas = plane.ComputeVertexAreas();
+  const Hill base{ { 0.5, 0.5, 0.0 }, 0.75, 0.3 };
+  // A broad hill, a narrow spike higher than it (a snout beside a skull: the spike's part past
+  // the fork has a few percent of the hill's area), and a second broad hill nearly as large.
+  const Hill broad{ { 0.3, 0.35, 0.0 }, 0.2, 1.0 };
+  const Hill spike{ { 0.75, 0.3, 0.0 }, 0.05, 1.2 };
+  const Hill twin{ { 0.5, 0.75, 0.0 }, 0.18, 0.95 };
+  auto makeField = [&](const std::vector<Hill>& hills)
+  {
+    std::vector<double> field(plane.GetNumberOfVertices());
+    for (int v = 0; v < plane.GetNumberOfVertices(); ++v)
+    {
+      field[v] = base.At(plane.GetPoint(v));
+      for (const Hill& hill : hills)
+      {
+        field[v] = std::max(field[v], base.At(plane.GetPoint(v)) + hill.At(plane.GetPoint(v)));
+      }
+    }
+    return field;
+  };
+  // The top of `hill`: the vertex of largest field within its radius.
+  auto topOf = [&](const std::vector<double>& field, const Hill& hill)
+  {
+    int top = -1;
+    for (int v = 0; v < plane.GetNumberOfVertices(); ++v)
+    {
+      if ((plane.GetPoint(v) - hill.Center).norm() < hill.Radius &&
+        (top < 0 || field[v] > field[top]))
+      {
+        top = v;
+      }
+    }
+    return top;
+  };
+  const int levels = NodeRingOptions().NumberOfMainTipLevels;
+  // Measured and expected are vertex ids.
+  auto ExpectVertex = [](int found, int expected, const char* what)
+  { Check(found == expected, what, found, expected); };
+  const std::vector<double> two = makeField({ broad, spike });
+  const int broadTop = topOf(two, broad);
+  const int spikeTop = topOf(two, spike);
+  Check(two[spikeTop] > two[broadTop], "the spike is the field's maximum", two[spikeTop],
+    two[broadTop]);
+  ExpectVertex(FindMainTip(plane, two, areas, levels), broadTop,
+    "no preferred vertex: the top of the larger part, not the maximum");
+  ExpectVertex(FindMainTip(plane, two, areas, levels, spikeTop), broadTop,
+    "preferred vertex on a small spike: the broad hill's top instead");
+  ExpectVertex(FindMainTip(plane, two, areas, levels, broadTop), broadTop,
+    "preferred vertex on the broad hill: kept");
+  // The preferred vertex need not be its part's maximum: a vertex on the hill's flank stays.
+  int flank = -1;
+  for (int v = 0; v < plane.GetNumberOfVertices(); ++v)
+  {
+    const double d = (plane.GetPoint(v) - broad.Center).norm();
+    if (d > 0.4 * broad.Radius && d < 0.6 * broad.Radius)
+    {
+      flank = v;
+      break;
+    }
+  }
+  ExpectVertex(flank >= 0 ? FindMainTip(plane, two, areas, levels, flank) : -2, flank,
+    "preferred vertex on the hill's flank: kept");
+  // Two hills of a size: the preferred one is kept even though the other is larger and higher.
+  const std::vector<double> twins = makeField({ broad, twin });
+  const int twinTop = topOf(twins, twin);
+  ExpectVertex(FindMainTip(plane, twins, areas, levels, twinTop), twinTop,
+    "preferred vertex on the smaller of two hills of a size: kept");
+  ExpectVertex(FindMainTip(plane, twins, areas, levels, twinTop, 0.95), topOf(twins, broad),
+    "the same with a fraction of 0.95 (radii 0.18 and 0.2): the larger hill");
+  std::vector<double> unreachable(plane.GetNumberOfVertices(), std::nan(""));
+  ExpectVertex(FindMainTip(plane, unreachable, areas, levels, 0), -1, "no reachable vertex: -1");
+}
 } // namespace
 
 int main()
 {
+  TestMainTip();
   const TriangleMesh mesh = MakeCapsule(40, 40, 10);
   std::printf("capsule: %d vertices, %d triangles, signed volume %.4f (exact %.4f)\n",
     mesh.GetNumberOfVertices(), mesh.GetNumberOfTriangles(), SignedVolume(mesh),
