@@ -6,14 +6,20 @@ usage: /usr/bin/python3 BenchmarkPoseSkeletons.py [--inversion] [--refine-bounda
        id names the same surface point in both poses).
 
 For each pose, vtkMeshSkeleton (defaults; --inversion for the paper's core, --refine-boundaries
-for the minimum-cut rings) gives the skeleton's
-ends and junctions (point NodeType) and, per branch, its length (the lines of cell BranchId i)
-and its feature point (output 2, PointId). Branches of the two poses correspond when their
-feature points, both placed on pose 0's surface by vertex id, are mutual nearest neighbours
-within RADIUS times pose 0's bounding-box diagonal. Printed: ends and junctions of both poses,
-the corresponding branches, and the ratio of their lengths (pose 1 / pose 0: worst and mean
+for the minimum-cut rings) gives the skeleton's ends and junctions (point NodeType), per branch
+its length (the lines of cell BranchId i), its end (the NodeType 1 point of those lines), its
+feature point (output 2, PointId) and its segment (output 1, SegmentId). Branches of the two
+poses correspond when their segments are each other's best match by overlap (intersection over
+union of the vertex ids) and overlap by at least half. Printed: ends and junctions of both
+poses, the corresponding branches, the ratio of their lengths (pose 1 / pose 0: worst and mean
 |ratio - 1|, the issue's target is within 10%) and the core's length ratio. A branch's length
 runs from its first ring to the junction with the core, its link to the core included.
+"end" is the worst distance between corresponding branch ends, both placed on pose 0's surface
+(an end by its nearest vertex), over pose 0's bounding-box diagonal: whether the skeletons end
+at the same place of the body. "PF" counts the corresponding branches whose feature points,
+placed the same way, lie within RADIUS diagonals of each other: a branch can end in several tips
+of near-equal prominence (a head's snout and ears), and the segmentation may pick another in the
+other pose.
 "surface" tells how much the shape itself changes: per matched branch, the geodesic distance
 (fast marching) from PF_i to the vertices of LOOP_i in pose 1 over the same in pose 0, the same
 vertex ids in both (worst |ratio - 1|). A pose pair that is not isometric cannot give branch
@@ -37,32 +43,44 @@ PAIRS = [("wolf0", "wolf1"), ("centaur0", "centaur1"), ("cat0", "cat1")]
 RADIUS = 0.05
 
 
-def skeletonize(path):
-    """Mesh points, ends, junctions, {branch id: length}, {branch id: feature vertex} and
-    {branch id: LOOP_i vertices}."""
-    reader, skeleton = skeleton_pipeline(path, OPTIONS)
-    skeleton.Update()
-    lines = skeleton.GetOutput(0)
-    points = vtk_to_numpy(lines.GetPoints().GetData())
-    node_types = vtk_to_numpy(lines.GetPointData().GetArray("NodeType"))
-    branch_ids = vtk_to_numpy(lines.GetCellData().GetArray("BranchId"))
-    lengths = {}
-    ids = vtkIdList()
-    for cell in range(lines.GetNumberOfCells()):
-        lines.GetCellPoints(cell, ids)
-        chain = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
-        branch = int(branch_ids[cell])
-        for a, b in zip(chain[:-1], chain[1:]):
-            step = float(np.linalg.norm(points[b] - points[a]))
-            lengths[branch] = lengths.get(branch, 0.0) + step
-    features = skeleton.GetOutput(2).GetPointData()
-    feature_of = dict(zip(vtk_to_numpy(features.GetArray("SegmentId")).astype(int).tolist(),
-                          vtk_to_numpy(features.GetArray("PointId")).astype(int).tolist()))
-    mesh = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
-    rings = vtk_to_numpy(skeleton.GetOutput(1).GetPointData().GetArray("ConnectingRing"))
-    loops = {branch: np.flatnonzero(rings == branch) for branch in feature_of}
-    return (mesh, int((node_types == 1).sum()), int((node_types == 2).sum()), lengths, feature_of,
-            loops)
+class PoseSkeleton:
+    """What the benchmark reads from the skeleton of one pose."""
+
+    def __init__(self, path):
+        reader, skeleton = skeleton_pipeline(path, OPTIONS)
+        skeleton.Update()
+        lines = skeleton.GetOutput(0)
+        points = vtk_to_numpy(lines.GetPoints().GetData())
+        node_types = vtk_to_numpy(lines.GetPointData().GetArray("NodeType"))
+        branch_ids = vtk_to_numpy(lines.GetCellData().GetArray("BranchId"))
+        self.mesh = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
+        self.ends = int((node_types == 1).sum())
+        self.junctions = int((node_types == 2).sum())
+        # {branch id: length}, {branch id: nearest mesh vertex of its end}
+        self.lengths = {}
+        self.end_vertices = {}
+        ids = vtkIdList()
+        for cell in range(lines.GetNumberOfCells()):
+            lines.GetCellPoints(cell, ids)
+            chain = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+            branch = int(branch_ids[cell])
+            for a, b in zip(chain[:-1], chain[1:]):
+                step = float(np.linalg.norm(points[b] - points[a]))
+                self.lengths[branch] = self.lengths.get(branch, 0.0) + step
+            for p in chain:
+                if node_types[p] == 1:
+                    nearest = np.argmin(np.linalg.norm(self.mesh - points[p], axis=1))
+                    self.end_vertices[branch] = int(nearest)
+        features = skeleton.GetOutput(2).GetPointData()
+        # {branch id: feature vertex}
+        self.features = dict(zip(
+            vtk_to_numpy(features.GetArray("SegmentId")).astype(int).tolist(),
+            vtk_to_numpy(features.GetArray("PointId")).astype(int).tolist()))
+        segmented = skeleton.GetOutput(1).GetPointData()
+        self.segments = vtk_to_numpy(segmented.GetArray("SegmentId")).astype(int)
+        rings = vtk_to_numpy(segmented.GetArray("ConnectingRing"))
+        # {branch id: LOOP_i vertices}
+        self.loops = {branch: np.flatnonzero(rings == branch) for branch in self.features}
 
 
 class SurfaceDistances:
@@ -85,49 +103,67 @@ class SurfaceDistances:
         return float(np.mean(distances[loop]))
 
 
-def correspond(mesh0, features0, features1, limit):
-    """Mutual nearest feature points (positions on pose 0): [(branch in 0, branch in 1)]."""
-    branches0, branches1 = list(features0), list(features1)
+def correspond(pose0, pose1):
+    """Branches whose segments are each other's best match by overlap, at least one half:
+    [(branch in 0, branch in 1)]."""
+    branches0, branches1 = sorted(pose0.features), sorted(pose1.features)
     if not branches0 or not branches1:
         return []
-    p0 = mesh0[[features0[b] for b in branches0]]
-    p1 = mesh0[[features1[b] for b in branches1]]
-    distances = np.linalg.norm(p0[:, None, :] - p1[None, :, :], axis=2)
+    overlap = np.zeros((len(branches0), len(branches1)))
+    for i, b0 in enumerate(branches0):
+        in0 = pose0.segments == b0
+        for j, b1 in enumerate(branches1):
+            in1 = pose1.segments == b1
+            union = np.count_nonzero(in0 | in1)
+            overlap[i, j] = np.count_nonzero(in0 & in1) / union if union else 0.0
     pairs = []
     for i, b0 in enumerate(branches0):
-        j = int(np.argmin(distances[i]))
-        if int(np.argmin(distances[:, j])) == i and distances[i, j] <= limit:
+        j = int(np.argmax(overlap[i]))
+        if int(np.argmax(overlap[:, j])) == i and overlap[i, j] >= 0.5:
             pairs.append((b0, branches1[j]))
     return pairs
+
+
+def apart(pose0, vertex0, vertex1):
+    """Distance between two vertex ids, both placed on pose 0, over pose 0's diagonal."""
+    diagonal = float(np.linalg.norm(pose0.mesh.max(axis=0) - pose0.mesh.min(axis=0)))
+    return float(np.linalg.norm(pose0.mesh[vertex0] - pose0.mesh[vertex1])) / diagonal
 
 
 def main():
     default = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared",
                            "data", "tosca")
     directory = sys.argv[1] if len(sys.argv) > 1 else default
-    print(f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'worst':>7} {'mean':>7} "
-          f"{'core':>6} {'surface':>7} {'vs surface':>10}  "
+    print(f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'PF':>3} {'end':>6} "
+          f"{'worst':>7} {'mean':>7} {'core':>6} {'surface':>7} {'vs surface':>10}  "
           "branch length ratios (pose 1 / pose 0)")
     for first, second in PAIRS:
         paths = [os.path.join(directory, name + ".off") for name in (first, second)]
         if not all(os.path.exists(p) for p in paths):
             print(f"{first + '/' + second:>18} missing, skipped")
             continue
-        mesh0, ends0, junctions0, lengths0, features0, loops0 = skeletonize(paths[0])
-        _, ends1, junctions1, lengths1, features1, _ = skeletonize(paths[1])
-        diagonal = float(np.linalg.norm(mesh0.max(axis=0) - mesh0.min(axis=0)))
-        pairs = correspond(mesh0, features0, features1, RADIUS * diagonal)
-        pairs = [(b0, b1) for b0, b1 in pairs if lengths0.get(b0) and len(loops0[b0])]
-        ratios = [lengths1.get(b1, 0.0) / lengths0[b0] for b0, b1 in pairs]
+        pose0, pose1 = PoseSkeleton(paths[0]), PoseSkeleton(paths[1])
+        pairs = [(b0, b1) for b0, b1 in correspond(pose0, pose1)
+                 if pose0.lengths.get(b0) and len(pose0.loops[b0])]
+        ratios = [pose1.lengths.get(b1, 0.0) / pose0.lengths[b0] for b0, b1 in pairs]
         deviations = [abs(r - 1.0) for r in ratios]
+        same_feature = sum(apart(pose0, pose0.features[b0], pose1.features[b1]) <= RADIUS
+                           for b0, b1 in pairs)
+        ends_apart = [apart(pose0, pose0.end_vertices[b0], pose1.end_vertices[b1])
+                      for b0, b1 in pairs
+                      if b0 in pose0.end_vertices and b1 in pose1.end_vertices]
         surfaces = [SurfaceDistances(p) for p in paths]
-        surface_ratios = [surfaces[1].mean(features0[b0], loops0[b0]) /
-                          surfaces[0].mean(features0[b0], loops0[b0]) for b0, _ in pairs]
+        surface_ratios = [surfaces[1].mean(pose0.features[b0], pose0.loops[b0]) /
+                          surfaces[0].mean(pose0.features[b0], pose0.loops[b0])
+                          for b0, _ in pairs]
         surface = [abs(r - 1.0) for r in surface_ratios]
         beyond = [abs(r / q - 1.0) for r, q in zip(ratios, surface_ratios) if q > 0.0]
-        core = lengths1.get(0, 0.0) / lengths0[0] if lengths0.get(0) else float("nan")
-        print(f"{first + '/' + second:>18} {ends0:>3}/{ends1:<3} {junctions0:>3}/{junctions1:<3} "
-              f"{len(pairs):>3}/{max(len(features0), len(features1)):<4} "
+        core = (pose1.lengths.get(0, 0.0) / pose0.lengths[0] if pose0.lengths.get(0)
+                else float("nan"))
+        print(f"{first + '/' + second:>18} {pose0.ends:>3}/{pose1.ends:<3} "
+              f"{pose0.junctions:>3}/{pose1.junctions:<3} "
+              f"{len(pairs):>3}/{max(len(pose0.features), len(pose1.features)):<4} "
+              f"{same_feature:>3} {max(ends_apart, default=float('nan')):>6.3f} "
               f"{max(deviations, default=float('nan')):>7.3f} "
               f"{np.mean(deviations) if deviations else float('nan'):>7.3f} {core:>6.3f} "
               f"{max(surface, default=float('nan')):>7.3f} "

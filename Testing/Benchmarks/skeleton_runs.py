@@ -6,6 +6,8 @@ Options (removed from sys.argv by take_options()):
                          default flipping (vtkMeshSkeleton.INVERSION)
   --refine-boundaries    move the connecting rings to minimum cuts (SetRefineBoundaries)
   --band-width W         with it, the band's half-width as a fraction of the ring radius
+  --rings-from-feature   measure the node rings from PF_i, not from the main tip
+                         (SetRingsFromMainTip(False))
 """
 import sys
 
@@ -15,6 +17,7 @@ from meshskeleton import vtkMeshFileReader, vtkMeshSkeleton
 class Options:
     inversion = False
     refine = False
+    rings_from_feature = False
     band_width = None
 
 
@@ -23,11 +26,13 @@ def take_options(argv=sys.argv):
     options = Options()
     options.inversion = "--inversion" in argv
     options.refine = "--refine-boundaries" in argv
+    options.rings_from_feature = "--rings-from-feature" in argv
     if "--band-width" in argv:
         at = argv.index("--band-width")
         options.band_width = float(argv[at + 1])
         del argv[at:at + 2]
-    argv[:] = [a for a in argv if a not in ("--inversion", "--refine-boundaries")]
+    flags = ("--inversion", "--refine-boundaries", "--rings-from-feature")
+    argv[:] = [a for a in argv if a not in flags]
     return options
 
 
@@ -39,6 +44,8 @@ def skeleton_pipeline(path, options):
     skeleton.SetInputConnection(reader.GetOutputPort())
     if options.inversion:
         skeleton.SetMirrorMethod(vtkMeshSkeleton.INVERSION)
+    if options.rings_from_feature:
+        skeleton.SetRingsFromMainTip(False)
     if options.refine:
         skeleton.SetRefineBoundaries(True)
         if options.band_width is not None:
