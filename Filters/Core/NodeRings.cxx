@@ -625,7 +625,7 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
     solver = CreateGeodesicSolver(GeodesicMethod::Dijkstra, sub.Mesh);
     result.UsedGeodesic = GeodesicMethod::Dijkstra;
   }
-  // The ring source: PF_i, or the tip of the branch's largest sub-branch.
+  // The ring source: PF_i, or the top of the branch's main part (FindMainTip).
   int localSource = localFeature;
   std::vector<int> allLocalLoop;
   std::vector<double> fromAllLoop;

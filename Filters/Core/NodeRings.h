@@ -5,6 +5,9 @@
  * distance sp(v) from the feature point PF_i, restricted to the branch, and the centre and radius
  * of the connecting ring LOOP_i.
  *
+ * With RingsFromMainTip (default), sp is measured from PF_i unless PF_i lies on a small
+ * appendage of the branch; then from the top of the branch's largest part (FindMainTip).
+ *
  * The geodesic distance is computed on a sub-mesh made of the triangles whose three corners all
  * belong to S_i (so paths cannot leave the branch through the core, as the paper requires: "the
  * shortest path's search is carried on the sub-mesh"). Any GeodesicMethod can be used; the solver
@@ -112,7 +115,8 @@ struct BranchRings
   int FeaturePoint = -1; ///< PF_i (vertex of the full mesh)
   /// The vertex sp(v) is measured from: PF_i, or the main tip (full-mesh index).
   int RingSource = -1;
-  /// Vertices of S_i reached from PF_i (full-mesh indices) and their sp(v), parallel arrays.
+  /// Vertices of S_i reached from the ring source (full-mesh indices) and their sp(v), parallel
+  /// arrays.
   std::vector<int> BranchVertices;
   std::vector<double> BranchDistances;
   /// sp_min, sp_max: extreme sp over LOOP_i (loop vertices unreachable in S_i are ignored).
@@ -150,7 +154,7 @@ std::vector<int> ComputeBranchLoopVertices(
  * Node rings of branch `segmentId` (>= 1) of `mesh`, per-vertex `segmentIds` (0 = core).
  * `featurePoint` is PF_i and must lie in the branch. `loopVertices` is LOOP_i; when empty it is
  * recomputed with ComputeBranchLoopVertices. Result.Valid is false (with Error) when PF_i is not
- * in the branch, the solver is unavailable or no loop vertex is reachable from PF_i.
+ * in the branch, the solver is unavailable or no loop vertex is reachable from the ring source.
  */
 BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& segmentIds,
   int segmentId, int featurePoint, const std::vector<int>& loopVertices,
