@@ -69,10 +69,12 @@ public:
   ///@}
 
   ///@{
-  /// Measure the node rings from the tip of each branch's largest sub-branch instead of from its
-  /// feature point PF_i (default on). Following the larger part at every fork of the distance
-  /// from the connecting ring, the tip of a head is its snout in every pose, whereas PF_i can be
-  /// the snout in one pose and an ear in the other when their prominences are close.
+  /// When a branch's feature point PF_i lies on a small appendage of the branch, measure its node
+  /// rings from the top of the branch's largest part instead (default on; FindMainTip in
+  /// Filters/Core/NodeRings.h). Climbing the distance from the connecting ring, PF_i's part is
+  /// kept while it has at least a quarter of the largest part's area at a fork. Why: a head's
+  /// PF_i can be the mouth in one pose and an ear in the other (TOSCA cat0 / cat1), and its
+  /// skeleton followed it: lengths 30% apart, 1.5% with this option.
   vtkSetMacro(RingsFromMainTip, bool);
   vtkGetMacro(RingsFromMainTip, bool);
   vtkBooleanMacro(RingsFromMainTip, bool);

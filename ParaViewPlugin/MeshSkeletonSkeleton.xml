@@ -257,10 +257,11 @@
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
-          Measure each branch's node rings from the tip of its largest sub-branch (default) instead
-          of from its feature point. At every fork of the distance from the connecting ring the
-          larger part is followed, so a head's rings run to its snout in every pose, whereas the
-          feature point can be the snout in one pose and an ear in the other.
+          When a branch's feature point lies on a small appendage of the branch, measure its node
+          rings from the top of the branch's largest part instead (default on). Climbing the
+          distance from the connecting ring, the feature point's part is kept while it has at
+          least a quarter of the largest part's area at a fork. Why: a head's feature point can be
+          the mouth in one pose and an ear in the other, and its skeleton then follows it.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RoundCoreAxisRatio"
@@ -543,10 +544,11 @@
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
-          Measure each branch's node rings from the tip of its largest sub-branch (default) instead
-          of from its feature point. At every fork of the distance from the connecting ring the
-          larger part is followed, so a head's rings run to its snout in every pose, whereas the
-          feature point can be the snout in one pose and an ear in the other.
+          When a branch's feature point lies on a small appendage of the branch, measure its node
+          rings from the top of the branch's largest part instead (default on). Climbing the
+          distance from the connecting ring, the feature point's part is kept while it has at
+          least a quarter of the largest part's area at a fork. Why: a head's feature point can be
+          the mouth in one pose and an ear in the other, and its skeleton then follows it.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RoundCoreAxisRatio"
