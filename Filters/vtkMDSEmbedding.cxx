@@ -149,9 +149,8 @@ int vtkMDSEmbedding::RequestData(
                     << ": " << (solver ? solver->GetError() : std::string("method not available")));
       return 0;
     }
-    const meshskeleton::HeatAccuracyCheck check = meshskeleton::CheckHeatAccuracy(*solver, part,
-      static_cast<int>(static_cast<unsigned>(this->RandomSeed) % static_cast<unsigned>(count)),
-      this->HeatAccuracyTolerance);
+    const meshskeleton::HeatAccuracyCheck check = meshskeleton::CheckHeatAccuracy(
+      *solver, part, parameters.RandomSeed, this->HeatAccuracyTolerance);
     if (!check.Warning.empty())
     {
       vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "

@@ -55,14 +55,16 @@ std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
 }
 
 HeatAccuracyCheck CheckHeatAccuracy(
-  const GeodesicSolver& solver, const TriangleMesh& mesh, int vertex, double tolerance)
+  const GeodesicSolver& solver, const TriangleMesh& mesh, std::uint32_t seed, double tolerance)
 {
   HeatAccuracyCheck check;
   if (solver.GetMethod() != GeodesicMethod::Heat || !(tolerance > 0.0) || !solver.IsValid() ||
-    vertex < 0 || vertex >= mesh.GetNumberOfVertices())
+    mesh.GetNumberOfVertices() == 0)
   {
     return check;
   }
+  const int vertex =
+    static_cast<int>(seed % static_cast<std::uint32_t>(mesh.GetNumberOfVertices()));
   const FastMarchingGeodesicSolver marching(mesh);
   if (!marching.IsValid())
   {

@@ -19,6 +19,7 @@
 #ifndef MeshSkeleton_GeodesicSolver_h
 #define MeshSkeleton_GeodesicSolver_h
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -108,8 +109,9 @@ struct HeatAccuracyCheck
 
 /**
  * For a heat solver (`solver.GetMethod()` Heat; others are not checked): its distances from
- * `vertex` against fast marching's on `mesh`, sum_v |heat(v) - fm(v)| / sum_v fm(v) over the
- * vertices both reach. Above `tolerance` (<= 0: no check) Warning recommends fast marching.
+ * vertex `seed` mod N (the MDS RandomSeed at every caller) against fast marching's on `mesh`, sum_v
+ * |heat(v) - fm(v)| / sum_v fm(v) over the vertices both reach. Above `tolerance` (<= 0: no check)
+ * Warning recommends fast marching.
  *
  * Why: the heat method's time step follows the mean edge length, so on meshes with long thin
  * triangles (decimated or CAD-like: a trunk of 3-unit edges beside limbs of 0.06-unit ones) the
@@ -122,7 +124,7 @@ struct HeatAccuracyCheck
  * shape, measured at 5.0% and 5.7% (before the splitting), take different methods.
  */
 HeatAccuracyCheck CheckHeatAccuracy(
-  const GeodesicSolver& solver, const TriangleMesh& mesh, int vertex, double tolerance);
+  const GeodesicSolver& solver, const TriangleMesh& mesh, std::uint32_t seed, double tolerance);
 
 } // namespace meshskeleton
 

@@ -46,12 +46,8 @@ bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& pa
         (result.Solver ? result.Solver->GetError() : std::string("method not available")));
     return false;
   }
-  const int numberOfVertices = mesh.GetNumberOfVertices();
-  const int checkVertex = numberOfVertices > 0
-    ? static_cast<int>(parameters.MDS.RandomSeed % static_cast<std::uint32_t>(numberOfVertices))
-    : -1;
-  result.HeatCheck =
-    CheckHeatAccuracy(*result.Solver, mesh, checkVertex, parameters.HeatAccuracyTolerance);
+  result.HeatCheck = CheckHeatAccuracy(
+    *result.Solver, mesh, parameters.MDS.RandomSeed, parameters.HeatAccuracyTolerance);
   result.GeodesicSeconds = SecondsSince(start); // set-up and check
   return true;
 }
