@@ -157,24 +157,43 @@ void AddSegmentationArrays(vtkPolyData* mesh, const SegmentationArrays& arrays);
 void AppendSkeletonTree(
   const SkeletonTree& tree, int branchOffset, int component, vtkPolyData* skeleton);
 
-/// The inside fraction of a skeleton of several components: their fractions weighted by their
-/// lengths, or their plain mean when every component is a single point (a round shape without
-/// branches, whose skeleton is its centre).
-class InsideFractionAccumulator
+/**
+ * The figures of a skeleton of several components, gathered from each component's result
+ * (SkeletonStageResult or CurveSkeletonResult) for vtkNodeRingSkeleton and vtkMeshSkeleton alike.
+ * The inside fraction is the components' fractions weighted by their lengths, or their plain mean
+ * when every component is a single point (a round shape without branches, whose skeleton is its
+ * centre); the counts are summed.
+ */
+class SkeletonFiguresAccumulator
 {
 public:
-  void Add(double fraction, double length)
+  template <typename Result>
+  void Add(const Result& result)
   {
-    this->Weighted += fraction * length;
+    const double length = result.TreeStatistics.TotalLength;
+    this->Weighted += result.InsideFraction * length;
     this->TotalLength += length;
-    this->Sum += fraction;
+    this->Sum += result.InsideFraction;
     ++this->Count;
+    this->MovedInside += result.NumberOfPointsMovedInside;
+    this->CavityRings += result.NumberOfCavityRings;
+    this->MovedSources += result.NumberOfMovedRingSources;
   }
-  double Get() const
+  double GetInsideFraction() const
   {
     return this->TotalLength > 0.0 ? this->Weighted / this->TotalLength
       : this->Count > 0            ? this->Sum / this->Count
                                    : 0.0;
+  }
+  /// Field data InsideFraction, NumberOfPointsMovedInside, NumberOfCavityRings (rings left out
+  /// at branch tips inside a cavity) and NumberOfMovedRingSources (branches whose rings start off
+  /// PF_i's part, FindMainTip).
+  void WriteFieldData(vtkFieldData* fieldData) const
+  {
+    AddFieldValue(fieldData, "InsideFraction", this->GetInsideFraction());
+    AddFieldValue(fieldData, "NumberOfPointsMovedInside", this->MovedInside);
+    AddFieldValue(fieldData, "NumberOfCavityRings", this->CavityRings);
+    AddFieldValue(fieldData, "NumberOfMovedRingSources", this->MovedSources);
   }
 
 private:
@@ -182,6 +201,9 @@ private:
   double TotalLength = 0.0;
   double Sum = 0.0;
   int Count = 0;
+  int MovedInside = 0;
+  int CavityRings = 0;
+  int MovedSources = 0;
 };
 
 } // namespace meshskeleton

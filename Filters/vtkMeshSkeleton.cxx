@@ -97,10 +97,7 @@ int vtkMeshSkeleton::RequestData(
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
   double refinementSeconds = 0.0;
-  meshskeleton::InsideFractionAccumulator inside;
-  int movedInside = 0;
-  int cavityRings = 0;  // rings left out at branch tips inside a cavity
-  int movedSources = 0; // branches whose rings start off PF_i's part (FindMainTip)
+  meshskeleton::SkeletonFiguresAccumulator figures;
   int branchOffset = 0;
   double verticesDone = 0.0;
   std::vector<int> localIndex;
@@ -166,12 +163,9 @@ int vtkMeshSkeleton::RequestData(
     this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
     this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
     skeletonSeconds += result.SkeletonSeconds;
-    inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
-    movedInside += result.NumberOfPointsMovedInside;
-    cavityRings += result.NumberOfCavityRings;
-    movedSources += result.NumberOfMovedRingSources;
+    figures.Add(result);
   }
-  this->InsideFraction = inside.Get();
+  this->InsideFraction = figures.GetInsideFraction();
 
   segmented->ShallowCopy(prepared);
   meshskeleton::AddSegmentationArrays(segmented, arrays);
@@ -188,10 +182,7 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::AddFieldValue(fieldData, "TotalSeconds", SecondsSince(totalStart));
   meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
   meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-  meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfCavityRings", cavityRings);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfMovedRingSources", movedSources);
+  figures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   return 1;
 }

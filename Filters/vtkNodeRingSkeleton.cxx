@@ -80,10 +80,7 @@ int vtkNodeRingSkeleton::RequestData(
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
   const int numberOfComponents = static_cast<int>(components.Vertices.size());
-  meshskeleton::InsideFractionAccumulator inside;
-  int movedInside = 0;
-  int cavityRings = 0;  // rings left out at branch tips inside a cavity
-  int movedSources = 0; // branches whose rings start off PF_i's part (FindMainTip)
+  meshskeleton::SkeletonFiguresAccumulator figures;
   double verticesDone = 0.0;
   std::vector<int> localIndex;
   for (int component = 0; component < numberOfComponents; ++component)
@@ -181,21 +178,15 @@ int vtkNodeRingSkeleton::RequestData(
     meshskeleton::AppendSkeletonTree(result.Tree, offset, component, skeleton);
     this->NumberOfBranches += static_cast<int>(result.Branches.size());
     ++this->NumberOfSkeletonComponents;
-    inside.Add(result.InsideFraction, result.TreeStatistics.TotalLength);
-    movedInside += result.NumberOfPointsMovedInside;
-    cavityRings += result.NumberOfCavityRings;
-    movedSources += result.NumberOfMovedRingSources;
+    figures.Add(result);
   }
-  this->InsideFraction = inside.Get();
+  this->InsideFraction = figures.GetInsideFraction();
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds",
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-  meshskeleton::AddFieldValue(fieldData, "InsideFraction", this->InsideFraction);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfPointsMovedInside", movedInside);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfCavityRings", cavityRings);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfMovedRingSources", movedSources);
+  figures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   this->UpdateProgress(1.0);
   return 1;
