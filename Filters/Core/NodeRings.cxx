@@ -625,39 +625,36 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
     solver = CreateGeodesicSolver(GeodesicMethod::Dijkstra, sub.Mesh);
     result.UsedGeodesic = GeodesicMethod::Dijkstra;
   }
+  // LOOP_i on the sub-mesh: a loop vertex with no triangle inside the branch has no index there.
+  std::vector<int> allLocalLoop;
+  for (int v : loop)
+  {
+    const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
+    if (local >= 0)
+    {
+      allLocalLoop.push_back(local);
+    }
+  }
   // The ring source: PF_i, or the top of the branch's main part (FindMainTip).
   int localSource = localFeature;
-  std::vector<int> allLocalLoop;
   std::vector<double> fromAllLoop;
-  if (options.RingsFromMainTip)
+  if (options.RingsFromMainTip && !allLocalLoop.empty())
   {
-    for (int v : loop)
-    {
-      const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
-      if (local >= 0)
-      {
-        allLocalLoop.push_back(local);
-      }
-    }
-    if (!allLocalLoop.empty())
-    {
-      fromAllLoop = solver->Compute(allLocalLoop);
-      const int tip = FindMainTip(sub.Mesh, fromAllLoop, sub.Mesh.ComputeVertexAreas(),
-        options.NumberOfMainTipLevels, localFeature, options.MainTipAreaFraction);
-      localSource = tip >= 0 ? tip : localFeature;
-    }
+    fromAllLoop = solver->Compute(allLocalLoop);
+    const int tip = FindMainTip(sub.Mesh, fromAllLoop, sub.Mesh.ComputeVertexAreas(),
+      options.NumberOfMainTipLevels, localFeature, options.MainTipAreaFraction);
+    localSource = tip >= 0 ? tip : localFeature;
   }
   result.RingSource = sub.ToOriginal[localSource];
   const std::vector<double> distances = solver->Compute({ localSource });
 
   double minimum = Infinity;
   double maximum = -Infinity;
-  int unreachable = 0;
+  int unreachable = static_cast<int>(loop.size() - allLocalLoop.size());
   std::vector<int> localLoop;
-  for (int v : loop)
+  for (int local : allLocalLoop)
   {
-    const int local = (v >= 0 && v < mesh.GetNumberOfVertices()) ? sub.FromOriginal[v] : -1;
-    const double d = local >= 0 ? distances[local] : Infinity;
+    const double d = distances[local];
     if (!std::isfinite(d))
     {
       ++unreachable;
