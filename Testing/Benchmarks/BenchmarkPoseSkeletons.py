@@ -54,6 +54,7 @@ class PoseSkeleton:
         node_types = vtk_to_numpy(lines.GetPointData().GetArray("NodeType"))
         branch_ids = vtk_to_numpy(lines.GetCellData().GetArray("BranchId"))
         self.mesh = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
+        self.diagonal = float(np.linalg.norm(self.mesh.max(axis=0) - self.mesh.min(axis=0)))
         self.ends = int((node_types == 1).sum())
         self.junctions = int((node_types == 2).sum())
         # {branch id: length}, {branch id: nearest mesh vertex of its end}
@@ -126,8 +127,7 @@ def correspond(pose0, pose1):
 
 def apart(pose0, vertex0, vertex1):
     """Distance between two vertex ids, both placed on pose 0, over pose 0's diagonal."""
-    diagonal = float(np.linalg.norm(pose0.mesh.max(axis=0) - pose0.mesh.min(axis=0)))
-    return float(np.linalg.norm(pose0.mesh[vertex0] - pose0.mesh[vertex1])) / diagonal
+    return float(np.linalg.norm(pose0.mesh[vertex0] - pose0.mesh[vertex1])) / pose0.diagonal
 
 
 def main():
