@@ -8,12 +8,12 @@
 #ifndef MeshSkeletonFilterUtilities_h
 #define MeshSkeletonFilterUtilities_h
 
-#include "Core/GeodesicSolver.h"
-#include "Core/MultiSourceGeodesics.h"
-#include "Core/NodeRings.h"
-#include "Core/ProminentSegmentation.h"
-#include "Core/SkeletonTree.h"
-#include "Core/TriangleMesh.h"
+#include "GeodesicSolver.h"
+#include "MultiSourceGeodesics.h"
+#include "NodeRings.h"
+#include "ProminentSegmentation.h"
+#include "SkeletonTree.h"
+#include "TriangleMesh.h"
 #include "vtkSegmentationSettingsAlgorithm.h"
 
 #include <cstdint>

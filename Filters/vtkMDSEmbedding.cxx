@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMDSEmbedding.h"
 
-#include "Core/GeodesicSolver.h"
-#include "Core/LandmarkMDS.h"
-#include "Core/MeshComponents.h"
-#include "Core/MeshEmbedding.h"
-#include "Core/MultiSourceGeodesics.h"
-#include "Core/ProcrustesAlignment.h"
+#include "GeodesicSolver.h"
+#include "LandmarkMDS.h"
+#include "MeshComponents.h"
+#include "MeshEmbedding.h"
+#include "MultiSourceGeodesics.h"
+#include "ProcrustesAlignment.h"
 #include "MeshSkeletonFilterUtilities.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"

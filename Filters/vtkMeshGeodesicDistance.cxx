@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshGeodesicDistance.h"
 
-#include "Core/GeodesicSolver.h"
-#include "Core/SurfacePaths.h"
+#include "GeodesicSolver.h"
+#include "SurfacePaths.h"
 #include "MeshSkeletonFilterUtilities.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

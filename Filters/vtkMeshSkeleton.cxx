@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSkeleton.h"
 
-#include "Core/CurveSkeleton.h"
-#include "Core/MeshComponents.h"
+#include "CurveSkeleton.h"
+#include "MeshComponents.h"
 #include "MeshSkeletonFilterUtilities.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNodeRingSkeleton.h"
 
-#include "Core/MeshComponents.h"
-#include "Core/SkeletonStage.h"
+#include "MeshComponents.h"
+#include "SkeletonStage.h"
 #include "MeshSkeletonFilterUtilities.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

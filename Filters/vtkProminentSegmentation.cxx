@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkProminentSegmentation.h"
 
-#include "Core/MeshComponents.h"
-#include "Core/SegmentationStage.h"
+#include "MeshComponents.h"
+#include "SegmentationStage.h"
 #include "MeshSkeletonFilterUtilities.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"

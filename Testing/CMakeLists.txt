@@ -30,6 +30,8 @@ endif ()
 file(WRITE "${CMAKE_BINARY_DIR}/MeshSkeletonRendering.txt" "${_render_mode}\n")
 message(STATUS "MeshSkeleton image tests render: ${_render_mode}")
 
+add_subdirectory(Support)
+add_subdirectory(Core)
 add_subdirectory(Cxx)
 
 # ---- Python: the package in /usr/bin/python3, the plugin in pvbatch -------------------------

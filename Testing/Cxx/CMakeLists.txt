@@ -14,7 +14,6 @@ foreach (_test IN LISTS _cxx_tests)
 endforeach ()
 create_test_sourcelist(_driver_sources MeshSkeletonCxxTests.cxx ${_cxx_test_sources})
 add_executable(MeshSkeletonCxxTests ${_driver_sources})
-target_include_directories(MeshSkeletonCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(MeshSkeletonCxxTests PRIVATE
   MeshSkeleton::Filters
   MeshSkeletonCore
@@ -59,32 +58,3 @@ set_tests_properties(MeshSkeleton.OFFReader PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering
   RESOURCE_LOCK xdisplay)
 
-
-# Tests of the numerical cores: plain executables on MeshSkeletonCore, without VTK.
-add_library(MeshSkeletonTestSupport STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/SyntheticMeshes.cxx")
-target_include_directories(MeshSkeletonTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
-target_link_libraries(MeshSkeletonTestSupport PUBLIC MeshSkeletonCore)
-# Synthetic articulated shapes with known axes (VTK contours an implicit union of limbs).
-add_library(MeshSkeletonTestShapes STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../Support/ArticulatedShapes.cxx"
-  "${CMAKE_CURRENT_SOURCE_DIR}/../Support/SkeletonMetrics.cxx")
-target_link_libraries(MeshSkeletonTestShapes PUBLIC MeshSkeletonTestSupport
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
-  VTK::FiltersGeneral VTK::FiltersModeling MeshSkeleton::Filters)
-add_executable(WriteArticulatedShape "${CMAKE_CURRENT_SOURCE_DIR}/../Support/WriteArticulatedShape.cxx")
-target_link_libraries(WriteArticulatedShape PRIVATE MeshSkeletonTestShapes)
-foreach (_core_test IN ITEMS TestGeodesicCore TestExactGeodesics TestMDSCore TestBranchSkeleton
-    TestSkeletonCurveCores TestProminentSegmentation TestBoundaryRefinement)
-  add_executable(${_core_test} ${_core_test}.cxx)
-  target_link_libraries(${_core_test} PRIVATE MeshSkeletonTestSupport)
-  if (_core_test MATCHES "^Test(ProminentSegmentation|BoundaryRefinement)$")
-    target_link_libraries(${_core_test} PRIVATE MeshSkeletonTestShapes)
-  endif ()
-endforeach ()
-add_test(NAME MeshSkeleton.Core.Geodesics COMMAND TestGeodesicCore)
-# --quick leaves out the 163,842-vertex timing, which is a benchmark's job.
-add_test(NAME MeshSkeleton.Core.ExactGeodesics COMMAND TestExactGeodesics --quick)
-add_test(NAME MeshSkeleton.Core.MDS COMMAND TestMDSCore "${MESHSKELETON_SHARED_DATA_DIR}")
-add_test(NAME MeshSkeleton.Core.BranchSkeleton COMMAND TestBranchSkeleton)
-add_test(NAME MeshSkeleton.Core.SkeletonCurves COMMAND TestSkeletonCurveCores)
-add_test(NAME MeshSkeleton.Core.ProminentSegmentation COMMAND TestProminentSegmentation)
-add_test(NAME MeshSkeleton.Core.BoundaryRefinement COMMAND TestBoundaryRefinement)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMDSEmbedding: pose invariance on a straight and a bent needle with the same connectivity,
 // the output's arrays and cells, stress, determinism, orientation, components and errors.
-#include "Core/ProcrustesAlignment.h"
+#include "ProcrustesAlignment.h"
 #include "FilterTestUtilities.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "vtkAppendPolyData.h"

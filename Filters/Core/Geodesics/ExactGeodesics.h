@@ -24,7 +24,7 @@
  *    path: its rays would cross the better ray or a shortest ray of the window itself).
  * Ties are always kept (a tiny margin favours keeping), so the algorithm is exact up to
  * floating-point round-off: on flat meshes it reproduces Euclidean distances to ~1e-12
- * relative (see Testing/Cxx/TestExactGeodesics.cxx).
+ * relative (see Testing/Core/TestExactGeodesics.cxx).
  *
  * Pseudo-sources: seeds, boundary vertices, vertices on non-manifold edges, non-manifold
  * vertices (several triangle fans), vertices of zero-area triangles and saddle vertices (total

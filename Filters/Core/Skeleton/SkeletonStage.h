@@ -25,7 +25,7 @@
 
 #include "BranchSkeleton.h"
 #include "CentralRings.h"
-#include "LandmarkMDS.h"
+#include "Progress.h"
 #include "NodeRings.h"
 #include "PrincipalCurve.h"
 #include "ProminentSegmentation.h"

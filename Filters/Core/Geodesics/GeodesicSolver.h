@@ -92,8 +92,7 @@ const char* GetGeodesicMethodName(GeodesicMethod method);
 
 /**
  * Builds the solver of `method` for `mesh` (which must outlive the solver).
- * Returns nullptr only when the method is not available in this build (Exact without
- * MESHSKELETON_HAVE_EXACT). Check IsValid() on the result for set-up failures.
+ * Check IsValid() on the result for set-up failures.
  */
 std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
   GeodesicMethod method, const TriangleMesh& mesh, const GeodesicOptions& options = {});

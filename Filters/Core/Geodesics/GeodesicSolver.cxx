@@ -2,13 +2,10 @@
 #include "GeodesicSolver.h"
 
 #include "DijkstraGeodesics.h"
+#include "ExactGeodesics.h"
 #include "FastMarchingGeodesics.h"
 #include "HeatGeodesics.h"
 #include "TriangleMesh.h"
-
-#ifdef MESHSKELETON_HAVE_EXACT
-#include "ExactGeodesics.h"
-#endif
 
 #include <cmath>
 #include <cstdio>
@@ -42,12 +39,7 @@ std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
     case GeodesicMethod::Heat:
       return std::make_unique<HeatGeodesicSolver>(mesh, options);
     case GeodesicMethod::Exact:
-#ifdef MESHSKELETON_HAVE_EXACT
-      // Provided by Filters/Core/ExactGeodesics.h.
       return CreateExactGeodesicSolver(mesh);
-#else
-      return nullptr;
-#endif
     case GeodesicMethod::FastMarching:
       return std::make_unique<FastMarchingGeodesicSolver>(mesh);
   }

@@ -11,6 +11,7 @@
 #define MeshSkeleton_MultiSourceGeodesics_h
 
 #include "GeodesicSolver.h"
+#include "Parallel.h"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -19,19 +20,6 @@
 
 namespace meshskeleton
 {
-
-/// Calls body(chunkBegin, chunkEnd) over disjoint chunks covering [begin, end), possibly
-/// concurrently, and returns when all chunks are done.
-using ParallelFor = std::function<void(std::int64_t begin, std::int64_t end,
-  const std::function<void(std::int64_t, std::int64_t)>& body)>;
-
-/// std::thread based parallel-for: min(hardware_concurrency, count) threads pulling chunks of
-/// one index from a shared counter (rows have uneven cost). The first exception thrown by a
-/// body is rethrown on the calling thread after all threads joined.
-ParallelFor GetDefaultParallelFor();
-
-/// Sequential parallel-for (debugging, deterministic timing).
-ParallelFor GetSerialParallelFor();
 
 /// Row-major L x N matrix (L sources, N vertices).
 using DistanceMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

@@ -9,9 +9,10 @@
  * circle distance acos(p . q). Returns 0 on success, 1 on failure; prints every measured value.
  *
  * Build (from the repository root):
- *   g++ -std=c++17 -O2 -Wall -Wextra -I/usr/include/eigen3 -IFilters/Core -ITesting/Support \
- *     Filters/Core/TriangleMesh.cxx Filters/Core/ExactGeodesics.cxx \
- *     Testing/Support/SyntheticMeshes.cxx Testing/Cxx/TestExactGeodesics.cxx -o /tmp/exact_test
+ *   g++ -std=c++17 -O2 -Wall -Wextra -I/usr/include/eigen3 -IFilters/Core/Common \
+ *     -IFilters/Core/Geodesics -ITesting/Support Filters/Core/Common/TriangleMesh.cxx \
+ *     Filters/Core/Geodesics/ExactGeodesics.cxx \
+ *     Testing/Support/SyntheticMeshes.cxx Testing/Core/TestExactGeodesics.cxx -o /tmp/exact_test
  * The 163,842-vertex timing (~25 s of CPU) is skipped with the argument "--quick".
  */
 #include "ExactGeodesics.h"

@@ -734,11 +734,8 @@ int main()
     tiltedLoopTop = std::max(tiltedLoopTop, mesh.GetPoint(v).z());
   }
 
-  std::vector<GeodesicMethod> methods{ GeodesicMethod::Dijkstra, GeodesicMethod::Heat };
-#ifdef MESHSKELETON_HAVE_EXACT
-  methods.push_back(GeodesicMethod::Exact);
-#endif
-  for (GeodesicMethod method : methods)
+  for (GeodesicMethod method :
+    { GeodesicMethod::Dijkstra, GeodesicMethod::Heat, GeodesicMethod::Exact })
   {
     TestCapsuleBranch("capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, method,
       NodeRingMethod::IsoContours);

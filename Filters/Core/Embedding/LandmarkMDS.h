@@ -49,6 +49,8 @@
 #ifndef MeshSkeleton_LandmarkMDS_h
 #define MeshSkeleton_LandmarkMDS_h
 
+#include "Progress.h"
+
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
@@ -64,8 +66,6 @@ using DistanceRowFunction = std::function<void(int source, double* rowOut)>;
 /// source to all vertices; lets the caller compute several rows in parallel.
 using DistanceRowsFunction =
   std::function<void(const std::vector<int>& sources, Eigen::MatrixXd& rows)>;
-/// Receives the completed fraction in [0, 1]; returning false aborts the run.
-using ProgressFunction = std::function<bool(double fraction)>;
 
 /// How the farthest-point landmarks are sampled (ComputeMeshEmbedding; see MeshEmbedding.h).
 enum class LandmarkSampling
