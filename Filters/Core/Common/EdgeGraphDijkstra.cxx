@@ -10,12 +10,21 @@
 namespace meshskeleton
 {
 
-void RunEdgeGraphDijkstra(const TriangleMesh& mesh, const std::vector<int>& sources,
+namespace
+{
+
+using Entry = std::pair<double, int>;
+using MinimumHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+
+/// The search of RunEdgeGraphDijkstra. Lean (edge lengths precomputed, no callback, no output
+/// but the distances: the Dijkstra geodesics) compiles the loop without the tests of the
+/// optional members, which it would otherwise make per edge.
+template <bool Lean>
+void Search(const TriangleMesh& mesh, const std::vector<int>& sources,
   std::vector<double>& distance, const EdgeGraphSearch& search)
 {
   const int numberOfVertices = mesh.GetNumberOfVertices();
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  MinimumHeap heap;
   for (int source : sources)
   {
     if (source >= 0 && source < numberOfVertices && distance[source] != 0.0)
@@ -33,6 +42,8 @@ void RunEdgeGraphDijkstra(const TriangleMesh& mesh, const std::vector<int>& sour
     return;
   }
   const int* first = mesh.NeighborsBegin(0);
+  const double* lengths = search.EdgeLengths ? search.EdgeLengths->data() : nullptr;
+  const double maximumDistance = search.MaximumDistance;
   while (!heap.empty())
   {
     const auto [value, vertex] = heap.top();
@@ -41,19 +52,36 @@ void RunEdgeGraphDijkstra(const TriangleMesh& mesh, const std::vector<int>& sour
     {
       continue; // stale entry
     }
-    if (search.Settle && !search.Settle(vertex, value))
+    if constexpr (!Lean)
     {
-      return;
-    }
-    for (const int* n = mesh.NeighborsBegin(vertex); n != mesh.NeighborsEnd(vertex); ++n)
-    {
-      const double length = search.EdgeLengths
-        ? (*search.EdgeLengths)[static_cast<std::size_t>(n - first)]
-        : (mesh.GetPoint(*n) - mesh.GetPoint(vertex)).norm();
-      const double candidate = value + length;
-      if (candidate < distance[*n] && candidate <= search.MaximumDistance &&
-        (!search.CanEnter || search.CanEnter(*n)))
+      if (search.Settle && !search.Settle(vertex, value))
       {
+        return;
+      }
+    }
+    const int* end = mesh.NeighborsEnd(vertex); // not reloaded after each store
+    for (const int* n = mesh.NeighborsBegin(vertex); n != end; ++n)
+    {
+      double length;
+      if constexpr (Lean)
+      {
+        length = lengths[n - first];
+      }
+      else
+      {
+        length = lengths ? lengths[n - first] : (mesh.GetPoint(*n) - mesh.GetPoint(vertex)).norm();
+      }
+      const double candidate = value + length;
+      if (!(candidate < distance[*n] && candidate <= maximumDistance))
+      {
+        continue;
+      }
+      if constexpr (!Lean)
+      {
+        if (search.CanEnter && !search.CanEnter(*n))
+        {
+          continue;
+        }
         if (search.Touched && distance[*n] == Infinity)
         {
           search.Touched->push_back(*n);
@@ -62,10 +90,27 @@ void RunEdgeGraphDijkstra(const TriangleMesh& mesh, const std::vector<int>& sour
         {
           (*search.Owner)[*n] = (*search.Owner)[vertex];
         }
-        distance[*n] = candidate;
-        heap.emplace(candidate, *n);
       }
+      distance[*n] = candidate;
+      heap.emplace(candidate, *n);
     }
+  }
+}
+
+} // namespace
+
+void RunEdgeGraphDijkstra(const TriangleMesh& mesh, const std::vector<int>& sources,
+  std::vector<double>& distance, const EdgeGraphSearch& search)
+{
+  const bool lean =
+    search.EdgeLengths && !search.Settle && !search.CanEnter && !search.Owner && !search.Touched;
+  if (lean)
+  {
+    Search<true>(mesh, sources, distance, search);
+  }
+  else
+  {
+    Search<false>(mesh, sources, distance, search);
   }
 }
 
@@ -87,8 +132,8 @@ std::vector<double> ComputeNeighborEdgeLengths(const TriangleMesh& mesh)
   {
     return lengths;
   }
-  lengths.resize(static_cast<std::size_t>(
-    mesh.NeighborsEnd(numberOfVertices - 1) - mesh.NeighborsBegin(0)));
+  lengths.resize(
+    static_cast<std::size_t>(mesh.NeighborsEnd(numberOfVertices - 1) - mesh.NeighborsBegin(0)));
   const int* first = mesh.NeighborsBegin(0);
   for (int vertex = 0; vertex < numberOfVertices; ++vertex)
   {

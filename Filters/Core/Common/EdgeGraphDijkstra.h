@@ -56,8 +56,8 @@ void RunEdgeGraphDijkstra(const TriangleMesh& mesh, const std::vector<int>& sour
 
 /// The edge-graph distances from the nearest of `sources` to every vertex (+inf where none
 /// reaches, or beyond `maximumDistance`).
-std::vector<double> ComputeEdgeGraphDistances(const TriangleMesh& mesh,
-  const std::vector<int>& sources, double maximumDistance = Infinity);
+std::vector<double> ComputeEdgeGraphDistances(
+  const TriangleMesh& mesh, const std::vector<int>& sources, double maximumDistance = Infinity);
 
 /// The lengths of every vertex's edges in TriangleMesh's neighbor order (EdgeGraphSearch's
 /// EdgeLengths).

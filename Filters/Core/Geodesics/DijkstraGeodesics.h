@@ -5,7 +5,7 @@
  *
  * Fast (O(E log V)) but restricted to paths along edges, so it over-estimates surface distances
  * (metrication error of a few percent, not decreasing under refinement). Useful as a robust
- * baseline, for seeding and for meshes on which the heat method cannot be factorised.
+ * baseline, for seeding and for meshes on which the heat method cannot be factorized.
  *
  * Unreachable vertices (other connected components, isolated vertices) get +infinity.
  */
@@ -39,7 +39,7 @@ public:
 
 private:
   const TriangleMesh& Mesh;
-  std::vector<double> EdgeLengths; ///< parallel to the mesh's CSR neighbour array
+  std::vector<double> EdgeLengths; ///< parallel to the mesh's CSR neighbor array
   double SetupSeconds = 0.0;
 };
 
