@@ -2,7 +2,7 @@
 /**
  * @file HeatGeodesics.h
  * @brief Heat method for geodesic distances (Crane, Weischedel, Wardetzky, "Geodesics in Heat",
- * ACM TOG 2013), with one factorisation reused for every source.
+ * ACM TOG 2013), with one factorization reused for every source.
  *
  * Algorithm (paper notation): with L the (positive semi-definite) cotangent Laplacian, M the
  * lumped mass matrix and t = HeatTimeFactor * h^2 (h = mean edge length),
@@ -10,48 +10,34 @@
  *   2. X = -grad u / |grad u|                       (per triangle)
  *   3. solve L phi = b,  b_i = sum_T A_T grad(hat_i) . X_T   (Poisson, "L phi = div X")
  *   4. shift phi by a constant per connected component, anchored on the seeds' one-rings:
- *      each seed proposes mean_j (phi_j - l_sj) over its non-seed neighbours j (l_sj = intrinsic
+ *      each seed proposes mean_j (phi_j - l_sj) over its non-seed neighbors j (l_sj = intrinsic
  *      edge length, the exact distance there); the smallest proposal is used.
  * Everything in steps 1-3 only needs, per triangle, its area and the three cotangents, so the
  * per-source work is two (three with boundary) triangular solve pairs plus O(#triangles) loops.
  *
- * Time step (measured, mean relative error vs the exact distance, 3 sources, >= 3 edges away):
- *      m in t = m h^2       0.25    0.5     1      2
- *      icosphere 163k      1.35%   0.76%  0.40%  0.19%
- *      irregular plane 100k 2.31%  1.29%  0.68%  0.34%
- *      torus 23k (exact)      -    1.51%  1.29%  1.53%
- *   On the sphere and in the plane the continuous heat kernel is radially symmetric, so a long
- *   time step costs nothing and the error falls like 1/m; on a torus (no symmetry) the
- *   smoothing error of a long step takes over above m ~ 1. The default m = 1 (the paper's
- *   value) is the robust choice; raise HeatTimeFactor to ~2 on nearly spherical or flat shapes.
- *   h is the mean edge length, not the maximum: one long edge would otherwise inflate t.
+ * Time step t = m h^2 (m = HeatTimeFactor). Where the continuous heat kernel is radially
+ *   symmetric (sphere, plane) a long time step costs nothing and the error falls like 1/m; without
+ *   that symmetry (a torus) the smoothing error of a long step takes over above m ~ 1. The
+ *   default m = 1 (the paper's value) is the robust choice; raise HeatTimeFactor to ~2 on nearly
+ *   spherical or flat shapes. h is the mean edge length, not the maximum: one long edge would
+ *   otherwise inflate t.
  * Seed anchoring (step 4): phi is least accurate at the seed itself (the cone of the distance
- * is smoothed over ~sqrt(t)); anchoring on the one-ring instead of phi(seed) cut the mean error
- * from 0.48% to 0.40% on the 163k icosphere and from 0.80% to 0.68% on the plane (m = 1), and
- * the maximum error by ~25%.
+ *   is smoothed over ~sqrt(t)); anchoring on the one-ring instead of phi(seed) lowers both the
+ *   mean and the maximum error.
  *
  * Robustness choices (documented in GeodesicOptions):
  * - Long edges (default): edges longer than HeatLongEdgeFactor (8) mean edge lengths are split
  *   at their midpoints first (LongEdgeSplitting.h) and the solver runs on that triangulation of
  *   the same surface; Compute returns the original vertices' distances, and t keeps the input's
- *   mean edge length. On a decimated quadruped (edges up to 40 mean lengths along its trunk) the
- *   heat distances were 11-15% off fast marching's without it and 4-7% with it (a factor of 4
- *   gave 2.8% but moved the TOSCA pose figures by up to 5 points). Regular meshes have few such
- *   edges or none (longest edges of TOSCA, Princeton and CGAL's animals: 1.6-9.9 mean lengths).
- * - Intrinsic Delaunay triangulation (default): the extrinsic edge lengths are kept and edges
- *   whose two opposite angles sum to more than pi are flipped intrinsically (Bobenko-Springborn,
- *   Fisher et al. 2007). Its cotangent Laplacian has non-negative edge weights (an M-matrix), so
- *   the heat solution is positive and its tiny far-field values keep their relative accuracy.
- *   Edges that cannot be flipped (boundary, non-manifold, inconsistent orientation, or a flip
- *   that would be degenerate) are left as they are. When disabled, each corner cotangent is
- *   clamped to [0, CotangentLimit] instead (drops the negative part of obtuse angles).
- * - Factorisations: with MESHSKELETON_HAVE_CHOLMOD, CHOLMOD's supernodal LL^T (BLAS-3) with one
- *   AMD ordering and one symbolic analysis shared by every matrix (same pattern), the numeric
- *   factorisations running concurrently on separate threads (OpenBLAS held to one thread
- *   meanwhile). Solves walk the supernodes with Eigen dense kernels, without calling CHOLMOD or
- *   BLAS: const, thread-safe, and no BLAS threads under MultiSourceGeodesics' row threads.
- *   Without CHOLMOD: Eigen::SimplicialLDLT with a geometric nested-dissection ordering
- *   (header-only, not supernodal, several times slower to set up).
+ *   mean edge length. Without it the heat hardly crosses long thin triangles (decimated meshes);
+ *   a smaller factor would also split the longest edges of regular meshes and change their
+ *   results.
+ * - Intrinsic Delaunay triangulation (default, IntrinsicDelaunay.h): the heat solution is then
+ *   positive and its tiny far-field values keep their relative accuracy. When disabled, each
+ *   corner cotangent is clamped to [0, CotangentLimit] instead (drops the negative part of
+ *   obtuse angles).
+ * - Factorizations (SparseCholesky.h): one ordering and symbolic analysis shared by every matrix,
+ *   the numeric factorizations running concurrently; const, thread-safe solves.
  * - Corner cotangents are always clamped to |cot| <= 1e6 so degenerate (zero-area) triangles
  *   cannot produce infinite weights; zero-area triangles contribute no mass.
  * - Null space of L: one vertex per connected component is pinned to 0 (row/column replaced by
@@ -59,7 +45,7 @@
  *   result is shifted per component.
  * - Disconnected meshes: components without a seed get +infinity.
  * - Boundary: HeatBoundaryCondition::Average (default) averages the Neumann and Dirichlet heat
- *   as recommended in the paper (two factorisations of M + tL); seeds lying on the boundary are
+ *   as recommended in the paper (two factorizations of M + tL); seeds lying on the boundary are
  *   dropped from the Dirichlet right-hand side (and if all are, only Neumann is used).
  * - Negative values left after the shift (the heat method is not exactly monotone) are clamped
  *   to 0.
@@ -88,8 +74,8 @@ public:
   using Options = GeodesicOptions;
 
   /// Set-up: intrinsic Delaunay flips, Laplacian and mass assembly, one fill-reducing ordering
-  /// shared by every factorisation (CHOLMOD: AMD; fallback: geometric nested dissection), and
-  /// the factorisations of M + tL (twice with boundary) and of the pinned L, concurrently.
+  /// shared by every factorization (CHOLMOD: AMD; fallback: geometric nested dissection), and
+  /// the factorizations of M + tL (twice with boundary) and of the pinned L, concurrently.
   /// Check IsValid() afterwards. The mesh is only read during construction.
   explicit HeatGeodesicSolver(const TriangleMesh& mesh, const GeodesicOptions& options = {});
   ~HeatGeodesicSolver() override;
@@ -102,8 +88,6 @@ public:
   std::string GetError() const override;
   double GetSetupSeconds() const override;
 
-  /// Time step t actually used.
-  double GetTimeStep() const;
   /// Midpoints added by splitting long edges (GeodesicOptions::HeatLongEdgeFactor).
   int GetNumberOfAddedVertices() const;
   /// Number of intrinsic edge flips performed during set-up.
