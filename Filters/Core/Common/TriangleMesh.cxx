@@ -47,7 +47,7 @@ void TriangleMesh::BuildAdjacency()
     }
   }
 
-  // Vertex -> neighbours: the other corners of the incident triangles, deduplicated.
+  // Vertex -> neighbors: the other corners of the incident triangles, deduplicated.
   this->NeighborOffsets.assign(numberOfVertices + 1, 0);
   this->NeighborIndex.clear();
   this->NeighborIndex.reserve(this->VertexTriangleIndex.size() * 2);
@@ -113,17 +113,6 @@ std::vector<double> TriangleMesh::ComputeVertexAreas() const
     }
   }
   return areas;
-}
-
-double TriangleMesh::ComputeArea() const
-{
-  double area = 0.0;
-  for (const auto& triangle : this->Triangles)
-  {
-    const Eigen::Vector3d& a = this->Points[triangle[0]];
-    area += 0.5 * (this->Points[triangle[1]] - a).cross(this->Points[triangle[2]] - a).norm();
-  }
-  return area;
 }
 
 } // namespace meshskeleton

@@ -67,8 +67,6 @@ public:
   double GetBoundingBoxDiagonal() const;
   /// One third of the area of the triangles around each vertex (lumped mass), per vertex.
   std::vector<double> ComputeVertexAreas() const;
-  /// Total surface area.
-  double ComputeArea() const;
 
 private:
   void BuildAdjacency();

@@ -44,22 +44,4 @@ DistanceMatrix ComputeSourceDistanceMatrix(
   return matrix;
 }
 
-std::vector<float> ComputeSourceDistanceMatrixFloat(const GeodesicSolver& solver,
-  const std::vector<int>& sources, int numberOfVertices, const ParallelFor& parallelFor)
-{
-  std::vector<float> matrix(sources.size() * static_cast<std::size_t>(numberOfVertices));
-  ForEachSourceDistances(
-    solver, sources,
-    [&](std::int64_t row, const std::vector<double>& distances)
-    {
-      float* destination = matrix.data() + static_cast<std::size_t>(row) * numberOfVertices;
-      const std::size_t count =
-        std::min(distances.size(), static_cast<std::size_t>(numberOfVertices));
-      std::transform(distances.begin(), distances.begin() + count, destination,
-        [](double value) { return static_cast<float>(value); });
-    },
-    parallelFor);
-  return matrix;
-}
-
 } // namespace meshskeleton

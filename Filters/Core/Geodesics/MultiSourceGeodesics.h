@@ -34,11 +34,6 @@ void ForEachSourceDistances(const GeodesicSolver& solver, const std::vector<int>
 DistanceMatrix ComputeSourceDistanceMatrix(const GeodesicSolver& solver,
   const std::vector<int>& sources, const ParallelFor& parallelFor = ParallelFor());
 
-/// Same in single precision, row-major (halves the memory of large L x N tables).
-std::vector<float> ComputeSourceDistanceMatrixFloat(const GeodesicSolver& solver,
-  const std::vector<int>& sources, int numberOfVertices,
-  const ParallelFor& parallelFor = ParallelFor());
-
 } // namespace meshskeleton
 
 #endif

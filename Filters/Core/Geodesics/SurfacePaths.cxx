@@ -185,7 +185,7 @@ private:
     return -1;
   }
 
-  /// Neighbour with the steepest strictly decreasing distance, or -1 at a local minimum.
+  /// Neighbor with the steepest strictly decreasing distance, or -1 at a local minimum.
   int SteepestNeighbor(int vertex) const
   {
     int best = -1;
@@ -406,17 +406,6 @@ double SurfacePath::ComputeLength() const
     length += (this->Points[i].Position - this->Points[i - 1].Position).norm();
   }
   return length;
-}
-
-std::vector<Eigen::Vector3d> SurfacePath::GetPolyline() const
-{
-  std::vector<Eigen::Vector3d> polyline;
-  polyline.reserve(this->Points.size());
-  for (const auto& point : this->Points)
-  {
-    polyline.push_back(point.Position);
-  }
-  return polyline;
 }
 
 SurfacePath TraceSurfacePath(const TriangleMesh& mesh, const std::vector<double>& distances,

@@ -8,7 +8,7 @@
  * along -grad d through a triangle to the next edge (or vertex), crosses, and repeats until it
  * reaches a triangle containing a seed, then goes straight to that seed. Where the descent
  * direction leaves no triangle (valleys of the field, saddles, zero gradient), it slides along
- * the edge or takes the steepest-descent edge to a neighbouring vertex. Every step lowers the
+ * the edge or takes the steepest-descent edge to a neighboring vertex. Every step lowers the
  * interpolated distance and the number of steps is bounded, so tracing always terminates; if
  * the bound is hit, the rest is done by steepest descent along edges (which strictly decreases
  * the vertex distance, hence also terminates).
@@ -54,8 +54,6 @@ struct SurfacePath
 
   /// Sum of the segment lengths.
   double ComputeLength() const;
-  /// Positions only (polyline).
-  std::vector<Eigen::Vector3d> GetPolyline() const;
 };
 
 /**
