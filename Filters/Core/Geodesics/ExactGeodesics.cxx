@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ExactGeodesics.h"
 
+#include "Infinity.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <queue>
 #include <utility>
 
@@ -18,7 +18,6 @@ namespace meshskeleton
 namespace
 {
 
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr double TwoPi = 6.283185307179586476925286766559;
 
 /// A window, kept in a pool while it waits in the queue.
@@ -563,7 +562,7 @@ ExactGeodesicSolver::ExactGeodesicSolver(
   : Mesh(mesh)
   , Options(options)
 {
-  const auto startTime = std::chrono::steady_clock::now();
+  const Timer timer;
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const std::size_t numberOfHalfEdges = static_cast<std::size_t>(numberOfTriangles) * 3;
@@ -680,7 +679,7 @@ ExactGeodesicSolver::ExactGeodesicSolver(
   }
 
   // Saddles, and non-manifold vertices (triangle fans touching at the vertex): a single
-  // closed fan has as many triangles as neighbours, and its triangles are edge-connected.
+  // closed fan has as many triangles as neighbors, and its triangles are edge-connected.
   for (int v = 0; v < numberOfVertices; ++v)
   {
     if (angleSums[v] > TwoPi + options.SaddleAngleTolerance)
@@ -688,8 +687,8 @@ ExactGeodesicSolver::ExactGeodesicSolver(
       this->PseudoSource[v] = 1;
     }
     const auto fanSize = this->Mesh.TrianglesEnd(v) - this->Mesh.TrianglesBegin(v);
-    const auto neighbourCount = this->Mesh.NeighborsEnd(v) - this->Mesh.NeighborsBegin(v);
-    if (fanSize != neighbourCount)
+    const auto neighborCount = this->Mesh.NeighborsEnd(v) - this->Mesh.NeighborsBegin(v);
+    if (fanSize != neighborCount)
     {
       this->PseudoSource[v] = 1;
       continue;
@@ -736,8 +735,7 @@ ExactGeodesicSolver::ExactGeodesicSolver(
   }
 
   this->Margin = 1e-10 * std::max(mesh.GetMeanEdgeLength(), 1e-300);
-  this->SetupSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
+  this->SetupSeconds = timer.GetSeconds();
 }
 
 ExactGeodesicSolver::~ExactGeodesicSolver() = default;

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FastMarchingGeodesics.h"
 
+#include "Infinity.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 namespace meshskeleton
@@ -16,8 +16,6 @@ namespace meshskeleton
 
 namespace
 {
-
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 /**
  * Binary min-heap of vertices keyed by their tentative distance, with decrease-key (each vertex
@@ -173,7 +171,7 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
   : Mesh(mesh)
   , Options(options)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
   const std::size_t numberOfCorners = 3 * static_cast<std::size_t>(numberOfTriangles);
   // reserve + push_back: every field is written below, so no zero-filling pass over ~100 bytes
@@ -238,8 +236,7 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
   {
     this->Users[fill[virtualVertex.Vertex]++] = virtualVertex.Corner;
   }
-  this->SetupSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->SetupSeconds = timer.GetSeconds();
 }
 
 FastMarchingGeodesicSolver::~FastMarchingGeodesicSolver() = default;
@@ -424,7 +421,7 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
   {
     const int c = triangle.Vertices[i];
     VertexState& state = states[c];
-    // Only an obtuse corner can lower a vertex below its accepted neighbours (see the header),
+    // Only an obtuse corner can lower a vertex below its accepted neighbors (see the header),
     // so accepted vertices are reconsidered through obtuse corners only: this halves the work.
     if (state.Accepted && (state.Reopenings >= reopenLimit || !(triangle.Cos[i] < 0.0)))
     {
