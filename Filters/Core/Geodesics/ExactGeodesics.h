@@ -22,7 +22,7 @@
  *    triangle corner, only one keeps both children; another one whose distance to C is larger
  *    loses the child lying on the side of the better ray (that child cannot hold a shortest
  *    path: its rays would cross the better ray or a shortest ray of the window itself).
- * Ties are always kept (a tiny margin favours keeping), so the algorithm is exact up to
+ * Ties are always kept (a tiny margin favors keeping), so the algorithm is exact up to
  * floating-point round-off: on flat meshes it reproduces Euclidean distances to ~1e-12
  * relative (see Testing/Core/TestExactGeodesics.cxx).
  *
@@ -32,7 +32,7 @@
  *
  * Robustness and bounds:
  *  - Zero-area triangles are never entered by windows (their vertices become pseudo-sources
- *    and their edges still relax the neighbour distances), so no division by zero occurs.
+ *    and their edges still relax the neighbor distances), so no division by zero occurs.
  *  - The work is bounded: at most WindowBudgetFactor * F^1.5 windows are created per query
  *    (F triangles). Memory is O(n): per-vertex and per-corner arrays plus the queue (16 bytes
  *    per entry + 48 bytes per queued window; the queue peaks near the number of vertices on
@@ -66,9 +66,9 @@ class TriangleMesh;
 struct ExactGeodesicOptions
 {
   /// Work bound against pathological input: at most WindowBudgetFactor * F^1.5 windows are
-  /// created per query (F = number of triangles, never fewer than 1e7). Exact propagation needs
-  /// about 0.1 - 0.4 * F^1.5 on icospheres (the hardest common case: every ray converges to the
-  /// antipode), so the default leaves a margin of 25x or more.
+  /// created per query (F = number of triangles, never fewer than 1e7). The default leaves a
+  /// wide margin over what exact propagation needs on icospheres (the hardest common case: every
+  /// ray converges to the antipode).
   double WindowBudgetFactor = 10.0;
   /// Vertices whose total angle exceeds 2 pi + SaddleAngleTolerance (radians) are saddles and
   /// act as pseudo-sources; flat vertices (within the tolerance) do not need to.
@@ -127,7 +127,7 @@ private:
   std::vector<int> Twins;                ///< (other triangles' half-edges, 3 * t + e)
   std::vector<unsigned char> DegenerateTriangle;
   std::vector<unsigned char> PseudoSource; ///< per vertex
-  double Margin = 0.0;                     ///< absolute slack that favours keeping windows
+  double Margin = 0.0;                     ///< absolute slack that favors keeping windows
   double SetupSeconds = 0.0;
 };
 

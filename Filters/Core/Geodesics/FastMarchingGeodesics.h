@@ -21,43 +21,30 @@
  *    (the directions making at most 90 degrees with both cp and cq), until a vertex w falls
  *    inside it (at most MaximumUnfoldings triangles; the search stops at boundaries and
  *    non-manifold edges). The corner then also updates from the two virtual acute triangles
- *    (p, w) and (w, q), with w at its unfolded position. w is not a neighbour of c, so accepting
+ *    (p, w) and (w, q), with w at its unfolded position. w is not a neighbor of c, so accepting
  *    w also revisits the corners that use it.
  * Set-up is one pass over the triangles (edge lengths and corner angles, 72 bytes per triangle,
  * plus 4 bytes per corner for the virtual-vertex index) and the unfolding of the obtuse corners.
  *
  * Causality. A point-source update through an obtuse corner can be smaller than T_p or T_q
  * (the ray passes close to c), so a vertex may get a lower value after it was accepted. It is
- * then re-opened (queued again and its neighbours updated again), at most ReopenLimit times per
+ * then re-opened (queued again and its neighbors updated again), at most ReopenLimit times per
  * vertex, which keeps the cost O(N log N). Values only decrease and stay >= the exact polyhedral
  * distance wherever the updates are planar-exact.
  *
- * Accuracy (mean / max relative error in %, 3 sources, vertices within 3 mean edge lengths of
- * the source excluded; reference: great circle on the unit icosphere, Euclidean distance on the
- * irregular unit square, the exact solver on the torus; Testing/Benchmarks/BenchmarkGeodesics and
- * CompareParaViewGeodesics.py for ParaView 5.11's fast marching, GeodesicMeasurement plugin):
- *   mesh (vertices)          this          ParaView FMM   heat          Dijkstra
- *   icosphere 10,242         0.117 / 0.68  0.75           0.41 / 2.7    6.5 / 21
- *   icosphere 40,962         0.060 / 0.40  0.47           0.43 / 2.9    6.7 / 22
- *   icosphere 163,842        0.033 / 0.23  0.29           0.42          7.2 / 23
- *   jittered sphere 40,962   0.066 / 0.43
- *   irregular plane 100,489  0.0001 / 0.08                0.68 / 3.6    5.5 / 35
- *   irregular plane 10^6     0.0001 / 0.26                1.84 / 27     4.9 / 27
- *   torus 25,000 (exact)     0.14 / 0.59                  1.29
- *   (exact: 0.015% on the 10k icosphere, 0.004% on the 41k one: the faceting, not the solver.)
- * The error is first order in the edge length (it halves with each subdivision), 6-9 times below
- * ParaView's plane-wave fast marching and 4-13 times below the heat method on spheres. What each
- * ingredient buys (irregular plane 100k, mean / max %): plain single-pass point-source FMM
- * 0.21 / 5.4; + obtuse unfolding 0.001 / 1.7; + re-opening 0.0001 / 0.08 (re-opening alone gives
- * the same on this mesh, unfolding matters on the strongly obtuse strip of the tests, where the
- * plain variant is 40% off and this one exact). Exact initialisation of a neighbourhood of the
- * seed was not needed: near the seed the point-source update is already exact to round-off (the
- * wavefront's curvature, the dominant near-source error of a plane-wave FMM, is represented).
+ * Accuracy (Testing/Benchmarks/BenchmarkGeodesics, and CompareParaViewGeodesics.py for
+ * ParaView's fast marching; figures in DESIGN.md "Geodesics"): the error is first order in the
+ * edge length (it halves with each subdivision) and well below that of ParaView's plane-wave fast
+ * marching and of the heat method on spheres. Both the obtuse unfolding and the re-opening lower
+ * the error of the plain single-pass point-source update; the unfolding matters most on strongly
+ * obtuse triangles. Exact initialization of a neighborhood of the seed is not needed: near the
+ * seed the point-source update is already exact to round-off (the wavefront's curvature, the
+ * dominant near-source error of a plane-wave FMM, is represented).
  *
- * Cost: set-up is one pass over the triangles plus the unfolding of obtuse corners (~0.1 s at
- * 100k vertices, ~1 s CPU at 1M); memory 96 bytes per triangle + 28 per virtual vertex. A query
- * is O(N log N) with ~12 corner updates per vertex: 16 bytes of state per vertex, a heap index
- * (4 bytes) and the output (8 bytes). See DESIGN.md "Geodesics" for the measured times.
+ * Cost: set-up is one pass over the triangles plus the unfolding of obtuse corners; memory 96
+ * bytes per triangle + 28 per virtual vertex. A query is O(N log N) with ~12 corner updates per
+ * vertex: 16 bytes of state per vertex, a heap index (4 bytes) and the output (8 bytes). See
+ * DESIGN.md "Geodesics" for the measured times.
  *
  * Limits.
  *  - On curved surfaces the error is the unfolding's: distances of one edge's two vertices come
@@ -65,7 +52,7 @@
  *    exactly the source. It is first order in h, not second.
  *  - Where the shortest path bends at a vertex (saddles, boundary corners, non-convex holes) the
  *    two distances of an edge do not come from one point source; the update is then approximate
- *    (the torus, with its negatively curved inner half, is the worst case measured: 0.14%) and
+ *    (the torus, with its negatively curved inner half, is the worst case measured) and
  *    the edge updates keep it an upper bound of the graph distance locally.
  *  - Degenerate (zero-area) triangles and corners with a zero-length edge only relax their
  *    edges; the unfolding stops at boundaries, non-manifold edges and degenerate triangles.

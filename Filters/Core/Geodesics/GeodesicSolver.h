@@ -4,7 +4,7 @@
  * @brief Common interface of the geodesic-distance methods (Dijkstra, heat, exact, fast
  * marching) and a factory.
  *
- * A solver is built once for a mesh (set-up: graph, factorisations, ...) and then answers any
+ * A solver is built once for a mesh (set-up: graph, factorizations, ...) and then answers any
  * number of distance queries. Compute() is const and must be safe to call concurrently from
  * several threads (MultiSourceGeodesics calls it from a parallel-for), so implementations keep
  * per-query scratch memory local to the call.
@@ -74,7 +74,7 @@ public:
   /// Method implemented by this solver.
   virtual GeodesicMethod GetMethod() const = 0;
 
-  /// False when set-up failed (e.g. factorisation error); Compute then returns all +inf.
+  /// False when set-up failed (e.g. factorization error); Compute then returns all +inf.
   virtual bool IsValid() const { return true; }
   /// Human-readable reason of the failure; empty when valid.
   virtual std::string GetError() const { return std::string(); }
@@ -113,14 +113,12 @@ struct HeatAccuracyCheck
  * Warning recommends fast marching.
  *
  * Why: the heat method's time step follows the mean edge length, so on meshes with long thin
- * triangles (decimated or CAD-like: a trunk of 3-unit edges beside limbs of 0.06-unit ones) the
- * heat hardly crosses the long triangles. There its distances were 11-15% off (fast marching
- * 0.6-1%), and the two poses of a decimated quadruped got different segmentations; splitting the
- * long edges (GeodesicOptions::HeatLongEdgeFactor) brings that to 4-7%, not to fast marching's
- * accuracy. On the synthetic shapes, TOSCA and the Princeton models heat stays within 3% of fast
- * marching, on coarse CGAL meshes of about 1000 vertices within 4.5%. The check costs one
- * fast-marching solve. It only warns: switching methods at a threshold made two poses of one
- * shape, measured at 5.0% and 5.7% (before the splitting), take different methods.
+ * triangles (decimated or CAD-like) the heat hardly crosses the long triangles, and its distances
+ * there are far from fast marching's, enough to change the segmentation; splitting the long
+ * edges (GeodesicOptions::HeatLongEdgeFactor) reduces that, but not to fast marching's accuracy.
+ * On regular meshes heat stays close to fast marching. The check costs one fast-marching solve.
+ * It only warns: switching methods at a threshold could make two poses of one shape, whose
+ * deviations lie on both sides of it, take different methods.
  */
 HeatAccuracyCheck CheckHeatAccuracy(
   const GeodesicSolver& solver, const TriangleMesh& mesh, std::uint32_t seed, double tolerance);

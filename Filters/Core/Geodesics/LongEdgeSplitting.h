@@ -5,10 +5,10 @@
  * heat method's sake; the original vertices keep their indices.
  *
  * The heat method's time step follows the mean edge length h (t = m h^2). On a mesh with long
- * thin triangles (decimated or CAD-like: a trunk of 3-unit edges beside limbs of 0.06-unit
- * ones) the heat hardly crosses the long triangles in that time, and the distances were 11-15%
- * off. Splitting those edges at their midpoints until none is longer than a few h gives the
- * heat a mesh it can cross, on the same surface.
+ * thin triangles (decimated or CAD-like: long edges beside much shorter ones) the heat hardly
+ * crosses the long triangles in that time, and the distances there are far off. Splitting those
+ * edges at their midpoints until none is longer than a few h gives the heat a mesh it can cross,
+ * on the same surface.
  *
  * Each pass splits every edge longer than the limit (a new vertex at its midpoint, shared by
  * both triangles of the edge) and cuts each triangle by the number of its split edges: 1 -> 2
