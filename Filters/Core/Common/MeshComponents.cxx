@@ -9,19 +9,21 @@
 namespace meshskeleton
 {
 
-int CountLabelPieces(const TriangleMesh& mesh, const std::vector<int>& labels, int label)
+std::vector<int> CountLabelPieces(
+  const TriangleMesh& mesh, const std::vector<int>& labels, int firstLabel, int lastLabel)
 {
+  std::vector<int> pieces(static_cast<std::size_t>(std::max(0, lastLabel - firstLabel + 1)), 0);
   const int count = mesh.GetNumberOfVertices();
   std::vector<char> seen(count, 0);
   std::vector<int> stack;
-  int pieces = 0;
   for (int seed = 0; seed < count; ++seed)
   {
-    if (labels[seed] != label || seen[seed])
+    const int label = labels[seed];
+    if (label < firstLabel || label > lastLabel || seen[seed])
     {
       continue;
     }
-    ++pieces;
+    ++pieces[label - firstLabel];
     seen[seed] = 1;
     stack.push_back(seed);
     while (!stack.empty())
@@ -39,6 +41,11 @@ int CountLabelPieces(const TriangleMesh& mesh, const std::vector<int>& labels, i
     }
   }
   return pieces;
+}
+
+int CountLabelPieces(const TriangleMesh& mesh, const std::vector<int>& labels, int label)
+{
+  return CountLabelPieces(mesh, labels, label, label).front();
 }
 
 MeshComponents FindMeshComponents(const TriangleMesh& mesh)

@@ -31,6 +31,11 @@ MeshComponents FindMeshComponents(const TriangleMesh& mesh);
 /// `label`: a segment should be one piece.
 int CountLabelPieces(const TriangleMesh& mesh, const std::vector<int>& labels, int label);
 
+/// The same for every label l in [firstLabel, lastLabel] at once (entry l - firstLabel; empty
+/// when lastLabel < firstLabel); vertices of other labels are in no piece.
+std::vector<int> CountLabelPieces(
+  const TriangleMesh& mesh, const std::vector<int>& labels, int firstLabel, int lastLabel);
+
 /// The triangles of component `component`, renumbered to its vertex list; `localIndex` (resized
 /// to the mesh's vertex count) maps a mesh vertex of the component to its index there.
 TriangleMesh ExtractMeshComponent(const TriangleMesh& mesh, const MeshComponents& components,
