@@ -40,18 +40,8 @@
  *    ring (or no more pieces than before) and no other branch's ring count changed; otherwise
  *    the branch keeps its unrefined labels and is counted in NumberOfRejectedBranches.
  *
- * Measured effect (defaults; DESIGN.md, Segmentation):
- * - TestBoundaryRefinement, a limb (radius 0.35) on a unit sphere with a sharp crease, labelled
- *   with a saw-tooth ring 0.15-0.55 above it (6k vertices): the ring lands on the crease, mean
- *   offset 0.3 edges, worst 0.8; its length 7.3 -> 2.5 (crease circle 2.2). A jagged cap on a
- *   sphere (no concavity) keeps its size (761 -> 759 vertices) while its ring is smoothed
- *   (8.9 -> 6.3). Star shapes of 3-6 limbs: total ring length 40-60% shorter, invariants kept.
- * - Princeton segmentation benchmark, models 1, 81, 181, 281, 381 (mean Rand index error /
- *   Hamming distance): flipping core 0.169 / 0.225 -> 0.156 / 0.194 (ant 81: 0.120 -> 0.057);
- *   inversion core (the default) 0.451 / 0.309 -> 0.450 / 0.312, its errors being missed
- *   limbs, not rings. One of the 53 branches (model 281, inversion) rejected its cut.
- * - Time (BenchmarkSegmentation, star shapes, loaded machine): 8 ms at 3k vertices, 0.25 s
- *   (5 limbs) and 0.39 s (8 limbs) at 100k.
+ * Measured effect, on the synthetic tests, the Princeton benchmark and in time: DESIGN.md,
+ * Segmentation.
  */
 #ifndef MeshSkeleton_BoundaryRefinement_h
 #define MeshSkeleton_BoundaryRefinement_h
@@ -68,11 +58,9 @@ struct ProminentSegmentationResult;
 struct BoundaryRefinementParameters
 {
   /// Half-width of the band on each side of the ring, as a fraction of the ring's radius r_i.
-  /// 2, measured on the Princeton models 1, 81, 181, 281, 381 with the flipping core (mean
-  /// Rand index error 0.166, 0.156, 0.156, 0.154 at 0.5, 2, 3, 4; 0.169 unrefined): wider bands
-  /// change nothing more, as the data term and BranchFraction hold the cut. The synthetic
-  /// crease test needs 0.75 (a saw-tooth ring 0.15-0.55 above the crease of a limb of radius
-  /// 0.35).
+  /// 2 (chosen on the Princeton benchmark with the flipping core): wider bands change nothing
+  /// more, as the data term and BranchFraction hold the cut; the band must still reach from a
+  /// jagged ring down to the crease it should move to.
   double BandWidth = 2.0;
   /// Least half-width in mean edge lengths, so that a tiny ring still gets a band of a few
   /// face rings to move in.
@@ -108,8 +96,8 @@ struct BoundaryRefinementResult
 
 /**
  * Refines the boundaries of `vertexLabels` (per vertex: 0 core, 1..k branch) and
- * `triangleLabels` (per triangle, the same labels; recomputed by the two-corner majority of
- * ProminentSegmentationResult::TriangleSegmentIds when empty) in place. `featurePointIds[i - 1]`
+ * `triangleLabels` (per triangle, the same labels; ComputeTriangleSegmentIds of the vertex labels
+ * when empty) in place. `featurePointIds[i - 1]`
  * is PF_i, the vertex of branch i. The mesh must be a triangle mesh with the labels' sizes.
  */
 BoundaryRefinementResult RefineBoundaries(const TriangleMesh& mesh,
@@ -122,13 +110,6 @@ BoundaryRefinementResult RefineBoundaries(const TriangleMesh& mesh,
  */
 BoundaryRefinementResult RefineSegmentationBoundaries(const TriangleMesh& mesh,
   ProminentSegmentationResult& segmentation, const BoundaryRefinementParameters& parameters = {});
-
-/// Per vertex: i for the vertices of branch i with a neighbour in the core (LOOP_i), else 0.
-std::vector<int> ComputeConnectingRings(const TriangleMesh& mesh, const std::vector<int>& labels);
-
-/// Per branch i (index i - 1, i in 1..numberOfBranches): connected pieces of LOOP_i.
-std::vector<int> CountConnectingRings(
-  const TriangleMesh& mesh, const std::vector<int>& connectingRing, int numberOfBranches);
 
 } // namespace meshskeleton
 

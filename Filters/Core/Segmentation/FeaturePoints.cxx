@@ -2,12 +2,13 @@
 #include "FeaturePoints.h"
 
 #include "ConvexHull.h"
+#include "EdgeGraphDijkstra.h"
+#include "Infinity.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 namespace meshskeleton
 {
@@ -19,51 +20,6 @@ namespace
 inline bool Above(const std::vector<double>& sums, int a, int b)
 {
   return sums[a] > sums[b] || (sums[a] == sums[b] && a > b);
-}
-
-/// Geodesic ball of `radius` around `source` on the edge graph. Calls visit(vertex, distance)
-/// in increasing distance; stops early when visit returns false. Scratch arrays are reset on
-/// exit so that the next ball costs only its own size.
-template <typename Visit>
-void VisitBall(const TriangleMesh& mesh, int source, double radius, std::vector<double>& distance,
-  std::vector<int>& touched, Visit&& visit)
-{
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance[source] = 0.0;
-  touched.push_back(source);
-  queue.emplace(0.0, source);
-  while (!queue.empty())
-  {
-    const auto [value, vertex] = queue.top();
-    queue.pop();
-    if (value > distance[vertex])
-    {
-      continue;
-    }
-    if (!visit(vertex, value))
-    {
-      break;
-    }
-    for (const int* n = mesh.NeighborsBegin(vertex); n != mesh.NeighborsEnd(vertex); ++n)
-    {
-      const double candidate = value + (mesh.GetPoint(*n) - mesh.GetPoint(vertex)).norm();
-      if (candidate <= radius && candidate < distance[*n])
-      {
-        if (distance[*n] == std::numeric_limits<double>::infinity())
-        {
-          touched.push_back(*n);
-        }
-        distance[*n] = candidate;
-        queue.emplace(candidate, *n);
-      }
-    }
-  }
-  for (int vertex : touched)
-  {
-    distance[vertex] = std::numeric_limits<double>::infinity();
-  }
-  touched.clear();
 }
 
 /// Topographic prominence (0-dimensional persistence) of every one-ring maximum of `sums` on
@@ -230,26 +186,36 @@ FeaturePointResult ComputeFeaturePoints(const TriangleMesh& mesh, const Eigen::M
   result.NumberOfCandidates = static_cast<int>(candidates.size());
 
   const std::vector<double> persistence = ComputePersistence(mesh, sums);
-  std::vector<double> distance(count, std::numeric_limits<double>::infinity());
+  // The geodesic ball of rho around each candidate; the scratch distances are reset after each
+  // ball so that the next one costs only its own size.
+  std::vector<double> distance(count, Infinity);
   std::vector<int> touched;
+  EdgeGraphSearch ball;
+  ball.MaximumDistance = radius;
+  ball.Touched = &touched;
   std::vector<char> isFeature(count, 0);
   for (int candidate : candidates)
   {
     bool isMaximum = true;
     bool nearHull = false;
     bool nearFeature = false;
-    VisitBall(mesh, candidate, radius, distance, touched,
-      [&](int vertex, double geodesic)
+    ball.Settle = [&](int vertex, double geodesic)
+    {
+      if (Above(sums, vertex, candidate))
       {
-        if (Above(sums, vertex, candidate))
-        {
-          isMaximum = false;
-          return false; // (a) fails: stop at once
-        }
-        nearHull = nearHull || (onHull[vertex] && geodesic <= hullRadius);
-        nearFeature = nearFeature || isFeature[vertex];
-        return true;
-      });
+        isMaximum = false;
+        return false; // (a) fails: stop at once
+      }
+      nearHull = nearHull || (onHull[vertex] && geodesic <= hullRadius);
+      nearFeature = nearFeature || isFeature[vertex];
+      return true;
+    };
+    RunEdgeGraphDijkstra(mesh, { candidate }, distance, ball);
+    for (int vertex : touched)
+    {
+      distance[vertex] = Infinity;
+    }
+    touched.clear();
     const double prominence = persistence[candidate] / range;
     // nearFeature: a tie with an accepted feature within rho; that one has the larger sum.
     if (isMaximum && nearHull && !nearFeature && prominence >= parameters.MinimumProminence)

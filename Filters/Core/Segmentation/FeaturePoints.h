@@ -51,14 +51,13 @@ class TriangleMesh;
 
 struct FeaturePointParameters
 {
-  /// rho = NeighbourhoodFraction * D. 0.1 (measured on the articulated test shapes: limb tips
-  /// are at least 0.3 D apart, body bumps are rejected by the prominence test).
+  /// rho = NeighbourhoodFraction * D: small enough that two limb tips are never within rho of
+  /// each other; the bumps of the body it lets through are rejected by the prominence test.
   double NeighbourhoodFraction = 0.1;
   /// A hull vertex of S_MDS must lie within this fraction of rho from the maximum.
   double HullToleranceFraction = 0.25;
-  /// Topographic prominence / (max - min over the mesh) must reach this. 0.05, measured on the
-  /// articulated test shapes: flat maxima on the body 0.026 and below, a small ear 0.21, the
-  /// elbow of a limb folded at 150 degrees 0.17-0.32, limb tips 0.75 and above.
+  /// Topographic prominence / (max - min over the mesh) must reach this: above the flat maxima
+  /// of the body, well below small ears, elbows of folded limbs and limb tips.
   double MinimumProminence = 0.05;
   /// Small features: use FineNeighbourhoodFraction for rho.
   bool FineFeatures = false;

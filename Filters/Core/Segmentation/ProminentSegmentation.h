@@ -13,17 +13,17 @@
  *          v_mirror = c + (v - c) R^2 / |v - c|^2,
  *      so near points go far and far points (branch tips) come close to c: the branches fold
  *      into the interior of conv(mirror(S_MDS)) and the central, nearly convex part stays on
- *      its hull. Inversion is unbounded near c: when c lies close to the surface (a thin torso,
- *      CGAL man.off: nearest vertex at 5% of the median distance) that patch alone makes the
- *      hull and the core keeps 1% of the mesh, so the default is spherical flipping
+ *      its hull. Inversion is unbounded near c: when c lies close to the surface (a thin torso)
+ *      that patch alone makes the hull and the core keeps a sliver of the mesh, so the default
+ *      is spherical flipping
  *      (Katz, Tal and Basri 2007), v_mirror = c + (v - c)(2R - |v - c|) / |v - c|, which
  *      reverses the order of the radii without amplifying small ones (with inversion R is
  *      only a uniform scale; with flipping R = max distance maps the farthest tip onto the
  *      sphere and a larger R flattens the radial differences). The vertices whose mirror is a hull
- * vertex are the paper's core; sampling leaves cracks of body vertices just below the hull
- * (measured gauge 0.9-1) that cut it into pieces and let branches swallow parts of the body, so the
- *      vertices whose mirror lies within CoreTolerance (relative radial depth, ComputeHullGauge)
- *      of the hull are core candidates too. The core S_0 is the largest connected piece of the
+ *      vertex are the paper's core; sampling leaves cracks of body vertices just below the hull
+ *      that cut it into pieces and let branches swallow parts of the body, so the vertices
+ *      whose mirror lies within CoreTolerance (relative radial depth, ComputeHullGauge) of the
+ *      hull are core candidates too. The core S_0 is the largest connected piece of the
  *      candidates (mesh edges), its holes filled in step 4.
  * 3b.  Separation (SeparateFeaturePoints): the hull often stops short of the junction of two
  *      limbs, which then share one piece of the complement; the core grows into such a piece
@@ -45,7 +45,9 @@
  *      (and those lying in the core) are listed as discarded.
  * 5.   The rings follow the mirror hull's boundary, as the paper's ("we ... leave the jaggy
  *      boundaries"). The optional minimum-cut refinement (Katz & Tal 2003) is a separate step,
- *      Filters/Core/BoundaryRefinement.h, run by SegmentationStage after this one.
+ *      BoundaryRefinement.h, run by SegmentationStage after this one.
+ *
+ * Measured figures behind the defaults: DESIGN.md, Segmentation.
  */
 #ifndef MeshSkeleton_ProminentSegmentation_h
 #define MeshSkeleton_ProminentSegmentation_h
@@ -68,7 +70,7 @@ enum class MirrorMethod
   /// r -> 2R - r (spherical flipping, Katz, Tal, Basri 2007): a reflection of the radius.
   Flipping,
   /// r -> R^2 / r (inversion): unbounded near c, so a patch that passes close to c dominates
-  /// the hull (a thin torso: CGAL man.off keeps 1% of its vertices as the core).
+  /// the hull (a thin torso keeps a sliver of its vertices as the core).
   Inversion,
 };
 
@@ -76,11 +78,10 @@ struct ProminentSegmentationParameters
 {
   FeaturePointParameters FeaturePoints;
   /// Default Flipping, with CoreTolerance 0.02 and SeparateFeaturePoints: it finds the limbs of
-  /// real meshes that the paper's inversion loses (Princeton mean Rand index error 0.17 against
-  /// 0.45; CGAL man 5 feature points against 1, armadillo 8 against 1), and the synthetic
-  /// skeleton targets hold with it as with inversion. Inversion (the paper's and Katz et al.
-  /// 2005's mirroring) stays available; MakeProminentSegmentationParameters gives the settings
-  /// measured for each.
+  /// real meshes that the paper's inversion loses (on the Princeton benchmark and CGAL's man
+  /// and armadillo), and the synthetic skeleton targets hold with it as with inversion.
+  /// Inversion (the paper's and Katz et al. 2005's mirroring) stays available;
+  /// MakeProminentSegmentationParameters gives the settings measured for each.
   MirrorMethod Mirror = MirrorMethod::Flipping;
   /// R = MirrorRadiusFactor * (largest distance from the centre); see step 3. With inversion a
   /// scale only; with flipping a larger R flattens the radial differences, so that more of the
@@ -88,13 +89,14 @@ struct ProminentSegmentationParameters
   double MirrorRadiusFactor = 1.0;
   /// A vertex is a core candidate when its mirror is a hull vertex or lies within this
   /// relative depth below the hull (gauge >= 1 - CoreTolerance, see ComputeHullGauge). 0 =
-  /// hull vertices only, as in the paper. 0.05 with inversion; 0.02 with flipping, measured on
-  /// the Princeton benchmark models 1, 81, 181, 281, 381 (mean Rand index error 0.17 against 0.31
-  /// at 0.1): a larger tolerance lets the core creep up the limbs; the cracks a small one leaves
-  /// are closed by step 3b and by the absorption of featureless pieces in step 4.
+  /// hull vertices only, as in the paper. 0.05 with inversion; 0.02 with flipping (chosen on
+  /// the Princeton benchmark): a larger tolerance lets the core creep up the limbs; the cracks
+  /// a small one leaves are closed by step 3b and by the absorption of featureless pieces in
+  /// step 4.
   double CoreTolerance = 0.02;
   /// Step 4: a branch joins the neighbouring branch it shares most edges with when it shares
-  /// fewer than BranchJoinRatio times as many edges with the core. 1 = the historical rule.
+  /// fewer than BranchJoinRatio times as many edges with the core (1: fewer than with the
+  /// core).
   double BranchJoinRatio = 1.0;
   /// Step 3b: when a piece of the complement of the core holds several feature points, the
   /// core grows into it up to the gauge level of the saddle where the first two meet (sweeping
@@ -102,13 +104,13 @@ struct ProminentSegmentationParameters
   /// SeparationDistanceRatio times its distance to the nearer of those two feature points
   /// (edge graph), or SeparationJunctionRatio times when the piece holds three or more. Why:
   /// the mirror hull often stops short of the junction of two limbs (the legs of a standing
-  /// human meet at the crotch below the hull: ratio 0.05), and the Voronoi split of the joint
-  /// piece then leaves two branches that share more edges with each other than with the core,
-  /// which step 4 joins into one. A saddle far out between two feature points is one limb with
-  /// two bumps (ears on a head: 1.9-3.5; the elbow and tip of the folded test limbs: 1.27-1.78)
-  /// and is left to step 4; a piece with three or more is a second junction (the centaur's
-  /// head and arms above the horse: 1.14-1.32). Repeated until no piece grows.
-  /// On by default (with flipping); off with inversion, for which it was not measured.
+  /// human meet at the crotch below the hull, a saddle close to the core), and the Voronoi
+  /// split of the joint piece then leaves two branches that share more edges with each other
+  /// than with the core, which step 4 joins into one. A saddle far out between two feature
+  /// points is one limb with two bumps (ears on a head, the elbow and tip of a folded limb)
+  /// and is left to step 4; a piece with three or more is a second junction (a centaur's head
+  /// and arms above the horse), hence the larger ratio. Repeated until no piece grows.
+  /// On by default (with flipping); off with inversion, for which it was not tuned.
   bool SeparateFeaturePoints = true;
   double SeparationDistanceRatio = 1.0;
   double SeparationJunctionRatio = 1.5;
@@ -150,19 +152,33 @@ struct ProminentSegmentationResult
   double BranchSeconds = 0.0;       ///< step 4
 };
 
-/**
- * Runs steps 1-4 on `mesh` (original coordinates), its embedding S_MDS (N x 3) and the landmark
- * rows (L x N, LandmarkMDSResult::LandmarkDistances). `solver` (may be null) supplies the
- * distances of the Voronoi split of step 4. The mesh must be connected.
- */
 /// The defaults measured for each mirroring: flipping with CoreTolerance 0.02 and
 /// SeparateFeaturePoints (the struct's defaults); inversion with CoreTolerance 0.05 and no
 /// separation, the settings its synthetic and Princeton figures were measured with.
 ProminentSegmentationParameters MakeProminentSegmentationParameters(MirrorMethod mirror);
 
+/**
+ * Runs steps 1-4 on `mesh` (original coordinates), its embedding S_MDS (N x 3) and the landmark
+ * rows (L x N, LandmarkMDSResult::LandmarkDistances). `solver` (may be null) supplies the
+ * distances of the Voronoi split of step 4. The mesh must be connected.
+ */
 ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mesh,
   const Eigen::MatrixX3d& embedding, const Eigen::MatrixXf& landmarkDistances,
   const GeodesicSolver* solver = nullptr, const ProminentSegmentationParameters& parameters = {});
+
+/// Per vertex: i for the vertices of branch i with a neighbour in the core (LOOP_i), else 0
+/// (ConnectingRing of per-vertex `labels`, 0 core, i branch S_i).
+std::vector<int> ComputeConnectingRings(const TriangleMesh& mesh, const std::vector<int>& labels);
+
+/// Per branch i (index i - 1, i in 1..numberOfBranches): connected pieces of LOOP_i
+/// (NumberOfRings).
+std::vector<int> CountConnectingRings(
+  const TriangleMesh& mesh, const std::vector<int>& connectingRing, int numberOfBranches);
+
+/// Per triangle: the label of at least two of its corners, else the smallest of the three
+/// (TriangleSegmentIds).
+std::vector<int> ComputeTriangleSegmentIds(
+  const TriangleMesh& mesh, const std::vector<int>& vertexLabels);
 
 } // namespace meshskeleton
 
