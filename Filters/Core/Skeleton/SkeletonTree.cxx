@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <set>
 #include <utility>
@@ -38,6 +39,39 @@ struct WorkEdge
   bool IsCore = false;
   bool Removed = false;
 };
+
+/// The graph being joined: the trunk's and the branches' nodes and edges, before merging.
+struct WorkGraph
+{
+  std::vector<WorkNode> Nodes;
+  std::vector<WorkEdge> Edges;
+
+  int AddNode(const Eigen::Vector3d& position, double radius, int segmentId, bool isCore)
+  {
+    WorkNode node;
+    node.Position = position;
+    node.Radius = radius;
+    node.SegmentId = segmentId;
+    node.IsCore = isCore;
+    this->Nodes.push_back(node);
+    return static_cast<int>(this->Nodes.size()) - 1;
+  }
+  void AddEdge(int a, int b, int segmentId, bool isCore)
+  {
+    WorkEdge edge;
+    edge.A = a;
+    edge.B = b;
+    edge.SegmentId = segmentId;
+    edge.IsCore = isCore;
+    this->Edges.push_back(edge);
+  }
+};
+
+/// The radius of point i of `curve` (0 when the curve has no radii).
+double RadiusOf(const SkeletonCurve& curve, std::size_t i)
+{
+  return curve.Radii.size() == curve.Points.size() ? curve.Radii[i] : 0.0;
+}
 
 double MergeDistance(double radiusA, double radiusB, const SkeletonTreeOptions& options)
 {
@@ -208,6 +242,428 @@ void PruneTreeSpurs(SkeletonTree& tree, std::vector<char>& isTip, std::vector<ch
   isAttachment = std::move(prunedAttachment);
 }
 
+/// Step 1: the trunk, the core curve or, without one, a single core node at the mean of the
+/// branches' loop centres. False when there is no point at all.
+bool AddTrunk(
+  const std::vector<SkeletonCurve>& branches, const SkeletonCurve& core, WorkGraph& graph)
+{
+  if (!core.Points.empty())
+  {
+    for (std::size_t i = 0; i < core.Points.size(); ++i)
+    {
+      graph.AddNode(core.Points[i], RadiusOf(core, i), core.SegmentId, true);
+      if (i > 0)
+      {
+        graph.AddEdge(static_cast<int>(i) - 1, static_cast<int>(i), core.SegmentId, true);
+      }
+    }
+    return true;
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double radiusSum = 0.0;
+  int count = 0;
+  for (const SkeletonCurve& branch : branches)
+  {
+    if (!branch.Points.empty())
+    {
+      sum += branch.Points.back();
+      radiusSum += RadiusOf(branch, branch.Points.size() - 1);
+      ++count;
+    }
+  }
+  if (count == 0)
+  {
+    return false;
+  }
+  graph.AddNode(sum / count, radiusSum / count, core.SegmentId, true);
+  return true;
+}
+
+/// The point of the trunk nearest to a loop centre: on core edge Edge (-1: the trunk has no
+/// edge, the point is node 0) at Parameter (0 at its end A, 1 at B).
+struct TrunkPoint
+{
+  int Edge = -1;
+  double Parameter = 0.0;
+};
+
+TrunkPoint FindNearestTrunkPoint(const WorkGraph& graph, const Eigen::Vector3d& loopCenter)
+{
+  TrunkPoint nearest;
+  double bestDistance = (graph.Nodes[0].Position - loopCenter).norm();
+  for (int e = 0; e < static_cast<int>(graph.Edges.size()); ++e)
+  {
+    const WorkEdge& edge = graph.Edges[e];
+    if (edge.Removed || !edge.IsCore)
+    {
+      continue;
+    }
+    const Eigen::Vector3d& a = graph.Nodes[edge.A].Position;
+    const Eigen::Vector3d direction = graph.Nodes[edge.B].Position - a;
+    const double squaredLength = direction.squaredNorm();
+    const double parameter = squaredLength > 0.0
+      ? std::clamp((loopCenter - a).dot(direction) / squaredLength, 0.0, 1.0)
+      : 0.0;
+    const double distance = (a + parameter * direction - loopCenter).norm();
+    if (nearest.Edge < 0 || distance < bestDistance)
+    {
+      bestDistance = distance;
+      nearest.Edge = e;
+      nearest.Parameter = parameter;
+    }
+  }
+  return nearest;
+}
+
+/// A loop beyond an end of the core's curve: the curve goes on along its end edge to the loop
+/// centre's projection, so that the branch meets the core where its loop lies along the core's
+/// axis rather than where the principal curve happened to stop, which changes with the pose.
+/// Moves `nearest` to the end of the added edge when it extends the curve.
+void ExtendTrunkEnd(const Eigen::Vector3d& loopCenter, const SkeletonTreeOptions& options,
+  WorkGraph& graph, TrunkPoint& nearest)
+{
+  if (nearest.Edge < 0 || !(options.MaximumCoreExtensionRadiusFraction > 0.0) ||
+    !(nearest.Parameter == 0.0 || nearest.Parameter == 1.0))
+  {
+    return;
+  }
+  const WorkEdge& endEdge = graph.Edges[nearest.Edge];
+  const int endNode = nearest.Parameter == 0.0 ? endEdge.A : endEdge.B;
+  const int innerNode = nearest.Parameter == 0.0 ? endEdge.B : endEdge.A;
+  int coreDegree = 0;
+  for (const WorkEdge& edge : graph.Edges)
+  {
+    coreDegree += !edge.Removed && edge.IsCore && (edge.A == endNode || edge.B == endNode);
+  }
+  const Eigen::Vector3d direction = graph.Nodes[endNode].Position - graph.Nodes[innerNode].Position;
+  const double length = direction.norm();
+  if (coreDegree != 1 || !(length > 0.0))
+  {
+    return;
+  }
+  const Eigen::Vector3d unit = direction / length;
+  const double extension = std::min((loopCenter - graph.Nodes[endNode].Position).dot(unit),
+    options.MaximumCoreExtensionRadiusFraction * graph.Nodes[endNode].Radius);
+  const double endRadius = graph.Nodes[endNode].Radius;
+  if (extension > MergeDistance(endRadius, endRadius, options))
+  {
+    const int segmentId = endEdge.SegmentId;
+    const int extended =
+      graph.AddNode(graph.Nodes[endNode].Position + extension * unit, endRadius, segmentId, true);
+    graph.AddEdge(endNode, extended, segmentId, true);
+    nearest.Edge = static_cast<int>(graph.Edges.size()) - 1;
+    nearest.Parameter = 1.0;
+  }
+}
+
+/// The trunk node at `point`: an end of its edge when within the merge distance, else a new
+/// node splitting the edge; node 0 for a trunk without edges.
+int SplitTrunkAt(const TrunkPoint& point, const SkeletonTreeOptions& options, WorkGraph& graph)
+{
+  if (point.Edge < 0)
+  {
+    return 0;
+  }
+  const WorkEdge split = graph.Edges[point.Edge];
+  const WorkNode& a = graph.Nodes[split.A];
+  const WorkNode& b = graph.Nodes[split.B];
+  const Eigen::Vector3d position = a.Position + point.Parameter * (b.Position - a.Position);
+  const double radius = (1.0 - point.Parameter) * a.Radius + point.Parameter * b.Radius;
+  if ((position - a.Position).norm() <= MergeDistance(a.Radius, radius, options))
+  {
+    return split.A;
+  }
+  if ((position - b.Position).norm() <= MergeDistance(b.Radius, radius, options))
+  {
+    return split.B;
+  }
+  const int attachment = graph.AddNode(position, radius, split.SegmentId, true);
+  graph.Edges[point.Edge].Removed = true;
+  graph.AddEdge(split.A, attachment, split.SegmentId, true);
+  graph.AddEdge(attachment, split.B, split.SegmentId, true);
+  return attachment;
+}
+
+/// Step 2: attaches `branch` (not empty) at the point of the trunk nearest to its loop centre,
+/// trimming the part of the branch inside the junction ball. Returns the attachment node.
+int AttachBranch(const SkeletonCurve& branch, const SkeletonTreeOptions& options, WorkGraph& graph)
+{
+  const Eigen::Vector3d& loopCenter = branch.Points.back();
+  const double loopRadius = RadiusOf(branch, branch.Points.size() - 1);
+  TrunkPoint nearest = FindNearestTrunkPoint(graph, loopCenter);
+  ExtendTrunkEnd(loopCenter, options, graph, nearest);
+  const int attachment = SplitTrunkAt(nearest, options, graph);
+  if (!(graph.Nodes[attachment].Radius > 0.0))
+  {
+    graph.Nodes[attachment].Radius = loopRadius;
+  }
+  const Eigen::Vector3d junction = graph.Nodes[attachment].Position;
+  const double junctionRadius = std::max(graph.Nodes[attachment].Radius, loopRadius);
+
+  // Trim the part of the branch inside the junction ball; keep the tip-side point at least.
+  std::size_t kept = branch.Points.size();
+  while (kept > 1 &&
+    (branch.Points[kept - 1] - junction).norm() < options.TrimRadiusFraction * junctionRadius)
+  {
+    --kept;
+  }
+  int previous = -1;
+  for (std::size_t i = 0; i < kept; ++i)
+  {
+    const int node = graph.AddNode(branch.Points[i], RadiusOf(branch, i), branch.SegmentId, false);
+    graph.Nodes[node].IsTip = i == 0;
+    if (previous >= 0)
+    {
+      graph.AddEdge(previous, node, branch.SegmentId, false);
+    }
+    previous = node;
+  }
+  graph.AddEdge(previous, attachment, branch.SegmentId, false);
+  return attachment;
+}
+
+/// Step 4's clustering: the representative of every node that is not removed (-1 for removed
+/// ones). Greedy around the earliest node (core first), not transitive closure: a densely
+/// sampled polyline must not collapse link by link. Attachment points closer than
+/// JunctionMergeRadiusFraction times the larger radius are one junction: two limbs leaving the
+/// body side by side meet the core at one node, whichever of the two points the pose happened
+/// to give first.
+std::vector<int> ClusterNodes(const std::vector<WorkNode>& nodes,
+  const std::vector<char>& isAttachment, const SkeletonTreeOptions& options)
+{
+  const int numberOfNodes = static_cast<int>(nodes.size());
+  std::vector<int> representative(numberOfNodes, -1);
+  for (int i = 0; i < numberOfNodes; ++i)
+  {
+    if (nodes[i].Removed || representative[i] >= 0)
+    {
+      continue;
+    }
+    representative[i] = i;
+    for (int j = i + 1; j < numberOfNodes; ++j)
+    {
+      if (nodes[j].Removed || representative[j] >= 0)
+      {
+        continue;
+      }
+      double limit = MergeDistance(nodes[i].Radius, nodes[j].Radius, options);
+      if (isAttachment[i] && isAttachment[j])
+      {
+        limit = std::max(
+          limit, options.JunctionMergeRadiusFraction * std::max(nodes[i].Radius, nodes[j].Radius));
+      }
+      if ((nodes[i].Position - nodes[j].Position).norm() < limit)
+      {
+        representative[j] = i;
+      }
+    }
+  }
+  return representative;
+}
+
+/// Step 4's merged tree: one node per cluster (at its representative, or at the mean of its
+/// attachment points when it holds two or more), and the minimum spanning forest of the edges
+/// between clusters (no cycles). `treeIndex` gets each work node's tree node (-1 for removed
+/// ones).
+SkeletonTree MergeClusters(const WorkGraph& graph, const std::vector<int>& representative,
+  const std::vector<char>& isAttachment, std::vector<int>& treeIndex)
+{
+  const std::vector<WorkNode>& nodes = graph.Nodes;
+  const int numberOfNodes = static_cast<int>(nodes.size());
+  std::vector<int> newIndex(numberOfNodes, -1);
+  SkeletonTree tree;
+  for (int v = 0; v < numberOfNodes; ++v)
+  {
+    if (!nodes[v].Removed && representative[v] == v)
+    {
+      newIndex[v] = static_cast<int>(tree.Points.size());
+      tree.Points.push_back(nodes[v].Position);
+      tree.Radii.push_back(nodes[v].Radius);
+      tree.SegmentIds.push_back(nodes[v].SegmentId);
+    }
+  }
+  treeIndex.assign(numberOfNodes, -1);
+  for (int v = 0; v < numberOfNodes; ++v)
+  {
+    if (!nodes[v].Removed)
+    {
+      treeIndex[v] = newIndex[representative[v]];
+    }
+  }
+  std::vector<Eigen::Vector3d> attachmentSum(tree.Points.size(), Eigen::Vector3d::Zero());
+  std::vector<int> attachmentCount(tree.Points.size(), 0);
+  for (int v = 0; v < numberOfNodes; ++v)
+  {
+    if (!nodes[v].Removed && isAttachment[v])
+    {
+      attachmentSum[treeIndex[v]] += nodes[v].Position;
+      ++attachmentCount[treeIndex[v]];
+    }
+  }
+  for (std::size_t t = 0; t < tree.Points.size(); ++t)
+  {
+    if (attachmentCount[t] >= 2)
+    {
+      tree.Points[t] = attachmentSum[t] / attachmentCount[t];
+    }
+  }
+  struct CandidateEdge
+  {
+    int A, B, SegmentId;
+    double Length;
+  };
+  std::vector<CandidateEdge> candidates;
+  std::set<std::pair<int, int>> seen;
+  for (const WorkEdge& edge : graph.Edges)
+  {
+    if (edge.Removed)
+    {
+      continue;
+    }
+    const int a = treeIndex[edge.A];
+    const int b = treeIndex[edge.B];
+    if (a == b || !seen.insert({ std::min(a, b), std::max(a, b) }).second)
+    {
+      continue;
+    }
+    candidates.push_back({ a, b, edge.SegmentId, (tree.Points[a] - tree.Points[b]).norm() });
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [](const CandidateEdge& x, const CandidateEdge& y) { return x.Length < y.Length; });
+  DisjointSets<int> forest(tree.GetNumberOfNodes());
+  for (const CandidateEdge& candidate : candidates)
+  {
+    if (forest.Union(candidate.A, candidate.B))
+    {
+      tree.Edges.push_back({ candidate.A, candidate.B });
+      tree.EdgeSegmentIds.push_back(candidate.SegmentId);
+    }
+  }
+  return tree;
+}
+
+/// Step 5 on one arm of `junction`, the one starting with `linkEdge` to `first`, whose next node
+/// is `second`: cuts the link into pieces about as long as the arm's next edge (a branch's link
+/// only; core arms keep their principal-curve nodes), smooths the chain with the junction and
+/// the far end fixed, and keeps the link's pieces next to the corner as nodes.
+void RoundArmCorner(int junction, int first, int second, int linkEdge,
+  const std::function<int(int node, int previous)>& nextAlong, const SkeletonTreeOptions& options,
+  SkeletonTree& tree)
+{
+  const int neighbourhood = std::max(0, options.JunctionSmoothingNeighbourhood);
+  const Eigen::Vector3d start = tree.Points[junction];
+  const Eigen::Vector3d end = tree.Points[first];
+  const double linkLength = (end - start).norm();
+  const double spacing = (tree.Points[second] - end).norm();
+  const bool isLink = tree.EdgeSegmentIds[linkEdge] != tree.SegmentIds[junction];
+  const int pieces = isLink && spacing > 0.0 && linkLength > 1.5 * spacing
+    ? std::min(MaximumLinkPieces, static_cast<int>(std::ceil(linkLength / spacing)))
+    : 1;
+  // The arm: its first node and `neighbourhood` more, the far end fixed.
+  std::vector<int> arm;
+  int previous = junction;
+  int current = first;
+  for (int step = 0; step <= neighbourhood && current >= 0; ++step)
+  {
+    arm.push_back(current);
+    const int next = nextAlong(current, previous);
+    previous = current;
+    current = next;
+  }
+  // Positions along the chain: the junction, the link's pieces, the arm.
+  std::vector<Eigen::Vector3d> positions{ start };
+  std::vector<double> radii{ tree.Radii[junction] };
+  for (int piece = 1; piece < pieces; ++piece)
+  {
+    const double t = static_cast<double>(piece) / pieces;
+    positions.push_back((1.0 - t) * start + t * end);
+    radii.push_back((1.0 - t) * tree.Radii[junction] + t * tree.Radii[first]);
+  }
+  for (int node : arm)
+  {
+    positions.push_back(tree.Points[node]);
+    radii.push_back(tree.Radii[node]);
+  }
+  if (positions.size() < 3)
+  {
+    return;
+  }
+  SmoothPolyline(
+    positions, radii, options.JunctionSmoothingIterations, options.JunctionSmoothingFactor, true);
+  const std::size_t firstArm = positions.size() - arm.size();
+  for (std::size_t i = 0; i + 1 < arm.size(); ++i)
+  {
+    tree.Points[arm[i]] = positions[firstArm + i];
+    tree.Radii[arm[i]] = radii[firstArm + i];
+  }
+  // Only the link's pieces next to the corner bend; the rest stays one straight edge, so that a
+  // long link does not become a row of nodes for the outside repair to push apart.
+  const std::size_t keptPieces = std::min<std::size_t>(firstArm - 1, neighbourhood);
+  if (keptPieces == 0)
+  {
+    return;
+  }
+  const int segmentId = tree.EdgeSegmentIds[linkEdge];
+  int last = junction;
+  for (std::size_t i = firstArm - keptPieces; i < firstArm; ++i)
+  {
+    const int node = tree.GetNumberOfNodes();
+    tree.Points.push_back(positions[i]);
+    tree.Radii.push_back(radii[i]);
+    tree.SegmentIds.push_back(segmentId);
+    if (last == junction)
+    {
+      tree.Edges[linkEdge] = { junction, node };
+    }
+    else
+    {
+      tree.Edges.push_back({ last, node });
+      tree.EdgeSegmentIds.push_back(segmentId);
+    }
+    last = node;
+  }
+  tree.Edges.push_back({ last, first });
+  tree.EdgeSegmentIds.push_back(segmentId);
+}
+
+/// Step 5: rounds the corner where each arm of an attachment point meets its link. The link
+/// (the attachment point to the arm's first node, e.g. a loop centre) can be ten ring spacings
+/// long; cut into pieces about as long as the arm's next edge, the smoothing bends the corner
+/// over a few spacings instead of dragging the loop centre towards the junction.
+void RoundJunctionCorners(
+  const std::vector<char>& isAttachment, const SkeletonTreeOptions& options, SkeletonTree& tree)
+{
+  std::vector<std::vector<std::pair<int, int>>> incident(tree.Points.size()); // (node, edge)
+  for (int e = 0; e < static_cast<int>(tree.Edges.size()); ++e)
+  {
+    incident[tree.Edges[e][0]].push_back({ tree.Edges[e][1], e });
+    incident[tree.Edges[e][1]].push_back({ tree.Edges[e][0], e });
+  }
+  // The nodes added by the rounding are past the tree's first nodes and have no incidence.
+  const int numberOfTreeNodes = tree.GetNumberOfNodes();
+  const std::function<int(int, int)> nextAlong = [&](int node, int previous)
+  {
+    if (node >= numberOfTreeNodes || incident[node].size() != 2 || isAttachment[node])
+    {
+      return -1;
+    }
+    return incident[node][0].first != previous ? incident[node][0].first : incident[node][1].first;
+  };
+  const std::vector<int> junctions = tree.AttachmentNodes;
+  for (int junction : junctions)
+  {
+    const auto arms = incident[junction];
+    for (const auto& [first, linkEdge] : arms)
+    {
+      const int second = nextAlong(first, junction);
+      if (second >= 0)
+      {
+        RoundArmCorner(junction, first, second, linkEdge, nextAlong, options, tree);
+      }
+    }
+  }
+}
+
 } // namespace
 
 void SkeletonTree::UpdateNodeTypes()
@@ -230,299 +686,41 @@ void SkeletonTree::UpdateNodeTypes()
 SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const SkeletonCurve& core,
   const SkeletonTreeOptions& options)
 {
-  std::vector<WorkNode> nodes;
-  std::vector<WorkEdge> edges;
-  auto addNode = [&](const Eigen::Vector3d& position, double radius, int segmentId, bool isCore)
+  WorkGraph graph;
+  if (!AddTrunk(branches, core, graph))
   {
-    WorkNode node;
-    node.Position = position;
-    node.Radius = radius;
-    node.SegmentId = segmentId;
-    node.IsCore = isCore;
-    nodes.push_back(node);
-    return static_cast<int>(nodes.size()) - 1;
-  };
-  auto addEdge = [&](int a, int b, int segmentId, bool isCore)
-  {
-    WorkEdge edge;
-    edge.A = a;
-    edge.B = b;
-    edge.SegmentId = segmentId;
-    edge.IsCore = isCore;
-    edges.push_back(edge);
-  };
-  auto radiusOf = [](const SkeletonCurve& curve, std::size_t i)
-  { return curve.Radii.size() == curve.Points.size() ? curve.Radii[i] : 0.0; };
-
-  // 1. The trunk.
-  if (!core.Points.empty())
-  {
-    for (std::size_t i = 0; i < core.Points.size(); ++i)
-    {
-      addNode(core.Points[i], radiusOf(core, i), core.SegmentId, true);
-      if (i > 0)
-      {
-        addEdge(static_cast<int>(i) - 1, static_cast<int>(i), core.SegmentId, true);
-      }
-    }
+    return SkeletonTree();
   }
-  else
-  {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    double radiusSum = 0.0;
-    int count = 0;
-    for (const SkeletonCurve& branch : branches)
-    {
-      if (!branch.Points.empty())
-      {
-        sum += branch.Points.back();
-        radiusSum += radiusOf(branch, branch.Points.size() - 1);
-        ++count;
-      }
-    }
-    if (count == 0)
-    {
-      return SkeletonTree();
-    }
-    addNode(sum / count, radiusSum / count, core.SegmentId, true);
-  }
-
-  // 2. Attach every branch at the nearest point of the trunk.
   std::vector<int> attachments;
   for (const SkeletonCurve& branch : branches)
   {
-    if (branch.Points.empty())
+    if (!branch.Points.empty())
     {
-      continue;
+      attachments.push_back(AttachBranch(branch, options, graph));
     }
-    const Eigen::Vector3d& loopCenter = branch.Points.back();
-    const double loopRadius = radiusOf(branch, branch.Points.size() - 1);
-    int attachment = 0; // the single core node when the trunk has no edge
-    double bestDistance = (nodes[0].Position - loopCenter).norm();
-    int bestEdge = -1;
-    double bestParameter = 0.0;
-    for (int e = 0; e < static_cast<int>(edges.size()); ++e)
-    {
-      if (edges[e].Removed || !edges[e].IsCore)
-      {
-        continue;
-      }
-      const Eigen::Vector3d& a = nodes[edges[e].A].Position;
-      const Eigen::Vector3d direction = nodes[edges[e].B].Position - a;
-      const double squaredLength = direction.squaredNorm();
-      const double parameter = squaredLength > 0.0
-        ? std::clamp((loopCenter - a).dot(direction) / squaredLength, 0.0, 1.0)
-        : 0.0;
-      const double distance = (a + parameter * direction - loopCenter).norm();
-      if (bestEdge < 0 || distance < bestDistance)
-      {
-        bestDistance = distance;
-        bestEdge = e;
-        bestParameter = parameter;
-      }
-    }
-    // A loop beyond an end of the core's curve: the curve goes on along its end edge to the
-    // loop centre's projection, so that the branch meets the core where its loop lies along the
-    // core's axis rather than where the principal curve happened to stop, which changes with
-    // the pose (a quadruped's tail: its link 12% longer in one pose than in the other).
-    if (bestEdge >= 0 && options.MaximumCoreExtensionRadiusFraction > 0.0 &&
-      (bestParameter == 0.0 || bestParameter == 1.0))
-    {
-      const int endNode = bestParameter == 0.0 ? edges[bestEdge].A : edges[bestEdge].B;
-      const int innerNode = bestParameter == 0.0 ? edges[bestEdge].B : edges[bestEdge].A;
-      int coreDegree = 0;
-      for (const WorkEdge& edge : edges)
-      {
-        coreDegree += !edge.Removed && edge.IsCore && (edge.A == endNode || edge.B == endNode);
-      }
-      const Eigen::Vector3d direction = nodes[endNode].Position - nodes[innerNode].Position;
-      const double length = direction.norm();
-      if (coreDegree == 1 && length > 0.0)
-      {
-        const Eigen::Vector3d unit = direction / length;
-        const double extension = std::min((loopCenter - nodes[endNode].Position).dot(unit),
-          options.MaximumCoreExtensionRadiusFraction * nodes[endNode].Radius);
-        const double endRadius = nodes[endNode].Radius;
-        if (extension > MergeDistance(endRadius, endRadius, options))
-        {
-          const int segmentId = edges[bestEdge].SegmentId;
-          const int extended =
-            addNode(nodes[endNode].Position + extension * unit, endRadius, segmentId, true);
-          addEdge(endNode, extended, segmentId, true);
-          bestEdge = static_cast<int>(edges.size()) - 1;
-          bestParameter = 1.0;
-        }
-      }
-    }
-    if (bestEdge >= 0)
-    {
-      const WorkEdge split = edges[bestEdge];
-      const WorkNode& a = nodes[split.A];
-      const WorkNode& b = nodes[split.B];
-      const Eigen::Vector3d position = a.Position + bestParameter * (b.Position - a.Position);
-      const double radius = (1.0 - bestParameter) * a.Radius + bestParameter * b.Radius;
-      if ((position - a.Position).norm() <= MergeDistance(a.Radius, radius, options))
-      {
-        attachment = split.A;
-      }
-      else if ((position - b.Position).norm() <= MergeDistance(b.Radius, radius, options))
-      {
-        attachment = split.B;
-      }
-      else
-      {
-        attachment = addNode(position, radius, split.SegmentId, true);
-        edges[bestEdge].Removed = true;
-        addEdge(split.A, attachment, split.SegmentId, true);
-        addEdge(attachment, split.B, split.SegmentId, true);
-      }
-    }
-    if (!(nodes[attachment].Radius > 0.0))
-    {
-      nodes[attachment].Radius = loopRadius;
-    }
-    const Eigen::Vector3d junction = nodes[attachment].Position;
-    const double junctionRadius = std::max(nodes[attachment].Radius, loopRadius);
-
-    // Trim the part of the branch inside the junction ball; keep the tip-side point at least.
-    std::size_t kept = branch.Points.size();
-    while (kept > 1 &&
-      (branch.Points[kept - 1] - junction).norm() < options.TrimRadiusFraction * junctionRadius)
-    {
-      --kept;
-    }
-    int previous = -1;
-    for (std::size_t i = 0; i < kept; ++i)
-    {
-      const int node = addNode(branch.Points[i], radiusOf(branch, i), branch.SegmentId, false);
-      nodes[node].IsTip = i == 0;
-      if (previous >= 0)
-      {
-        addEdge(previous, node, branch.SegmentId, false);
-      }
-      previous = node;
-    }
-    addEdge(previous, attachment, branch.SegmentId, false);
-    attachments.push_back(attachment);
   }
-
-  // 3. Core spurs.
-  const int numberOfWorkNodes = static_cast<int>(nodes.size());
-  std::vector<char> isAttachmentNode(numberOfWorkNodes, 0);
+  std::vector<char> isAttachmentNode(graph.Nodes.size(), 0);
   for (int a : attachments)
   {
     isAttachmentNode[a] = 1;
   }
-  PruneCoreSpurs(nodes, edges, isAttachmentNode, options.SpurRadiusFraction);
+  PruneCoreSpurs(graph.Nodes, graph.Edges, isAttachmentNode, options.SpurRadiusFraction);
 
-  // 4. Merge near-coincident nodes, then keep a minimum spanning forest (no cycles). Greedy
-  // clustering around the earliest node (core first), not transitive closure: a densely sampled
-  // polyline must not collapse link by link.
-  // Attachment points closer than JunctionMergeRadiusFraction times the larger radius are one
-  // junction, placed at their mean: two limbs leaving the body side by side meet the core at one
-  // node, whichever of the two points the pose happened to give first.
-  std::vector<int> representative(numberOfWorkNodes, -1);
-  for (int i = 0; i < numberOfWorkNodes; ++i)
-  {
-    if (nodes[i].Removed || representative[i] >= 0)
-    {
-      continue;
-    }
-    representative[i] = i;
-    for (int j = i + 1; j < numberOfWorkNodes; ++j)
-    {
-      if (nodes[j].Removed || representative[j] >= 0)
-      {
-        continue;
-      }
-      double limit = MergeDistance(nodes[i].Radius, nodes[j].Radius, options);
-      if (isAttachmentNode[i] && isAttachmentNode[j])
-      {
-        limit = std::max(
-          limit, options.JunctionMergeRadiusFraction * std::max(nodes[i].Radius, nodes[j].Radius));
-      }
-      if ((nodes[i].Position - nodes[j].Position).norm() < limit)
-      {
-        representative[j] = i;
-      }
-    }
-  }
-  std::vector<int> newIndex(numberOfWorkNodes, -1);
-  SkeletonTree tree;
-  for (int v = 0; v < numberOfWorkNodes; ++v)
-  {
-    if (!nodes[v].Removed && representative[v] == v)
-    {
-      newIndex[v] = static_cast<int>(tree.Points.size());
-      tree.Points.push_back(nodes[v].Position);
-      tree.Radii.push_back(nodes[v].Radius);
-      tree.SegmentIds.push_back(nodes[v].SegmentId);
-    }
-  }
-  {
-    std::vector<Eigen::Vector3d> attachmentSum(tree.Points.size(), Eigen::Vector3d::Zero());
-    std::vector<int> attachmentCount(tree.Points.size(), 0);
-    for (int v = 0; v < numberOfWorkNodes; ++v)
-    {
-      if (!nodes[v].Removed && isAttachmentNode[v])
-      {
-        const int t = newIndex[representative[v]];
-        attachmentSum[t] += nodes[v].Position;
-        ++attachmentCount[t];
-      }
-    }
-    for (std::size_t t = 0; t < tree.Points.size(); ++t)
-    {
-      if (attachmentCount[t] >= 2)
-      {
-        tree.Points[t] = attachmentSum[t] / attachmentCount[t];
-      }
-    }
-  }
-  struct CandidateEdge
-  {
-    int A, B, SegmentId;
-    double Length;
-  };
-  std::vector<CandidateEdge> candidates;
-  std::set<std::pair<int, int>> seen;
-  for (const WorkEdge& edge : edges)
-  {
-    if (edge.Removed)
-    {
-      continue;
-    }
-    const int a = newIndex[representative[edge.A]];
-    const int b = newIndex[representative[edge.B]];
-    if (a == b || !seen.insert({ std::min(a, b), std::max(a, b) }).second)
-    {
-      continue;
-    }
-    candidates.push_back({ a, b, edge.SegmentId, (tree.Points[a] - tree.Points[b]).norm() });
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-    [](const CandidateEdge& x, const CandidateEdge& y) { return x.Length < y.Length; });
-  DisjointSets<int> forest(tree.GetNumberOfNodes());
-  for (const CandidateEdge& candidate : candidates)
-  {
-    if (forest.Union(candidate.A, candidate.B))
-    {
-      tree.Edges.push_back({ candidate.A, candidate.B });
-      tree.EdgeSegmentIds.push_back(candidate.SegmentId);
-    }
-  }
+  std::vector<int> treeIndex;
+  SkeletonTree tree = MergeClusters(
+    graph, ClusterNodes(graph.Nodes, isAttachmentNode, options), isAttachmentNode, treeIndex);
   std::vector<char> isTip(tree.Points.size(), 0);
   std::vector<char> isAttachment(tree.Points.size(), 0);
-  for (int v = 0; v < numberOfWorkNodes; ++v)
+  for (std::size_t v = 0; v < graph.Nodes.size(); ++v)
   {
-    if (!nodes[v].Removed && nodes[v].IsTip)
+    if (!graph.Nodes[v].Removed && graph.Nodes[v].IsTip)
     {
-      isTip[newIndex[representative[v]]] = 1;
+      isTip[treeIndex[v]] = 1;
     }
   }
   for (int a : attachments)
   {
-    isAttachment[newIndex[representative[a]]] = 1;
+    isAttachment[treeIndex[a]] = 1;
   }
   PruneTreeSpurs(tree, isTip, isAttachment, options.SpurRadiusFraction);
   for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
@@ -532,116 +730,7 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
       tree.AttachmentNodes.push_back(v);
     }
   }
-
-  // 5. Round the corner where each arm meets its link to an attachment point. The link (the
-  // attachment point to the arm's first node, e.g. a loop centre) can be ten ring spacings long;
-  // it is first cut into pieces about as long as the arm's next edge, so that the smoothing
-  // bends the corner over a few spacings instead of dragging the loop centre towards the junction
-  // (on TOSCA's cat, 13 units of a 56-unit leg, and a different amount in each pose).
-  std::vector<std::vector<std::pair<int, int>>> incident(tree.Points.size()); // (node, edge)
-  for (int e = 0; e < static_cast<int>(tree.Edges.size()); ++e)
-  {
-    incident[tree.Edges[e][0]].push_back({ tree.Edges[e][1], e });
-    incident[tree.Edges[e][1]].push_back({ tree.Edges[e][0], e });
-  }
-  const int numberOfTreeNodes = tree.GetNumberOfNodes();
-  auto nextAlong = [&](int node, int previous)
-  {
-    if (node >= numberOfTreeNodes || incident[node].size() != 2 || isAttachment[node])
-    {
-      return -1;
-    }
-    return incident[node][0].first != previous ? incident[node][0].first : incident[node][1].first;
-  };
-  const int neighbourhood = std::max(0, options.JunctionSmoothingNeighbourhood);
-  const std::vector<int> junctions = tree.AttachmentNodes;
-  for (int junction : junctions)
-  {
-    const auto arms = incident[junction];
-    for (const auto& [first, linkEdge] : arms)
-    {
-      const int second = nextAlong(first, junction);
-      if (second < 0)
-      {
-        continue;
-      }
-      const Eigen::Vector3d start = tree.Points[junction];
-      const Eigen::Vector3d end = tree.Points[first];
-      const double linkLength = (end - start).norm();
-      const double spacing = (tree.Points[second] - end).norm();
-      // Core arms keep their principal-curve nodes; only a branch's link is cut.
-      const bool isLink = tree.EdgeSegmentIds[linkEdge] != tree.SegmentIds[junction];
-      const int pieces = isLink && spacing > 0.0 && linkLength > 1.5 * spacing
-        ? std::min(MaximumLinkPieces, static_cast<int>(std::ceil(linkLength / spacing)))
-        : 1;
-      // The arm: its first node and `neighbourhood` more, the far end fixed.
-      std::vector<int> arm;
-      int previous = junction;
-      int current = first;
-      for (int step = 0; step <= neighbourhood && current >= 0; ++step)
-      {
-        arm.push_back(current);
-        const int next = nextAlong(current, previous);
-        previous = current;
-        current = next;
-      }
-      // Positions along the chain: the junction, the link's pieces, the arm.
-      std::vector<Eigen::Vector3d> positions{ start };
-      std::vector<double> radii{ tree.Radii[junction] };
-      for (int piece = 1; piece < pieces; ++piece)
-      {
-        const double t = static_cast<double>(piece) / pieces;
-        positions.push_back((1.0 - t) * start + t * end);
-        radii.push_back((1.0 - t) * tree.Radii[junction] + t * tree.Radii[first]);
-      }
-      for (int node : arm)
-      {
-        positions.push_back(tree.Points[node]);
-        radii.push_back(tree.Radii[node]);
-      }
-      if (positions.size() < 3)
-      {
-        continue;
-      }
-      SmoothPolyline(positions, radii, options.JunctionSmoothingIterations,
-        options.JunctionSmoothingFactor, true);
-      const std::size_t firstArm = positions.size() - arm.size();
-      for (std::size_t i = 0; i + 1 < arm.size(); ++i)
-      {
-        tree.Points[arm[i]] = positions[firstArm + i];
-        tree.Radii[arm[i]] = radii[firstArm + i];
-      }
-      // Only the link's pieces next to the corner bend; the rest stays one straight edge, so
-      // that a long link does not become a row of nodes for the outside repair to push apart.
-      const std::size_t keptPieces = std::min<std::size_t>(firstArm - 1, neighbourhood);
-      if (keptPieces == 0)
-      {
-        continue;
-      }
-      const int segmentId = tree.EdgeSegmentIds[linkEdge];
-      int last = junction;
-      for (std::size_t i = firstArm - keptPieces; i < firstArm; ++i)
-      {
-        const int node = tree.GetNumberOfNodes();
-        tree.Points.push_back(positions[i]);
-        tree.Radii.push_back(radii[i]);
-        tree.SegmentIds.push_back(segmentId);
-        if (last == junction)
-        {
-          tree.Edges[linkEdge] = { junction, node };
-        }
-        else
-        {
-          tree.Edges.push_back({ last, node });
-          tree.EdgeSegmentIds.push_back(segmentId);
-        }
-        last = node;
-      }
-      tree.Edges.push_back({ last, first });
-      tree.EdgeSegmentIds.push_back(segmentId);
-    }
-  }
-
+  RoundJunctionCorners(isAttachment, options, tree);
   tree.UpdateNodeTypes();
   return tree;
 }

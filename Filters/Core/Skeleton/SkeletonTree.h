@@ -94,13 +94,12 @@ struct SkeletonTreeOptions
   double TrimRadiusFraction = 0.5;
   /// Prune ends that are not branch tips (core ends, pieces the merging leaves) whose path to a
   /// junction is shorter than this fraction of the largest radius along it. 3: such an end lies
-  /// in the blob around the junction, not along a part of the shape (on a four-limbed synthetic
-  /// shape 1 left a spur as a fifth end; on TOSCA's wolf with the flipping core 2 left the core
-  /// running 2.5 neck radii past the head's attachment).
+  /// in the blob around the junction, not along a part of the shape (smaller values leave spurs
+  /// as extra ends, and the core running on past the head's attachment).
   double SpurRadiusFraction = 3.0;
   /// Attachment points closer than this fraction of the larger of their radii become one
-  /// junction at their mean (limbs leaving the body side by side: on TOSCA's centaur two poses
-  /// gave 6 and 5 junctions, pairs 0.2-0.8 radii apart; merged, 3 and 3).
+  /// junction at their mean (limbs leaving the body side by side, whose attachment points
+  /// otherwise differ in number from pose to pose).
   double JunctionMergeRadiusFraction = 1.5;
   /// Nodes smoothed on each arm of an attachment point beyond its first (also the link pieces
   /// kept by the corner), iterations and factor.
