@@ -580,16 +580,16 @@ void TestWindingNumber()
     std::printf("  icosphere: %d triangles, %zu boundary edges stored in the hierarchy\n",
       tester.GetNumberOfTriangles(), tester.GetNumberOfStoredBoundaryEdges());
 
-    // Batch on two threads equals the serial evaluation.
+    // A batch on the threads of the default runner equals the one-by-one evaluation.
     std::vector<Eigen::Vector3d> all = inside;
     all.insert(all.end(), outside.begin(), outside.end());
-    const std::vector<double> batch = tester.ComputeWindingNumbers(all, 2);
+    const std::vector<double> batch = tester.ComputeWindingNumbers(all, GetDefaultParallelFor());
     bool same = true;
     for (std::size_t i = 0; i < all.size(); ++i)
     {
       same = same && batch[i] == tester.ComputeWindingNumber(all[i]);
     }
-    Check(same, "batch on 2 threads equals one-by-one evaluation");
+    Check(same, "batch on the default runner equals one-by-one evaluation");
   }
 
   // Cube, 4 x 4 quads per face: flat faces, sharp edges and corners.
@@ -680,7 +680,7 @@ void TestWindingNumber()
       queries.push_back(noise.Uniform3(-1.2, 1.2));
     }
     start = std::chrono::steady_clock::now();
-    const std::vector<double> fast = tester.ComputeWindingNumbers(queries, 1);
+    const std::vector<double> fast = tester.ComputeWindingNumbers(queries, GetSerialParallelFor());
     const double hierarchical = SecondsSince(start);
     start = std::chrono::steady_clock::now();
     double worst = 0.0;

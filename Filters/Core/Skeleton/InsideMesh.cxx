@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "InsideMesh.h"
 
+#include "Infinity.h"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <numeric>
-#include <thread>
 
 namespace meshskeleton
 {
@@ -15,7 +15,6 @@ namespace meshskeleton
 namespace
 {
 
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 constexpr double FourPi = 12.566370614359172953850573533118;
 /// Triangles per leaf: small enough that opened leaves cost little, large enough for a shallow
 /// tree.
@@ -297,30 +296,17 @@ double InsideMeshTester::ComputeWindingNumberBruteForce(const Eigen::Vector3d& p
 }
 
 std::vector<double> InsideMeshTester::ComputeWindingNumbers(
-  const std::vector<Eigen::Vector3d>& points, int numberOfThreads) const
+  const std::vector<Eigen::Vector3d>& points, const ParallelFor& parallelFor) const
 {
   std::vector<double> numbers(points.size());
-  int threads = numberOfThreads > 0
-    ? numberOfThreads
-    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(points.size())));
-  auto work = [&](int first)
-  {
-    for (std::size_t i = first; i < points.size(); i += threads)
+  RunParallelFor(parallelFor, static_cast<std::int64_t>(points.size()),
+    [&](std::int64_t begin, std::int64_t end)
     {
-      numbers[i] = this->ComputeWindingNumber(points[i]);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-  {
-    pool.emplace_back(work, t);
-  }
-  work(0);
-  for (std::thread& thread : pool)
-  {
-    thread.join();
-  }
+      for (std::int64_t i = begin; i < end; ++i)
+      {
+        numbers[i] = this->ComputeWindingNumber(points[i]);
+      }
+    });
   return numbers;
 }
 
@@ -477,7 +463,7 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
   const Eigen::Vector3d target = hint ? project(*hint) : origins[0];
   const double share = hint ? 0.5 : 0.9;
   Eigen::Vector3d best = candidates[0];
-  double bestDistance = std::numeric_limits<double>::infinity();
+  double bestDistance = Infinity;
   for (std::size_t c = 0; c < candidates.size(); ++c)
   {
     const double distance = (candidates[c] - target).squaredNorm();

@@ -17,15 +17,15 @@
  * number at q is therefore 0; so w_P(q) equals the winding number of the fan from the box centre
  * over P's boundary edges, which has O(sqrt |P|) triangles instead of |P|. Only the boxes that
  * contain q are opened. For a closed mesh the root has no boundary: far points cost nothing.
- * Measured (TestSkeletonCurveCores, -O2, one thread): 81,920-triangle sphere, build 85-150 ms,
- * 0.04-0.06 ms per query against 3-5 ms for the brute-force O(F) sum (75-120x; the two agree to
- * 2e-14), i.e. 1000 queries on a 100k-triangle mesh cost about 0.05 s instead of 4 s.
+ * TestSkeletonCurveCores measures the speed-up over the brute-force O(F) sum (DESIGN.md,
+ * Skeleton).
  *
  * The tester is immutable after construction; every query is const and thread-safe.
  */
 #ifndef MeshSkeleton_InsideMesh_h
 #define MeshSkeleton_InsideMesh_h
 
+#include "Parallel.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Core>
@@ -45,9 +45,10 @@ public:
   double ComputeWindingNumber(const Eigen::Vector3d& point) const;
   /// The same by the O(F) sum over all triangles (reference and benchmark).
   double ComputeWindingNumberBruteForce(const Eigen::Vector3d& point) const;
-  /// Winding numbers of many points on `numberOfThreads` threads (<= 0: all hardware threads).
-  std::vector<double> ComputeWindingNumbers(
-    const std::vector<Eigen::Vector3d>& points, int numberOfThreads = 1) const;
+  /// Winding numbers of many points, run through `parallelFor` (empty: the std::thread runner
+  /// of GetDefaultParallelFor); each point's number is the same whatever the runner.
+  std::vector<double> ComputeWindingNumbers(const std::vector<Eigen::Vector3d>& points,
+    const ParallelFor& parallelFor = ParallelFor()) const;
   /// w(point) > 1/2.
   bool IsInside(const Eigen::Vector3d& point) const
   {
@@ -130,8 +131,8 @@ struct MovePointInsideResult
  * one nearest the input point, so that a flat ridge of maximal balls (the axis of a tube)
  * resolves towards where the point was. With a `hint` (the previous point of a polyline), the
  * start is instead, of the candidates within half the deepest, the one nearest the hint: the
- * centres of successive rings round a cavity (TOSCA's cat0 has an open mouth) then stay on one
- * side of it instead of alternating between jaws (its head's polyline: 104 -> 52 units).
+ * centres of successive rings round a cavity (an animal's open mouth) then stay on one side of
+ * it instead of alternating between jaws.
  * Fails (Success false, Point = input) when the ring has fewer than 3 distinct vertices or no
  * candidate is inside.
  */

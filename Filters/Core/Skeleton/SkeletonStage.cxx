@@ -387,7 +387,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const SkeletonSamples samples = ResampleSkeletonTree(result.Tree, sampleSpacing);
   if (!samples.Points.empty())
   {
-    const std::vector<double> winding = tester.ComputeWindingNumbers(samples.Points, 0);
+    const std::vector<double> winding = tester.ComputeWindingNumbers(samples.Points);
     const auto inside =
       std::count_if(winding.begin(), winding.end(), [](double w) { return w > 0.5; });
     result.InsideFraction = static_cast<double>(inside) / static_cast<double>(winding.size());
