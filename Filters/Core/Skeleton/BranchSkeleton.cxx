@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "BranchSkeleton.h"
 
+#include "Infinity.h"
 #include "NodeRings.h"
 #include "TriangleMesh.h"
 
@@ -95,7 +96,7 @@ int RecenterOnCrossSections(
       field[v] = offset.squaredNorm() <= reach * reach ? offset.dot(normal)
                                                        : std::numeric_limits<double>::quiet_NaN();
     }
-    double bestDistance = std::numeric_limits<double>::infinity();
+    double bestDistance = Infinity;
     Eigen::Vector3d bestCenter = original[i];
     for (const ContourPolyline& piece : ExtractIsoContours(mesh, field, 0.0))
     {
@@ -114,7 +115,7 @@ int RecenterOnCrossSections(
         bestCenter = center;
       }
     }
-    if (bestDistance < std::numeric_limits<double>::infinity())
+    if (bestDistance < Infinity)
     {
       points[i] = bestCenter;
       ++moved;
@@ -197,8 +198,7 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
     const Eigen::Vector3d step = ring.Center - from;
     const double levelStep = std::abs(ring.Level - fromLevel);
     const bool jumps = step.norm() > options.MaximumStepFactor * (levelStep + ring.Radius);
-    const double against = previous.norm() > 0.0 ? -step.dot(previous.normalized())
-                                                 : -std::numeric_limits<double>::infinity();
+    const double against = previous.norm() > 0.0 ? -step.dot(previous.normalized()) : -Infinity;
     return !jumps && !(against > options.BacktrackTolerance * ring.Radius);
   };
   auto keep = [&result, &rings](int t)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "NodeRings.h"
 
+#include "Infinity.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
@@ -15,8 +16,6 @@ namespace meshskeleton
 
 namespace
 {
-
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 /// Triangles of the full mesh whose three corners lie in the branch, re-indexed.
 struct BranchSubMesh

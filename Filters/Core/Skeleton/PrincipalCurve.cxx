@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PrincipalCurve.h"
 
+#include "Infinity.h"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -12,7 +14,6 @@ namespace meshskeleton
 namespace
 {
 
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 /// A candidate segment needs at least this many points in its region V_c. One, so that sparse
 /// input (a few ring centres) can still grow segments; noise seeds are filtered by the gain.
 constexpr int MinimumSegmentSupport = 1;
