@@ -14,11 +14,10 @@
  * on the wrong side of a fork) or turns back (its step runs against the previous kept step by
  * more than BacktrackTolerance ring radii: noise). A dropped centre is kept after all when the
  * next one continues from it: a hairpin turns by more than the tolerance at one ring and then
- * goes on steadily (on a limb folded by 150 degrees every centre past the elbow was lost, 1.95%
- * of the diagonal from the true axes; kept, 1.47%), while noise is one centre off the path.
- * Last, a kept centre is dropped as a spike when the way through it is more than 3 times its
- * neighbours' distance and longer by a quarter of its radius (a hairpin's apex: 1.67 times). The
- * tests are local on purpose: the paper's
+ * goes on steadily (without this, on a sharply folded limb every centre past the elbow was
+ * lost), while noise is one centre off the path. Last, a kept centre is dropped as a spike when
+ * the way through it is more than 3 times its neighbours' distance and longer by a quarter of
+ * its radius (a hairpin's apex stays below that). The tests are local on purpose: the paper's
  * hint (section 7) that the Euclidean distance from PF_i grows from the tip to the loop holds
  * only for branches that curl by less than a half turn, and judging by it dropped every centre
  * past the elbow of a limb folded by 150 degrees (the skeleton then cut across the fold, outside
@@ -51,7 +50,7 @@ struct BranchSkeletonOptions
   /// step longer than BacktrackTolerance times its ring radius turns back.
   double BacktrackTolerance = 0.25;
   /// A centre farther from the last kept centre than MaximumStepFactor * (level step + ring
-  /// radius) jumps. Around a tight elbow the centres move up to ~1.5 level steps per ring.
+  /// radius) jumps: above what the centres move per ring around a tight elbow.
   double MaximumStepFactor = 2.0;
   /// Move each ring centre to the centroid of the mesh's planar cross-section through it, across
   /// the polyline's local direction (RecenterOnCrossSections), before the smoothing.
@@ -106,9 +105,9 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
  * Where a branch's skeleton starts: the index of the first of `runLength` successive valid rings
  * (by level, from the tip) whose centres `isInside` accepts; 0 when there is no such run.
  *
- * Why: a feature point can lie at the bottom of a cavity, as in an animal's open mouth (TOSCA
- * cat0: PF_i is on the palate, 13 of the 25 rings run round the inside of the mouth and their
- * centres lie in the air). Moved inside one by one, those centres zigzagged through the head.
+ * Why: a feature point can lie at the bottom of a cavity, as in an animal's open mouth (PF_i on
+ * the palate: the first rings run round the inside of the mouth and their centres lie in the
+ * air). Moved inside one by one, those centres zigzagged through the head.
  * The branch then starts where its rings first enclose the solid, which is the section 7 rule
  * that a branch skeleton begins at its first ring, not at the surface. Requiring a run skips a
  * single ring inside a tongue or a tooth on the way.
@@ -124,9 +123,9 @@ int FindFirstSolidRing(const BranchRings& rings,
  * is at most twice `radii[i]`; otherwise the point stays. Returns the number of points moved.
  *
  * Why: a geodesic level set is a cross-section of a straight limb, but at a tight elbow all the
- * levels crowd around the inner crease and their centroids cut the corner (a limb folded by
- * 150 degrees: 1.98% of the diagonal from the true axes). Planes across the polyline's own
- * direction cut the elbow along its bisector and bring the centres back towards the axis (1.70%).
+ * levels crowd around the inner crease and their centroids cut the corner. Planes across the
+ * polyline's own direction cut the elbow along its bisector and bring the centres back towards
+ * the axis.
  * Costs one pass over the mesh per point.
  */
 int RecenterOnCrossSections(

@@ -56,8 +56,8 @@ struct PrincipalAxes
 /**
  * Principal axes of `positions`, weighted by `weights` (one per position, e.g. lumped vertex
  * areas) when given. Weighted by area, the deviations follow the surface rather than its
- * sampling: a UV sphere's vertices crowd at its poles, and unweighted its deviations differ by a
- * factor 1.4. Fails (Success false) on empty or non-finite input, negative weights, weights
+ * sampling: a UV sphere's vertices crowd at its poles, and unweighted its deviations differ.
+ * Fails (Success false) on empty or non-finite input, negative weights, weights
  * that sum to zero or a size mismatch.
  */
 PrincipalAxes ComputePrincipalAxes(

@@ -32,10 +32,9 @@
  *   the branch and L = (sp_min + sp_max) / 2; levels L t / (m + 1). b is 0 at PF_i, L on the whole
  *   loop and close to sp near the tip, so its level sets turn from circles round the tip into the
  *   loop's own shape. Why: the levels of sp stop short of sp_min, and a loop tilted across its
- *   limb (sp_max - sp_min is 0.4 of sp_max on a synthetic star) left the last stretch of the branch
- *   without rings: the polyline jumped from the last ring to the loop centre, straight in one pose
- *   and across an elbow in another (a pose pair's branch lengths differed by 31%). Costs one more
- *   geodesic solve per branch, from the loop.
+ *   limb left the last stretch of the branch without rings: the polyline jumped from the last
+ *   ring to the loop centre, straight in one pose and across an elbow in another, so that a pose
+ *   pair's branch lengths differed. Costs one more geodesic solve per branch, from the loop.
  */
 #ifndef MeshSkeleton_NodeRings_h
 #define MeshSkeleton_NodeRings_h
@@ -172,13 +171,12 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
  *
  * Why: a branch can end in several tips of near-equal prominence, such as an animal's head with
  * its snout and two ears. The segmentation's PF_i is the one of largest geodesic sum, and a small
- * change of the metric between two poses moves it to another tip (TOSCA cat0 / cat1: the mouth
- * leads by 0.029 in one, an ear by 0.058 in the other), and the branch's skeleton with it: the
- * head's length changed by 30%. Areas of the parts differ by far more: past the fork the cat's
- * snout has 0.06 of the skull's. PF_i's part is kept when the two are of a size, because the
- * distance from the loop alone can mislead: on a limb folded by 150 degrees, the web between the
- * arm and the forearm shortens the way to the tip, and the elbow's part past the fork is
- * slightly larger (0.91 against 0.84) than the tip's.
+ * change of the metric between two poses moves it to another tip, and the branch's skeleton with
+ * it. Areas of the parts differ by far more than the sums: past the fork a snout is a small
+ * fraction of the skull. PF_i's part is kept when the two are of a size, because the distance
+ * from the loop alone can mislead: on a sharply folded limb, the web between the arm and the
+ * forearm shortens the way to the tip, and the elbow's part past the fork is slightly larger
+ * than the tip's.
  */
 int FindMainTip(const TriangleMesh& mesh, const std::vector<double>& fromLoop,
   const std::vector<double>& vertexAreas, int numberOfLevels, int preferredVertex = -1,

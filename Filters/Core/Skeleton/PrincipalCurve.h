@@ -43,8 +43,7 @@
  *   take three segments instead of one.
  *
  * Deterministic: candidates are taken by a fixed stride and no random numbers are used. Cost is
- * O(n k) per EM iteration and O(C n) per insertion (C <= MaximumInsertionCandidates); measured
- * about 60-100 ms for 600 points and k = 8-10 (-O2).
+ * O(n k) per EM iteration and O(C n) per insertion (C <= MaximumInsertionCandidates).
  */
 #ifndef MeshSkeleton_PrincipalCurve_h
 #define MeshSkeleton_PrincipalCurve_h
