@@ -142,8 +142,8 @@ std::vector<char> FindCoreCandidates(int count, const ConvexHullResult& mirrorHu
 }
 
 /// Labels the largest connected piece of the candidates as the core (0), every other vertex
-/// -1; false when there is no candidate.
-bool LabelLargestCandidatePiece(
+/// -1 (all of them when there is no candidate).
+void LabelLargestCandidatePiece(
   const TriangleMesh& mesh, const std::vector<char>& candidate, std::vector<int>& label)
 {
   std::vector<int> piece;
@@ -152,7 +152,7 @@ bool LabelLargestCandidatePiece(
   label.assign(mesh.GetNumberOfVertices(), -1);
   if (pieces.empty())
   {
-    return false;
+    return;
   }
   std::size_t largest = 0;
   for (std::size_t p = 1; p < pieces.size(); ++p)
@@ -166,7 +166,6 @@ bool LabelLargestCandidatePiece(
   {
     label[vertex] = 0;
   }
-  return true;
 }
 
 /// Step 3: mirrors S_MDS, hulls it and labels the core (label 0; -1 elsewhere). Sets the
@@ -175,7 +174,7 @@ bool LabelLargestCandidatePiece(
 /// Returns false with result.Error when the hull fails.
 bool ComputeCore(const TriangleMesh& mesh, const Eigen::MatrixX3d& embedding,
   const ProminentSegmentationParameters& parameters, ProminentSegmentationResult& result,
-  std::vector<double>& gauge, bool& hasCore)
+  std::vector<double>& gauge)
 {
   const int count = mesh.GetNumberOfVertices();
   const Eigen::Vector3d centre = ComputeMirrorCentre(mesh, embedding);
@@ -206,7 +205,7 @@ bool ComputeCore(const TriangleMesh& mesh, const Eigen::MatrixX3d& embedding,
     FindCoreCandidates(count, mirrorHull, gauge, parameters.CoreTolerance);
   result.NumberOfCoreCandidates =
     static_cast<int>(std::count(candidate.begin(), candidate.end(), 1));
-  hasCore = LabelLargestCandidatePiece(mesh, candidate, result.SegmentIds);
+  LabelLargestCandidatePiece(mesh, candidate, result.SegmentIds);
   return true;
 }
 
@@ -827,8 +826,7 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
   // feature index + 1 until renumbered), and 3b: the separation of feature points.
   timer.Restart();
   std::vector<double> gauge;
-  bool hasCore = false;
-  if (!ComputeCore(mesh, embedding, parameters, result, gauge, hasCore))
+  if (!ComputeCore(mesh, embedding, parameters, result, gauge))
   {
     return result;
   }
@@ -839,6 +837,7 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
   {
     featureIndexOfVertex[featureIds[f]] = static_cast<int>(f);
   }
+  const bool hasCore = std::find(label.begin(), label.end(), 0) != label.end();
   if (parameters.SeparateFeaturePoints && !gauge.empty() && hasCore)
   {
     result.NumberOfSeparations = SeparateFeaturePoints(mesh, gauge, featureIndexOfVertex,
