@@ -15,16 +15,16 @@
  *      into the interior of conv(mirror(S_MDS)) and the central, nearly convex part stays on
  *      its hull. Inversion is unbounded near c: when c lies close to the surface (a thin torso)
  *      that patch alone makes the hull and the core keeps a sliver of the mesh, so the default
- *      is spherical flipping
- *      (Katz, Tal and Basri 2007), v_mirror = c + (v - c)(2R - |v - c|) / |v - c|, which
- *      reverses the order of the radii without amplifying small ones (with inversion R is
+ *      is spherical flipping (Katz, Tal and Basri 2007),
+ *          v_mirror = c + (v - c)(2R - |v - c|) / |v - c|,
+ *      which reverses the order of the radii without amplifying small ones (with inversion R is
  *      only a uniform scale; with flipping R = max distance maps the farthest tip onto the
- *      sphere and a larger R flattens the radial differences). The vertices whose mirror is a hull
- *      vertex are the paper's core; sampling leaves cracks of body vertices just below the hull
- *      that cut it into pieces and let branches swallow parts of the body, so the vertices
- *      whose mirror lies within CoreTolerance (relative radial depth, ComputeHullGauge) of the
- *      hull are core candidates too. The core S_0 is the largest connected piece of the
- *      candidates (mesh edges), its holes filled in step 4.
+ *      sphere and a larger R flattens the radial differences). The vertices whose mirror is a
+ *      hull vertex are the paper's core; sampling leaves cracks of body vertices just below
+ *      the hull that cut it into pieces and let branches swallow parts of the body, so the
+ *      vertices whose mirror lies within CoreTolerance (relative radial depth,
+ *      ComputeHullGauge) of the hull are core candidates too. The core S_0 is the largest
+ *      connected piece of the candidates (mesh edges), its holes filled in step 4.
  * 3b.  Separation (SeparateFeaturePoints): the hull often stops short of the junction of two
  *      limbs, which then share one piece of the complement; the core grows into such a piece
  *      up to the gauge level of the saddle where their feature points' regions meet.
