@@ -66,6 +66,14 @@ if (MESHSKELETON_BUILD_PLUGIN)
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginLoad.py" "${_data}")
     set_tests_properties(MeshSkeleton.PluginPath PROPERTIES ENVIRONMENT "PV_PLUGIN_PATH=${_plugin_dir}")
+    # The proxies' defaults and ranges against freshly constructed filters of the Python package.
+    if (MESHSKELETON_WRAP_PYTHON)
+      add_test(NAME MeshSkeleton.PluginDefaults
+        COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginDefaults.py" "${_plugin_dir}/MeshSkeleton.so")
+      set_tests_properties(MeshSkeleton.PluginDefaults PROPERTIES
+        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
+    endif ()
     add_test(NAME MeshSkeleton.SkeletonPlugin
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${MESHSKELETON_SHARED_DATA_DIR}"
