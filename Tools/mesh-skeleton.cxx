@@ -21,6 +21,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace
@@ -32,6 +33,20 @@ constexpr int ExitBadInput = 1;
 constexpr int ExitUsage = 2;
 constexpr int ExitOutputFailed = 4;
 
+/// The filters whose defaults and ranges the options take, default-constructed: every default is
+/// written once, in the core's parameters, which the filters initialize from.
+vtkMeshSkeleton* DefaultSkeleton()
+{
+  static const vtkNew<vtkMeshSkeleton> skeleton;
+  return skeleton;
+}
+
+vtkMeshPreparation* DefaultPreparation()
+{
+  static const vtkNew<vtkMeshPreparation> preparation;
+  return preparation;
+}
+
 struct Options
 {
   std::string Input;
@@ -42,26 +57,101 @@ struct Options
   bool Json = false;
   bool Force = false;
   bool ReportOnly = false;
-  bool FineFeatures = false;
-  bool RefineBoundaries = false;
-  bool KeepInside = true;
-  double MergeTolerance = 0.0;
-  double RoundCoreAxisRatio = 1.15;
-  int GeodesicMethod = vtkMeshSkeleton::HEAT;
-  int NumberOfLandmarks = 64;
-  int NumberOfNodeRings = 25;
-  int MirrorMethod = vtkMeshSkeleton::FLIPPING;
+  bool FineFeatures = DefaultSkeleton()->GetFineFeatures();
+  bool RefineBoundaries = DefaultSkeleton()->GetRefineBoundaries();
+  bool KeepInside = DefaultSkeleton()->GetKeepInside();
+  double MergeTolerance = DefaultPreparation()->GetMergeTolerance();
+  double RoundCoreAxisRatio = DefaultSkeleton()->GetRoundCoreAxisRatio();
+  int GeodesicMethod = DefaultSkeleton()->GetGeodesicMethod();
+  int NumberOfLandmarks = DefaultSkeleton()->GetNumberOfLandmarks();
+  int NumberOfNodeRings = DefaultSkeleton()->GetNumberOfNodeRings();
+  int MirrorMethod = DefaultSkeleton()->GetMirrorMethod();
 };
+
+/// The values of --geodesic and --mirror: a name, the filter's enumeration value and a note.
+struct Choice
+{
+  const char* Name;
+  int Value;
+  const char* Note;
+};
+
+const std::vector<Choice> GeodesicChoices = {
+  { "heat", vtkMeshSkeleton::HEAT, nullptr },
+  { "fastmarching", vtkMeshSkeleton::FASTMARCHING, nullptr },
+  { "exact", vtkMeshSkeleton::EXACT, nullptr },
+  { "dijkstra", vtkMeshSkeleton::DIJKSTRA, nullptr },
+};
+
+const std::vector<Choice> MirrorChoices = {
+  { "flipping", vtkMeshSkeleton::FLIPPING, "finds the limbs of real meshes" },
+  { "inversion", vtkMeshSkeleton::INVERSION, "the paper's" },
+};
+
+/// "a, b or c"; with `describe`, each with its note and the default, `defaultValue`, marked:
+/// "flipping (default, finds the limbs of real meshes) or inversion (the paper's)".
+std::string ChoiceList(const std::vector<Choice>& choices, bool describe, int defaultValue = 0)
+{
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i)
+  {
+    list += i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ";
+    list += choices[i].Name;
+    std::string notes = describe && choices[i].Value == defaultValue ? "default" : "";
+    if (describe && choices[i].Note)
+    {
+      notes += (notes.empty() ? "" : ", ") + std::string(choices[i].Note);
+    }
+    list += notes.empty() ? "" : " (" + notes + ")";
+  }
+  return list;
+}
+
+/// Sets `target` to the value of the choice called `name`; false if there is none.
+bool Choose(const std::vector<Choice>& choices, const std::string& name, int& target)
+{
+  for (const Choice& choice : choices)
+  {
+    if (name == choice.Name)
+    {
+      target = choice.Value;
+      return true;
+    }
+  }
+  return false;
+}
+
+template <typename T>
+std::string ToText(T value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+/// "(default N, MIN..MAX)" of a clamped setting, as the filter states them.
+template <typename T>
+std::string DefaultAndRange(T value, T minimum, T maximum)
+{
+  return "(default " + ToText(value) + ", " + ToText(minimum) + ".." + ToText(maximum) + ")";
+}
+
+std::string OnOff(bool value)
+{
+  return value ? "on" : "off";
+}
 
 struct OptionDescription
 {
   const char* Flags;
   const char* Argument;
-  const char* Help;
+  std::string Help;
 };
 
 const std::vector<OptionDescription>& OptionTable()
 {
+  vtkMeshSkeleton* skeleton = DefaultSkeleton();
+  vtkMeshPreparation* preparation = DefaultPreparation();
   static const std::vector<OptionDescription> table = {
     { "-o, --output", "SKELETON.vtp",
       "write the skeleton (lines with Radius, SegmentId, NodeType; cell BranchId)" },
@@ -71,20 +161,36 @@ const std::vector<OptionDescription>& OptionTable()
       "render the skeleton over the translucent mesh (needs X or offscreen VTK)" },
     { "--prepared", "MESH.vtp", "write the prepared triangle mesh (with ComponentId arrays)" },
     { "--report-only", nullptr, "only check and prepare the mesh and report it; no skeleton" },
-    { "--geodesic", "METHOD", "heat (default), fastmarching, exact or dijkstra" },
-    { "--landmarks", "N", "landmarks of the MDS embedding (default 64, 4..4096)" },
-    { "--node-rings", "N", "node rings per branch (default 25, 2..200)" },
+    { "--geodesic", "METHOD", ChoiceList(GeodesicChoices, true, skeleton->GetGeodesicMethod()) },
+    { "--landmarks", "N",
+      "landmarks of the MDS embedding " +
+        DefaultAndRange(skeleton->GetNumberOfLandmarks(), skeleton->GetNumberOfLandmarksMinValue(),
+          skeleton->GetNumberOfLandmarksMaxValue()) },
+    { "--node-rings", "N",
+      "node rings per branch " +
+        DefaultAndRange(skeleton->GetNumberOfNodeRings(), skeleton->GetNumberOfNodeRingsMinValue(),
+          skeleton->GetNumberOfNodeRingsMaxValue()) },
     { "--mirror", "METHOD",
-      "core by flipping (default, finds the limbs of real meshes) or inversion (the paper's)" },
-    { "--fine-features", nullptr, "also find small features (ears, beaks) that larger ones mask" },
+      "core by " + ChoiceList(MirrorChoices, true, skeleton->GetMirrorMethod()) },
+    { "--fine-features", nullptr,
+      "also find small features (ears, beaks) that larger ones mask (default " +
+        OnOff(skeleton->GetFineFeatures()) + ")" },
     { "--refine-boundaries", nullptr,
-      "move each connecting ring to a short cut along the concave crease (minimum cut)" },
+      "move each connecting ring to a short cut along the concave crease (minimum cut, default " +
+        OnOff(skeleton->GetRefineBoundaries()) + ")" },
     { "--round-core-ratio", "R",
-      "a core whose longest axis is under R times the second is its centre (default 1.15, 1..10)" },
-    { "--no-keep-inside", nullptr, "do not move skeleton points that fall outside the mesh" },
+      "a core whose longest axis is under R times the second is its center " +
+        DefaultAndRange(skeleton->GetRoundCoreAxisRatio(),
+          skeleton->GetRoundCoreAxisRatioMinValue(), skeleton->GetRoundCoreAxisRatioMaxValue()) },
+    { "--no-keep-inside", nullptr,
+      std::string("do not move skeleton points that fall outside the mesh back inside ") +
+        (skeleton->GetKeepInside() ? "(moved by default)" : "(left outside by default)") },
     { "--json", nullptr, "print one JSON object on standard output instead of the text report" },
     { "--merge-tolerance", "FRACTION",
-      "merge points closer than FRACTION of the bounding-box diagonal (default 0: exact)" },
+      "merge points closer than FRACTION of the bounding-box diagonal " +
+        DefaultAndRange(preparation->GetMergeTolerance(), preparation->GetMergeToleranceMinValue(),
+          preparation->GetMergeToleranceMaxValue()) +
+        "; 0 merges only coincident points" },
     { "--force", nullptr, "overwrite output files that already exist" },
     { "-h, --help", nullptr, "print this help and exit" },
     { "--version", nullptr, "print the version and exit" },
@@ -153,6 +259,8 @@ std::string JsonString(const std::string& text)
 /// Parses the command line; on a usage error prints one line and returns false with `status` set.
 bool ParseArguments(int argc, char* argv[], Options& options, int& status)
 {
+  vtkMeshSkeleton* skeleton = DefaultSkeleton();
+  vtkMeshPreparation* preparation = DefaultPreparation();
   auto usageError = [&status](const std::string& message)
   {
     std::cerr << "mesh-skeleton: " << message << " (see --help)\n";
@@ -169,6 +277,26 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
         return usageError("option " + argument + " needs a value");
       }
       target = argv[++i];
+      return true;
+    };
+    // The option's value as an int or a double in [minimum, maximum], the filter's clamp range.
+    auto number = [&](auto& target, auto minimum, auto maximum)
+    {
+      std::string text;
+      if (!value(text))
+      {
+        return false;
+      }
+      constexpr bool integer = std::is_integral<std::decay_t<decltype(target)>>::value;
+      char* end = nullptr;
+      const double parsed =
+        integer ? double(std::strtol(text.c_str(), &end, 10)) : std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(parsed >= minimum) || !(parsed <= maximum))
+      {
+        return usageError(argument + " needs " + (integer ? "an integer" : "a number") + " in [" +
+          ToText(minimum) + ", " + ToText(maximum) + "], not '" + text + "'");
+      }
+      target = static_cast<std::decay_t<decltype(target)>>(parsed);
       return true;
     };
     if (argument == "-h" || argument == "--help")
@@ -234,26 +362,10 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
       {
         return false;
       }
-      if (method == "heat")
-      {
-        options.GeodesicMethod = vtkMeshSkeleton::HEAT;
-      }
-      else if (method == "exact")
-      {
-        options.GeodesicMethod = vtkMeshSkeleton::EXACT;
-      }
-      else if (method == "dijkstra")
-      {
-        options.GeodesicMethod = vtkMeshSkeleton::DIJKSTRA;
-      }
-      else if (method == "fastmarching")
-      {
-        options.GeodesicMethod = vtkMeshSkeleton::FASTMARCHING;
-      }
-      else
+      if (!Choose(GeodesicChoices, method, options.GeodesicMethod))
       {
         return usageError(
-          "--geodesic takes heat, fastmarching, exact or dijkstra, not '" + method + "'");
+          "--geodesic takes " + ChoiceList(GeodesicChoices, false) + ", not '" + method + "'");
       }
     }
     else if (argument == "--mirror")
@@ -263,32 +375,27 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
       {
         return false;
       }
-      if (method != "inversion" && method != "flipping")
+      if (!Choose(MirrorChoices, method, options.MirrorMethod))
       {
-        return usageError("--mirror takes inversion or flipping, not '" + method + "'");
+        return usageError(
+          "--mirror takes " + ChoiceList(MirrorChoices, false) + ", not '" + method + "'");
       }
-      options.MirrorMethod =
-        method == "flipping" ? vtkMeshSkeleton::FLIPPING : vtkMeshSkeleton::INVERSION;
     }
-    else if (argument == "--landmarks" || argument == "--node-rings")
+    else if (argument == "--landmarks")
     {
-      std::string text;
-      if (!value(text))
+      if (!number(options.NumberOfLandmarks, skeleton->GetNumberOfLandmarksMinValue(),
+            skeleton->GetNumberOfLandmarksMaxValue()))
       {
         return false;
       }
-      char* end = nullptr;
-      const long number = std::strtol(text.c_str(), &end, 10);
-      const bool landmarks = argument == "--landmarks";
-      const long lowest = landmarks ? 4 : 2;
-      const long highest = landmarks ? 4096 : 200;
-      if (end == text.c_str() || *end != '\0' || number < lowest || number > highest)
+    }
+    else if (argument == "--node-rings")
+    {
+      if (!number(options.NumberOfNodeRings, skeleton->GetNumberOfNodeRingsMinValue(),
+            skeleton->GetNumberOfNodeRingsMaxValue()))
       {
-        return usageError(argument + " needs an integer in [" + std::to_string(lowest) + ", " +
-          std::to_string(highest) + "], not '" + text + "'");
+        return false;
       }
-      (landmarks ? options.NumberOfLandmarks : options.NumberOfNodeRings) =
-        static_cast<int>(number);
     }
     else if (argument == "--json")
     {
@@ -298,24 +405,21 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
     {
       options.Force = true;
     }
-    else if (argument == "--merge-tolerance" || argument == "--round-core-ratio")
+    else if (argument == "--merge-tolerance")
     {
-      std::string text;
-      if (!value(text))
+      if (!number(options.MergeTolerance, preparation->GetMergeToleranceMinValue(),
+            preparation->GetMergeToleranceMaxValue()))
       {
         return false;
       }
-      const bool merge = argument == "--merge-tolerance";
-      const double lowest = merge ? 0.0 : 1.0;
-      const double highest = merge ? 0.1 : 10.0;
-      char* end = nullptr;
-      const double number = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(number >= lowest) || !(number <= highest))
+    }
+    else if (argument == "--round-core-ratio")
+    {
+      if (!number(options.RoundCoreAxisRatio, skeleton->GetRoundCoreAxisRatioMinValue(),
+            skeleton->GetRoundCoreAxisRatioMaxValue()))
       {
-        return usageError(argument + " needs a number in [" + (merge ? "0, 0.1" : "1, 10") +
-          "], not '" + text + "'");
+        return false;
       }
-      (merge ? options.MergeTolerance : options.RoundCoreAxisRatio) = number;
     }
     else if (!argument.empty() && argument[0] == '-' && argument != "-")
     {
