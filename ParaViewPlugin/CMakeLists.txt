@@ -19,8 +19,9 @@ foreach (_meshskeleton_name IN ITEMS MeshSkeletonFilters MeshSkeletonMDS MeshSke
     VERBATIM)
   list(APPEND _meshskeleton_xmls "${_meshskeleton_xml}")
 endforeach ()
-# One target writes them; the plugin's XML processing and its documentation wait for it (a
-# custom command's output must not be built by several targets at once).
+# One target writes them, and the targets of paraview_add_plugin that read them (its XML
+# processing and its documentation) wait for it: a custom command's output must not be built by
+# several targets at once.
 add_custom_target(MeshSkeletonPluginXML DEPENDS ${_meshskeleton_xmls})
 
 paraview_add_plugin(MeshSkeleton

@@ -107,20 +107,6 @@ std::string ChoiceList(const std::vector<Choice>& choices, bool describe, int de
   return list;
 }
 
-/// Sets `target` to the value of the choice called `name`; false if there is none.
-bool Choose(const std::vector<Choice>& choices, const std::string& name, int& target)
-{
-  for (const Choice& choice : choices)
-  {
-    if (name == choice.Name)
-    {
-      target = choice.Value;
-      return true;
-    }
-  }
-  return false;
-}
-
 template <typename T>
 std::string ToText(T value)
 {
@@ -299,6 +285,24 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
       target = static_cast<std::decay_t<decltype(target)>>(parsed);
       return true;
     };
+    // The option's value as one of `choices`.
+    auto choice = [&](const std::vector<Choice>& choices, int& target)
+    {
+      std::string name;
+      if (!value(name))
+      {
+        return false;
+      }
+      for (const Choice& candidate : choices)
+      {
+        if (name == candidate.Name)
+        {
+          target = candidate.Value;
+          return true;
+        }
+      }
+      return usageError(argument + " takes " + ChoiceList(choices, false) + ", not '" + name + "'");
+    };
     if (argument == "-h" || argument == "--help")
     {
       PrintHelp(std::cout);
@@ -357,28 +361,16 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
     }
     else if (argument == "--geodesic")
     {
-      std::string method;
-      if (!value(method))
+      if (!choice(GeodesicChoices, options.GeodesicMethod))
       {
         return false;
-      }
-      if (!Choose(GeodesicChoices, method, options.GeodesicMethod))
-      {
-        return usageError(
-          "--geodesic takes " + ChoiceList(GeodesicChoices, false) + ", not '" + method + "'");
       }
     }
     else if (argument == "--mirror")
     {
-      std::string method;
-      if (!value(method))
+      if (!choice(MirrorChoices, options.MirrorMethod))
       {
         return false;
-      }
-      if (!Choose(MirrorChoices, method, options.MirrorMethod))
-      {
-        return usageError(
-          "--mirror takes " + ChoiceList(MirrorChoices, false) + ", not '" + method + "'");
       }
     }
     else if (argument == "--landmarks")
