@@ -82,6 +82,6 @@ for group, name in plugin_proxies():
         check_range(label, fresh, setting, prop)
         compared += 1
 
-# The plugin has 8 proxies and about 50 such properties: a broken iteration must not pass.
+# The plugin has 7 proxies with about 50 such properties: a broken iteration must not pass.
 check("properties compared", compared >= 40, f"{compared} properties")
 checks.finish()
