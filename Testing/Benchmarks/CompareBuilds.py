@@ -2,9 +2,10 @@
 report (every field but the seconds), the skeleton and the segmented mesh (points and every
 point and cell array). A refactoring that must not change behaviour shows "same" on every mesh.
 
-usage: /usr/bin/python3 CompareBuilds.py BUILD_A BUILD_B [--jobs N] [--extra ARG ...] MESH|DIR ...
+usage: /usr/bin/python3 CompareBuilds.py BUILD_A BUILD_B [--jobs N] MESH|DIR ... [-- ARG ...]
        BUILD_* are build trees (their bin/mesh-skeleton is run); a DIR stands for the meshes in
-       it (.off .obj .ply .stl). Prints one line per mesh and a summary; asserts nothing, exits 0.
+       it (.off .obj .ply .stl); the ARGs after "--" go to both mesh-skeletons (for example
+       "-- --refine-boundaries"). Prints one line per mesh and a summary; asserts nothing, exits 0.
 """
 import argparse
 import concurrent.futures
@@ -121,9 +122,10 @@ def main():
     parser.add_argument("build_b")
     parser.add_argument("meshes", nargs="+")
     parser.add_argument("--jobs", type=int, default=1)
-    parser.add_argument("--extra", action="append", default=[],
-                        help="an argument passed to both mesh-skeletons (repeatable)")
-    options = parser.parse_args()
+    arguments = sys.argv[1:]
+    split = arguments.index("--") if "--" in arguments else len(arguments)
+    options = parser.parse_args(arguments[:split])
+    options.extra = arguments[split + 1:]
     paths = list(meshes(options.meshes))
     same = 0
     with concurrent.futures.ThreadPoolExecutor(options.jobs) as pool:
