@@ -107,9 +107,7 @@ int vtkMDSEmbedding::RequestData(
     ? meshskeleton::LandmarkSampling::Rows
     : (this->LandmarkSampling == EDGE_GRAPH_SAMPLING ? meshskeleton::LandmarkSampling::EdgeGraph
                                                      : meshskeleton::LandmarkSampling::Automatic);
-  // After MakeSMPParallelFor, which may switch vtkSMPTools from the Sequential backend.
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  parameters.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   // Points used by no triangle keep their coordinates.
   Eigen::MatrixX3d embedding = original;

@@ -87,7 +87,6 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::CopySkeletonSettings(this, parameters);
   parameters.NodeRings.Geodesic = parameters.Geodesic;
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();

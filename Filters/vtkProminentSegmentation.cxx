@@ -99,7 +99,6 @@ int vtkProminentSegmentation::RequestData(
   meshskeleton::SegmentationStageParameters parameters;
   meshskeleton::CopySegmentationSettings(this, parameters);
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
 

@@ -18,7 +18,7 @@
 // Usage: BenchmarkMDS [N ...]   (default 3000 100000 1000000)
 //        BenchmarkMDS --pipeline [--method heat|dijkstra|exact|fastmarching] [--landmarks
 //        16,32,64,128]
-//                     [--iterations K] [--threads T] [--sampling rows|graph|auto]
+//                     [--iterations K] [--serial] [--sampling rows|graph|auto]
 //                     [--rounds LANDMARKS_PER_ROUND] [--history] MESH ...
 //        BenchmarkMDS --pose [same options] POSE_A POSE_B [POSE_A POSE_B ...]
 #include "DijkstraGeodesics.h"
@@ -211,7 +211,7 @@ struct PipelineOptions
   GeodesicMethod Method = GeodesicMethod::Heat;
   std::vector<int> Landmarks{ 64 };
   int Iterations = LandmarkMDSParameters().NumberOfIterations;
-  int Threads = 0;
+  bool Serial = false; // rows and embedding on one thread instead of the default runner
   bool History = false;
   LandmarkSampling Sampling = LandmarkSampling::Rows; // the filter's default
   int LandmarksPerRound = 8; // vtkMDSEmbedding's default; vtkMeshSkeleton's is 1
@@ -222,10 +222,14 @@ LandmarkMDSParameters MakeParameters(const PipelineOptions& options, int numberO
   LandmarkMDSParameters parameters; // the filter's defaults but the ones given
   parameters.NumberOfLandmarks = numberOfLandmarks;
   parameters.NumberOfIterations = options.Iterations;
-  parameters.NumberOfThreads = options.Threads;
   parameters.LandmarksPerRound = options.LandmarksPerRound;
   parameters.Sampling = options.Sampling;
   return parameters;
+}
+
+ParallelFor MakeParallelFor(const PipelineOptions& options)
+{
+  return options.Serial ? GetSerialParallelFor() : ParallelFor();
 }
 
 Eigen::MatrixX3d MeshPoints(const TriangleMesh& mesh)
@@ -253,9 +257,11 @@ void RunPose(const std::string& first, const std::string& second, const Pipeline
   const LandmarkMDSParameters parameters = MakeParameters(options, numberOfLandmarks);
   const auto start = Clock::now();
   const auto solverA = CreateGeodesicSolver(options.Method, meshA);
-  const LandmarkMDSResult a = ComputeMeshEmbedding(*solverA, meshA, parameters);
+  const LandmarkMDSResult a =
+    ComputeMeshEmbedding(*solverA, meshA, parameters, MakeParallelFor(options));
   const auto solverB = CreateGeodesicSolver(options.Method, meshB);
-  const LandmarkMDSResult b = ComputeMeshEmbedding(*solverB, meshB, parameters);
+  const LandmarkMDSResult b =
+    ComputeMeshEmbedding(*solverB, meshB, parameters, MakeParallelFor(options));
   const double seconds = Seconds(start);
   const double diagonal = meshA.GetBoundingBoxDiagonal();
   const double inputRms =
@@ -294,7 +300,8 @@ void RunPipeline(const std::string& name, const PipelineOptions& options, int nu
     return;
   }
   const LandmarkMDSParameters parameters = MakeParameters(options, numberOfLandmarks);
-  const LandmarkMDSResult result = ComputeMeshEmbedding(*solver, mesh, parameters);
+  const LandmarkMDSResult result =
+    ComputeMeshEmbedding(*solver, mesh, parameters, MakeParallelFor(options));
   const double totalSeconds = Seconds(start);
   const double cpuSeconds = ProcessCpuSeconds() - cpuStart;
   const double peak = StatusMegabytes("VmHWM");
@@ -382,9 +389,9 @@ int PipelineMain(int argc, char** argv, bool pose)
     {
       options.History = true;
     }
-    else if (argument == "--threads" && hasValue)
+    else if (argument == "--serial")
     {
-      options.Threads = std::atoi(argv[++k]);
+      options.Serial = true;
     }
     else
     {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Tests of the MDS numerical core (LandmarkMDS, ProcrustesAlignment) without VTK.
+// Tests of the MDS numerical core (LandmarkMDS and its steps, ProcrustesAlignment) without VTK.
 // Prints the measured values; returns 0 when every check passes.
 #include "DijkstraGeodesics.h"
 #include "GeodesicSolver.h"
@@ -439,10 +439,8 @@ void TestDeterminismAndErrors()
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
   const LandmarkMDSResult second =
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-  parameters.NumberOfThreads = 1;
   const LandmarkMDSResult single =
-    ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-  parameters.NumberOfThreads = 0;
+    ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters, GetSerialParallelFor());
   parameters.RandomSeed = 99;
   const LandmarkMDSResult otherSeed =
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
@@ -482,9 +480,60 @@ void TestDeterminismAndErrors()
   Check(!disconnected.Success && !disconnected.Error.empty(), "infinite distances are rejected");
 
   int calls = 0;
-  const LandmarkMDSResult aborted = ComputeLandmarkMDS(count, oracle.Row(), {}, parameters,
+  const LandmarkMDSResult aborted = ComputeLandmarkMDS(count, oracle.Row(), {}, parameters, {},
     [&](double fraction) { return ++calls < 10 && fraction < 1.0; });
   Check(!aborted.Success && aborted.Error == "aborted" && calls == 10, "progress callback aborts");
+}
+
+/// Work large enough to run in parallel gives the same bits whatever runs the vertex blocks:
+/// the default std::thread runner, one thread, or uneven chunks taken in reverse order.
+void TestParallelForIndependence()
+{
+  std::printf("(6) results independent of the parallel-for\n");
+  const ParallelFor reversedChunks = [](std::int64_t begin, std::int64_t end,
+                                       const std::function<void(std::int64_t, std::int64_t)>& body)
+  {
+    for (std::int64_t last = end; last > begin; last -= 3)
+    {
+      body(std::max(begin, last - 3), last);
+    }
+  };
+  for (const auto& [count, method] :
+    { std::make_pair(20000, MDSMethod::Landmark), std::make_pair(2100, MDSMethod::FullMatrix) })
+  {
+    std::mt19937 generator(3);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    Eigen::MatrixX3d truth(count, 3);
+    for (int i = 0; i < count; ++i)
+    {
+      truth.row(i) =
+        Eigen::RowVector3d(3.0 * uniform(generator), 2.0 * uniform(generator), uniform(generator));
+    }
+    // Not Euclidean (squared distances), so the refinement has work to do.
+    DistanceRowFunction distorted = [&](int source, double* row)
+    {
+      for (int i = 0; i < count; ++i)
+      {
+        row[i] = (truth.row(i) - truth.row(source)).squaredNorm();
+      }
+    };
+    LandmarkMDSParameters parameters;
+    parameters.Method = method;
+    parameters.NumberOfLandmarks = 128;
+    parameters.NumberOfIterations = 10;
+    const LandmarkMDSResult threads = ComputeLandmarkMDS(count, distorted, {}, parameters);
+    const LandmarkMDSResult serial =
+      ComputeLandmarkMDS(count, distorted, {}, parameters, GetSerialParallelFor());
+    const LandmarkMDSResult chunks =
+      ComputeLandmarkMDS(count, distorted, {}, parameters, reversedChunks);
+    std::printf("  N=%d %s: stress %.5f -> %.5f\n", count,
+      method == MDSMethod::Landmark ? "landmark L=128" : "full matrix",
+      threads.NormalizedStressBefore, threads.NormalizedStressAfter);
+    Check(threads.Success && threads.Points == serial.Points && threads.Points == chunks.Points &&
+        threads.StressHistory == serial.StressHistory &&
+        threads.StressHistory == chunks.StressHistory,
+      "all threads, one thread and reversed uneven chunks give identical points and stresses");
+  }
 }
 
 void TestEdgeGraphSampling()
@@ -525,7 +574,6 @@ void TestEdgeGraphSampling()
   parameters.Sampling = LandmarkSampling::EdgeGraph;
   const LandmarkMDSResult graph = ComputeMeshEmbedding(*solver, mesh, parameters);
   const LandmarkMDSResult again = ComputeMeshEmbedding(*solver, mesh, parameters);
-  parameters.NumberOfThreads = 1;
   const LandmarkMDSResult single =
     ComputeMeshEmbedding(*solver, mesh, parameters, GetSerialParallelFor());
   std::printf("  stress on the rows: rows sampling %.5f, edge-graph sampling %.5f; embeddings "
@@ -553,6 +601,7 @@ int main(int argc, char** argv)
   TestLandmarkVersusFull();
   TestDeterminismAndErrors();
   TestEdgeGraphSampling();
+  TestParallelForIndependence();
   std::printf("%s (%d failure%s)\n", FailureCount() == 0 ? "PASS" : "FAIL", FailureCount(),
     FailureCount() == 1 ? "" : "s");
   return FailureCount() == 0 ? 0 : 1;

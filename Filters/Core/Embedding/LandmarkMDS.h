@@ -2,7 +2,8 @@
 /**
  * @file LandmarkMDS.h
  * @brief Pose-invariant 3-D embedding S_MDS of a mesh from its geodesic distances:
- *        landmark MDS followed by SMACOF stress majorisation.
+ *        landmark MDS followed by SMACOF stress majorisation. The driver that composes
+ *        FarthestPointSampling (step 1), ClassicalMDS (step 2) and Smacof (step 3).
  *
  * The paper (Sun, Pan, Wei, section 3.1) maps the mesh into 3-D so that Euclidean distances
  * d_ij approximate geodesic distances delta_ij, by 30-50 iterations of stress minimisation on
@@ -32,10 +33,9 @@
  *    half-step is the same argument with the roles swapped. Memory stays O(N * L).
  *
  * A reference path runs classical MDS and standard SMACOF (unit weights, X <- B(Z) Z / N) on
- * the full matrix, as in the paper. Automatic uses it only for N <= FullMatrixMaximumVertices
- * (default 500): it needs N rows instead of L and O(N^2) work per iteration (N = 3000: 72 MB,
- * about 1 s plus 3000 geodesic rows, against 0.04 s for 64 landmarks), while landmarks with
- * refinement come within a few percent of its all-pairs stress (TestMDSCore, part 3).
+ * the full matrix, as in the paper. Automatic uses it only for N <= FullMatrixMaximumVertices:
+ * it needs N rows instead of L and O(N^2) memory and work per iteration, while landmarks with
+ * refinement come close to its all-pairs stress (TestMDSCore, part 3).
  *
  * Input distances come from an oracle, so this file does not depend on a geodesic solver.
  * Rows must be finite and non-negative: a row containing +infinity means the mesh is
@@ -44,28 +44,24 @@
  * methods need symmetry (the landmark-landmark block, the full matrix).
  *
  * Results are deterministic for a given input, parameters and seed, and do not depend on the
- * number of threads (all reductions are done in fixed blocks in a fixed order).
+ * parallel-for that runs them nor on its threads (all reductions are done in fixed vertex blocks
+ * in a fixed order).
  */
 #ifndef MeshSkeleton_LandmarkMDS_h
 #define MeshSkeleton_LandmarkMDS_h
 
+#include "FarthestPointSampling.h"
+#include "Parallel.h"
 #include "Progress.h"
+#include "Smacof.h"
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace meshskeleton
 {
-
-/// Writes the distances from vertex `source` to all N vertices into rowOut[0..N).
-using DistanceRowFunction = std::function<void(int source, double* rowOut)>;
-/// Fills rows (resized by the callee to sources.size() x N) with the distances from each
-/// source to all vertices; lets the caller compute several rows in parallel.
-using DistanceRowsFunction =
-  std::function<void(const std::vector<int>& sources, Eigen::MatrixXd& rows)>;
 
 /// How the farthest-point landmarks are sampled (ComputeMeshEmbedding; see MeshEmbedding.h).
 enum class LandmarkSampling
@@ -94,7 +90,7 @@ struct LandmarkMDSParameters
 {
   MDSMethod Method = MDSMethod::Automatic;
   /// Automatic uses the full matrix up to this vertex count: below it 64 landmarks would be a
-  /// large share of the vertices anyway and the full path costs about 0.1 s.
+  /// large share of the vertices anyway and the full path is cheap.
   int FullMatrixMaximumVertices = 500;
   /// Number of landmarks L (clamped to [4, N]). 64 keeps the Nystrom error well below the
   /// refinement's residual stress on articulated shapes; 128 for very large meshes.
@@ -112,21 +108,18 @@ struct LandmarkMDSParameters
   /// call of the batched oracle, so a serial geodesic solver can run several rows at once.
   /// The first 8 landmarks are always chosen one at a time (the bound is weak before that).
   int LandmarksPerRound = 1;
-  /// Landmark sampling metric (ComputeMeshEmbedding only). Default Rows: on two shared cores
-  /// the edge-graph sampling measured no faster (star of 100k vertices, heat rows: 4.4-5.0 s
-  /// against 4.2-4.6 s; 1M, Dijkstra rows: 47.3 s against 47.6 s), since the sampling itself
-  /// costs what the parallel batch saves, so the landmarks stay those of the geodesic metric.
+  /// Landmark sampling metric (ComputeMeshEmbedding only). Default Rows: the edge-graph
+  /// sampling measured no faster, since the sampling itself costs what the parallel batch of
+  /// rows saves, so the landmarks stay those of the geodesic metric.
   LandmarkSampling Sampling = LandmarkSampling::Rows;
-  /// Automatic samples on the edge graph from this many vertices on. 50,000: below it a heat
-  /// row costs under 20 ms, so the sequential rows cost little, and smaller meshes keep their
-  /// landmarks sampled on the geodesic metric itself; above it, and with dearer rows (fast
-  /// marching: 1 s per row at 1M vertices), computing every row in one parallel batch pays.
+  /// Automatic samples on the edge graph from this many vertices on: below it a row is cheap,
+  /// so the sequential rows cost little, and smaller meshes keep their landmarks sampled on the
+  /// geodesic metric itself; above it, and with dearer rows (fast marching), computing every
+  /// row in one parallel batch pays.
   int EdgeGraphSamplingMinimumVertices = 50000;
   /// Maximum number of rows passed to one call of the batched oracle (bounds its memory:
   /// rows are double, 16 x 1M x 8 B = 128 MB).
   int MaximumRowsPerBatch = 16;
-  /// Worker threads for the embedding itself; 0 = std::thread::hardware_concurrency().
-  int NumberOfThreads = 0;
   /// Fixed landmarks (vertex ids) instead of farthest-point sampling; rows then come from the
   /// batched oracle when given. Empty (default) = farthest-point sampling.
   std::vector<int> LandmarkIds;
@@ -173,20 +166,13 @@ struct LandmarkMDSResult
  * Embeds the N vertices in 3-D. At least one oracle must be given; `rowFunction` drives
  * farthest-point sampling (if absent, single rows are requested through `rowsFunction`), and
  * `rowsFunction` is preferred whenever several rows are wanted at once (the full matrix,
- * fixed landmarks, LandmarksPerRound > 1).
+ * fixed landmarks, LandmarksPerRound > 1). The embedding's own loops run through
+ * `parallelFor` (empty: the default std::thread one); the oracles run as their callers made them.
+ * The stress is measured by ComputeNormalizedStress (Smacof.h).
  */
 LandmarkMDSResult ComputeLandmarkMDS(int numberOfVertices, const DistanceRowFunction& rowFunction,
   const DistanceRowsFunction& rowsFunction, const LandmarkMDSParameters& parameters = {},
-  const ProgressFunction& progress = {});
-
-/**
- * Normalised stress sum_{i, l} (||p_i - p_{sources[l]}|| - delta_il)^2 / sum delta_il^2, where
- * delta_il = distances(l, i) (sources.size() x N, e.g. LandmarkDistances). With sources = all
- * vertices this is the usual full-matrix normalised stress (each pair counted twice on both
- * sides of the fraction, which cancels).
- */
-double ComputeNormalizedStress(const Eigen::MatrixX3d& points, const std::vector<int>& sources,
-  const Eigen::MatrixXf& distances);
+  const ParallelFor& parallelFor = ParallelFor(), const ProgressFunction& progress = {});
 
 } // namespace meshskeleton
 
