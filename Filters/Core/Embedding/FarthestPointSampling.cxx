@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FarthestPointSampling.h"
 
-#include "EdgeGraphDijkstra.h"
+#include "Infinity.h"
 #include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
+#include <queue>
 #include <random>
+#include <utility>
 
 namespace meshskeleton
 {
@@ -199,24 +202,58 @@ std::vector<int> SampleLandmarksOnEdgeGraph(const TriangleMesh& mesh, int number
   }
   numberOfLandmarks = std::min(numberOfLandmarks, numberOfVertices);
 
-  // Edge lengths computed once (every vertex is relaxed again each time a new landmark's region
-  // reaches it, about ln L times on average), rounded to float as the sampling always had them.
-  std::vector<double> edgeLengths = ComputeNeighborEdgeLengths(mesh);
-  for (double& length : edgeLengths)
+  // Edge lengths in the mesh's CSR order, computed once: every vertex is relaxed again each
+  // time a new landmark's region reaches it (about ln L times on average). Float, not
+  // RunEdgeGraphDijkstra's double EdgeLengths: these sweeps are bound by memory traffic, and
+  // half the bytes per edge keeps them measurably faster on large meshes.
+  std::vector<float> edgeLengths;
+  edgeLengths.reserve(
+    static_cast<std::size_t>(mesh.NeighborsEnd(numberOfVertices - 1) - mesh.NeighborsBegin(0)));
+  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
   {
-    length = static_cast<double>(static_cast<float>(length));
+    for (const int* neighbor = mesh.NeighborsBegin(vertex); neighbor != mesh.NeighborsEnd(vertex);
+         ++neighbor)
+    {
+      edgeLengths.push_back(
+        static_cast<float>((mesh.GetPoint(*neighbor) - mesh.GetPoint(vertex)).norm()));
+    }
   }
-  EdgeGraphSearch search;
-  search.EdgeLengths = &edgeLengths;
+  const float* lengthsOfFirst = edgeLengths.data();
+  const int* neighborsOfFirst = mesh.NeighborsBegin(0);
 
-  // nearest[v] = edge-graph distance from v to the closest landmark so far; each landmark's
-  // search only lowers it, so it only goes through the landmark's Voronoi cell.
+  // nearest[v] = edge-graph distance from v to the closest landmark so far. Adding a landmark
+  // runs Dijkstra from it, but only through the vertices it brings closer (its Voronoi cell), so
+  // the whole sampling costs a few full sweeps instead of L.
   std::vector<double> nearest(numberOfVertices, Infinity);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
   int next = GetFirstLandmark(numberOfVertices, seed);
   while (true)
   {
     landmarks.push_back(next);
-    RunEdgeGraphDijkstra(mesh, { next }, nearest, search);
+    nearest[next] = 0.0;
+    heap.emplace(0.0, next);
+    while (!heap.empty())
+    {
+      const auto [distance, vertex] = heap.top();
+      heap.pop();
+      if (distance > nearest[vertex])
+      {
+        continue; // stale entry
+      }
+      const int* begin = mesh.NeighborsBegin(vertex);
+      const int* end = mesh.NeighborsEnd(vertex);
+      const float* length = lengthsOfFirst + (begin - neighborsOfFirst);
+      for (const int* neighbor = begin; neighbor != end; ++neighbor, ++length)
+      {
+        const double candidate = distance + static_cast<double>(*length);
+        if (candidate < nearest[*neighbor])
+        {
+          nearest[*neighbor] = candidate;
+          heap.emplace(candidate, *neighbor);
+        }
+      }
+    }
     if (static_cast<int>(landmarks.size()) >= numberOfLandmarks || (shouldStop && shouldStop()))
     {
       return landmarks;
