@@ -218,19 +218,26 @@ void TestProcrustes()
     "similarity alignment recovers scale 2.5");
 }
 
+/// `count` points uniform in the box [0, 3] x [0, 2] x [0, 1].
+Eigen::MatrixX3d MakeRandomConfiguration(int count, unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Eigen::MatrixX3d points(count, 3);
+  for (int i = 0; i < count; ++i)
+  {
+    points.row(i) =
+      Eigen::RowVector3d(3.0 * uniform(generator), 2.0 * uniform(generator), uniform(generator));
+  }
+  return points;
+}
+
 void TestEuclideanRecovery()
 {
   std::printf("(1) Euclidean distances of a known 3-D configuration are reproduced\n");
   for (int count : { 1500, 20000 })
   {
-    std::mt19937 generator(11);
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    Eigen::MatrixX3d truth(count, 3);
-    for (int i = 0; i < count; ++i)
-    {
-      truth.row(i) =
-        Eigen::RowVector3d(3.0 * uniform(generator), 2.0 * uniform(generator), uniform(generator));
-    }
+    const Eigen::MatrixX3d truth = MakeRandomConfiguration(count, 11);
     DistanceRowFunction euclidean = [&](int source, double* row)
     {
       for (int i = 0; i < count; ++i)
@@ -501,14 +508,7 @@ void TestParallelForIndependence()
   for (const auto& [count, method] :
     { std::make_pair(20000, MDSMethod::Landmark), std::make_pair(2100, MDSMethod::FullMatrix) })
   {
-    std::mt19937 generator(3);
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    Eigen::MatrixX3d truth(count, 3);
-    for (int i = 0; i < count; ++i)
-    {
-      truth.row(i) =
-        Eigen::RowVector3d(3.0 * uniform(generator), 2.0 * uniform(generator), uniform(generator));
-    }
+    const Eigen::MatrixX3d truth = MakeRandomConfiguration(count, 3);
     // Not Euclidean (squared distances), so the refinement has work to do.
     DistanceRowFunction distorted = [&](int source, double* row)
     {
