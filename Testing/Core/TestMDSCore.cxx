@@ -7,11 +7,11 @@
 #include "MeshEmbedding.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "ProcrustesAlignment.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -28,7 +28,6 @@ using namespace meshskeleton;
 using meshskeleton::testing::Check;
 using meshskeleton::testing::FailureCount;
 using meshskeleton::testing::IsContinuousIntegration;
-using meshskeleton::testing::SecondsSince;
 
 namespace
 {
@@ -254,9 +253,9 @@ void TestEuclideanRecovery()
       LandmarkMDSParameters parameters;
       parameters.Method = method;
       parameters.NumberOfLandmarks = 32;
-      const auto start = std::chrono::steady_clock::now();
+      const Timer timer;
       const LandmarkMDSResult result = ComputeLandmarkMDS(count, euclidean, {}, parameters);
-      const double seconds = SecondsSince(start);
+      const double seconds = timer.GetSeconds();
       const double relativeRms =
         AlignProcrustes(result.Points, truth).RootMeanSquareDistance / Diagonal(truth);
       std::printf("  N=%d %s: RMS/diagonal %.3g, stress before %.3g after %.3g, %.3f s\n", count,
@@ -327,14 +326,14 @@ void TestPoseInvariance()
       }
       LandmarkMDSParameters parameters;
       parameters.Method = method;
-      const auto start = std::chrono::steady_clock::now();
+      const Timer timer;
       double inputRms = 0.0, embeddingRms = 0.0;
       MeasurePose(straight, bent, parameters, inputRms, embeddingRms);
       std::printf(
         "  radius %.2f bend %3.0f deg N=%d %s: RMS/diagonal input %.4f -> MDS %.4f (%.2f s)\n",
         c.Radius, c.BendDegrees, straight.GetNumberOfVertices(),
         method == MDSMethod::Landmark ? "landmark L=64" : "full matrix  ", inputRms, embeddingRms,
-        SecondsSince(start));
+        timer.GetSeconds());
       Check(embeddingRms < 0.6 * inputRms, "MDS removes most of the pose difference");
       if (c.Required)
       {
@@ -385,11 +384,11 @@ void TestToscaPoses(const std::string& dataDirectory)
     }
     LandmarkMDSParameters parameters;
     parameters.Method = MDSMethod::Landmark;
-    const auto start = std::chrono::steady_clock::now();
+    const Timer timer;
     double inputRms = 0.0, embeddingRms = 0.0;
     MeasurePose(first, second, parameters, inputRms, embeddingRms);
     std::printf("  %s N=%d landmark L=64: RMS/diagonal input %.4f -> MDS %.4f (%.2f s)\n", name,
-      first.GetNumberOfVertices(), inputRms, embeddingRms, SecondsSince(start));
+      first.GetNumberOfVertices(), inputRms, embeddingRms, timer.GetSeconds());
     Check(embeddingRms < inputRms, "MDS reduces the pose difference");
   }
 }
@@ -402,9 +401,9 @@ void TestLandmarkVersusFull()
   const int count = mesh.GetNumberOfVertices();
   LandmarkMDSParameters full;
   full.Method = MDSMethod::FullMatrix;
-  auto start = std::chrono::steady_clock::now();
+  Timer timer;
   const LandmarkMDSResult reference = ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), full);
-  const double fullSeconds = SecondsSince(start);
+  const double fullSeconds = timer.GetSeconds();
   std::printf("  N=%d full: stress classical %.5f -> SMACOF %.5f, %.2f s\n", count,
     reference.NormalizedStressBefore, reference.NormalizedStressAfter, fullSeconds);
   Check(reference.Success && IsNonIncreasing(reference.StressHistory),
@@ -414,10 +413,10 @@ void TestLandmarkVersusFull()
     LandmarkMDSParameters parameters;
     parameters.Method = MDSMethod::Landmark;
     parameters.NumberOfLandmarks = landmarks;
-    start = std::chrono::steady_clock::now();
+    timer.Restart();
     const LandmarkMDSResult result =
       ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-    const double seconds = SecondsSince(start);
+    const double seconds = timer.GetSeconds();
     const double allPairs =
       ComputeNormalizedStress(result.Points, reference.LandmarkIds, reference.LandmarkDistances);
     const double ratio = allPairs / reference.NormalizedStressAfter;
