@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Tests of the MDS numerical core (LandmarkMDS, ProcrustesAlignment) without VTK.
+// Tests of the MDS numerical core (LandmarkMDS and its steps, ProcrustesAlignment) without VTK.
 // Prints the measured values; returns 0 when every check passes.
 #include "DijkstraGeodesics.h"
 #include "GeodesicSolver.h"
@@ -7,11 +7,11 @@
 #include "MeshEmbedding.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "ProcrustesAlignment.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -28,7 +28,6 @@ using namespace meshskeleton;
 using meshskeleton::testing::Check;
 using meshskeleton::testing::FailureCount;
 using meshskeleton::testing::IsContinuousIntegration;
-using meshskeleton::testing::SecondsSince;
 
 namespace
 {
@@ -218,19 +217,26 @@ void TestProcrustes()
     "similarity alignment recovers scale 2.5");
 }
 
+/// `count` points uniform in the box [0, 3] x [0, 2] x [0, 1].
+Eigen::MatrixX3d MakeRandomConfiguration(int count, unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Eigen::MatrixX3d points(count, 3);
+  for (int i = 0; i < count; ++i)
+  {
+    points.row(i) =
+      Eigen::RowVector3d(3.0 * uniform(generator), 2.0 * uniform(generator), uniform(generator));
+  }
+  return points;
+}
+
 void TestEuclideanRecovery()
 {
   std::printf("(1) Euclidean distances of a known 3-D configuration are reproduced\n");
   for (int count : { 1500, 20000 })
   {
-    std::mt19937 generator(11);
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    Eigen::MatrixX3d truth(count, 3);
-    for (int i = 0; i < count; ++i)
-    {
-      truth.row(i) =
-        Eigen::RowVector3d(3.0 * uniform(generator), 2.0 * uniform(generator), uniform(generator));
-    }
+    const Eigen::MatrixX3d truth = MakeRandomConfiguration(count, 11);
     DistanceRowFunction euclidean = [&](int source, double* row)
     {
       for (int i = 0; i < count; ++i)
@@ -247,9 +253,9 @@ void TestEuclideanRecovery()
       LandmarkMDSParameters parameters;
       parameters.Method = method;
       parameters.NumberOfLandmarks = 32;
-      const auto start = std::chrono::steady_clock::now();
+      const Timer timer;
       const LandmarkMDSResult result = ComputeLandmarkMDS(count, euclidean, {}, parameters);
-      const double seconds = SecondsSince(start);
+      const double seconds = timer.GetSeconds();
       const double relativeRms =
         AlignProcrustes(result.Points, truth).RootMeanSquareDistance / Diagonal(truth);
       std::printf("  N=%d %s: RMS/diagonal %.3g, stress before %.3g after %.3g, %.3f s\n", count,
@@ -320,14 +326,14 @@ void TestPoseInvariance()
       }
       LandmarkMDSParameters parameters;
       parameters.Method = method;
-      const auto start = std::chrono::steady_clock::now();
+      const Timer timer;
       double inputRms = 0.0, embeddingRms = 0.0;
       MeasurePose(straight, bent, parameters, inputRms, embeddingRms);
       std::printf(
         "  radius %.2f bend %3.0f deg N=%d %s: RMS/diagonal input %.4f -> MDS %.4f (%.2f s)\n",
         c.Radius, c.BendDegrees, straight.GetNumberOfVertices(),
         method == MDSMethod::Landmark ? "landmark L=64" : "full matrix  ", inputRms, embeddingRms,
-        SecondsSince(start));
+        timer.GetSeconds());
       Check(embeddingRms < 0.6 * inputRms, "MDS removes most of the pose difference");
       if (c.Required)
       {
@@ -378,11 +384,11 @@ void TestToscaPoses(const std::string& dataDirectory)
     }
     LandmarkMDSParameters parameters;
     parameters.Method = MDSMethod::Landmark;
-    const auto start = std::chrono::steady_clock::now();
+    const Timer timer;
     double inputRms = 0.0, embeddingRms = 0.0;
     MeasurePose(first, second, parameters, inputRms, embeddingRms);
     std::printf("  %s N=%d landmark L=64: RMS/diagonal input %.4f -> MDS %.4f (%.2f s)\n", name,
-      first.GetNumberOfVertices(), inputRms, embeddingRms, SecondsSince(start));
+      first.GetNumberOfVertices(), inputRms, embeddingRms, timer.GetSeconds());
     Check(embeddingRms < inputRms, "MDS reduces the pose difference");
   }
 }
@@ -395,9 +401,9 @@ void TestLandmarkVersusFull()
   const int count = mesh.GetNumberOfVertices();
   LandmarkMDSParameters full;
   full.Method = MDSMethod::FullMatrix;
-  auto start = std::chrono::steady_clock::now();
+  Timer timer;
   const LandmarkMDSResult reference = ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), full);
-  const double fullSeconds = SecondsSince(start);
+  const double fullSeconds = timer.GetSeconds();
   std::printf("  N=%d full: stress classical %.5f -> SMACOF %.5f, %.2f s\n", count,
     reference.NormalizedStressBefore, reference.NormalizedStressAfter, fullSeconds);
   Check(reference.Success && IsNonIncreasing(reference.StressHistory),
@@ -407,10 +413,10 @@ void TestLandmarkVersusFull()
     LandmarkMDSParameters parameters;
     parameters.Method = MDSMethod::Landmark;
     parameters.NumberOfLandmarks = landmarks;
-    start = std::chrono::steady_clock::now();
+    timer.Restart();
     const LandmarkMDSResult result =
       ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-    const double seconds = SecondsSince(start);
+    const double seconds = timer.GetSeconds();
     const double allPairs =
       ComputeNormalizedStress(result.Points, reference.LandmarkIds, reference.LandmarkDistances);
     const double ratio = allPairs / reference.NormalizedStressAfter;
@@ -439,10 +445,8 @@ void TestDeterminismAndErrors()
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
   const LandmarkMDSResult second =
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-  parameters.NumberOfThreads = 1;
   const LandmarkMDSResult single =
-    ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-  parameters.NumberOfThreads = 0;
+    ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters, GetSerialParallelFor());
   parameters.RandomSeed = 99;
   const LandmarkMDSResult otherSeed =
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
@@ -482,9 +486,53 @@ void TestDeterminismAndErrors()
   Check(!disconnected.Success && !disconnected.Error.empty(), "infinite distances are rejected");
 
   int calls = 0;
-  const LandmarkMDSResult aborted = ComputeLandmarkMDS(count, oracle.Row(), {}, parameters,
+  const LandmarkMDSResult aborted = ComputeLandmarkMDS(count, oracle.Row(), {}, parameters, {},
     [&](double fraction) { return ++calls < 10 && fraction < 1.0; });
   Check(!aborted.Success && aborted.Error == "aborted" && calls == 10, "progress callback aborts");
+}
+
+/// Work large enough to run in parallel gives the same bits whatever runs the vertex blocks:
+/// the default std::thread runner, one thread, or uneven chunks taken in reverse order.
+void TestParallelForIndependence()
+{
+  std::printf("(6) results independent of the parallel-for\n");
+  const ParallelFor reversedChunks = [](std::int64_t begin, std::int64_t end,
+                                       const std::function<void(std::int64_t, std::int64_t)>& body)
+  {
+    for (std::int64_t last = end; last > begin; last -= 3)
+    {
+      body(std::max(begin, last - 3), last);
+    }
+  };
+  for (const auto& [count, method] :
+    { std::make_pair(20000, MDSMethod::Landmark), std::make_pair(2100, MDSMethod::FullMatrix) })
+  {
+    const Eigen::MatrixX3d truth = MakeRandomConfiguration(count, 3);
+    // Not Euclidean (squared distances), so the refinement has work to do.
+    DistanceRowFunction distorted = [&](int source, double* row)
+    {
+      for (int i = 0; i < count; ++i)
+      {
+        row[i] = (truth.row(i) - truth.row(source)).squaredNorm();
+      }
+    };
+    LandmarkMDSParameters parameters;
+    parameters.Method = method;
+    parameters.NumberOfLandmarks = 128;
+    parameters.NumberOfIterations = 10;
+    const LandmarkMDSResult threads = ComputeLandmarkMDS(count, distorted, {}, parameters);
+    const LandmarkMDSResult serial =
+      ComputeLandmarkMDS(count, distorted, {}, parameters, GetSerialParallelFor());
+    const LandmarkMDSResult chunks =
+      ComputeLandmarkMDS(count, distorted, {}, parameters, reversedChunks);
+    std::printf("  N=%d %s: stress %.5f -> %.5f\n", count,
+      method == MDSMethod::Landmark ? "landmark L=128" : "full matrix",
+      threads.NormalizedStressBefore, threads.NormalizedStressAfter);
+    Check(threads.Success && threads.Points == serial.Points && threads.Points == chunks.Points &&
+        threads.StressHistory == serial.StressHistory &&
+        threads.StressHistory == chunks.StressHistory,
+      "all threads, one thread and reversed uneven chunks give identical points and stresses");
+  }
 }
 
 void TestEdgeGraphSampling()
@@ -525,7 +573,6 @@ void TestEdgeGraphSampling()
   parameters.Sampling = LandmarkSampling::EdgeGraph;
   const LandmarkMDSResult graph = ComputeMeshEmbedding(*solver, mesh, parameters);
   const LandmarkMDSResult again = ComputeMeshEmbedding(*solver, mesh, parameters);
-  parameters.NumberOfThreads = 1;
   const LandmarkMDSResult single =
     ComputeMeshEmbedding(*solver, mesh, parameters, GetSerialParallelFor());
   std::printf("  stress on the rows: rows sampling %.5f, edge-graph sampling %.5f; embeddings "
@@ -553,6 +600,7 @@ int main(int argc, char** argv)
   TestLandmarkVersusFull();
   TestDeterminismAndErrors();
   TestEdgeGraphSampling();
+  TestParallelForIndependence();
   std::printf("%s (%d failure%s)\n", FailureCount() == 0 ? "PASS" : "FAIL", FailureCount(),
     FailureCount() == 1 ? "" : "s");
   return FailureCount() == 0 ? 0 : 1;
