@@ -78,7 +78,7 @@ void Search(const TriangleMesh& mesh, const std::vector<int>& sources,
       }
       if constexpr (!Lean)
       {
-        if (search.CanEnter && !search.CanEnter(*n))
+        if (search.CanEnter && !search.CanEnter(*n, candidate))
         {
           continue;
         }

@@ -28,9 +28,9 @@ struct EdgeGraphSearch
   /// Vertices farther than this from every source are not reached (their distance stays as it
   /// was).
   double MaximumDistance = Infinity;
-  /// When set, the search enters only the vertices for which it returns true (the sources are
-  /// always entered).
-  std::function<bool(int vertex)> CanEnter;
+  /// When set, the search enters a vertex only when this returns true for it and the distance
+  /// it would get (the sources are always entered).
+  std::function<bool(int vertex, double distance)> CanEnter;
   /// When set, called once per settled vertex in increasing distance; returning false stops the
   /// search (the vertices already reached keep their tentative distances).
   std::function<bool(int vertex, double distance)> Settle;

@@ -229,10 +229,6 @@ std::vector<int> FindBandFaces(const TriangleMesh& mesh, const std::vector<int>&
   const double branchSearch = std::max(width, width / branchFraction);
   double coreReach = 0.0;    // largest settled core distance
   bool coreExhausted = true; // every core vertex was settled below the width
-  // Each side has its own reach: CanEnter recomputes the candidate distance from the vertex
-  // being settled, with the same arithmetic as the search.
-  int settling = -1;
-  double settlingDistance = 0.0;
   std::vector<int> touched;
   EdgeGraphSearch search;
   search.Touched = &touched;
@@ -247,18 +243,16 @@ std::vector<int> FindBandFaces(const TriangleMesh& mesh, const std::vector<int>&
     {
       coreReach = std::max(coreReach, value);
     }
-    settling = v;
-    settlingDistance = value;
     return true;
   };
-  search.CanEnter = [&](int n)
+  // Each side has its own reach.
+  search.CanEnter = [&](int n, double candidate)
   {
     const int label = vertexLabels[n];
     if (label != 0 && label != branch)
     {
       return false;
     }
-    const double candidate = settlingDistance + (mesh.GetPoint(n) - mesh.GetPoint(settling)).norm();
     if (candidate > (label == 0 ? width : branchSearch))
     {
       coreExhausted = coreExhausted && label != 0;

@@ -479,7 +479,7 @@ void SplitByEdgeDijkstra(const TriangleMesh& mesh, const std::vector<int>& sourc
   }
   EdgeGraphSearch search;
   search.Owner = &owner;
-  search.CanEnter = [&](int vertex) { return label[vertex] == pieceLabel; };
+  search.CanEnter = [&](int vertex, double) { return label[vertex] == pieceLabel; };
   search.Settle = [&](int vertex, double)
   {
     label[vertex] = owner[vertex];
