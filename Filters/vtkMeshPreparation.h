@@ -10,17 +10,17 @@
  * that needs no cleaning keeps its point ids); triangles that became degenerate (a repeated corner,
  * or an area below DegenerateAreaTolerance times the squared diagonal) and repeated triangles are
  * dropped; vertices and lines are dropped; unused points are removed. Windings are made
- * consistent where two triangles cross an edge the same way (vtkPolyDataNormals' consistency
- * traversal, without splitting: points and triangle order are kept), and a closed component wound
- * clockwise (normals pointing inwards, negative signed volume) has its triangles turned round, so
- * that inside tests and concave creases read right downstream; an open component keeps its
- * overall winding.
+ * consistent where two triangles cross an edge the same way (the consistency traversal of
+ * vtkPolyDataNormals, without splitting: points and triangle order are kept), and a closed
+ * component wound clockwise (normals pointing inwards, negative signed volume) has its triangles
+ * turned round, so that inside tests and concave creases read right downstream; an open component
+ * keeps its overall winding.
  *
  * The report, computed on the cleaned mesh: connected components (union-find over the triangles'
- * edges), boundary loops and non-manifold edges (from the sorted edge list; loops are the
- * connected pieces of the boundary edges), the Euler characteristic V - E + F, and the genus
- * g = (2 C - chi - B) / 2, summed over components, which is -1 (undefined) when the mesh has
- * non-manifold edges.
+ * edges), boundary loops and non-manifold edges (edges of one triangle and of three or more;
+ * loops are the connected pieces of the boundary edges), the Euler characteristic V - E + F, and
+ * the genus g = (2 C - chi - B) / 2, summed over components, which is -1 (undefined) when the mesh
+ * has non-manifold edges.
  *
  * Input: vtkPolyData with polygons (or strips). A mesh without any polygon, or with a NaN/Inf
  * coordinate, is an error.
@@ -30,6 +30,10 @@
  * `NumberOfDroppedCells`, `NumberOfReorientedTriangles` (one value each; removed points are the
  * merged and the unused ones, dropped cells the degenerate and repeated triangles and the vertices
  * and lines), also returned by the getters after an update.
+ *
+ * The filter does the VTK part (triangulation, merging points, the arrays); the dropped triangles,
+ * the report and the windings are the core stage Preparation's (DroppedTriangles, MeshTopology,
+ * TriangleOrientation).
  */
 #ifndef vtkMeshPreparation_h
 #define vtkMeshPreparation_h

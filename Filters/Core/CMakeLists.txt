@@ -26,10 +26,10 @@ function (meshskeleton_add_core_library stage)
 endfunction ()
 
 if (NOT TARGET MeshSkeletonCore)
-  foreach (_stage IN ITEMS Common Geodesics Embedding Segmentation Skeleton Pipeline)
+  foreach (_stage IN ITEMS Common Preparation Geodesics Embedding Segmentation Skeleton Pipeline)
     add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/${_stage}"
       "${CMAKE_CURRENT_BINARY_DIR}/${_stage}")
   endforeach ()
   add_library(MeshSkeletonCore INTERFACE)
-  target_link_libraries(MeshSkeletonCore INTERFACE MeshSkeletonPipeline)
+  target_link_libraries(MeshSkeletonCore INTERFACE MeshSkeletonPreparation MeshSkeletonPipeline)
 endif ()
