@@ -56,6 +56,87 @@ bool ConvertPolygons(
   return true;
 }
 
+/// The polygons and strips of `input` as triangles, with its point data; vertices and lines are
+/// not part of a surface. A mesh of triangles only (the usual case) skips the triangulation.
+vtkSmartPointer<vtkPolyData> TriangulateSurface(vtkPolyData* input)
+{
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(input->GetPoints());
+  surface->SetPolys(input->GetPolys());
+  surface->SetStrips(input->GetStrips());
+  surface->GetPointData()->PassData(input->GetPointData());
+  if (input->GetNumberOfVerts() + input->GetNumberOfLines() == 0)
+  {
+    surface->GetCellData()->PassData(input->GetCellData()); // Same cell order: polygons, strips.
+  }
+  vtkSmartPointer<vtkPolyData> triangulated = surface.GetPointer();
+  if (input->GetNumberOfStrips() > 0 || input->GetPolys()->IsHomogeneous() != 3)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(surface);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    triangulated = triangulate->GetOutput();
+  }
+  return triangulated;
+}
+
+/// `cleaned` without the triangles `dropped` marks (`mesh` holds its triangles), with the point
+/// and cell data of what is kept, and without the points that only dropped triangles used.
+vtkSmartPointer<vtkPolyData> KeepTriangles(
+  vtkPolyData* cleaned, const meshskeleton::TriangleMesh& mesh, const std::vector<char>& dropped)
+{
+  vtkNew<vtkCellArray> triangles;
+  triangles->AllocateEstimate(cleaned->GetNumberOfPolys(), 3);
+  vtkNew<vtkPolyData> kept;
+  kept->SetPoints(cleaned->GetPoints());
+  kept->GetPointData()->PassData(cleaned->GetPointData());
+  kept->GetCellData()->CopyAllocate(cleaned->GetCellData(), cleaned->GetNumberOfPolys());
+  for (int t = 0; t < mesh.GetNumberOfTriangles(); ++t)
+  {
+    if (!dropped[t])
+    {
+      const std::array<int, 3>& corners = mesh.GetTriangle(t);
+      const vtkIdType ids[3] = { corners[0], corners[1], corners[2] };
+      kept->GetCellData()->CopyData(cleaned->GetCellData(), t, triangles->InsertNextCell(3, ids));
+    }
+  }
+  kept->SetPolys(triangles);
+  if (triangles->GetNumberOfCells() == cleaned->GetNumberOfPolys())
+  {
+    return kept;
+  }
+  vtkNew<vtkStaticCleanPolyData> removeUnused;
+  removeUnused->SetInputData(kept);
+  removeUnused->SetTolerance(0.0);
+  removeUnused->RemoveUnusedPointsOn();
+  removeUnused->Update();
+  return removeUnused->GetOutput();
+}
+
+/// The point and cell arrays ComponentId of `topology` (a triangle's is its first corner's).
+void AddComponentArrays(vtkPolyData* output, const meshskeleton::TriangleMesh& mesh,
+  const meshskeleton::MeshTopology& topology)
+{
+  vtkNew<vtkIdTypeArray> pointComponent;
+  pointComponent->SetName("ComponentId");
+  pointComponent->SetNumberOfValues(mesh.GetNumberOfVertices());
+  for (int vertex = 0; vertex < mesh.GetNumberOfVertices(); ++vertex)
+  {
+    pointComponent->SetValue(vertex, topology.ComponentOfVertex[vertex]);
+  }
+  vtkNew<vtkIdTypeArray> cellComponent;
+  cellComponent->SetName("ComponentId");
+  cellComponent->SetNumberOfValues(mesh.GetNumberOfTriangles());
+  for (int t = 0; t < mesh.GetNumberOfTriangles(); ++t)
+  {
+    cellComponent->SetValue(t, topology.ComponentOfVertex[mesh.GetTriangle(t)[0]]);
+  }
+  output->GetPointData()->AddArray(pointComponent);
+  output->GetCellData()->AddArray(cellComponent);
+}
+
 } // namespace
 
 vtkMeshPreparation::vtkMeshPreparation() = default;
@@ -87,27 +168,7 @@ int vtkMeshPreparation::RequestData(
     }
   }
 
-  // Polygons and strips to triangles; vertices and lines are not part of a surface. A mesh of
-  // triangles only (the usual case) skips the triangulation.
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(input->GetPoints());
-  surface->SetPolys(input->GetPolys());
-  surface->SetStrips(input->GetStrips());
-  surface->GetPointData()->PassData(input->GetPointData());
-  if (input->GetNumberOfVerts() + input->GetNumberOfLines() == 0)
-  {
-    surface->GetCellData()->PassData(input->GetCellData()); // Same cell order: polygons, strips.
-  }
-  vtkSmartPointer<vtkPolyData> triangulated = surface.GetPointer();
-  if (input->GetNumberOfStrips() > 0 || input->GetPolys()->IsHomogeneous() != 3)
-  {
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(surface);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    triangulated = triangulate->GetOutput();
-  }
+  vtkSmartPointer<vtkPolyData> triangulated = TriangulateSurface(input);
   this->UpdateProgress(0.3);
   if (this->GetAbortExecute())
   {
@@ -148,40 +209,16 @@ int vtkMeshPreparation::RequestData(
     (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]);
   const std::vector<char> dropped =
     meshskeleton::FindDroppedTriangles(mesh, this->DegenerateAreaTolerance * diagonalSquared);
-  vtkNew<vtkCellArray> triangles;
-  triangles->AllocateEstimate(cleaned->GetNumberOfPolys(), 3);
-  vtkNew<vtkPolyData> kept;
-  kept->SetPoints(cleaned->GetPoints());
-  kept->GetPointData()->PassData(cleaned->GetPointData());
-  kept->GetCellData()->CopyAllocate(cleaned->GetCellData(), cleaned->GetNumberOfPolys());
-  for (int t = 0; t < mesh.GetNumberOfTriangles(); ++t)
+  vtkSmartPointer<vtkPolyData> prepared = KeepTriangles(cleaned, mesh, dropped);
+  if (prepared->GetNumberOfPolys() == 0)
   {
-    if (!dropped[t])
-    {
-      const std::array<int, 3>& corners = mesh.GetTriangle(t);
-      const vtkIdType ids[3] = { corners[0], corners[1], corners[2] };
-      kept->GetCellData()->CopyData(cleaned->GetCellData(), t, triangles->InsertNextCell(3, ids));
-    }
+    vtkErrorMacro(<< "No triangle is left after removing degenerate ones.");
+    return 0;
   }
-  kept->SetPolys(triangles);
-  vtkSmartPointer<vtkPolyData> prepared = kept;
-  if (triangles->GetNumberOfCells() < cleaned->GetNumberOfPolys())
+  if (prepared->GetNumberOfPolys() < cleaned->GetNumberOfPolys() &&
+    !ConvertPolygons(this, prepared, mesh))
   {
-    if (triangles->GetNumberOfCells() == 0)
-    {
-      vtkErrorMacro(<< "No triangle is left after removing degenerate ones.");
-      return 0;
-    }
-    vtkNew<vtkStaticCleanPolyData> removeUnused;
-    removeUnused->SetInputData(kept);
-    removeUnused->SetTolerance(0.0);
-    removeUnused->RemoveUnusedPointsOn();
-    removeUnused->Update();
-    prepared = removeUnused->GetOutput();
-    if (!ConvertPolygons(this, prepared, mesh))
-    {
-      return 0;
-    }
+    return 0;
   }
   this->NumberOfRemovedPoints = input->GetNumberOfPoints() - prepared->GetNumberOfPoints();
   this->NumberOfDroppedCells = triangulatedCount - prepared->GetNumberOfPolys() +
@@ -202,21 +239,6 @@ int vtkMeshPreparation::RequestData(
   this->Genus = topology.Genus;
   this->NumberOfReorientedTriangles = orientation.NumberOfReorientedTriangles;
 
-  vtkNew<vtkIdTypeArray> pointComponent;
-  pointComponent->SetName("ComponentId");
-  pointComponent->SetNumberOfValues(mesh.GetNumberOfVertices());
-  for (int vertex = 0; vertex < mesh.GetNumberOfVertices(); ++vertex)
-  {
-    pointComponent->SetValue(vertex, topology.ComponentOfVertex[vertex]);
-  }
-  vtkNew<vtkIdTypeArray> cellComponent;
-  cellComponent->SetName("ComponentId");
-  cellComponent->SetNumberOfValues(mesh.GetNumberOfTriangles());
-  for (int t = 0; t < mesh.GetNumberOfTriangles(); ++t)
-  {
-    cellComponent->SetValue(t, topology.ComponentOfVertex[mesh.GetTriangle(t)[0]]);
-  }
-
   output->ShallowCopy(prepared);
   if (orientation.CornersChanged)
   {
@@ -229,8 +251,7 @@ int vtkMeshPreparation::RequestData(
     }
     output->SetPolys(oriented);
   }
-  output->GetPointData()->AddArray(pointComponent);
-  output->GetCellData()->AddArray(cellComponent);
+  AddComponentArrays(output, mesh, topology);
   vtkFieldData* fieldData = output->GetFieldData();
   AddCount(fieldData, "NumberOfComponents", this->NumberOfComponents);
   AddCount(fieldData, "NumberOfBoundaryLoops", this->NumberOfBoundaryLoops);
