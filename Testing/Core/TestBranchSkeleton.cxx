@@ -11,6 +11,7 @@
 #include "BranchSkeleton.h"
 #include "GeodesicSolver.h"
 #include "InsideMesh.h"
+#include "MeshSkeletonTestUtilities.h"
 #include "NodeRings.h"
 #include "SkeletonTree.h"
 #include "SyntheticMeshes.h"
@@ -33,17 +34,6 @@ constexpr double CapsuleRadius = 1.0;
 constexpr double CylinderHeight = 6.0;
 constexpr double CapsuleLength = CylinderHeight + 2.0 * CapsuleRadius;
 constexpr double BranchThreshold = -CapsuleRadius + 0.4 * CapsuleLength; // z = 2.2
-int Failures = 0;
-
-void Check(bool condition, const char* what, double measured, double limit)
-{
-  std::printf(
-    "[%s] %-64s measured %.6g (limit %.6g)\n", condition ? " ok " : "FAIL", what, measured, limit);
-  if (!condition)
-  {
-    ++Failures;
-  }
-}
 
 /// Deterministic value in [-1, 1] (integer hash, portable across standard libraries).
 double Jitter(std::uint32_t a, std::uint32_t b)
@@ -218,7 +208,7 @@ double TiltedLoopRadius(double slope)
 
 /// `loopTop`: highest z of the loop vertices (sp_min is reached there); `loopRadius`: exact
 /// mean radius of the loop curve.
-void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
+void TestCapsuleBranch(testing::Checker& check, const char* name, const TriangleMesh& mesh,
   const std::vector<int>& segmentIds, int tip, double loopTop, double loopRadius,
   GeodesicMethod method, NodeRingMethod ringMethod)
 {
@@ -232,7 +222,7 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
   options.Method = ringMethod;
   const std::vector<int> loop = ComputeBranchLoopVertices(mesh, segmentIds, 1);
   const BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, loop, options);
-  Check(rings.Valid, "node rings valid", rings.Valid ? 1 : 0, 1);
+  check.Measured("node rings valid", rings.Valid, rings.Valid ? 1 : 0, 1);
   if (!rings.Valid)
   {
     std::printf("   error: %s\n", rings.Error.c_str());
@@ -245,17 +235,17 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
   // Dijkstra over-estimates by its metrication error (6% measured on this mesh).
   const double expectedLoopDistance = 0.5 * Pi * CapsuleRadius + CylinderHeight - loopTop;
   const double distanceTolerance = method == GeodesicMethod::Dijkstra ? 0.10 : 0.02;
-  Check(std::abs(rings.MinimumLoopDistance / expectedLoopDistance - 1.0) <= distanceTolerance,
-    "sp_min / exact pole-to-loop distance - 1",
+  check.Measured("sp_min / exact pole-to-loop distance - 1",
+    std::abs(rings.MinimumLoopDistance / expectedLoopDistance - 1.0) <= distanceTolerance,
     rings.MinimumLoopDistance / expectedLoopDistance - 1.0, distanceTolerance);
   std::printf("   sp_min %.4f sp_max %.4f (exact ~%.4f), loop vertices %d\n",
     rings.MinimumLoopDistance, rings.MaximumLoopDistance, expectedLoopDistance,
     rings.NumberOfLoopVertices);
   // The loop curve zigzags between the vertex rows: its centroid is off by a fraction of an
   // edge length when the loop is tilted (0.014 measured).
-  Check(AxisDistance(rings.LoopCenter) <= 0.025, "loop centre distance to the axis",
+  check.Measured("loop centre distance to the axis", AxisDistance(rings.LoopCenter) <= 0.025,
     AxisDistance(rings.LoopCenter), 0.025);
-  Check(std::abs(rings.LoopRadius - loopRadius) <= 0.02, "loop radius - exact loop radius",
+  check.Measured("loop radius - exact loop radius", std::abs(rings.LoopRadius - loopRadius) <= 0.02,
     rings.LoopRadius - loopRadius, 0.02);
 
   int validRings = 0;
@@ -293,7 +283,7 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
 
   BranchSkeletonOptions skeletonOptions;
   const BranchPolyline branch = BuildBranchSkeleton(mesh, rings, skeletonOptions);
-  Check(branch.Valid && branch.Points.size() >= 2, "branch polyline has points",
+  check.Measured("branch polyline has points", branch.Valid && branch.Points.size() >= 2,
     static_cast<double>(branch.Points.size()), 2);
   if (!branch.Valid || branch.Points.size() < 2)
   {
@@ -315,8 +305,8 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
   // The paper's bands are ill-conditioned (see NodeRings.h): measured, not required.
   if (contours)
   {
-    Check(meanAxisDistance <= 0.02 * CapsuleLength, "mean distance of the polyline to the axis",
-      meanAxisDistance, 0.02 * CapsuleLength);
+    check.Measured("mean distance of the polyline to the axis",
+      meanAxisDistance <= 0.02 * CapsuleLength, meanAxisDistance, 0.02 * CapsuleLength);
   }
   else
   {
@@ -324,7 +314,7 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
                 "length)\n",
       meanAxisDistance, 100.0 * meanAxisDistance / CapsuleLength);
   }
-  Check(branch.DirectionAgreement >= 0.99, "agreement with the PF -> loop direction hint",
+  check.Measured("agreement with the PF -> loop direction hint", branch.DirectionAgreement >= 0.99,
     branch.DirectionAgreement, 0.99);
 
   // Ordered tip -> loop: z decreases, last point is the loop centre.
@@ -333,15 +323,17 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
   {
     increases += branch.Points[i].z() > branch.Points[i - 1].z() + 1e-9 ? 1 : 0;
   }
-  Check(increases == 0, "steps going back towards the tip (z increasing)", increases, 0);
-  Check((branch.Points.back() - rings.LoopCenter).norm() < 1e-12, "last point is the loop centre",
+  check.Measured("steps going back towards the tip (z increasing)", increases == 0, increases, 0);
+  check.Measured("last point is the loop centre",
+    (branch.Points.back() - rings.LoopCenter).norm() < 1e-12,
     (branch.Points.back() - rings.LoopCenter).norm(), 1e-12);
   // Starts at the first ring, not at the surface.
   const double tipGap = (branch.Points.front() - mesh.GetPoint(tip)).norm();
   const int firstRing = branch.RingIndices.front();
-  Check(firstRing >= 0 && (branch.Points.front() - rings.Rings[firstRing].Center).norm() < 1e-12,
-    "first point is the first kept ring centre", firstRing, 0);
-  Check(tipGap > 1e-3 * CapsuleLength, "gap between the first point and PF_1", tipGap,
+  check.Measured("first point is the first kept ring centre",
+    firstRing >= 0 && (branch.Points.front() - rings.Rings[firstRing].Center).norm() < 1e-12,
+    firstRing, 0);
+  check.Measured("gap between the first point and PF_1", tipGap > 1e-3 * CapsuleLength, tipGap,
     1e-3 * CapsuleLength);
 
   // The last stretch, from the last ring centre to the loop centre: iso-contours of sp stop at
@@ -353,22 +345,22 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
     rings.RingSpacing);
   if (ringMethod == NodeRingMethod::LoopBlendedContours)
   {
-    Check(lastStretch <= 2.0 * rings.RingSpacing,
-      "blended rings reach the loop: last stretch in ring spacings",
-      lastStretch / rings.RingSpacing, 2.0);
+    check.Measured("blended rings reach the loop: last stretch in ring spacings",
+      lastStretch <= 2.0 * rings.RingSpacing, lastStretch / rings.RingSpacing, 2.0);
   }
 
   if (contours)
   {
-    Check(validRings == options.NumberOfNodeRings, "valid iso-contour rings", validRings,
+    check.Measured("valid iso-contour rings", validRings == options.NumberOfNodeRings, validRings,
       options.NumberOfNodeRings);
-    Check(splitRings == 0 && openRings == 0, "contours split or open", splitRings + openRings, 0);
-    Check(cylinderRings > 0 && maximumRadiusError <= 0.03,
-      "max |ring radius - capsule radius| on the cylinder", maximumRadiusError, 0.03);
+    check.Measured(
+      "contours split or open", splitRings == 0 && openRings == 0, splitRings + openRings, 0);
+    check.Measured("max |ring radius - capsule radius| on the cylinder",
+      cylinderRings > 0 && maximumRadiusError <= 0.03, maximumRadiusError, 0.03);
   }
   else
   {
-    Check(validRings >= 1, "non-empty paper vertex bands", validRings, 1);
+    check.Measured("non-empty paper vertex bands", validRings >= 1, validRings, 1);
     // Exactly the paper's sets: |H_t| = #{v : sp_min t / m <= sp(v) <= sp_max t / m}.
     int mismatches = 0;
     const int m = options.NumberOfNodeRings;
@@ -381,7 +373,8 @@ void TestCapsuleBranch(const char* name, const TriangleMesh& mesh,
       }
       mismatches += count != rings.Rings[t - 1].NumberOfPoints ? 1 : 0;
     }
-    Check(mismatches == 0, "vertex bands equal the paper's H_t (brute force)", mismatches, 0);
+    check.Measured(
+      "vertex bands equal the paper's H_t (brute force)", mismatches == 0, mismatches, 0);
     std::printf(
       "   vertex bands: max |radius - capsule radius| on the cylinder %.4g\n", maximumRadiusError);
   }
@@ -431,7 +424,7 @@ double MaximumTurningAngle(const SkeletonTree& tree)
   return maximum;
 }
 
-void TestTrees()
+void TestTrees(testing::Checker& check)
 {
   std::printf("-- skeleton trees\n");
   // Y: three branches at 120 degrees ending one unit from the core centre.
@@ -449,17 +442,17 @@ void TestTrees()
     const SkeletonTree tree = JoinSkeleton(branches, core);
     const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
     PrintStatistics("Y with core centre", s);
-    Check(s.NumberOfComponents == 1, "Y: components", s.NumberOfComponents, 1);
-    Check(s.NumberOfEnds == 3, "Y: ends", s.NumberOfEnds, 3);
-    Check(s.NumberOfJunctions == 1, "Y: junctions", s.NumberOfJunctions, 1);
-    Check(s.NumberOfCycles == 0, "Y: cycles", s.NumberOfCycles, 0);
+    check.Measured("Y: components", s.NumberOfComponents == 1, s.NumberOfComponents, 1);
+    check.Measured("Y: ends", s.NumberOfEnds == 3, s.NumberOfEnds, 3);
+    check.Measured("Y: junctions", s.NumberOfJunctions == 1, s.NumberOfJunctions, 1);
+    check.Measured("Y: cycles", s.NumberOfCycles == 0, s.NumberOfCycles, 0);
     int junctionType = 0;
     for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
     {
       junctionType += tree.NodeTypes[v] == SkeletonNodeJunction ? 1 : 0;
     }
-    Check(junctionType == 1 && tree.NodeTypes[0] == SkeletonNodeJunction,
-      "Y: NodeType 2 on the core centre only", junctionType, 1);
+    check.Measured("Y: NodeType 2 on the core centre only",
+      junctionType == 1 && tree.NodeTypes[0] == SkeletonNodeJunction, junctionType, 1);
 
     SkeletonSamples samples = ResampleSkeletonTree(tree, 0.1);
     double maximumGap = 0.0; // farthest sample from its successor along the same edge
@@ -471,8 +464,8 @@ void TestTrees()
       }
     }
     std::printf("   resampled at 0.1: %d samples\n", static_cast<int>(samples.Points.size()));
-    Check(samples.Points.size() >= s.TotalLength / 0.1 && maximumGap <= 0.1 + 1e-12,
-      "resampling: samples >= length / spacing, max gap", maximumGap, 0.1);
+    check.Measured("resampling: samples >= length / spacing, max gap",
+      samples.Points.size() >= s.TotalLength / 0.1 && maximumGap <= 0.1 + 1e-12, maximumGap, 0.1);
   }
   // Core curve with three branches: one in the middle, one near the end of the core (spur to
   // prune), one with a duplicated point and an offset loop centre. The far core end runs 2.9
@@ -489,12 +482,12 @@ void TestTrees()
     const SkeletonTree tree = JoinSkeleton(branches, core);
     const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
     PrintStatistics("core curve + 3 branches", s);
-    Check(s.IsTree(), "core curve: one component, no cycle",
+    check.Measured("core curve: one component, no cycle", s.IsTree(),
       s.NumberOfComponents + s.NumberOfCycles, 1);
-    Check(s.NumberOfEnds == 4, "core curve: ends (3 tips + far core end, spur pruned)",
+    check.Measured("core curve: ends (3 tips + far core end, spur pruned)", s.NumberOfEnds == 4,
       s.NumberOfEnds, 4);
-    Check(s.NumberOfJunctions == 2, "core curve: junctions", s.NumberOfJunctions, 2);
-    Check(s.NumberOfNearCoincidentPairs == 0, "core curve: near-coincident nodes left",
+    check.Measured("core curve: junctions", s.NumberOfJunctions == 2, s.NumberOfJunctions, 2);
+    check.Measured("core curve: near-coincident nodes left", s.NumberOfNearCoincidentPairs == 0,
       s.NumberOfNearCoincidentPairs, 0);
     double maximumX = -1e9;
     for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
@@ -504,7 +497,8 @@ void TestTrees()
         maximumX = std::max(maximumX, tree.Points[v].x());
       }
     }
-    Check(maximumX < 2.75, "core spur beyond the last branch pruned (max core x)", maximumX, 2.75);
+    check.Measured(
+      "core spur beyond the last branch pruned (max core x)", maximumX < 2.75, maximumX, 2.75);
   }
   // The core running 2.5 radii past its only branch (TOSCA wolf's neck with the flipping core)
   // is a spur; 5 radii on the other side is a part of the shape.
@@ -525,8 +519,9 @@ void TestTrees()
     }
     std::printf("   core past its branch: core x in [%.2f, %.2f], %d ends\n", minimumX, maximumX,
       s.NumberOfEnds);
-    Check(s.IsTree() && s.NumberOfEnds == 2 && maximumX < 1.0 + 1e-9 && minimumX < -2.9,
-      "2.5 radii of core past the branch pruned, 5 radii kept (ends)", s.NumberOfEnds, 2);
+    check.Measured("2.5 radii of core past the branch pruned, 5 radii kept (ends)",
+      s.IsTree() && s.NumberOfEnds == 2 && maximumX < 1.0 + 1e-9 && minimumX < -2.9, s.NumberOfEnds,
+      2);
   }
   // A branch meeting the core obliquely: junction smoothing spreads the kink.
   {
@@ -540,8 +535,8 @@ void TestTrees()
     const double after = MaximumTurningAngle(tree);
     std::printf("   oblique branch: max turning angle %.2f deg unsmoothed, %.2f deg smoothed\n",
       before, after);
-    Check(after < 0.75 * before && ComputeSkeletonTreeStatistics(tree).IsTree(),
-      "junction smoothing lowers the max turning angle (deg)", after, 0.75 * before);
+    check.Measured("junction smoothing lowers the max turning angle (deg)",
+      after < 0.75 * before && ComputeSkeletonTreeStatistics(tree).IsTree(), after, 0.75 * before);
   }
   // A branch whose loop lies beyond the end of the core's curve (a tail): the curve goes on to
   // the loop centre's projection, at most MaximumCoreExtensionRadiusFraction radii.
@@ -571,12 +566,12 @@ void TestTrees()
     std::printf("   core end at x = 1, loop centre at x = 2 (4): the core reaches x = %.3f (%.3f); "
                 "%.3f without extension\n",
       nearReach, farReach, unextended);
-    Check(nearTree && std::abs(nearReach - 2.0) < 1e-9, "core curve carried on to a loop beyond it",
-      nearReach, 2.0);
-    Check(farTree && std::abs(farReach - (1.0 + 2.0 * 0.8)) < 1e-9,
-      "core extension capped at 2 end radii", farReach, 1.0 + 2.0 * 0.8);
-    Check(unextendedTree && std::abs(unextended - 1.0) < 1e-9,
-      "MaximumCoreExtensionRadiusFraction 0 attaches at the end", unextended, 1.0);
+    check.Measured("core curve carried on to a loop beyond it",
+      nearTree && std::abs(nearReach - 2.0) < 1e-9, nearReach, 2.0);
+    check.Measured("core extension capped at 2 end radii",
+      farTree && std::abs(farReach - (1.0 + 2.0 * 0.8)) < 1e-9, farReach, 1.0 + 2.0 * 0.8);
+    check.Measured("MaximumCoreExtensionRadiusFraction 0 attaches at the end",
+      unextendedTree && std::abs(unextended - 1.0) < 1e-9, unextended, 1.0);
   }
   // A loop centre 12 ring spacings above the core, the branch arriving at 45 degrees: smoothing
   // rounds the corner at the loop centre and leaves the branch where it is: 0.46 spacings at most
@@ -602,10 +597,10 @@ void TestTrees()
     std::printf("   long link: branch points at most %.3f from the tree (ring spacing %.3f), "
                 "max turning angle %.2f deg, %d nodes\n",
       shift, spacing, MaximumTurningAngle(tree), s.NumberOfNodes);
-    Check(s.IsTree() && shift < 0.75 * spacing,
-      "a long link's smoothing keeps the branch in place (max shift)", shift, 0.75 * spacing);
-    Check(MaximumTurningAngle(tree) < 30.0, "a long link's corner is rounded (max turning, deg)",
-      MaximumTurningAngle(tree), 30.0);
+    check.Measured("a long link's smoothing keeps the branch in place (max shift)",
+      s.IsTree() && shift < 0.75 * spacing, shift, 0.75 * spacing);
+    check.Measured("a long link's corner is rounded (max turning, deg)",
+      MaximumTurningAngle(tree) < 30.0, MaximumTurningAngle(tree), 30.0);
   }
 }
 
@@ -622,7 +617,7 @@ struct Hill
 
 /// FindMainTip on a field made of a low base cone (so that the low superlevel sets are one
 /// piece) and hills standing on it: which hill's top it returns, by vertex id.
-void TestMainTip()
+void TestMainTip(testing::Checker& check)
 {
   std::printf("-- main tip of a field with hills\n");
   const TriangleMesh plane = synthetic::MakeIrregularPlane(80, 80, 0.2, 7u);
@@ -662,12 +657,12 @@ void TestMainTip()
   };
   const int levels = NodeRingOptions().NumberOfMainTipLevels;
   // Measured and expected are vertex ids.
-  auto ExpectVertex = [](int found, int expected, const char* what)
-  { Check(found == expected, what, found, expected); };
+  auto ExpectVertex = [&check](int found, int expected, const char* what)
+  { check.Measured(what, found == expected, found, expected); };
   const std::vector<double> two = makeField({ broad, spike });
   const int broadTop = topOf(two, broad);
   const int spikeTop = topOf(two, spike);
-  Check(two[spikeTop] > two[broadTop], "the spike is the field's maximum", two[spikeTop],
+  check.Measured("the spike is the field's maximum", two[spikeTop] > two[broadTop], two[spikeTop],
     two[broadTop]);
   ExpectVertex(FindMainTip(plane, two, areas, levels), broadTop,
     "no preferred vertex: the top of the larger part, not the maximum");
@@ -702,12 +697,13 @@ void TestMainTip()
 
 int main()
 {
-  TestMainTip();
+  testing::Checker check("TestBranchSkeleton");
+  TestMainTip(check);
   const TriangleMesh mesh = MakeCapsule(40, 40, 10);
   std::printf("capsule: %d vertices, %d triangles, signed volume %.4f (exact %.4f)\n",
     mesh.GetNumberOfVertices(), mesh.GetNumberOfTriangles(), SignedVolume(mesh),
     Pi * CapsuleRadius * CapsuleRadius * (CylinderHeight + 4.0 / 3.0 * CapsuleRadius));
-  Check(SignedVolume(mesh) > 0.0, "capsule is oriented outwards", SignedVolume(mesh), 0.0);
+  check.Measured("capsule is oriented outwards", SignedVolume(mesh) > 0.0, SignedVolume(mesh), 0.0);
 
   std::vector<int> segmentIds(mesh.GetNumberOfVertices(), 0);
   for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
@@ -737,21 +733,21 @@ int main()
   for (GeodesicMethod method :
     { GeodesicMethod::Dijkstra, GeodesicMethod::Heat, GeodesicMethod::Exact })
   {
-    TestCapsuleBranch("capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, method,
+    TestCapsuleBranch(check, "capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, method,
       NodeRingMethod::IsoContours);
   }
-  TestCapsuleBranch("capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, GeodesicMethod::Heat,
-    NodeRingMethod::VertexBands);
-  TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
-    GeodesicMethod::Heat, NodeRingMethod::IsoContours);
-  TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
+  TestCapsuleBranch(check, "capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius,
     GeodesicMethod::Heat, NodeRingMethod::VertexBands);
+  TestCapsuleBranch(check, "tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop,
+    TiltedLoopRadius(0.5), GeodesicMethod::Heat, NodeRingMethod::IsoContours);
+  TestCapsuleBranch(check, "tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop,
+    TiltedLoopRadius(0.5), GeodesicMethod::Heat, NodeRingMethod::VertexBands);
   for (GeodesicMethod method : { GeodesicMethod::Dijkstra, GeodesicMethod::Heat })
   {
-    TestCapsuleBranch("capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, method,
+    TestCapsuleBranch(check, "capsule", mesh, segmentIds, tip, loopTop, CapsuleRadius, method,
       NodeRingMethod::LoopBlendedContours);
-    TestCapsuleBranch("tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop, TiltedLoopRadius(0.5),
-      method, NodeRingMethod::LoopBlendedContours);
+    TestCapsuleBranch(check, "tilted-loop", mesh, tiltedIds, tip, tiltedLoopTop,
+      TiltedLoopRadius(0.5), method, NodeRingMethod::LoopBlendedContours);
   }
 
   // Cross-section re-centring: points off the axis of the cylinder part, on a polyline tilted
@@ -767,7 +763,7 @@ int main()
     }
     const std::vector<Eigen::Vector3d> before = points;
     const int moved = RecenterOnCrossSections(mesh, points, radii);
-    Check(moved == 5, "re-centring moves the 5 interior points", moved, 5);
+    check.Measured("re-centring moves the 5 interior points", moved == 5, moved, 5);
     double worst = 0.0;
     for (std::size_t k = 1; k + 1 < points.size(); ++k)
     {
@@ -775,14 +771,14 @@ int main()
     }
     std::printf("re-centring: worst distance to the axis %.4f radii (before %.4f)\n", worst,
       AxisDistance(before[1]) / CapsuleRadius);
-    Check(worst < 0.03, "re-centred points lie on the axis (radii)", worst, 0.03);
-    Check(points.front() == before.front() && points.back() == before.back(),
-      "re-centring keeps both ends", 0.0, 0.0);
+    check.Measured("re-centred points lie on the axis (radii)", worst < 0.03, worst, 0.03);
+    check.True("re-centring keeps both ends",
+      points.front() == before.front() && points.back() == before.back());
     // A point whose neighbourhood holds no closed section (beyond the mesh) stays.
     std::vector<Eigen::Vector3d> away{ { 10, 0, 1 }, { 10, 0, 1.2 }, { 10, 0, 1.4 } };
     std::vector<double> awayRadii(3, CapsuleRadius);
-    Check(RecenterOnCrossSections(mesh, away, awayRadii) == 0 && away[1].x() == 10.0,
-      "a point away from the mesh stays", 0.0, 0.0);
+    check.True("a point away from the mesh stays",
+      RecenterOnCrossSections(mesh, away, awayRadii) == 0 && away[1].x() == 10.0);
   }
 
   // Validation with the direction hint: a ring centre moved back towards the tip is dropped.
@@ -791,7 +787,7 @@ int main()
     BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingOptions());
     rings.Rings[12].Center = rings.Rings[3].Center;
     const BranchPolyline branch = BuildBranchSkeleton(mesh, rings);
-    Check(branch.NumberOfBacktrackingRings == 1, "centres dropped as backtracking",
+    check.Measured("centres dropped as backtracking", branch.NumberOfBacktrackingRings == 1,
       branch.NumberOfBacktrackingRings, 1);
   }
 
@@ -818,13 +814,15 @@ int main()
     const BranchPolyline branch = BuildBranchSkeleton(mesh, rings, options);
     std::printf("   kept %zu of 20 centres and the loop centre, dropped %d\n",
       branch.Points.size() - 1, branch.NumberOfBacktrackingRings);
-    Check(branch.NumberOfBacktrackingRings == 0 && branch.Points.size() == 21,
-      "every centre of the hairpin kept", branch.NumberOfBacktrackingRings, 0);
+    check.Measured("every centre of the hairpin kept",
+      branch.NumberOfBacktrackingRings == 0 && branch.Points.size() == 21,
+      branch.NumberOfBacktrackingRings, 0);
     BranchRings spiked = rings;
     rings.Rings[15].Center = Eigen::Vector3d(0.9, 0.3, 0.0); // one centre off the way back
     const BranchPolyline noisy = BuildBranchSkeleton(mesh, rings, options);
-    Check(noisy.NumberOfBacktrackingRings == 1 && noisy.Points.size() == 20,
-      "a single centre off the way back is still dropped", noisy.NumberOfBacktrackingRings, 1);
+    check.Measured("a single centre off the way back is still dropped",
+      noisy.NumberOfBacktrackingRings == 1 && noisy.Points.size() == 20,
+      noisy.NumberOfBacktrackingRings, 1);
     // A spike on the way out, 2.5 radii aside: its step in is no turn back, so it is kept, and
     // the next centre, dropped, comes back with the one after it; the spike test removes it.
     spiked.Rings[5].Center = Eigen::Vector3d(0.5, -0.5, 0.0);
@@ -834,8 +832,9 @@ int main()
     {
       farthest = std::max(farthest, -spike.Points[i].y());
     }
-    Check(spike.NumberOfBacktrackingRings == 1 && spike.Points.size() == 20 && farthest < 1e-12,
-      "a spike kept by the step test is removed", farthest, 0.0);
+    check.Measured("a spike kept by the step test is removed",
+      spike.NumberOfBacktrackingRings == 1 && spike.Points.size() == 20 && farthest < 1e-12,
+      farthest, 0.0);
   }
 
   // Whole capsule: branch + core centre -> a path inside the capsule.
@@ -862,15 +861,15 @@ int main()
     const SkeletonTree tree = JoinSkeleton({ branchCurve }, core);
     const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
     PrintStatistics("capsule", s);
-    Check(s.IsTree() && s.NumberOfEnds == 2 && s.NumberOfJunctions == 0,
-      "capsule tree: a path (1 component, 2 ends, 0 junctions)", s.NumberOfEnds, 2);
+    check.Measured("capsule tree: a path (1 component, 2 ends, 0 junctions)",
+      s.IsTree() && s.NumberOfEnds == 2 && s.NumberOfJunctions == 0, s.NumberOfEnds, 2);
     // Nothing merged away: ring centres are ~0.2 radius apart, well beyond the merge distance.
     // The link to the core centre gains at most JunctionSmoothingNeighbourhood nodes.
     const int expected = static_cast<int>(branch.Points.size()) + 1;
-    Check(s.NumberOfNodes >= expected &&
+    check.Measured("capsule tree: nodes (branch points + core centre + link nodes)",
+      s.NumberOfNodes >= expected &&
         s.NumberOfNodes <= expected + SkeletonTreeOptions().JunctionSmoothingNeighbourhood,
-      "capsule tree: nodes (branch points + core centre + link nodes)", s.NumberOfNodes,
-      static_cast<double>(expected));
+      s.NumberOfNodes, static_cast<double>(expected));
     const SkeletonSamples samples = ResampleSkeletonTree(tree, 0.02 * CapsuleLength);
     int inside = 0;
     for (const auto& p : samples.Points)
@@ -878,7 +877,7 @@ int main()
       inside += InsideCapsule(p) ? 1 : 0;
     }
     const double insideFraction = static_cast<double>(inside) / samples.Points.size();
-    Check(insideFraction == 1.0, "capsule tree: inside fraction of resampled points",
+    check.Measured("capsule tree: inside fraction of resampled points", insideFraction == 1.0,
       insideFraction, 1.0);
   }
 
@@ -887,8 +886,8 @@ int main()
   {
     std::printf("-- pocket at the tip\n");
     const TriangleMesh pocket = MakePocketCapsule(40, 40, 10);
-    Check(
-      SignedVolume(pocket) > 0.0, "pocket capsule is oriented outwards", SignedVolume(pocket), 0.0);
+    check.Measured(
+      "pocket capsule is oriented outwards", SignedVolume(pocket) > 0.0, SignedVolume(pocket), 0.0);
     std::vector<int> pocketIds(pocket.GetNumberOfVertices(), 0);
     for (int v = 0; v < pocket.GetNumberOfVertices(); ++v)
     {
@@ -906,8 +905,8 @@ int main()
     }
     std::printf("   first solid ring %d of %zu, %d of the centres before it in the air\n", first,
       rings.Rings.size(), airCentres);
-    Check(
-      first >= 3 && airCentres >= first - 1, "the pocket's rings come first, in the air", first, 3);
+    check.Measured(
+      "the pocket's rings come first, in the air", first >= 3 && airCentres >= first - 1, first, 3);
     const BranchPolyline fromPocket = BuildBranchSkeleton(pocket, rings);
     const BranchPolyline skipped = BuildBranchSkeleton(pocket, rings, {}, first);
     int outside = 0;
@@ -922,18 +921,17 @@ int main()
     }
     std::printf("   points outside the solid: %d of %zu without the skip, %d of %zu with it\n",
       fromPocketOutside, fromPocket.Points.size(), outside, skipped.Points.size());
-    Check(fromPocketOutside >= first / 2, "without the skip the branch runs through the pocket",
-      fromPocketOutside, first / 2);
-    Check(skipped.NumberOfCavityRings == first && outside == 0 &&
+    check.Measured("without the skip the branch runs through the pocket",
+      fromPocketOutside >= first / 2, fromPocketOutside, first / 2);
+    check.Measured("with it every point is in the solid, below the pocket (z)",
+      skipped.NumberOfCavityRings == first && outside == 0 &&
         skipped.Points.front().z() < PocketBottom,
-      "with it every point is in the solid, below the pocket (z)", skipped.Points.front().z(),
-      PocketBottom);
-    Check(FindFirstSolidRing(rings, [](const Eigen::Vector3d&) { return true; }) == 0 &&
-        FindFirstSolidRing(rings, [](const Eigen::Vector3d&) { return false; }) == 0,
-      "all inside or none inside: nothing skipped", 0.0, 0.0);
+      skipped.Points.front().z(), PocketBottom);
+    check.True("all inside or none inside: nothing skipped",
+      FindFirstSolidRing(rings, [](const Eigen::Vector3d&) { return true; }) == 0 &&
+        FindFirstSolidRing(rings, [](const Eigen::Vector3d&) { return false; }) == 0);
   }
 
-  TestTrees();
-  std::printf("%d check(s) failed\n", Failures);
-  return Failures == 0 ? 0 : 1;
+  TestTrees(check);
+  return check.Result();
 }

@@ -11,6 +11,7 @@
 #include "GeodesicSolver.h"
 #include "HeatGeodesics.h"
 #include "LongEdgeSplitting.h"
+#include "MeshSkeletonTestUtilities.h"
 #include "MultiSourceGeodesics.h"
 #include "SurfacePaths.h"
 #include "SyntheticMeshes.h"
@@ -33,17 +34,6 @@ namespace
 {
 
 constexpr double Pi = 3.14159265358979323846;
-int Failures = 0;
-
-void Check(bool condition, const char* what, double measured, double limit)
-{
-  std::printf(
-    "[%s] %-62s measured %.6g (limit %.6g)\n", condition ? " ok " : "FAIL", what, measured, limit);
-  if (!condition)
-  {
-    ++Failures;
-  }
-}
 
 struct ErrorStatistics
 {
@@ -133,14 +123,14 @@ MetricFigures MeasureMetric(const DistanceMatrix& rows, const std::vector<int>& 
   return figures;
 }
 
-void TestSphere()
+void TestSphere(testing::Checker& check)
 {
   std::printf("-- unit icosphere, 10242 vertices: analytic great-circle distance\n");
   const TriangleMesh mesh = synthetic::MakeIcosphere(5);
   const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
   const HeatGeodesicSolver heat(mesh);
   const DijkstraGeodesicSolver dijkstra(mesh);
-  Check(heat.IsValid(), "heat solver valid", heat.IsValid(), 1);
+  check.Measured("heat solver valid", heat.IsValid(), heat.IsValid(), 1);
   double heatMean = 0.0;
   double heatMaximum = 0.0;
   double dijkstraMean = 0.0;
@@ -155,9 +145,10 @@ void TestSphere()
     heatMaximum = std::max(heatMaximum, heatError.Maximum);
     dijkstraMean += dijkstraError.Mean / sources.size();
   }
-  Check(heatMean < 0.005, "heat mean relative error (4 sources)", heatMean, 0.005);
-  Check(heatMaximum < 0.047, "heat max relative error", heatMaximum, 0.047);
-  Check(dijkstraMean < 0.11, "dijkstra mean relative error (metrication)", dijkstraMean, 0.11);
+  check.Measured("heat mean relative error (4 sources)", heatMean < 0.005, heatMean, 0.005);
+  check.Measured("heat max relative error", heatMaximum < 0.047, heatMaximum, 0.047);
+  check.Measured(
+    "dijkstra mean relative error (metrication)", dijkstraMean < 0.11, dijkstraMean, 0.11);
 
   // Irregular sphere: intrinsic Delaunay flips must not hurt, clamping is the fallback.
   const TriangleMesh jittered = synthetic::MakeJitteredIcosphere(5, 0.45, 7);
@@ -171,18 +162,17 @@ void TestSphere()
     RelativeError(delaunayHeat.Compute({ 0 }), exact, jitteredExclusion);
   const ErrorStatistics clampedError =
     RelativeError(clampedHeat.Compute({ 0 }), exact, jitteredExclusion);
-  Check(delaunayHeat.GetNumberOfFlips() > 0, "jittered sphere: intrinsic flips performed",
+  check.Measured("jittered sphere: intrinsic flips performed", delaunayHeat.GetNumberOfFlips() > 0,
     static_cast<double>(delaunayHeat.GetNumberOfFlips()), 1);
-  Check(delaunayError.Mean < 0.010, "jittered sphere: heat (intrinsic Delaunay) mean rel. error",
-    delaunayError.Mean, 0.010);
-  Check(clampedError.Mean < 0.10, "jittered sphere: heat (clamped cotangents) mean rel. error",
-    clampedError.Mean, 0.10);
-  Check(delaunayError.Mean < clampedError.Mean,
-    "jittered sphere: intrinsic Delaunay beats clamping", delaunayError.Mean / clampedError.Mean,
-    1.0);
+  check.Measured("jittered sphere: heat (intrinsic Delaunay) mean rel. error",
+    delaunayError.Mean < 0.010, delaunayError.Mean, 0.010);
+  check.Measured("jittered sphere: heat (clamped cotangents) mean rel. error",
+    clampedError.Mean < 0.10, clampedError.Mean, 0.10);
+  check.Measured("jittered sphere: intrinsic Delaunay beats clamping",
+    delaunayError.Mean < clampedError.Mean, delaunayError.Mean / clampedError.Mean, 1.0);
 }
 
-void TestPlane()
+void TestPlane(testing::Checker& check)
 {
   std::printf("-- irregular unit square 80x80 cells, random diagonals: Euclidean distance\n");
   const TriangleMesh mesh = synthetic::MakeIrregularPlane(80, 80, 0.3, 42);
@@ -194,21 +184,22 @@ void TestPlane()
     const Eigen::Vector3d b = mesh.GetPoint(triangle[2]) - mesh.GetPoint(triangle[0]);
     minimumArea = std::min(minimumArea, 0.5 * (a.x() * b.y() - a.y() * b.x()));
   }
-  Check(minimumArea > 0.0, "plane: smallest signed triangle area", minimumArea, 0.0);
+  check.Measured("plane: smallest signed triangle area", minimumArea > 0.0, minimumArea, 0.0);
 
   const int center = 40 * 81 + 40;
   const HeatGeodesicSolver heat(mesh);
-  Check(heat.HasBoundary(), "plane: boundary detected", heat.HasBoundary(), 1);
+  check.Measured("plane: boundary detected", heat.HasBoundary(), heat.HasBoundary(), 1);
   const std::vector<double> distances = heat.Compute({ center });
   auto exact = [&](int v) { return (mesh.GetPoint(v) - mesh.GetPoint(center)).norm(); };
   const ErrorStatistics error = RelativeError(distances, exact, 3.0 * mesh.GetMeanEdgeLength());
-  Check(error.Mean < 0.0077, "plane: heat mean relative error (center source)", error.Mean, 0.0077);
+  check.Measured(
+    "plane: heat mean relative error (center source)", error.Mean < 0.0077, error.Mean, 0.0077);
   // Corner source: the geodesics run along the boundary, where the heat method is weakest.
   const std::vector<double> cornerDistances = heat.Compute({ 0 });
   auto cornerExact = [&](int v) { return mesh.GetPoint(v).norm(); };
   const ErrorStatistics cornerError =
     RelativeError(cornerDistances, cornerExact, 3.0 * mesh.GetMeanEdgeLength());
-  Check(cornerError.Mean < 0.0085, "plane: heat mean relative error (corner source)",
+  check.Measured("plane: heat mean relative error (corner source)", cornerError.Mean < 0.0085,
     cornerError.Mean, 0.0085);
 
   // Paths across faces: length close to the straight-line distance.
@@ -225,15 +216,15 @@ void TestPlane()
     worstFieldError =
       std::max(worstFieldError, std::abs(length - distances[target]) / distances[target]);
   }
-  Check(reached == static_cast<int>(targets.size()), "plane: paths reach the seed", reached,
-    static_cast<double>(targets.size()));
-  Check(worstPathError < 0.0055, "plane: max |path length - Euclidean| / Euclidean", worstPathError,
-    0.0055);
-  Check(worstFieldError < 0.021, "plane: max |path length - heat distance| / distance",
+  check.Measured("plane: paths reach the seed", reached == static_cast<int>(targets.size()),
+    reached, static_cast<double>(targets.size()));
+  check.Measured("plane: max |path length - Euclidean| / Euclidean", worstPathError < 0.0055,
+    worstPathError, 0.0055);
+  check.Measured("plane: max |path length - heat distance| / distance", worstFieldError < 0.021,
     worstFieldError, 0.021);
 }
 
-void TestObtuseStrip()
+void TestObtuseStrip(testing::Checker& check)
 {
   std::printf("-- strip of flat obtuse triangles (apex ~157 deg), 1 x 0.5: Euclidean distance\n");
   const TriangleMesh mesh = synthetic::MakeObtuseStrip(60, 300, 1.0, 0.5);
@@ -250,15 +241,15 @@ void TestObtuseStrip()
     RelativeError(clampedHeat.Compute({ source }), exact, exclusion);
   std::printf("   %lld intrinsic flips; clamped-cotangent heat mean rel. error %.4f\n",
     static_cast<long long>(delaunayHeat.GetNumberOfFlips()), clampedError.Mean);
-  Check(delaunayHeat.GetNumberOfFlips() > 0, "strip: intrinsic flips performed",
+  check.Measured("strip: intrinsic flips performed", delaunayHeat.GetNumberOfFlips() > 0,
     static_cast<double>(delaunayHeat.GetNumberOfFlips()), 1);
-  Check(delaunayError.Mean < 0.0105, "strip: heat (intrinsic Delaunay) mean rel. error",
+  check.Measured("strip: heat (intrinsic Delaunay) mean rel. error", delaunayError.Mean < 0.0105,
     delaunayError.Mean, 0.0105);
-  Check(std::isfinite(clampedError.Mean) && clampedError.Mean < 0.67,
-    "strip: heat (clamped cotangents) finite, mean rel. error", clampedError.Mean, 0.67);
+  check.Measured("strip: heat (clamped cotangents) finite, mean rel. error",
+    std::isfinite(clampedError.Mean) && clampedError.Mean < 0.67, clampedError.Mean, 0.67);
 }
 
-void TestMetricProperties()
+void TestMetricProperties(testing::Checker& check)
 {
   std::printf("-- metric properties on a torus (R=1, r=0.4, 120x48)\n");
   const TriangleMesh mesh = synthetic::MakeTorus(1.0, 0.4, 120, 48);
@@ -276,18 +267,18 @@ void TestMetricProperties()
   {
     rowDifference = std::max(rowDifference, std::abs(direct[v] - heatRows(5, v)));
   }
-  Check(rowDifference < 1e-12, "parallel rows == sequential Compute (max abs diff)", rowDifference,
-    1e-12);
+  check.Measured("parallel rows == sequential Compute (max abs diff)", rowDifference < 1e-12,
+    rowDifference, 1e-12);
 
   const double h = mesh.GetMeanEdgeLength();
   const MetricFigures heatMetric = MeasureMetric(heatRows, samples, h);
   const MetricFigures dijkstraMetric = MeasureMetric(dijkstraRows, samples, h);
-  Check(heatMetric.MeanAsymmetry < 0.02, "heat symmetry: mean |d(a,b)-d(b,a)| / d",
+  check.Measured("heat symmetry: mean |d(a,b)-d(b,a)| / d", heatMetric.MeanAsymmetry < 0.02,
     heatMetric.MeanAsymmetry, 0.02);
-  Check(heatMetric.WorstViolation < 0.03, "heat triangle inequality: worst relative violation",
-    heatMetric.WorstViolation, 0.03);
-  Check(dijkstraMetric.WorstViolation < 1e-12, "dijkstra triangle inequality: worst violation",
-    dijkstraMetric.WorstViolation, 1e-12);
+  check.Measured("heat triangle inequality: worst relative violation",
+    heatMetric.WorstViolation < 0.03, heatMetric.WorstViolation, 0.03);
+  check.Measured("dijkstra triangle inequality: worst violation",
+    dijkstraMetric.WorstViolation < 1e-12, dijkstraMetric.WorstViolation, 1e-12);
 
   // Multi-source = min over single sources.
   const std::vector<int> seeds = { samples[0], samples[1], samples[2] };
@@ -309,13 +300,13 @@ void TestMetricProperties()
     }
   }
   heatDifference /= std::max(1, counted);
-  Check(dijkstraDifference < 1e-12, "dijkstra multi-source == min of single sources",
+  check.Measured("dijkstra multi-source == min of single sources", dijkstraDifference < 1e-12,
     dijkstraDifference, 1e-12);
-  Check(heatDifference < 0.045, "heat multi-source vs min of singles (mean rel. diff)",
+  check.Measured("heat multi-source vs min of singles (mean rel. diff)", heatDifference < 0.045,
     heatDifference, 0.045);
 }
 
-void TestSpherePaths()
+void TestSpherePaths(testing::Checker& check)
 {
   std::printf("-- surface paths on the 10242 icosphere (heat field)\n");
   const TriangleMesh mesh = synthetic::MakeIcosphere(5);
@@ -336,20 +327,20 @@ void TestSpherePaths()
     worstExact = std::max(worstExact, std::abs(length - exact) / exact);
     worstField = std::max(worstField, std::abs(length - distances[target]) / distances[target]);
   }
-  Check(reached == count, "sphere: paths start at the seed", reached, count);
-  Check(worstExact < 0.0055, "sphere: max |path length - great circle| / great circle", worstExact,
-    0.0055);
-  Check(worstField < 0.0045, "sphere: max |path length - heat distance| / distance", worstField,
-    0.0045);
+  check.Measured("sphere: paths start at the seed", reached == count, reached, count);
+  check.Measured("sphere: max |path length - great circle| / great circle", worstExact < 0.0055,
+    worstExact, 0.0055);
+  check.Measured("sphere: max |path length - heat distance| / distance", worstField < 0.0045,
+    worstField, 0.0045);
 
   // Paths on a Dijkstra field must still terminate and reach the seed.
   const std::vector<double> graphDistances = DijkstraGeodesicSolver(mesh).Compute({ source });
   const SurfacePath graphPath = TraceSurfacePath(mesh, graphDistances, { source }, 5000);
-  Check(graphPath.ReachedSeed, "sphere: path on Dijkstra field reaches the seed",
+  check.Measured("sphere: path on Dijkstra field reaches the seed", graphPath.ReachedSeed,
     graphPath.ReachedSeed, 1);
 }
 
-void TestCylinder()
+void TestCylinder(testing::Checker& check)
 {
   std::printf("-- open cylinder r=1, h=3 (boundary): unrolled analytic distance\n");
   const int around = 96;
@@ -378,14 +369,12 @@ void TestCylinder()
     const ErrorStatistics bottom = RelativeError(
       heat.Compute({ bottomSource }), [&](int v) { return unrolled(bottomSource, v); }, exclusion);
     const bool average = condition == HeatBoundaryCondition::Average;
-    Check(middle.Mean < 0.016,
-      average ? "cylinder (average BC): interior seed mean rel. error"
-              : "cylinder (Neumann BC): interior seed mean rel. error",
-      middle.Mean, 0.016);
-    Check(bottom.Mean < 0.014,
-      average ? "cylinder (average BC): boundary seed mean rel. error"
-              : "cylinder (Neumann BC): boundary seed mean rel. error",
-      bottom.Mean, 0.014);
+    check.Measured(average ? "cylinder (average BC): interior seed mean rel. error"
+                           : "cylinder (Neumann BC): interior seed mean rel. error",
+      middle.Mean < 0.016, middle.Mean, 0.016);
+    check.Measured(average ? "cylinder (average BC): boundary seed mean rel. error"
+                           : "cylinder (Neumann BC): boundary seed mean rel. error",
+      bottom.Mean < 0.014, bottom.Mean, 0.014);
   }
 }
 
@@ -424,7 +413,7 @@ TriangleMesh MakeRingCylinder(const std::vector<double>& ringHeights, int number
   return TriangleMesh(std::move(points), std::move(triangles));
 }
 
-void TestHeatAccuracyCheck()
+void TestHeatAccuracyCheck(testing::Checker& check)
 {
   std::printf("-- heat accuracy check against fast marching\n");
   // Uniform: 41 rings 0.05 apart. Decimated-like: the same first 21 rings, then one band of
@@ -446,10 +435,11 @@ void TestHeatAccuracyCheck()
   const HeatAccuracyCheck coarseCheck = CheckHeatAccuracy(coarseHeat, coarse, 0, 0.05);
   std::printf("   deviation from fast marching: uniform %.4f, with a long band %.4f\n",
     fineCheck.Deviation, coarseCheck.Deviation);
-  Check(fineCheck.Deviation >= 0.0 && fineCheck.Deviation < 0.05 && fineCheck.Warning.empty(),
-    "uniform cylinder: heat within 5% of fast marching, no warning", fineCheck.Deviation, 0.05);
-  Check(coarseCheck.Deviation > 0.05 && !coarseCheck.Warning.empty(),
-    "cylinder with a long band: heat over 5% off, warning", coarseCheck.Deviation, 0.05);
+  check.Measured("uniform cylinder: heat within 5% of fast marching, no warning",
+    fineCheck.Deviation >= 0.0 && fineCheck.Deviation < 0.05 && fineCheck.Warning.empty(),
+    fineCheck.Deviation, 0.05);
+  check.Measured("cylinder with a long band: heat over 5% off, warning",
+    coarseCheck.Deviation > 0.05 && !coarseCheck.Warning.empty(), coarseCheck.Deviation, 0.05);
   // Which one is off: both against the unrolled distance on the cylinder.
   auto unrolled = [&coarse](int v)
   {
@@ -465,8 +455,9 @@ void TestHeatAccuracyCheck()
     RelativeError(FastMarchingGeodesicSolver(coarse).Compute({ 0 }), unrolled, exclusion);
   std::printf("   long band, mean relative error: heat %.4f, fast marching %.4f\n", heatError.Mean,
     marchingError.Mean);
-  Check(marchingError.Mean < 0.02 && heatError.Mean > 2.0 * marchingError.Mean,
-    "long band: fast marching is the accurate one", marchingError.Mean, 0.02);
+  check.Measured("long band: fast marching is the accurate one",
+    marchingError.Mean < 0.02 && heatError.Mean > 2.0 * marchingError.Mean, marchingError.Mean,
+    0.02);
   // The default splits the band's long edges first: heat is then accurate there too.
   const HeatGeodesicSolver splitHeat(coarse);
   const HeatAccuracyCheck splitCheck = CheckHeatAccuracy(splitHeat, coarse, 0, 0.05);
@@ -474,15 +465,16 @@ void TestHeatAccuracyCheck()
   const ErrorStatistics splitError = RelativeError(splitDistances, unrolled, exclusion);
   std::printf("   long edges split: %d midpoints, deviation %.4f, error %.4f\n",
     splitHeat.GetNumberOfAddedVertices(), splitCheck.Deviation, splitError.Mean);
-  Check(splitHeat.GetNumberOfAddedVertices() > 0 && splitError.Mean < 0.5 * heatError.Mean &&
+  check.Measured("long band split: heat error at least halved, no warning",
+    splitHeat.GetNumberOfAddedVertices() > 0 && splitError.Mean < 0.5 * heatError.Mean &&
       splitCheck.Warning.empty() &&
       static_cast<int>(splitDistances.size()) == coarse.GetNumberOfVertices(),
-    "long band split: heat error at least halved, no warning", splitError.Mean,
-    0.5 * heatError.Mean);
+    splitError.Mean, 0.5 * heatError.Mean);
   const std::vector<double> pastEnd = splitHeat.Compute({ coarse.GetNumberOfVertices() });
-  Check(std::all_of(pastEnd.begin(), pastEnd.end(), [](double d) { return std::isinf(d); }),
-    "a seed past the input's vertices (a midpoint's index) is ignored", 0.0, 0.0);
-  Check(HeatGeodesicSolver(fine).GetNumberOfAddedVertices() == 0, "uniform cylinder: no edge split",
+  check.True("a seed past the input's vertices (a midpoint's index) is ignored",
+    std::all_of(pastEnd.begin(), pastEnd.end(), [](double d) { return std::isinf(d); }));
+  check.Measured("uniform cylinder: no edge split",
+    HeatGeodesicSolver(fine).GetNumberOfAddedVertices() == 0,
     HeatGeodesicSolver(fine).GetNumberOfAddedVertices(), 0);
 
   // The splitting itself: original vertices kept, no edge left too long, same area, outward.
@@ -523,25 +515,27 @@ void TestHeatAccuracyCheck()
   std::printf(
     "   split: %d vertices added in %d passes, longest edge %.3f (limit %.3f), area %.6f -> %.6f\n",
     split.NumberOfAddedVertices, split.NumberOfPasses, longest, limit, areaBefore, areaAfter);
-  Check(kept && longest <= limit && std::abs(areaAfter - areaBefore) < 1e-9 * areaBefore &&
+  check.Measured("split: vertices kept, edges within the limit, same area and winding",
+    kept && longest <= limit && std::abs(areaAfter - areaBefore) < 1e-9 * areaBefore &&
       before.x() * after.x() > 0.0 && std::abs(after.x()) == split.Mesh.GetNumberOfTriangles(),
-    "split: vertices kept, edges within the limit, same area and winding", longest, limit);
+    longest, limit);
   // A limit far below every edge would quadruple the mesh at each pass: the vertices added
   // stay within the mesh's own count.
   const LongEdgeSplittingResult capped = SplitLongEdges(coarse, 1e-6);
   std::printf("   limit 1e-6: %d vertices added (mesh %d), truncated %d\n",
     capped.NumberOfAddedVertices, coarse.GetNumberOfVertices(), capped.Truncated ? 1 : 0);
-  Check(capped.Truncated && capped.NumberOfAddedVertices <= coarse.GetNumberOfVertices(),
-    "split: added vertices capped at the mesh's count", capped.NumberOfAddedVertices,
-    coarse.GetNumberOfVertices());
+  check.Measured("split: added vertices capped at the mesh's count",
+    capped.Truncated && capped.NumberOfAddedVertices <= coarse.GetNumberOfVertices(),
+    capped.NumberOfAddedVertices, coarse.GetNumberOfVertices());
   const DijkstraGeodesicSolver dijkstra(coarse);
   const HeatAccuracyCheck notHeat = CheckHeatAccuracy(dijkstra, coarse, 0, 0.05);
   const HeatAccuracyCheck off = CheckHeatAccuracy(coarseHeat, coarse, 0, 0.0);
-  Check(notHeat.Deviation == -1.0 && off.Deviation == -1.0 && off.Warning.empty(),
-    "no check for other methods or tolerance 0", notHeat.Deviation, -1.0);
+  check.Measured("no check for other methods or tolerance 0",
+    notHeat.Deviation == -1.0 && off.Deviation == -1.0 && off.Warning.empty(), notHeat.Deviation,
+    -1.0);
 }
 
-void TestDisconnected()
+void TestDisconnected(testing::Checker& check)
 {
   std::printf("-- two disjoint spheres: unreachable vertices are +inf\n");
   const TriangleMesh mesh = synthetic::MakeTwoSpheres(3);
@@ -572,38 +566,39 @@ void TestDisconnected()
       GetGeodesicMethodName(method), firstFinite, secondInfinite, mirrorDifference);
     ok += passed ? 1 : 0;
   }
-  Check(ok == 2, "dijkstra and heat handle disconnected meshes", ok, 2);
+  check.Measured("dijkstra and heat handle disconnected meshes", ok == 2, ok, 2);
   const SurfacePath path = TraceSurfacePath(
     mesh, CreateGeodesicSolver(GeodesicMethod::Heat, mesh)->Compute({ 5 }), { 5 }, half + 1);
-  Check(!path.ReachedSeed && path.Points.size() == 1, "path to an unreachable target is empty",
-    static_cast<double>(path.Points.size()), 1);
+  check.Measured("path to an unreachable target is empty",
+    !path.ReachedSeed && path.Points.size() == 1, static_cast<double>(path.Points.size()), 1);
 }
 
-void TestFactoryAndEdgeCases()
+void TestFactoryAndEdgeCases(testing::Checker& check)
 {
   std::printf("-- factory and edge cases\n");
   const TriangleMesh mesh = synthetic::MakeIcosphere(2);
   const auto heat = CreateGeodesicSolver(GeodesicMethod::Heat, mesh);
   const auto dijkstra = CreateGeodesicSolver(GeodesicMethod::Dijkstra, mesh);
   const auto exact = CreateGeodesicSolver(GeodesicMethod::Exact, mesh);
-  Check(
-    heat && heat->GetMethod() == GeodesicMethod::Heat && heat->IsValid(), "factory: heat", 1, 1);
-  Check(dijkstra && dijkstra->GetMethod() == GeodesicMethod::Dijkstra, "factory: dijkstra", 1, 1);
+  check.Measured(
+    "factory: heat", heat && heat->GetMethod() == GeodesicMethod::Heat && heat->IsValid(), 1, 1);
+  check.Measured(
+    "factory: dijkstra", dijkstra && dijkstra->GetMethod() == GeodesicMethod::Dijkstra, 1, 1);
   std::printf("   factory: exact %s\n", exact ? "available" : "not compiled in");
   const std::vector<double> none = heat->Compute({});
   const std::vector<double> invalid = dijkstra->Compute({ -3, 100000 });
   const bool allInfinite =
     std::all_of(none.begin(), none.end(), [](double d) { return std::isinf(d); }) &&
     std::all_of(invalid.begin(), invalid.end(), [](double d) { return std::isinf(d); });
-  Check(allInfinite, "no valid seed -> all +inf", allInfinite, 1);
+  check.Measured("no valid seed -> all +inf", allInfinite, allInfinite, 1);
   const TriangleMesh empty;
   const HeatGeodesicSolver emptyHeat(empty);
-  Check(!emptyHeat.IsValid() && emptyHeat.Compute({ 0 }).empty(),
-    "empty mesh -> invalid heat solver", 0, 0);
+  check.Measured("empty mesh -> invalid heat solver",
+    !emptyHeat.IsValid() && emptyHeat.Compute({ 0 }).empty(), 0, 0);
 }
 
 /// Fast marching: analytic accuracy, metric properties, boundaries, components, degeneracies.
-void TestFastMarching()
+void TestFastMarching(testing::Checker& check)
 {
   std::printf("-- fast marching (point-source updates, obtuse unfolding)\n");
   // Unit spheres: error well below the heat method's and ParaView's first-order fast marching
@@ -626,16 +621,16 @@ void TestFastMarching()
     }
     const double meanLimit = level == 5 ? 0.0018 : 0.0009;
     const double maximumLimit = level == 5 ? 0.010 : 0.006;
-    Check(mean < meanLimit,
-      level == 5 ? "fmm sphere 10242: mean rel. error" : "fmm sphere 40962: mean rel. error", mean,
-      meanLimit);
-    Check(maximum < maximumLimit,
-      level == 5 ? "fmm sphere 10242: max rel. error" : "fmm sphere 40962: max rel. error", maximum,
-      maximumLimit);
+    check.Measured(
+      level == 5 ? "fmm sphere 10242: mean rel. error" : "fmm sphere 40962: mean rel. error",
+      mean < meanLimit, mean, meanLimit);
+    check.Measured(
+      level == 5 ? "fmm sphere 10242: max rel. error" : "fmm sphere 40962: max rel. error",
+      maximum < maximumLimit, maximum, maximumLimit);
     if (level > 5)
     {
-      Check(mean < 0.7 * previousMean, "fmm sphere: error decreases with refinement (ratio)",
-        mean / previousMean, 0.7);
+      check.Measured("fmm sphere: error decreases with refinement (ratio)",
+        mean < 0.7 * previousMean, mean / previousMean, 0.7);
     }
     previousMean = mean;
   }
@@ -649,10 +644,12 @@ void TestFastMarching()
     std::printf("   jittered sphere: %lld obtuse corners, %lld virtual vertices\n",
       static_cast<long long>(solver.GetNumberOfObtuseCorners()),
       static_cast<long long>(solver.GetNumberOfVirtualVertices()));
-    Check(solver.GetNumberOfVirtualVertices() > 0, "fmm jittered sphere: virtual vertices found",
+    check.Measured("fmm jittered sphere: virtual vertices found",
+      solver.GetNumberOfVirtualVertices() > 0,
       static_cast<double>(solver.GetNumberOfVirtualVertices()), 1);
-    Check(error.Mean < 0.0025, "fmm jittered sphere: mean rel. error", error.Mean, 0.0025);
-    Check(error.Maximum < 0.015, "fmm jittered sphere: max rel. error", error.Maximum, 0.015);
+    check.Measured("fmm jittered sphere: mean rel. error", error.Mean < 0.0025, error.Mean, 0.0025);
+    check.Measured(
+      "fmm jittered sphere: max rel. error", error.Maximum < 0.015, error.Maximum, 0.015);
   }
   // Irregular plane (boundary): the point-source update is exact in the plane.
   {
@@ -668,17 +665,19 @@ void TestFastMarching()
       solver.Compute({ 0 }), [&](int v) { return mesh.GetPoint(v).norm(); }, exclusion);
     // Exact up to round-off on this mesh (1e-15 measured); on larger planes a few vertices whose
     // rays miss every unfolded triangle get an edge update (max ~0.1-0.4% at 100k vertices).
-    Check(error.Mean < 1e-6, "fmm plane: mean rel. error (center source)", error.Mean, 1e-6);
-    Check(error.Maximum < 1e-3, "fmm plane: max rel. error (center source)", error.Maximum, 1e-3);
-    Check(corner.Mean < 1e-6, "fmm plane: mean rel. error (corner source, on the boundary)",
-      corner.Mean, 1e-6);
+    check.Measured(
+      "fmm plane: mean rel. error (center source)", error.Mean < 1e-6, error.Mean, 1e-6);
+    check.Measured(
+      "fmm plane: max rel. error (center source)", error.Maximum < 1e-3, error.Maximum, 1e-3);
+    check.Measured("fmm plane: mean rel. error (corner source, on the boundary)",
+      corner.Mean < 1e-6, corner.Mean, 1e-6);
     // Surface path along the fast-marching field.
     const int target = 10 * 81 + 70;
     const SurfacePath path = TraceSurfacePath(mesh, distances, { center }, target);
     const double straight = (mesh.GetPoint(target) - mesh.GetPoint(center)).norm();
     const double pathError = std::abs(path.ComputeLength() - straight) / straight;
-    Check(path.ReachedSeed && pathError < 0.002, "fmm plane: |path length - Euclidean| / Euclidean",
-      pathError, 0.002);
+    check.Measured("fmm plane: |path length - Euclidean| / Euclidean",
+      path.ReachedSeed && pathError < 0.002, pathError, 0.002);
   }
   // Strongly obtuse flat strip (apex ~157 degrees): the classic failure case of plane-wave FMM.
   {
@@ -698,10 +697,10 @@ void TestFastMarching()
       static_cast<long long>(solver.GetNumberOfVirtualVertices()), plainError.Mean,
       plainError.Maximum);
     // Exact up to round-off (the unfolded virtual vertices carry the point source across).
-    Check(error.Mean < 1e-6, "fmm strip: mean rel. error", error.Mean, 1e-6);
-    Check(error.Maximum < 1e-3, "fmm strip: max rel. error", error.Maximum, 1e-3);
-    Check(plainError.Mean > 100 * error.Mean + 1e-3,
-      "fmm strip: unfolding and re-opening matter (mean error without)", plainError.Mean, 1e-3);
+    check.Measured("fmm strip: mean rel. error", error.Mean < 1e-6, error.Mean, 1e-6);
+    check.Measured("fmm strip: max rel. error", error.Maximum < 1e-3, error.Maximum, 1e-3);
+    check.Measured("fmm strip: unfolding and re-opening matter (mean error without)",
+      plainError.Mean > 100 * error.Mean + 1e-3, plainError.Mean, 1e-3);
   }
   // Metric properties on a torus (negative curvature inside: saddle-like regions).
   {
@@ -716,16 +715,16 @@ void TestFastMarching()
     {
       rowDifference = std::max(rowDifference, std::abs(direct[v] - rows(5, v)));
     }
-    Check(rowDifference == 0.0, "fmm parallel rows == sequential Compute (thread-safe)",
+    check.Measured("fmm parallel rows == sequential Compute (thread-safe)", rowDifference == 0.0,
       rowDifference, 0.0);
     const double h = mesh.GetMeanEdgeLength();
     const MetricFigures metric = MeasureMetric(rows, samples, h);
-    Check(metric.MeanAsymmetry < 0.0025, "fmm symmetry: mean |d(a,b)-d(b,a)| / d",
+    check.Measured("fmm symmetry: mean |d(a,b)-d(b,a)| / d", metric.MeanAsymmetry < 0.0025,
       metric.MeanAsymmetry, 0.0025);
-    Check(metric.WorstAsymmetry < 0.009, "fmm symmetry: max |d(a,b)-d(b,a)| / d",
+    check.Measured("fmm symmetry: max |d(a,b)-d(b,a)| / d", metric.WorstAsymmetry < 0.009,
       metric.WorstAsymmetry, 0.009);
-    Check(metric.WorstViolation < 0.006, "fmm triangle inequality: worst relative violation",
-      metric.WorstViolation, 0.006);
+    check.Measured("fmm triangle inequality: worst relative violation",
+      metric.WorstViolation < 0.006, metric.WorstViolation, 0.006);
     // Multi-source = minimum of single sources (up to the error of the method where two fronts
     // meet).
     const std::vector<double> multi = solver.Compute({ samples[0], samples[1], samples[2] });
@@ -744,9 +743,9 @@ void TestFastMarching()
       }
     }
     meanDifference /= std::max(1, counted);
-    Check(meanDifference < 4e-5, "fmm multi-source vs min of singles (mean rel. diff)",
+    check.Measured("fmm multi-source vs min of singles (mean rel. diff)", meanDifference < 4e-5,
       meanDifference, 4e-5);
-    Check(worstDifference < 0.015, "fmm multi-source vs min of singles (max rel. diff)",
+    check.Measured("fmm multi-source vs min of singles (max rel. diff)", worstDifference < 0.015,
       worstDifference, 0.015);
   }
   // Open cylinder: geodesics along and across the two boundary loops.
@@ -768,8 +767,10 @@ void TestFastMarching()
       solver.Compute({ source }), [&](int v) { return unrolled(source, v); }, exclusion);
     const ErrorStatistics bottom = RelativeError(
       solver.Compute({ 0 }), [&](int v) { return unrolled(0, v); }, exclusion);
-    Check(middle.Mean < 2e-4, "fmm cylinder: interior seed mean rel. error", middle.Mean, 2e-4);
-    Check(bottom.Mean < 1.5e-4, "fmm cylinder: boundary seed mean rel. error", bottom.Mean, 1.5e-4);
+    check.Measured(
+      "fmm cylinder: interior seed mean rel. error", middle.Mean < 2e-4, middle.Mean, 2e-4);
+    check.Measured(
+      "fmm cylinder: boundary seed mean rel. error", bottom.Mean < 1.5e-4, bottom.Mean, 1.5e-4);
   }
   // Disconnected: the other component stays +inf; each seed measures its own sphere.
   {
@@ -787,9 +788,8 @@ void TestFastMarching()
       secondInfinite = secondInfinite && std::isinf(one[v + half]);
       mirrorDifference = std::max(mirrorDifference, std::abs(both[v] - both[v + half]));
     }
-    Check(firstFinite && secondInfinite && mirrorDifference < 1e-12,
-      "fmm disconnected: own component finite, other +inf, same per component", mirrorDifference,
-      1e-12);
+    check.Measured("fmm disconnected: own component finite, other +inf, same per component",
+      firstFinite && secondInfinite && mirrorDifference < 1e-12, mirrorDifference, 1e-12);
   }
   // Degenerate input: a zero-area triangle (collinear), a repeated-vertex triangle, a
   // non-manifold edge shared by three triangles and an isolated vertex; out-of-range seeds.
@@ -810,40 +810,41 @@ void TestFastMarching()
       bounded = bounded && std::isfinite(distances[v]) && distances[v] <= graph[v] + 1e-12 &&
         distances[v] >= euclidean - 1e-12;
     }
-    Check(bounded, "fmm degenerate mesh: Euclidean <= distance <= Dijkstra, finite", bounded, 1);
-    Check(std::isinf(distances[6]), "fmm degenerate mesh: isolated vertex +inf", distances[6],
-      std::numeric_limits<double>::infinity());
-    Check(std::abs(distances[2] - 2.0) < 1e-12, "fmm degenerate mesh: d(0, 2) along the line",
-      distances[2], 2.0);
+    check.Measured(
+      "fmm degenerate mesh: Euclidean <= distance <= Dijkstra, finite", bounded, bounded, 1);
+    check.Measured("fmm degenerate mesh: isolated vertex +inf", std::isinf(distances[6]),
+      distances[6], std::numeric_limits<double>::infinity());
+    check.Measured("fmm degenerate mesh: d(0, 2) along the line",
+      std::abs(distances[2] - 2.0) < 1e-12, distances[2], 2.0);
     const std::vector<double> none = solver.Compute({ -1, 7 });
-    Check(std::all_of(none.begin(), none.end(), [](double d) { return std::isinf(d); }),
-      "fmm: no valid seed -> all +inf", 1, 1);
+    check.Measured("fmm: no valid seed -> all +inf",
+      std::all_of(none.begin(), none.end(), [](double d) { return std::isinf(d); }), 1, 1);
     const TriangleMesh empty;
     const FastMarchingGeodesicSolver emptySolver(empty);
-    Check(emptySolver.Compute({ 0 }).empty(), "fmm: empty mesh -> empty result", 0, 0);
+    check.Measured("fmm: empty mesh -> empty result", emptySolver.Compute({ 0 }).empty(), 0, 0);
   }
   const TriangleMesh small = synthetic::MakeIcosphere(2);
   const auto generic = CreateGeodesicSolver(GeodesicMethod::FastMarching, small);
-  Check(generic && generic->GetMethod() == GeodesicMethod::FastMarching && generic->IsValid() &&
+  check.Measured("factory: fastmarching",
+    generic && generic->GetMethod() == GeodesicMethod::FastMarching && generic->IsValid() &&
       std::string(GetGeodesicMethodName(GeodesicMethod::FastMarching)) == "fastmarching",
-    "factory: fastmarching", 1, 1);
+    1, 1);
 }
 
 } // namespace
 
 int main()
 {
-  TestSphere();
-  TestPlane();
-  TestObtuseStrip();
-  TestMetricProperties();
-  TestSpherePaths();
-  TestCylinder();
-  TestHeatAccuracyCheck();
-  TestDisconnected();
-  TestFactoryAndEdgeCases();
-  TestFastMarching();
-  std::printf(
-    "%s (%d failure%s)\n", Failures == 0 ? "PASSED" : "FAILED", Failures, Failures == 1 ? "" : "s");
-  return Failures == 0 ? 0 : 1;
+  testing::Checker check("TestGeodesicCore");
+  TestSphere(check);
+  TestPlane(check);
+  TestObtuseStrip(check);
+  TestMetricProperties(check);
+  TestSpherePaths(check);
+  TestCylinder(check);
+  TestHeatAccuracyCheck(check);
+  TestDisconnected(check);
+  TestFactoryAndEdgeCases(check);
+  TestFastMarching(check);
+  return check.Result();
 }

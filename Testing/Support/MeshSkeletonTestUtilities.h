@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 
 namespace meshskeleton
 {
@@ -23,6 +24,7 @@ namespace testing
 /// VTK's return code for a skipped test (ctest SKIP_RETURN_CODE).
 constexpr int SkipReturnCode = 125;
 
+/// Named checks: each prints "ok" or "FAILED" with its details; Result() is the exit status.
 class Checker
 {
 public:
@@ -51,6 +53,15 @@ public:
     return this->True(what, std::abs(actual - expected) <= tolerance,
       "got " + std::to_string(actual) + ", expected " + std::to_string(expected) + " +- " +
         std::to_string(tolerance));
+  }
+
+  /// Checks `condition` and prints the value it was decided on against its limit, so that the
+  /// log shows the margin of a passing check too (the tolerances are set from these values).
+  bool Measured(const std::string& what, bool condition, double measured, double limit)
+  {
+    char detail[64];
+    std::snprintf(detail, sizeof(detail), "measured %.6g, limit %.6g", measured, limit);
+    return this->True(what, condition, detail);
   }
 
   bool HasFailures() const { return this->Failures > 0; }
