@@ -18,10 +18,10 @@
 #include "ExactGeodesics.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "SyntheticMeshes.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -33,9 +33,6 @@
 #include <vector>
 
 using namespace meshskeleton;
-using meshskeleton::testing::Check;
-using meshskeleton::testing::FailureCount;
-using meshskeleton::testing::SecondsSince;
 
 namespace
 {
@@ -90,7 +87,7 @@ void PrintStatistics(const ExactGeodesicStatistics& s)
 }
 
 // --- Flat irregular plane: distance must be Euclidean (the unit square is convex). ----------
-void TestIrregularPlane()
+void TestIrregularPlane(testing::Checker& check)
 {
   std::printf("Flat irregular plane (exact = Euclidean)\n");
   const TriangleMesh mesh = synthetic::MakeIrregularPlane(48, 40, 0.3, 11);
@@ -104,9 +101,9 @@ void TestIrregularPlane()
   for (int source : sources)
   {
     ExactGeodesicStatistics statistics;
-    const auto start = std::chrono::steady_clock::now();
+    const Timer timer;
     const std::vector<double> distances = Solve(solver, { source }, &statistics);
-    const double elapsed = SecondsSince(start);
+    const double elapsed = timer.GetSeconds();
     std::vector<double> expected(distances.size());
     for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
     {
@@ -118,8 +115,8 @@ void TestIrregularPlane()
     worst = std::max(worst, error);
     repaired = repaired || statistics.VerticesRepaired > 0;
   }
-  Check(worst <= 1e-9, "plane: max relative error vs Euclidean <= 1e-9");
-  Check(!repaired, "plane: no vertex left to the edge relaxation");
+  check.True("plane: max relative error vs Euclidean <= 1e-9", worst <= 1e-9);
+  check.True("plane: no vertex left to the edge relaxation", !repaired);
 
   // Multi-source: distance to the nearest seed, = min of the single-source fields.
   std::vector<double> minimum(mesh.GetNumberOfVertices(), std::numeric_limits<double>::infinity());
@@ -135,11 +132,11 @@ void TestIrregularPlane()
   const double multiError = MaximumRelativeError(multi, minimum);
   std::printf(
     "  multi-source vs min of single sources: max relative difference %.3e\n", multiError);
-  Check(multiError <= 1e-12, "plane: multi-source = min of single sources");
+  check.True("plane: multi-source = min of single sources", multiError <= 1e-12);
 }
 
 // --- L-shaped flat domain: shortest paths bend at the reflex boundary corner (0.5, 0.5). ------
-void TestLShapedPlane()
+void TestLShapedPlane(testing::Checker& check)
 {
   std::printf("Flat L-shaped domain (exact = straight or via the reflex corner)\n");
   const int n = 40; // cells per side of the unit square; the quadrant [0.5,1]^2 is removed
@@ -258,13 +255,13 @@ void TestLShapedPlane()
     worst = std::max(worst, error);
     repaired = repaired || statistics.VerticesRepaired > 0;
   }
-  Check(worst <= 1e-9, "L-shape: max relative error vs analytic <= 1e-9");
-  Check(isolatedInfinite, "L-shape: isolated vertices are +inf");
-  Check(!repaired, "L-shape: no vertex left to the edge relaxation");
+  check.True("L-shape: max relative error vs analytic <= 1e-9", worst <= 1e-9);
+  check.True("L-shape: isolated vertices are +inf", isolatedInfinite);
+  check.True("L-shape: no vertex left to the edge relaxation", !repaired);
 }
 
 // --- Open prism (polygonal cylinder): developable, exact = straight line in the unrolled strip.
-void TestOpenCylinder()
+void TestOpenCylinder(testing::Checker& check)
 {
   std::printf("Open cylinder / prism with two boundary loops (exact = unrolled strip)\n");
   const int around = 48;
@@ -303,8 +300,8 @@ void TestOpenCylinder()
     smoothWorst = std::max(smoothWorst, smoothError);
     repaired = repaired || statistics.VerticesRepaired > 0;
   }
-  Check(worst <= 1e-9, "cylinder: max relative error vs unrolled distance <= 1e-9");
-  Check(!repaired, "cylinder: no vertex left to the edge relaxation");
+  check.True("cylinder: max relative error vs unrolled distance <= 1e-9", worst <= 1e-9);
+  check.True("cylinder: no vertex left to the edge relaxation", !repaired);
 }
 
 // --- Icospheres: accuracy vs great circle, convergence, timings. ---------------------------
@@ -319,9 +316,9 @@ struct SphereResult
 SphereResult MeasureSphere(int level, int numberOfSources, bool print)
 {
   const TriangleMesh mesh = synthetic::MakeIcosphere(level, 1.0);
-  const auto setupStart = std::chrono::steady_clock::now();
+  const Timer setupTimer;
   const ExactGeodesicSolver solver(mesh);
-  const double setup = SecondsSince(setupStart);
+  const double setup = setupTimer.GetSeconds();
   SphereResult result;
   double errorSum = 0.0;
   std::size_t count = 0;
@@ -330,10 +327,10 @@ SphereResult MeasureSphere(int level, int numberOfSources, bool print)
   {
     const int source = static_cast<int>((static_cast<long long>(k) * 7919 * 13 + 5) % n);
     ExactGeodesicStatistics statistics;
-    const auto start = std::chrono::steady_clock::now();
+    const Timer timer;
     const std::clock_t cpuStart = std::clock();
     const std::vector<double> distances = Solve(solver, { source }, &statistics);
-    const double elapsed = SecondsSince(start);
+    const double elapsed = timer.GetSeconds();
     const double cpu = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     result.Seconds += elapsed;
     result.CpuSeconds += cpu;
@@ -366,7 +363,7 @@ SphereResult MeasureSphere(int level, int numberOfSources, bool print)
   return result;
 }
 
-void TestIcospheres(bool big)
+void TestIcospheres(testing::Checker& check, bool big)
 {
   std::printf("Icospheres (vs great-circle distance)\n");
   const SphereResult level4 = MeasureSphere(4, 3, true);
@@ -381,21 +378,21 @@ void TestIcospheres(bool big)
     level4.Seconds, level5.Seconds, level6.Seconds, level4.CpuSeconds, level5.CpuSeconds,
     level6.CpuSeconds);
   // Measured 0.0146% (polyhedral vs smooth sphere, O(h^2)); tolerance 1.5x.
-  Check(level5.MeanError <= 0.00022, "sphere 10242: mean relative error <= 0.022%");
-  Check(level6.MeanError <= 0.000056, "sphere 40962: mean relative error <= 0.0056%");
-  Check(level4.MeanError > level5.MeanError && level5.MeanError > level6.MeanError,
-    "sphere: error decreases with refinement");
+  check.True("sphere 10242: mean relative error <= 0.022%", level5.MeanError <= 0.00022);
+  check.True("sphere 40962: mean relative error <= 0.0056%", level6.MeanError <= 0.000056);
+  check.True("sphere: error decreases with refinement",
+    level4.MeanError > level5.MeanError && level5.MeanError > level6.MeanError);
   if (big)
   {
     const SphereResult level7 = MeasureSphere(7, 1, true);
     std::printf("  163842 vertices: mean relative error %.4f%%, %.3f s wall, %.3f s CPU\n",
       100 * level7.MeanError, level7.Seconds, level7.CpuSeconds);
-    Check(level7.MeanError < level6.MeanError, "sphere 163842: error below the 40962 one");
+    check.True("sphere 163842: error below the 40962 one", level7.MeanError < level6.MeanError);
   }
 }
 
 // --- Symmetry and multi-source on irregular curved meshes (jittered sphere, torus w/ saddles).
-void TestSymmetry()
+void TestSymmetry(testing::Checker& check)
 {
   std::printf("Symmetry d(a,b) = d(b,a) and multi-source on irregular meshes\n");
   const TriangleMesh sphere = synthetic::MakeJitteredIcosphere(4, 0.35, 3);
@@ -430,8 +427,8 @@ void TestSymmetry()
       }
     }
     std::printf("    max relative asymmetry %.3e\n", asymmetry);
-    Check(asymmetry <= 1e-10, "symmetry d(a,b) = d(b,a) to 1e-10");
-    Check(!repaired, "no vertex left to the edge relaxation");
+    check.True("symmetry d(a,b) = d(b,a) to 1e-10", asymmetry <= 1e-10);
+    check.True("no vertex left to the edge relaxation", !repaired);
 
     // Exact distances lie between the chord and the edge-graph distance; check the chord bound.
     bool aboveChord = true;
@@ -443,7 +440,7 @@ void TestSymmetry()
         aboveChord = aboveChord && fields[k][v] >= chord * (1 - 1e-12);
       }
     }
-    Check(aboveChord, "distance >= straight 3D chord");
+    check.True("distance >= straight 3D chord", aboveChord);
 
     std::vector<double> minimum(n, std::numeric_limits<double>::infinity());
     for (const auto& field : fields)
@@ -455,12 +452,12 @@ void TestSymmetry()
     }
     const double multiError = MaximumRelativeError(Solve(solver, sources), minimum);
     std::printf("    multi-source vs min of singles: max relative difference %.3e\n", multiError);
-    Check(multiError <= 1e-12, "multi-source = min of single sources");
+    check.True("multi-source = min of single sources", multiError <= 1e-12);
   }
 }
 
 // --- Disconnected mesh, empty / invalid seeds, degenerate triangles, concurrency. ----------
-void TestRobustness()
+void TestRobustness(testing::Checker& check)
 {
   std::printf("Robustness\n");
   const TriangleMesh twoSpheres = synthetic::MakeTwoSpheres(3);
@@ -475,14 +472,14 @@ void TestRobustness()
       (v < half ? firstFinite && std::isfinite(distances[v])
                 : secondInfinite && std::isinf(distances[v]));
   }
-  Check(firstFinite && secondInfinite, "two spheres: seeded component finite, other +inf");
+  check.True("two spheres: seeded component finite, other +inf", firstFinite && secondInfinite);
   const std::unique_ptr<GeodesicSolver> generic = CreateExactGeodesicSolver(twoSpheres);
-  Check(generic && generic->GetMethod() == GeodesicMethod::Exact && generic->IsValid() &&
-      generic->Compute({ 0 }) == solver.Compute({ 0 }),
-    "factory: CreateExactGeodesicSolver through the GeodesicSolver interface");
+  check.True("factory: CreateExactGeodesicSolver through the GeodesicSolver interface",
+    generic && generic->GetMethod() == GeodesicMethod::Exact && generic->IsValid() &&
+      generic->Compute({ 0 }) == solver.Compute({ 0 }));
   const std::vector<double> none = solver.Compute({});
-  Check(std::all_of(none.begin(), none.end(), [](double d) { return std::isinf(d); }),
-    "no seed: every distance +inf");
+  check.True("no seed: every distance +inf",
+    std::all_of(none.begin(), none.end(), [](double d) { return std::isinf(d); }));
 
   // Zero-area triangles on an intrinsically flat plane (truth = Euclidean):
   //  - a "cap": an interior edge a b is split at its midpoint m on one side only and the
@@ -602,7 +599,7 @@ void TestRobustness()
       worst = std::max(worst, error);
       exceeded = exceeded || statistics.BudgetExceeded;
     }
-    Check(worst <= 1e-9 && !exceeded, "zero-area triangles (cap, duplicated vertex): exact");
+    check.True("zero-area triangles (cap, duplicated vertex): exact", worst <= 1e-9 && !exceeded);
   }
 
   // Concurrent queries give the same result as serial ones.
@@ -625,7 +622,7 @@ void TestRobustness()
     {
       thread.join();
     }
-    Check(parallel == serial, "concurrent Compute() = serial Compute()");
+    check.True("concurrent Compute() = serial Compute()", parallel == serial);
   }
 }
 
@@ -634,14 +631,14 @@ void TestRobustness()
 int main(int argc, char* argv[])
 {
   const bool big = !(argc > 1 && std::strcmp(argv[1], "--quick") == 0);
-  const auto start = std::chrono::steady_clock::now();
-  TestIrregularPlane();
-  TestLShapedPlane();
-  TestOpenCylinder();
-  TestSymmetry();
-  TestRobustness();
-  TestIcospheres(big);
-  std::printf("%s (%d failure(s), %.1f s)\n", FailureCount() == 0 ? "PASSED" : "FAILED",
-    FailureCount(), SecondsSince(start));
-  return FailureCount() == 0 ? 0 : 1;
+  const Timer timer;
+  testing::Checker check("TestExactGeodesics");
+  TestIrregularPlane(check);
+  TestLShapedPlane(check);
+  TestOpenCylinder(check);
+  TestSymmetry(check);
+  TestRobustness(check);
+  TestIcospheres(check, big);
+  std::printf("TestExactGeodesics: %.1f s\n", timer.GetSeconds());
+  return check.Result();
 }

@@ -25,8 +25,6 @@
 #include <vector>
 
 using namespace meshskeleton;
-using meshskeleton::testing::Check;
-using meshskeleton::testing::FailureCount;
 using meshskeleton::testing::IsContinuousIntegration;
 
 namespace
@@ -179,7 +177,7 @@ bool IsNonIncreasing(const std::vector<double>& history)
   return true;
 }
 
-void TestProcrustes()
+void TestProcrustes(testing::Checker& check)
 {
   std::printf("Procrustes on a rotated, reflected, translated copy\n");
   std::mt19937 generator(7);
@@ -211,10 +209,10 @@ void TestProcrustes()
               "(scale %.6f)\n",
     rigidRms, mirroredRms, mirroredProperRms, scaledResult.RootMeanSquareDistance,
     scaledResult.Scale);
-  Check(rigidRms < 1e-12 && mirroredRms < 1e-12, "rigid and reflected copies align exactly");
-  Check(mirroredProperRms > 0.1, "a reflection is not undone when reflections are off");
-  Check(scaledResult.RootMeanSquareDistance < 1e-12 && std::abs(scaledResult.Scale - 2.5) < 1e-12,
-    "similarity alignment recovers scale 2.5");
+  check.True("rigid and reflected copies align exactly", rigidRms < 1e-12 && mirroredRms < 1e-12);
+  check.True("a reflection is not undone when reflections are off", mirroredProperRms > 0.1);
+  check.True("similarity alignment recovers scale 2.5",
+    scaledResult.RootMeanSquareDistance < 1e-12 && std::abs(scaledResult.Scale - 2.5) < 1e-12);
 }
 
 /// `count` points uniform in the box [0, 3] x [0, 2] x [0, 1].
@@ -231,7 +229,7 @@ Eigen::MatrixX3d MakeRandomConfiguration(int count, unsigned seed)
   return points;
 }
 
-void TestEuclideanRecovery()
+void TestEuclideanRecovery(testing::Checker& check)
 {
   std::printf("(1) Euclidean distances of a known 3-D configuration are reproduced\n");
   for (int count : { 1500, 20000 })
@@ -261,8 +259,8 @@ void TestEuclideanRecovery()
       std::printf("  N=%d %s: RMS/diagonal %.3g, stress before %.3g after %.3g, %.3f s\n", count,
         method == MDSMethod::Landmark ? "landmark L=32" : "full matrix", relativeRms,
         result.NormalizedStressBefore, result.NormalizedStressAfter, seconds);
-      Check(result.Success && relativeRms < 1e-5,
-        "embedding equals the configuration up to a rigid motion");
+      check.True("embedding equals the configuration up to a rigid motion",
+        result.Success && relativeRms < 1e-5);
     }
   }
 }
@@ -296,7 +294,7 @@ void MeasurePose(const TriangleMesh& first, const TriangleMesh& second,
     : std::numeric_limits<double>::infinity();
 }
 
-void TestPoseInvariance()
+void TestPoseInvariance(testing::Checker& check)
 {
   // Bending a tube is not an isometry: a geodesic crossing the joint on its inner side is
   // shorter by radius x angle, so the embedding of a bent tube stays slightly bent. The
@@ -334,10 +332,10 @@ void TestPoseInvariance()
         c.Radius, c.BendDegrees, straight.GetNumberOfVertices(),
         method == MDSMethod::Landmark ? "landmark L=64" : "full matrix  ", inputRms, embeddingRms,
         timer.GetSeconds());
-      Check(embeddingRms < 0.6 * inputRms, "MDS removes most of the pose difference");
+      check.True("MDS removes most of the pose difference", embeddingRms < 0.6 * inputRms);
       if (c.Required)
       {
-        Check(embeddingRms <= 0.02, "pose RMS / diagonal <= 2% for a thin limb");
+        check.True("pose RMS / diagonal <= 2% for a thin limb", embeddingRms <= 0.02);
       }
     }
   }
@@ -367,7 +365,7 @@ TriangleMesh ReadOff(const std::string& path)
 }
 
 /// Same measurement on real near-isometric poses (TOSCA), when the data folder is present.
-void TestToscaPoses(const std::string& dataDirectory)
+void TestToscaPoses(testing::Checker& check, const std::string& dataDirectory)
 {
   std::printf("(2b) TOSCA pose pairs from %s (skipped when absent)\n", dataDirectory.c_str());
   for (const char* name : { "wolf", "centaur" })
@@ -379,7 +377,8 @@ void TestToscaPoses(const std::string& dataDirectory)
     {
       // The rest of the test still runs; under CI=true the missing data is a failure.
       std::printf("  %s: not found, skipped\n", name);
-      Check(!IsContinuousIntegration(), "TOSCA poses are there (CI=true requires ../shared/data)");
+      check.True(
+        "TOSCA poses are there (CI=true requires ../shared/data)", !IsContinuousIntegration());
       continue;
     }
     LandmarkMDSParameters parameters;
@@ -389,11 +388,11 @@ void TestToscaPoses(const std::string& dataDirectory)
     MeasurePose(first, second, parameters, inputRms, embeddingRms);
     std::printf("  %s N=%d landmark L=64: RMS/diagonal input %.4f -> MDS %.4f (%.2f s)\n", name,
       first.GetNumberOfVertices(), inputRms, embeddingRms, timer.GetSeconds());
-    Check(embeddingRms < inputRms, "MDS reduces the pose difference");
+    check.True("MDS reduces the pose difference", embeddingRms < inputRms);
   }
 }
 
-void TestLandmarkVersusFull()
+void TestLandmarkVersusFull(testing::Checker& check)
 {
   std::printf("(3) landmark + refinement vs full matrix, stress over all pairs\n");
   const TriangleMesh mesh = MakeCapsule(6.0, 0.5, 20, 90.0 * M_PI / 180.0, 1.5);
@@ -406,8 +405,8 @@ void TestLandmarkVersusFull()
   const double fullSeconds = timer.GetSeconds();
   std::printf("  N=%d full: stress classical %.5f -> SMACOF %.5f, %.2f s\n", count,
     reference.NormalizedStressBefore, reference.NormalizedStressAfter, fullSeconds);
-  Check(reference.Success && IsNonIncreasing(reference.StressHistory),
-    "full SMACOF stress never increases");
+  check.True("full SMACOF stress never increases",
+    reference.Success && IsNonIncreasing(reference.StressHistory));
   for (int landmarks : { 16, 32, 64 })
   {
     LandmarkMDSParameters parameters;
@@ -424,16 +423,16 @@ void TestLandmarkVersusFull()
                 "%.2f s\n",
       landmarks, result.NormalizedStressBefore, result.NormalizedStressAfter, allPairs, ratio,
       seconds);
-    Check(
-      result.Success && IsNonIncreasing(result.StressHistory), "bipartite stress never increases");
+    check.True(
+      "bipartite stress never increases", result.Success && IsNonIncreasing(result.StressHistory));
     if (landmarks >= 32)
     {
-      Check(ratio <= 1.10, "all-pairs stress within 10% of the full-matrix stress");
+      check.True("all-pairs stress within 10% of the full-matrix stress", ratio <= 1.10);
     }
   }
 }
 
-void TestDeterminismAndErrors()
+void TestDeterminismAndErrors(testing::Checker& check)
 {
   std::printf("(4) determinism, thread independence, rounds, errors\n");
   const TriangleMesh mesh = MakeCapsule(10.0, 0.5, 24, 60.0 * M_PI / 180.0, 2.0);
@@ -450,9 +449,9 @@ void TestDeterminismAndErrors()
   parameters.RandomSeed = 99;
   const LandmarkMDSResult otherSeed =
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
-  Check(first.Points == second.Points && first.LandmarkIds == second.LandmarkIds,
-    "two runs give identical points and landmarks");
-  Check(first.Points == single.Points, "1 thread and all threads give identical points");
+  check.True("two runs give identical points and landmarks",
+    first.Points == second.Points && first.LandmarkIds == second.LandmarkIds);
+  check.True("1 thread and all threads give identical points", first.Points == single.Points);
   std::printf("  seed 0 vs seed 99: first landmarks %d vs %d, pose RMS/diagonal %.4f\n",
     first.LandmarkIds[0], otherSeed.LandmarkIds[0],
     AlignProcrustes(otherSeed.Points, first.Points).RootMeanSquareDistance /
@@ -464,8 +463,8 @@ void TestDeterminismAndErrors()
     ComputeLandmarkMDS(count, oracle.Row(), oracle.Rows(), parameters);
   std::printf("  2 landmarks per round: stress %.5f (1 per round: %.5f)\n",
     rounds.NormalizedStressAfter, first.NormalizedStressAfter);
-  Check(rounds.Success && rounds.NormalizedStressAfter < 1.2 * first.NormalizedStressAfter,
-    "batched farthest-point rounds give a comparable embedding");
+  check.True("batched farthest-point rounds give a comparable embedding",
+    rounds.Success && rounds.NormalizedStressAfter < 1.2 * first.NormalizedStressAfter);
 
   // Two copies of the capsule side by side: rows contain +infinity.
   std::vector<Eigen::Vector3d> points = mesh.GetPoints();
@@ -483,17 +482,19 @@ void TestDeterminismAndErrors()
   const LandmarkMDSResult disconnected =
     ComputeLandmarkMDS(twoPieces.GetNumberOfVertices(), twoOracle.Row(), {}, parameters);
   std::printf("  disconnected: \"%s\"\n", disconnected.Error.c_str());
-  Check(!disconnected.Success && !disconnected.Error.empty(), "infinite distances are rejected");
+  check.True(
+    "infinite distances are rejected", !disconnected.Success && !disconnected.Error.empty());
 
   int calls = 0;
   const LandmarkMDSResult aborted = ComputeLandmarkMDS(count, oracle.Row(), {}, parameters, {},
     [&](double fraction) { return ++calls < 10 && fraction < 1.0; });
-  Check(!aborted.Success && aborted.Error == "aborted" && calls == 10, "progress callback aborts");
+  check.True(
+    "progress callback aborts", !aborted.Success && aborted.Error == "aborted" && calls == 10);
 }
 
 /// Work large enough to run in parallel gives the same bits whatever runs the vertex blocks:
 /// the default std::thread runner, one thread, or uneven chunks taken in reverse order.
-void TestParallelForIndependence()
+void TestParallelForIndependence(testing::Checker& check)
 {
   std::printf("(6) results independent of the parallel-for\n");
   const ParallelFor reversedChunks = [](std::int64_t begin, std::int64_t end,
@@ -528,14 +529,15 @@ void TestParallelForIndependence()
     std::printf("  N=%d %s: stress %.5f -> %.5f\n", count,
       method == MDSMethod::Landmark ? "landmark L=128" : "full matrix",
       threads.NormalizedStressBefore, threads.NormalizedStressAfter);
-    Check(threads.Success && threads.Points == serial.Points && threads.Points == chunks.Points &&
+    check.True(
+      "all threads, one thread and reversed uneven chunks give identical points and stresses",
+      threads.Success && threads.Points == serial.Points && threads.Points == chunks.Points &&
         threads.StressHistory == serial.StressHistory &&
-        threads.StressHistory == chunks.StressHistory,
-      "all threads, one thread and reversed uneven chunks give identical points and stresses");
+        threads.StressHistory == chunks.StressHistory);
   }
 }
 
-void TestEdgeGraphSampling()
+void TestEdgeGraphSampling(testing::Checker& check)
 {
   std::printf("(5) farthest-point landmarks on the edge graph, rows in one batch\n");
   const TriangleMesh mesh = MakeCapsule(10.0, 0.5, 24, 60.0 * M_PI / 180.0, 2.0);
@@ -562,7 +564,8 @@ void TestEdgeGraphSampling()
       nearest[i] = std::min(nearest[i], row[i]);
     }
   }
-  Check(farthestOrder, "edge-graph landmarks follow farthest-point order of full Dijkstra rows");
+  check.True(
+    "edge-graph landmarks follow farthest-point order of full Dijkstra rows", farthestOrder);
 
   const std::unique_ptr<GeodesicSolver> solver =
     CreateGeodesicSolver(GeodesicMethod::Dijkstra, mesh);
@@ -580,12 +583,12 @@ void TestEdgeGraphSampling()
     rows.NormalizedStressAfter, graph.NormalizedStressAfter,
     AlignProcrustes(graph.Points, rows.Points).RootMeanSquareDistance /
       mesh.GetBoundingBoxDiagonal());
-  Check(graph.Success && graph.LandmarkIds == SampleLandmarksOnEdgeGraph(mesh, 64, 0u),
-    "the embedding uses the edge-graph landmarks");
-  Check(graph.Points == again.Points && graph.Points == single.Points,
-    "edge-graph sampling is deterministic and independent of the threads");
-  Check(graph.NormalizedStressAfter < 1.2 * rows.NormalizedStressAfter,
-    "edge-graph landmarks embed as well as landmarks sampled on the rows");
+  check.True("the embedding uses the edge-graph landmarks",
+    graph.Success && graph.LandmarkIds == SampleLandmarksOnEdgeGraph(mesh, 64, 0u));
+  check.True("edge-graph sampling is deterministic and independent of the threads",
+    graph.Points == again.Points && graph.Points == single.Points);
+  check.True("edge-graph landmarks embed as well as landmarks sampled on the rows",
+    graph.NormalizedStressAfter < 1.2 * rows.NormalizedStressAfter);
 }
 
 } // namespace
@@ -593,15 +596,14 @@ void TestEdgeGraphSampling()
 // Optional argument: the shared data folder (default ../shared/data, as seen from the repository).
 int main(int argc, char** argv)
 {
-  TestProcrustes();
-  TestEuclideanRecovery();
-  TestPoseInvariance();
-  TestToscaPoses(argc > 1 ? argv[1] : "../shared/data");
-  TestLandmarkVersusFull();
-  TestDeterminismAndErrors();
-  TestEdgeGraphSampling();
-  TestParallelForIndependence();
-  std::printf("%s (%d failure%s)\n", FailureCount() == 0 ? "PASS" : "FAIL", FailureCount(),
-    FailureCount() == 1 ? "" : "s");
-  return FailureCount() == 0 ? 0 : 1;
+  testing::Checker check("TestMDSCore");
+  TestProcrustes(check);
+  TestEuclideanRecovery(check);
+  TestPoseInvariance(check);
+  TestToscaPoses(check, argc > 1 ? argv[1] : "../shared/data");
+  TestLandmarkVersusFull(check);
+  TestDeterminismAndErrors(check);
+  TestEdgeGraphSampling(check);
+  TestParallelForIndependence(check);
+  return check.Result();
 }

@@ -7,11 +7,11 @@
 #include "MeshSkeletonTestUtilities.h"
 #include "PrincipalCurve.h"
 #include "SyntheticMeshes.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -20,9 +20,6 @@
 #include <vector>
 
 using namespace meshskeleton;
-using meshskeleton::testing::Check;
-using meshskeleton::testing::FailureCount;
-using meshskeleton::testing::SecondsSince;
 
 namespace
 {
@@ -131,8 +128,8 @@ struct CurveCase
 
 /// Fits the principal curve to noisy samples of a known curve and measures both directed mean
 /// distances between the fitted line and the true curve.
-PrincipalCurveResult RunCurveCase(
-  const CurveCase& c, const PrincipalCurveParameters& parameters, const char* label)
+PrincipalCurveResult RunCurveCase(testing::Checker& check, const CurveCase& c,
+  const PrincipalCurveParameters& parameters, const char* label)
 {
   Noise noise(12345);
   std::vector<Eigen::Vector3d> points(c.NumberOfPoints);
@@ -141,9 +138,9 @@ PrincipalCurveResult RunCurveCase(
     const double t = noise.Uniform();
     points[i] = c.Shape(t) + c.NoiseDeviation * noise.Gaussian3();
   }
-  const auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   const PrincipalCurveResult fit = FitPrincipalCurve(points, {}, parameters);
-  const double seconds = SecondsSince(start);
+  const double seconds = timer.GetSeconds();
   const std::vector<Eigen::Vector3d> truth = SampleCurve(c.Shape, 2001);
   const double fitToTrue = fit.Success ? MeanDistance(Resample(fit.Polyline, 1000), truth) : 1e9;
   const double trueToFit = fit.Success ? MeanDistance(truth, fit.Polyline) : 1e9;
@@ -152,15 +149,15 @@ PrincipalCurveResult RunCurveCase(
     c.Name, label, fit.NumberOfSegments, fit.Polyline.size(), fit.RootMeanSquareDistance,
     c.NoiseDeviation, fitToTrue, 100.0 * fitToTrue / c.Length, trueToFit,
     100.0 * trueToFit / c.Length, 1e3 * seconds);
-  Check(fit.Success, (std::string(c.Name) + label + ": fit succeeds").c_str());
-  Check(fitToTrue <= c.MaximumFitToTrue * c.Length,
-    (std::string(c.Name) + label + ": fitted line close to the true curve").c_str());
-  Check(trueToFit <= c.MaximumTrueToFit * c.Length,
-    (std::string(c.Name) + label + ": fitted line covers the true curve").c_str());
+  check.True(std::string(c.Name) + label + ": fit succeeds", fit.Success);
+  check.True(std::string(c.Name) + label + ": fitted line close to the true curve",
+    fitToTrue <= c.MaximumFitToTrue * c.Length);
+  check.True(std::string(c.Name) + label + ": fitted line covers the true curve",
+    trueToFit <= c.MaximumTrueToFit * c.Length);
   return fit;
 }
 
-void TestPrincipalCurve()
+void TestPrincipalCurve(testing::Checker& check)
 {
   std::printf("Principal curve (soft k-segments)\n");
   const double helixPitch = 0.3, helixTurn = 1.5 * Pi;
@@ -187,32 +184,32 @@ void TestPrincipalCurve()
   fixedEndsCase.MaximumFitToTrue = 0.0063;
 
   PrincipalCurveParameters defaults;
-  const PrincipalCurveResult helixFit = RunCurveCase(helixCase, defaults, "");
-  RunCurveCase(lCase, defaults, "");
-  const PrincipalCurveResult lineFit = RunCurveCase(lineCase, defaults, "");
-  Check(lineFit.NumberOfSegments == 1, "straight line: one segment (noise not fitted)");
+  const PrincipalCurveResult helixFit = RunCurveCase(check, helixCase, defaults, "");
+  RunCurveCase(check, lCase, defaults, "");
+  const PrincipalCurveResult lineFit = RunCurveCase(check, lineCase, defaults, "");
+  check.True("straight line: one segment (noise not fitted)", lineFit.NumberOfSegments == 1);
 
   // The same helix ordered by greedy + 2-opt instead of Held-Karp.
   PrincipalCurveParameters greedy;
   greedy.MaximumExactSegments = 0;
-  const PrincipalCurveResult greedyFit = RunCurveCase(helixCase, greedy, " (greedy order)");
-  Check(
-    std::abs(greedyFit.ConnectionCost - helixFit.ConnectionCost) <= 1e-9 * helixFit.ConnectionCost,
-    "helix: greedy + 2-opt finds the exact ordering's cost");
+  const PrincipalCurveResult greedyFit = RunCurveCase(check, helixCase, greedy, " (greedy order)");
+  check.True("helix: greedy + 2-opt finds the exact ordering's cost",
+    std::abs(greedyFit.ConnectionCost - helixFit.ConnectionCost) <= 1e-9 * helixFit.ConnectionCost);
 
   // Fixed end points: the connecting-ring centres of a core.
   PrincipalCurveParameters fixedEnds;
   fixedEnds.StartPoint = helix(0.0) + Eigen::Vector3d(0.0, 0.0, -0.2);
   fixedEnds.EndPoint = helix(1.0) + Eigen::Vector3d(0.0, 0.0, 0.2);
-  const PrincipalCurveResult endsFit = RunCurveCase(fixedEndsCase, fixedEnds, " (fixed ends)");
-  Check(endsFit.Success && (endsFit.Polyline.front() - *fixedEnds.StartPoint).norm() == 0.0 &&
-      (endsFit.Polyline.back() - *fixedEnds.EndPoint).norm() == 0.0,
-    "fixed ends: the line starts and ends at the given points");
+  const PrincipalCurveResult endsFit =
+    RunCurveCase(check, fixedEndsCase, fixedEnds, " (fixed ends)");
+  check.True("fixed ends: the line starts and ends at the given points",
+    endsFit.Success && (endsFit.Polyline.front() - *fixedEnds.StartPoint).norm() == 0.0 &&
+      (endsFit.Polyline.back() - *fixedEnds.EndPoint).norm() == 0.0);
   // Backtracking at a fixed end would show as a line much longer than the curve (+0.4 of stubs).
   const double endsLength = PolylineLength(endsFit.Polyline);
   std::printf(
     "  fixed ends: polyline length %.3f, curve + end stubs %.3f\n", endsLength, helixLength + 0.4);
-  Check(endsLength < 1.03 * (helixLength + 0.4), "fixed ends: no doubling back at the ends");
+  check.True("fixed ends: no doubling back at the ends", endsLength < 1.03 * (helixLength + 0.4));
 
   // Zero weights: outliers that carry no weight do not move the curve.
   {
@@ -236,19 +233,19 @@ void TestPrincipalCurve()
       MeanDistance(Resample(weighted.Polyline, 1000), SampleCurve(helix, 2001));
     std::printf("  helix + 60 zero-weight outliers: k = %d, fit->true %.4f\n",
       weighted.NumberOfSegments, fitToTrue);
-    Check(weighted.Success && fitToTrue <= helixCase.MaximumFitToTrue * helixLength,
-      "zero-weight outliers are ignored");
+    check.True("zero-weight outliers are ignored",
+      weighted.Success && fitToTrue <= helixCase.MaximumFitToTrue * helixLength);
   }
 
   // Determinism: the same input gives bit-identical output.
   {
-    const PrincipalCurveResult again = RunCurveCase(helixCase, defaults, " (again)");
+    const PrincipalCurveResult again = RunCurveCase(check, helixCase, defaults, " (again)");
     bool identical = again.Polyline.size() == helixFit.Polyline.size();
     for (std::size_t i = 0; identical && i < again.Polyline.size(); ++i)
     {
       identical = again.Polyline[i] == helixFit.Polyline[i];
     }
-    Check(identical, "deterministic: identical polylines on a second run");
+    check.True("deterministic: identical polylines on a second run", identical);
   }
 
   // Few points, as in the paper's use on ring centres: 7 noiseless points on the L, fixed ends.
@@ -269,15 +266,16 @@ void TestPrincipalCurve()
     }
     std::printf("  7 ring centres on the L: k = %d, %zu vertices, worst centre distance %.2e\n",
       fit.NumberOfSegments, fit.Polyline.size(), worst);
-    Check(fit.Success && worst < 1e-6, "few points: the line passes through the centres");
+    check.True("few points: the line passes through the centres", fit.Success && worst < 1e-6);
   }
 
   // Invalid input.
-  Check(!FitPrincipalCurve({}).Success, "empty input fails");
-  Check(!FitPrincipalCurve({ Eigen::Vector3d::Zero() }, { 1.0, 2.0 }).Success,
-    "mismatched weights fail");
+  check.True("empty input fails", !FitPrincipalCurve({}).Success);
+  check.True("mismatched weights fail",
+    !FitPrincipalCurve({ Eigen::Vector3d::Zero() }, { 1.0, 2.0 }).Success);
   const PrincipalCurveResult single = FitPrincipalCurve({ Eigen::Vector3d(1, 2, 3) });
-  Check(single.Success && single.Polyline.size() == 1, "a single point gives a one-vertex line");
+  check.True(
+    "a single point gives a one-vertex line", single.Success && single.Polyline.size() == 1);
 }
 
 /// Distance from `p` to the arc { R (cos a, sin a, 0) : a in [a0, a1] }.
@@ -287,7 +285,7 @@ double DistanceToArc(const Eigen::Vector3d& p, double radius, double a0, double 
   return (p - radius * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0)).norm();
 }
 
-void TestCentralRings()
+void TestCentralRings(testing::Checker& check)
 {
   std::printf("Central rings (banana-shaped core, centroid outside)\n");
   // Capsule bent along an arc of radius 3 over 150 degrees, tube radius 0.5; surface points.
@@ -325,16 +323,16 @@ void TestCentralRings()
       }
     }
   }
-  const auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   const CentralRingsResult rings = ComputeCentralRings(vertices);
-  const double seconds = SecondsSince(start);
+  const double seconds = timer.GetSeconds();
   const double centroidOffset = DistanceToArc(rings.GravityCenter, bend, a0, a1);
   std::printf("  %zu vertices: %zu rings, h0 = %.3f, centroid %.3f from the axis (tube radius "
               "%.2f), %.2f ms\n",
     vertices.size(), rings.Centers.size(), rings.SlabThickness, centroidOffset, tube,
     1e3 * seconds);
-  Check(rings.Success, "central rings succeed");
-  Check(centroidOffset > tube, "the test core's centroid is outside it");
+  check.True("central rings succeed", rings.Success);
+  check.True("the test core's centroid is outside it", centroidOffset > tube);
   double worstOffset = 0.0, worstRadiusError = 0.0;
   bool ordered = true;
   double previousAngle = -1e9;
@@ -363,9 +361,9 @@ void TestCentralRings()
     worstOffset, 100.0 * worstOffset / tube, 100.0 * worstRadiusError);
   // The end slabs cut the bent tube obliquely and hold only its outer side: their centres are
   // off the axis (the paper's method), but still inside.
-  Check(worstOffset < tube, "every ring centre lies inside the core");
-  Check(ordered, "ring centres are ordered along the core");
-  Check(worstRadiusError < 0.15, "middle-half ring radii match the tube radius");
+  check.True("every ring centre lies inside the core", worstOffset < tube);
+  check.True("ring centres are ordered along the core", ordered);
+  check.True("middle-half ring radii match the tube radius", worstRadiusError < 0.15);
 
   // The paper then fits the KS principal curve through the ring centres.
   const PrincipalCurveResult curve = FitPrincipalCurve(rings.Centers);
@@ -376,13 +374,13 @@ void TestCentralRings()
   }
   std::printf("  principal curve through the centres: k = %d, worst distance to the axis %.3f\n",
     curve.NumberOfSegments, worstCurve);
-  Check(curve.Success && worstCurve < tube, "the core's curve stays inside the core");
+  check.True("the core's curve stays inside the core", curve.Success && worstCurve < tube);
 
-  Check(!ComputeCentralRings(std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero())).Success,
-    "too few vertices fail");
+  check.True("too few vertices fail",
+    !ComputeCentralRings(std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero())).Success);
 }
 
-void TestPrincipalAxes()
+void TestPrincipalAxes(testing::Checker& check)
 {
   std::printf("Principal axes of a UV-sampled sphere, unweighted and area-weighted\n");
   // A unit sphere sampled on a latitude-longitude grid: its rings of latitude crowd at the
@@ -408,16 +406,16 @@ void TestPrincipalAxes()
   const double weightedRatio = weighted.Deviations(0) / weighted.Deviations(1);
   std::printf("  longest / second deviation: %.3f unweighted, %.3f area-weighted\n", plainRatio,
     weightedRatio);
-  Check(plain.Success && plainRatio > 1.3 && std::abs(plain.Axes.col(0).z()) > 0.99,
-    "unweighted: the crowded poles make the z axis the longest");
-  Check(weighted.Success && weightedRatio < 1.02, "area-weighted: the sphere is round");
-  Check(weighted.Center.norm() < 1e-9, "area-weighted centre at the sphere's centre");
+  check.True("unweighted: the crowded poles make the z axis the longest",
+    plain.Success && plainRatio > 1.3 && std::abs(plain.Axes.col(0).z()) > 0.99);
+  check.True("area-weighted: the sphere is round", weighted.Success && weightedRatio < 1.02);
+  check.True("area-weighted centre at the sphere's centre", weighted.Center.norm() < 1e-9);
   const std::vector<double> zeros(points.size(), 0.0);
-  Check(!ComputePrincipalAxes(points, &zeros).Success, "weights summing to zero fail");
-  Check(!ComputePrincipalAxes({}).Success, "empty input fails");
+  check.True("weights summing to zero fail", !ComputePrincipalAxes(points, &zeros).Success);
+  check.True("empty input fails", !ComputePrincipalAxes({}).Success);
 }
 
-void TestCentralRingsOnStraightenedCore()
+void TestCentralRingsOnStraightenedCore(testing::Checker& check)
 {
   std::printf("Central rings cut on a straightened copy (L-shaped core)\n");
   // A tube of radius 0.5 along an L: arm 1 from (0, 0, 0) to (4, 0, 0), arm 2 on to (4, 4, 0).
@@ -463,13 +461,13 @@ void TestCentralRingsOnStraightenedCore()
     worst(inPlace), worst(straight), tube, inPlace.AxisDeviations(0) / inPlace.AxisDeviations(1),
     straight.AxisDeviations(0) / straight.AxisDeviations(1));
   // Measured 0.80 and 0.00 tube radii.
-  Check(inPlace.Success && worst(inPlace) > 0.5 * tube,
-    "cut in place, slabs across both arms pull centres half a radius off the L's axis");
-  Check(straight.Success && worst(straight) < 0.1 * tube,
-    "cut on the straightened copy, every centre stays on the L's axis");
+  check.True("cut in place, slabs across both arms pull centres half a radius off the L's axis",
+    inPlace.Success && worst(inPlace) > 0.5 * tube);
+  check.True("cut on the straightened copy, every centre stays on the L's axis",
+    straight.Success && worst(straight) < 0.1 * tube);
   const std::vector<Eigen::Vector3d> fewer(posed.begin(), posed.end() - 1);
-  Check(!ComputeCentralRings(straightened, {}, &fewer).Success,
-    "centre positions of another size fail");
+  check.True("centre positions of another size fail",
+    !ComputeCentralRings(straightened, {}, &fewer).Success);
 }
 
 /// Closed cube [-1, 1]^3, each face an n x n grid of quads split into triangles, outward CCW.
@@ -527,8 +525,9 @@ void NearSurfacePoints(const TriangleMesh& mesh, double offset,
 }
 
 /// Worst deviation of winding numbers from the expected 0 / 1 for the two point sets.
-void CheckClassification(const InsideMeshTester& tester, const std::vector<Eigen::Vector3d>& inside,
-  const std::vector<Eigen::Vector3d>& outside, const char* what, double tolerance)
+void CheckClassification(testing::Checker& check, const InsideMeshTester& tester,
+  const std::vector<Eigen::Vector3d>& inside, const std::vector<Eigen::Vector3d>& outside,
+  const char* what, double tolerance)
 {
   double worstInside = 0.0, worstOutside = 0.0, worstAgainstBrute = 0.0;
   for (const Eigen::Vector3d& p : inside)
@@ -548,12 +547,12 @@ void CheckClassification(const InsideMeshTester& tester, const std::vector<Eigen
   std::printf("  %s: %zu inside max |w-1| = %.1e, %zu outside max |w| = %.1e, hierarchy vs brute "
               "force %.1e\n",
     what, inside.size(), worstInside, outside.size(), worstOutside, worstAgainstBrute);
-  Check(worstInside <= tolerance && worstOutside <= tolerance,
-    (std::string(what) + ": inside w = 1, outside w = 0").c_str());
-  Check(worstAgainstBrute <= 1e-9, (std::string(what) + ": hierarchy equals brute force").c_str());
+  check.True(std::string(what) + ": inside w = 1, outside w = 0",
+    worstInside <= tolerance && worstOutside <= tolerance);
+  check.True(std::string(what) + ": hierarchy equals brute force", worstAgainstBrute <= 1e-9);
 }
 
-void TestWindingNumber()
+void TestWindingNumber(testing::Checker& check)
 {
   std::printf("Generalised winding number\n");
   Noise noise(7);
@@ -572,11 +571,11 @@ void TestWindingNumber()
       const double R = 1.01 + 2.0 * noise.Uniform();
       outside.push_back(R * randomDirection());
     }
-    CheckClassification(tester, inside, outside, "icosphere", 1e-9);
+    CheckClassification(check, tester, inside, outside, "icosphere", 1e-9);
     std::vector<Eigen::Vector3d> nearInside, nearOutside;
     NearSurfacePoints(sphere, 1e-7, nearInside, nearOutside, 1);
     CheckClassification(
-      tester, nearInside, nearOutside, "icosphere, 1e-7 from faces and edges", 1e-6);
+      check, tester, nearInside, nearOutside, "icosphere, 1e-7 from faces and edges", 1e-6);
     std::printf("  icosphere: %d triangles, %zu boundary edges stored in the hierarchy\n",
       tester.GetNumberOfTriangles(), tester.GetNumberOfStoredBoundaryEdges());
 
@@ -589,7 +588,7 @@ void TestWindingNumber()
     {
       same = same && batch[i] == tester.ComputeWindingNumber(all[i]);
     }
-    Check(same, "batch on the default runner equals one-by-one evaluation");
+    check.True("batch on the default runner equals one-by-one evaluation", same);
   }
 
   // Cube, 4 x 4 quads per face: flat faces, sharp edges and corners.
@@ -609,7 +608,7 @@ void TestWindingNumber()
     inside.push_back(Eigen::Vector3d(1 - 1e-7, 1 - 1e-7, 1 - 1e-7)); // corners
     outside.push_back(Eigen::Vector3d(1 + 1e-7, 1 + 1e-7, 1 + 1e-7));
     CheckClassification(
-      tester, inside, outside, "cube (incl. 1e-7 from faces, edges, corner)", 1e-6);
+      check, tester, inside, outside, "cube (incl. 1e-7 from faces, edges, corner)", 1e-6);
   }
 
   // Torus (genus 1): the hole's centre is outside.
@@ -625,7 +624,7 @@ void TestWindingNumber()
       inside.push_back(Eigen::Vector3d(2.0 * std::cos(a), 2.0 * std::sin(a), z));
       outside.push_back(Eigen::Vector3d(1.3 * std::cos(a), 1.3 * std::sin(a), 0.0));
     }
-    CheckClassification(tester, inside, outside, "torus", 1e-9);
+    CheckClassification(check, tester, inside, outside, "torus", 1e-9);
   }
 
   // Icosphere with a hole: the six triangles around vertex 0 removed (about 0.5% of the area).
@@ -662,27 +661,27 @@ void TestWindingNumber()
     std::printf("  icosphere minus %d triangles: inside (r < 0.8) w >= %.4f, outside (r > 1.2) w "
                 "<= %.4f, centre %.4f, just inside the hole %.3f, vs brute force %.1e\n",
       removed, lowestInside, highestOutside, centre, atHole, worstAgainstBrute);
-    Check(lowestInside > 0.9 && highestOutside < 0.1, "holed sphere: graceful classification");
-    Check(
-      std::abs(centre - 0.998) < 0.002, "holed sphere: centre loses only the hole's solid angle");
-    Check(worstAgainstBrute <= 1e-9, "holed sphere: hierarchy equals brute force");
+    check.True("holed sphere: graceful classification", lowestInside > 0.9 && highestOutside < 0.1);
+    check.True(
+      "holed sphere: centre loses only the hole's solid angle", std::abs(centre - 0.998) < 0.002);
+    check.True("holed sphere: hierarchy equals brute force", worstAgainstBrute <= 1e-9);
   }
 
   // Speed: 80k triangles, 1000 queries in the bounding box.
   {
     const TriangleMesh sphere = synthetic::MakeIcosphere(6);
-    auto start = std::chrono::steady_clock::now();
+    Timer timer;
     const InsideMeshTester tester(sphere);
-    const double build = SecondsSince(start);
+    const double build = timer.GetSeconds();
     std::vector<Eigen::Vector3d> queries;
     for (int i = 0; i < 1000; ++i)
     {
       queries.push_back(noise.Uniform3(-1.2, 1.2));
     }
-    start = std::chrono::steady_clock::now();
+    timer.Restart();
     const std::vector<double> fast = tester.ComputeWindingNumbers(queries, GetSerialParallelFor());
-    const double hierarchical = SecondsSince(start);
-    start = std::chrono::steady_clock::now();
+    const double hierarchical = timer.GetSeconds();
+    timer.Restart();
     double worst = 0.0;
     const int bruteCount = 50;
     for (int i = 0; i < bruteCount; ++i)
@@ -690,7 +689,7 @@ void TestWindingNumber()
       worst =
         std::max(worst, std::abs(fast[i] - tester.ComputeWindingNumberBruteForce(queries[i])));
     }
-    const double brute = SecondsSince(start) / bruteCount;
+    const double brute = timer.GetSeconds() / bruteCount;
     int misclassified = 0;
     for (int i = 0; i < 1000; ++i)
     {
@@ -700,19 +699,19 @@ void TestWindingNumber()
         misclassified += ((fast[i] > 0.5) != (r < 0.99)) ? 1 : 0;
       }
     }
-    start = std::chrono::steady_clock::now();
+    timer.Restart();
     double distanceSum = 0.0;
     for (const Eigen::Vector3d& q : queries)
     {
       distanceSum += tester.ComputeDistance(q);
     }
-    const double distanceSeconds = SecondsSince(start);
+    const double distanceSeconds = timer.GetSeconds();
     std::printf(
       "  %d triangles: build %.1f ms; hierarchical %.3f ms / query, brute force %.2f ms / "
       "query (x%.0f); max difference %.1e; %d misclassified; distance query %.3f ms\n",
       tester.GetNumberOfTriangles(), 1e3 * build, hierarchical, 1e3 * brute,
       brute / (hierarchical / 1000.0), worst, misclassified, distanceSeconds);
-    Check(worst <= 1e-9 && misclassified == 0, "80k triangles: hierarchy exact and correct");
+    check.True("80k triangles: hierarchy exact and correct", worst <= 1e-9 && misclassified == 0);
     (void)distanceSum;
   }
 
@@ -724,9 +723,9 @@ void TestWindingNumber()
     const double corner = tester.ComputeDistance(Eigen::Vector3d(2, 2, 2));
     std::printf(
       "  cube distances: %.12f (2 expected), corner %.12f (sqrt 3 expected)\n", d, corner);
-    Check(std::abs(d - 2.0) < 1e-12 && (closest - Eigen::Vector3d(1, 0.2, -0.4)).norm() < 1e-12 &&
-        std::abs(corner - std::sqrt(3.0)) < 1e-12,
-      "distance to the surface");
+    check.True("distance to the surface",
+      std::abs(d - 2.0) < 1e-12 && (closest - Eigen::Vector3d(1, 0.2, -0.4)).norm() < 1e-12 &&
+        std::abs(corner - std::sqrt(3.0)) < 1e-12);
   }
 }
 
@@ -797,7 +796,7 @@ TriangleMesh MakeCPrism(double height, int arcs, int layers, std::vector<int>& m
   return TriangleMesh(std::move(points), std::move(triangles));
 }
 
-void TestMovePointInside()
+void TestMovePointInside(testing::Checker& check)
 {
   std::printf("MovePointInside (C-shaped prism)\n");
   std::vector<int> ring;
@@ -816,16 +815,16 @@ void TestMovePointInside()
               "w(-1.5, 0, 2) = %.3f\n",
     prism.GetNumberOfTriangles(), ring.size(), centroid.x(), centroid.y(), centroid.z(),
     centroidWinding, insideWinding);
-  Check(std::abs(insideWinding - 1.0) < 1e-9 && std::abs(centroidWinding) < 1e-9,
-    "C prism is closed and outward: its ring centroid is outside");
+  check.True("C prism is closed and outward: its ring centroid is outside",
+    std::abs(insideWinding - 1.0) < 1e-9 && std::abs(centroidWinding) < 1e-9);
 
   // The largest ball centred in the plane z = 2 has radius 0.5 (half the C's width) on the
   // middle circle r = 1.5.
   auto report = [&](const char* what, const Eigen::Vector3d& start)
   {
-    const auto begin = std::chrono::steady_clock::now();
+    const Timer timer;
     const MovePointInsideResult moved = MovePointInside(tester, start, ring);
-    const double seconds = SecondsSince(begin);
+    const double seconds = timer.GetSeconds();
     const double radius = std::hypot(moved.Point.x(), moved.Point.y());
     std::printf("  %s: success %d moved %d -> (%.3f, %.3f, %.3f), r = %.4f, depth %.4f, w = %.3f, "
                 "%.1f ms\n",
@@ -834,24 +833,24 @@ void TestMovePointInside()
     return moved;
   };
   const MovePointInsideResult fromCentroid = report("from the centroid", centroid);
-  Check(fromCentroid.Success && fromCentroid.Moved && fromCentroid.WindingNumber > 0.5,
-    "centroid outside: moved inside");
-  Check(std::abs(fromCentroid.Depth - 0.5) < 0.01 &&
+  check.True("centroid outside: moved inside",
+    fromCentroid.Success && fromCentroid.Moved && fromCentroid.WindingNumber > 0.5);
+  check.True("centroid outside: centre of the largest inscribed ball in the ring's plane",
+    std::abs(fromCentroid.Depth - 0.5) < 0.01 &&
       std::abs(std::hypot(fromCentroid.Point.x(), fromCentroid.Point.y()) - 1.5) < 0.01 &&
-      std::abs(fromCentroid.Point.z() - 2.0) < 1e-9,
-    "centroid outside: centre of the largest inscribed ball in the ring's plane");
+      std::abs(fromCentroid.Point.z() - 2.0) < 1e-9);
   // The maximal balls form a ridge (the middle circle); the one nearest the centroid is at -x
   // (measured 11 degrees off: the faceted ridge is not quite flat).
-  Check(std::abs(std::atan2(fromCentroid.Point.y(), fromCentroid.Point.x())) > Pi - 0.3,
-    "centroid outside: the ball nearest the centroid along the ridge");
+  check.True("centroid outside: the ball nearest the centroid along the ridge",
+    std::abs(std::atan2(fromCentroid.Point.y(), fromCentroid.Point.x())) > Pi - 0.3);
 
   const MovePointInsideResult nearWall =
     report("from near the outer wall", Eigen::Vector3d(-1.97, 0, 2));
-  Check(nearWall.Success && nearWall.Moved && std::abs(nearWall.Depth - 0.5) < 0.01,
-    "point too close to the surface: moved to depth 0.5");
+  check.True("point too close to the surface: moved to depth 0.5",
+    nearWall.Success && nearWall.Moved && std::abs(nearWall.Depth - 0.5) < 0.01);
   const MovePointInsideResult deep = report("from a deep point", Eigen::Vector3d(-1.45, 0.1, 2));
-  Check(deep.Success && !deep.Moved && deep.Point == Eigen::Vector3d(-1.45, 0.1, 2),
-    "a deep enough point is left alone");
+  check.True("a deep enough point is left alone",
+    deep.Success && !deep.Moved && deep.Point == Eigen::Vector3d(-1.45, 0.1, 2));
   // With a hint (the previous point of a polyline) on the ridge at +y, the move stays on that
   // side (within 45 degrees of it; the ascent drifts along the faceted ridge, measured 18
   // degrees) rather than going to the ball nearest the centroid at -x.
@@ -859,14 +858,14 @@ void TestMovePointInside()
   const MovePointInsideResult hinted = MovePointInside(tester, centroid, ring, {}, &hint);
   std::printf("  with a hint at (0, 1.5, 2): -> (%.3f, %.3f, %.3f), depth %.4f\n", hinted.Point.x(),
     hinted.Point.y(), hinted.Point.z(), hinted.Depth);
-  Check(hinted.Success && hinted.Moved && std::abs(hinted.Depth - 0.5) < 0.02 &&
-      std::abs(std::atan2(hinted.Point.y(), hinted.Point.x()) - 0.5 * Pi) < 0.25 * Pi,
-    "a hint picks the inscribed ball on its side");
-  Check(!MovePointInside(tester, centroid, { ring[0], ring[1] }).Success,
-    "a ring of fewer than 3 vertices fails");
+  check.True("a hint picks the inscribed ball on its side",
+    hinted.Success && hinted.Moved && std::abs(hinted.Depth - 0.5) < 0.02 &&
+      std::abs(std::atan2(hinted.Point.y(), hinted.Point.x()) - 0.5 * Pi) < 0.25 * Pi);
+  check.True("a ring of fewer than 3 vertices fails",
+    !MovePointInside(tester, centroid, { ring[0], ring[1] }).Success);
 }
 
-void TestSlidePointInside()
+void TestSlidePointInside(testing::Checker& check)
 {
   std::printf("SlidePointInside (C-shaped prism)\n");
   std::vector<int> ring;
@@ -878,18 +877,18 @@ void TestSlidePointInside()
   const bool slid = SlidePointInside(tester, point, Eigen::Vector3d(-1.5, 0.0, 1.0), 0.3);
   std::printf(
     "  from (-1.5, 0, 5) down: %d -> (%.3f, %.3f, %.3f)\n", slid, point.x(), point.y(), point.z());
-  Check(slid && std::abs(point.z() - 3.625) < 1e-12 && point.x() == -1.5 && point.y() == 0.0,
-    "an outside end slides along its segment to the first point deep enough");
+  check.True("an outside end slides along its segment to the first point deep enough",
+    slid && std::abs(point.z() - 3.625) < 1e-12 && point.x() == -1.5 && point.y() == 0.0);
   Eigen::Vector3d shortSlide(-1.5, 0.0, 5.0);
-  Check(!SlidePointInside(tester, shortSlide, Eigen::Vector3d(-1.5, 0.0, 1.0), 0.3, 0.25) &&
-      shortSlide == Eigen::Vector3d(-1.5, 0.0, 5.0),
-    "no deep point within the allowed fraction: the point stays");
+  check.True("no deep point within the allowed fraction: the point stays",
+    !SlidePointInside(tester, shortSlide, Eigen::Vector3d(-1.5, 0.0, 1.0), 0.3, 0.25) &&
+      shortSlide == Eigen::Vector3d(-1.5, 0.0, 5.0));
   // Across the gap of the C towards its arm at +y: the chord only reaches the arm's end face
   // half way, never 0.3 deep.
   Eigen::Vector3d inGap(1.5, 0.0, 2.0);
-  Check(!SlidePointInside(tester, inGap, Eigen::Vector3d(0.0, 1.5, 2.0), 0.3) &&
-      inGap == Eigen::Vector3d(1.5, 0.0, 2.0),
-    "a chord that stays outside leaves the point where it was");
+  check.True("a chord that stays outside leaves the point where it was",
+    !SlidePointInside(tester, inGap, Eigen::Vector3d(0.0, 1.5, 2.0), 0.3) &&
+      inGap == Eigen::Vector3d(1.5, 0.0, 2.0));
 }
 
 } // namespace
@@ -898,15 +897,15 @@ int main(int argc, char* argv[])
 {
   (void)argc;
   (void)argv;
-  const auto start = std::chrono::steady_clock::now();
-  TestPrincipalCurve();
-  TestCentralRings();
-  TestPrincipalAxes();
-  TestCentralRingsOnStraightenedCore();
-  TestWindingNumber();
-  TestMovePointInside();
-  TestSlidePointInside();
-  std::printf(
-    "TestSkeletonCurveCores: %d check(s) failed, %.2f s\n", FailureCount(), SecondsSince(start));
-  return FailureCount() == 0 ? 0 : 1;
+  const Timer timer;
+  testing::Checker check("TestSkeletonCurveCores");
+  TestPrincipalCurve(check);
+  TestCentralRings(check);
+  TestPrincipalAxes(check);
+  TestCentralRingsOnStraightenedCore(check);
+  TestWindingNumber(check);
+  TestMovePointInside(check);
+  TestSlidePointInside(check);
+  std::printf("TestSkeletonCurveCores: %.2f s\n", timer.GetSeconds());
+  return check.Result();
 }

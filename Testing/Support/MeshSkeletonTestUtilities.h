@@ -7,7 +7,6 @@
 #ifndef MeshSkeletonTestUtilities_h
 #define MeshSkeletonTestUtilities_h
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -76,29 +75,6 @@ private:
   std::string TestName;
   int Failures = 0;
 };
-
-/// Failed checks of the plain (printf-style) core tests, counted by Check().
-inline int& FailureCount()
-{
-  static int failures = 0;
-  return failures;
-}
-
-/// Prints "[ok]" or "[FAIL]" before `what` and counts the failures.
-inline void Check(bool condition, const char* what)
-{
-  std::printf("  [%s] %s\n", condition ? "ok" : "FAIL", what);
-  if (!condition)
-  {
-    ++FailureCount();
-  }
-}
-
-/// Wall-clock seconds since `start`.
-inline double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 /// CI=true: shared data that is missing is a failure there, not a skip.
 inline bool IsContinuousIntegration()
