@@ -17,6 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 
@@ -113,6 +114,42 @@ vtkSmartPointer<vtkPolyData> KeepTriangles(
   removeUnused->RemoveUnusedPointsOn();
   removeUnused->Update();
   return removeUnused->GetOutput();
+}
+
+/// The triangles of `mesh` (`prepared` as the cores' mesh) with their windings made consistent.
+/// Two triangles crossing an edge the same way are wound against each other (files whose faces
+/// were shuffled): vtkPolyDataNormals makes each connected patch consistent, without splitting, so
+/// the points and the order of the triangles stay. A mesh without such an edge keeps its own.
+std::vector<std::array<int, 3>> MakeWindingsConsistent(vtkPolyData* prepared,
+  const meshskeleton::TriangleMesh& mesh, const meshskeleton::MeshTopology& topology)
+{
+  if (topology.NumberOfInconsistentEdges == 0)
+  {
+    return mesh.GetTriangles();
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(prepared->GetPoints());
+  surface->SetPolys(prepared->GetPolys());
+  vtkNew<vtkPolyDataNormals> consistency;
+  consistency->SetInputData(surface);
+  consistency->ConsistencyOn();
+  consistency->SplittingOff();
+  consistency->AutoOrientNormalsOff();
+  consistency->ComputePointNormalsOff();
+  consistency->ComputeCellNormalsOn(); // with no normals at all it passes the input through
+  consistency->Update();
+  vtkCellArray* consistent = consistency->GetOutput()->GetPolys();
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(static_cast<std::size_t>(consistent->GetNumberOfCells()));
+  for (vtkIdType t = 0; t < consistent->GetNumberOfCells(); ++t)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    consistent->GetCellAtId(t, size, ids);
+    triangles.push_back(
+      { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+  }
+  return triangles;
 }
 
 /// The point and cell arrays ComponentId of `topology` (a triangle's is its first corner's).
@@ -231,7 +268,7 @@ int vtkMeshPreparation::RequestData(
 
   const meshskeleton::MeshTopology topology = meshskeleton::AnalyzeMeshTopology(mesh);
   const meshskeleton::TriangleOrientation orientation =
-    meshskeleton::OrientTriangles(mesh, topology);
+    meshskeleton::OrientTriangles(mesh, topology, MakeWindingsConsistent(prepared, mesh, topology));
   this->NumberOfComponents = topology.NumberOfComponents;
   this->NumberOfBoundaryLoops = topology.NumberOfBoundaryLoops;
   this->NumberOfNonManifoldEdges = topology.NumberOfNonManifoldEdges;

@@ -31,9 +31,10 @@
  * merged and the unused ones, dropped cells the degenerate and repeated triangles and the vertices
  * and lines), also returned by the getters after an update.
  *
- * The filter does the VTK part (triangulation, merging points, the arrays); the dropped triangles,
- * the report and the windings are the core stage Preparation's (DroppedTriangles, MeshTopology,
- * TriangleOrientation).
+ * The filter does the VTK part (triangulation, merging points, consistent windings, the arrays);
+ * the dropped triangles, the report (whose inconsistent edges tell whether the windings need the
+ * consistency step) and the outward turn of closed components are the core stage Preparation's
+ * (DroppedTriangles, MeshTopology, TriangleOrientation).
  */
 #ifndef vtkMeshPreparation_h
 #define vtkMeshPreparation_h

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Checks of the preparation core (DroppedTriangles, MeshTopology, TriangleOrientation) on small
 // hand-made meshes whose topology is known: closed, toroidal, open, non-manifold, inconsistently
-// wound, in two components, inside out. Returns 0 when every check passes, 1 otherwise.
+// wound, in two components, inside out. The consistency step itself is vtkPolyDataNormals'
+// (vtkMeshPreparation), checked in TestMeshPreparation. Returns 0 when every check passes, 1
+// otherwise.
 #include "DroppedTriangles.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "MeshTopology.h"
@@ -102,7 +104,7 @@ void CheckTopology(testing::Checker& check, const std::string& name, const MeshT
 void CheckUnchanged(testing::Checker& check, const std::string& name, const TriangleMesh& mesh,
   const MeshTopology& topology)
 {
-  const TriangleOrientation orientation = OrientTriangles(mesh, topology);
+  const TriangleOrientation orientation = OrientTriangles(mesh, topology, mesh.GetTriangles());
   check.Equal(name + ": inconsistent edges", topology.NumberOfInconsistentEdges, 0);
   check.Equal(name + ": reoriented triangles", orientation.NumberOfReorientedTriangles, 0);
   check.True(name + ": corners kept",
@@ -158,8 +160,9 @@ int main()
   CheckTopology(check, "non-manifold fin", finTopology, 1, 1, 1, 2, -1);
   check.Equal("non-manifold fin: edges", finTopology.NumberOfEdges, 8);
 
-  // Triangle 2 of the tetrahedron wound against its three neighbors: the consistency wave from
-  // triangle 0 reverses it, and only it.
+  // Triangle 2 of the tetrahedron wound against its three neighbors. vtkMeshPreparation makes
+  // the windings consistent (vtkPolyDataNormals reverses triangle 2 to (c, b, a)); the core counts
+  // the triangles wound against the input from what it is given.
   Triangles shuffled = TetrahedronTriangles;
   shuffled[2] = { 0, 2, 3 };
   const TriangleMesh inconsistent(TetrahedronPoints, shuffled);
@@ -167,13 +170,15 @@ int main()
   CheckTopology(check, "one triangle flipped", inconsistentTopology, 1, 0, 0, 2, 0);
   check.Equal(
     "one triangle flipped: inconsistent edges", inconsistentTopology.NumberOfInconsistentEdges, 3);
-  const TriangleOrientation consistent = OrientTriangles(inconsistent, inconsistentTopology);
+  const Triangles madeConsistent = { { 0, 2, 1 }, { 0, 1, 3 }, { 3, 2, 0 }, { 1, 2, 3 } };
+  check.Equal("one triangle flipped: consistent after the step",
+    AnalyzeMeshTopology(TriangleMesh(TetrahedronPoints, madeConsistent)).NumberOfInconsistentEdges,
+    0);
+  const TriangleOrientation consistent =
+    OrientTriangles(inconsistent, inconsistentTopology, madeConsistent);
   check.Equal("one triangle flipped: reoriented", consistent.NumberOfReorientedTriangles, 1);
-  check.True("one triangle flipped: (a, b, c) reversed to (c, b, a), the others kept",
-    consistent.Triangles == Triangles{ { 0, 2, 1 }, { 0, 1, 3 }, { 3, 2, 0 }, { 1, 2, 3 } });
-  const TriangleMesh repaired(TetrahedronPoints, consistent.Triangles);
-  check.Equal("one triangle flipped: consistent after",
-    AnalyzeMeshTopology(repaired).NumberOfInconsistentEdges, 0);
+  check.True("one triangle flipped: outward already, the consistent windings kept",
+    consistent.CornersChanged && consistent.Triangles == madeConsistent);
 
   const TriangleMesh twoTetrahedra = MakeTwoTetrahedra(3.0, false);
   const MeshTopology twoTopology = AnalyzeMeshTopology(twoTetrahedra);
@@ -185,7 +190,8 @@ int main()
   // The second tetrahedron inside out: turned round as (a, c, b), the first kept.
   const TriangleMesh insideOut = MakeTwoTetrahedra(3.0, true);
   const MeshTopology insideOutTopology = AnalyzeMeshTopology(insideOut);
-  const TriangleOrientation outward = OrientTriangles(insideOut, insideOutTopology);
+  const TriangleOrientation outward =
+    OrientTriangles(insideOut, insideOutTopology, insideOut.GetTriangles());
   check.Equal("inside-out component: reoriented", outward.NumberOfReorientedTriangles, 4);
   check.True("inside-out component: turned round, the other kept",
     outward.CornersChanged && outward.Triangles == twoTetrahedra.GetTriangles());
@@ -193,8 +199,8 @@ int main()
     SignedVolume(insideOut, insideOut.GetTriangles(), 4) < 0.0 &&
       SignedVolume(insideOut, outward.Triangles, 4) > 0.0);
 
-  // Shuffled and inside out at once: reversed, then turned round with the rest; (a, b, c) ends
-  // as (c, a, b), the same winding at other corners.
+  // Shuffled and inside out at once: triangle 2 reversed by the consistency step, then all turned
+  // round; (a, b, c) ends as (c, a, b), the same winding at other corners, so not reoriented.
   Triangles shuffledInward = TetrahedronTriangles;
   for (std::array<int, 3>& triangle : shuffledInward)
   {
@@ -202,7 +208,9 @@ int main()
   }
   shuffledInward[2] = TetrahedronTriangles[2];
   const TriangleMesh both(TetrahedronPoints, shuffledInward);
-  const TriangleOrientation bothOriented = OrientTriangles(both, AnalyzeMeshTopology(both));
+  const Triangles bothConsistent = { { 0, 1, 2 }, { 0, 3, 1 }, { 2, 3, 0 }, { 1, 3, 2 } };
+  const TriangleOrientation bothOriented =
+    OrientTriangles(both, AnalyzeMeshTopology(both), bothConsistent);
   check.Equal("shuffled and inside out: reoriented", bothOriented.NumberOfReorientedTriangles, 3);
   check.True("shuffled and inside out: outward, the twice-turned triangle rotated",
     bothOriented.CornersChanged &&

@@ -8,6 +8,7 @@
 #include "vtkCylinderSource.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
+#include "vtkIdList.h"
 #include "vtkMeshPreparation.h"
 #include "vtkNew.h"
 #include "vtkParametricFunctionSource.h"
@@ -19,9 +20,11 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -72,6 +75,19 @@ vtkSmartPointer<vtkPolyData> MakePolyData(const std::vector<std::array<double, 3
   mesh->SetPoints(vtkpoints);
   mesh->SetPolys(polys);
   return mesh;
+}
+
+/// The corners of the polygons of `mesh`, in their order.
+std::vector<std::vector<vtkIdType>> GetPolygons(vtkPolyData* mesh)
+{
+  std::vector<std::vector<vtkIdType>> polygons;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cellId = 0; cellId < mesh->GetNumberOfPolys(); ++cellId)
+  {
+    mesh->GetPolys()->GetCellAtId(cellId, ids);
+    polygons.emplace_back(ids->begin(), ids->end());
+  }
+  return polygons;
 }
 
 } // namespace
@@ -227,6 +243,32 @@ int TestMeshPreparation(int, char*[])
       std::to_string(mixedVolume));
     check.Equal("mixed sphere: points kept", preparation->GetOutput()->GetNumberOfPoints(),
       outward->GetNumberOfPoints());
+  }
+  // The unit tetrahedron with triangle 2 wound against its three neighbors: vtkPolyDataNormals'
+  // consistency traversal from triangle 0 reverses it, (a, b, c) to (c, b, a), and only it.
+  // Shuffled and inside out at once: triangle 2 is reversed, then all are turned round, (a, b, c)
+  // to (a, c, b), so it ends as (c, a, b): the same winding at other corners, not reoriented.
+  {
+    const std::vector<std::array<double, 3>> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 },
+      { 0, 0, 1 } };
+    using Polygons = std::vector<std::vector<vtkIdType>>;
+    vtkNew<vtkMeshPreparation> preparation;
+    preparation->SetInputData(
+      MakePolyData(points, { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 2, 3 }, { 1, 2, 3 } }));
+    preparation->Update();
+    check.Equal("one triangle flipped: reoriented", preparation->GetNumberOfReorientedTriangles(),
+      static_cast<vtkIdType>(1));
+    check.True("one triangle flipped: reversed to (c, b, a), the others kept",
+      GetPolygons(preparation->GetOutput()) ==
+        Polygons{ { 0, 2, 1 }, { 0, 1, 3 }, { 3, 2, 0 }, { 1, 2, 3 } });
+    preparation->SetInputData(
+      MakePolyData(points, { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 3, 2 }, { 1, 3, 2 } }));
+    preparation->Update();
+    check.Equal("shuffled and inside out: reoriented",
+      preparation->GetNumberOfReorientedTriangles(), static_cast<vtkIdType>(3));
+    check.True("shuffled and inside out: outward, the twice-turned triangle rotated",
+      GetPolygons(preparation->GetOutput()) ==
+        Polygons{ { 0, 2, 1 }, { 0, 1, 3 }, { 2, 0, 3 }, { 1, 2, 3 } });
   }
   return check.Result();
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TriangleOrientation.h"
 
-#include <algorithm>
+#include <utility>
 
 namespace meshskeleton
 {
@@ -9,55 +9,12 @@ namespace meshskeleton
 namespace
 {
 
-/// Reverses the triangles of `triangles` (the windings of `mesh`'s) that the consistency wave
-/// reaches against their neighbor; `reversed` marks them.
-void MakeWindingsConsistent(
-  const TriangleMesh& mesh, std::vector<std::array<int, 3>>& triangles, std::vector<char>& reversed)
+/// Whether `consistent`, the corners of `original` in some order, winds the other way round.
+bool IsWoundAgainst(const std::array<int, 3>& original, const std::array<int, 3>& consistent)
 {
-  std::vector<char> visited(triangles.size(), 0);
-  std::vector<int> wave;
-  std::vector<int> nextWave;
-  for (std::size_t seed = 0; seed < triangles.size(); ++seed)
-  {
-    if (visited[seed])
-    {
-      continue;
-    }
-    visited[seed] = 1;
-    wave.assign(1, static_cast<int>(seed));
-    while (!wave.empty())
-    {
-      for (const int triangle : wave)
-      {
-        const std::array<int, 3> corners = triangles[triangle];
-        for (int corner = 0; corner < 3; ++corner)
-        {
-          const int from = corners[corner];
-          const int to = corners[(corner + 1) % 3];
-          // The triangles of the edge, in the order of `from`'s triangles (vtkPolyData's links).
-          for (const int* t = mesh.TrianglesBegin(from); t != mesh.TrianglesEnd(from); ++t)
-          {
-            std::array<int, 3>& neighbor = triangles[*t];
-            const int* toCorner = std::find(neighbor.begin(), neighbor.end(), to);
-            if (visited[*t] || toCorner == neighbor.end())
-            {
-              continue;
-            }
-            // Consistent when the neighbor crosses the edge back, from `to` to `from`.
-            if (neighbor[(toCorner - neighbor.begin() + 1) % 3] != from)
-            {
-              std::reverse(neighbor.begin(), neighbor.end());
-              reversed[*t] = 1;
-            }
-            visited[*t] = 1;
-            nextWave.push_back(*t);
-          }
-        }
-      }
-      wave.swap(nextWave);
-      nextWave.clear();
-    }
-  }
+  // Where consistent[0] is in `original`: the same winding has consistent[1] after it.
+  const int start = original[0] == consistent[0] ? 0 : original[1] == consistent[0] ? 1 : 2;
+  return original[(start + 1) % 3] != consistent[1];
 }
 
 /// 1 for each closed component of negative signed volume, from the windings `triangles`.
@@ -94,26 +51,24 @@ std::vector<char> FindInwardComponents(const TriangleMesh& mesh,
 
 } // namespace
 
-TriangleOrientation OrientTriangles(const TriangleMesh& mesh, const MeshTopology& topology)
+TriangleOrientation OrientTriangles(const TriangleMesh& mesh, const MeshTopology& topology,
+  std::vector<std::array<int, 3>> consistentTriangles)
 {
   TriangleOrientation orientation;
-  orientation.Triangles = mesh.GetTriangles();
-  std::vector<char> reversed(orientation.Triangles.size(), 0);
-  if (topology.NumberOfInconsistentEdges > 0)
-  {
-    MakeWindingsConsistent(mesh, orientation.Triangles, reversed);
-  }
+  orientation.Triangles = std::move(consistentTriangles);
   const std::vector<char> inward = FindInwardComponents(mesh, orientation.Triangles, topology);
   for (std::size_t t = 0; t < orientation.Triangles.size(); ++t)
   {
     std::array<int, 3>& triangle = orientation.Triangles[t];
+    const std::array<int, 3>& original = mesh.GetTriangle(static_cast<int>(t));
+    const bool reversed = IsWoundAgainst(original, triangle);
     const bool turnRound = inward[topology.ComponentOfVertex[triangle[0]]] != 0;
+    orientation.CornersChanged = orientation.CornersChanged || turnRound || triangle != original;
     if (turnRound)
     {
       std::swap(triangle[1], triangle[2]);
     }
-    orientation.CornersChanged = orientation.CornersChanged || turnRound || reversed[t];
-    orientation.NumberOfReorientedTriangles += turnRound != (reversed[t] != 0) ? 1 : 0;
+    orientation.NumberOfReorientedTriangles += turnRound != reversed ? 1 : 0;
   }
   return orientation;
 }

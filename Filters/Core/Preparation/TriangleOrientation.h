@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file TriangleOrientation.h
- * @brief Windings made consistent and outward: every inside test (winding number) and the
- *        concave-crease weights of later stages read the triangles' winding.
+ * @brief Closed components turned outward, and the triangles whose winding that and the
+ *        consistency step changed: every inside test (winding number) and the concave-crease
+ *        weights of later stages read the triangles' winding.
  */
 #ifndef MeshSkeleton_TriangleOrientation_h
 #define MeshSkeleton_TriangleOrientation_h
@@ -28,17 +29,17 @@ struct TriangleOrientation
 };
 
 /**
- * Orients the triangles of `mesh`, whose topology is `topology`, in two steps:
- * - when some edge is crossed the same way by its two triangles (files whose faces were
- *   shuffled), each connected patch is made consistent as vtkPolyDataNormals' consistency
- *   traversal does (without splitting): from each triangle not yet reached, in order, a wave
- *   crosses the edges (non-manifold ones too) and reverses the corners of each triangle reached
- *   against the one it is reached from, so (a, b, c) becomes (c, b, a);
- * - a closed component wound clockwise (normals inwards: signed volume < 0) is turned round,
- *   (a, b, c) becoming (a, c, b), since on such a mesh a skeleton reads as outside and moving
- *   points inside pushes them out. An open component keeps its overall winding.
+ * Turns outward the closed components of `mesh`, whose topology is `topology`, from
+ * `consistentTriangles`: the triangles of `mesh` in their order, with the windings that the
+ * consistency step gave them (vtkMeshPreparation runs vtkPolyDataNormals' consistency traversal
+ * when `topology` has inconsistent edges; otherwise they are the triangles of `mesh`). A closed
+ * component wound clockwise (normals inwards: signed volume < 0) is turned round, (a, b, c)
+ * becoming (a, c, b), since on such a mesh a skeleton reads as outside and moving points inside
+ * pushes them out. An open component keeps its overall winding. The reoriented triangles are
+ * those wound, in the end, against `mesh`.
  */
-TriangleOrientation OrientTriangles(const TriangleMesh& mesh, const MeshTopology& topology);
+TriangleOrientation OrientTriangles(const TriangleMesh& mesh, const MeshTopology& topology,
+  std::vector<std::array<int, 3>> consistentTriangles);
 
 } // namespace meshskeleton
 
