@@ -67,7 +67,7 @@ inline GeodesicMethod ChooseGeodesicMethod(GeodesicMethod method, long long numb
  * method, MDS landmarks, iterations and seed, feature points, the mirroring with the defaults
  * measured for it, boundary refinement) onto the cores' `parameters`: one mapping for both
  * filters. A template on the parameters only, because the cores keep these fields in two structs
- * (SegmentationStageParameters, CurveSkeletonParameters) that share no base.
+ * (SegmentationStageParameters, SkeletonPipelineParameters) that share no base.
  */
 template <typename Parameters>
 void CopySegmentationSettings(vtkSegmentationSettingsAlgorithm* settings, Parameters& parameters)
@@ -92,7 +92,7 @@ void CopySegmentationSettings(vtkSegmentationSettingsAlgorithm* settings, Parame
 /**
  * Copies the skeleton-stage settings that vtkNodeRingSkeleton and vtkMeshSkeleton both declare
  * (number, method and source of the node rings, the round-core ratio, KeepInside) onto the cores'
- * `parameters` (SkeletonStageParameters or CurveSkeletonParameters): one mapping for both, as
+ * `parameters` (SkeletonStageParameters or SkeletonPipelineParameters): one mapping for both, as
  * CopySegmentationSettings is for the segmentation's.
  */
 template <typename Filter, typename Parameters>
@@ -159,7 +159,7 @@ void AppendSkeletonTree(
 
 /**
  * The figures of a skeleton of several components, gathered from each component's result
- * (SkeletonStageResult or CurveSkeletonResult) for vtkNodeRingSkeleton and vtkMeshSkeleton alike.
+ * (SkeletonStageResult) for vtkNodeRingSkeleton and vtkMeshSkeleton alike.
  * The inside fraction is the components' fractions weighted by their lengths, or their plain mean
  * when every component is a single point (a round shape without branches, whose skeleton is its
  * centre); the counts are summed.

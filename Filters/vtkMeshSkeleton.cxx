@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSkeleton.h"
 
-#include "CurveSkeleton.h"
 #include "MeshComponents.h"
 #include "MeshSkeletonFilterUtilities.h"
+#include "SkeletonPipeline.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkErrorMessageObserver.h"
@@ -82,12 +82,13 @@ int vtkMeshSkeleton::RequestData(
   }
   const double preparationSeconds = SecondsSince(start);
 
-  meshskeleton::CurveSkeletonParameters parameters;
-  meshskeleton::CopySegmentationSettings(this, parameters);
-  meshskeleton::CopySkeletonSettings(this, parameters);
-  parameters.NodeRings.Geodesic = parameters.Geodesic;
+  meshskeleton::SkeletonPipelineParameters parameters;
+  meshskeleton::CopySegmentationSettings(this, parameters.Segmentation);
+  meshskeleton::CopySkeletonSettings(this, parameters.Skeleton);
+  parameters.Skeleton.NodeRings.Geodesic = parameters.Segmentation.Geodesic;
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  parameters.Segmentation.MDS.NumberOfThreads =
+    std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
@@ -115,16 +116,17 @@ int vtkMeshSkeleton::RequestData(
     const meshskeleton::TriangleMesh part = numberOfComponents == 1 && count == numberOfVertices
       ? mesh
       : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
-    meshskeleton::CurveSkeletonParameters componentParameters = parameters;
-    componentParameters.Geodesic = meshskeleton::ChooseGeodesicMethod(
-      parameters.Geodesic, count, this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
-    if (componentParameters.Geodesic != parameters.Geodesic)
+    meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
+    componentParameters.Segmentation.Geodesic =
+      meshskeleton::ChooseGeodesicMethod(parameters.Segmentation.Geodesic, count,
+        this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
+    if (componentParameters.Segmentation.Geodesic != parameters.Segmentation.Geodesic)
     {
       // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.
-      componentParameters.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
+      componentParameters.Skeleton.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
     }
-    const meshskeleton::CurveSkeletonResult result =
-      meshskeleton::ComputeCurveSkeleton(part, componentParameters, parallelFor,
+    const meshskeleton::SkeletonPipelineResult result =
+      meshskeleton::ComputeSkeletonPipeline(part, componentParameters, parallelFor,
         [&](double fraction)
         {
           this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
@@ -142,28 +144,29 @@ int vtkMeshSkeleton::RequestData(
                     << result.Error);
       return 0;
     }
-    for (const std::string& warning : result.Warnings)
+    for (const std::string& warning : result.GetWarnings())
     {
       vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
                                                  : std::string())
                       << warning);
     }
-    meshskeleton::StoreSegmentation(result.Segmentation, vertices, components.Triangles[component],
-      branchOffset, arrays, &result.Embedding);
-    meshskeleton::AppendSkeletonTree(result.Tree, branchOffset, component, skeleton);
-    const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
+    const meshskeleton::ProminentSegmentationResult& segmentation =
+      result.Segmentation.Segmentation;
+    meshskeleton::StoreSegmentation(segmentation, vertices, components.Triangles[component],
+      branchOffset, arrays, &result.Segmentation.Embedding);
+    meshskeleton::AppendSkeletonTree(result.Skeleton.Tree, branchOffset, component, skeleton);
     this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
     this->NumberOfBranches += segmentation.NumberOfBranches;
     ++this->NumberOfSkeletonComponents;
     branchOffset += segmentation.NumberOfBranches;
-    geodesicSeconds += result.GeodesicSeconds;
-    mdsSeconds += result.MDSSeconds;
-    segmentationSeconds += result.SegmentationSeconds;
-    refinementSeconds += result.RefinementSeconds;
-    this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
-    this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
-    skeletonSeconds += result.SkeletonSeconds;
-    figures.Add(result);
+    geodesicSeconds += result.Segmentation.GeodesicSeconds;
+    mdsSeconds += result.Segmentation.MDSSeconds;
+    segmentationSeconds += result.Segmentation.SegmentationSeconds;
+    refinementSeconds += result.Segmentation.RefinementSeconds;
+    this->NumberOfRefinedBranches += result.Segmentation.Refinement.NumberOfRefinedBranches;
+    this->NumberOfRejectedRefinements += result.Segmentation.Refinement.NumberOfRejectedBranches;
+    skeletonSeconds += result.Skeleton.SkeletonSeconds;
+    figures.Add(result.Skeleton);
   }
   this->InsideFraction = figures.GetInsideFraction();
 

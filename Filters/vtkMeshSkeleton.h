@@ -8,7 +8,7 @@
  * geodesic distances (one solver set up once), the MDS embedding S_MDS (landmark MDS with stress
  * refinement), the prominent segmentation into a core S_0 and branches S_i (feature points on the
  * convex hull of S_MDS, core by spherical mirroring), node rings and branch polylines, the core's
- * principal curve, and the joining into one tree (see Filters/Core/CurveSkeleton.h). The stages
+ * principal curve, and the joining into one tree (see Filters/Core/Pipeline/SkeletonPipeline.h). The stages
  * share their work: the landmark rows of the MDS give the geodesic sums of the segmentation.
  *
  * Input: a closed surface mesh (any polygons; it is prepared first). Components with fewer than

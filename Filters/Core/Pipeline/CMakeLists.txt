@@ -1,4 +1,4 @@
 # The whole pipeline on one connected mesh, sharing the stages' work.
 meshskeleton_add_core_library(Pipeline
-  SOURCES CurveSkeleton.cxx
+  SOURCES SkeletonPipeline.cxx
   DEPENDS MeshSkeletonSkeleton)

@@ -3,7 +3,7 @@
  * @file SegmentationStage.h
  * @brief The first half of the skeleton pipeline on one connected triangle mesh: geodesic solver,
  *        MDS embedding S_MDS and prominent segmentation, sharing one solver and the landmark rows.
- *        Used by ComputeCurveSkeleton (CurveSkeleton.h) and by vtkProminentSegmentation.
+ *        Used by ComputeSkeletonPipeline (SkeletonPipeline.h) and by vtkProminentSegmentation.
  *
  * Two entry points:
  * - ComputeSegmentationStage runs the three steps from the mesh alone (the landmark rows of the

@@ -3,14 +3,14 @@
  * @file SkeletonStage.h
  * @brief The second half of the skeleton pipeline on one connected triangle mesh: from a
  *        segmentation into core S_0 and branches S_i to the joined skeleton tree (the paper's
- *        sections 5.2, 5.3 and 7). Used by ComputeCurveSkeleton (CurveSkeleton.h) and by
+ *        sections 5.2, 5.3 and 7). Used by ComputeSkeletonPipeline (SkeletonPipeline.h) and by
  *        vtkNodeRingSkeleton.
  *
  * Branches: node rings from the feature point PF_i towards LOOP_i (NodeRings.h), their centres
  * joined into a polyline (BranchSkeleton.h). Core: a principal curve through the centres of
  * central rings cut along its longest PCA axis (in S_MDS when the embedding is given), weighted
  * by their vertex counts, or its centroid when it is too small for rings or round
- * (RoundCoreAxisRatio; see CurveSkeleton.h).
+ * (RoundCoreAxisRatio; see SkeletonPipeline.h).
  *
  * With KeepInside, a branch starts at its first three successive rings whose centres are inside
  * (FindFirstSolidRing: the rings before them encircle a cavity, such as an open mouth), and
@@ -48,10 +48,9 @@ struct SkeletonStageParameters
   SkeletonTreeOptions Tree;
   /// A core whose longest principal axis (area-weighted standard deviation of its vertices along
   /// it, see ComputePrincipalAxes) is less than this times the second one is round, and its
-  /// skeleton is its centre. 1.15: in S_MDS, synthetic spherical bodies measure 1.01-1.03, the
-  /// CGAL hand's palm 1.13, dino 1.20, armadillo 1.35, camel 1.52, cactus 1.61, man 1.83 and
-  /// TOSCA's animals 1.78-2.02 (unweighted, as the paper's moments: 1.01-1.04, 1.05, 1.31, 1.40,
-  /// 1.69, 1.48, 1.83 and 1.90-2.40; a UV sphere 1.41).
+  /// skeleton is its center: a ball has no axis of its own. The default lies between the ratios
+  /// measured on spherical bodies and on elongated ones (DESIGN.md, Skeleton); 1 always fits a
+  /// curve.
   double RoundCoreAxisRatio = 1.15;
   /// Move ring centres and core-curve points that fall outside the mesh to its inside.
   bool KeepInside = true;
