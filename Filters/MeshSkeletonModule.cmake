@@ -26,12 +26,30 @@ foreach (_meshskeleton_class IN LISTS _meshskeleton_classes)
   list(APPEND _meshskeleton_headers "${_meshskeleton_filters_dir}/${_meshskeleton_class}.h")
 endforeach ()
 
+# Private/: the glue between the filters and the cores (conversion, the per-component driver,
+# the SMP parallel-for, the output arrays, the settings-to-parameters mapping). Internal, as VTK's
+# Private directories: compiled into the module, never installed, included by bare name from the
+# module's own sources only.
+set(_meshskeleton_private_classes
+  DataArrays
+  MeshConversion
+  ParameterMapping
+  SegmentationArrays
+  SkeletonFigures
+  SkeletonPolylines
+  SMPParallelFor)
+set(_meshskeleton_private_dir "${_meshskeleton_filters_dir}/Private")
+foreach (_meshskeleton_class IN LISTS _meshskeleton_private_classes)
+  list(APPEND _meshskeleton_sources "${_meshskeleton_private_dir}/${_meshskeleton_class}.cxx")
+  list(APPEND _meshskeleton_private_headers "${_meshskeleton_private_dir}/${_meshskeleton_class}.h")
+endforeach ()
+
 vtk_module_add_module(MeshSkeleton::Filters
   SOURCES ${_meshskeleton_sources}
-    "${_meshskeleton_filters_dir}/MeshSkeletonFilterUtilities.cxx"
   HEADERS ${_meshskeleton_headers}
-  PRIVATE_HEADERS "${_meshskeleton_filters_dir}/MeshSkeletonFilterUtilities.h")
+  PRIVATE_HEADERS ${_meshskeleton_private_headers})
 vtk_module_include(MeshSkeleton::Filters
-  PUBLIC "$<BUILD_INTERFACE:${_meshskeleton_filters_dir}>")
+  PUBLIC "$<BUILD_INTERFACE:${_meshskeleton_filters_dir}>"
+  PRIVATE "$<BUILD_INTERFACE:${_meshskeleton_private_dir}>")
 vtk_module_link(MeshSkeleton::Filters
   PRIVATE "$<BUILD_INTERFACE:MeshSkeletonCore>")

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMDSEmbedding.h"
 
+#include "DataArrays.h"
 #include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
 #include "MeshComponents.h"
+#include "MeshConversion.h"
 #include "MeshEmbedding.h"
 #include "MultiSourceGeodesics.h"
+#include "ParameterMapping.h"
 #include "ProcrustesAlignment.h"
-#include "MeshSkeletonFilterUtilities.h"
+#include "SMPParallelFor.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshGeodesicDistance.h"
 
+#include "DataArrays.h"
 #include "GeodesicSolver.h"
+#include "MeshConversion.h"
+#include "ParameterMapping.h"
 #include "SurfacePaths.h"
-#include "MeshSkeletonFilterUtilities.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataSet.h"

@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSkeleton.h"
 
+#include "DataArrays.h"
 #include "MeshComponents.h"
-#include "MeshSkeletonFilterUtilities.h"
+#include "MeshConversion.h"
+#include "ParameterMapping.h"
+#include "SMPParallelFor.h"
+#include "SegmentationArrays.h"
+#include "SkeletonFigures.h"
 #include "SkeletonPipeline.h"
+#include "SkeletonPolylines.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkErrorMessageObserver.h"
@@ -85,7 +91,6 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::SkeletonPipelineParameters parameters;
   meshskeleton::CopySegmentationSettings(this, parameters.Segmentation);
   meshskeleton::CopySkeletonSettings(this, parameters.Skeleton);
-  parameters.Skeleton.NodeRings.Geodesic = parameters.Segmentation.Geodesic;
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.Segmentation.MDS.NumberOfThreads =
     std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());

@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNodeRingSkeleton.h"
 
+#include "DataArrays.h"
 #include "MeshComponents.h"
+#include "MeshConversion.h"
+#include "ParameterMapping.h"
+#include "SegmentationArrays.h"
+#include "SkeletonFigures.h"
+#include "SkeletonPolylines.h"
 #include "SkeletonStage.h"
-#include "MeshSkeletonFilterUtilities.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -75,7 +80,6 @@ int vtkNodeRingSkeleton::RequestData(
 
   meshskeleton::SkeletonStageParameters parameters;
   meshskeleton::CopySkeletonSettings(this, parameters);
-  parameters.NodeRings.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);

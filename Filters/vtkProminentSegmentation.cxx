@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkProminentSegmentation.h"
 
+#include "DataArrays.h"
 #include "MeshComponents.h"
+#include "MeshConversion.h"
+#include "ParameterMapping.h"
+#include "SMPParallelFor.h"
+#include "SegmentationArrays.h"
 #include "SegmentationStage.h"
-#include "MeshSkeletonFilterUtilities.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

@@ -9,7 +9,7 @@
  * pipeline) run the same segmentation (Filters/Core/SegmentationStage.h) with the same settings,
  * defaults and ranges. They derive from this class so that a setting is declared, documented,
  * clamped and printed in one place, and so that one function maps it onto the cores for both
- * (CopySegmentationSettings in Filters/MeshSkeletonFilterUtilities.h): a default measured for
+ * (CopySegmentationSettings in Filters/Private/ParameterMapping.h): a default measured for
  * one filter cannot drift from the other's.
  *
  * The class has no New(): it computes nothing itself (RequestData is the subclasses'), and the
