@@ -31,6 +31,7 @@ endforeach ()
 # Private directories: compiled into the module, never installed, included by bare name from the
 # module's own sources only.
 set(_meshskeleton_private_classes
+  ComponentDriver
   DataArrays
   MeshConversion
   ParameterMapping

@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMDSEmbedding.h"
 
+#include "ComponentDriver.h"
 #include "DataArrays.h"
 #include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
-#include "MeshComponents.h"
 #include "MeshConversion.h"
 #include "MeshEmbedding.h"
 #include "MultiSourceGeodesics.h"
 #include "ParameterMapping.h"
 #include "ProcrustesAlignment.h"
 #include "SMPParallelFor.h"
+#include "Timer.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -25,7 +26,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -70,7 +70,7 @@ vtkMDSEmbedding::~vtkMDSEmbedding() = default;
 int vtkMDSEmbedding::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const meshskeleton::Timer timer;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->NormalizedStressBefore = 0.0;
@@ -96,8 +96,8 @@ int vtkMDSEmbedding::RequestData(
     }
     original.row(vertex) = point.transpose();
   }
-  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
-  const int numberOfComponents = static_cast<int>(components.Vertices.size());
+  meshskeleton::ComponentDriver driver(this, mesh);
+  const int numberOfComponents = driver.GetNumberOfComponents();
 
   meshskeleton::LandmarkMDSParameters parameters;
   parameters.Method = meshskeleton::MDSMethod::Automatic;
@@ -119,24 +119,11 @@ int vtkMDSEmbedding::RequestData(
   std::vector<Eigen::MatrixX3d> componentPoints(numberOfComponents);
   std::vector<vtkIdType> landmarkIds;
   double stressBefore = 0.0, stressAfter = 0.0, squaredSum = 0.0;
-  double verticesDone = 0.0;
-  std::vector<int> localIndex;
-  for (int component = 0; component < numberOfComponents; ++component)
+  auto embed = [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
   {
-    const std::vector<int>& vertices = components.Vertices[component];
+    const meshskeleton::TriangleMesh& part = component.Mesh;
+    const std::vector<int>& vertices = component.Vertices;
     const int count = static_cast<int>(vertices.size());
-    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
-    meshskeleton::TriangleMesh extracted;
-    if (!whole)
-    {
-      extracted = meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
-    }
-    const meshskeleton::TriangleMesh& part = whole ? mesh : extracted;
-    auto reportProgress = [&](double fraction)
-    {
-      this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-      return !this->GetAbortExecute();
-    };
 
     // Heat's set-up grows faster than the mesh: large components take another method.
     const meshskeleton::GeodesicMethod method =
@@ -146,48 +133,30 @@ int vtkMDSEmbedding::RequestData(
       meshskeleton::CreateGeodesicSolver(method, part);
     if (!solver || !solver->IsValid())
     {
-      vtkErrorMacro(<< "The geodesic solver could not be set up"
-                    << (numberOfComponents > 1 ? " for component " + std::to_string(component)
-                                               : std::string())
-                    << ": " << (solver ? solver->GetError() : std::string("method not available")));
-      return 0;
+      error = "The geodesic solver could not be set up: " +
+        (solver ? solver->GetError() : std::string("method not available"));
+      return false;
     }
     const meshskeleton::HeatAccuracyCheck check = meshskeleton::CheckHeatAccuracy(
       *solver, part, parameters.RandomSeed, this->HeatAccuracyTolerance);
     if (!check.Warning.empty())
     {
-      vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
-                                                 : std::string())
-                      << check.Warning);
+      driver.Warn(check.Warning);
     }
     // The solver's set-up counts as the first tenth of the component's share.
     constexpr double SetupShare = 0.1;
-    if (!reportProgress(SetupShare))
+    if (!component.Progress(SetupShare))
     {
-      output->Initialize(); // aborted: an empty output
-      return 1;
+      return false; // aborted
     }
 
-    const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeMeshEmbedding(
-      *solver, part, parameters, parallelFor,
-      [&](double fraction) { return reportProgress(SetupShare + (1.0 - SetupShare) * fraction); },
+    const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeMeshEmbedding(*solver, part,
+      parameters, parallelFor, meshskeleton::MakeSubProgress(component.Progress, SetupShare, 1.0),
       [this]() { return this->GetAbortExecute() != 0; });
     if (!result.Success)
     {
-      if (this->GetAbortExecute())
-      {
-        output->Initialize(); // aborted: an empty output
-        return 1;
-      }
-      std::ostringstream what;
-      what << "The MDS embedding";
-      if (numberOfComponents > 1)
-      {
-        what << " of component " << component << " (" << count << " vertices)";
-      }
-      what << " failed: " << result.Error;
-      vtkErrorMacro(<< what.str());
-      return 0;
+      error = "The MDS embedding (" + std::to_string(count) + " vertices) failed: " + result.Error;
+      return false;
     }
 
     // Orientation, then placement.
@@ -218,7 +187,7 @@ int vtkMDSEmbedding::RequestData(
     {
       points.rowwise() -= points.colwise().mean();
     }
-    componentPoints[component] = std::move(points);
+    componentPoints[component.Index] = std::move(points);
 
     const double weight = result.LandmarkDistances.cast<double>().squaredNorm();
     stressBefore += result.NormalizedStressBefore * weight;
@@ -228,7 +197,11 @@ int vtkMDSEmbedding::RequestData(
     {
       landmarkIds.push_back(vertices[id]);
     }
-    verticesDone += count;
+    return true;
+  };
+  if (!driver.Run(embed, { output }))
+  {
+    return driver.GetRequestDataResult();
   }
 
   // Side by side along +x when not aligned to the input.
@@ -250,7 +223,7 @@ int vtkMDSEmbedding::RequestData(
       points.rowwise() += shift;
       nextX += high(0) - low(0) + gap;
     }
-    const std::vector<int>& vertices = components.Vertices[component];
+    const std::vector<int>& vertices = driver.GetComponents().Vertices[component];
     for (std::size_t k = 0; k < vertices.size(); ++k)
     {
       embedding.row(vertices[k]) = points.row(static_cast<Eigen::Index>(k));
@@ -289,8 +262,7 @@ int vtkMDSEmbedding::RequestData(
   output->GetFieldData()->AddArray(landmarks);
   meshskeleton::AddFieldValues(output->GetFieldData(), "NormalizedStress",
     { this->NormalizedStressBefore, this->NormalizedStressAfter });
-  meshskeleton::AddFieldValues(output->GetFieldData(), "MDSSeconds",
-    { std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() });
+  meshskeleton::AddFieldValues(output->GetFieldData(), "MDSSeconds", { timer.GetSeconds() });
   this->UpdateProgress(1.0);
   return 1;
 }

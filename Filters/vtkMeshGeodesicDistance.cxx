@@ -6,6 +6,7 @@
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
 #include "SurfacePaths.h"
+#include "Timer.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
@@ -22,7 +23,6 @@
 #include "vtkPolyData.h"
 #include "vtkStaticPointLocator.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -155,7 +155,7 @@ int vtkMeshGeodesicDistance::RequestData(
 
   meshskeleton::GeodesicOptions options;
   options.HeatTimeFactor = this->HeatTimeFactor;
-  const auto setupStart = std::chrono::steady_clock::now();
+  meshskeleton::Timer timer;
   std::unique_ptr<meshskeleton::GeodesicSolver> solver =
     meshskeleton::CreateGeodesicSolver(meshskeleton::ToGeodesicMethod(this->Method), mesh, options);
   if (!solver || !solver->IsValid())
@@ -164,14 +164,15 @@ int vtkMeshGeodesicDistance::RequestData(
                   << (solver ? solver->GetError() : std::string("method not available")));
     return 0;
   }
-  const auto solveStart = std::chrono::steady_clock::now();
+  const double setupSeconds = timer.GetSeconds();
+  timer.Restart();
   this->UpdateProgress(0.5);
   if (this->GetAbortExecute())
   {
     return 1;
   }
   const std::vector<double> distances = solver->Compute(seeds);
-  const auto solveEnd = std::chrono::steady_clock::now();
+  const double solveSeconds = timer.GetSeconds();
 
   vtkNew<vtkDoubleArray> distanceArray;
   distanceArray->SetName("GeodesicDistance");
@@ -185,10 +186,8 @@ int vtkMeshGeodesicDistance::RequestData(
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(distanceArray);
   output->GetPointData()->SetActiveScalars("GeodesicDistance");
-  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSetupSeconds",
-    std::chrono::duration<double>(solveStart - setupStart).count());
-  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSolveSeconds",
-    std::chrono::duration<double>(solveEnd - solveStart).count());
+  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSetupSeconds", setupSeconds);
+  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSolveSeconds", solveSeconds);
   this->UpdateProgress(0.8);
 
   // Shortest paths to the targets, as polylines across the triangles.

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSkeleton.h"
 
+#include "ComponentDriver.h"
 #include "DataArrays.h"
-#include "MeshComponents.h"
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
 #include "SMPParallelFor.h"
@@ -10,6 +10,7 @@
 #include "SkeletonFigures.h"
 #include "SkeletonPipeline.h"
 #include "SkeletonPolylines.h"
+#include "Timer.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkErrorMessageObserver.h"
@@ -28,19 +29,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <chrono>
 
 vtkStandardNewMacro(vtkMeshSkeleton);
-
-namespace
-{
-
-double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-} // namespace
 
 vtkMeshSkeleton::vtkMeshSkeleton()
 {
@@ -50,7 +40,7 @@ vtkMeshSkeleton::vtkMeshSkeleton()
 int vtkMeshSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto totalStart = std::chrono::steady_clock::now();
+  const meshskeleton::Timer total;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* skeleton = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* segmented = vtkPolyData::GetData(outputVector, 1);
@@ -60,7 +50,7 @@ int vtkMeshSkeleton::RequestData(
   this->InsideFraction = 0.0;
 
   // Preparation; its error is reported as this filter's.
-  auto start = std::chrono::steady_clock::now();
+  const meshskeleton::Timer preparationTimer;
   vtkNew<vtkMeshPreparation> preparation;
   vtkNew<vtkErrorMessageObserver> errors;
   preparation->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -86,7 +76,7 @@ int vtkMeshSkeleton::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const double preparationSeconds = SecondsSince(start);
+  const double preparationSeconds = preparationTimer.GetSeconds();
 
   meshskeleton::SkeletonPipelineParameters parameters;
   meshskeleton::CopySegmentationSettings(this, parameters.Segmentation);
@@ -99,67 +89,40 @@ int vtkMeshSkeleton::RequestData(
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
   meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
 
-  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
-  const int numberOfComponents = static_cast<int>(components.Vertices.size());
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
   double refinementSeconds = 0.0;
   meshskeleton::SkeletonFiguresAccumulator figures;
   int branchOffset = 0;
-  double verticesDone = 0.0;
-  std::vector<int> localIndex;
-  for (int component = 0; component < numberOfComponents; ++component)
+  meshskeleton::ComponentDriver driver(this, mesh);
+  driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "no skeleton");
+  auto skeletonize =
+    [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
   {
-    const std::vector<int>& vertices = components.Vertices[component];
-    const int count = static_cast<int>(vertices.size());
-    if (count < this->MinimumComponentVertices)
-    {
-      vtkWarningMacro(<< "Component " << component << " has " << count
-                      << " vertices, fewer than MinimumComponentVertices: no skeleton.");
-      verticesDone += count;
-      continue;
-    }
-    const meshskeleton::TriangleMesh part = numberOfComponents == 1 && count == numberOfVertices
-      ? mesh
-      : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
     meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
-    componentParameters.Segmentation.Geodesic =
-      meshskeleton::ChooseGeodesicMethod(parameters.Segmentation.Geodesic, count,
-        this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
+    componentParameters.Segmentation.Geodesic = meshskeleton::ChooseGeodesicMethod(
+      parameters.Segmentation.Geodesic, static_cast<long long>(component.Vertices.size()),
+      this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
     if (componentParameters.Segmentation.Geodesic != parameters.Segmentation.Geodesic)
     {
       // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.
       componentParameters.Skeleton.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
     }
-    const meshskeleton::SkeletonPipelineResult result =
-      meshskeleton::ComputeSkeletonPipeline(part, componentParameters, parallelFor,
-        [&](double fraction)
-        {
-          this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-          return !this->GetAbortExecute();
-        });
-    verticesDone += count;
-    if (this->GetAbortExecute())
-    {
-      return 1; // Aborted: empty outputs.
-    }
+    const meshskeleton::SkeletonPipelineResult result = meshskeleton::ComputeSkeletonPipeline(
+      component.Mesh, componentParameters, parallelFor, component.Progress);
     if (!result.Success)
     {
-      vtkErrorMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
-                                               : std::string())
-                    << result.Error);
-      return 0;
+      error = result.Error;
+      return false;
     }
     for (const std::string& warning : result.GetWarnings())
     {
-      vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
-                                                 : std::string())
-                      << warning);
+      driver.Warn(warning);
     }
     const meshskeleton::ProminentSegmentationResult& segmentation =
       result.Segmentation.Segmentation;
-    meshskeleton::StoreSegmentation(segmentation, vertices, components.Triangles[component],
+    meshskeleton::StoreSegmentation(segmentation, component.Vertices, component.Triangles,
       branchOffset, arrays, &result.Segmentation.Embedding);
-    meshskeleton::AppendSkeletonTree(result.Skeleton.Tree, branchOffset, component, skeleton);
+    meshskeleton::AppendSkeletonTree(result.Skeleton.Tree, branchOffset, component.Index, skeleton);
     this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
     this->NumberOfBranches += segmentation.NumberOfBranches;
     ++this->NumberOfSkeletonComponents;
@@ -172,6 +135,11 @@ int vtkMeshSkeleton::RequestData(
     this->NumberOfRejectedRefinements += result.Segmentation.Refinement.NumberOfRejectedBranches;
     skeletonSeconds += result.Skeleton.SkeletonSeconds;
     figures.Add(result.Skeleton);
+    return true;
+  };
+  if (!driver.Run(skeletonize, { skeleton, segmented, featurePoints }))
+  {
+    return driver.GetRequestDataResult();
   }
   this->InsideFraction = figures.GetInsideFraction();
 
@@ -187,11 +155,12 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
   meshskeleton::AddFieldValue(fieldData, "RefinementSeconds", refinementSeconds);
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", skeletonSeconds);
-  meshskeleton::AddFieldValue(fieldData, "TotalSeconds", SecondsSince(totalStart));
+  meshskeleton::AddFieldValue(fieldData, "TotalSeconds", total.GetSeconds());
   meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
   meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
   figures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
+  this->UpdateProgress(1.0);
   return 1;
 }
 

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNodeRingSkeleton.h"
 
+#include "ComponentDriver.h"
 #include "DataArrays.h"
-#include "MeshComponents.h"
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
 #include "SegmentationArrays.h"
 #include "SkeletonFigures.h"
 #include "SkeletonPolylines.h"
 #include "SkeletonStage.h"
+#include "Timer.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -20,7 +21,6 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 vtkStandardNewMacro(vtkNodeRingSkeleton);
@@ -50,7 +50,7 @@ std::vector<int> ReadIntArray(vtkPolyData* mesh, const char* name)
 int vtkNodeRingSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const meshskeleton::Timer timer;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* skeleton = vtkPolyData::GetData(outputVector, 0);
   this->NumberOfBranches = this->NumberOfSkeletonComponents = 0;
@@ -81,18 +81,13 @@ int vtkNodeRingSkeleton::RequestData(
   meshskeleton::SkeletonStageParameters parameters;
   meshskeleton::CopySkeletonSettings(this, parameters);
 
-  const int numberOfVertices = mesh.GetNumberOfVertices();
-  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
-  const int numberOfComponents = static_cast<int>(components.Vertices.size());
   meshskeleton::SkeletonFiguresAccumulator figures;
-  double verticesDone = 0.0;
-  std::vector<int> localIndex;
-  for (int component = 0; component < numberOfComponents; ++component)
+  meshskeleton::ComponentDriver driver(this, mesh);
+  auto skeletonize =
+    [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
   {
-    const std::vector<int>& vertices = components.Vertices[component];
+    const std::vector<int>& vertices = component.Vertices;
     const int count = static_cast<int>(vertices.size());
-    const std::string prefix =
-      numberOfComponents > 1 ? "Component " + std::to_string(component) + ": " : std::string();
 
     // The component's branch ids offset..offset+k become 1..k for the core, and back on output.
     int lowest = std::numeric_limits<int>::max(), highest = 0;
@@ -108,9 +103,8 @@ int vtkNodeRingSkeleton::RequestData(
     }
     if (!hasCore || count < 4)
     {
-      vtkWarningMacro(<< prefix << "no core vertex (SegmentId 0): no skeleton.");
-      verticesDone += count;
-      continue;
+      driver.Warn("no core vertex (SegmentId 0): no skeleton.");
+      return true;
     }
     const int offset = highest > 0 ? lowest - 1 : 0;
     meshskeleton::ProminentSegmentationResult segmentation;
@@ -140,14 +134,12 @@ int vtkNodeRingSkeleton::RequestData(
         }
       }
     }
-    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
-    const meshskeleton::TriangleMesh part =
-      whole ? mesh : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
     if (connectingRing.empty())
     {
       for (int branch = 1; branch <= segmentation.NumberOfBranches; ++branch)
       {
-        for (int k : meshskeleton::ComputeBranchLoopVertices(part, segmentation.SegmentIds, branch))
+        for (int k :
+          meshskeleton::ComputeBranchLoopVertices(component.Mesh, segmentation.SegmentIds, branch))
         {
           segmentation.ConnectingRing[k] = branch;
         }
@@ -156,39 +148,32 @@ int vtkNodeRingSkeleton::RequestData(
 
     // S_MDS, when the segmentation left it (vtkProminentSegmentation, vtkMeshSkeleton port 1).
     const Eigen::MatrixX3d embedding = meshskeleton::ReadEmbeddedCoordinates(input, vertices);
-    const meshskeleton::SkeletonStageResult result = meshskeleton::ComputeSkeletonStage(
-      part, segmentation, parameters,
-      [&](double fraction)
-      {
-        this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-        return !this->GetAbortExecute();
-      },
-      embedding.rows() == count ? &embedding : nullptr);
-    verticesDone += count;
-    if (this->GetAbortExecute())
-    {
-      skeleton->Initialize();
-      return 1; // Aborted: an empty output.
-    }
+    const meshskeleton::SkeletonStageResult result =
+      meshskeleton::ComputeSkeletonStage(component.Mesh, segmentation, parameters,
+        component.Progress, embedding.rows() == count ? &embedding : nullptr);
     if (!result.Success)
     {
-      vtkErrorMacro(<< prefix << result.Error);
-      return 0;
+      error = result.Error;
+      return false;
     }
     for (const std::string& warning : result.Warnings)
     {
-      vtkWarningMacro(<< prefix << warning);
+      driver.Warn(warning);
     }
-    meshskeleton::AppendSkeletonTree(result.Tree, offset, component, skeleton);
+    meshskeleton::AppendSkeletonTree(result.Tree, offset, component.Index, skeleton);
     this->NumberOfBranches += static_cast<int>(result.Branches.size());
     ++this->NumberOfSkeletonComponents;
     figures.Add(result);
+    return true;
+  };
+  if (!driver.Run(skeletonize, { skeleton }))
+  {
+    return driver.GetRequestDataResult();
   }
   this->InsideFraction = figures.GetInsideFraction();
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
-  meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds",
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", timer.GetSeconds());
   meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
   figures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkProminentSegmentation.h"
 
+#include "ComponentDriver.h"
 #include "DataArrays.h"
-#include "MeshComponents.h"
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
 #include "SMPParallelFor.h"
@@ -106,73 +106,46 @@ int vtkProminentSegmentation::RequestData(
   parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
-
-  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
-  const int numberOfComponents = static_cast<int>(components.Vertices.size());
   double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0;
   double refinementSeconds = 0.0;
   int branchOffset = 0;
-  double verticesDone = 0.0;
-  std::vector<int> localIndex;
-  for (int component = 0; component < numberOfComponents; ++component)
+  meshskeleton::ComponentDriver driver(this, mesh);
+  driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "not segmented");
+  auto segment = [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
   {
-    const std::vector<int>& vertices = components.Vertices[component];
-    const int count = static_cast<int>(vertices.size());
-    const std::string prefix =
-      numberOfComponents > 1 ? "Component " + std::to_string(component) + ": " : std::string();
-    if (count < this->MinimumComponentVertices)
-    {
-      vtkWarningMacro(<< "Component " << component << " has " << count
-                      << " vertices, fewer than MinimumComponentVertices: not segmented.");
-      verticesDone += count;
-      continue;
-    }
-    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
-    const meshskeleton::TriangleMesh part =
-      whole ? mesh : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
-    auto progress = [&](double fraction)
-    {
-      this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-      return !this->GetAbortExecute();
-    };
     meshskeleton::SegmentationStageResult result;
     if (fromEmbedding)
     {
+      const int count = static_cast<int>(component.Vertices.size());
       Eigen::MatrixX3d partEmbedding(count, 3);
       std::vector<int> landmarkIds;
       for (int k = 0; k < count; ++k)
       {
-        partEmbedding.row(k) = embedding.row(vertices[k]);
-        if (isLandmark[vertices[k]])
+        partEmbedding.row(k) = embedding.row(component.Vertices[k]);
+        if (isLandmark[component.Vertices[k]])
         {
           landmarkIds.push_back(k);
         }
       }
       result = meshskeleton::ComputeSegmentationFromEmbedding(
-        part, partEmbedding, landmarkIds, parameters, parallelFor, progress);
+        component.Mesh, partEmbedding, landmarkIds, parameters, parallelFor, component.Progress);
     }
     else
     {
-      result = meshskeleton::ComputeSegmentationStage(part, parameters, parallelFor, progress);
-    }
-    verticesDone += count;
-    if (this->GetAbortExecute())
-    {
-      segmented->Initialize();
-      featurePoints->Initialize();
-      return 1; // Aborted: empty outputs.
+      result = meshskeleton::ComputeSegmentationStage(
+        component.Mesh, parameters, parallelFor, component.Progress);
     }
     if (!result.Success)
     {
-      vtkErrorMacro(<< prefix << result.Error);
-      return 0;
+      error = result.Error;
+      return false;
     }
     if (!result.HeatCheck.Warning.empty())
     {
-      vtkWarningMacro(<< prefix << result.HeatCheck.Warning);
+      driver.Warn(result.HeatCheck.Warning);
     }
     const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
-    meshskeleton::StoreSegmentation(segmentation, vertices, components.Triangles[component],
+    meshskeleton::StoreSegmentation(segmentation, component.Vertices, component.Triangles,
       branchOffset, arrays, &result.Embedding);
     this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
     this->NumberOfBranches += segmentation.NumberOfBranches;
@@ -183,6 +156,11 @@ int vtkProminentSegmentation::RequestData(
     refinementSeconds += result.RefinementSeconds;
     this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
     this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
+    return true;
+  };
+  if (!driver.Run(segment, { segmented, featurePoints }))
+  {
+    return driver.GetRequestDataResult();
   }
   this->UsedInputEmbedding = fromEmbedding;
 

@@ -10,8 +10,11 @@
 #include "HeatGeodesics.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "SkeletonMetrics.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkErrorMessageObserver.h"
 #include "vtkMath.h"
 #include "vtkMeshSkeleton.h"
 #include "vtkNew.h"
@@ -24,6 +27,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -272,6 +276,49 @@ int TestMeshSkeleton(int, char*[])
       const int fallbackEnds =
         meshskeleton::testing::CountPointsWithValue(fallback->GetOutput(), "NodeType", 1);
       check.Equal(name + ": without the embedding, one end per limb too", fallbackEnds, 6);
+    }
+  }
+  // Abort from a progress observer in the second of two components, after the first one's
+  // results were stored: the three filters alike leave every output empty, without an error.
+  {
+    const auto shape = meshskeleton::synthetic::MakeArticulatedShape(
+      meshskeleton::synthetic::MakeStarParameters(3, LimbPose::Straight, 0.0, 3000));
+    vtkNew<vtkAppendPolyData> twice;
+    twice->AddInputData(shape.PolyData);
+    twice->AddInputData(shape.PolyData);
+    vtkNew<vtkProminentSegmentation> segmentation;
+    segmentation->SetInputConnection(twice->GetOutputPort());
+    segmentation->Update();
+    vtkNew<vtkMeshSkeleton> composite;
+    composite->SetInputConnection(twice->GetOutputPort());
+    vtkNew<vtkProminentSegmentation> segmentationStage;
+    segmentationStage->SetInputConnection(twice->GetOutputPort());
+    vtkNew<vtkNodeRingSkeleton> skeletonStage;
+    skeletonStage->SetInputData(segmentation->GetOutput());
+    vtkNew<vtkCallbackCommand> abortLate;
+    abortLate->SetCallback(
+      [](vtkObject* caller, unsigned long, void*, void* callData)
+      {
+        if (*static_cast<double*>(callData) > 0.75)
+        {
+          static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+        }
+      });
+    for (vtkAlgorithm* filter :
+      std::initializer_list<vtkAlgorithm*>{ composite, segmentationStage, skeletonStage })
+    {
+      const std::string name = std::string("abort ") + filter->GetClassName();
+      filter->AddObserver(vtkCommand::ProgressEvent, abortLate);
+      vtkNew<vtkErrorMessageObserver> errors;
+      filter->AddObserver(vtkCommand::ErrorEvent, errors);
+      filter->Update();
+      check.True(name + ": no error", !errors->HasError(), errors->GetErrorMessage());
+      for (int port = 0; port < filter->GetNumberOfOutputPorts(); ++port)
+      {
+        vtkPolyData* output = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(port));
+        check.True(name + ": output " + std::to_string(port) + " empty",
+          output && output->GetNumberOfPoints() == 0 && output->GetNumberOfCells() == 0);
+      }
     }
   }
   return check.Result();
