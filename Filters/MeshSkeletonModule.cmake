@@ -12,6 +12,7 @@ set(_meshskeleton_classes
   vtkMDSEmbedding
   vtkMeshPreparation
   vtkMeshSkeleton
+  vtkMeshSkeletonAlgorithm
   vtkMeshFileReader
   vtkMeshGeodesicDistance
   vtkNodeRingSkeleton

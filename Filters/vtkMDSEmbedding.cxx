@@ -63,7 +63,10 @@ double BoundingBoxDiagonal(const Eigen::MatrixX3d& points)
 
 } // namespace
 
-vtkMDSEmbedding::vtkMDSEmbedding() = default;
+vtkMDSEmbedding::vtkMDSEmbedding()
+  : vtkMeshSkeletonAlgorithm(HEAT)
+{
+}
 
 vtkMDSEmbedding::~vtkMDSEmbedding() = default;
 
@@ -272,7 +275,6 @@ void vtkMDSEmbedding::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
   os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "FullMatrixMaximumVertices: " << this->FullMatrixMaximumVertices << "\n";
   os << indent << "LandmarksPerRound: " << this->LandmarksPerRound << "\n";

@@ -53,23 +53,14 @@
 #define vtkMDSEmbedding_h
 
 #include "MeshSkeletonFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSkeletonAlgorithm.h"
 
-class MESHSKELETONFILTERS_EXPORT vtkMDSEmbedding : public vtkPolyDataAlgorithm
+class MESHSKELETONFILTERS_EXPORT vtkMDSEmbedding : public vtkMeshSkeletonAlgorithm
 {
 public:
   static vtkMDSEmbedding* New();
-  vtkTypeMacro(vtkMDSEmbedding, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMDSEmbedding, vtkMeshSkeletonAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// The geodesic methods, numbered as in vtkMeshGeodesicDistance.
-  enum GeodesicMethods
-  {
-    DIJKSTRA = 0,
-    HEAT = 1,
-    EXACT = 2,
-    FASTMARCHING = 3
-  };
 
   ///@{
   /// Number of landmarks whose geodesic rows drive the embedding (clamped to the number of
@@ -84,20 +75,6 @@ public:
   /// embedding. Default 40, the middle of the paper's 30-50.
   vtkSetClampMacro(NumberOfStressIterations, int, 0, 1000);
   vtkGetMacro(NumberOfStressIterations, int);
-  ///@}
-
-  ///@{
-  /// How the geodesic rows are computed (see vtkMeshGeodesicDistance). Default HEAT, measured on
-  /// TOSCA pairs (RMS distance of the two poses' embeddings after Procrustes, over the diagonal):
-  /// wolf (4k vertices) heat 1.7%, exact 1.8%, Dijkstra 2.1%; centaur (16k) heat 3.6%, exact
-  /// 4.7%, Dijkstra 4.3%, at 0.6-1.2 s for heat against 9-16 s for exact (two cores). The heat
-  /// method's slight smoothing helps more than exactness; Dijkstra depends on the triangulation.
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
-  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
-  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
-  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
   ///@}
 
   ///@{
@@ -210,7 +187,6 @@ protected:
 
   int NumberOfLandmarks = 64;
   int NumberOfStressIterations = 40;
-  int GeodesicMethod = HEAT;
   int RandomSeed = 0;
   int FullMatrixMaximumVertices = 500;
   int LandmarksPerRound = 8;

@@ -29,7 +29,8 @@
 vtkStandardNewMacro(vtkMeshGeodesicDistance);
 
 vtkMeshGeodesicDistance::vtkMeshGeodesicDistance()
-  : SeedIds(vtkSmartPointer<vtkIdList>::New())
+  : vtkMeshSkeletonAlgorithm(FASTMARCHING)
+  , SeedIds(vtkSmartPointer<vtkIdList>::New())
   , TargetIds(vtkSmartPointer<vtkIdList>::New())
 {
   this->SetNumberOfInputPorts(2);
@@ -156,8 +157,8 @@ int vtkMeshGeodesicDistance::RequestData(
   meshskeleton::GeodesicOptions options;
   options.HeatTimeFactor = this->HeatTimeFactor;
   meshskeleton::Timer timer;
-  std::unique_ptr<meshskeleton::GeodesicSolver> solver =
-    meshskeleton::CreateGeodesicSolver(meshskeleton::ToGeodesicMethod(this->Method), mesh, options);
+  std::unique_ptr<meshskeleton::GeodesicSolver> solver = meshskeleton::CreateGeodesicSolver(
+    meshskeleton::ToGeodesicMethod(this->GeodesicMethod), mesh, options);
   if (!solver || !solver->IsValid())
   {
     vtkErrorMacro(<< "The geodesic solver could not be set up: "
@@ -231,7 +232,6 @@ int vtkMeshGeodesicDistance::RequestData(
 void vtkMeshGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << this->Method << "\n";
   os << indent << "HeatTimeFactor: " << this->HeatTimeFactor << "\n";
   os << indent << "SeedIds: " << this->SeedIds->GetNumberOfIds() << " ids\n";
   os << indent << "TargetIds: " << this->TargetIds->GetNumberOfIds() << " ids\n";

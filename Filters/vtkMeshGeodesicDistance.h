@@ -39,35 +39,17 @@
 #define vtkMeshGeodesicDistance_h
 
 #include "MeshSkeletonFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSkeletonAlgorithm.h"
 #include "vtkSmartPointer.h" // For the id lists
 
 class vtkIdList;
 
-class MESHSKELETONFILTERS_EXPORT vtkMeshGeodesicDistance : public vtkPolyDataAlgorithm
+class MESHSKELETONFILTERS_EXPORT vtkMeshGeodesicDistance : public vtkMeshSkeletonAlgorithm
 {
 public:
   static vtkMeshGeodesicDistance* New();
-  vtkTypeMacro(vtkMeshGeodesicDistance, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshGeodesicDistance, vtkMeshSkeletonAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  enum Methods
-  {
-    DIJKSTRA = 0,
-    HEAT = 1,
-    EXACT = 2,
-    FASTMARCHING = 3
-  };
-
-  ///@{
-  /// The method (see the class description). Default HEAT.
-  vtkSetClampMacro(Method, int, DIJKSTRA, FASTMARCHING);
-  vtkGetMacro(Method, int);
-  void SetMethodToDijkstra() { this->SetMethod(DIJKSTRA); }
-  void SetMethodToHeat() { this->SetMethod(HEAT); }
-  void SetMethodToExact() { this->SetMethod(EXACT); }
-  void SetMethodToFastMarching() { this->SetMethod(FASTMARCHING); }
-  ///@}
 
   ///@{
   /// Heat method: the time step is HeatTimeFactor times the squared mean edge length (the
@@ -102,7 +84,6 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Method = FASTMARCHING;
   double HeatTimeFactor = 1.0;
   vtkSmartPointer<vtkIdList> SeedIds;
   vtkSmartPointer<vtkIdList> TargetIds;

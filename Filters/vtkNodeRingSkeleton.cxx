@@ -25,6 +25,11 @@
 
 vtkStandardNewMacro(vtkNodeRingSkeleton);
 
+vtkNodeRingSkeleton::vtkNodeRingSkeleton()
+  : vtkMeshSkeletonAlgorithm(HEAT)
+{
+}
+
 namespace
 {
 
@@ -189,7 +194,6 @@ void vtkNodeRingSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RingsFromMainTip: " << this->RingsFromMainTip << "\n";
   os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
   os << indent << "NumberOfSkeletonComponents: " << this->NumberOfSkeletonComponents << "\n";
   os << indent << "InsideFraction: " << this->InsideFraction << "\n";

@@ -36,23 +36,15 @@
 #define vtkNodeRingSkeleton_h
 
 #include "MeshSkeletonFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSkeletonAlgorithm.h"
 
-class MESHSKELETONFILTERS_EXPORT vtkNodeRingSkeleton : public vtkPolyDataAlgorithm
+class MESHSKELETONFILTERS_EXPORT vtkNodeRingSkeleton : public vtkMeshSkeletonAlgorithm
 {
 public:
   static vtkNodeRingSkeleton* New();
-  vtkTypeMacro(vtkNodeRingSkeleton, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkNodeRingSkeleton, vtkMeshSkeletonAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The geodesic methods, numbered as in vtkMeshGeodesicDistance.
-  enum GeodesicMethods
-  {
-    DIJKSTRA = 0,
-    HEAT = 1,
-    EXACT = 2,
-    FASTMARCHING = 3
-  };
   enum NodeRingMethods
   {
     VERTEX_BANDS = 0,
@@ -102,14 +94,6 @@ public:
   ///@}
 
   ///@{
-  /// Geodesic method of the distances from PF_i inside each branch (default HEAT, which falls
-  /// back to Dijkstra with a warning when its set-up fails).
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
-  ///@}
-
-  ///@{
   /// Results of the last update (also in the output's field data).
   vtkGetMacro(NumberOfBranches, int);
   vtkGetMacro(NumberOfSkeletonComponents, int);
@@ -117,7 +101,7 @@ public:
   ///@}
 
 protected:
-  vtkNodeRingSkeleton() = default;
+  vtkNodeRingSkeleton();
   ~vtkNodeRingSkeleton() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -127,7 +111,6 @@ protected:
   bool RingsFromMainTip = true;
   double RoundCoreAxisRatio = 1.15;
   bool KeepInside = true;
-  int GeodesicMethod = HEAT;
 
   int NumberOfBranches = 0;
   int NumberOfSkeletonComponents = 0;

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSegmentationSettingsAlgorithm.h"
 
+vtkSegmentationSettingsAlgorithm::vtkSegmentationSettingsAlgorithm()
+  : vtkMeshSkeletonAlgorithm(HEAT)
+{
+}
+
 // The shared settings, printed here once for both filters; their PrintSelf calls this one first
 // and adds their own settings and results.
 void vtkSegmentationSettingsAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
   os << indent << "HeatAccuracyTolerance: " << this->HeatAccuracyTolerance << "\n";
   os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
   os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";

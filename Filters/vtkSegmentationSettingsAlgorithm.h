@@ -27,40 +27,20 @@
 #define vtkSegmentationSettingsAlgorithm_h
 
 #include "MeshSkeletonFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSkeletonAlgorithm.h"
 
-class MESHSKELETONFILTERS_EXPORT vtkSegmentationSettingsAlgorithm : public vtkPolyDataAlgorithm
+class MESHSKELETONFILTERS_EXPORT vtkSegmentationSettingsAlgorithm : public vtkMeshSkeletonAlgorithm
 {
 public:
-  vtkTypeMacro(vtkSegmentationSettingsAlgorithm, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSegmentationSettingsAlgorithm, vtkMeshSkeletonAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The geodesic methods, numbered as in vtkMeshGeodesicDistance and vtkMDSEmbedding.
-  enum GeodesicMethods
-  {
-    DIJKSTRA = 0,
-    HEAT = 1,
-    EXACT = 2,
-    FASTMARCHING = 3
-  };
   /// The mirrorings of the core extraction (see MirrorMethod).
   enum MirrorMethods
   {
     INVERSION = 0,
     FLIPPING = 1
   };
-
-  ///@{
-  /// Geodesic method of the solver: the landmark rows, the MDS, the Voronoi split of shared
-  /// pieces (and vtkMeshSkeleton's node rings). Default HEAT: the stages' parameters were
-  /// measured with it and it embeds the TOSCA poses the most pose-invariantly (vtkMDSEmbedding);
-  /// FASTMARCHING has ten times smaller errors (vtkMeshGeodesicDistance) but, with the same
-  /// parameters, finds 4 feature points on CGAL's armadillo where heat finds 8. vtkMeshSkeleton
-  /// gives HEAT up on large components (its HeatMaximumVertices).
-  vtkSetClampMacro(GeodesicMethod, int, DIJKSTRA, FASTMARCHING);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToFastMarching() { this->SetGeodesicMethod(FASTMARCHING); }
-  ///@}
 
   ///@{
   /// With GeodesicMethod HEAT: a warning when the heat distances from vertex RandomSeed mod N
@@ -134,10 +114,9 @@ public:
   ///@}
 
 protected:
-  vtkSegmentationSettingsAlgorithm() = default;
+  vtkSegmentationSettingsAlgorithm();
   ~vtkSegmentationSettingsAlgorithm() override = default;
 
-  int GeodesicMethod = HEAT;
   double HeatAccuracyTolerance = 0.05;
   int NumberOfLandmarks = 64;
   int NumberOfStressIterations = 40;

@@ -90,7 +90,7 @@
                             default_values="0">
         <Documentation>Point ids of the seed vertices.</Documentation>
       </IdTypeVectorProperty>
-      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="3">
+      <IntVectorProperty name="Method" command="SetGeodesicMethod" number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Dijkstra" />
           <Entry value="1" text="Heat" />

@@ -39,7 +39,7 @@ def geodesic_rows(reader, seeds):
     """Rows of geodesic distances on the mesh of `reader` from each seed vertex."""
     geodesic = vtkMeshGeodesicDistance()
     geodesic.SetInputConnection(reader.GetOutputPort())
-    geodesic.SetMethodToHeat()
+    geodesic.SetGeodesicMethodToHeat()
     rows = []
     for seed in seeds:
         ids = vtkIdList()

@@ -92,7 +92,7 @@ class SurfaceDistances:
         self.reader.SetFileName(path)
         self.geodesic = vtkMeshGeodesicDistance()
         self.geodesic.SetInputConnection(self.reader.GetOutputPort())
-        self.geodesic.SetMethod(vtkMeshGeodesicDistance.FASTMARCHING)
+        self.geodesic.SetGeodesicMethod(vtkMeshGeodesicDistance.FASTMARCHING)
 
     def mean(self, feature, loop):
         """Mean distance from vertex `feature` to the vertices `loop`."""

@@ -102,7 +102,7 @@ int TestMeshGeodesicDistance(int, char*[])
   {
     vtkNew<vtkMeshGeodesicDistance> geodesic;
     geodesic->SetInputConnection(preparation->GetOutputPort());
-    geodesic->SetMethod(method.Method);
+    geodesic->SetGeodesicMethod(method.Method);
     geodesic->AddSeedId(seed);
     geodesic->AddTargetId(target);
     geodesic->Update();
@@ -188,7 +188,7 @@ int TestMeshGeodesicDistance(int, char*[])
     {
       vtkNew<vtkMeshGeodesicDistance> geodesic;
       geodesic->SetInputConnection(both->GetOutputPort());
-      geodesic->SetMethod(method.Method);
+      geodesic->SetGeodesicMethod(method.Method);
       geodesic->AddSeedId(seed);
       geodesic->Update();
       vtkDataArray* distance = geodesic->GetOutput()->GetPointData()->GetArray("GeodesicDistance");
