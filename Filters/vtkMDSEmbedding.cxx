@@ -3,6 +3,7 @@
 
 #include "ComponentDriver.h"
 #include "DataArrays.h"
+#include "FilterDefaults.h"
 #include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
 #include "MeshConversion.h"
@@ -11,6 +12,7 @@
 #include "ParameterMapping.h"
 #include "ProcrustesAlignment.h"
 #include "SMPParallelFor.h"
+#include "SegmentationStage.h"
 #include "Timer.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -64,8 +66,14 @@ double BoundingBoxDiagonal(const Eigen::MatrixX3d& points)
 } // namespace
 
 vtkMDSEmbedding::vtkMDSEmbedding()
-  : vtkMeshSkeletonAlgorithm(HEAT)
+  : vtkMeshSkeletonAlgorithm(
+      meshskeleton::ToGeodesicMethodSetting(meshskeleton::SegmentationStageParameters().Geodesic))
+  , HeatAccuracyTolerance(meshskeleton::SegmentationStageParameters().HeatAccuracyTolerance)
+  , AlignToInput(meshskeleton::FilterDefaults().AlignEmbeddingToInput)
 {
+  const meshskeleton::FilterDefaults defaults;
+  meshskeleton::SetEmbeddingSettings(this, defaults.Embedding);
+  meshskeleton::SetLargeMeshSettings(this, defaults.LargeMesh);
 }
 
 vtkMDSEmbedding::~vtkMDSEmbedding() = default;
@@ -103,16 +111,8 @@ int vtkMDSEmbedding::RequestData(
   const int numberOfComponents = driver.GetNumberOfComponents();
 
   meshskeleton::LandmarkMDSParameters parameters;
-  parameters.Method = meshskeleton::MDSMethod::Automatic;
-  parameters.FullMatrixMaximumVertices = this->FullMatrixMaximumVertices;
-  parameters.NumberOfLandmarks = this->NumberOfLandmarks;
-  parameters.NumberOfIterations = this->NumberOfStressIterations;
-  parameters.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
-  parameters.LandmarksPerRound = this->LandmarksPerRound;
-  parameters.Sampling = this->LandmarkSampling == ROW_SAMPLING
-    ? meshskeleton::LandmarkSampling::Rows
-    : (this->LandmarkSampling == EDGE_GRAPH_SAMPLING ? meshskeleton::LandmarkSampling::EdgeGraph
-                                                     : meshskeleton::LandmarkSampling::Automatic);
+  meshskeleton::CopyEmbeddingSettings(this, parameters);
+  const meshskeleton::LargeMeshGeodesics largeMesh = meshskeleton::GetLargeMeshSettings(this);
   // After MakeSMPParallelFor, which may switch vtkSMPTools from the Sequential backend.
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
@@ -130,8 +130,7 @@ int vtkMDSEmbedding::RequestData(
 
     // Heat's set-up grows faster than the mesh: large components take another method.
     const meshskeleton::GeodesicMethod method =
-      meshskeleton::ChooseGeodesicMethod(meshskeleton::ToGeodesicMethod(this->GeodesicMethod),
-        count, this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
+      largeMesh.Choose(meshskeleton::ToGeodesicMethod(this->GeodesicMethod), count);
     std::unique_ptr<meshskeleton::GeodesicSolver> solver =
       meshskeleton::CreateGeodesicSolver(method, part);
     if (!solver || !solver->IsValid())

@@ -2,6 +2,7 @@
 #include "vtkMeshGeodesicDistance.h"
 
 #include "DataArrays.h"
+#include "FilterDefaults.h"
 #include "GeodesicSolver.h"
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
@@ -29,7 +30,9 @@
 vtkStandardNewMacro(vtkMeshGeodesicDistance);
 
 vtkMeshGeodesicDistance::vtkMeshGeodesicDistance()
-  : vtkMeshSkeletonAlgorithm(FASTMARCHING)
+  : vtkMeshSkeletonAlgorithm(
+      meshskeleton::ToGeodesicMethodSetting(meshskeleton::FilterDefaults().DistanceMethod))
+  , HeatTimeFactor(meshskeleton::GeodesicOptions().HeatTimeFactor)
   , SeedIds(vtkSmartPointer<vtkIdList>::New())
   , TargetIds(vtkSmartPointer<vtkIdList>::New())
 {

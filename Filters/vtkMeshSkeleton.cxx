@@ -3,6 +3,7 @@
 
 #include "ComponentDriver.h"
 #include "DataArrays.h"
+#include "FilterDefaults.h"
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
 #include "SMPParallelFor.h"
@@ -33,9 +34,14 @@
 vtkStandardNewMacro(vtkMeshSkeleton);
 
 vtkMeshSkeleton::vtkMeshSkeleton()
+  : MergeTolerance(meshskeleton::FilterDefaults().MergeTolerance)
 {
   this->SetNumberOfOutputPorts(3);
+  meshskeleton::SetSkeletonSettings(this, meshskeleton::SkeletonPipelineParameters().Skeleton);
+  meshskeleton::SetLargeMeshSettings(this, meshskeleton::FilterDefaults().LargeMesh);
 }
+
+vtkMeshSkeleton::~vtkMeshSkeleton() = default;
 
 int vtkMeshSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -81,6 +87,7 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::SkeletonPipelineParameters parameters;
   meshskeleton::CopySegmentationSettings(this, parameters.Segmentation);
   meshskeleton::CopySkeletonSettings(this, parameters.Skeleton);
+  const meshskeleton::LargeMeshGeodesics largeMesh = meshskeleton::GetLargeMeshSettings(this);
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   parameters.Segmentation.MDS.NumberOfThreads =
     std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
@@ -99,9 +106,8 @@ int vtkMeshSkeleton::RequestData(
     [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
   {
     meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
-    componentParameters.Segmentation.Geodesic = meshskeleton::ChooseGeodesicMethod(
-      parameters.Segmentation.Geodesic, static_cast<long long>(component.Vertices.size()),
-      this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
+    componentParameters.Segmentation.Geodesic = largeMesh.Choose(
+      parameters.Segmentation.Geodesic, static_cast<long long>(component.Vertices.size()));
     if (componentParameters.Segmentation.Geodesic != parameters.Segmentation.Geodesic)
     {
       // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.

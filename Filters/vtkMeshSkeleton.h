@@ -8,31 +8,41 @@
  * geodesic distances (one solver set up once), the MDS embedding S_MDS (landmark MDS with stress
  * refinement), the prominent segmentation into a core S_0 and branches S_i (feature points on the
  * convex hull of S_MDS, core by spherical mirroring), node rings and branch polylines, the core's
- * principal curve, and the joining into one tree (see Filters/Core/Pipeline/SkeletonPipeline.h). The stages
- * share their work: the landmark rows of the MDS give the geodesic sums of the segmentation.
+ * principal curve, and the joining into one tree (see Filters/Core/Pipeline/SkeletonPipeline.h).
+ * The stages share their work: the landmark rows of the MDS give the geodesic sums of the
+ * segmentation.
  *
  * Input: a closed surface mesh (any polygons; it is prepared first). Components with fewer than
  * MinimumComponentVertices vertices are skipped with a warning.
  *
- * The settings of the segmentation (geodesic method, MDS, feature points, mirroring, boundary
+ * Settings: those of the segmentation (geodesic method, MDS, feature points, mirroring, boundary
  * refinement, MinimumComponentVertices) are the superclass's, vtkSegmentationSettingsAlgorithm,
- * shared with vtkProminentSegmentation; this class adds those of the node rings, the large-mesh
- * switch of the geodesics, KeepInside and the preparation.
+ * shared with vtkProminentSegmentation. This class adds the node-ring settings and KeepInside,
+ * as vtkNodeRingSkeleton's settings of the same names (documented there); the large-mesh switch
+ * of the geodesics, as vtkMDSEmbedding's (documented there), except that a switched component's
+ * node rings are measured with FASTMARCHING, which gives them smooth, accurate level sets; and
+ * the preparation's MergeTolerance.
+ *
+ * Defaults: the constructor takes every setting from the cores' default-constructed parameters:
+ * SkeletonPipelineParameters (Filters/Core/Pipeline/SkeletonPipeline.h) and FilterDefaults
+ * (Filters/Core/Pipeline/FilterDefaults.h) for the large-mesh switch and MergeTolerance.
  *
  * Output port 0, the skeleton: polylines (one per chain between ends and junctions), point arrays
- * `Radius` (mean distance from a ring centre to its ring: the local thickness), `SegmentId` (0
+ * `Radius` (mean distance from a ring center to its ring: the local thickness), `SegmentId` (0
  * core, i branch), `NodeType` (0 interior, 1 end, 2 junction), `ComponentId`; cell array
  * `BranchId`. Field data: `PreparationSeconds`, `GeodesicSeconds`, `MDSSeconds`,
  * `SegmentationSeconds` (with the boundary refinement), `RefinementSeconds`, `SkeletonSeconds`,
  * `TotalSeconds`, `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
  * `NumberOfPointsMovedInside`, `NumberOfCavityRings` (rings left out at branch tips because their
- * centres lie in a cavity, such as an open mouth), `NumberOfMovedRingSources` (branches whose
+ * centers lie in a cavity, such as an open mouth), `NumberOfMovedRingSources` (branches whose
  * rings start off PF_i, see RingsFromMainTip). Output port 1, the segmented mesh (prepared,
  * original coordinates): point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
  * `EmbeddedCoordinates` (S_MDS), `ComponentId`; cell array `SegmentId`. Output port 2, the feature
  * points: vertices with point arrays `PointId` (in the segmented mesh), `SegmentId` and
  * `GeodesicSum`. Branch ids are unique over components; the cores of all components are segment 0.
+ *
+ * @sa vtkProminentSegmentation vtkNodeRingSkeleton vtkMDSEmbedding vtkMeshPreparation
  */
 #ifndef vtkMeshSkeleton_h
 #define vtkMeshSkeleton_h
@@ -47,8 +57,8 @@ public:
   vtkTypeMacro(vtkMeshSkeleton, vtkSegmentationSettingsAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// How the node rings are built (see NodeRingMethod). GeodesicMethods and MirrorMethods are
-  /// the superclass's.
+  /// How the node rings are built: see vtkNodeRingSkeleton::NodeRingMethods. GeodesicMethods and
+  /// MirrorMethods are the superclasses'.
   enum NodeRingMethods
   {
     VERTEX_BANDS = 0,
@@ -57,36 +67,26 @@ public:
   };
 
   ///@{
-  /// Node rings per branch (default 25; the paper uses 20-30) and how they are built:
-  /// LOOP_BLENDED_CONTOURS (default) cuts iso-lines of the geodesic distance from the feature
-  /// point blended with the distance from the connecting ring, so that the rings reach a ring
-  /// that is tilted across its limb; ISO_CONTOURS cuts iso-lines of the distance alone, which
-  /// stop at the ring's nearest point; VERTEX_BANDS is the paper's vertex sets.
-  vtkSetClampMacro(NumberOfNodeRings, int, 2, 200);
-  vtkGetMacro(NumberOfNodeRings, int);
+  /// The skeleton stage (in alphabetical order): see vtkNodeRingSkeleton's settings of the same
+  /// names.
+  vtkSetMacro(KeepInside, bool);
+  vtkGetMacro(KeepInside, bool);
+  vtkBooleanMacro(KeepInside, bool);
   vtkSetClampMacro(NodeRingMethod, int, VERTEX_BANDS, LOOP_BLENDED_CONTOURS);
   vtkGetMacro(NodeRingMethod, int);
-  ///@}
-
-  ///@{
-  /// When a branch's feature point PF_i lies on a small appendage of the branch, measure its node
-  /// rings from the top of the branch's largest part instead (default on; FindMainTip in
-  /// Filters/Core/NodeRings.h). Climbing the distance from the connecting ring, PF_i's part is
-  /// kept while it has at least a quarter of the largest part's area at a fork. Why: a head's
-  /// PF_i can be the mouth in one pose and an ear in the other (TOSCA cat0 / cat1), and its
-  /// skeleton followed it: lengths 30% apart, 1.5% with this option.
+  vtkSetClampMacro(NumberOfNodeRings, int, 2, 200);
+  vtkGetMacro(NumberOfNodeRings, int);
   vtkSetMacro(RingsFromMainTip, bool);
   vtkGetMacro(RingsFromMainTip, bool);
   vtkBooleanMacro(RingsFromMainTip, bool);
+  vtkSetClampMacro(RoundCoreAxisRatio, double, 1.0, 10.0);
+  vtkGetMacro(RoundCoreAxisRatio, double);
   ///@}
 
   ///@{
-  /// When GeodesicMethod is HEAT, a component with more vertices than HeatMaximumVertices
-  /// (default 200,000; 0 never switches) is measured with LargeMeshGeodesicMethod (default
-  /// DIJKSTRA) for the embedding and the segmentation, and with FASTMARCHING for its node rings:
-  /// the heat set-up grows faster than the mesh (36 s and 3 GB of the 174 s a 1M-vertex star took
-  /// with heat everywhere), while the rows of the landmarks only need to be cheap
-  /// (vtkMDSEmbedding makes the same switch) and the rings smooth and accurate.
+  /// The large-mesh switch of the geodesics: see vtkMDSEmbedding's settings of the same names.
+  /// Here it applies to the embedding and the segmentation, and a switched component's node
+  /// rings are measured with FASTMARCHING.
   vtkSetClampMacro(HeatMaximumVertices, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(HeatMaximumVertices, vtkIdType);
   vtkSetClampMacro(LargeMeshGeodesicMethod, int, DIJKSTRA, FASTMARCHING);
@@ -94,24 +94,7 @@ public:
   ///@}
 
   ///@{
-  /// A core whose longest principal axis (area-weighted, in S_MDS when the segmentation left it)
-  /// is less than this times the second is round, and its skeleton is its centre, where all
-  /// branches meet (default 1.15: spherical bodies measure 1.01-1.03, the CGAL hand's palm 1.13,
-  /// elongated bodies 1.2 and more). 1 always fits a curve.
-  vtkSetClampMacro(RoundCoreAxisRatio, double, 1.0, 10.0);
-  vtkGetMacro(RoundCoreAxisRatio, double);
-  ///@}
-
-  ///@{
-  /// Move ring centres and core points that fall outside the mesh to the centre of the largest
-  /// inscribed ball in their ring's plane (default on; the paper's section 7 limitation).
-  vtkSetMacro(KeepInside, bool);
-  vtkGetMacro(KeepInside, bool);
-  vtkBooleanMacro(KeepInside, bool);
-  ///@}
-
-  ///@{
-  /// Preparation: merge tolerance (see vtkMeshPreparation, default 0). The smallest component
+  /// The merge tolerance of the preparation (see vtkMeshPreparation). The smallest component
   /// that gets a skeleton is the superclass's MinimumComponentVertices.
   vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
   vtkGetMacro(MergeTolerance, double);
@@ -131,18 +114,19 @@ public:
 
 protected:
   vtkMeshSkeleton();
-  ~vtkMeshSkeleton() override = default;
+  ~vtkMeshSkeleton() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfNodeRings = 25;
-  int NodeRingMethod = LOOP_BLENDED_CONTOURS;
-  bool RingsFromMainTip = true;
-  vtkIdType HeatMaximumVertices = 200000;
-  int LargeMeshGeodesicMethod = DIJKSTRA;
-  double RoundCoreAxisRatio = 1.15;
-  bool KeepInside = true;
-  double MergeTolerance = 0.0;
+  // The constructor sets the defaults (see the class description).
+  vtkIdType HeatMaximumVertices{};
+  bool KeepInside{};
+  int LargeMeshGeodesicMethod{};
+  double MergeTolerance{};
+  int NodeRingMethod{};
+  int NumberOfNodeRings{};
+  bool RingsFromMainTip{};
+  double RoundCoreAxisRatio{};
 
   int NumberOfFeaturePoints = 0;
   int NumberOfBranches = 0;

@@ -26,9 +26,13 @@
 vtkStandardNewMacro(vtkNodeRingSkeleton);
 
 vtkNodeRingSkeleton::vtkNodeRingSkeleton()
-  : vtkMeshSkeletonAlgorithm(HEAT)
+  : vtkMeshSkeletonAlgorithm(meshskeleton::ToGeodesicMethodSetting(
+      meshskeleton::SkeletonStageParameters().NodeRings.Geodesic))
 {
+  meshskeleton::SetSkeletonSettings(this, meshskeleton::SkeletonStageParameters());
 }
+
+vtkNodeRingSkeleton::~vtkNodeRingSkeleton() = default;
 
 namespace
 {

@@ -21,9 +21,9 @@
  * input: they are recomputed with the geodesic solver of GeodesicMethod on the original
  * coordinates, from the landmarks listed in `LandmarkIds` (from NumberOfLandmarks farthest-point
  * landmarks when that array is missing). The MDS parameters of this filter are then unused. With
- * the same embedding parameters (vtkMDSEmbedding's LandmarksPerRound 1, vtkMeshSkeleton's; its
- * default 8 chooses slightly different landmarks) the result equals that of the plain-mesh path
- * and of vtkMeshSkeleton's port 1: on TOSCA wolf0, every SegmentId; with 8, 85% of them.
+ * the same embedding parameters (vtkMDSEmbedding's LandmarksPerRound set to the pipeline's one
+ * landmark per round; its own default chooses slightly different landmarks) the result equals
+ * that of the plain-mesh path and of vtkMeshSkeleton's port 1 (DESIGN.md, Segmentation).
  *
  * Each connected component is segmented on its own; components with fewer than
  * MinimumComponentVertices vertices are skipped with a warning (SegmentId -1). Branch ids are
@@ -32,13 +32,17 @@
  * Output port 0, the segmented mesh in original coordinates (the input's cells and data, without
  * `OriginalCoordinates`): point arrays `SegmentId` (0 core, 1..k branches; the active scalars),
  * `FeaturePoint` (0/1), `ConnectingRing` (the branch whose connecting ring LOOP_i the vertex lies
- * on, on the branch side, else 0), `GeodesicSum` (normalised per component),
+ * on, on the branch side, else 0), `GeodesicSum` (normalized per component),
  * `EmbeddedCoordinates` (S_MDS, 3 components; NaN on unsegmented components), which
  * vtkNodeRingSkeleton cuts the core's central rings on; cell array `SegmentId`. Output port 1, the
  * feature points: vertices with point arrays `PointId` (in the mesh), `SegmentId` and
  * `GeodesicSum`. Both carry the field data `NumberOfFeaturePoints`, `NumberOfBranches`,
  * `GeodesicSeconds`, `MDSSeconds` (the embedding, or the landmark rows for an MDS input),
  * `SegmentationSeconds` (with the refinement) and `RefinementSeconds`.
+ *
+ * Defaults: those of vtkSegmentationSettingsAlgorithm.
+ *
+ * @sa vtkMDSEmbedding vtkNodeRingSkeleton vtkMeshSkeleton
  */
 #ifndef vtkProminentSegmentation_h
 #define vtkProminentSegmentation_h

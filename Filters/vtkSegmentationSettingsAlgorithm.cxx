@@ -1,10 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSegmentationSettingsAlgorithm.h"
 
+#include "FilterDefaults.h"
+#include "ParameterMapping.h"
+#include "SegmentationStage.h"
+
 vtkSegmentationSettingsAlgorithm::vtkSegmentationSettingsAlgorithm()
-  : vtkMeshSkeletonAlgorithm(HEAT)
+  : vtkMeshSkeletonAlgorithm(
+      meshskeleton::ToGeodesicMethodSetting(meshskeleton::SegmentationStageParameters().Geodesic))
+  , MinimumComponentVertices(meshskeleton::FilterDefaults().MinimumComponentVertices)
 {
+  meshskeleton::SetSegmentationSettings(this, meshskeleton::SegmentationStageParameters());
 }
+
+vtkSegmentationSettingsAlgorithm::~vtkSegmentationSettingsAlgorithm() = default;
 
 // The shared settings, printed here once for both filters; their PrintSelf calls this one first
 // and adds their own settings and results.

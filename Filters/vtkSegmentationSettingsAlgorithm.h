@@ -6,22 +6,23 @@
  *          and the boundary refinement, held once.
  *
  * vtkProminentSegmentation (the segmentation stage as a filter) and vtkMeshSkeleton (the whole
- * pipeline) run the same segmentation (Filters/Core/SegmentationStage.h) with the same settings,
- * defaults and ranges. They derive from this class so that a setting is declared, documented,
- * clamped and printed in one place, and so that one function maps it onto the cores for both
- * (CopySegmentationSettings in Filters/Private/ParameterMapping.h): a default measured for
- * one filter cannot drift from the other's.
+ * pipeline) run the same segmentation (Filters/Core/Segmentation/SegmentationStage.h) with the
+ * same settings, defaults and ranges. They derive from this class so that a setting is
+ * declared, documented, clamped and printed in one place, and so that one function maps it onto
+ * the cores for both (Filters/Private/ParameterMapping.h).
+ *
+ * GeodesicMethod (vtkMeshSkeletonAlgorithm) measures the landmark rows, the MDS, the Voronoi
+ * split of shared pieces and, in vtkMeshSkeleton, the node rings.
+ *
+ * Defaults: the constructor takes every setting from a default-constructed
+ * SegmentationStageParameters (Filters/Core/Segmentation/SegmentationStage.h and the structs it
+ * holds), except MinimumComponentVertices (FilterDefaults, Filters/Core/Pipeline/FilterDefaults.h).
  *
  * The class has no New(): it computes nothing itself (RequestData is the subclasses'), and the
  * wrappers make it abstract in Python. Its enumerations are the subclasses' too, so that
- * `vtkMeshSkeleton::FLIPPING` (C++) and `vtkMeshSkeleton.FLIPPING` (Python) keep working.
+ * `vtkMeshSkeleton::FLIPPING` (C++) and `vtkMeshSkeleton.FLIPPING` (Python) work.
  *
- * Defaults: GeodesicMethod HEAT, HeatAccuracyTolerance 0.05, NumberOfLandmarks 64,
- * NumberOfStressIterations 40, RandomSeed 0, FeatureNeighbourhoodFraction 0.1, MinimumProminence
- * 0.05, FineFeatures off, MirrorMethod FLIPPING, RefineBoundaries off, RefinementBandWidth 2,
- * MinimumComponentVertices 50.
- *
- * @sa vtkProminentSegmentation vtkMeshSkeleton vtkMDSEmbedding
+ * @sa vtkMeshSkeletonAlgorithm vtkProminentSegmentation vtkMeshSkeleton vtkMDSEmbedding
  */
 #ifndef vtkSegmentationSettingsAlgorithm_h
 #define vtkSegmentationSettingsAlgorithm_h
@@ -38,25 +39,17 @@ public:
   /// The mirrorings of the core extraction (see MirrorMethod).
   enum MirrorMethods
   {
-    INVERSION = 0,
-    FLIPPING = 1
+    INVERSION = 0, ///< the paper's spherical mirroring r -> R^2/r
+    FLIPPING = 1   ///< r -> 2R - r
   };
 
   ///@{
-  /// With GeodesicMethod HEAT: a warning when the heat distances from vertex RandomSeed mod N
-  /// deviate from fast marching's by more than this mean relative deviation (one fast-marching
-  /// solve). Heat can be 4-7% off on meshes with long thin triangles (decimated, CAD-like),
-  /// where FASTMARCHING should be chosen, and is within 3% on regular meshes. Default 0.05; 0
-  /// never checks.
+  /// Heat's accuracy check and the MDS embedding: as vtkMDSEmbedding's settings of the same
+  /// names. vtkProminentSegmentation uses the MDS settings for a plain-mesh input only, except
+  /// NumberOfLandmarks, which is also the number of farthest-point landmarks for an MDS input
+  /// without `LandmarkIds`.
   vtkSetClampMacro(HeatAccuracyTolerance, double, 0.0, 1.0);
   vtkGetMacro(HeatAccuracyTolerance, double);
-  ///@}
-
-  ///@{
-  /// MDS embedding (see vtkMDSEmbedding): number of landmarks (default 64), stress iterations
-  /// (default 40, the paper's 30-50) and the seed of the first landmark (default 0).
-  /// vtkProminentSegmentation uses them for a plain-mesh input only, except NumberOfLandmarks,
-  /// which is also the number of farthest-point landmarks for an MDS input without `LandmarkIds`.
   vtkSetClampMacro(NumberOfLandmarks, int, 4, 4096);
   vtkGetMacro(NumberOfLandmarks, int);
   vtkSetClampMacro(NumberOfStressIterations, int, 0, 1000);
@@ -66,10 +59,10 @@ public:
   ///@}
 
   ///@{
-  /// Feature points: radius of the neighbourhood in which a feature point is the maximum of the
-  /// geodesic sum, as a fraction of the largest geodesic distance (default 0.1); least relative
-  /// prominence (default 0.05); FineFeatures (default off) uses a 0.04 radius to find small
-  /// features such as ears that larger neighbours mask (the paper's section 6).
+  /// Feature points (Filters/Core/Segmentation/FeaturePoints.h): the radius of the neighborhood
+  /// in which a feature point is the maximum of the geodesic sum, as a fraction of the largest
+  /// geodesic distance; the least relative prominence; FineFeatures uses a smaller radius, to
+  /// find small features such as ears that larger neighbors mask (the paper's section 6).
   vtkSetClampMacro(FeatureNeighbourhoodFraction, double, 0.005, 0.5);
   vtkGetMacro(FeatureNeighbourhoodFraction, double);
   vtkSetClampMacro(MinimumProminence, double, 0.0, 1.0);
@@ -80,12 +73,11 @@ public:
   ///@}
 
   ///@{
-  /// How the core is found: FLIPPING (default), r -> 2R - r with a 0.02 core tolerance and the
-  /// separation of feature points that share a piece (see Filters/Core/ProminentSegmentation.h),
-  /// which finds the limbs of real meshes (Princeton mean Rand index error 0.17, CGAL man 5
-  /// feature points); INVERSION, the paper's spherical mirroring r -> R^2/r (0.45, man 1). The
-  /// choice also selects the other segmentation parameters measured for that mirroring
-  /// (MakeProminentSegmentationParameters).
+  /// How the core is found (Filters/Core/Segmentation/ProminentSegmentation.h): FLIPPING, with a
+  /// small core tolerance and the separation of feature points that share a piece, finds the
+  /// limbs of real meshes; INVERSION is the paper's mirroring (DESIGN.md, Segmentation, compares
+  /// them on the Princeton benchmark). The choice also selects the other segmentation parameters
+  /// measured for that mirroring (MakeProminentSegmentationParameters).
   vtkSetClampMacro(MirrorMethod, int, INVERSION, FLIPPING);
   vtkGetMacro(MirrorMethod, int);
   void SetMirrorMethodToInversion() { this->SetMirrorMethod(INVERSION); }
@@ -93,12 +85,12 @@ public:
   ///@}
 
   ///@{
-  /// Boundary refinement (default off): each connecting ring is moved to a minimum cut on
-  /// dihedral-angle capacities in a band around it, so that it follows the concave crease where
-  /// the branch meets the core (Katz and Tal 2003; Filters/Core/BoundaryRefinement.h); a branch
+  /// Boundary refinement: each connecting ring is moved to a minimum cut on dihedral-angle
+  /// capacities in a band around it, so that it follows the concave crease where the branch
+  /// meets the core (Katz and Tal 2003; Filters/Core/Segmentation/BoundaryRefinement.h); a branch
   /// whose cut would break the segmentation's invariants keeps its unrefined ring.
   /// RefinementBandWidth: half-width of the band as a fraction of the ring's radius (mean
-  /// distance of its vertices from their centroid), default 2.
+  /// distance of its vertices from their centroid).
   vtkSetMacro(RefineBoundaries, bool);
   vtkGetMacro(RefineBoundaries, bool);
   vtkBooleanMacro(RefineBoundaries, bool);
@@ -107,27 +99,28 @@ public:
   ///@}
 
   ///@{
-  /// The smallest connected component that is segmented (default 50 vertices); smaller ones are
-  /// skipped with a warning (SegmentId -1, and no skeleton in vtkMeshSkeleton).
+  /// The smallest connected component that is segmented; smaller ones are skipped with a warning
+  /// (SegmentId -1, and no skeleton in vtkMeshSkeleton).
   vtkSetClampMacro(MinimumComponentVertices, int, 4, VTK_INT_MAX);
   vtkGetMacro(MinimumComponentVertices, int);
   ///@}
 
 protected:
   vtkSegmentationSettingsAlgorithm();
-  ~vtkSegmentationSettingsAlgorithm() override = default;
+  ~vtkSegmentationSettingsAlgorithm() override;
 
-  double HeatAccuracyTolerance = 0.05;
-  int NumberOfLandmarks = 64;
-  int NumberOfStressIterations = 40;
-  int RandomSeed = 0;
-  double FeatureNeighbourhoodFraction = 0.1;
-  double MinimumProminence = 0.05;
-  bool FineFeatures = false;
-  int MirrorMethod = FLIPPING;
-  bool RefineBoundaries = false;
-  double RefinementBandWidth = 2.0;
-  int MinimumComponentVertices = 50;
+  // Value-initialized here; the constructor sets the defaults (see the class description).
+  double HeatAccuracyTolerance{};
+  int NumberOfLandmarks{};
+  int NumberOfStressIterations{};
+  int RandomSeed{};
+  double FeatureNeighbourhoodFraction{};
+  double MinimumProminence{};
+  bool FineFeatures{};
+  int MirrorMethod{};
+  bool RefineBoundaries{};
+  double RefinementBandWidth{};
+  int MinimumComponentVertices{};
 
 private:
   vtkSegmentationSettingsAlgorithm(const vtkSegmentationSettingsAlgorithm&) = delete;

@@ -1,4 +1,5 @@
-# The whole pipeline on one connected mesh, sharing the stages' work.
+# The whole pipeline on one connected mesh, sharing the stages' work, and the filters' defaults
+# that no stage holds.
 meshskeleton_add_core_library(Pipeline
-  SOURCES SkeletonPipeline.cxx
+  SOURCES FilterDefaults.cxx SkeletonPipeline.cxx
   DEPENDS MeshSkeletonSkeleton)
