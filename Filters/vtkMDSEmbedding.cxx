@@ -44,13 +44,13 @@ namespace
 std::pair<double, double> SignedVolume(
   const Eigen::MatrixX3d& points, const meshskeleton::TriangleMesh& mesh)
 {
-  const Eigen::RowVector3d centre = points.colwise().mean();
+  const Eigen::RowVector3d center = points.colwise().mean();
   double volume = 0.0, absoluteVolume = 0.0;
   for (const std::array<int, 3>& triangle : mesh.GetTriangles())
   {
-    const Eigen::Vector3d a = (points.row(triangle[0]) - centre).transpose();
-    const Eigen::Vector3d b = (points.row(triangle[1]) - centre).transpose();
-    const Eigen::Vector3d c = (points.row(triangle[2]) - centre).transpose();
+    const Eigen::Vector3d a = (points.row(triangle[0]) - center).transpose();
+    const Eigen::Vector3d b = (points.row(triangle[1]) - center).transpose();
+    const Eigen::Vector3d c = (points.row(triangle[2]) - center).transpose();
     const double tetrahedron = a.dot(b.cross(c));
     volume += tetrahedron;
     absoluteVolume += std::abs(tetrahedron);

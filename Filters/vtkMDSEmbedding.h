@@ -164,7 +164,7 @@ public:
   ///@}
 
   ///@{
-  /// Results of the last update (also in the output's field data): the normalised stress before
+  /// Results of the last update (also in the output's field data): the normalized stress before
   /// and after the stress iterations, and the number of embedded components.
   double GetNormalizedStressBefore() const { return this->NormalizedStressBefore; }
   double GetNormalizedStressAfter() const { return this->NormalizedStressAfter; }

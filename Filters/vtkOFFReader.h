@@ -7,8 +7,8 @@
  * Accepted: the `OFF` keyword followed by the counts `vertices faces edges` on the same line or on
  * a later one; `#` comments and blank lines anywhere; one vertex per line (`x y z`, any further
  * columns ignored); one face per line (`n i_1 ... i_n`, polygons of any size n >= 3, trailing
- * colour columns ignored); Windows line ends. The variants `COFF`, `NOFF`, `CNOFF`, `STOFF` and
- * their combinations are read with their per-vertex colours, normals and texture coordinates
+ * color columns ignored); Windows line ends. The variants `COFF`, `NOFF`, `CNOFF`, `STOFF` and
+ * their combinations are read with their per-vertex colors, normals and texture coordinates
  * ignored. `4OFF`, `nOFF` and `OFF BINARY` are refused by name.
  *
  * The reader is strict: a short file, a token that is not a number, a vertex index out of range,

@@ -24,7 +24,7 @@ void vtkSegmentationSettingsAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
   os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
-  os << indent << "FeatureNeighbourhoodFraction: " << this->FeatureNeighbourhoodFraction << "\n";
+  os << indent << "FeatureNeighborhoodFraction: " << this->FeatureNeighborhoodFraction << "\n";
   os << indent << "MinimumProminence: " << this->MinimumProminence << "\n";
   os << indent << "FineFeatures: " << this->FineFeatures << "\n";
   os << indent << "MirrorMethod: " << (this->MirrorMethod == INVERSION ? "Inversion" : "Flipping")

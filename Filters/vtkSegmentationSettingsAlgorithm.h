@@ -63,8 +63,8 @@ public:
   /// in which a feature point is the maximum of the geodesic sum, as a fraction of the largest
   /// geodesic distance; the least relative prominence; FineFeatures uses a smaller radius, to
   /// find small features such as ears that larger neighbors mask (the paper's section 6).
-  vtkSetClampMacro(FeatureNeighbourhoodFraction, double, 0.005, 0.5);
-  vtkGetMacro(FeatureNeighbourhoodFraction, double);
+  vtkSetClampMacro(FeatureNeighborhoodFraction, double, 0.005, 0.5);
+  vtkGetMacro(FeatureNeighborhoodFraction, double);
   vtkSetClampMacro(MinimumProminence, double, 0.0, 1.0);
   vtkGetMacro(MinimumProminence, double);
   vtkSetMacro(FineFeatures, bool);
@@ -114,7 +114,7 @@ protected:
   int NumberOfLandmarks{};
   int NumberOfStressIterations{};
   int RandomSeed{};
-  double FeatureNeighbourhoodFraction{};
+  double FeatureNeighborhoodFraction{};
   double MinimumProminence{};
   bool FineFeatures{};
   int MirrorMethod{};

@@ -85,8 +85,8 @@
           Chooses the first landmark of each component; the same seed gives the same result.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="FeatureNeighbourhoodFraction"
-                            command="SetFeatureNeighbourhoodFraction"
+      <DoubleVectorProperty name="FeatureNeighborhoodFraction"
+                            command="SetFeatureNeighborhoodFraction"
                             number_of_elements="1"
                             default_values="0.1">
         <DoubleRangeDomain name="range" min="0.005" max="0.5" />
@@ -179,7 +179,7 @@
         <Property name="RandomSeed" />
       </PropertyGroup>
       <PropertyGroup label="Feature Points">
-        <Property name="FeatureNeighbourhoodFraction" />
+        <Property name="FeatureNeighborhoodFraction" />
         <Property name="MinimumProminence" />
         <Property name="FineFeatures" />
         <Property name="MirrorMethod" />
@@ -434,8 +434,8 @@
           Chooses the first landmark of each component; the same seed gives the same result.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="FeatureNeighbourhoodFraction"
-                            command="SetFeatureNeighbourhoodFraction"
+      <DoubleVectorProperty name="FeatureNeighborhoodFraction"
+                            command="SetFeatureNeighborhoodFraction"
                             number_of_elements="1"
                             default_values="0.1">
         <DoubleRangeDomain name="range" min="0.005" max="0.5" />
@@ -608,7 +608,7 @@
         <Property name="RandomSeed" />
       </PropertyGroup>
       <PropertyGroup label="Feature Points">
-        <Property name="FeatureNeighbourhoodFraction" />
+        <Property name="FeatureNeighborhoodFraction" />
         <Property name="MinimumProminence" />
         <Property name="FineFeatures" />
         <Property name="MirrorMethod" />

@@ -114,7 +114,7 @@ void CopySegmentationSettings(
       ? MirrorMethod::Inversion
       : MirrorMethod::Flipping);
   parameters.Segmentation.FeaturePoints.NeighbourhoodFraction =
-    settings->GetFeatureNeighbourhoodFraction();
+    settings->GetFeatureNeighborhoodFraction();
   parameters.Segmentation.FeaturePoints.MinimumProminence = settings->GetMinimumProminence();
   parameters.Segmentation.FeaturePoints.FineFeatures = settings->GetFineFeatures();
   parameters.RefineBoundaries = settings->GetRefineBoundaries();
@@ -132,7 +132,7 @@ void SetSegmentationSettings(
   settings->SetMirrorMethod(parameters.Segmentation.Mirror == MirrorMethod::Inversion
       ? vtkSegmentationSettingsAlgorithm::INVERSION
       : vtkSegmentationSettingsAlgorithm::FLIPPING);
-  settings->SetFeatureNeighbourhoodFraction(
+  settings->SetFeatureNeighborhoodFraction(
     parameters.Segmentation.FeaturePoints.NeighbourhoodFraction);
   settings->SetMinimumProminence(parameters.Segmentation.FeaturePoints.MinimumProminence);
   settings->SetFineFeatures(parameters.Segmentation.FeaturePoints.FineFeatures);

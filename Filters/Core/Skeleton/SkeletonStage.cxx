@@ -38,12 +38,12 @@ constexpr double MaximumSplitDetour = 1.5;
 /// The progress share of the branches; the core and the joining take the rest.
 constexpr double BranchShare = 2.0 / 3.0;
 
-/// Nodes the joining left outside (a loop centre off the axis of a limb that leaves the body
+/// Nodes the joining left outside (a loop center off the axis of a limb that leaves the body
 /// obliquely, a junction smoothed over a concave gap) are pushed back inside by their radius;
 /// then every edge whose samples leave the mesh is split at its middle, pushed inside too, up to
 /// `maximumDepth` times (6: at 3, the chords across the dino's tight knees left 2.5% of its
 /// skeleton outside, with the rings that reach the loop; at 6, 1.0%). A middle is pushed only 0.3
-/// radii deep (the depth MovePointInside asks of a centre): an edge that grazes the crease between
+/// radii deep (the depth MovePointInside asks of a center): an edge that grazes the crease between
 /// a limb and the body needs no more, and a middle pushed a whole radius went to the far side of
 /// the body's junction (a synthetic pose pair's link zigzagged over 1.05 units instead of 0.46).
 /// A split whose pushed middle would make its edge over MaximumSplitDetour times longer is not
@@ -233,7 +233,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
             }
           }
         }
-        // The previous centre hints where to go, so that successive moves stay on one side.
+        // The previous center hints where to go, so that successive moves stay on one side.
         const Eigen::Vector3d* hint = point > 0 ? &polyline.Points[point - 1] : nullptr;
         result.NumberOfPointsMovedInside +=
           KeepPointInside(tester, polyline.Points[point], ringVertices, hint) ? 1 : 0;
@@ -251,7 +251,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     }
   }
 
-  // The core's curve (section 5.3): principal curve through its central-ring centres.
+  // The core's curve (section 5.3): principal curve through its central-ring centers.
   std::vector<int> coreVertices;
   std::vector<Eigen::Vector3d> corePositions;
   const std::vector<double> areas = mesh.ComputeVertexAreas();
@@ -276,7 +276,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   SkeletonCurve& core = result.Core;
   core.SegmentId = 0;
   // Cut on S_MDS, the rings cross the core's intrinsic long axis in every pose (a centaur's
-  // L-shaped core otherwise gets slabs across its chord, centres on a straight line).
+  // L-shaped core otherwise gets slabs across its chord, centers on a straight line).
   std::vector<Eigen::Vector3d> embeddedCore;
   if (embedding && embedding->rows() == numberOfVertices)
   {
@@ -328,7 +328,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     if (parameters.KeepInside && core.Points.size() >= 2)
     {
       // An end outside slides back along the curve rather than across it (SlidePointInside),
-      // to the depth MovePointInside asks of a centre.
+      // to the depth MovePointInside asks of a center.
       const MovePointInsideParameters moveParameters;
       for (const std::size_t end : { std::size_t(0), core.Points.size() - 1 })
       {

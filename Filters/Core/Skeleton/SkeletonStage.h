@@ -6,16 +6,16 @@
  *        sections 5.2, 5.3 and 7). Used by ComputeSkeletonPipeline (SkeletonPipeline.h) and by
  *        vtkNodeRingSkeleton.
  *
- * Branches: node rings from the feature point PF_i towards LOOP_i (NodeRings.h), their centres
- * joined into a polyline (BranchSkeleton.h). Core: a principal curve through the centres of
+ * Branches: node rings from the feature point PF_i towards LOOP_i (NodeRings.h), their centers
+ * joined into a polyline (BranchSkeleton.h). Core: a principal curve through the centers of
  * central rings cut along its longest PCA axis (in S_MDS when the embedding is given), weighted
  * by their vertex counts, or its centroid when it is too small for rings or round
  * (RoundCoreAxisRatio; see SkeletonPipeline.h).
  *
- * With KeepInside, a branch starts at its first three successive rings whose centres are inside
+ * With KeepInside, a branch starts at its first three successive rings whose centers are inside
  * (FindFirstSolidRing: the rings before them encircle a cavity, such as an open mouth), and
- * every ring centre and core point outside the mesh, or nearer to the surface
- * than 0.3 of its ring's radius, is moved to the centre of the largest inscribed ball in its
+ * every ring center and core point outside the mesh, or nearer to the surface
+ * than 0.3 of its ring's radius, is moved to the center of the largest inscribed ball in its
  * ring's plane; an end of the core's curve that lies outside first slides back along the curve
  * (SlidePointInside). The curves are joined
  * into one tree (SkeletonTree.h), whose samples are tested against the mesh for InsideFraction.
@@ -25,9 +25,9 @@
 
 #include "BranchSkeleton.h"
 #include "CentralRings.h"
-#include "Progress.h"
 #include "NodeRings.h"
 #include "PrincipalCurve.h"
+#include "Progress.h"
 #include "ProminentSegmentation.h"
 #include "SkeletonTree.h"
 
@@ -52,7 +52,7 @@ struct SkeletonStageParameters
   /// measured on spherical bodies and on elongated ones (DESIGN.md, Skeleton); 1 always fits a
   /// curve.
   double RoundCoreAxisRatio = 1.15;
-  /// Move ring centres and core-curve points that fall outside the mesh to its inside.
+  /// Move ring centers and core-curve points that fall outside the mesh to its inside.
   bool KeepInside = true;
   /// Spacing of the samples along the skeleton for the inside fraction, as a fraction of the
   /// bounding-box diagonal.
@@ -69,11 +69,11 @@ struct SkeletonStageResult
   std::vector<BranchPolyline> Branches;
   /// The core's curve before joining.
   SkeletonCurve Core;
-  /// The core's centre of gravity (area-weighted) lies inside the mesh.
+  /// The core's center of gravity (area-weighted) lies inside the mesh.
   bool CoreCenterInside = false;
   SkeletonTree Tree;
   SkeletonTreeStatistics TreeStatistics;
-  /// Ring centres and core points moved inside, and samples of the final tree inside the mesh.
+  /// Ring centers and core points moved inside, and samples of the final tree inside the mesh.
   int NumberOfPointsMovedInside = 0;
   /// Rings left out at branch tips because they encircle a cavity (FindFirstSolidRing).
   int NumberOfCavityRings = 0;
