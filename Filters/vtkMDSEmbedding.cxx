@@ -122,7 +122,7 @@ int vtkMDSEmbedding::RequestData(
   std::vector<Eigen::MatrixX3d> componentPoints(numberOfComponents);
   std::vector<vtkIdType> landmarkIds;
   double stressBefore = 0.0, stressAfter = 0.0, squaredSum = 0.0;
-  auto embed = [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
+  auto embed = [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
     const meshskeleton::TriangleMesh& part = component.Mesh;
     const std::vector<int>& vertices = component.Vertices;
@@ -135,7 +135,7 @@ int vtkMDSEmbedding::RequestData(
       meshskeleton::CreateGeodesicSolver(method, part);
     if (!solver || !solver->IsValid())
     {
-      error = "The geodesic solver could not be set up: " +
+      failure = "The geodesic solver could not be set up: " +
         (solver ? solver->GetError() : std::string("method not available"));
       return false;
     }
@@ -157,7 +157,8 @@ int vtkMDSEmbedding::RequestData(
       [this]() { return this->GetAbortExecute() != 0; });
     if (!result.Success)
     {
-      error = "The MDS embedding (" + std::to_string(count) + " vertices) failed: " + result.Error;
+      failure =
+        "The MDS embedding (" + std::to_string(count) + " vertices) failed: " + result.Error;
       return false;
     }
 

@@ -177,7 +177,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  // The constructor sets the defaults (see the class description).
+  // Value-initialized here; the constructor sets the defaults (see the class description).
   int NumberOfLandmarks{};
   int NumberOfStressIterations{};
   int RandomSeed{};

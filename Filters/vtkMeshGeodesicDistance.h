@@ -55,7 +55,7 @@ public:
 
   ///@{
   /// Heat method: the time step is HeatTimeFactor times the squared mean edge length (the
-  /// paper's choice, GeodesicOptions::HeatTimeFactor's default, is 1). Smaller is sharper but
+  /// default, GeodesicOptions::HeatTimeFactor's, is the paper's choice). Smaller is sharper but
   /// less stable on irregular meshes.
   vtkSetClampMacro(HeatTimeFactor, double, 0.01, 100.0);
   vtkGetMacro(HeatTimeFactor, double);
@@ -87,7 +87,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double HeatTimeFactor; // the constructor sets the default (GeodesicOptions)
+  double HeatTimeFactor; // the constructor sets the default (see SetHeatTimeFactor)
   vtkSmartPointer<vtkIdList> SeedIds;
   vtkSmartPointer<vtkIdList> TargetIds;
 

@@ -12,20 +12,15 @@
 #include "SkeletonPipeline.h"
 #include "SkeletonPolylines.h"
 #include "Timer.h"
-#include "vtkCellArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkMeshPreparation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
@@ -103,7 +98,7 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::ComponentDriver driver(this, mesh);
   driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "no skeleton");
   auto skeletonize =
-    [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
+    [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
     meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
     componentParameters.Segmentation.Geodesic = largeMesh.Choose(
@@ -117,7 +112,7 @@ int vtkMeshSkeleton::RequestData(
       component.Mesh, componentParameters, parallelFor, component.Progress);
     if (!result.Success)
     {
-      error = result.Error;
+      failure = result.Error;
       return false;
     }
     for (const std::string& warning : result.GetWarnings())
@@ -183,6 +178,7 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
+  os << indent << "NumberOfSkeletonComponents: " << this->NumberOfSkeletonComponents << "\n";
   os << indent << "InsideFraction: " << this->InsideFraction << "\n";
   os << indent << "NumberOfRefinedBranches: " << this->NumberOfRefinedBranches << "\n";
   os << indent << "NumberOfRejectedRefinements: " << this->NumberOfRejectedRefinements << "\n";

@@ -11,7 +11,6 @@
 #include "SkeletonStage.h"
 #include "Timer.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -54,6 +53,95 @@ std::vector<int> ReadIntArray(vtkPolyData* mesh, const char* name)
   return values;
 }
 
+/// The segmentation arrays of the input (vtkProminentSegmentation's port 0), read per component.
+struct InputSegmentation
+{
+  explicit InputSegmentation(vtkPolyData* input)
+    : SegmentIds(ReadIntArray(input, "SegmentId"))
+    , FeatureFlags(ReadIntArray(input, "FeaturePoint"))
+    , ConnectingRing(ReadIntArray(input, "ConnectingRing"))
+    , GeodesicSum(input->GetPointData()->GetArray("GeodesicSum"))
+  {
+    if (this->GeodesicSum && this->GeodesicSum->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      this->GeodesicSum = nullptr;
+    }
+  }
+
+  /// The segmentation of the component of `vertices` (`mesh`, local indices) as the skeleton
+  /// stage reads it: SegmentIds, ConnectingRing (recomputed when the input has none),
+  /// FeaturePointIds (PF_i: the feature point of largest geodesic sum of each branch) and
+  /// NumberOfBranches. The component's branch ids offset+1..offset+k become 1..k (`offset`, for
+  /// the way back). False when the component has no core vertex.
+  bool Read(const std::vector<int>& vertices, const meshskeleton::TriangleMesh& mesh,
+    meshskeleton::ProminentSegmentationResult& segmentation, int& offset) const;
+
+  const std::vector<int> SegmentIds;
+  const std::vector<int> FeatureFlags;
+  const std::vector<int> ConnectingRing;
+  vtkDataArray* GeodesicSum;
+};
+
+bool InputSegmentation::Read(const std::vector<int>& vertices,
+  const meshskeleton::TriangleMesh& mesh, meshskeleton::ProminentSegmentationResult& segmentation,
+  int& offset) const
+{
+  const int count = static_cast<int>(vertices.size());
+  int lowest = std::numeric_limits<int>::max(), highest = 0;
+  bool hasCore = false;
+  for (int vertex : vertices)
+  {
+    hasCore = hasCore || this->SegmentIds[vertex] == 0;
+    if (this->SegmentIds[vertex] > 0)
+    {
+      lowest = std::min(lowest, this->SegmentIds[vertex]);
+      highest = std::max(highest, this->SegmentIds[vertex]);
+    }
+  }
+  if (!hasCore)
+  {
+    return false;
+  }
+  offset = highest > 0 ? lowest - 1 : 0;
+  segmentation.NumberOfBranches = highest > 0 ? highest - offset : 0;
+  segmentation.SegmentIds.resize(count);
+  segmentation.ConnectingRing.assign(count, 0);
+  segmentation.FeaturePointIds.assign(segmentation.NumberOfBranches, -1);
+  std::vector<double> bestSum(segmentation.NumberOfBranches, 0.0);
+  auto local = [offset](int id) { return id > 0 ? id - offset : id; };
+  for (int k = 0; k < count; ++k)
+  {
+    const int vertex = vertices[k];
+    const int segment = local(this->SegmentIds[vertex]);
+    segmentation.SegmentIds[k] = segment;
+    if (!this->ConnectingRing.empty() && this->ConnectingRing[vertex] > 0)
+    {
+      segmentation.ConnectingRing[k] = local(this->ConnectingRing[vertex]);
+    }
+    if (this->FeatureFlags[vertex] != 0 && segment > 0)
+    {
+      const double sum = this->GeodesicSum ? this->GeodesicSum->GetComponent(vertex, 0) : 0.0;
+      int& chosen = segmentation.FeaturePointIds[segment - 1];
+      if (chosen < 0 || sum > bestSum[segment - 1])
+      {
+        chosen = k;
+        bestSum[segment - 1] = sum;
+      }
+    }
+  }
+  if (this->ConnectingRing.empty())
+  {
+    for (int branch = 1; branch <= segmentation.NumberOfBranches; ++branch)
+    {
+      for (int k : meshskeleton::ComputeBranchLoopVertices(mesh, segmentation.SegmentIds, branch))
+      {
+        segmentation.ConnectingRing[k] = branch;
+      }
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 int vtkNodeRingSkeleton::RequestData(
@@ -72,19 +160,12 @@ int vtkNodeRingSkeleton::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const std::vector<int> segmentIds = ReadIntArray(input, "SegmentId");
-  const std::vector<int> featureFlags = ReadIntArray(input, "FeaturePoint");
-  const std::vector<int> connectingRing = ReadIntArray(input, "ConnectingRing");
-  if (segmentIds.empty() || featureFlags.empty())
+  const InputSegmentation segmentationArrays(input);
+  if (segmentationArrays.SegmentIds.empty() || segmentationArrays.FeatureFlags.empty())
   {
     vtkErrorMacro(<< "The input needs the point arrays SegmentId and FeaturePoint (one value per "
                      "point), as vtkProminentSegmentation writes them.");
     return 0;
-  }
-  vtkDataArray* geodesicSum = input->GetPointData()->GetArray("GeodesicSum");
-  if (geodesicSum && geodesicSum->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    geodesicSum = nullptr;
   }
 
   meshskeleton::SkeletonStageParameters parameters;
@@ -93,66 +174,17 @@ int vtkNodeRingSkeleton::RequestData(
   meshskeleton::SkeletonFiguresAccumulator figures;
   meshskeleton::ComponentDriver driver(this, mesh);
   auto skeletonize =
-    [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
+    [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
     const std::vector<int>& vertices = component.Vertices;
     const int count = static_cast<int>(vertices.size());
 
-    // The component's branch ids offset..offset+k become 1..k for the core, and back on output.
-    int lowest = std::numeric_limits<int>::max(), highest = 0;
-    bool hasCore = false;
-    for (int vertex : vertices)
-    {
-      hasCore = hasCore || segmentIds[vertex] == 0;
-      if (segmentIds[vertex] > 0)
-      {
-        lowest = std::min(lowest, segmentIds[vertex]);
-        highest = std::max(highest, segmentIds[vertex]);
-      }
-    }
-    if (!hasCore || count < 4)
+    int offset = 0;
+    meshskeleton::ProminentSegmentationResult segmentation;
+    if (count < 4 || !segmentationArrays.Read(vertices, component.Mesh, segmentation, offset))
     {
       driver.Warn("no core vertex (SegmentId 0): no skeleton.");
       return true;
-    }
-    const int offset = highest > 0 ? lowest - 1 : 0;
-    meshskeleton::ProminentSegmentationResult segmentation;
-    segmentation.NumberOfBranches = highest > 0 ? highest - offset : 0;
-    segmentation.SegmentIds.resize(count);
-    segmentation.ConnectingRing.assign(count, 0);
-    segmentation.FeaturePointIds.assign(segmentation.NumberOfBranches, -1);
-    std::vector<double> bestSum(segmentation.NumberOfBranches, 0.0);
-    auto local = [offset](int id) { return id > 0 ? id - offset : id; };
-    for (int k = 0; k < count; ++k)
-    {
-      const int vertex = vertices[k];
-      const int segment = local(segmentIds[vertex]);
-      segmentation.SegmentIds[k] = segment;
-      if (!connectingRing.empty() && connectingRing[vertex] > 0)
-      {
-        segmentation.ConnectingRing[k] = local(connectingRing[vertex]);
-      }
-      if (featureFlags[vertex] != 0 && segment > 0)
-      {
-        const double sum = geodesicSum ? geodesicSum->GetComponent(vertex, 0) : 0.0;
-        int& chosen = segmentation.FeaturePointIds[segment - 1];
-        if (chosen < 0 || sum > bestSum[segment - 1])
-        {
-          chosen = k;
-          bestSum[segment - 1] = sum;
-        }
-      }
-    }
-    if (connectingRing.empty())
-    {
-      for (int branch = 1; branch <= segmentation.NumberOfBranches; ++branch)
-      {
-        for (int k :
-          meshskeleton::ComputeBranchLoopVertices(component.Mesh, segmentation.SegmentIds, branch))
-        {
-          segmentation.ConnectingRing[k] = branch;
-        }
-      }
     }
 
     // S_MDS, when the segmentation left it (vtkProminentSegmentation, vtkMeshSkeleton port 1).
@@ -162,7 +194,7 @@ int vtkNodeRingSkeleton::RequestData(
         component.Progress, embedding.rows() == count ? &embedding : nullptr);
     if (!result.Success)
     {
-      error = result.Error;
+      failure = result.Error;
       return false;
     }
     for (const std::string& warning : result.Warnings)

@@ -8,14 +8,10 @@
 #include "SMPParallelFor.h"
 #include "SegmentationArrays.h"
 #include "SegmentationStage.h"
-#include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -111,7 +107,8 @@ int vtkProminentSegmentation::RequestData(
   int branchOffset = 0;
   meshskeleton::ComponentDriver driver(this, mesh);
   driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "not segmented");
-  auto segment = [&](const meshskeleton::ComponentDriver::Component& component, std::string& error)
+  auto segment = [&](
+                   const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
     meshskeleton::SegmentationStageResult result;
     if (fromEmbedding)
@@ -137,7 +134,7 @@ int vtkProminentSegmentation::RequestData(
     }
     if (!result.Success)
     {
-      error = result.Error;
+      failure = result.Error;
       return false;
     }
     if (!result.HeatCheck.Warning.empty())
