@@ -37,6 +37,7 @@ set(_meshskeleton_private_classes
   MeshConversion
   ParameterMapping
   SegmentationArrays
+  SegmentationFigures
   SkeletonFigures
   SkeletonPolylines
   SMPParallelFor)

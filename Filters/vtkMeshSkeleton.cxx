@@ -8,6 +8,7 @@
 #include "ParameterMapping.h"
 #include "SMPParallelFor.h"
 #include "SegmentationArrays.h"
+#include "SegmentationFigures.h"
 #include "SkeletonFigures.h"
 #include "SkeletonPipeline.h"
 #include "SkeletonPolylines.h"
@@ -91,10 +92,9 @@ int vtkMeshSkeleton::RequestData(
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
   meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
 
-  double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
-  double refinementSeconds = 0.0;
-  meshskeleton::SkeletonFiguresAccumulator figures;
-  int branchOffset = 0;
+  meshskeleton::SegmentationFiguresAccumulator segmentationFigures;
+  meshskeleton::SkeletonFiguresAccumulator skeletonFigures;
+  double skeletonSeconds = 0.0;
   meshskeleton::ComponentDriver driver(this, mesh);
   driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "no skeleton");
   auto skeletonize =
@@ -119,30 +119,25 @@ int vtkMeshSkeleton::RequestData(
     {
       driver.Warn(warning);
     }
-    const meshskeleton::ProminentSegmentationResult& segmentation =
-      result.Segmentation.Segmentation;
-    meshskeleton::StoreSegmentation(segmentation, component.Vertices, component.Triangles,
-      branchOffset, arrays, &result.Segmentation.Embedding);
+    const int branchOffset = segmentationFigures.GetNumberOfBranches();
+    meshskeleton::StoreSegmentation(result.Segmentation.Segmentation, component.Vertices,
+      component.Triangles, branchOffset, arrays, &result.Segmentation.Embedding);
     meshskeleton::AppendSkeletonTree(result.Skeleton.Tree, branchOffset, component.Index, skeleton);
-    this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
-    this->NumberOfBranches += segmentation.NumberOfBranches;
     ++this->NumberOfSkeletonComponents;
-    branchOffset += segmentation.NumberOfBranches;
-    geodesicSeconds += result.Segmentation.GeodesicSeconds;
-    mdsSeconds += result.Segmentation.MDSSeconds;
-    segmentationSeconds += result.Segmentation.SegmentationSeconds;
-    refinementSeconds += result.Segmentation.RefinementSeconds;
-    this->NumberOfRefinedBranches += result.Segmentation.Refinement.NumberOfRefinedBranches;
-    this->NumberOfRejectedRefinements += result.Segmentation.Refinement.NumberOfRejectedBranches;
+    segmentationFigures.Add(result.Segmentation);
+    skeletonFigures.Add(result.Skeleton);
     skeletonSeconds += result.Skeleton.SkeletonSeconds;
-    figures.Add(result.Skeleton);
     return true;
   };
   if (!driver.Run(skeletonize, { skeleton, segmented, featurePoints }))
   {
     return driver.GetRequestDataResult();
   }
-  this->InsideFraction = figures.GetInsideFraction();
+  this->NumberOfFeaturePoints = segmentationFigures.GetNumberOfFeaturePoints();
+  this->NumberOfBranches = segmentationFigures.GetNumberOfBranches();
+  this->NumberOfRefinedBranches = segmentationFigures.GetNumberOfRefinedBranches();
+  this->NumberOfRejectedRefinements = segmentationFigures.GetNumberOfRejectedRefinements();
+  this->InsideFraction = skeletonFigures.GetInsideFraction();
 
   segmented->ShallowCopy(prepared);
   meshskeleton::AddSegmentationArrays(segmented, arrays);
@@ -151,15 +146,11 @@ int vtkMeshSkeleton::RequestData(
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
   meshskeleton::AddFieldValue(fieldData, "PreparationSeconds", preparationSeconds);
-  meshskeleton::AddFieldValue(fieldData, "GeodesicSeconds", geodesicSeconds);
-  meshskeleton::AddFieldValue(fieldData, "MDSSeconds", mdsSeconds);
-  meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
-  meshskeleton::AddFieldValue(fieldData, "RefinementSeconds", refinementSeconds);
+  segmentationFigures.WriteTimings(fieldData);
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", skeletonSeconds);
   meshskeleton::AddFieldValue(fieldData, "TotalSeconds", total.GetSeconds());
-  meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-  figures.WriteFieldData(fieldData);
+  segmentationFigures.WriteCounts(fieldData);
+  skeletonFigures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   this->UpdateProgress(1.0);
   return 1;

@@ -7,6 +7,7 @@
 #include "ParameterMapping.h"
 #include "SMPParallelFor.h"
 #include "SegmentationArrays.h"
+#include "SegmentationFigures.h"
 #include "SegmentationStage.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -102,9 +103,7 @@ int vtkProminentSegmentation::RequestData(
   parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
-  double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0;
-  double refinementSeconds = 0.0;
-  int branchOffset = 0;
+  meshskeleton::SegmentationFiguresAccumulator figures;
   meshskeleton::ComponentDriver driver(this, mesh);
   driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "not segmented");
   auto segment = [&](
@@ -141,18 +140,9 @@ int vtkProminentSegmentation::RequestData(
     {
       driver.Warn(result.HeatCheck.Warning);
     }
-    const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
-    meshskeleton::StoreSegmentation(segmentation, component.Vertices, component.Triangles,
-      branchOffset, arrays, &result.Embedding);
-    this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
-    this->NumberOfBranches += segmentation.NumberOfBranches;
-    branchOffset += segmentation.NumberOfBranches;
-    geodesicSeconds += result.GeodesicSeconds;
-    mdsSeconds += result.MDSSeconds;
-    segmentationSeconds += result.SegmentationSeconds;
-    refinementSeconds += result.RefinementSeconds;
-    this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
-    this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
+    meshskeleton::StoreSegmentation(result.Segmentation, component.Vertices, component.Triangles,
+      figures.GetNumberOfBranches(), arrays, &result.Embedding);
+    figures.Add(result);
     return true;
   };
   if (!driver.Run(segment, { segmented, featurePoints }))
@@ -160,6 +150,10 @@ int vtkProminentSegmentation::RequestData(
     return driver.GetRequestDataResult();
   }
   this->UsedInputEmbedding = fromEmbedding;
+  this->NumberOfFeaturePoints = figures.GetNumberOfFeaturePoints();
+  this->NumberOfBranches = figures.GetNumberOfBranches();
+  this->NumberOfRefinedBranches = figures.GetNumberOfRefinedBranches();
+  this->NumberOfRejectedRefinements = figures.GetNumberOfRejectedRefinements();
 
   segmented->ShallowCopy(original);
   meshskeleton::AddSegmentationArrays(segmented, arrays);
@@ -170,12 +164,8 @@ int vtkProminentSegmentation::RequestData(
   for (vtkPolyData* output : { segmented, featurePoints })
   {
     vtkFieldData* fieldData = output->GetFieldData();
-    meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
-    meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-    meshskeleton::AddFieldValue(fieldData, "GeodesicSeconds", geodesicSeconds);
-    meshskeleton::AddFieldValue(fieldData, "MDSSeconds", mdsSeconds);
-    meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
-    meshskeleton::AddFieldValue(fieldData, "RefinementSeconds", refinementSeconds);
+    figures.WriteCounts(fieldData);
+    figures.WriteTimings(fieldData);
   }
   this->UpdateProgress(1.0);
   return 1;
