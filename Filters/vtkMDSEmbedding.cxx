@@ -24,7 +24,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -113,9 +112,7 @@ int vtkMDSEmbedding::RequestData(
   meshskeleton::LandmarkMDSParameters parameters;
   meshskeleton::CopyEmbeddingSettings(this, parameters);
   const meshskeleton::LargeMeshGeodesics largeMesh = meshskeleton::GetLargeMeshSettings(this);
-  // After MakeSMPParallelFor, which may switch vtkSMPTools from the Sequential backend.
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  parameters.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   // Points used by no triangle keep their coordinates.
   Eigen::MatrixX3d embedding = original;

@@ -23,9 +23,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
-
-#include <algorithm>
 
 vtkStandardNewMacro(vtkMeshSkeleton);
 
@@ -85,8 +82,6 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::CopySkeletonSettings(this, parameters.Skeleton);
   const meshskeleton::LargeMeshGeodesics largeMesh = meshskeleton::GetLargeMeshSettings(this);
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  parameters.Segmentation.MDS.NumberOfThreads =
-    std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();

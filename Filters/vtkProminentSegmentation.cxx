@@ -18,9 +18,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
-
-#include <algorithm>
 
 vtkStandardNewMacro(vtkProminentSegmentation);
 
@@ -100,7 +97,6 @@ int vtkProminentSegmentation::RequestData(
   meshskeleton::SegmentationStageParameters parameters;
   meshskeleton::CopySegmentationSettings(this, parameters);
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  parameters.MDS.NumberOfThreads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 
   meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
   meshskeleton::SegmentationFiguresAccumulator figures;

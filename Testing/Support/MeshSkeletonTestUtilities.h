@@ -7,13 +7,13 @@
 #ifndef MeshSkeletonTestUtilities_h
 #define MeshSkeletonTestUtilities_h
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 
 namespace meshskeleton
 {
@@ -23,6 +23,7 @@ namespace testing
 /// VTK's return code for a skipped test (ctest SKIP_RETURN_CODE).
 constexpr int SkipReturnCode = 125;
 
+/// Named checks: each prints "ok" or "FAILED" with its details; Result() is the exit status.
 class Checker
 {
 public:
@@ -53,6 +54,15 @@ public:
         std::to_string(tolerance));
   }
 
+  /// Checks `condition` and prints the value it was decided on against its limit, so that the
+  /// log shows the margin of a passing check too (the tolerances are set from these values).
+  bool Measured(const std::string& what, bool condition, double measured, double limit)
+  {
+    char detail[64];
+    std::snprintf(detail, sizeof(detail), "measured %.6g, limit %.6g", measured, limit);
+    return this->True(what, condition, detail);
+  }
+
   bool HasFailures() const { return this->Failures > 0; }
 
   int Result() const
@@ -65,29 +75,6 @@ private:
   std::string TestName;
   int Failures = 0;
 };
-
-/// Failed checks of the plain (printf-style) core tests, counted by Check().
-inline int& FailureCount()
-{
-  static int failures = 0;
-  return failures;
-}
-
-/// Prints "[ok]" or "[FAIL]" before `what` and counts the failures.
-inline void Check(bool condition, const char* what)
-{
-  std::printf("  [%s] %s\n", condition ? "ok" : "FAIL", what);
-  if (!condition)
-  {
-    ++FailureCount();
-  }
-}
-
-/// Wall-clock seconds since `start`.
-inline double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 /// CI=true: shared data that is missing is a failure there, not a skip.
 inline bool IsContinuousIntegration()
