@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMDSEmbedding.h"
 
+#include "ComponentDriver.h"
+#include "DataArrays.h"
+#include "FilterDefaults.h"
 #include "GeodesicSolver.h"
 #include "LandmarkMDS.h"
-#include "MeshComponents.h"
+#include "MeshConversion.h"
 #include "MeshEmbedding.h"
 #include "MultiSourceGeodesics.h"
+#include "ParameterMapping.h"
 #include "ProcrustesAlignment.h"
-#include "MeshSkeletonFilterUtilities.h"
+#include "SMPParallelFor.h"
+#include "SegmentationStage.h"
+#include "Timer.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -18,11 +24,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -39,13 +43,13 @@ namespace
 std::pair<double, double> SignedVolume(
   const Eigen::MatrixX3d& points, const meshskeleton::TriangleMesh& mesh)
 {
-  const Eigen::RowVector3d centre = points.colwise().mean();
+  const Eigen::RowVector3d center = points.colwise().mean();
   double volume = 0.0, absoluteVolume = 0.0;
   for (const std::array<int, 3>& triangle : mesh.GetTriangles())
   {
-    const Eigen::Vector3d a = (points.row(triangle[0]) - centre).transpose();
-    const Eigen::Vector3d b = (points.row(triangle[1]) - centre).transpose();
-    const Eigen::Vector3d c = (points.row(triangle[2]) - centre).transpose();
+    const Eigen::Vector3d a = (points.row(triangle[0]) - center).transpose();
+    const Eigen::Vector3d b = (points.row(triangle[1]) - center).transpose();
+    const Eigen::Vector3d c = (points.row(triangle[2]) - center).transpose();
     const double tetrahedron = a.dot(b.cross(c));
     volume += tetrahedron;
     absoluteVolume += std::abs(tetrahedron);
@@ -60,14 +64,23 @@ double BoundingBoxDiagonal(const Eigen::MatrixX3d& points)
 
 } // namespace
 
-vtkMDSEmbedding::vtkMDSEmbedding() = default;
+vtkMDSEmbedding::vtkMDSEmbedding()
+  : vtkMeshSkeletonAlgorithm(
+      meshskeleton::ToGeodesicMethodSetting(meshskeleton::SegmentationStageParameters().Geodesic))
+  , HeatAccuracyTolerance(meshskeleton::SegmentationStageParameters().HeatAccuracyTolerance)
+  , AlignToInput(meshskeleton::FilterDefaults().AlignEmbeddingToInput)
+{
+  const meshskeleton::FilterDefaults defaults;
+  meshskeleton::SetEmbeddingSettings(this, defaults.Embedding);
+  meshskeleton::SetLargeMeshSettings(this, defaults.LargeMesh);
+}
 
 vtkMDSEmbedding::~vtkMDSEmbedding() = default;
 
 int vtkMDSEmbedding::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const meshskeleton::Timer timer;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->NormalizedStressBefore = 0.0;
@@ -93,20 +106,12 @@ int vtkMDSEmbedding::RequestData(
     }
     original.row(vertex) = point.transpose();
   }
-  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
-  const int numberOfComponents = static_cast<int>(components.Vertices.size());
+  meshskeleton::ComponentDriver driver(this, mesh);
+  const int numberOfComponents = driver.GetNumberOfComponents();
 
   meshskeleton::LandmarkMDSParameters parameters;
-  parameters.Method = meshskeleton::MDSMethod::Automatic;
-  parameters.FullMatrixMaximumVertices = this->FullMatrixMaximumVertices;
-  parameters.NumberOfLandmarks = this->NumberOfLandmarks;
-  parameters.NumberOfIterations = this->NumberOfStressIterations;
-  parameters.RandomSeed = static_cast<std::uint32_t>(this->RandomSeed);
-  parameters.LandmarksPerRound = this->LandmarksPerRound;
-  parameters.Sampling = this->LandmarkSampling == ROW_SAMPLING
-    ? meshskeleton::LandmarkSampling::Rows
-    : (this->LandmarkSampling == EDGE_GRAPH_SAMPLING ? meshskeleton::LandmarkSampling::EdgeGraph
-                                                     : meshskeleton::LandmarkSampling::Automatic);
+  meshskeleton::CopyEmbeddingSettings(this, parameters);
+  const meshskeleton::LargeMeshGeodesics largeMesh = meshskeleton::GetLargeMeshSettings(this);
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
 
   // Points used by no triangle keep their coordinates.
@@ -114,75 +119,44 @@ int vtkMDSEmbedding::RequestData(
   std::vector<Eigen::MatrixX3d> componentPoints(numberOfComponents);
   std::vector<vtkIdType> landmarkIds;
   double stressBefore = 0.0, stressAfter = 0.0, squaredSum = 0.0;
-  double verticesDone = 0.0;
-  std::vector<int> localIndex;
-  for (int component = 0; component < numberOfComponents; ++component)
+  auto embed = [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
-    const std::vector<int>& vertices = components.Vertices[component];
+    const meshskeleton::TriangleMesh& part = component.Mesh;
+    const std::vector<int>& vertices = component.Vertices;
     const int count = static_cast<int>(vertices.size());
-    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
-    meshskeleton::TriangleMesh extracted;
-    if (!whole)
-    {
-      extracted = meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
-    }
-    const meshskeleton::TriangleMesh& part = whole ? mesh : extracted;
-    auto reportProgress = [&](double fraction)
-    {
-      this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-      return !this->GetAbortExecute();
-    };
 
     // Heat's set-up grows faster than the mesh: large components take another method.
     const meshskeleton::GeodesicMethod method =
-      meshskeleton::ChooseGeodesicMethod(meshskeleton::ToGeodesicMethod(this->GeodesicMethod),
-        count, this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
+      largeMesh.Choose(meshskeleton::ToGeodesicMethod(this->GeodesicMethod), count);
     std::unique_ptr<meshskeleton::GeodesicSolver> solver =
       meshskeleton::CreateGeodesicSolver(method, part);
     if (!solver || !solver->IsValid())
     {
-      vtkErrorMacro(<< "The geodesic solver could not be set up"
-                    << (numberOfComponents > 1 ? " for component " + std::to_string(component)
-                                               : std::string())
-                    << ": " << (solver ? solver->GetError() : std::string("method not available")));
-      return 0;
+      failure = "The geodesic solver could not be set up: " +
+        (solver ? solver->GetError() : std::string("method not available"));
+      return false;
     }
     const meshskeleton::HeatAccuracyCheck check = meshskeleton::CheckHeatAccuracy(
       *solver, part, parameters.RandomSeed, this->HeatAccuracyTolerance);
     if (!check.Warning.empty())
     {
-      vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
-                                                 : std::string())
-                      << check.Warning);
+      driver.Warn(check.Warning);
     }
     // The solver's set-up counts as the first tenth of the component's share.
     constexpr double SetupShare = 0.1;
-    if (!reportProgress(SetupShare))
+    if (!component.Progress(SetupShare))
     {
-      output->Initialize(); // aborted: an empty output
-      return 1;
+      return false; // aborted
     }
 
-    const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeMeshEmbedding(
-      *solver, part, parameters, parallelFor,
-      [&](double fraction) { return reportProgress(SetupShare + (1.0 - SetupShare) * fraction); },
+    const meshskeleton::LandmarkMDSResult result = meshskeleton::ComputeMeshEmbedding(*solver, part,
+      parameters, parallelFor, meshskeleton::MakeSubProgress(component.Progress, SetupShare, 1.0),
       [this]() { return this->GetAbortExecute() != 0; });
     if (!result.Success)
     {
-      if (this->GetAbortExecute())
-      {
-        output->Initialize(); // aborted: an empty output
-        return 1;
-      }
-      std::ostringstream what;
-      what << "The MDS embedding";
-      if (numberOfComponents > 1)
-      {
-        what << " of component " << component << " (" << count << " vertices)";
-      }
-      what << " failed: " << result.Error;
-      vtkErrorMacro(<< what.str());
-      return 0;
+      failure =
+        "The MDS embedding (" + std::to_string(count) + " vertices) failed: " + result.Error;
+      return false;
     }
 
     // Orientation, then placement.
@@ -213,7 +187,7 @@ int vtkMDSEmbedding::RequestData(
     {
       points.rowwise() -= points.colwise().mean();
     }
-    componentPoints[component] = std::move(points);
+    componentPoints[component.Index] = std::move(points);
 
     const double weight = result.LandmarkDistances.cast<double>().squaredNorm();
     stressBefore += result.NormalizedStressBefore * weight;
@@ -223,7 +197,11 @@ int vtkMDSEmbedding::RequestData(
     {
       landmarkIds.push_back(vertices[id]);
     }
-    verticesDone += count;
+    return true;
+  };
+  if (!driver.Run(embed, { output }))
+  {
+    return driver.GetRequestDataResult();
   }
 
   // Side by side along +x when not aligned to the input.
@@ -245,7 +223,7 @@ int vtkMDSEmbedding::RequestData(
       points.rowwise() += shift;
       nextX += high(0) - low(0) + gap;
     }
-    const std::vector<int>& vertices = components.Vertices[component];
+    const std::vector<int>& vertices = driver.GetComponents().Vertices[component];
     for (std::size_t k = 0; k < vertices.size(); ++k)
     {
       embedding.row(vertices[k]) = points.row(static_cast<Eigen::Index>(k));
@@ -284,8 +262,7 @@ int vtkMDSEmbedding::RequestData(
   output->GetFieldData()->AddArray(landmarks);
   meshskeleton::AddFieldValues(output->GetFieldData(), "NormalizedStress",
     { this->NormalizedStressBefore, this->NormalizedStressAfter });
-  meshskeleton::AddFieldValues(output->GetFieldData(), "MDSSeconds",
-    { std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() });
+  meshskeleton::AddFieldValues(output->GetFieldData(), "MDSSeconds", { timer.GetSeconds() });
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -295,7 +272,6 @@ void vtkMDSEmbedding::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n";
   os << indent << "NumberOfStressIterations: " << this->NumberOfStressIterations << "\n";
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "FullMatrixMaximumVertices: " << this->FullMatrixMaximumVertices << "\n";
   os << indent << "LandmarksPerRound: " << this->LandmarksPerRound << "\n";

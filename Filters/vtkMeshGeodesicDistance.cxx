@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshGeodesicDistance.h"
 
+#include "DataArrays.h"
+#include "FilterDefaults.h"
 #include "GeodesicSolver.h"
+#include "MeshConversion.h"
+#include "ParameterMapping.h"
 #include "SurfacePaths.h"
-#include "MeshSkeletonFilterUtilities.h"
+#include "Timer.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
@@ -20,14 +24,16 @@
 #include "vtkPolyData.h"
 #include "vtkStaticPointLocator.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 vtkStandardNewMacro(vtkMeshGeodesicDistance);
 
 vtkMeshGeodesicDistance::vtkMeshGeodesicDistance()
-  : SeedIds(vtkSmartPointer<vtkIdList>::New())
+  : vtkMeshSkeletonAlgorithm(
+      meshskeleton::ToGeodesicMethodSetting(meshskeleton::FilterDefaults().DistanceMethod))
+  , HeatTimeFactor(meshskeleton::GeodesicOptions().HeatTimeFactor)
+  , SeedIds(vtkSmartPointer<vtkIdList>::New())
   , TargetIds(vtkSmartPointer<vtkIdList>::New())
 {
   this->SetNumberOfInputPorts(2);
@@ -153,23 +159,24 @@ int vtkMeshGeodesicDistance::RequestData(
 
   meshskeleton::GeodesicOptions options;
   options.HeatTimeFactor = this->HeatTimeFactor;
-  const auto setupStart = std::chrono::steady_clock::now();
-  std::unique_ptr<meshskeleton::GeodesicSolver> solver =
-    meshskeleton::CreateGeodesicSolver(meshskeleton::ToGeodesicMethod(this->Method), mesh, options);
+  meshskeleton::Timer timer;
+  std::unique_ptr<meshskeleton::GeodesicSolver> solver = meshskeleton::CreateGeodesicSolver(
+    meshskeleton::ToGeodesicMethod(this->GeodesicMethod), mesh, options);
   if (!solver || !solver->IsValid())
   {
     vtkErrorMacro(<< "The geodesic solver could not be set up: "
                   << (solver ? solver->GetError() : std::string("method not available")));
     return 0;
   }
-  const auto solveStart = std::chrono::steady_clock::now();
+  const double setupSeconds = timer.GetSeconds();
+  timer.Restart();
   this->UpdateProgress(0.5);
   if (this->GetAbortExecute())
   {
     return 1;
   }
   const std::vector<double> distances = solver->Compute(seeds);
-  const auto solveEnd = std::chrono::steady_clock::now();
+  const double solveSeconds = timer.GetSeconds();
 
   vtkNew<vtkDoubleArray> distanceArray;
   distanceArray->SetName("GeodesicDistance");
@@ -183,10 +190,8 @@ int vtkMeshGeodesicDistance::RequestData(
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(distanceArray);
   output->GetPointData()->SetActiveScalars("GeodesicDistance");
-  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSetupSeconds",
-    std::chrono::duration<double>(solveStart - setupStart).count());
-  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSolveSeconds",
-    std::chrono::duration<double>(solveEnd - solveStart).count());
+  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSetupSeconds", setupSeconds);
+  meshskeleton::AddFieldValue(output->GetFieldData(), "GeodesicSolveSeconds", solveSeconds);
   this->UpdateProgress(0.8);
 
   // Shortest paths to the targets, as polylines across the triangles.
@@ -230,7 +235,6 @@ int vtkMeshGeodesicDistance::RequestData(
 void vtkMeshGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << this->Method << "\n";
   os << indent << "HeatTimeFactor: " << this->HeatTimeFactor << "\n";
   os << indent << "SeedIds: " << this->SeedIds->GetNumberOfIds() << " ids\n";
   os << indent << "TargetIds: " << this->TargetIds->GetNumberOfIds() << " ids\n";

@@ -2,7 +2,7 @@
 #include "vtkMeshPreparation.h"
 
 #include "DroppedTriangles.h"
-#include "MeshSkeletonFilterUtilities.h"
+#include "MeshConversion.h"
 #include "MeshTopology.h"
 #include "TriangleOrientation.h"
 #include "vtkCellArray.h"

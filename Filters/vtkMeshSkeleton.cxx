@@ -1,50 +1,45 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSkeleton.h"
 
-#include "CurveSkeleton.h"
-#include "MeshComponents.h"
-#include "MeshSkeletonFilterUtilities.h"
-#include "vtkCellArray.h"
-#include "vtkDoubleArray.h"
+#include "ComponentDriver.h"
+#include "DataArrays.h"
+#include "FilterDefaults.h"
+#include "MeshConversion.h"
+#include "ParameterMapping.h"
+#include "SMPParallelFor.h"
+#include "SegmentationArrays.h"
+#include "SegmentationFigures.h"
+#include "SkeletonFigures.h"
+#include "SkeletonPipeline.h"
+#include "SkeletonPolylines.h"
+#include "Timer.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkMeshPreparation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
-
-#include <algorithm>
-#include <chrono>
 
 vtkStandardNewMacro(vtkMeshSkeleton);
 
-namespace
-{
-
-double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-} // namespace
-
 vtkMeshSkeleton::vtkMeshSkeleton()
+  : MergeTolerance(meshskeleton::FilterDefaults().MergeTolerance)
 {
   this->SetNumberOfOutputPorts(3);
+  meshskeleton::SetSkeletonSettings(this, meshskeleton::SkeletonPipelineParameters().Skeleton);
+  meshskeleton::SetLargeMeshSettings(this, meshskeleton::FilterDefaults().LargeMesh);
 }
+
+vtkMeshSkeleton::~vtkMeshSkeleton() = default;
 
 int vtkMeshSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto totalStart = std::chrono::steady_clock::now();
+  const meshskeleton::Timer total;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* skeleton = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* segmented = vtkPolyData::GetData(outputVector, 1);
@@ -54,7 +49,7 @@ int vtkMeshSkeleton::RequestData(
   this->InsideFraction = 0.0;
 
   // Preparation; its error is reported as this filter's.
-  auto start = std::chrono::steady_clock::now();
+  const meshskeleton::Timer preparationTimer;
   vtkNew<vtkMeshPreparation> preparation;
   vtkNew<vtkErrorMessageObserver> errors;
   preparation->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -80,91 +75,64 @@ int vtkMeshSkeleton::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const double preparationSeconds = SecondsSince(start);
+  const double preparationSeconds = preparationTimer.GetSeconds();
 
-  meshskeleton::CurveSkeletonParameters parameters;
-  meshskeleton::CopySegmentationSettings(this, parameters);
-  meshskeleton::CopySkeletonSettings(this, parameters);
-  parameters.NodeRings.Geodesic = parameters.Geodesic;
+  meshskeleton::SkeletonPipelineParameters parameters;
+  meshskeleton::CopySegmentationSettings(this, parameters.Segmentation);
+  meshskeleton::CopySkeletonSettings(this, parameters.Skeleton);
+  const meshskeleton::LargeMeshGeodesics largeMesh = meshskeleton::GetLargeMeshSettings(this);
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
   meshskeleton::SegmentationArrays arrays(numberOfVertices, numberOfTriangles);
 
-  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
-  const int numberOfComponents = static_cast<int>(components.Vertices.size());
-  double geodesicSeconds = 0.0, mdsSeconds = 0.0, segmentationSeconds = 0.0, skeletonSeconds = 0.0;
-  double refinementSeconds = 0.0;
-  meshskeleton::SkeletonFiguresAccumulator figures;
-  int branchOffset = 0;
-  double verticesDone = 0.0;
-  std::vector<int> localIndex;
-  for (int component = 0; component < numberOfComponents; ++component)
+  meshskeleton::SegmentationFiguresAccumulator segmentationFigures;
+  meshskeleton::SkeletonFiguresAccumulator skeletonFigures;
+  double skeletonSeconds = 0.0;
+  meshskeleton::ComponentDriver driver(this, mesh);
+  driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "no skeleton");
+  auto skeletonize =
+    [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
-    const std::vector<int>& vertices = components.Vertices[component];
-    const int count = static_cast<int>(vertices.size());
-    if (count < this->MinimumComponentVertices)
-    {
-      vtkWarningMacro(<< "Component " << component << " has " << count
-                      << " vertices, fewer than MinimumComponentVertices: no skeleton.");
-      verticesDone += count;
-      continue;
-    }
-    const meshskeleton::TriangleMesh part = numberOfComponents == 1 && count == numberOfVertices
-      ? mesh
-      : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
-    meshskeleton::CurveSkeletonParameters componentParameters = parameters;
-    componentParameters.Geodesic = meshskeleton::ChooseGeodesicMethod(
-      parameters.Geodesic, count, this->HeatMaximumVertices, this->LargeMeshGeodesicMethod);
-    if (componentParameters.Geodesic != parameters.Geodesic)
+    meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
+    componentParameters.Segmentation.Geodesic = largeMesh.Choose(
+      parameters.Segmentation.Geodesic, static_cast<long long>(component.Vertices.size()));
+    if (componentParameters.Segmentation.Geodesic != parameters.Segmentation.Geodesic)
     {
       // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.
-      componentParameters.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
+      componentParameters.Skeleton.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
     }
-    const meshskeleton::CurveSkeletonResult result =
-      meshskeleton::ComputeCurveSkeleton(part, componentParameters, parallelFor,
-        [&](double fraction)
-        {
-          this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-          return !this->GetAbortExecute();
-        });
-    verticesDone += count;
-    if (this->GetAbortExecute())
-    {
-      return 1; // Aborted: empty outputs.
-    }
+    const meshskeleton::SkeletonPipelineResult result = meshskeleton::ComputeSkeletonPipeline(
+      component.Mesh, componentParameters, parallelFor, component.Progress);
     if (!result.Success)
     {
-      vtkErrorMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
-                                               : std::string())
-                    << result.Error);
-      return 0;
+      failure = result.Error;
+      return false;
     }
-    for (const std::string& warning : result.Warnings)
+    for (const std::string& warning : result.GetWarnings())
     {
-      vtkWarningMacro(<< (numberOfComponents > 1 ? "Component " + std::to_string(component) + ": "
-                                                 : std::string())
-                      << warning);
+      driver.Warn(warning);
     }
-    meshskeleton::StoreSegmentation(result.Segmentation, vertices, components.Triangles[component],
-      branchOffset, arrays, &result.Embedding);
-    meshskeleton::AppendSkeletonTree(result.Tree, branchOffset, component, skeleton);
-    const meshskeleton::ProminentSegmentationResult& segmentation = result.Segmentation;
-    this->NumberOfFeaturePoints += static_cast<int>(segmentation.FeaturePointIds.size());
-    this->NumberOfBranches += segmentation.NumberOfBranches;
+    const int branchOffset = segmentationFigures.GetNumberOfBranches();
+    meshskeleton::StoreSegmentation(result.Segmentation.Segmentation, component.Vertices,
+      component.Triangles, branchOffset, arrays, &result.Segmentation.Embedding);
+    meshskeleton::AppendSkeletonTree(result.Skeleton.Tree, branchOffset, component.Index, skeleton);
     ++this->NumberOfSkeletonComponents;
-    branchOffset += segmentation.NumberOfBranches;
-    geodesicSeconds += result.GeodesicSeconds;
-    mdsSeconds += result.MDSSeconds;
-    segmentationSeconds += result.SegmentationSeconds;
-    refinementSeconds += result.RefinementSeconds;
-    this->NumberOfRefinedBranches += result.Refinement.NumberOfRefinedBranches;
-    this->NumberOfRejectedRefinements += result.Refinement.NumberOfRejectedBranches;
-    skeletonSeconds += result.SkeletonSeconds;
-    figures.Add(result);
+    segmentationFigures.Add(result.Segmentation);
+    skeletonFigures.Add(result.Skeleton);
+    skeletonSeconds += result.Skeleton.SkeletonSeconds;
+    return true;
+  };
+  if (!driver.Run(skeletonize, { skeleton, segmented, featurePoints }))
+  {
+    return driver.GetRequestDataResult();
   }
-  this->InsideFraction = figures.GetInsideFraction();
+  this->NumberOfFeaturePoints = segmentationFigures.GetNumberOfFeaturePoints();
+  this->NumberOfBranches = segmentationFigures.GetNumberOfBranches();
+  this->NumberOfRefinedBranches = segmentationFigures.GetNumberOfRefinedBranches();
+  this->NumberOfRejectedRefinements = segmentationFigures.GetNumberOfRejectedRefinements();
+  this->InsideFraction = skeletonFigures.GetInsideFraction();
 
   segmented->ShallowCopy(prepared);
   meshskeleton::AddSegmentationArrays(segmented, arrays);
@@ -173,16 +141,13 @@ int vtkMeshSkeleton::RequestData(
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
   meshskeleton::AddFieldValue(fieldData, "PreparationSeconds", preparationSeconds);
-  meshskeleton::AddFieldValue(fieldData, "GeodesicSeconds", geodesicSeconds);
-  meshskeleton::AddFieldValue(fieldData, "MDSSeconds", mdsSeconds);
-  meshskeleton::AddFieldValue(fieldData, "SegmentationSeconds", segmentationSeconds);
-  meshskeleton::AddFieldValue(fieldData, "RefinementSeconds", refinementSeconds);
+  segmentationFigures.WriteTimings(fieldData);
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", skeletonSeconds);
-  meshskeleton::AddFieldValue(fieldData, "TotalSeconds", SecondsSince(totalStart));
-  meshskeleton::AddFieldValue(fieldData, "NumberOfFeaturePoints", this->NumberOfFeaturePoints);
-  meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
-  figures.WriteFieldData(fieldData);
+  meshskeleton::AddFieldValue(fieldData, "TotalSeconds", total.GetSeconds());
+  segmentationFigures.WriteCounts(fieldData);
+  skeletonFigures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
+  this->UpdateProgress(1.0);
   return 1;
 }
 
@@ -199,6 +164,7 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
+  os << indent << "NumberOfSkeletonComponents: " << this->NumberOfSkeletonComponents << "\n";
   os << indent << "InsideFraction: " << this->InsideFraction << "\n";
   os << indent << "NumberOfRefinedBranches: " << this->NumberOfRefinedBranches << "\n";
   os << indent << "NumberOfRejectedRefinements: " << this->NumberOfRejectedRefinements << "\n";

@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNodeRingSkeleton.h"
 
-#include "MeshComponents.h"
+#include "ComponentDriver.h"
+#include "DataArrays.h"
+#include "MeshConversion.h"
+#include "ParameterMapping.h"
+#include "SegmentationArrays.h"
+#include "SkeletonFigures.h"
+#include "SkeletonPolylines.h"
 #include "SkeletonStage.h"
-#include "MeshSkeletonFilterUtilities.h"
+#include "Timer.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -15,10 +20,18 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 vtkStandardNewMacro(vtkNodeRingSkeleton);
+
+vtkNodeRingSkeleton::vtkNodeRingSkeleton()
+  : vtkMeshSkeletonAlgorithm(meshskeleton::ToGeodesicMethodSetting(
+      meshskeleton::SkeletonStageParameters().NodeRings.Geodesic))
+{
+  meshskeleton::SetSkeletonSettings(this, meshskeleton::SkeletonStageParameters());
+}
+
+vtkNodeRingSkeleton::~vtkNodeRingSkeleton() = default;
 
 namespace
 {
@@ -40,12 +53,101 @@ std::vector<int> ReadIntArray(vtkPolyData* mesh, const char* name)
   return values;
 }
 
+/// The segmentation arrays of the input (vtkProminentSegmentation's port 0), read per component.
+struct InputSegmentation
+{
+  explicit InputSegmentation(vtkPolyData* input)
+    : SegmentIds(ReadIntArray(input, "SegmentId"))
+    , FeatureFlags(ReadIntArray(input, "FeaturePoint"))
+    , ConnectingRing(ReadIntArray(input, "ConnectingRing"))
+    , GeodesicSum(input->GetPointData()->GetArray("GeodesicSum"))
+  {
+    if (this->GeodesicSum && this->GeodesicSum->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      this->GeodesicSum = nullptr;
+    }
+  }
+
+  /// The segmentation of the component of `vertices` (`mesh`, local indices) as the skeleton
+  /// stage reads it: SegmentIds, ConnectingRing (recomputed when the input has none),
+  /// FeaturePointIds (PF_i: the feature point of largest geodesic sum of each branch) and
+  /// NumberOfBranches. The component's branch ids offset+1..offset+k become 1..k (`offset`, for
+  /// the way back). False when the component has no core vertex.
+  bool Read(const std::vector<int>& vertices, const meshskeleton::TriangleMesh& mesh,
+    meshskeleton::ProminentSegmentationResult& segmentation, int& offset) const;
+
+  const std::vector<int> SegmentIds;
+  const std::vector<int> FeatureFlags;
+  const std::vector<int> ConnectingRing;
+  vtkDataArray* GeodesicSum;
+};
+
+bool InputSegmentation::Read(const std::vector<int>& vertices,
+  const meshskeleton::TriangleMesh& mesh, meshskeleton::ProminentSegmentationResult& segmentation,
+  int& offset) const
+{
+  const int count = static_cast<int>(vertices.size());
+  int lowest = std::numeric_limits<int>::max(), highest = 0;
+  bool hasCore = false;
+  for (int vertex : vertices)
+  {
+    hasCore = hasCore || this->SegmentIds[vertex] == 0;
+    if (this->SegmentIds[vertex] > 0)
+    {
+      lowest = std::min(lowest, this->SegmentIds[vertex]);
+      highest = std::max(highest, this->SegmentIds[vertex]);
+    }
+  }
+  if (!hasCore)
+  {
+    return false;
+  }
+  offset = highest > 0 ? lowest - 1 : 0;
+  segmentation.NumberOfBranches = highest > 0 ? highest - offset : 0;
+  segmentation.SegmentIds.resize(count);
+  segmentation.ConnectingRing.assign(count, 0);
+  segmentation.FeaturePointIds.assign(segmentation.NumberOfBranches, -1);
+  std::vector<double> bestSum(segmentation.NumberOfBranches, 0.0);
+  auto local = [offset](int id) { return id > 0 ? id - offset : id; };
+  for (int k = 0; k < count; ++k)
+  {
+    const int vertex = vertices[k];
+    const int segment = local(this->SegmentIds[vertex]);
+    segmentation.SegmentIds[k] = segment;
+    if (!this->ConnectingRing.empty() && this->ConnectingRing[vertex] > 0)
+    {
+      segmentation.ConnectingRing[k] = local(this->ConnectingRing[vertex]);
+    }
+    if (this->FeatureFlags[vertex] != 0 && segment > 0)
+    {
+      const double sum = this->GeodesicSum ? this->GeodesicSum->GetComponent(vertex, 0) : 0.0;
+      int& chosen = segmentation.FeaturePointIds[segment - 1];
+      if (chosen < 0 || sum > bestSum[segment - 1])
+      {
+        chosen = k;
+        bestSum[segment - 1] = sum;
+      }
+    }
+  }
+  if (this->ConnectingRing.empty())
+  {
+    for (int branch = 1; branch <= segmentation.NumberOfBranches; ++branch)
+    {
+      for (int k : meshskeleton::ComputeBranchLoopVertices(mesh, segmentation.SegmentIds, branch))
+      {
+        segmentation.ConnectingRing[k] = branch;
+      }
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 int vtkNodeRingSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const meshskeleton::Timer timer;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* skeleton = vtkPolyData::GetData(outputVector, 0);
   this->NumberOfBranches = this->NumberOfSkeletonComponents = 0;
@@ -58,133 +160,61 @@ int vtkNodeRingSkeleton::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const std::vector<int> segmentIds = ReadIntArray(input, "SegmentId");
-  const std::vector<int> featureFlags = ReadIntArray(input, "FeaturePoint");
-  const std::vector<int> connectingRing = ReadIntArray(input, "ConnectingRing");
-  if (segmentIds.empty() || featureFlags.empty())
+  const InputSegmentation segmentationArrays(input);
+  if (segmentationArrays.SegmentIds.empty() || segmentationArrays.FeatureFlags.empty())
   {
     vtkErrorMacro(<< "The input needs the point arrays SegmentId and FeaturePoint (one value per "
                      "point), as vtkProminentSegmentation writes them.");
     return 0;
   }
-  vtkDataArray* geodesicSum = input->GetPointData()->GetArray("GeodesicSum");
-  if (geodesicSum && geodesicSum->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    geodesicSum = nullptr;
-  }
 
   meshskeleton::SkeletonStageParameters parameters;
   meshskeleton::CopySkeletonSettings(this, parameters);
-  parameters.NodeRings.Geodesic = meshskeleton::ToGeodesicMethod(this->GeodesicMethod);
 
-  const int numberOfVertices = mesh.GetNumberOfVertices();
-  const meshskeleton::MeshComponents components = meshskeleton::FindMeshComponents(mesh);
-  const int numberOfComponents = static_cast<int>(components.Vertices.size());
   meshskeleton::SkeletonFiguresAccumulator figures;
-  double verticesDone = 0.0;
-  std::vector<int> localIndex;
-  for (int component = 0; component < numberOfComponents; ++component)
+  meshskeleton::ComponentDriver driver(this, mesh);
+  auto skeletonize =
+    [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
-    const std::vector<int>& vertices = components.Vertices[component];
+    const std::vector<int>& vertices = component.Vertices;
     const int count = static_cast<int>(vertices.size());
-    const std::string prefix =
-      numberOfComponents > 1 ? "Component " + std::to_string(component) + ": " : std::string();
 
-    // The component's branch ids offset..offset+k become 1..k for the core, and back on output.
-    int lowest = std::numeric_limits<int>::max(), highest = 0;
-    bool hasCore = false;
-    for (int vertex : vertices)
-    {
-      hasCore = hasCore || segmentIds[vertex] == 0;
-      if (segmentIds[vertex] > 0)
-      {
-        lowest = std::min(lowest, segmentIds[vertex]);
-        highest = std::max(highest, segmentIds[vertex]);
-      }
-    }
-    if (!hasCore || count < 4)
-    {
-      vtkWarningMacro(<< prefix << "no core vertex (SegmentId 0): no skeleton.");
-      verticesDone += count;
-      continue;
-    }
-    const int offset = highest > 0 ? lowest - 1 : 0;
+    int offset = 0;
     meshskeleton::ProminentSegmentationResult segmentation;
-    segmentation.NumberOfBranches = highest > 0 ? highest - offset : 0;
-    segmentation.SegmentIds.resize(count);
-    segmentation.ConnectingRing.assign(count, 0);
-    segmentation.FeaturePointIds.assign(segmentation.NumberOfBranches, -1);
-    std::vector<double> bestSum(segmentation.NumberOfBranches, 0.0);
-    auto local = [offset](int id) { return id > 0 ? id - offset : id; };
-    for (int k = 0; k < count; ++k)
+    if (count < 4 || !segmentationArrays.Read(vertices, component.Mesh, segmentation, offset))
     {
-      const int vertex = vertices[k];
-      const int segment = local(segmentIds[vertex]);
-      segmentation.SegmentIds[k] = segment;
-      if (!connectingRing.empty() && connectingRing[vertex] > 0)
-      {
-        segmentation.ConnectingRing[k] = local(connectingRing[vertex]);
-      }
-      if (featureFlags[vertex] != 0 && segment > 0)
-      {
-        const double sum = geodesicSum ? geodesicSum->GetComponent(vertex, 0) : 0.0;
-        int& chosen = segmentation.FeaturePointIds[segment - 1];
-        if (chosen < 0 || sum > bestSum[segment - 1])
-        {
-          chosen = k;
-          bestSum[segment - 1] = sum;
-        }
-      }
-    }
-    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
-    const meshskeleton::TriangleMesh part =
-      whole ? mesh : meshskeleton::ExtractMeshComponent(mesh, components, component, localIndex);
-    if (connectingRing.empty())
-    {
-      for (int branch = 1; branch <= segmentation.NumberOfBranches; ++branch)
-      {
-        for (int k : meshskeleton::ComputeBranchLoopVertices(part, segmentation.SegmentIds, branch))
-        {
-          segmentation.ConnectingRing[k] = branch;
-        }
-      }
+      driver.Warn("no core vertex (SegmentId 0): no skeleton.");
+      return true;
     }
 
     // S_MDS, when the segmentation left it (vtkProminentSegmentation, vtkMeshSkeleton port 1).
     const Eigen::MatrixX3d embedding = meshskeleton::ReadEmbeddedCoordinates(input, vertices);
-    const meshskeleton::SkeletonStageResult result = meshskeleton::ComputeSkeletonStage(
-      part, segmentation, parameters,
-      [&](double fraction)
-      {
-        this->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
-        return !this->GetAbortExecute();
-      },
-      embedding.rows() == count ? &embedding : nullptr);
-    verticesDone += count;
-    if (this->GetAbortExecute())
-    {
-      skeleton->Initialize();
-      return 1; // Aborted: an empty output.
-    }
+    const meshskeleton::SkeletonStageResult result =
+      meshskeleton::ComputeSkeletonStage(component.Mesh, segmentation, parameters,
+        component.Progress, embedding.rows() == count ? &embedding : nullptr);
     if (!result.Success)
     {
-      vtkErrorMacro(<< prefix << result.Error);
-      return 0;
+      failure = result.Error;
+      return false;
     }
     for (const std::string& warning : result.Warnings)
     {
-      vtkWarningMacro(<< prefix << warning);
+      driver.Warn(warning);
     }
-    meshskeleton::AppendSkeletonTree(result.Tree, offset, component, skeleton);
+    meshskeleton::AppendSkeletonTree(result.Tree, offset, component.Index, skeleton);
     this->NumberOfBranches += static_cast<int>(result.Branches.size());
     ++this->NumberOfSkeletonComponents;
     figures.Add(result);
+    return true;
+  };
+  if (!driver.Run(skeletonize, { skeleton }))
+  {
+    return driver.GetRequestDataResult();
   }
   this->InsideFraction = figures.GetInsideFraction();
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
-  meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds",
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", timer.GetSeconds());
   meshskeleton::AddFieldValue(fieldData, "NumberOfBranches", this->NumberOfBranches);
   figures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
@@ -200,7 +230,6 @@ void vtkNodeRingSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RingsFromMainTip: " << this->RingsFromMainTip << "\n";
   os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
   os << indent << "NumberOfSkeletonComponents: " << this->NumberOfSkeletonComponents << "\n";
   os << indent << "InsideFraction: " << this->InsideFraction << "\n";

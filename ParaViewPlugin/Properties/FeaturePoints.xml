@@ -1,10 +1,10 @@
-      <DoubleVectorProperty name="FeatureNeighbourhoodFraction"
-                            command="SetFeatureNeighbourhoodFraction"
+      <DoubleVectorProperty name="FeatureNeighborhoodFraction"
+                            command="SetFeatureNeighborhoodFraction"
                             number_of_elements="1"
-                            default_values="@FeatureNeighbourhoodFraction@">
+                            default_values="@FeatureNeighborhoodFraction@">
         <DoubleRangeDomain name="range"
-                           min="@FeatureNeighbourhoodFractionMinValue@"
-                           max="@FeatureNeighbourhoodFractionMaxValue@" />
+                           min="@FeatureNeighborhoodFractionMinValue@"
+                           max="@FeatureNeighborhoodFractionMaxValue@" />
         <Documentation>
           Feature points: radius of the neighborhood in which a feature point is the largest
           geodesic sum, as a fraction of the largest geodesic distance. Smaller values find more,

@@ -1,5 +1,5 @@
       <PropertyGroup label="Feature Points">
-        <Property name="FeatureNeighbourhoodFraction" />
+        <Property name="FeatureNeighborhoodFraction" />
         <Property name="MinimumProminence" />
         <Property name="FineFeatures" />
         <Property name="MirrorMethod" />
