@@ -179,9 +179,9 @@ int vtkMDSEmbedding::RequestData(
     }
     if (this->AlignToInput)
     {
-      meshskeleton::ProcrustesOptions options;
-      options.AllowReflection = !oriented;
-      points = meshskeleton::AlignProcrustes(points, inputPoints, options).AlignedPoints;
+      meshskeleton::ProcrustesParameters alignment;
+      alignment.AllowReflection = !oriented;
+      points = meshskeleton::AlignProcrustes(points, inputPoints, alignment).AlignedPoints;
     }
     else
     {

@@ -32,7 +32,7 @@ vtkStandardNewMacro(vtkMeshGeodesicDistance);
 vtkMeshGeodesicDistance::vtkMeshGeodesicDistance()
   : vtkMeshSkeletonAlgorithm(
       meshskeleton::ToGeodesicMethodSetting(meshskeleton::FilterDefaults().DistanceMethod))
-  , HeatTimeFactor(meshskeleton::GeodesicOptions().HeatTimeFactor)
+  , HeatTimeFactor(meshskeleton::GeodesicSolverParameters().HeatTimeFactor)
   , SeedIds(vtkSmartPointer<vtkIdList>::New())
   , TargetIds(vtkSmartPointer<vtkIdList>::New())
 {
@@ -157,11 +157,11 @@ int vtkMeshGeodesicDistance::RequestData(
   }
   this->UpdateProgress(0.1);
 
-  meshskeleton::GeodesicOptions options;
-  options.HeatTimeFactor = this->HeatTimeFactor;
+  meshskeleton::GeodesicSolverParameters parameters;
+  parameters.HeatTimeFactor = this->HeatTimeFactor;
   meshskeleton::Timer timer;
   std::unique_ptr<meshskeleton::GeodesicSolver> solver = meshskeleton::CreateGeodesicSolver(
-    meshskeleton::ToGeodesicMethod(this->GeodesicMethod), mesh, options);
+    meshskeleton::ToGeodesicMethod(this->GeodesicMethod), mesh, parameters);
   if (!solver || !solver->IsValid())
   {
     vtkErrorMacro(<< "The geodesic solver could not be set up: "

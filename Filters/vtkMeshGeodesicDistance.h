@@ -55,8 +55,8 @@ public:
 
   ///@{
   /// Heat method: the time step is HeatTimeFactor times the squared mean edge length (the
-  /// default, GeodesicOptions::HeatTimeFactor's, is the paper's choice). Smaller is sharper but
-  /// less stable on irregular meshes.
+  /// default, GeodesicSolverParameters::HeatTimeFactor's, is the paper's choice). Smaller is
+  /// sharper but less stable on irregular meshes.
   vtkSetClampMacro(HeatTimeFactor, double, 0.01, 100.0);
   vtkGetMacro(HeatTimeFactor, double);
   ///@}

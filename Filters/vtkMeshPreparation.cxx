@@ -4,6 +4,7 @@
 #include "DroppedTriangles.h"
 #include "MeshConversion.h"
 #include "MeshTopology.h"
+#include "PreparationParameters.h"
 #include "TriangleOrientation.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -176,7 +177,12 @@ void AddComponentArrays(vtkPolyData* output, const meshskeleton::TriangleMesh& m
 
 } // namespace
 
-vtkMeshPreparation::vtkMeshPreparation() = default;
+vtkMeshPreparation::vtkMeshPreparation()
+{
+  const meshskeleton::PreparationParameters defaults;
+  this->MergeTolerance = defaults.MergeTolerance;
+  this->DegenerateAreaTolerance = defaults.DegenerateAreaTolerance;
+}
 
 int vtkMeshPreparation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)

@@ -50,15 +50,16 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Points closer than this fraction of the bounding-box diagonal are merged. Default 0: only
-  /// exactly coincident points, so that a mesh is never changed more than it must be.
+  /// Points closer than this fraction of the bounding-box diagonal are merged (default in
+  /// Filters/Core/Preparation/PreparationParameters.h: coincident points only, so that a mesh is
+  /// never changed more than it must be).
   vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
   vtkGetMacro(MergeTolerance, double);
   ///@}
 
   ///@{
-  /// Triangles whose area is below this fraction of the squared bounding-box diagonal are dropped.
-  /// Default 1e-14: zero-area triangles up to rounding.
+  /// Triangles whose area is below this fraction of the squared bounding-box diagonal are dropped
+  /// (default in PreparationParameters.h: zero-area triangles up to rounding).
   vtkSetClampMacro(DegenerateAreaTolerance, double, 0.0, 1e-3);
   vtkGetMacro(DegenerateAreaTolerance, double);
   ///@}
@@ -81,8 +82,8 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double MergeTolerance = 0.0;
-  double DegenerateAreaTolerance = 1e-14;
+  double MergeTolerance;
+  double DegenerateAreaTolerance;
 
   vtkIdType NumberOfComponents = 0;
   vtkIdType NumberOfBoundaryLoops = 0;

@@ -5,6 +5,7 @@
 #include "DataArrays.h"
 #include "FilterDefaults.h"
 #include "MeshConversion.h"
+#include "PreparationParameters.h"
 #include "ParameterMapping.h"
 #include "SMPParallelFor.h"
 #include "SegmentationArrays.h"
@@ -27,7 +28,7 @@
 vtkStandardNewMacro(vtkMeshSkeleton);
 
 vtkMeshSkeleton::vtkMeshSkeleton()
-  : MergeTolerance(meshskeleton::FilterDefaults().MergeTolerance)
+  : MergeTolerance(meshskeleton::PreparationParameters().MergeTolerance)
 {
   this->SetNumberOfOutputPorts(3);
   meshskeleton::SetSkeletonSettings(this, meshskeleton::SkeletonPipelineParameters().Skeleton);

@@ -25,7 +25,8 @@
  *
  * Defaults: the constructor takes every setting from the cores' default-constructed parameters:
  * SkeletonPipelineParameters (Filters/Core/Pipeline/SkeletonPipeline.h) and FilterDefaults
- * (Filters/Core/Pipeline/FilterDefaults.h) for the large-mesh switch and MergeTolerance.
+ * (Filters/Core/Pipeline/FilterDefaults.h) for the large-mesh switch, PreparationParameters
+ * (Filters/Core/Preparation/PreparationParameters.h) for MergeTolerance.
  *
  * Output port 0, the skeleton: polylines (one per chain between ends and junctions), point arrays
  * `Radius` (mean distance from a ring center to its ring: the local thickness), `SegmentId` (0

@@ -125,7 +125,7 @@ bool ParseInteger(std::string_view token, long long& value)
 struct OFFVariant
 {
   bool Known = false;
-  std::string Refusal; // Why a recognised variant is not read.
+  std::string Refusal; // Why a recognized variant is not read.
 };
 
 OFFVariant ClassifyKeyword(std::string_view keyword)

@@ -4,7 +4,7 @@
       <Documentation
         short_help="Reads Object File Format (.off) meshes."
         long_help="Reads Object File Format meshes, as used by the Princeton benchmarks and TOSCA.">
-        Reads OFF, COFF, NOFF, CNOFF and STOFF files (colours, normals and texture coordinates are
+        Reads OFF, COFF, NOFF, CNOFF and STOFF files (colors, normals and texture coordinates are
         ignored), with comments and blank lines anywhere and polygons of any size. Malformed files
         are refused with an error naming the line, and nothing is read.
       </Documentation>

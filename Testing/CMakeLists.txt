@@ -81,7 +81,7 @@ if (MESHSKELETON_BUILD_PLUGIN)
     # It shows its outputs in render views, so it needs the display like the image tests. In
     # fresh Debian roots it twice could not connect to Xvfb ("bad X server connection") while the
     # other render tests of the same run passed, both times while MeshSkeleton.MDSEmbedding ran
-    # beside it, and also with the X clients serialised (RESOURCE_LOCK xdisplay). The cause is
+    # beside it, and also with the X clients serialized (RESOURCE_LOCK xdisplay). The cause is
     # unknown; it now runs alone (RUN_SERIAL), which removes every interaction with other tests.
     set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125
       LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE)

@@ -19,7 +19,7 @@ bool CanRender(std::string& why);
 
 /**
  * Renders `skeleton` (lines: red tubes) and `featurePoints` (green balls, may be null) over
- * `mesh` (translucent grey) into a `width` x `height` image with a camera that frames the mesh,
+ * `mesh` (translucent gray) into a `width` x `height` image with a camera that frames the mesh,
  * seen from the front (-y) and slightly above, and writes it to `pngFile`. Returns false with
  * `error` set when rendering or writing fails.
  */

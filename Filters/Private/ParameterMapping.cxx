@@ -113,7 +113,7 @@ void CopySegmentationSettings(
     settings->GetMirrorMethod() == vtkSegmentationSettingsAlgorithm::INVERSION
       ? MirrorMethod::Inversion
       : MirrorMethod::Flipping);
-  parameters.Segmentation.FeaturePoints.NeighbourhoodFraction =
+  parameters.Segmentation.FeaturePoints.NeighborhoodFraction =
     settings->GetFeatureNeighborhoodFraction();
   parameters.Segmentation.FeaturePoints.MinimumProminence = settings->GetMinimumProminence();
   parameters.Segmentation.FeaturePoints.FineFeatures = settings->GetFineFeatures();
@@ -133,7 +133,7 @@ void SetSegmentationSettings(
       ? vtkSegmentationSettingsAlgorithm::INVERSION
       : vtkSegmentationSettingsAlgorithm::FLIPPING);
   settings->SetFeatureNeighborhoodFraction(
-    parameters.Segmentation.FeaturePoints.NeighbourhoodFraction);
+    parameters.Segmentation.FeaturePoints.NeighborhoodFraction);
   settings->SetMinimumProminence(parameters.Segmentation.FeaturePoints.MinimumProminence);
   settings->SetFineFeatures(parameters.Segmentation.FeaturePoints.FineFeatures);
   settings->SetRefineBoundaries(parameters.RefineBoundaries);

@@ -8,9 +8,10 @@
 //           plane100k; torusN (torus R = 1, r = 0.4, 2.5 N x N vertices; reference from the
 //           exact solver).
 //   --methods LIST      comma-separated subset of dijkstra,heat,fastmarching,exact (default: all)
-//   --fmm-unfoldings K  fast marching: obtuse-corner unfolding bound (default FastMarchingOptions)
-//   --fmm-reopen K      fast marching: re-openings per vertex (default FastMarchingOptions)
-//   --time-factor M     heat time step t = M h^2 (default: GeodesicOptions)
+//   --fmm-unfoldings K  fast marching: obtuse-corner unfolding bound (default
+//   FastMarchingParameters)
+//   --fmm-reopen K      fast marching: re-openings per vertex (default FastMarchingParameters)
+//   --time-factor M     heat time step t = M h^2 (default: GeodesicSolverParameters)
 //   --sources K         number of sources for the per-source timing and the errors (default 3;
 //                       source i is vertex N (2i+1) / 7 for i < 3, then spread evenly)
 //   --no-parallel       skip the 200-source run
@@ -56,7 +57,7 @@ double Seconds(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// CPU seconds of the whole process (all threads: the heat set-up factorises on worker threads;
+/// CPU seconds of the whole process (all threads: the heat set-up factorizes on worker threads;
 /// nothing else runs in the process meanwhile).
 double ProcessCpuSeconds()
 {
@@ -178,8 +179,8 @@ struct BenchmarkSettings
 {
   std::vector<GeodesicMethod> Methods = { GeodesicMethod::Dijkstra, GeodesicMethod::Heat,
     GeodesicMethod::FastMarching, GeodesicMethod::Exact };
-  GeodesicOptions Options;
-  FastMarchingOptions FastMarching;
+  GeodesicSolverParameters Options;
+  FastMarchingParameters FastMarching;
   int NumberOfSources = 3;
   bool Parallel = true;
   bool Csv = false;
@@ -401,7 +402,7 @@ int main(int argc, char** argv)
   {
     names = { "ico5", "ico6", "ico7", "plane100k" };
   }
-  std::printf("heat factorisation: %s, time factor %g\n",
+  std::printf("heat factorization: %s, time factor %g\n",
     HeatGeodesicSolver::GetFactorizationName(), settings.Options.HeatTimeFactor);
   for (const std::string& name : names)
   {

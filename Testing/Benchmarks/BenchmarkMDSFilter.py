@@ -1,5 +1,5 @@
 """Times the whole vtkMDSEmbedding filter (geodesic rows included) on mesh files: wall and CPU
-seconds, the filter's MDSSeconds, the normalised stress before and after refinement, and the
+seconds, the filter's MDSSeconds, the normalized stress before and after refinement, and the
 process's peak resident memory (issue 4's targets: 3k vertices <= 0.1 s, 100k <= 5 s, 1M <= 60 s
 and 4 GB on two cores). Prints figures and asserts nothing. Run one mesh per process for a
 meaningful peak memory.

@@ -132,7 +132,7 @@ void Print(const char* name, int limbs, const Run& run)
 struct ShapeKind
 {
   bool Quadruped = false; ///< MakeQuadrupedParameters (6 limbs) instead of a star
-  /// Decimated as the stars are: long triangles along the trunk, as modelling tools make them.
+  /// Decimated as the stars are: long triangles along the trunk, as modeling tools make them.
   bool Decimated = false;
 };
 

@@ -1,6 +1,6 @@
 """Runs the mesh-skeleton of two builds on the same meshes and compares what they write: the JSON
 report (every field but the seconds), the skeleton and the segmented mesh (points and every
-point and cell array). A refactoring that must not change behaviour shows "same" on every mesh.
+point and cell array). A refactoring that must not change behavior shows "same" on every mesh.
 
 usage: /usr/bin/python3 CompareBuilds.py BUILD_A BUILD_B [--jobs N] MESH|DIR ... [-- ARG ...]
        BUILD_* are build trees (their bin/mesh-skeleton is run); a DIR stands for the meshes in

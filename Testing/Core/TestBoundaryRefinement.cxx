@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The boundary refinement core (BoundaryRefinement.h) on synthetic shapes:
 //  - a straight limb joined to a sphere by a sharp union (a concave crease where the cylinder
-//    meets the sphere), labelled with a jagged saw-tooth boundary above the crease: the
+//    meets the sphere), labeled with a jagged saw-tooth boundary above the crease: the
 //    refinement moves the ring onto the crease (ring vertices within a few edges of the true
 //    junction, the ring length close to the crease circle's), the invariants hold;
 //  - a sphere with a jagged cap (no concavity anywhere): the refinement is harmless (invariants

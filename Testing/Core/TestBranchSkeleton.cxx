@@ -217,13 +217,13 @@ void TestCapsuleBranch(testing::Checker& check, const char* name, const Triangle
     ringMethod == NodeRingMethod::IsoContours     ? "iso-contours"
       : ringMethod == NodeRingMethod::VertexBands ? "paper vertex bands"
                                                   : "loop-blended contours");
-  NodeRingOptions options;
+  NodeRingParameters options;
   options.Geodesic = method;
   options.Method = ringMethod;
   const std::vector<int> loop = ComputeBranchLoopVertices(mesh, segmentIds, 1);
   const BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, loop, options);
-  check.Measured("node rings valid", rings.Valid, rings.Valid ? 1 : 0, 1);
-  if (!rings.Valid)
+  check.Measured("node rings valid", rings.Success, rings.Success ? 1 : 0, 1);
+  if (!rings.Success)
   {
     std::printf("   error: %s\n", rings.Error.c_str());
     return;
@@ -243,7 +243,7 @@ void TestCapsuleBranch(testing::Checker& check, const char* name, const Triangle
     rings.NumberOfLoopVertices);
   // The loop curve zigzags between the vertex rows: its centroid is off by a fraction of an
   // edge length when the loop is tilted (0.014 measured).
-  check.Measured("loop centre distance to the axis", AxisDistance(rings.LoopCenter) <= 0.025,
+  check.Measured("loop center distance to the axis", AxisDistance(rings.LoopCenter) <= 0.025,
     AxisDistance(rings.LoopCenter), 0.025);
   check.Measured("loop radius - exact loop radius", std::abs(rings.LoopRadius - loopRadius) <= 0.02,
     rings.LoopRadius - loopRadius, 0.02);
@@ -281,11 +281,11 @@ void TestCapsuleBranch(testing::Checker& check, const char* name, const Triangle
   std::printf("   valid rings %d of %d, split %d, open %d, rings on the cylinder %d\n", validRings,
     static_cast<int>(rings.Rings.size()), splitRings, openRings, cylinderRings);
 
-  BranchSkeletonOptions skeletonOptions;
+  BranchSkeletonParameters skeletonOptions;
   const BranchPolyline branch = BuildBranchSkeleton(mesh, rings, skeletonOptions);
-  check.Measured("branch polyline has points", branch.Valid && branch.Points.size() >= 2,
+  check.Measured("branch polyline has points", branch.Success && branch.Points.size() >= 2,
     static_cast<double>(branch.Points.size()), 2);
-  if (!branch.Valid || branch.Points.size() < 2)
+  if (!branch.Success || branch.Points.size() < 2)
   {
     return;
   }
@@ -317,31 +317,31 @@ void TestCapsuleBranch(testing::Checker& check, const char* name, const Triangle
   check.Measured("agreement with the PF -> loop direction hint", branch.DirectionAgreement >= 0.99,
     branch.DirectionAgreement, 0.99);
 
-  // Ordered tip -> loop: z decreases, last point is the loop centre.
+  // Ordered tip -> loop: z decreases, last point is the loop center.
   int increases = 0;
   for (std::size_t i = 1; i < branch.Points.size(); ++i)
   {
     increases += branch.Points[i].z() > branch.Points[i - 1].z() + 1e-9 ? 1 : 0;
   }
   check.Measured("steps going back towards the tip (z increasing)", increases == 0, increases, 0);
-  check.Measured("last point is the loop centre",
+  check.Measured("last point is the loop center",
     (branch.Points.back() - rings.LoopCenter).norm() < 1e-12,
     (branch.Points.back() - rings.LoopCenter).norm(), 1e-12);
   // Starts at the first ring, not at the surface.
   const double tipGap = (branch.Points.front() - mesh.GetPoint(tip)).norm();
   const int firstRing = branch.RingIndices.front();
-  check.Measured("first point is the first kept ring centre",
+  check.Measured("first point is the first kept ring center",
     firstRing >= 0 && (branch.Points.front() - rings.Rings[firstRing].Center).norm() < 1e-12,
     firstRing, 0);
   check.Measured("gap between the first point and PF_1", tipGap > 1e-3 * CapsuleLength, tipGap,
     1e-3 * CapsuleLength);
 
-  // The last stretch, from the last ring centre to the loop centre: iso-contours of sp stop at
+  // The last stretch, from the last ring center to the loop center: iso-contours of sp stop at
   // sp_min, short of a tilted loop by up to (sp_max - sp_min) / 2 along the axis; the blended
   // field's levels reach the loop, one level spacing before it.
   const double lastStretch =
     (branch.Points.back() - branch.Points[branch.Points.size() - 2]).norm();
-  std::printf("   last ring centre to loop centre %.4f (ring spacing %.4f)\n", lastStretch,
+  std::printf("   last ring center to loop center %.4f (ring spacing %.4f)\n", lastStretch,
     rings.RingSpacing);
   if (ringMethod == NodeRingMethod::LoopBlendedContours)
   {
@@ -427,7 +427,7 @@ double MaximumTurningAngle(const SkeletonTree& tree)
 void TestTrees(testing::Checker& check)
 {
   std::printf("-- skeleton trees\n");
-  // Y: three branches at 120 degrees ending one unit from the core centre.
+  // Y: three branches at 120 degrees ending one unit from the core center.
   {
     std::vector<SkeletonCurve> branches;
     for (int b = 0; b < 3; ++b)
@@ -441,7 +441,7 @@ void TestTrees(testing::Checker& check)
     core.Radii.push_back(0.6);
     const SkeletonTree tree = JoinSkeleton(branches, core);
     const SkeletonTreeStatistics s = ComputeSkeletonTreeStatistics(tree);
-    PrintStatistics("Y with core centre", s);
+    PrintStatistics("Y with core center", s);
     check.Measured("Y: components", s.NumberOfComponents == 1, s.NumberOfComponents, 1);
     check.Measured("Y: ends", s.NumberOfEnds == 3, s.NumberOfEnds, 3);
     check.Measured("Y: junctions", s.NumberOfJunctions == 1, s.NumberOfJunctions, 1);
@@ -451,7 +451,7 @@ void TestTrees(testing::Checker& check)
     {
       junctionType += tree.NodeTypes[v] == SkeletonNodeJunction ? 1 : 0;
     }
-    check.Measured("Y: NodeType 2 on the core centre only",
+    check.Measured("Y: NodeType 2 on the core center only",
       junctionType == 1 && tree.NodeTypes[0] == SkeletonNodeJunction, junctionType, 1);
 
     SkeletonSamples samples = ResampleSkeletonTree(tree, 0.1);
@@ -468,7 +468,7 @@ void TestTrees(testing::Checker& check)
       samples.Points.size() >= s.TotalLength / 0.1 && maximumGap <= 0.1 + 1e-12, maximumGap, 0.1);
   }
   // Core curve with three branches: one in the middle, one near the end of the core (spur to
-  // prune), one with a duplicated point and an offset loop centre. The far core end runs 2.9
+  // prune), one with a duplicated point and an offset loop center. The far core end runs 2.9
   // (3.6 radii, more than SpurRadiusFraction = 3) past its junction: a part of the shape, kept.
   {
     const SkeletonCurve core = StraightCurve({ -4, 0, 0 }, { 3, 0, 0 }, 8, 0.8, 0);
@@ -528,7 +528,7 @@ void TestTrees(testing::Checker& check)
     const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 3, 0, 0 }, 7, 0.8, 0);
     const std::vector<SkeletonCurve> branches{ StraightCurve(
       { -2.0, 0, -4.0 }, { -0.5, 0, -1.0 }, 7, 0.5, 1) };
-    SkeletonTreeOptions unsmoothed;
+    SkeletonTreeParameters unsmoothed;
     unsmoothed.JunctionSmoothingIterations = 0;
     const double before = MaximumTurningAngle(JoinSkeleton(branches, core, unsmoothed));
     const SkeletonTree tree = JoinSkeleton(branches, core);
@@ -539,12 +539,12 @@ void TestTrees(testing::Checker& check)
       after < 0.75 * before && ComputeSkeletonTreeStatistics(tree).IsTree(), after, 0.75 * before);
   }
   // A branch whose loop lies beyond the end of the core's curve (a tail): the curve goes on to
-  // the loop centre's projection, at most MaximumCoreExtensionRadiusFraction radii.
+  // the loop center's projection, at most MaximumCoreExtensionRadiusFraction radii.
   {
     const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 1, 0, 0 }, 9, 0.8, 0);
     auto coreReach = [&core](const std::vector<SkeletonCurve>& branches, double fraction)
     {
-      SkeletonTreeOptions options;
+      SkeletonTreeParameters options;
       options.MaximumCoreExtensionRadiusFraction = fraction;
       const SkeletonTree tree = JoinSkeleton(branches, core, options);
       double reach = -1e9;
@@ -563,7 +563,7 @@ void TestTrees(testing::Checker& check)
     const auto [nearReach, nearTree] = coreReach(near, 2.0);
     const auto [farReach, farTree] = coreReach(far, 2.0);
     const auto [unextended, unextendedTree] = coreReach(near, 0.0);
-    std::printf("   core end at x = 1, loop centre at x = 2 (4): the core reaches x = %.3f (%.3f); "
+    std::printf("   core end at x = 1, loop center at x = 2 (4): the core reaches x = %.3f (%.3f); "
                 "%.3f without extension\n",
       nearReach, farReach, unextended);
     check.Measured("core curve carried on to a loop beyond it",
@@ -573,9 +573,9 @@ void TestTrees(testing::Checker& check)
     check.Measured("MaximumCoreExtensionRadiusFraction 0 attaches at the end",
       unextendedTree && std::abs(unextended - 1.0) < 1e-9, unextended, 1.0);
   }
-  // A loop centre 12 ring spacings above the core, the branch arriving at 45 degrees: smoothing
-  // rounds the corner at the loop centre and leaves the branch where it is: 0.46 spacings at most
-  // (smoothing the link as one edge dragged the loop centre 1.6 spacings towards the junction,
+  // A loop center 12 ring spacings above the core, the branch arriving at 45 degrees: smoothing
+  // rounds the corner at the loop center and leaves the branch where it is: 0.46 spacings at most
+  // (smoothing the link as one edge dragged the loop center 1.6 spacings towards the junction,
   // more the longer the link).
   {
     const SkeletonCurve core = StraightCurve({ -3, 0, 0 }, { 3, 0, 0 }, 7, 0.8, 0);
@@ -655,7 +655,7 @@ void TestMainTip(testing::Checker& check)
     }
     return top;
   };
-  const int levels = NodeRingOptions().NumberOfMainTipLevels;
+  const int levels = NodeRingParameters().NumberOfMainTipLevels;
   // Measured and expected are vertex ids.
   auto ExpectVertex = [&check](int found, int expected, const char* what)
   { check.Measured(what, found == expected, found, expected); };
@@ -751,7 +751,7 @@ int main()
   }
 
   // Cross-section re-centring: points off the axis of the cylinder part, on a polyline tilted
-  // by about 20 degrees, move to the centres of its (elliptic) sections, i.e. onto the axis.
+  // by about 20 degrees, move to the centers of its (elliptic) sections, i.e. onto the axis.
   {
     std::vector<Eigen::Vector3d> points;
     std::vector<double> radii;
@@ -771,32 +771,32 @@ int main()
     }
     std::printf("re-centring: worst distance to the axis %.4f radii (before %.4f)\n", worst,
       AxisDistance(before[1]) / CapsuleRadius);
-    check.Measured("re-centred points lie on the axis (radii)", worst < 0.03, worst, 0.03);
+    check.Measured("re-centered points lie on the axis (radii)", worst < 0.03, worst, 0.03);
     check.True("re-centring keeps both ends",
       points.front() == before.front() && points.back() == before.back());
-    // A point whose neighbourhood holds no closed section (beyond the mesh) stays.
+    // A point whose neighborhood holds no closed section (beyond the mesh) stays.
     std::vector<Eigen::Vector3d> away{ { 10, 0, 1 }, { 10, 0, 1.2 }, { 10, 0, 1.4 } };
     std::vector<double> awayRadii(3, CapsuleRadius);
     check.True("a point away from the mesh stays",
       RecenterOnCrossSections(mesh, away, awayRadii) == 0 && away[1].x() == 10.0);
   }
 
-  // Validation with the direction hint: a ring centre moved back towards the tip is dropped.
+  // Validation with the direction hint: a ring center moved back towards the tip is dropped.
   {
-    std::printf("-- backtracking ring centre\n");
-    BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingOptions());
+    std::printf("-- backtracking ring center\n");
+    BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingParameters());
     rings.Rings[12].Center = rings.Rings[3].Center;
     const BranchPolyline branch = BuildBranchSkeleton(mesh, rings);
-    check.Measured("centres dropped as backtracking", branch.NumberOfBacktrackingRings == 1,
+    check.Measured("centers dropped as backtracking", branch.NumberOfBacktrackingRings == 1,
       branch.NumberOfBacktrackingRings, 1);
   }
 
-  // A hairpin: ten centres out along x, then the way back 0.3 above. The first step back turns
+  // A hairpin: ten centers out along x, then the way back 0.3 above. The first step back turns
   // against the last one by half a radius and the next continues from it: both are kept, where a
-  // drop-only rule lost every centre after the turn (a limb folded by 150 degrees).
+  // drop-only rule lost every center after the turn (a limb folded by 150 degrees).
   {
-    std::printf("-- hairpin of ring centres\n");
-    BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingOptions());
+    std::printf("-- hairpin of ring centers\n");
+    BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingParameters());
     rings.Rings.resize(20);
     for (int t = 0; t < 20; ++t)
     {
@@ -808,23 +808,23 @@ int main()
       ring.Valid = true;
     }
     rings.LoopCenter = Eigen::Vector3d(-0.3, 0.3, 0.0);
-    BranchSkeletonOptions options;
+    BranchSkeletonParameters options;
     options.RecenterOnCrossSections = false;
     options.NumberOfSmoothingIterations = 0;
     const BranchPolyline branch = BuildBranchSkeleton(mesh, rings, options);
-    std::printf("   kept %zu of 20 centres and the loop centre, dropped %d\n",
+    std::printf("   kept %zu of 20 centers and the loop center, dropped %d\n",
       branch.Points.size() - 1, branch.NumberOfBacktrackingRings);
-    check.Measured("every centre of the hairpin kept",
+    check.Measured("every center of the hairpin kept",
       branch.NumberOfBacktrackingRings == 0 && branch.Points.size() == 21,
       branch.NumberOfBacktrackingRings, 0);
     BranchRings spiked = rings;
-    rings.Rings[15].Center = Eigen::Vector3d(0.9, 0.3, 0.0); // one centre off the way back
+    rings.Rings[15].Center = Eigen::Vector3d(0.9, 0.3, 0.0); // one center off the way back
     const BranchPolyline noisy = BuildBranchSkeleton(mesh, rings, options);
-    check.Measured("a single centre off the way back is still dropped",
+    check.Measured("a single center off the way back is still dropped",
       noisy.NumberOfBacktrackingRings == 1 && noisy.Points.size() == 20,
       noisy.NumberOfBacktrackingRings, 1);
     // A spike on the way out, 2.5 radii aside: its step in is no turn back, so it is kept, and
-    // the next centre, dropped, comes back with the one after it; the spike test removes it.
+    // the next center, dropped, comes back with the one after it; the spike test removes it.
     spiked.Rings[5].Center = Eigen::Vector3d(0.5, -0.5, 0.0);
     const BranchPolyline spike = BuildBranchSkeleton(mesh, spiked, options);
     double farthest = 0.0;
@@ -837,10 +837,10 @@ int main()
       farthest, 0.0);
   }
 
-  // Whole capsule: branch + core centre -> a path inside the capsule.
+  // Whole capsule: branch + core center -> a path inside the capsule.
   {
     std::printf("-- capsule tree\n");
-    const BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingOptions());
+    const BranchRings rings = ComputeNodeRings(mesh, segmentIds, 1, tip, {}, NodeRingParameters());
     const BranchPolyline branch = BuildBranchSkeleton(mesh, rings);
     SkeletonCurve branchCurve;
     branchCurve.Points = branch.Points;
@@ -863,12 +863,12 @@ int main()
     PrintStatistics("capsule", s);
     check.Measured("capsule tree: a path (1 component, 2 ends, 0 junctions)",
       s.IsTree() && s.NumberOfEnds == 2 && s.NumberOfJunctions == 0, s.NumberOfEnds, 2);
-    // Nothing merged away: ring centres are ~0.2 radius apart, well beyond the merge distance.
-    // The link to the core centre gains at most JunctionSmoothingNeighbourhood nodes.
+    // Nothing merged away: ring centers are ~0.2 radius apart, well beyond the merge distance.
+    // The link to the core center gains at most JunctionSmoothingNeighborhood nodes.
     const int expected = static_cast<int>(branch.Points.size()) + 1;
-    check.Measured("capsule tree: nodes (branch points + core centre + link nodes)",
+    check.Measured("capsule tree: nodes (branch points + core center + link nodes)",
       s.NumberOfNodes >= expected &&
-        s.NumberOfNodes <= expected + SkeletonTreeOptions().JunctionSmoothingNeighbourhood,
+        s.NumberOfNodes <= expected + SkeletonTreeParameters().JunctionSmoothingNeighborhood,
       s.NumberOfNodes, static_cast<double>(expected));
     const SkeletonSamples samples = ResampleSkeletonTree(tree, 0.02 * CapsuleLength);
     int inside = 0;
@@ -882,7 +882,7 @@ int main()
   }
 
   // A feature point at the bottom of a pocket (an open mouth): the first rings run round the
-  // pocket's wall and rim, their centres in the air. The branch starts below the pocket.
+  // pocket's wall and rim, their centers in the air. The branch starts below the pocket.
   {
     std::printf("-- pocket at the tip\n");
     const TriangleMesh pocket = MakePocketCapsule(40, 40, 10);
@@ -894,19 +894,20 @@ int main()
       pocketIds[v] = pocket.GetPoint(v).z() > BranchThreshold ? 1 : 0;
     }
     const int bottom = pocket.GetNumberOfVertices() - 1;
-    const BranchRings rings = ComputeNodeRings(pocket, pocketIds, 1, bottom, {}, NodeRingOptions());
+    const BranchRings rings =
+      ComputeNodeRings(pocket, pocketIds, 1, bottom, {}, NodeRingParameters());
     const InsideMeshTester tester(pocket);
     auto isInside = [&tester](const Eigen::Vector3d& p) { return tester.IsInside(p); };
     const int first = FindFirstSolidRing(rings, isInside);
-    int airCentres = 0;
+    int airCenters = 0;
     for (int t = 0; t < first; ++t)
     {
-      airCentres += rings.Rings[t].Valid && !InsidePocketCapsule(rings.Rings[t].Center) ? 1 : 0;
+      airCenters += rings.Rings[t].Valid && !InsidePocketCapsule(rings.Rings[t].Center) ? 1 : 0;
     }
-    std::printf("   first solid ring %d of %zu, %d of the centres before it in the air\n", first,
-      rings.Rings.size(), airCentres);
+    std::printf("   first solid ring %d of %zu, %d of the centers before it in the air\n", first,
+      rings.Rings.size(), airCenters);
     check.Measured(
-      "the pocket's rings come first, in the air", first >= 3 && airCentres >= first - 1, first, 3);
+      "the pocket's rings come first, in the air", first >= 3 && airCenters >= first - 1, first, 3);
     const BranchPolyline fromPocket = BuildBranchSkeleton(pocket, rings);
     const BranchPolyline skipped = BuildBranchSkeleton(pocket, rings, {}, first);
     int outside = 0;

@@ -4,7 +4,7 @@
 // synthetic meshes with known distances. Returns 0 when every check passes, 1 otherwise.
 //
 // Relative errors exclude vertices closer to the source than 3 mean edge lengths: there the
-// exact distance is of the order of the discretisation and relative errors are meaningless.
+// exact distance is of the order of the discretization and relative errors are meaningless.
 // Tolerances are ~1.5x the values measured when the test was written (see the printed values).
 #include "DijkstraGeodesics.h"
 #include "FastMarchingGeodesics.h"
@@ -152,7 +152,7 @@ void TestSphere(testing::Checker& check)
 
   // Irregular sphere: intrinsic Delaunay flips must not hurt, clamping is the fallback.
   const TriangleMesh jittered = synthetic::MakeJitteredIcosphere(5, 0.45, 7);
-  GeodesicOptions clampedOptions;
+  GeodesicSolverParameters clampedOptions;
   clampedOptions.HeatIntrinsicDelaunay = false;
   const HeatGeodesicSolver delaunayHeat(jittered);
   const HeatGeodesicSolver clampedHeat(jittered, clampedOptions);
@@ -231,7 +231,7 @@ void TestObtuseStrip(testing::Checker& check)
   const int source = mesh.GetNumberOfVertices() / 2;
   auto exact = [&](int v) { return (mesh.GetPoint(v) - mesh.GetPoint(source)).norm(); };
   const double exclusion = 3.0 * mesh.GetMeanEdgeLength();
-  GeodesicOptions clampedOptions;
+  GeodesicSolverParameters clampedOptions;
   clampedOptions.HeatIntrinsicDelaunay = false;
   const HeatGeodesicSolver delaunayHeat(mesh);
   const HeatGeodesicSolver clampedHeat(mesh, clampedOptions);
@@ -361,7 +361,7 @@ void TestCylinder(testing::Checker& check)
   for (HeatBoundaryCondition condition :
     { HeatBoundaryCondition::Average, HeatBoundaryCondition::Neumann })
   {
-    GeodesicOptions options;
+    GeodesicSolverParameters options;
     options.HeatBoundary = condition;
     const HeatGeodesicSolver heat(mesh, options);
     const ErrorStatistics middle = RelativeError(
@@ -427,7 +427,7 @@ void TestHeatAccuracyCheck(testing::Checker& check)
   decimated.push_back(6.0);
   const TriangleMesh fine = MakeRingCylinder(uniform, 64);
   const TriangleMesh coarse = MakeRingCylinder(decimated, 64);
-  GeodesicOptions unsplit; // the raw heat method, without splitting the long edges
+  GeodesicSolverParameters unsplit; // the raw heat method, without splitting the long edges
   unsplit.HeatLongEdgeFactor = 0.0;
   const HeatGeodesicSolver fineHeat(fine, unsplit);
   const HeatGeodesicSolver coarseHeat(coarse, unsplit);
@@ -496,8 +496,8 @@ void TestHeatAccuracyCheck(testing::Checker& check)
         (m.GetPoint(t[1]) - m.GetPoint(t[0])).cross(m.GetPoint(t[2]) - m.GetPoint(t[0]));
       total += 0.5 * n.norm();
       // Outward on the cylinder: the normal points away from the axis.
-      const Eigen::Vector3d centre = (m.GetPoint(t[0]) + m.GetPoint(t[1]) + m.GetPoint(t[2])) / 3.0;
-      normalSum.x() += n.dot(Eigen::Vector3d(centre.x(), centre.y(), 0.0)) > 0.0 ? 1.0 : -1.0;
+      const Eigen::Vector3d center = (m.GetPoint(t[0]) + m.GetPoint(t[1]) + m.GetPoint(t[2])) / 3.0;
+      normalSum.x() += n.dot(Eigen::Vector3d(center.x(), center.y(), 0.0)) > 0.0 ? 1.0 : -1.0;
     }
     return total;
   };
@@ -684,7 +684,7 @@ void TestFastMarching(testing::Checker& check)
     const TriangleMesh mesh = synthetic::MakeObtuseStrip(60, 300, 1.0, 0.5);
     const int source = mesh.GetNumberOfVertices() / 2;
     const FastMarchingGeodesicSolver solver(mesh);
-    FastMarchingOptions noUnfolding;
+    FastMarchingParameters noUnfolding;
     noUnfolding.MaximumUnfoldings = 0;
     noUnfolding.ReopenLimit = 0;
     const FastMarchingGeodesicSolver plain(mesh, noUnfolding);

@@ -70,7 +70,7 @@ struct MeshOracle
 
 /**
  * A capsule (tube with hemispherical caps) of the given length and radius whose axis follows a
- * centreline that is straight, or bent by `bendAngle` over an arc of `bendLength` in its middle
+ * centerline that is straight, or bent by `bendAngle` over an arc of `bendLength` in its middle
  * (an elbow). Same connectivity for every pose, so vertex i corresponds across poses.
  */
 TriangleMesh MakeCapsule(
@@ -96,35 +96,35 @@ TriangleMesh MakeCapsule(
     profile.emplace_back(length + radius * std::cos(phi), radius * std::sin(phi));
   }
 
-  // Centreline frame at axial coordinate a: straight before the bend, an arc in the x-y plane,
+  // Centerline frame at axial coordinate a: straight before the bend, an arc in the x-y plane,
   // straight after it.
   const double bendStart = 0.5 * (length - bendLength);
-  auto frame = [&](double a, Eigen::Vector3d& centre, Eigen::Vector3d& tangent)
+  auto frame = [&](double a, Eigen::Vector3d& center, Eigen::Vector3d& tangent)
   {
     if (bendAngle == 0.0 || a <= bendStart)
     {
-      centre = Eigen::Vector3d(a, 0, 0);
+      center = Eigen::Vector3d(a, 0, 0);
       tangent = Eigen::Vector3d::UnitX();
       return;
     }
     const double bendRadius = bendLength / bendAngle;
     const double angle = bendAngle * std::min(1.0, (a - bendStart) / bendLength);
-    centre = Eigen::Vector3d(
+    center = Eigen::Vector3d(
       bendStart + bendRadius * std::sin(angle), bendRadius * (1.0 - std::cos(angle)), 0.0);
     tangent = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
     if (a > bendStart + bendLength)
     {
-      centre += (a - bendStart - bendLength) * tangent;
+      center += (a - bendStart - bendLength) * tangent;
     }
   };
   auto place = [&](double a, double ringRadius, double theta)
   {
-    Eigen::Vector3d centre, tangent;
+    Eigen::Vector3d center, tangent;
     // Caps beyond the ends continue the end tangents.
     const double clamped = std::min(std::max(a, 0.0), length);
-    frame(clamped, centre, tangent);
+    frame(clamped, center, tangent);
     const Eigen::Vector3d normal(-tangent.y(), tangent.x(), 0.0);
-    return Eigen::Vector3d(centre + (a - clamped) * tangent +
+    return Eigen::Vector3d(center + (a - clamped) * tangent +
       ringRadius * (std::cos(theta) * normal + std::sin(theta) * Eigen::Vector3d::UnitZ()));
   };
 
@@ -198,11 +198,11 @@ void TestProcrustes(testing::Checker& check)
 
   const double rigidRms = AlignProcrustes(points, rigid).RootMeanSquareDistance;
   const double mirroredRms = AlignProcrustes(points, mirrored).RootMeanSquareDistance;
-  ProcrustesOptions noReflection;
+  ProcrustesParameters noReflection;
   noReflection.AllowReflection = false;
   const double mirroredProperRms =
     AlignProcrustes(points, mirrored, noReflection).RootMeanSquareDistance;
-  ProcrustesOptions scaling;
+  ProcrustesParameters scaling;
   scaling.AllowScaling = true;
   const ProcrustesResult scaledResult = AlignProcrustes(points, scaled, scaling);
   std::printf("  RMS rigid %.3g, reflected %.3g, reflected without reflection %.3g, scaled %.3g "

@@ -308,7 +308,7 @@ void CheckPosePair(testing::Checker& check)
     worst <= 3.0 * edge, "worst " + std::to_string(worst / edge) + " edges");
 }
 
-/// A small "ear" next to the root of a long limb. A large neighbourhood (rho = 0.3 D) reaches
+/// A small "ear" next to the root of a long limb. A large neighborhood (rho = 0.3 D) reaches
 /// that limb, whose sums are larger, so the ear is shielded (the paper's section 6); the default
 /// (0.1 D) and FineFeatures (0.04 D) find it, without a spurious feature on the body.
 void CheckFineFeatures(testing::Checker& check)
@@ -330,7 +330,7 @@ void CheckFineFeatures(testing::Checker& check)
   const auto solver = CreateGeodesicSolver(GeodesicMethod::Heat, mesh);
   const LandmarkMDSResult mds = EmbedMesh(mesh, *solver);
   FeaturePointParameters coarse;
-  coarse.NeighbourhoodFraction = 0.3;
+  coarse.NeighborhoodFraction = 0.3;
   FeaturePointParameters standard;
   FeaturePointParameters fine;
   fine.FineFeatures = true;

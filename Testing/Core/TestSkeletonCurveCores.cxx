@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of the skeleton-curve cores without VTK: the soft k-segments principal curve, the central
-// rings of a core whose centroid is outside it, the generalised winding number and
+// rings of a core whose centroid is outside it, the generalized winding number and
 // MovePointInside. Prints the measured values; returns 0 when every check passes.
 #include "CentralRings.h"
 #include "InsideMesh.h"
@@ -196,7 +196,7 @@ void TestPrincipalCurve(testing::Checker& check)
   check.True("helix: greedy + 2-opt finds the exact ordering's cost",
     std::abs(greedyFit.ConnectionCost - helixFit.ConnectionCost) <= 1e-9 * helixFit.ConnectionCost);
 
-  // Fixed end points: the connecting-ring centres of a core.
+  // Fixed end points: the connecting-ring centers of a core.
   PrincipalCurveParameters fixedEnds;
   fixedEnds.StartPoint = helix(0.0) + Eigen::Vector3d(0.0, 0.0, -0.2);
   fixedEnds.EndPoint = helix(1.0) + Eigen::Vector3d(0.0, 0.0, 0.2);
@@ -248,7 +248,7 @@ void TestPrincipalCurve(testing::Checker& check)
     check.True("deterministic: identical polylines on a second run", identical);
   }
 
-  // Few points, as in the paper's use on ring centres: 7 noiseless points on the L, fixed ends.
+  // Few points, as in the paper's use on ring centers: 7 noiseless points on the L, fixed ends.
   {
     std::vector<Eigen::Vector3d> points;
     for (int i = 1; i <= 7; ++i)
@@ -264,9 +264,9 @@ void TestPrincipalCurve(testing::Checker& check)
     {
       worst = std::max(worst, DistanceToPolyline(q, fit.Polyline));
     }
-    std::printf("  7 ring centres on the L: k = %d, %zu vertices, worst centre distance %.2e\n",
+    std::printf("  7 ring centers on the L: k = %d, %zu vertices, worst center distance %.2e\n",
       fit.NumberOfSegments, fit.Polyline.size(), worst);
-    check.True("few points: the line passes through the centres", fit.Success && worst < 1e-6);
+    check.True("few points: the line passes through the centers", fit.Success && worst < 1e-6);
   }
 
   // Invalid input.
@@ -296,19 +296,19 @@ void TestCentralRings(testing::Checker& check)
   for (int i = 0; i <= along; ++i)
   {
     const double a = a0 + (a1 - a0) * i / along;
-    const Eigen::Vector3d centre = bend * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    const Eigen::Vector3d center = bend * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
     const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
     for (int j = 0; j < around; ++j)
     {
       const double b = 2.0 * Pi * j / around;
       vertices.push_back(
-        centre + tube * (std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitZ()));
+        center + tube * (std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitZ()));
     }
   }
   for (int end = 0; end < 2; ++end) // hemispherical caps
   {
     const double a = end == 0 ? a0 : a1;
-    const Eigen::Vector3d centre = bend * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    const Eigen::Vector3d center = bend * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
     const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
     const Eigen::Vector3d outward =
       (end == 0 ? 1.0 : -1.0) * Eigen::Vector3d(std::sin(a), -std::cos(a), 0.0);
@@ -319,7 +319,7 @@ void TestCentralRings(testing::Checker& check)
       {
         const double b = 2.0 * Pi * j / around;
         const Eigen::Vector3d side = std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitZ();
-        vertices.push_back(centre + tube * (std::cos(polar) * side + std::sin(polar) * outward));
+        vertices.push_back(center + tube * (std::cos(polar) * side + std::sin(polar) * outward));
       }
     }
   }
@@ -356,23 +356,23 @@ void TestCentralRings(testing::Checker& check)
       worstRadiusError = std::max(worstRadiusError, std::abs(rings.Radii[t] - tube) / tube);
     }
   }
-  std::printf("  ring centres: worst distance to the axis %.3f (%.0f%% of the tube radius), "
+  std::printf("  ring centers: worst distance to the axis %.3f (%.0f%% of the tube radius), "
               "middle-half radii within %.1f%% of the tube radius\n",
     worstOffset, 100.0 * worstOffset / tube, 100.0 * worstRadiusError);
-  // The end slabs cut the bent tube obliquely and hold only its outer side: their centres are
+  // The end slabs cut the bent tube obliquely and hold only its outer side: their centers are
   // off the axis (the paper's method), but still inside.
-  check.True("every ring centre lies inside the core", worstOffset < tube);
-  check.True("ring centres are ordered along the core", ordered);
+  check.True("every ring center lies inside the core", worstOffset < tube);
+  check.True("ring centers are ordered along the core", ordered);
   check.True("middle-half ring radii match the tube radius", worstRadiusError < 0.15);
 
-  // The paper then fits the KS principal curve through the ring centres.
+  // The paper then fits the KS principal curve through the ring centers.
   const PrincipalCurveResult curve = FitPrincipalCurve(rings.Centers);
   double worstCurve = 0.0;
   for (const Eigen::Vector3d& p : Resample(curve.Polyline, 400))
   {
     worstCurve = std::max(worstCurve, DistanceToArc(p, bend, a0, a1));
   }
-  std::printf("  principal curve through the centres: k = %d, worst distance to the axis %.3f\n",
+  std::printf("  principal curve through the centers: k = %d, worst distance to the axis %.3f\n",
     curve.NumberOfSegments, worstCurve);
   check.True("the core's curve stays inside the core", curve.Success && worstCurve < tube);
 
@@ -409,7 +409,7 @@ void TestPrincipalAxes(testing::Checker& check)
   check.True("unweighted: the crowded poles make the z axis the longest",
     plain.Success && plainRatio > 1.3 && std::abs(plain.Axes.col(0).z()) > 0.99);
   check.True("area-weighted: the sphere is round", weighted.Success && weightedRatio < 1.02);
-  check.True("area-weighted centre at the sphere's centre", weighted.Center.norm() < 1e-9);
+  check.True("area-weighted center at the sphere's center", weighted.Center.norm() < 1e-9);
   const std::vector<double> zeros(points.size(), 0.0);
   check.True("weights summing to zero fail", !ComputePrincipalAxes(points, &zeros).Success);
   check.True("empty input fails", !ComputePrincipalAxes({}).Success);
@@ -448,25 +448,25 @@ void TestCentralRingsOnStraightenedCore(testing::Checker& check)
   auto worst = [&](const CentralRingsResult& rings)
   {
     double offset = 0.0;
-    for (const Eigen::Vector3d& centre : rings.Centers)
+    for (const Eigen::Vector3d& center : rings.Centers)
     {
-      offset = std::max(offset, distanceToL(centre));
+      offset = std::max(offset, distanceToL(center));
     }
     return offset;
   };
   const CentralRingsResult inPlace = ComputeCentralRings(posed);
   const CentralRingsResult straight = ComputeCentralRings(straightened, {}, &posed);
-  std::printf("  worst ring centre from the L's axis: cut in place %.3f, cut on the straightened "
+  std::printf("  worst ring center from the L's axis: cut in place %.3f, cut on the straightened "
               "copy %.3f (tube radius %.2f); axis ratio %.2f and %.2f\n",
     worst(inPlace), worst(straight), tube, inPlace.AxisDeviations(0) / inPlace.AxisDeviations(1),
     straight.AxisDeviations(0) / straight.AxisDeviations(1));
   // Measured 0.80 and 0.00 tube radii.
-  check.True("cut in place, slabs across both arms pull centres half a radius off the L's axis",
+  check.True("cut in place, slabs across both arms pull centers half a radius off the L's axis",
     inPlace.Success && worst(inPlace) > 0.5 * tube);
-  check.True("cut on the straightened copy, every centre stays on the L's axis",
+  check.True("cut on the straightened copy, every center stays on the L's axis",
     straight.Success && worst(straight) < 0.1 * tube);
   const std::vector<Eigen::Vector3d> fewer(posed.begin(), posed.end() - 1);
-  check.True("centre positions of another size fail",
+  check.True("center positions of another size fail",
     !ComputeCentralRings(straightened, {}, &fewer).Success);
 }
 
@@ -554,7 +554,7 @@ void CheckClassification(testing::Checker& check, const InsideMeshTester& tester
 
 void TestWindingNumber(testing::Checker& check)
 {
-  std::printf("Generalised winding number\n");
+  std::printf("Generalized winding number\n");
   Noise noise(7);
   auto randomDirection = [&]() { return noise.Gaussian3().normalized(); };
 
@@ -611,7 +611,7 @@ void TestWindingNumber(testing::Checker& check)
       check, tester, inside, outside, "cube (incl. 1e-7 from faces, edges, corner)", 1e-6);
   }
 
-  // Torus (genus 1): the hole's centre is outside.
+  // Torus (genus 1): the hole's center is outside.
   {
     const TriangleMesh torus = synthetic::MakeTorus(2.0, 0.5, 64, 24);
     const InsideMeshTester tester(torus);
@@ -657,13 +657,13 @@ void TestWindingNumber(testing::Checker& check)
     }
     const Eigen::Vector3d hole = sphere.GetPoint(0);
     const double atHole = tester.ComputeWindingNumber(0.97 * hole);
-    const double centre = tester.ComputeWindingNumber(Eigen::Vector3d::Zero());
+    const double center = tester.ComputeWindingNumber(Eigen::Vector3d::Zero());
     std::printf("  icosphere minus %d triangles: inside (r < 0.8) w >= %.4f, outside (r > 1.2) w "
-                "<= %.4f, centre %.4f, just inside the hole %.3f, vs brute force %.1e\n",
-      removed, lowestInside, highestOutside, centre, atHole, worstAgainstBrute);
+                "<= %.4f, center %.4f, just inside the hole %.3f, vs brute force %.1e\n",
+      removed, lowestInside, highestOutside, center, atHole, worstAgainstBrute);
     check.True("holed sphere: graceful classification", lowestInside > 0.9 && highestOutside < 0.1);
     check.True(
-      "holed sphere: centre loses only the hole's solid angle", std::abs(centre - 0.998) < 0.002);
+      "holed sphere: center loses only the hole's solid angle", std::abs(center - 0.998) < 0.002);
     check.True("holed sphere: hierarchy equals brute force", worstAgainstBrute <= 1e-9);
   }
 
@@ -818,7 +818,7 @@ void TestMovePointInside(testing::Checker& check)
   check.True("C prism is closed and outward: its ring centroid is outside",
     std::abs(insideWinding - 1.0) < 1e-9 && std::abs(centroidWinding) < 1e-9);
 
-  // The largest ball centred in the plane z = 2 has radius 0.5 (half the C's width) on the
+  // The largest ball centered in the plane z = 2 has radius 0.5 (half the C's width) on the
   // middle circle r = 1.5.
   auto report = [&](const char* what, const Eigen::Vector3d& start)
   {
@@ -835,7 +835,7 @@ void TestMovePointInside(testing::Checker& check)
   const MovePointInsideResult fromCentroid = report("from the centroid", centroid);
   check.True("centroid outside: moved inside",
     fromCentroid.Success && fromCentroid.Moved && fromCentroid.WindingNumber > 0.5);
-  check.True("centroid outside: centre of the largest inscribed ball in the ring's plane",
+  check.True("centroid outside: center of the largest inscribed ball in the ring's plane",
     std::abs(fromCentroid.Depth - 0.5) < 0.01 &&
       std::abs(std::hypot(fromCentroid.Point.x(), fromCentroid.Point.y()) - 1.5) < 0.01 &&
       std::abs(fromCentroid.Point.z() - 2.0) < 1e-9);

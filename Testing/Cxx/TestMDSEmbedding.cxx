@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMDSEmbedding: pose invariance on a straight and a bent needle with the same connectivity,
 // the output's arrays and cells, stress, determinism, orientation, components and errors.
-#include "ProcrustesAlignment.h"
 #include "FilterTestUtilities.h"
 #include "MeshSkeletonTestUtilities.h"
+#include "ProcrustesAlignment.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -62,7 +62,7 @@ double RmsAfterAlignment(const Eigen::MatrixX3d& moving, const Eigen::MatrixX3d&
 
 /**
  * A needle along z (ellipsoid of radii Radius, Radius, 2) and the same mesh bent by 90 degrees at
- * a joint in its middle: the centre line c(s) keeps its length (unit speed, turning by
+ * a joint in its middle: the center line c(s) keeps its length (unit speed, turning by
  * theta(s) = pi/2 smoothstep((s + 0.5) / 1)) and a point at offset x in the bending plane goes to
  * c(z) + x n(z). The map stretches the outside of the joint and compresses the inside by up to
  * Radius times the curvature, so the thinner the needle, the closer to an isometry.
@@ -78,7 +78,7 @@ double JointAngle(double s)
 
 vtkSmartPointer<vtkPolyData> BendNeedle(vtkPolyData* straight)
 {
-  // Centre line by the trapezoidal rule on a fine grid, interpolated linearly.
+  // Center line by the trapezoidal rule on a fine grid, interpolated linearly.
   constexpr int Steps = 8000;
   std::vector<double> cx(Steps + 1, 0.0), cz(Steps + 1, 0.0);
   const double ds = 2.0 * HalfLength / Steps;
@@ -253,7 +253,7 @@ int TestMDSEmbedding(int, char*[])
     if (stress)
     {
       const double before = stress->GetTuple1(0), after = stress->GetTuple1(1);
-      std::cout << name << "normalised stress " << before << " -> " << after << ", "
+      std::cout << name << "normalized stress " << before << " -> " << after << ", "
                 << (seconds ? seconds->GetTuple1(0) : 0.0) << " s\n";
       check.True(name + "stress after <= before, both finite and positive",
         std::isfinite(before) && after > 0.0 && after <= before,

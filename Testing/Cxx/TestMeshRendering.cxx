@@ -60,7 +60,7 @@ int TestMeshRendering(int argc, char* argv[])
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
-  const double colours[2][3] = { { 0.85, 0.45, 0.25 }, { 0.3, 0.5, 0.8 } };
+  const double colors[2][3] = { { 0.85, 0.45, 0.25 }, { 0.3, 0.5, 0.8 } };
   vtkAlgorithm* meshes[2] = { cube, torus };
   for (int i = 0; i < 2; ++i)
   {
@@ -69,7 +69,7 @@ int TestMeshRendering(int argc, char* argv[])
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(colours[i][0], colours[i][1], colours[i][2]);
+    actor->GetProperty()->SetColor(colors[i][0], colors[i][1], colors[i][2]);
     actor->GetProperty()->EdgeVisibilityOn();
     actor->GetProperty()->SetEdgeColor(0.1, 0.1, 0.1);
     renderer->AddActor(actor);

@@ -124,7 +124,7 @@ int TestMeshSkeleton(int, char*[])
     parameters.OversamplingFactor = 2.0;
     const auto shape = meshskeleton::synthetic::MakeArticulatedShape(parameters);
     const meshskeleton::TriangleMesh mesh = meshskeleton::synthetic::ToTriangleMesh(shape.PolyData);
-    meshskeleton::GeodesicOptions unsplit;
+    meshskeleton::GeodesicSolverParameters unsplit;
     unsplit.HeatLongEdgeFactor = 0.0;
     const double before = meshskeleton::CheckHeatAccuracy(
       meshskeleton::HeatGeodesicSolver(mesh, unsplit), mesh, 0, 0.05)
@@ -192,7 +192,7 @@ int TestMeshSkeleton(int, char*[])
     check.True(name + ": branch lengths within 10%", comparison.WorstLengthDeviation <= 0.1,
       std::to_string(comparison.WorstLengthDeviation));
   }
-  // A round core is its centre; RoundCoreAxisRatio 1 fits a curve through it all the same.
+  // A round core is its center; RoundCoreAxisRatio 1 fits a curve through it all the same.
   {
     const auto shape = meshskeleton::synthetic::MakeArticulatedShape(
       meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 60.0, 4000, 0.0));
@@ -215,7 +215,7 @@ int TestMeshSkeleton(int, char*[])
     check.True("RoundCoreAxisRatio 1 gives the sphere a core curve", corePoints[1] > 1,
       std::to_string(corePoints[1]));
   }
-  // A sphere has no branch: its skeleton is its centre, a single point, which is inside (the
+  // A sphere has no branch: its skeleton is its center, a single point, which is inside (the
   // length-weighted inside fraction of a skeleton without length used to read 0).
   {
     vtkNew<vtkSphereSource> sphere;
@@ -230,7 +230,7 @@ int TestMeshSkeleton(int, char*[])
               << filter->GetInsideFraction() << "\n";
     check.Equal(
       "a sphere's skeleton is one point", skeleton->GetNumberOfPoints(), static_cast<vtkIdType>(1));
-    check.True("a sphere's centre counts as inside", filter->GetInsideFraction() == 1.0,
+    check.True("a sphere's center counts as inside", filter->GetInsideFraction() == 1.0,
       std::to_string(filter->GetInsideFraction()));
   }
   // The stages one by one give the composite's skeleton: vtkProminentSegmentation leaves S_MDS

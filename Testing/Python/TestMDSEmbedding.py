@@ -58,7 +58,7 @@ for path in paths:
     stress = field.GetArray("NormalizedStress")
     print(
         f"{os.path.basename(path)}: {output.GetNumberOfPoints()} vertices, "
-        f"{field.GetArray('MDSSeconds').GetValue(0):.2f} s, normalised stress "
+        f"{field.GetArray('MDSSeconds').GetValue(0):.2f} s, normalized stress "
         f"{stress.GetValue(0):.5f} -> {stress.GetValue(1):.5f}"
     )
     name = os.path.basename(path)

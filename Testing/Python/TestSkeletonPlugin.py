@@ -101,11 +101,11 @@ check("output port names",
       == ["Skeleton", "Segmented Mesh", "Feature Points"],
       str([skeleton_filter.GetOutputPortName(i) for i in range(3)]))
 
-# Shown, the segmented mesh is a surface coloured by SegmentId (its active scalars).
+# Shown, the segmented mesh is a surface colored by SegmentId (its active scalars).
 view = CreateRenderView()
 display = Show(OutputPort(skeleton_filter, 1), view)
 coloring = list(display.ColorArrayName)
-check("segmented mesh is shown as Surface coloured by SegmentId",
+check("segmented mesh is shown as Surface colored by SegmentId",
       display.Representation == "Surface" and coloring == ["POINTS", "SegmentId"],
       f"{display.Representation}, {coloring}")
 skeleton_display = Show(OutputPort(skeleton_filter, 0), view)

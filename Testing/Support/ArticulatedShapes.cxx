@@ -220,8 +220,8 @@ bool BuildSkeleton(
 }
 
 /// Samples the implicit function on `image` (two threads over z slabs). Blocks of 8^3 voxels
-/// whose centre is farther from the surface than the block's half diagonal (plus two voxels)
-/// have one sign throughout (the field is 1-Lipschitz) and take the centre value, which keeps
+/// whose center is farther from the surface than the block's half diagonal (plus two voxels)
+/// have one sign throughout (the field is 1-Lipschitz) and take the center value, which keeps
 /// the signs right and leaves the interpolation on sign-changing edges exact.
 void SampleImplicitFunction(const Skeleton& skeleton, vtkImageData* image)
 {
@@ -252,11 +252,11 @@ void SampleImplicitFunction(const Skeleton& skeleton, vtkImageData* image)
           const int end[3] = { std::min(begin[0] + BlockSize, dimensions[0]),
             std::min(begin[1] + BlockSize, dimensions[1]),
             std::min(begin[2] + BlockSize, dimensions[2]) };
-          const Eigen::Vector3d centre(origin[0] + (begin[0] + 0.5 * BlockSize) * spacing[0],
+          const Eigen::Vector3d center(origin[0] + (begin[0] + 0.5 * BlockSize) * spacing[0],
             origin[1] + (begin[1] + 0.5 * BlockSize) * spacing[1],
             origin[2] + (begin[2] + 0.5 * BlockSize) * spacing[2]);
-          const double centreValue = ImplicitFunction(skeleton, centre);
-          const bool uniform = std::abs(centreValue) > 1.2 * halfDiagonal + 2.0 * spacing[0];
+          const double centerValue = ImplicitFunction(skeleton, center);
+          const bool uniform = std::abs(centerValue) > 1.2 * halfDiagonal + 2.0 * spacing[0];
           for (int k = begin[2]; k < end[2]; ++k)
           {
             for (int j = begin[1]; j < end[1]; ++j)
@@ -267,7 +267,7 @@ void SampleImplicitFunction(const Skeleton& skeleton, vtkImageData* image)
                   static_cast<vtkIdType>(dimensions[0]) *
                     (j + static_cast<vtkIdType>(dimensions[1]) * k);
                 values[index] = static_cast<float>(uniform
-                    ? centreValue
+                    ? centerValue
                     : ImplicitFunction(skeleton,
                         Eigen::Vector3d(origin[0] + i * spacing[0], origin[1] + j * spacing[1],
                           origin[2] + k * spacing[2])));
@@ -364,7 +364,7 @@ void RemoveUnusedPoints(
   points.swap(used);
 }
 
-/// Area-weighted vertex normals (unnormalised sums of triangle normals, then normalised).
+/// Area-weighted vertex normals (unnormalized sums of triangle normals, then normalized).
 std::vector<Eigen::Vector3d> ComputeVertexNormals(
   const std::vector<Eigen::Vector3d>& points, const std::vector<std::array<int, 3>>& triangles)
 {

@@ -18,8 +18,8 @@
  * non-manifold edges and the Euler characteristic with its own edge count).
  *
  * Known axes: the body axis (capsule segment) and, per limb, the polyline from its attachment
- * point (where the limb axis leaves the body surface) through the joints to the tip (centre of
- * the end cap; the surface tip lies TipRadius further). Every vertex is labelled with the limb
+ * point (where the limb axis leaves the body surface) through the joints to the tip (center of
+ * the end cap; the surface tip lies TipRadius further). Every vertex is labeled with the limb
  * it belongs to (nearest bone by surface distance |x - axis| - radius) and its arc-length
  * parameter along that limb (0 at the attachment, 1 at the tip), which gives tests the "true
  * segment" of every vertex.
@@ -52,13 +52,13 @@ enum class LimbPose
   Arc,      ///< ArcSegments segments turning JointAngleDegrees in total (a circular arc)
 };
 
-/// One limb. Lengths are measured along the axis from the attachment point to the tip centre.
+/// One limb. Lengths are measured along the axis from the attachment point to the tip center.
 struct LimbSpecification
 {
   /// Direction from the root point (on the body axis) to the attachment point, then of the
-  /// first limb segment. Normalised by the generator.
+  /// first limb segment. Normalized by the generator.
   Eigen::Vector3d Direction = Eigen::Vector3d::UnitX();
-  /// Where the limb's root lies on the body axis: -1 first end of the capsule segment, 0 centre,
+  /// Where the limb's root lies on the body axis: -1 first end of the capsule segment, 0 center,
   /// +1 other end.
   double BodyAxisParameter = 0.0;
   double Length = 2.5;

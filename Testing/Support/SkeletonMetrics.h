@@ -50,7 +50,7 @@ struct PoseComparison
 {
   bool SameEnds = false;
   bool SameJunctions = false;
-  /// Branches whose feature points are mutual nearest neighbours (positions of pose A), within
+  /// Branches whose feature points are mutual nearest neighbors (positions of pose A), within
   /// 5% of pose A's bounding-box diagonal, and the larger of the two branch counts.
   int MatchedBranches = 0;
   int Branches = 0;

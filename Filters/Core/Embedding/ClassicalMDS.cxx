@@ -84,16 +84,16 @@ void ComputeTopEigenpairs(
 }
 
 /// The top three eigenpairs of B = -1/2 J Delta^2 J (double centring) of the squared distances
-/// Delta^2 (centred in place); returns the column means of Delta^2.
+/// Delta^2 (centered in place); returns the column means of Delta^2.
 Eigen::VectorXd ComputeClassicalEigenpairs(
-  Eigen::MatrixXd centred, Eigen::VectorXd& eigenvalues, Eigen::MatrixXd& eigenvectors)
+  Eigen::MatrixXd centered, Eigen::VectorXd& eigenvalues, Eigen::MatrixXd& eigenvectors)
 {
-  Eigen::VectorXd mean = centred.colwise().mean().transpose();
+  Eigen::VectorXd mean = centered.colwise().mean().transpose();
   const double grandMean = mean.mean();
-  centred.colwise() -= mean;
-  centred.rowwise() -= mean.transpose();
-  centred = (-0.5 * (centred.array() + grandMean)).matrix();
-  ComputeTopEigenpairs(centred, 3, eigenvalues, eigenvectors);
+  centered.colwise() -= mean;
+  centered.rowwise() -= mean.transpose();
+  centered = (-0.5 * (centered.array() + grandMean)).matrix();
+  ComputeTopEigenpairs(centered, 3, eigenvalues, eigenvectors);
   return mean;
 }
 

@@ -120,7 +120,7 @@ int GetFirstLandmark(int numberOfVertices, std::uint32_t seed)
 }
 
 // Rounds of more than one landmark: after the first candidate (the true farthest vertex), each
-// further candidate maximises min(distance to the landmarks, lower bound of the distance to the
+// further candidate maximizes min(distance to the landmarks, lower bound of the distance to the
 // candidates of this round), the bound being max_l |D(v, l) - D(c, l)| (triangle inequality),
 // so candidates of one round do not cluster although their rows are not known yet.
 std::string SampleFarthestPoints(int numberOfVertices, int numberOfLandmarks, std::uint32_t seed,

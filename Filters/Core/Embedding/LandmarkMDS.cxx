@@ -52,7 +52,7 @@ private:
   /// configuration it started from) into StressHistory and IterationsDone, stopping at
   /// RelativeTolerance; false when the progress asks to abort.
   bool RunStressIterations(const std::function<double()>& iterate, LandmarkMDSResult& result) const;
-  /// The normalised stress of the result's points against its rows.
+  /// The normalized stress of the result's points against its rows.
   double MeasureStress(const LandmarkMDSResult& result) const
   {
     return ComputeNormalizedStress(

@@ -6,7 +6,7 @@
  *        FarthestPointSampling (step 1), ClassicalMDS (step 2) and Smacof (step 3).
  *
  * The paper (Sun, Pan, Wei, section 3.1) maps the mesh into 3-D so that Euclidean distances
- * d_ij approximate geodesic distances delta_ij, by 30-50 iterations of stress minimisation on
+ * d_ij approximate geodesic distances delta_ij, by 30-50 iterations of stress minimization on
  * the full N x N geodesic matrix, which costs O(N^2) time and memory. This core keeps that idea
  * at O(N * NumberOfLandmarks):
  *
@@ -28,7 +28,7 @@
  *      landmarks: y_l <- (1/N) sum_i [ x_i + delta_il (y_l - x_i) / ||y_l - x_i|| ]
  *    Why it never increases sigma: with Y fixed, sigma splits into one term per vertex; the
  *    Cauchy-Schwarz bound ||x - y|| >= (x - y).(z - y)/||z - y|| (equality at x = z) majorises
- *    the only non-convex part, and the update is the exact minimiser of that quadratic
+ *    the only non-convex part, and the update is the exact minimizer of that quadratic
  *    majoriser, so sigma(x_new) <= majoriser(x_new) <= majoriser(z) = sigma(z). The landmark
  *    half-step is the same argument with the roles swapped. Memory stays O(N * L).
  *
@@ -97,7 +97,7 @@ struct LandmarkMDSParameters
   int NumberOfLandmarks = 64;
   /// Stress iterations; the paper uses 30-50, we take the middle.
   int NumberOfIterations = 40;
-  /// Stop early when the normalised stress decreases by less than this fraction of itself in
+  /// Stop early when the normalized stress decreases by less than this fraction of itself in
   /// one iteration; 0 (default) always runs NumberOfIterations, as the paper does.
   double RelativeTolerance = 0.0;
   /// Chooses the first landmark: vertex (mt19937(seed)() mod N). Same seed -> same output.
@@ -141,12 +141,12 @@ struct LandmarkMDSResult
   /// column i (vertex i to all landmarks) is contiguous, which the refinement streams through.
   /// Kept so that later stages (geodesic sums) need not recompute them.
   Eigen::MatrixXf LandmarkDistances;
-  /// Normalised stress sum (d - delta)^2 / sum delta^2 of Points against the rows of
+  /// Normalized stress sum (d - delta)^2 / sum delta^2 of Points against the rows of
   /// LandmarkIds (landmark path: the N x L vertex-landmark pairs; full path: all pairs),
-  /// after the classical/Nystrom initialisation and after refinement.
+  /// after the classical/Nystrom initialization and after refinement.
   double NormalizedStressBefore = 0.0;
   double NormalizedStressAfter = 0.0;
-  /// The refinement's own objective (normalised), before each iteration and at the end.
+  /// The refinement's own objective (normalized), before each iteration and at the end.
   /// Non-increasing up to floating-point rounding (see the file comment); for the landmark
   /// path it is measured with the landmark copies y_l, so its last value can differ slightly
   /// from NormalizedStressAfter.

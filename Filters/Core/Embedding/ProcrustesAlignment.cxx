@@ -9,8 +9,8 @@
 namespace meshskeleton
 {
 
-ProcrustesResult AlignProcrustes(
-  const Eigen::MatrixX3d& moving, const Eigen::MatrixX3d& fixed, const ProcrustesOptions& options)
+ProcrustesResult AlignProcrustes(const Eigen::MatrixX3d& moving, const Eigen::MatrixX3d& fixed,
+  const ProcrustesParameters& parameters)
 {
   ProcrustesResult result;
   if (moving.rows() == 0 || moving.rows() != fixed.rows())
@@ -18,31 +18,32 @@ ProcrustesResult AlignProcrustes(
     result.RootMeanSquareDistance = std::numeric_limits<double>::infinity();
     return result;
   }
-  const Eigen::RowVector3d movingCentre = moving.colwise().mean();
-  const Eigen::RowVector3d fixedCentre = fixed.colwise().mean();
-  const Eigen::MatrixX3d movingCentred = moving.rowwise() - movingCentre;
-  const Eigen::MatrixX3d fixedCentred = fixed.rowwise() - fixedCentre;
+  const Eigen::RowVector3d movingCenter = moving.colwise().mean();
+  const Eigen::RowVector3d fixedCenter = fixed.colwise().mean();
+  const Eigen::MatrixX3d movingCentered = moving.rowwise() - movingCenter;
+  const Eigen::MatrixX3d fixedCentered = fixed.rowwise() - fixedCenter;
 
   // Cross-covariance C = sum f_i m_i^T = U S V^T; the best orthogonal R is U V^T, or with the
   // last singular direction flipped when reflections are not allowed.
-  const Eigen::Matrix3d covariance = fixedCentred.transpose() * movingCentred;
+  const Eigen::Matrix3d covariance = fixedCentered.transpose() * movingCentered;
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Vector3d signs = Eigen::Vector3d::Ones();
-  if (!options.AllowReflection && (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+  if (!parameters.AllowReflection &&
+    (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
   {
     signs(2) = -1.0;
   }
   result.Rotation = svd.matrixU() * signs.asDiagonal() * svd.matrixV().transpose();
-  if (options.AllowScaling)
+  if (parameters.AllowScaling)
   {
-    const double movingSpread = movingCentred.squaredNorm();
+    const double movingSpread = movingCentered.squaredNorm();
     if (movingSpread > 0.0)
     {
       result.Scale = svd.singularValues().dot(signs) / movingSpread;
     }
   }
   result.Translation =
-    fixedCentre.transpose() - result.Scale * result.Rotation * movingCentre.transpose();
+    fixedCenter.transpose() - result.Scale * result.Rotation * movingCenter.transpose();
   result.AlignedPoints = (result.Scale * moving * result.Rotation.transpose()).rowwise() +
     result.Translation.transpose();
   result.RootMeanSquareDistance =

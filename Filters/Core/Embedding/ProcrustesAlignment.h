@@ -4,7 +4,7 @@
  * @brief Least-squares rigid (optionally similarity) alignment of two point sets with the same
  *        ordering; used to measure how pose-invariant an embedding is.
  *
- * Finds s, R, t minimising sum_i ||s R m_i + t - f_i||^2 for moving points m_i and fixed
+ * Finds s, R, t minimizing sum_i ||s R m_i + t - f_i||^2 for moving points m_i and fixed
  * points f_i (Kabsch / Umeyama: SVD of the 3 x 3 cross-covariance). MDS embeddings are only
  * defined up to rotation and reflection, so reflections are allowed by default; scale is off by
  * default because geodesic distances fix it.
@@ -17,7 +17,7 @@
 namespace meshskeleton
 {
 
-struct ProcrustesOptions
+struct ProcrustesParameters
 {
   bool AllowReflection = true;
   bool AllowScaling = false;
@@ -37,7 +37,7 @@ struct ProcrustesResult
 /// Aligns `moving` onto `fixed` (same number of rows, row i corresponds to row i).
 /// Empty or mismatched inputs give RootMeanSquareDistance = +infinity.
 ProcrustesResult AlignProcrustes(const Eigen::MatrixX3d& moving, const Eigen::MatrixX3d& fixed,
-  const ProcrustesOptions& options = {});
+  const ProcrustesParameters& parameters = {});
 
 } // namespace meshskeleton
 

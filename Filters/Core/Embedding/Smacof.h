@@ -3,7 +3,7 @@
  * @file Smacof.h
  * @brief Step 3 of S_MDS (see LandmarkMDS.h for the update rules and why they never increase
  *        the stress): SMACOF stress refinement, standard on the full matrix or bipartite on the
- *        vertex-landmark pairs, and the normalised stress they are measured by.
+ *        vertex-landmark pairs, and the normalized stress they are measured by.
  */
 #ifndef MeshSkeleton_Smacof_h
 #define MeshSkeleton_Smacof_h
@@ -17,9 +17,9 @@ namespace meshskeleton
 {
 
 /**
- * Normalised stress sum_{i, l} (||p_i - p_{sources[l]}|| - delta_il)^2 / sum delta_il^2, where
+ * Normalized stress sum_{i, l} (||p_i - p_{sources[l]}|| - delta_il)^2 / sum delta_il^2, where
  * delta_il = distances(l, i) (sources.size() x N, e.g. LandmarkDistances). With sources = all
- * vertices this is the usual full-matrix normalised stress (each pair counted twice on both
+ * vertices this is the usual full-matrix normalized stress (each pair counted twice on both
  * sides of the fraction, which cancels). Runs through `parallelFor` (empty: the default).
  */
 double ComputeNormalizedStress(const Eigen::MatrixX3d& points, const std::vector<int>& sources,
@@ -48,10 +48,10 @@ public:
   BipartiteSmacof(const Eigen::MatrixXf& distances, const std::vector<int>& landmarkIds,
     const Eigen::MatrixX3d& initial, const ParallelFor& parallelFor);
 
-  /// One iteration; returns the normalised stress of the configuration it started from.
+  /// One iteration; returns the normalized stress of the configuration it started from.
   double Iterate();
 
-  /// Normalised objective of the current configuration (no update).
+  /// Normalized objective of the current configuration (no update).
   double Stress();
 
   /// The vertex positions x_i.

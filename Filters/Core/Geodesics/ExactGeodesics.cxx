@@ -97,7 +97,7 @@ public:
     this->Corners.resize(static_cast<std::size_t>(this->Mesh.GetNumberOfTriangles()) * 3);
     this->Forced.assign(this->Distances.size(), 0);
     const double triangles = static_cast<double>(this->Mesh.GetNumberOfTriangles());
-    const double budget = solver.Options.WindowBudgetFactor * triangles * std::sqrt(triangles);
+    const double budget = solver.Parameters.WindowBudgetFactor * triangles * std::sqrt(triangles);
     this->WindowBudget = static_cast<std::int64_t>(std::min(9.0e18, std::max(1.0e7, budget)));
   }
 
@@ -558,9 +558,9 @@ private:
 };
 
 ExactGeodesicSolver::ExactGeodesicSolver(
-  const TriangleMesh& mesh, const ExactGeodesicOptions& options)
+  const TriangleMesh& mesh, const ExactGeodesicParameters& parameters)
   : Mesh(mesh)
-  , Options(options)
+  , Parameters(parameters)
 {
   const Timer timer;
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
@@ -682,7 +682,7 @@ ExactGeodesicSolver::ExactGeodesicSolver(
   // closed fan has as many triangles as neighbors, and its triangles are edge-connected.
   for (int v = 0; v < numberOfVertices; ++v)
   {
-    if (angleSums[v] > TwoPi + options.SaddleAngleTolerance)
+    if (angleSums[v] > TwoPi + parameters.SaddleAngleTolerance)
     {
       this->PseudoSource[v] = 1;
     }
@@ -763,9 +763,9 @@ int ExactGeodesicSolver::GetNumberOfPseudoSourceVertices() const
 }
 
 std::unique_ptr<GeodesicSolver> CreateExactGeodesicSolver(
-  const TriangleMesh& mesh, const ExactGeodesicOptions& options)
+  const TriangleMesh& mesh, const ExactGeodesicParameters& parameters)
 {
-  return std::make_unique<ExactGeodesicSolver>(mesh, options);
+  return std::make_unique<ExactGeodesicSolver>(mesh, parameters);
 }
 
 } // namespace meshskeleton

@@ -62,8 +62,8 @@ namespace meshskeleton
 
 class TriangleMesh;
 
-/// Options of the exact solver.
-struct ExactGeodesicOptions
+/// Parameters of the exact solver.
+struct ExactGeodesicParameters
 {
   /// Work bound against pathological input: at most WindowBudgetFactor * F^1.5 windows are
   /// created per query (F = number of triangles, never fewer than 1e7). The default leaves a
@@ -92,7 +92,8 @@ class ExactGeodesicSolver : public GeodesicSolver
 public:
   /// Precomputes the per-edge unfolding frames, edge-face adjacency and pseudo-source flags.
   /// `mesh` must outlive the solver.
-  explicit ExactGeodesicSolver(const TriangleMesh& mesh, const ExactGeodesicOptions& options = {});
+  explicit ExactGeodesicSolver(
+    const TriangleMesh& mesh, const ExactGeodesicParameters& parameters = {});
   ~ExactGeodesicSolver() override;
 
   /// Exact distance to the nearest seed; +inf when unreachable. Const and thread-safe.
@@ -121,7 +122,7 @@ private:
   };
 
   const TriangleMesh& Mesh;
-  ExactGeodesicOptions Options;
+  ExactGeodesicParameters Parameters;
   std::vector<EdgeFrame> Frames;         ///< per half-edge
   std::vector<std::int64_t> TwinOffsets; ///< CSR: half-edges sharing the same mesh edge
   std::vector<int> Twins;                ///< (other triangles' half-edges, 3 * t + e)
@@ -133,7 +134,7 @@ private:
 
 /// Factory used by CreateGeodesicSolver(GeodesicMethod::Exact, ...).
 std::unique_ptr<GeodesicSolver> CreateExactGeodesicSolver(
-  const TriangleMesh& mesh, const ExactGeodesicOptions& options = {});
+  const TriangleMesh& mesh, const ExactGeodesicParameters& parameters = {});
 
 } // namespace meshskeleton
 

@@ -167,9 +167,9 @@ double PointSourceUpdate(
 } // namespace
 
 FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
-  const TriangleMesh& mesh, const FastMarchingOptions& options)
+  const TriangleMesh& mesh, const FastMarchingParameters& parameters)
   : Mesh(mesh)
-  , Options(options)
+  , Parameters(parameters)
 {
   const Timer timer;
   const int numberOfTriangles = mesh.GetNumberOfTriangles();
@@ -207,7 +207,7 @@ FastMarchingGeodesicSolver::FastMarchingGeodesicSolver(
     }
     this->Geometry.push_back(geometry);
   }
-  if (this->Options.MaximumUnfoldings > 0)
+  if (this->Parameters.MaximumUnfoldings > 0)
   {
     for (std::size_t k = 0; k < numberOfCorners; ++k)
     {
@@ -258,7 +258,7 @@ void FastMarchingGeodesicSolver::FindVirtualVertex(int corner)
   Eigen::Vector2d a = geometry.Length[i] * pDirection;
   Eigen::Vector2d b = geometry.Length[(i + 2) % 3] * qDirection;
   int current = triangleId;
-  for (int step = 0; step < this->Options.MaximumUnfoldings; ++step)
+  for (int step = 0; step < this->Parameters.MaximumUnfoldings; ++step)
   {
     // The one other triangle across edge (A, B); stop at boundaries and non-manifold edges.
     int next = -1;
@@ -413,7 +413,7 @@ std::vector<double> FastMarchingGeodesicSolver::Compute(
       heap.Push(seed, 0.0);
     }
   }
-  const int reopenLimit = std::clamp(this->Options.ReopenLimit, 0, 255);
+  const int reopenLimit = std::clamp(this->Parameters.ReopenLimit, 0, 255);
 
   // Lowers the vertex of corner i of `triangle` to its update if that improves it; re-opens it
   // (bounded) when it was already accepted.

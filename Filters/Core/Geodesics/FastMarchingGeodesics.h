@@ -75,8 +75,8 @@ namespace meshskeleton
 
 class TriangleMesh;
 
-/// Options of the fast-marching solver.
-struct FastMarchingOptions
+/// Parameters of the fast-marching solver.
+struct FastMarchingParameters
 {
   /// Obtuse corners: at most this many triangles are unfolded to find the virtual vertex
   /// (Kimmel-Sethian's bounded search); 0 disables the obtuse-angle treatment.
@@ -101,7 +101,7 @@ public:
   /// Precomputes edge lengths and corner angles and the obtuse corners' virtual vertices.
   /// `mesh` must outlive the solver.
   explicit FastMarchingGeodesicSolver(
-    const TriangleMesh& mesh, const FastMarchingOptions& options = {});
+    const TriangleMesh& mesh, const FastMarchingParameters& parameters = {});
   ~FastMarchingGeodesicSolver() override;
 
   /// Distance to the nearest seed; +inf when unreachable. Const and thread-safe.
@@ -155,7 +155,7 @@ private:
     const std::vector<VertexState>& states, FastMarchingStatistics& statistics) const;
 
   const TriangleMesh& Mesh;
-  FastMarchingOptions Options;
+  FastMarchingParameters Parameters;
   std::vector<TriangleGeometry> Geometry;
   std::vector<VirtualVertex> Virtuals;   ///< sorted by corner
   std::vector<std::int64_t> UserOffsets; ///< CSR per vertex: corners using it as virtual vertex

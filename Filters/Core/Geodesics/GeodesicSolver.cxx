@@ -30,14 +30,14 @@ const char* GetGeodesicMethodName(GeodesicMethod method)
 }
 
 std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
-  GeodesicMethod method, const TriangleMesh& mesh, const GeodesicOptions& options)
+  GeodesicMethod method, const TriangleMesh& mesh, const GeodesicSolverParameters& parameters)
 {
   switch (method)
   {
     case GeodesicMethod::Dijkstra:
       return std::make_unique<DijkstraGeodesicSolver>(mesh);
     case GeodesicMethod::Heat:
-      return std::make_unique<HeatGeodesicSolver>(mesh, options);
+      return std::make_unique<HeatGeodesicSolver>(mesh, parameters);
     case GeodesicMethod::Exact:
       return CreateExactGeodesicSolver(mesh);
     case GeodesicMethod::FastMarching:

@@ -45,8 +45,8 @@ enum class HeatBoundaryCondition
   Average    ///< mean of the Neumann and Dirichlet heat (recommended by the paper), default
 };
 
-/// Options of every method; each method reads only the fields that concern it.
-struct GeodesicOptions
+/// Parameters of every method; each method reads only the fields that concern it.
+struct GeodesicSolverParameters
 {
   /// Heat method: time step t = HeatTimeFactor * (mean edge length)^2 (paper: factor 1).
   double HeatTimeFactor = 1.0;
@@ -95,7 +95,7 @@ const char* GetGeodesicMethodName(GeodesicMethod method);
  * Check IsValid() on the result for set-up failures.
  */
 std::unique_ptr<GeodesicSolver> CreateGeodesicSolver(
-  GeodesicMethod method, const TriangleMesh& mesh, const GeodesicOptions& options = {});
+  GeodesicMethod method, const TriangleMesh& mesh, const GeodesicSolverParameters& parameters = {});
 
 /// What CheckHeatAccuracy measured.
 struct HeatAccuracyCheck
@@ -115,9 +115,9 @@ struct HeatAccuracyCheck
  * Why: the heat method's time step follows the mean edge length, so on meshes with long thin
  * triangles (decimated or CAD-like) the heat hardly crosses the long triangles, and its distances
  * there are far from fast marching's, enough to change the segmentation; splitting the long
- * edges (GeodesicOptions::HeatLongEdgeFactor) reduces that, but not to fast marching's accuracy.
- * On regular meshes heat stays close to fast marching. The check costs one fast-marching solve.
- * It only warns: switching methods at a threshold could make two poses of one shape, whose
+ * edges (GeodesicSolverParameters::HeatLongEdgeFactor) reduces that, but not to fast marching's
+ * accuracy. On regular meshes heat stays close to fast marching. The check costs one fast-marching
+ * solve. It only warns: switching methods at a threshold could make two poses of one shape, whose
  * deviations lie on both sides of it, take different methods.
  */
 HeatAccuracyCheck CheckHeatAccuracy(

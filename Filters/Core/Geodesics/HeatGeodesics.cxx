@@ -92,19 +92,20 @@ struct HeatGeodesicSolver::Internals
   SparseCholeskyFactor HeatDirichlet;
   SparseCholeskyFactor Poisson;
 
-  void Setup(const TriangleMesh& mesh, const GeodesicOptions& options);
+  void Setup(const TriangleMesh& mesh, const GeodesicSolverParameters& parameters);
   /// Triangles, Lengths, Areas and Cotangents of the intrinsic triangulation of `mesh`.
-  void BuildTriangles(const TriangleMesh& mesh, const GeodesicOptions& options);
+  void BuildTriangles(const TriangleMesh& mesh, const GeodesicSolverParameters& parameters);
   /// Component and PinnedVertex: components through triangles, one pinned vertex (the
   /// smallest index) per component.
   void NumberComponents();
   LaplacianAndMass AssembleLaplacianAndMass() const;
   /// Factorizes the heat matrices M + tL (Neumann; Dirichlet with boundary) and the pinned L.
   void Factorize(LaplacianAndMass laplacian, double timeStep, const TriangleMesh& mesh,
-    const GeodesicOptions& options);
+    const GeodesicSolverParameters& parameters);
 };
 
-void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& input, const GeodesicOptions& options)
+void HeatGeodesicSolver::Internals::Setup(
+  const TriangleMesh& input, const GeodesicSolverParameters& parameters)
 {
   this->OriginalNumberOfVertices = input.GetNumberOfVertices();
   if (input.GetNumberOfVertices() == 0)
@@ -125,36 +126,36 @@ void HeatGeodesicSolver::Internals::Setup(const TriangleMesh& input, const Geode
   }
   // Long thin triangles: their edges are split, the original vertices keep their indices.
   LongEdgeSplittingResult split;
-  if (options.HeatLongEdgeFactor > 0.0 && input.GetMeanEdgeLength() > 0.0)
+  if (parameters.HeatLongEdgeFactor > 0.0 && input.GetMeanEdgeLength() > 0.0)
   {
-    split = SplitLongEdges(input, options.HeatLongEdgeFactor * input.GetMeanEdgeLength());
+    split = SplitLongEdges(input, parameters.HeatLongEdgeFactor * input.GetMeanEdgeLength());
   }
   this->NumberOfAddedVertices = split.NumberOfAddedVertices;
   const TriangleMesh& mesh = split.NumberOfAddedVertices > 0 ? split.Mesh : input;
   this->NumberOfVertices = mesh.GetNumberOfVertices();
 
-  this->BuildTriangles(mesh, options);
+  this->BuildTriangles(mesh, parameters);
   this->NumberComponents();
   LaplacianAndMass laplacian = this->AssembleLaplacianAndMass();
 
   // h = mean edge length, not the maximum: one long edge must not inflate t (see the header).
   // The input's, so that splitting a few long edges leaves t as it was.
   const double meanEdgeLength = input.GetMeanEdgeLength();
-  const double timeStep = options.HeatTimeFactor * meanEdgeLength * meanEdgeLength;
+  const double timeStep = parameters.HeatTimeFactor * meanEdgeLength * meanEdgeLength;
   if (!(timeStep > 0.0) || !std::isfinite(timeStep))
   {
     this->Error = "non-positive heat time step (degenerate mesh or HeatTimeFactor <= 0)";
     return;
   }
-  this->Factorize(std::move(laplacian), timeStep, mesh, options);
+  this->Factorize(std::move(laplacian), timeStep, mesh, parameters);
 }
 
 void HeatGeodesicSolver::Internals::BuildTriangles(
-  const TriangleMesh& mesh, const GeodesicOptions& options)
+  const TriangleMesh& mesh, const GeodesicSolverParameters& parameters)
 {
   IntrinsicTriangulation intrinsic;
   intrinsic.Build(mesh);
-  if (options.HeatIntrinsicDelaunay)
+  if (parameters.HeatIntrinsicDelaunay)
   {
     this->Flips = intrinsic.MakeDelaunay();
   }
@@ -163,7 +164,7 @@ void HeatGeodesicSolver::Internals::BuildTriangles(
 
   // Corner c is opposite side (c+1)%3 (side s = Vertices[s]->[s+1]). Without the intrinsic
   // Delaunay triangulation, the negative part of obtuse angles is dropped instead.
-  const double minimumCotangent = options.HeatIntrinsicDelaunay ? -CotangentLimit : 0.0;
+  const double minimumCotangent = parameters.HeatIntrinsicDelaunay ? -CotangentLimit : 0.0;
   const std::size_t numberOfTriangles = intrinsic.Vertices.size();
   this->Triangles = std::move(intrinsic.Vertices);
   this->Lengths = std::move(intrinsic.Lengths);
@@ -237,10 +238,12 @@ LaplacianAndMass HeatGeodesicSolver::Internals::AssembleLaplacianAndMass() const
 }
 
 void HeatGeodesicSolver::Internals::Factorize(LaplacianAndMass laplacian, double timeStep,
-  const TriangleMesh& mesh, const GeodesicOptions& options)
+  const TriangleMesh& mesh, const GeodesicSolverParameters& parameters)
 {
-  this->UseNeumann = !this->HasBoundary || options.HeatBoundary != HeatBoundaryCondition::Dirichlet;
-  this->UseDirichlet = this->HasBoundary && options.HeatBoundary != HeatBoundaryCondition::Neumann;
+  this->UseNeumann =
+    !this->HasBoundary || parameters.HeatBoundary != HeatBoundaryCondition::Dirichlet;
+  this->UseDirichlet =
+    this->HasBoundary && parameters.HeatBoundary != HeatBoundaryCondition::Neumann;
   // Neumann is always factorized: it is also the fallback when every seed lies on the boundary.
   std::vector<SparseMatrix> matrices;
   std::vector<SparseCholeskyFactor*> factors;
@@ -275,17 +278,18 @@ void HeatGeodesicSolver::Internals::Factorize(LaplacianAndMass laplacian, double
   {
     if (!jobs[k].Succeeded)
     {
-      this->Error = std::string("factorisation of the ") + names[k] + " matrix failed";
+      this->Error = std::string("factorization of the ") + names[k] + " matrix failed";
       return;
     }
   }
 }
 
-HeatGeodesicSolver::HeatGeodesicSolver(const TriangleMesh& mesh, const GeodesicOptions& options)
+HeatGeodesicSolver::HeatGeodesicSolver(
+  const TriangleMesh& mesh, const GeodesicSolverParameters& parameters)
   : Impl(new Internals)
 {
   const Timer timer;
-  this->Impl->Setup(mesh, options);
+  this->Impl->Setup(mesh, parameters);
   this->Impl->SetupSeconds = timer.GetSeconds();
 }
 

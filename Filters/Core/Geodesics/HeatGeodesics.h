@@ -25,7 +25,7 @@
  *   is smoothed over ~sqrt(t)); anchoring on the one-ring instead of phi(seed) lowers both the
  *   mean and the maximum error.
  *
- * Robustness choices (documented in GeodesicOptions):
+ * Robustness choices (documented in GeodesicSolverParameters):
  * - Long edges (default): edges longer than HeatLongEdgeFactor (8) mean edge lengths are split
  *   at their midpoints first (LongEdgeSplitting.h) and the solver runs on that triangulation of
  *   the same surface; Compute returns the original vertices' distances, and t keeps the input's
@@ -71,13 +71,12 @@ class TriangleMesh;
 class HeatGeodesicSolver : public GeodesicSolver
 {
 public:
-  using Options = GeodesicOptions;
-
   /// Set-up: intrinsic Delaunay flips, Laplacian and mass assembly, one fill-reducing ordering
   /// shared by every factorization (CHOLMOD: AMD; fallback: geometric nested dissection), and
   /// the factorizations of M + tL (twice with boundary) and of the pinned L, concurrently.
   /// Check IsValid() afterwards. The mesh is only read during construction.
-  explicit HeatGeodesicSolver(const TriangleMesh& mesh, const GeodesicOptions& options = {});
+  explicit HeatGeodesicSolver(
+    const TriangleMesh& mesh, const GeodesicSolverParameters& parameters = {});
   ~HeatGeodesicSolver() override;
 
   /// Distance to the nearest seed; +inf in components without a seed. Const, thread-safe.
@@ -88,7 +87,7 @@ public:
   std::string GetError() const override;
   double GetSetupSeconds() const override;
 
-  /// Midpoints added by splitting long edges (GeodesicOptions::HeatLongEdgeFactor).
+  /// Midpoints added by splitting long edges (GeodesicSolverParameters::HeatLongEdgeFactor).
   int GetNumberOfAddedVertices() const;
   /// Number of intrinsic edge flips performed during set-up.
   std::int64_t GetNumberOfFlips() const;

@@ -3,7 +3,7 @@
  * @file FilterDefaults.h
  * @brief The defaults of the filters' settings that no stage's parameters hold, written once
  *        here as every other default is in its stage's struct (SegmentationStageParameters,
- *        SkeletonStageParameters, LandmarkMDSParameters, GeodesicOptions).
+ *        SkeletonStageParameters, LandmarkMDSParameters, GeodesicSolverParameters).
  *
  * They are decisions about a whole input rather than about one stage on one connected mesh
  * (which components to process, when a mesh is too large for the heat method), and the choices
@@ -46,9 +46,6 @@ struct FilterDefaults
   /// The smallest connected component that vtkProminentSegmentation segments and vtkMeshSkeleton
   /// skeletonizes: smaller ones are fragments rather than shapes, too small for feature points.
   int MinimumComponentVertices = 50;
-  /// vtkMeshSkeleton's merge tolerance for its vtkMeshPreparation: 0 merges coincident points
-  /// only.
-  double MergeTolerance = 0.0;
   LargeMeshGeodesics LargeMesh;
   /// vtkMDSEmbedding's MDS: the core's parameters, except several landmarks per farthest-point
   /// round, whose rows are then computed in parallel; as pose-invariant as one at a time

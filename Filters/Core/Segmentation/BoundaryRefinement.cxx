@@ -30,12 +30,12 @@ using FlowGraph =
       boost::property<boost::edge_residual_capacity_t, double,
         boost::property<boost::edge_reverse_t, FlowTraits::edge_descriptor>>>>;
 
-/// Face adjacency across edges: Neighbour[3 t + j] is the triangle across edge (c_j, c_{j+1})
+/// Face adjacency across edges: Neighbor[3 t + j] is the triangle across edge (c_j, c_{j+1})
 /// of triangle t, or -1 on a boundary or non-manifold edge.
-std::vector<int> ComputeFaceNeighbours(const TriangleMesh& mesh)
+std::vector<int> ComputeFaceNeighbors(const TriangleMesh& mesh)
 {
   const int count = mesh.GetNumberOfTriangles();
-  std::vector<int> neighbours(3 * static_cast<std::size_t>(count), -1);
+  std::vector<int> neighbors(3 * static_cast<std::size_t>(count), -1);
   for (int t = 0; t < count; ++t)
   {
     const auto& corners = mesh.GetTriangle(t);
@@ -58,10 +58,10 @@ std::vector<int> ComputeFaceNeighbours(const TriangleMesh& mesh)
           ++others;
         }
       }
-      neighbours[3 * static_cast<std::size_t>(t) + j] = others == 1 ? found : -1;
+      neighbors[3 * static_cast<std::size_t>(t) + j] = others == 1 ? found : -1;
     }
   }
-  return neighbours;
+  return neighbors;
 }
 
 /// Unit normal of triangle t (zero for a degenerate one).
@@ -87,8 +87,8 @@ int OppositeCorner(const TriangleMesh& mesh, int t, int a, int b)
   return mesh.GetTriangle(t)[0];
 }
 
-/// Length of the face boundary between the faces labelled `branch` and those labelled 0.
-double BoundaryLength(const TriangleMesh& mesh, const std::vector<int>& faceNeighbours,
+/// Length of the face boundary between the faces labeled `branch` and those labeled 0.
+double BoundaryLength(const TriangleMesh& mesh, const std::vector<int>& faceNeighbors,
   const std::vector<int>& triangleLabels, int branch)
 {
   double length = 0.0;
@@ -101,7 +101,7 @@ double BoundaryLength(const TriangleMesh& mesh, const std::vector<int>& faceNeig
     const auto& c = mesh.GetTriangle(t);
     for (int j = 0; j < 3; ++j)
     {
-      const int g = faceNeighbours[3 * static_cast<std::size_t>(t) + j];
+      const int g = faceNeighbors[3 * static_cast<std::size_t>(t) + j];
       if (g >= 0 && triangleLabels[g] == 0)
       {
         length += (mesh.GetPoint(c[(j + 1) % 3]) - mesh.GetPoint(c[j])).norm();
@@ -312,7 +312,7 @@ struct DualGraph
   bool TouchesSink = false;
 };
 
-DualGraph BuildDualGraph(const TriangleMesh& mesh, const std::vector<int>& faceNeighbours,
+DualGraph BuildDualGraph(const TriangleMesh& mesh, const std::vector<int>& faceNeighbors,
   const std::vector<int>& triangleLabels, const std::vector<int>& band,
   const std::vector<int>& node, int branch, double convexWeight)
 {
@@ -323,7 +323,7 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh, const std::vector<int>& faceN
     const auto& c = mesh.GetTriangle(f);
     for (int j = 0; j < 3; ++j)
     {
-      const int g = faceNeighbours[3 * static_cast<std::size_t>(f) + j];
+      const int g = faceNeighbors[3 * static_cast<std::size_t>(f) + j];
       if (g < 0)
       {
         continue;
@@ -424,13 +424,13 @@ std::vector<bool> CutBand(const TriangleMesh& mesh, const std::vector<int>& tria
       }
     }
   }
-  std::vector<boost::default_color_type> colour(bandSize + 2);
-  boost::boykov_kolmogorov_max_flow(graph, capacity, residual, reverse, colour.data(),
+  std::vector<boost::default_color_type> color(bandSize + 2);
+  boost::boykov_kolmogorov_max_flow(graph, capacity, residual, reverse, color.data(),
     boost::get(boost::vertex_index, graph), source, sink);
   std::vector<bool> onSourceSide(bandSize);
   for (int k = 0; k < bandSize; ++k)
   {
-    onSourceSide[k] = colour[k] == boost::black_color; // the source tree is black
+    onSourceSide[k] = color[k] == boost::black_color; // the source tree is black
   }
   return onSourceSide;
 }
@@ -527,7 +527,7 @@ BoundaryRefinementResult RefineBoundaries(const TriangleMesh& mesh,
     return result;
   }
 
-  const std::vector<int> faceNeighbours = ComputeFaceNeighbours(mesh);
+  const std::vector<int> faceNeighbors = ComputeFaceNeighbors(mesh);
   const double meanEdge = mesh.GetMeanEdgeLength();
   std::vector<int> ringsBefore =
     CountConnectingRings(mesh, ComputeConnectingRings(mesh, vertexLabels), numberOfBranches);
@@ -540,7 +540,7 @@ BoundaryRefinementResult RefineBoundaries(const TriangleMesh& mesh,
 
   for (int branch = 1; branch <= numberOfBranches; ++branch)
   {
-    const double lengthBefore = BoundaryLength(mesh, faceNeighbours, triangleLabels, branch);
+    const double lengthBefore = BoundaryLength(mesh, faceNeighbors, triangleLabels, branch);
     result.RingLengthsBefore[branch - 1] = lengthBefore;
     result.RingLengthsAfter[branch - 1] = lengthBefore;
     if (!(lengthBefore > 0.0))
@@ -553,7 +553,7 @@ BoundaryRefinementResult RefineBoundaries(const TriangleMesh& mesh,
     const std::vector<int> band = FindBandFaces(mesh, vertexLabels, triangleLabels, branch,
       featurePointIds[branch - 1], ring, width, parameters.BranchFraction, distance, node);
     const DualGraph dual = BuildDualGraph(
-      mesh, faceNeighbours, triangleLabels, band, node, branch, parameters.ConvexWeight);
+      mesh, faceNeighbors, triangleLabels, band, node, branch, parameters.ConvexWeight);
     LabelChanges changes;
     const bool changed = !band.empty() && dual.TouchesSource && dual.TouchesSink &&
       ApplyCut(mesh, band,
@@ -569,7 +569,7 @@ BoundaryRefinementResult RefineBoundaries(const TriangleMesh& mesh,
         ringsBefore =
           CountConnectingRings(mesh, ComputeConnectingRings(mesh, vertexLabels), numberOfBranches);
         result.RingLengthsAfter[branch - 1] =
-          BoundaryLength(mesh, faceNeighbours, triangleLabels, branch);
+          BoundaryLength(mesh, faceNeighbors, triangleLabels, branch);
       }
       else
       {

@@ -33,7 +33,7 @@
  *    tree form the refined branch.
  * 4. Labels. Faces take the side of the cut. A vertex none of whose faces changed side keeps
  *    its label; any other vertex of the band is branch i when one of its faces is (the vertices
- *    on the cut belong to the branch, so LOOP_i, the branch vertices with a core neighbour, is
+ *    on the cut belong to the branch, so LOOP_i, the branch vertices with a core neighbor, is
  *    the cut itself).
  * 5. Invariants. The refinement of branch i is kept only when afterwards S_i is connected and
  *    holds PF_i and no other branch's feature point, S_0 is one connected piece, LOOP_i is one

@@ -101,11 +101,11 @@ ConvexHullResult ComputeConvexHullVertices(
   }
   // Principal axes and extents decide the dimension of the hull.
   const Eigen::RowVector3d centroid = points.colwise().mean();
-  const Eigen::MatrixX3d centred = points.rowwise() - centroid;
+  const Eigen::MatrixX3d centered = points.rowwise() - centroid;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(
-    Eigen::MatrixXd(centred.transpose() * centred), Eigen::ComputeFullU);
+    Eigen::MatrixXd(centered.transpose() * centered), Eigen::ComputeFullU);
   const Eigen::Matrix3d axes = svd.matrixU();
-  const Eigen::MatrixX3d local = centred * axes;
+  const Eigen::MatrixX3d local = centered * axes;
   const Eigen::RowVector3d extent = local.colwise().maxCoeff() - local.colwise().minCoeff();
   const double largest = extent[0];
   int dimension = 3;
@@ -196,7 +196,7 @@ ConvexHullResult ComputeConvexHullVertices(
   return result;
 }
 
-std::vector<double> ComputeHullGauge(const ConvexHullResult& hull, const Eigen::Vector3d& centre,
+std::vector<double> ComputeHullGauge(const ConvexHullResult& hull, const Eigen::Vector3d& center,
   const Eigen::MatrixX3d& points, const std::vector<int>& order, const std::vector<int>& startFrom)
 {
   const std::size_t numberOfFacets = hull.FacetPlanes.size();
@@ -209,7 +209,7 @@ std::vector<double> ComputeHullGauge(const ConvexHullResult& hull, const Eigen::
   for (std::size_t f = 0; f < numberOfFacets; ++f)
   {
     const Eigen::Vector4d& plane = hull.FacetPlanes[f];
-    const double distance = -(plane.head<3>().dot(centre) + plane[3]);
+    const double distance = -(plane.head<3>().dot(center) + plane[3]);
     if (!(distance > 0.0))
     {
       return {};
@@ -221,7 +221,7 @@ std::vector<double> ComputeHullGauge(const ConvexHullResult& hull, const Eigen::
   std::vector<int> answer(count, 0);
   for (int i : order)
   {
-    const Eigen::Vector3d offset = points.row(i).transpose() - centre;
+    const Eigen::Vector3d offset = points.row(i).transpose() - center;
     int facet = startFrom[i] >= 0 ? answer[startFrom[i]] : 0;
     double value = polar[facet].dot(offset);
     for (bool improved = true; improved;)

@@ -9,7 +9,7 @@
  *
  * Degenerate input is handled before qhull sees it, because qhull's 3-D hull needs a full-
  * dimensional initial simplex: the points' extent is measured along their principal axes
- * (SVD of the centred points); a set that is flat (third extent below RelativeFlatness times
+ * (SVD of the centered points); a set that is flat (third extent below RelativeFlatness times
  * the first) is hulled in 2-D in its plane, a set that is a segment contributes its two extreme
  * points, a single repeated point contributes one. Precision errors of the 3-D hull are retried
  * once with joggled input (qhull option QJ). qhull's error messages are captured, never printed,
@@ -65,14 +65,14 @@ ConvexHullResult ComputeConvexHullVertices(
  * hull (1 on the boundary, below 1 inside, 0 at c). Needs a 3-D `hull` with facet planes.
  *
  * How: with d_f = -(n_f.c + offset_f) > 0 the distance from c to facet f, the gauge is
- * max_f (n_f / d_f).(p - c), a linear function maximised over the polar polytope, whose vertices
+ * max_f (n_f / d_f).(p - c), a linear function maximized over the polar polytope, whose vertices
  * are the n_f / d_f and whose edges join ridge-sharing facets. A linear function on a polytope
  * has no local maxima on the vertex graph other than the global one, so a greedy climb along
- * facet neighbours is exact; queries are visited in the order of `order` (e.g. a breadth-first
+ * facet neighbors is exact; queries are visited in the order of `order` (e.g. a breadth-first
  * order on the mesh), each starting from the facet that answered `startFrom[i]` (-1: facet 0),
  * so a climb takes a few steps. Returns an empty vector when c is not strictly inside.
  */
-std::vector<double> ComputeHullGauge(const ConvexHullResult& hull, const Eigen::Vector3d& centre,
+std::vector<double> ComputeHullGauge(const ConvexHullResult& hull, const Eigen::Vector3d& center,
   const Eigen::MatrixX3d& points, const std::vector<int>& order, const std::vector<int>& startFrom);
 
 } // namespace meshskeleton

@@ -160,10 +160,10 @@ FeaturePointResult ComputeFeaturePoints(const TriangleMesh& mesh, const Eigen::M
   }
 
   result.MaximumGeodesicDistance = static_cast<double>(landmarkDistances.maxCoeff());
-  const double fraction = parameters.FineFeatures ? parameters.FineNeighbourhoodFraction
-                                                  : parameters.NeighbourhoodFraction;
+  const double fraction =
+    parameters.FineFeatures ? parameters.FineNeighborhoodFraction : parameters.NeighborhoodFraction;
   const double radius = fraction * result.MaximumGeodesicDistance;
-  result.NeighbourhoodRadius = radius;
+  result.NeighborhoodRadius = radius;
   const double hullRadius = parameters.HullToleranceFraction * radius;
   const auto [lowest, highest] = std::minmax_element(sums.begin(), sums.end());
   const double range = std::max(*highest - *lowest, std::numeric_limits<double>::min());

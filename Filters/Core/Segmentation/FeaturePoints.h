@@ -10,12 +10,12 @@
  * every landmark l stands for its geodesic Voronoi cell V_l (the vertices nearer to l than to
  * any other landmark, read off the same rows) of area A_l (lumped vertex areas):
  *     GeodesicSum(v) = sum_l A_l delta(l, v) / sum_l A_l      (area-weighted mean distance)
- * which is the Riemann sum of the integral of delta(v, .) over the surface, normalised by the
+ * which is the Riemann sum of the integral of delta(v, .) over the surface, normalized by the
  * area so that it does not depend on the mesh resolution; GeodesicSums are then divided by
  * their maximum (values in (0, 1]). Cost O(N L), no extra geodesic row.
  *
  * Step 2, feature points. D = the largest landmark distance (a diameter estimate: farthest-
- * point landmarks include the extremities), rho = NeighbourhoodFraction * D. A vertex v is a
+ * point landmarks include the extremities), rho = NeighborhoodFraction * D. A vertex v is a
  * feature point when
  *  (a) it is a maximum of GeodesicSum over its geodesic ball of radius rho (edge-graph Dijkstra
  *      on the original coordinates, ties broken by vertex id),
@@ -34,7 +34,7 @@
  *
  * Fine features (FineFeatures = true): the paper notes (section 6) that small features such as
  * ears and beaks are "shielded by the more prominent neighbouring extreme points" because the
- * neighbourhood is large. This option uses FineNeighbourhoodFraction instead; the hull and
+ * neighborhood is large. This option uses FineNeighborhoodFraction instead; the hull and
  * prominence tests are unchanged (a lower prominence threshold would admit bumps of the body).
  */
 #ifndef MeshSkeleton_FeaturePoints_h
@@ -51,17 +51,17 @@ class TriangleMesh;
 
 struct FeaturePointParameters
 {
-  /// rho = NeighbourhoodFraction * D: small enough that two limb tips are never within rho of
+  /// rho = NeighborhoodFraction * D: small enough that two limb tips are never within rho of
   /// each other; the bumps of the body it lets through are rejected by the prominence test.
-  double NeighbourhoodFraction = 0.1;
+  double NeighborhoodFraction = 0.1;
   /// A hull vertex of S_MDS must lie within this fraction of rho from the maximum.
   double HullToleranceFraction = 0.25;
   /// Topographic prominence / (max - min over the mesh) must reach this: above the flat maxima
   /// of the body, well below small ears, elbows of folded limbs and limb tips.
   double MinimumProminence = 0.05;
-  /// Small features: use FineNeighbourhoodFraction for rho.
+  /// Small features: use FineNeighborhoodFraction for rho.
   bool FineFeatures = false;
-  double FineNeighbourhoodFraction = 0.04;
+  double FineNeighborhoodFraction = 0.04;
 };
 
 struct FeaturePointResult
@@ -70,20 +70,20 @@ struct FeaturePointResult
   std::string Error;
   /// Feature point vertex ids, by decreasing geodesic sum.
   std::vector<int> FeaturePointIds;
-  /// Their normalised geodesic sums and prominences (relative to the range of the sums).
+  /// Their normalized geodesic sums and prominences (relative to the range of the sums).
   std::vector<double> FeaturePointSums;
   std::vector<double> FeaturePointProminences;
-  /// Per vertex: normalised geodesic sum in (0, 1] (step 1).
+  /// Per vertex: normalized geodesic sum in (0, 1] (step 1).
   std::vector<double> GeodesicSums;
   /// Vertices of the convex hull of S_MDS.
   std::vector<int> HullVertexIds;
   double MaximumGeodesicDistance = 0.0; ///< D
-  double NeighbourhoodRadius = 0.0;     ///< rho
+  double NeighborhoodRadius = 0.0;      ///< rho
   int NumberOfCandidates = 0;           ///< one-ring maxima examined
 };
 
 /**
- * Step 1 only: normalised geodesic sums from landmark rows (L x N, row l = distances from
+ * Step 1 only: normalized geodesic sums from landmark rows (L x N, row l = distances from
  * landmark l). Returns an empty vector when the sizes do not match or a row is not finite.
  */
 std::vector<double> EstimateGeodesicSums(const TriangleMesh& mesh,

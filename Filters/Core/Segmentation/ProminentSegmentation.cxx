@@ -60,34 +60,34 @@ std::vector<std::vector<int>> ConnectedPieces(
 // ---- Step 3: the core SC_MDS by spherical mirroring ---------------------------------------
 
 /// c: the area-weighted centroid of S_MDS.
-Eigen::Vector3d ComputeMirrorCentre(const TriangleMesh& mesh, const Eigen::MatrixX3d& embedding)
+Eigen::Vector3d ComputeMirrorCenter(const TriangleMesh& mesh, const Eigen::MatrixX3d& embedding)
 {
   const std::vector<double> areas = mesh.ComputeVertexAreas();
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double totalArea = 0.0;
   for (int i = 0; i < mesh.GetNumberOfVertices(); ++i)
   {
-    centre += areas[i] * embedding.row(i).transpose();
+    center += areas[i] * embedding.row(i).transpose();
     totalArea += areas[i];
   }
-  return centre / totalArea;
+  return center / totalArea;
 }
 
-/// Every row of `embedding` mirrored in the sphere of `radius` about `centre` (see the header's
+/// Every row of `embedding` mirrored in the sphere of `radius` about `center` (see the header's
 /// step 3).
-Eigen::MatrixX3d MirrorPoints(const Eigen::MatrixX3d& embedding, const Eigen::Vector3d& centre,
+Eigen::MatrixX3d MirrorPoints(const Eigen::MatrixX3d& embedding, const Eigen::Vector3d& center,
   double radius, MirrorMethod mirror)
 {
   Eigen::MatrixX3d mirrored(embedding.rows(), 3);
   for (Eigen::Index i = 0; i < embedding.rows(); ++i)
   {
-    const Eigen::Vector3d offset = embedding.row(i).transpose() - centre;
-    // A point at the centre itself would go to infinity; 1e-9 R keeps it finite, outermost.
+    const Eigen::Vector3d offset = embedding.row(i).transpose() - center;
+    // A point at the center itself would go to infinity; 1e-9 R keeps it finite, outermost.
     const double squared = std::max(offset.squaredNorm(), 1e-18 * radius * radius);
     const double scale = mirror == MirrorMethod::Inversion
       ? radius * radius / squared
       : (2.0 * radius - std::sqrt(squared)) / std::sqrt(squared);
-    mirrored.row(i) = (centre + offset * scale).transpose();
+    mirrored.row(i) = (center + offset * scale).transpose();
   }
   return mirrored;
 }
@@ -170,19 +170,19 @@ void LabelLargestCandidatePiece(
 
 /// Step 3: mirrors S_MDS, hulls it and labels the core (label 0; -1 elsewhere). Sets the
 /// result's mirror sphere and candidate count; `gauge` gets ComputeHullGauge's values when the
-/// parameters need them (empty otherwise, or when the centre is not inside the mirrored hull).
+/// parameters need them (empty otherwise, or when the center is not inside the mirrored hull).
 /// Returns false with result.Error when the hull fails.
 bool ComputeCore(const TriangleMesh& mesh, const Eigen::MatrixX3d& embedding,
   const ProminentSegmentationParameters& parameters, ProminentSegmentationResult& result,
   std::vector<double>& gauge)
 {
   const int count = mesh.GetNumberOfVertices();
-  const Eigen::Vector3d centre = ComputeMirrorCentre(mesh, embedding);
-  const double largest = (embedding.rowwise() - centre.transpose()).rowwise().norm().maxCoeff();
+  const Eigen::Vector3d center = ComputeMirrorCenter(mesh, embedding);
+  const double largest = (embedding.rowwise() - center.transpose()).rowwise().norm().maxCoeff();
   const double radius = parameters.MirrorRadiusFactor * largest;
-  result.MirrorCentre = centre;
+  result.MirrorCenter = center;
   result.MirrorRadius = radius;
-  const Eigen::MatrixX3d mirrored = MirrorPoints(embedding, centre, radius, parameters.Mirror);
+  const Eigen::MatrixX3d mirrored = MirrorPoints(embedding, center, radius, parameters.Mirror);
   const bool needsGauge = parameters.CoreTolerance > 0.0 || parameters.SeparateFeaturePoints;
   ConvexHullParameters hullParameters;
   hullParameters.ComputeFacetPlanes = needsGauge;
@@ -199,7 +199,7 @@ bool ComputeCore(const TriangleMesh& mesh, const Eigen::MatrixX3d& embedding,
     std::vector<int> order;
     std::vector<int> parent;
     ComputeBreadthFirstOrder(mesh, order, parent);
-    gauge = ComputeHullGauge(mirrorHull, centre, mirrored, order, parent);
+    gauge = ComputeHullGauge(mirrorHull, center, mirrored, order, parent);
   }
   const std::vector<char> candidate =
     FindCoreCandidates(count, mirrorHull, gauge, parameters.CoreTolerance);
@@ -509,7 +509,7 @@ void SplitBySolverDistances(const GeodesicSolver& solver, const std::vector<int>
   }
 }
 
-/// Splits the piece `vertices` (labelled pieceLabel) holding the feature points of indices
+/// Splits the piece `vertices` (labeled pieceLabel) holding the feature points of indices
 /// `inside` (two or more) into their geodesic Voronoi cells (label index + 1); each cell keeps
 /// the part connected to its feature point, the rest goes back to pieceLabel (a fragment).
 void SplitIntoVoronoiCells(const TriangleMesh& mesh, const GeodesicSolver* solver,
@@ -589,7 +589,7 @@ void LabelComplementPieces(const TriangleMesh& mesh, const GeodesicSolver* solve
   }
 }
 
-/// Absorbs the featureless pieces (label <= -2) into the neighbouring segment they share most
+/// Absorbs the featureless pieces (label <= -2) into the neighboring segment they share most
 /// edges with (the core on ties), repeatedly; what is left (a disconnected part) goes to the
 /// core.
 void AbsorbFeaturelessPieces(const TriangleMesh& mesh, std::vector<int>& label)
@@ -619,9 +619,9 @@ void AbsorbFeaturelessPieces(const TriangleMesh& mesh, std::vector<int>& label)
       }
       // std::map iterates by increasing label: the core (0) wins ties.
       int best = sharedEdges.begin()->first;
-      for (const auto& [neighbour, edges] : sharedEdges)
+      for (const auto& [neighbor, edges] : sharedEdges)
       {
-        best = edges > sharedEdges[best] ? neighbour : best;
+        best = edges > sharedEdges[best] ? neighbor : best;
       }
       for (int vertex : fragment)
       {
@@ -645,42 +645,42 @@ void JoinBranchesBeyondBranches(
   for (bool changed = true; changed;)
   {
     changed = false;
-    std::map<int, std::map<int, int>> sharedEdges; // branch -> neighbour label -> edges
+    std::map<int, std::map<int, int>> sharedEdges; // branch -> neighbor label -> edges
     for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
     {
       if (label[v] <= 0)
       {
         continue;
       }
-      std::map<int, int>& neighbours = sharedEdges[label[v]];
+      std::map<int, int>& neighbors = sharedEdges[label[v]];
       for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
       {
         if (label[*n] != label[v])
         {
-          ++neighbours[label[*n]];
+          ++neighbors[label[*n]];
         }
       }
     }
-    for (const auto& [branch, neighbours] : sharedEdges)
+    for (const auto& [branch, neighbors] : sharedEdges)
     {
       int best = -1;
       int bestEdges = 0;
-      for (const auto& [neighbour, edges] : neighbours)
+      for (const auto& [neighbor, edges] : neighbors)
       {
-        if (neighbour > 0 && edges > bestEdges)
+        if (neighbor > 0 && edges > bestEdges)
         {
-          best = neighbour;
+          best = neighbor;
           bestEdges = edges;
         }
       }
-      const auto core = neighbours.find(0);
-      if (best < 0 || (core != neighbours.end() && core->second >= branchJoinRatio * bestEdges))
+      const auto core = neighbors.find(0);
+      if (best < 0 || (core != neighbors.end() && core->second >= branchJoinRatio * bestEdges))
       {
         continue;
       }
       std::replace(label.begin(), label.end(), branch, best);
       changed = true;
-      break; // neighbourhoods changed: recount
+      break; // neighborhoods changed: recount
     }
   }
 }
@@ -819,7 +819,7 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
     return result;
   }
   result.GeodesicSums = features.GeodesicSums;
-  result.NeighbourhoodRadius = features.NeighbourhoodRadius;
+  result.NeighborhoodRadius = features.NeighborhoodRadius;
   result.FeatureSeconds = timer.GetSeconds();
 
   // Step 3: the core SC_MDS (label 0: core, -1: not yet assigned, b >= 1: branch b, the

@@ -7,7 +7,7 @@
  *
  * Steps (the paper's notation beside each):
  * 1-2. Geodesic sums and feature points PF_i on the hull of S_MDS (FeaturePoints.h).
- * 3.   Core SC_MDS by spherical mirroring. Centre c = area-weighted centroid of S_MDS (the
+ * 3.   Core SC_MDS by spherical mirroring. Center c = area-weighted centroid of S_MDS (the
  *      shape's "middle"; for articulated shapes it lies inside the body), radius
  *      R = MirrorRadiusFactor * max_v |v - c|. Every point is inverted in the sphere:
  *          v_mirror = c + (v - c) R^2 / |v - c|^2,
@@ -33,13 +33,13 @@
  *      Voronoi cells of its feature points (distances from the GeodesicSolver when given, else
  *      edge-graph Dijkstra inside the piece), each cell keeping the part connected to its
  *      feature point; pieces without a feature point (holes of the core, fragments) are absorbed
- *      by the neighbouring segment they share most edges with (the core on ties), repeatedly.
+ *      by the neighboring segment they share most edges with (the core on ties), repeatedly.
  *      A branch sharing more edges with another branch than with the core (a cell beyond
  *      another cell, e.g. the tip of a limb folded so tightly that its elbow is a feature point
  *      too) joins that branch. Then each branch absorbs the featureless parts of its
  *      complement that do not reach the core, so that on a genus-0 mesh it is a disk whose
  *      boundary is one loop.
- *      LOOP_i = dS_0 n dS_i is stored on the branch side: the vertices of S_i with a neighbour in
+ *      LOOP_i = dS_0 n dS_i is stored on the branch side: the vertices of S_i with a neighbor in
  *      S_0 (ConnectingRing = i). Branches are numbered 1..k in the order of decreasing geodesic
  *      sum of their feature points; PF_i is the feature point of largest sum in S_i, the others
  *      (and those lying in the core) are listed as discarded.
@@ -64,7 +64,7 @@ namespace meshskeleton
 class GeodesicSolver;
 class TriangleMesh;
 
-/// How step 3 maps a point p at distance r = |p - c| from the centre (same direction).
+/// How step 3 maps a point p at distance r = |p - c| from the center (same direction).
 enum class MirrorMethod
 {
   /// r -> 2R - r (spherical flipping, Katz, Tal, Basri 2007): a reflection of the radius.
@@ -83,7 +83,7 @@ struct ProminentSegmentationParameters
   /// Inversion (the paper's and Katz et al. 2005's mirroring) stays available;
   /// MakeProminentSegmentationParameters gives the settings measured for each.
   MirrorMethod Mirror = MirrorMethod::Flipping;
-  /// R = MirrorRadiusFactor * (largest distance from the centre); see step 3. With inversion a
+  /// R = MirrorRadiusFactor * (largest distance from the center); see step 3. With inversion a
   /// scale only; with flipping a larger R flattens the radial differences, so that more of the
   /// body reaches the hull.
   double MirrorRadiusFactor = 1.0;
@@ -94,7 +94,7 @@ struct ProminentSegmentationParameters
   /// a small one leaves are closed by step 3b and by the absorption of featureless pieces in
   /// step 4.
   double CoreTolerance = 0.02;
-  /// Step 4: a branch joins the neighbouring branch it shares most edges with when it shares
+  /// Step 4: a branch joins the neighboring branch it shares most edges with when it shares
   /// fewer than BranchJoinRatio times as many edges with the core (1: fewer than with the
   /// core).
   double BranchJoinRatio = 1.0;
@@ -129,27 +129,27 @@ struct ProminentSegmentationResult
   std::vector<unsigned char> FeaturePointFlags;
   /// Per vertex: i for the vertices of LOOP_i (branch side), else 0.
   std::vector<int> ConnectingRing;
-  /// FeaturePointIds[i - 1] is PF_i, the feature point of branch i; sums normalised (0, 1].
+  /// FeaturePointIds[i - 1] is PF_i, the feature point of branch i; sums normalized (0, 1].
   std::vector<int> FeaturePointIds;
   std::vector<double> FeaturePointSums;
   std::vector<double> FeaturePointProminences;
   /// Feature points without a branch of their own: in the core, or in a branch that did not
-  /// meet the core and was joined to its neighbour (the joined branch keeps the larger sum).
+  /// meet the core and was joined to its neighbor (the joined branch keeps the larger sum).
   std::vector<int> DiscardedFeaturePointIds;
   /// Per branch i (index i - 1): number of connected pieces of LOOP_i (1 when the branch meets
   /// the core along one ring).
   std::vector<int> NumberOfRings;
-  /// Per vertex: normalised geodesic sum.
+  /// Per vertex: normalized geodesic sum.
   std::vector<double> GeodesicSums;
   int NumberOfBranches = 0;
   int NumberOfCoreCandidates = 0; ///< vertices whose mirror is on the hull
   int NumberOfSeparations = 0;    ///< growths of the core by step 3b
-  Eigen::Vector3d MirrorCentre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d MirrorCenter = Eigen::Vector3d::Zero();
   double MirrorRadius = 0.0;
-  double NeighbourhoodRadius = 0.0; ///< rho of the feature points
-  double FeatureSeconds = 0.0;      ///< steps 1-2
-  double CoreSeconds = 0.0;         ///< step 3
-  double BranchSeconds = 0.0;       ///< step 4
+  double NeighborhoodRadius = 0.0; ///< rho of the feature points
+  double FeatureSeconds = 0.0;     ///< steps 1-2
+  double CoreSeconds = 0.0;        ///< step 3
+  double BranchSeconds = 0.0;      ///< step 4
 };
 
 /// The defaults measured for each mirroring: flipping with CoreTolerance 0.02 and
@@ -166,7 +166,7 @@ ProminentSegmentationResult ComputeProminentSegmentation(const TriangleMesh& mes
   const Eigen::MatrixX3d& embedding, const Eigen::MatrixXf& landmarkDistances,
   const GeodesicSolver* solver = nullptr, const ProminentSegmentationParameters& parameters = {});
 
-/// Per vertex: i for the vertices of branch i with a neighbour in the core (LOOP_i), else 0
+/// Per vertex: i for the vertices of branch i with a neighbor in the core (LOOP_i), else 0
 /// (ConnectingRing of per-vertex `labels`, 0 core, i branch S_i).
 std::vector<int> ComputeConnectingRings(const TriangleMesh& mesh, const std::vector<int>& labels);
 

@@ -35,7 +35,7 @@ class TriangleMesh;
 struct SegmentationStageParameters
 {
   GeodesicMethod Geodesic = GeodesicMethod::Heat;
-  GeodesicOptions GeodesicParameters;
+  GeodesicSolverParameters GeodesicParameters;
   /// Heat only: a warning when its distances from vertex MDS.RandomSeed mod N deviate from fast
   /// marching's by more than this (CheckHeatAccuracy); 0 never checks.
   double HeatAccuracyTolerance = 0.05;

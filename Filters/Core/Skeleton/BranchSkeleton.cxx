@@ -52,7 +52,7 @@ void SmoothPolyline(std::vector<Eigen::Vector3d>& points, std::vector<double>& v
     }
     if (!fixFirst)
     {
-      // Translate the free end with its neighbour: an umbrella step at an end would pull it
+      // Translate the free end with its neighbor: an umbrella step at an end would pull it
       // inwards and shorten the branch at every iteration.
       nextPoints.front() = points.front() + (nextPoints[1] - points[1]);
       if (withValues)
@@ -88,7 +88,7 @@ int RecenterOnCrossSections(
       continue;
     }
     const Eigen::Vector3d normal = tangent.normalized();
-    // Only the mesh near the centre: a plane through a limb also cuts the body and other limbs.
+    // Only the mesh near the center: a plane through a limb also cuts the body and other limbs.
     const double reach = 3.0 * radius;
     for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
     {
@@ -155,11 +155,11 @@ int FindFirstSolidRing(const BranchRings& rings,
 }
 
 BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& rings,
-  const BranchSkeletonOptions& options, int firstRing)
+  const BranchSkeletonParameters& parameters, int firstRing)
 {
   BranchPolyline result;
   result.SegmentId = rings.SegmentId;
-  if (!rings.Valid)
+  if (!rings.Success)
   {
     result.Error = "node rings are not valid: " + rings.Error;
     return result;
@@ -171,7 +171,7 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
   }
   result.FeaturePointPosition = mesh.GetPoint(rings.FeaturePoint);
   const Eigen::Vector3d loopCenter =
-    options.UseLoopVertexCenter ? rings.LoopVertexCenter : rings.LoopCenter;
+    parameters.UseLoopVertexCenter ? rings.LoopVertexCenter : rings.LoopCenter;
   // The hint points at the rings' source: PF_i or the main tip.
   const bool hasSource = rings.RingSource >= 0 && rings.RingSource < mesh.GetNumberOfVertices();
   const Eigen::Vector3d towardsTip =
@@ -190,16 +190,16 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
   std::stable_sort(order.begin(), order.end(),
     [&](int a, int b) { return rings.Rings[a].Level < rings.Rings[b].Level; });
 
-  Eigen::Vector3d lastStep = Eigen::Vector3d::Zero(); // step between the last two kept centres
-  // Whether `ring` continues from `from` (a centre at level `fromLevel`) after a step `previous`.
-  auto continues = [&options](const NodeRing& ring, const Eigen::Vector3d& from, double fromLevel,
-                     const Eigen::Vector3d& previous)
+  Eigen::Vector3d lastStep = Eigen::Vector3d::Zero(); // step between the last two kept centers
+  // Whether `ring` continues from `from` (a center at level `fromLevel`) after a step `previous`.
+  auto continues = [&parameters](const NodeRing& ring, const Eigen::Vector3d& from,
+                     double fromLevel, const Eigen::Vector3d& previous)
   {
     const Eigen::Vector3d step = ring.Center - from;
     const double levelStep = std::abs(ring.Level - fromLevel);
-    const bool jumps = step.norm() > options.MaximumStepFactor * (levelStep + ring.Radius);
+    const bool jumps = step.norm() > parameters.MaximumStepFactor * (levelStep + ring.Radius);
     const double against = previous.norm() > 0.0 ? -step.dot(previous.normalized()) : -Infinity;
-    return !jumps && !(against > options.BacktrackTolerance * ring.Radius);
+    return !jumps && !(against > parameters.BacktrackTolerance * ring.Radius);
   };
   auto keep = [&result, &rings](int t)
   {
@@ -209,9 +209,9 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
     result.Levels.push_back(ring.Level);
     result.RingIndices.push_back(t);
   };
-  // The last dropped centre: when the next one continues from it, both are kept. A hairpin turns
+  // The last dropped center: when the next one continues from it, both are kept. A hairpin turns
   // by more than the tolerance at one ring and then goes on steadily (a limb folded by 150
-  // degrees lost every centre past its elbow); noise is a single centre off the path.
+  // degrees lost every center past its elbow); noise is a single center off the path.
   int dropped = -1;
   for (int t : order)
   {
@@ -226,7 +226,7 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
       ++result.NumberOfCavityRings;
       continue;
     }
-    if (options.RejectBacktrackingCenters && !result.Points.empty() &&
+    if (parameters.RejectBacktrackingCenters && !result.Points.empty() &&
       !continues(ring, result.Points.back(), result.Levels.back(), lastStep))
     {
       const NodeRing* previous = dropped >= 0 ? &rings.Rings[dropped] : nullptr;
@@ -251,11 +251,11 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
     keep(t);
     dropped = -1;
   }
-  // Spikes: a kept centre whose neighbours are much nearer to each other than the way through
-  // it (TOSCA wolf0's neck: a ring 2.8 above its neighbours, a 6.8-unit detour for a 1.35-unit
+  // Spikes: a kept center whose neighbors are much nearer to each other than the way through
+  // it (TOSCA wolf0's neck: a ring 2.8 above its neighbors, a 6.8-unit detour for a 1.35-unit
   // chord) passed the step test against its predecessor only. A hairpin's apex is no spike: its
   // detour is less than twice the chord (1.67 on a limb folded by 150 degrees).
-  if (options.RejectBacktrackingCenters)
+  if (parameters.RejectBacktrackingCenters)
   {
     for (std::size_t i = 1; i + 1 < result.Points.size();)
     {
@@ -270,26 +270,26 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
         result.Levels.erase(result.Levels.begin() + static_cast<std::ptrdiff_t>(i));
         result.RingIndices.erase(result.RingIndices.begin() + static_cast<std::ptrdiff_t>(i));
         ++result.NumberOfBacktrackingRings;
-        continue; // the next centre now follows `before`
+        continue; // the next center now follows `before`
       }
       ++i;
     }
   }
-  // The (m+1)-th point: the centre of LOOP_i.
+  // The (m+1)-th point: the center of LOOP_i.
   result.Points.push_back(loopCenter);
   result.Radii.push_back(rings.LoopRadius);
   result.Levels.push_back(rings.LoopLevel);
   result.RingIndices.push_back(-1);
 
-  if (options.RecenterOnCrossSections)
+  if (parameters.RecenterOnCrossSections)
   {
     RecenterOnCrossSections(mesh, result.Points, result.Radii);
   }
-  if (result.Points.size() >= 3 && options.NumberOfSmoothingIterations > 0)
+  if (result.Points.size() >= 3 && parameters.NumberOfSmoothingIterations > 0)
   {
     std::vector<double> unused;
-    SmoothPolyline(result.Points, options.SmoothRadii ? result.Radii : unused,
-      options.NumberOfSmoothingIterations, options.SmoothingFactor, options.FixFirstPoint);
+    SmoothPolyline(result.Points, parameters.SmoothRadii ? result.Radii : unused,
+      parameters.NumberOfSmoothingIterations, parameters.SmoothingFactor, parameters.FixFirstPoint);
   }
 
   const Eigen::Vector3d span = result.Points.front() - result.Points.back();
@@ -299,13 +299,13 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
   }
   if (result.Points.size() < 2)
   {
-    result.Warning += "no valid node ring: the branch is its loop centre only; ";
+    result.Warning += "no valid node ring: the branch is its loop center only; ";
   }
   else if (result.DirectionAgreement < 0.0)
   {
     result.Warning += "polyline runs against the feature-point direction; ";
   }
-  result.Valid = true;
+  result.Success = true;
   return result;
 }
 

@@ -19,8 +19,8 @@ PrincipalAxes ComputePrincipalAxes(
     return result;
   }
   auto weightOf = [weights](int i) { return weights ? (*weights)[i] : 1.0; };
-  // First moments (m_100, m_010, m_001): the gravity centre O.
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  // First moments (m_100, m_010, m_001): the gravity center O.
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double totalWeight = 0.0;
   for (int i = 0; i < n; ++i)
   {
@@ -28,19 +28,19 @@ PrincipalAxes ComputePrincipalAxes(
     {
       return result;
     }
-    centre += weightOf(i) * positions[i];
+    center += weightOf(i) * positions[i];
     totalWeight += weightOf(i);
   }
   if (!(totalWeight > 0.0))
   {
     return result;
   }
-  centre /= totalWeight;
+  center /= totalWeight;
   // Central second moments: the covariance whose eigenvectors are the PCA axes.
   Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
   for (int i = 0; i < n; ++i)
   {
-    const Eigen::Vector3d offset = positions[i] - centre;
+    const Eigen::Vector3d offset = positions[i] - center;
     moments.noalias() += weightOf(i) * offset * offset.transpose();
   }
   moments /= totalWeight;
@@ -54,7 +54,7 @@ PrincipalAxes ComputePrincipalAxes(
     result.Deviations(c) = std::sqrt(std::max(eigen.eigenvalues()(2 - c), 0.0));
   }
   result.Axes.col(2) = result.Axes.col(0).cross(result.Axes.col(1));
-  result.Center = centre;
+  result.Center = center;
   result.Success = true;
   return result;
 }
@@ -69,7 +69,7 @@ CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& posit
     result.Error = "centerPositions must hold one position per vertex";
     return result;
   }
-  // The slabs are cut on `positions`; the centres are means of `centerPositions` when given.
+  // The slabs are cut on `positions`; the centers are means of `centerPositions` when given.
   const std::vector<Eigen::Vector3d>& vertices = positions;
   const std::vector<Eigen::Vector3d>& centered = centerPositions ? *centerPositions : positions;
   const int minimumPerRing = std::max(1, parameters.MinimumVerticesPerRing);
@@ -86,12 +86,12 @@ CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& posit
       return result;
     }
   }
-  // The gravity centre O and the axes A, B, C from the (unweighted, as the paper's) moments.
+  // The gravity center O and the axes A, B, C from the (unweighted, as the paper's) moments.
   const PrincipalAxes principal = ComputePrincipalAxes(vertices);
-  const Eigen::Vector3d centre = principal.Center;
+  const Eigen::Vector3d center = principal.Center;
   const Eigen::Matrix3d axes = principal.Axes;
   result.AxisDeviations = principal.Deviations;
-  result.GravityCenter = centre;
+  result.GravityCenter = center;
   result.Axes = axes;
 
   // Slabs of thickness h0 along A.
@@ -99,7 +99,7 @@ CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& posit
   double lowest = 0.0, highest = 0.0;
   for (int i = 0; i < n; ++i)
   {
-    heights[i] = (vertices[i] - centre).dot(axes.col(0));
+    heights[i] = (vertices[i] - center).dot(axes.col(0));
     lowest = i == 0 ? heights[i] : std::min(lowest, heights[i]);
     highest = i == 0 ? heights[i] : std::max(highest, heights[i]);
   }

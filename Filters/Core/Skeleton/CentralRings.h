@@ -2,28 +2,28 @@
 /**
  * @file CentralRings.h
  * @brief The "central rings" of a core component S_0 (paper, section 5.3): centroids of slabs
- *        cut across the longest principal axis, the skeleton of a core whose centre of gravity
+ *        cut across the longest principal axis, the skeleton of a core whose center of gravity
  *        lies outside it.
  *
  * From the moments m_pqr = (1/n) sum_i x_i^p y_i^q z_i^r of the core's vertices, the first
- * moments give the gravity centre O and the second (central) moments the covariance, whose
+ * moments give the gravity center O and the second (central) moments the covariance, whose
  * eigenvectors sorted by decreasing eigenvalue are the axes A, B, C. The vertices are cut by
  * planes parallel to the base plane OBC into m slabs of thickness h0 along A; slab t is the
- * central ring H^0_t and its centroid Center(H^0_t) a skeleton point. The centres are returned
- * in order along A, each with a radius: the mean distance from the centre to the slab's
+ * central ring H^0_t and its centroid Center(H^0_t) a skeleton point. The centers are returned
+ * in order along A, each with a radius: the mean distance from the center to the slab's
  * vertices.
  *
  * Choice of h0 (scale-free): h0 = (extent of the vertices along A) / m, m = NumberOfRings
  * (default 20, the middle of the paper's 20-30 node rings), lowered so that the average slab holds
  * at least MinimumVerticesPerRing vertices. A slab with fewer vertices than that (a sparse end, a
- * gap) is merged into the next one, so no centre rests on one or two vertices. Both rules depend
+ * gap) is merged into the next one, so no center rests on one or two vertices. Both rules depend
  * only on the shape's proportions and vertex count, never on its units.
  *
- * Limitation (the paper's own): the centres stay inside the core only if each slab cuts it once;
+ * Limitation (the paper's own): the centers stay inside the core only if each slab cuts it once;
  * a bent core (a centaur's upright torso on its horse body) puts two arms in one slab and its
- * centres on the chord. Cutting on the pose-invariant S_MDS, where geodesic distances straighten
- * the bend, and measuring the centres in the posed mesh (centerPositions) avoids that. Check the
- * centres with InsideMesh.h when that matters.
+ * centers on the chord. Cutting on the pose-invariant S_MDS, where geodesic distances straighten
+ * the bend, and measuring the centers in the posed mesh (centerPositions) avoids that. Check the
+ * centers with InsideMesh.h when that matters.
  */
 #ifndef MeshSkeleton_CentralRings_h
 #define MeshSkeleton_CentralRings_h
@@ -43,7 +43,7 @@ struct CentralRingsParameters
   int MinimumVerticesPerRing = 8;
 };
 
-/// Gravity centre, principal axes (columns by decreasing second moment, deterministic signs,
+/// Gravity center, principal axes (columns by decreasing second moment, deterministic signs,
 /// right-handed) and standard deviations along them.
 struct PrincipalAxes
 {
@@ -69,13 +69,13 @@ struct CentralRingsResult
   std::string Error;
   /// Center(H^0_t), ordered by increasing coordinate along Axes.col(0).
   std::vector<Eigen::Vector3d> Centers;
-  /// Mean distance from each centre to the vertices of its ring.
+  /// Mean distance from each center to the vertices of its ring.
   std::vector<double> Radii;
   /// Number of vertices in each ring.
   std::vector<int> VertexCounts;
   /// Ring of every input vertex (index into Centers).
   std::vector<int> RingOfVertex;
-  /// Gravity centre O (first moments).
+  /// Gravity center O (first moments).
   Eigen::Vector3d GravityCenter = Eigen::Vector3d::Zero();
   /// Columns A, B, C: principal axes by decreasing second moment (right-handed).
   Eigen::Matrix3d Axes = Eigen::Matrix3d::Identity();
@@ -88,9 +88,9 @@ struct CentralRingsResult
 /**
  * Central rings of the vertex set `positions` (the core's vertex positions). With
  * `centerPositions` (one per vertex, e.g. the core's original coordinates when `positions` are
- * its S_MDS coordinates), the slabs, gravity centre, axes, deviations and thickness are those of
- * `positions` but each ring's centre and radius are measured on `centerPositions`: the rings are
- * cut across the core's intrinsic long axis and their centres sit in the posed mesh. Fails for
+ * its S_MDS coordinates), the slabs, gravity center, axes, deviations and thickness are those of
+ * `positions` but each ring's center and radius are measured on `centerPositions`: the rings are
+ * cut across the core's intrinsic long axis and their centers sit in the posed mesh. Fails for
  * fewer than MinimumVerticesPerRing vertices, non-finite input or a size mismatch.
  */
 CentralRingsResult ComputeCentralRings(const std::vector<Eigen::Vector3d>& positions,

@@ -246,13 +246,13 @@ double InsideMeshTester::SumTriangles(const Eigen::Vector3d& point, int begin, i
 
 double InsideMeshTester::SumBoundaryFan(const Eigen::Vector3d& point, const Node& node) const
 {
-  // Fan (centre, a, b) over each boundary edge: same boundary as the patch, inside the box.
-  const Eigen::Vector3d centre = 0.5 * (node.Lower + node.Upper) - point;
+  // Fan (center, a, b) over each boundary edge: same boundary as the patch, inside the box.
+  const Eigen::Vector3d center = 0.5 * (node.Lower + node.Upper) - point;
   double sum = 0.0;
   for (int e = node.EdgeBegin; e < node.EdgeEnd; ++e)
   {
     const auto& edge = this->BoundaryEdges[e];
-    sum += SolidAngle(centre, this->Points[edge[0]] - point, this->Points[edge[1]] - point);
+    sum += SolidAngle(center, this->Points[edge[0]] - point, this->Points[edge[1]] - point);
   }
   return sum;
 }

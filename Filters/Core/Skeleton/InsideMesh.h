@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file InsideMesh.h
- * @brief Inside / outside of points against a triangle mesh by the generalised winding number
+ * @brief Inside / outside of points against a triangle mesh by the generalized winding number
  *        (Jacobson, Kavan, Sorkine-Hornung 2013), and moving a skeleton point that fell outside
- *        back to the centre of the largest inscribed ball near its ring.
+ *        back to the center of the largest inscribed ball near its ring.
  *
  * Winding number. w(q) = (1 / 4 pi) sum_f Omega_f(q), Omega_f the signed solid angle of
  * triangle f seen from q (Van Oosterom-Strackee formula). It is exactly 1 inside and 0 outside a
@@ -14,7 +14,7 @@
  * Acceleration (exact, the hierarchical scheme of the same paper): triangles are grouped in a
  * bounding-box tree. For a query outside a node's box the node's patch P and any surface closing
  * its boundary inside the box form a closed surface that lies in the (convex) box, whose winding
- * number at q is therefore 0; so w_P(q) equals the winding number of the fan from the box centre
+ * number at q is therefore 0; so w_P(q) equals the winding number of the fan from the box center
  * over P's boundary edges, which has O(sqrt |P|) triangles instead of |P|. Only the boxes that
  * contain q are opened. For a closed mesh the root has no boundary: far points cost nothing.
  * TestSkeletonCurveCores measures the speed-up over the brute-force O(F) sum (DESIGN.md,
@@ -41,7 +41,7 @@ public:
   /// Copies the mesh's points and triangles and builds the tree (O(F log F)).
   explicit InsideMeshTester(const TriangleMesh& mesh);
 
-  /// Generalised winding number of the mesh at `point` (hierarchical, exact up to rounding).
+  /// Generalized winding number of the mesh at `point` (hierarchical, exact up to rounding).
   double ComputeWindingNumber(const Eigen::Vector3d& point) const;
   /// The same by the O(F) sum over all triangles (reference and benchmark).
   double ComputeWindingNumberBruteForce(const Eigen::Vector3d& point) const;
@@ -96,7 +96,7 @@ private:
 struct MovePointInsideParameters
 {
   /// A point already inside whose distance to the surface is at least this fraction of the
-  /// ring's mean radius is returned unchanged. 0.3: a round section's centre has depth 1.
+  /// ring's mean radius is returned unchanged. 0.3: a round section's center has depth 1.
   double MinimumRelativeDepth = 0.3;
   /// Candidates per ray from the point and from the ring centroid to each ring vertex.
   int SamplesPerRay = 6;
@@ -112,26 +112,26 @@ struct MovePointInsideResult
   bool Success = false;
   bool Moved = false;
   Eigen::Vector3d Point = Eigen::Vector3d::Zero();
-  /// Distance from Point to the surface: the radius of the inscribed ball centred there.
+  /// Distance from Point to the surface: the radius of the inscribed ball centered there.
   double Depth = 0.0;
   double WindingNumber = 0.0;
 };
 
 /**
- * Moves `point` (a ring centroid outside the mesh or too close to its surface) to the centre of
+ * Moves `point` (a ring centroid outside the mesh or too close to its surface) to the center of
  * the largest inscribed ball found in the plane of the ring it came from.
  *
  * The ring's plane is the best-fit plane of its vertices (least-variance PCA axis as normal).
  * Candidates are sampled in that plane on the segments from the projected point and from the
  * ring centroid to each projected ring vertex; each inside candidate (w > 1/2) scores its
- * distance to the surface, i.e. the radius of the largest ball centred there. A pattern search
+ * distance to the surface, i.e. the radius of the largest ball centered there. A pattern search
  * in the plane, kept within the ring's extent so that it cannot wander to another part of the
- * mesh, then climbs to the local maximum: the centre of the largest inscribed ball of the ring's
+ * mesh, then climbs to the local maximum: the center of the largest inscribed ball of the ring's
  * cross-section near the start. The start is, of the candidates within 10% of the deepest, the
  * one nearest the input point, so that a flat ridge of maximal balls (the axis of a tube)
  * resolves towards where the point was. With a `hint` (the previous point of a polyline), the
  * start is instead, of the candidates within half the deepest, the one nearest the hint: the
- * centres of successive rings round a cavity (an animal's open mouth) then stay on one side of
+ * centers of successive rings round a cavity (an animal's open mouth) then stay on one side of
  * it instead of alternating between jaws.
  * Fails (Success false, Point = input) when the ring has fewer than 3 distinct vertices or no
  * candidate is inside.

@@ -567,7 +567,7 @@ bool ComputePolylineCentroid(
 
 BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& segmentIds,
   int segmentId, int featurePoint, const std::vector<int>& loopVertices,
-  const NodeRingOptions& options)
+  const NodeRingParameters& parameters)
 {
   BranchRings result;
   result.SegmentId = segmentId;
@@ -577,7 +577,7 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
     result.Error = "segment ids do not match the number of vertices";
     return result;
   }
-  if (segmentId < 1 || options.NumberOfNodeRings < 1)
+  if (segmentId < 1 || parameters.NumberOfNodeRings < 1)
   {
     result.Error = "segment id must be >= 1 and NumberOfNodeRings >= 1";
     return result;
@@ -614,11 +614,11 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
     return result;
   }
   std::unique_ptr<GeodesicSolver> solver =
-    CreateGeodesicSolver(options.Geodesic, sub.Mesh, options.GeodesicParameters);
-  result.UsedGeodesic = options.Geodesic;
+    CreateGeodesicSolver(parameters.Geodesic, sub.Mesh, parameters.GeodesicParameters);
+  result.UsedGeodesic = parameters.Geodesic;
   if (!solver || !solver->IsValid())
   {
-    result.Warning += std::string(GetGeodesicMethodName(options.Geodesic)) +
+    result.Warning += std::string(GetGeodesicMethodName(parameters.Geodesic)) +
       " solver unavailable on the branch sub-mesh (" + (solver ? solver->GetError() : "") +
       "), used dijkstra; ";
     solver = CreateGeodesicSolver(GeodesicMethod::Dijkstra, sub.Mesh);
@@ -637,11 +637,11 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   // The ring source: PF_i, or the top of the branch's main part (FindMainTip).
   int localSource = localFeature;
   std::vector<double> fromAllLoop;
-  if (options.RingsFromMainTip && !allLocalLoop.empty())
+  if (parameters.RingsFromMainTip && !allLocalLoop.empty())
   {
     fromAllLoop = solver->Compute(allLocalLoop);
     const int tip = FindMainTip(sub.Mesh, fromAllLoop, sub.Mesh.ComputeVertexAreas(),
-      options.NumberOfMainTipLevels, localFeature, options.MainTipAreaFraction);
+      parameters.NumberOfMainTipLevels, localFeature, parameters.MainTipAreaFraction);
     localSource = tip >= 0 ? tip : localFeature;
   }
   result.RingSource = sub.ToOriginal[localSource];
@@ -675,12 +675,12 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   }
   result.MinimumLoopDistance = minimum;
   result.MaximumLoopDistance = maximum;
-  const int m = options.NumberOfNodeRings;
+  const int m = parameters.NumberOfNodeRings;
 
   // The ring field: sp itself, or its blend with the distance from the loop.
   std::vector<double> field = distances;
   result.LoopLevel = 0.5 * (minimum + maximum);
-  if (options.Method == NodeRingMethod::LoopBlendedContours)
+  if (parameters.Method == NodeRingMethod::LoopBlendedContours)
   {
     // The distance from all of LOOP_i is already known when every loop vertex is reachable.
     const std::vector<double> fromLoop =
@@ -703,20 +703,20 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
     }
   }
 
-  if (options.Method == NodeRingMethod::VertexBands)
+  if (parameters.Method == NodeRingMethod::VertexBands)
   {
     ComputeVertexBandRings(sub.Mesh, distances, m, minimum, maximum, result.Rings);
     result.RingSpacing = minimum / (m + 1);
   }
   else
   {
-    const double upperLevel = options.Method == NodeRingMethod::LoopBlendedContours
+    const double upperLevel = parameters.Method == NodeRingMethod::LoopBlendedContours
       ? result.LoopLevel
-      : minimum + std::clamp(options.ContourLevelBlend, 0.0, 1.0) * (maximum - minimum);
+      : minimum + std::clamp(parameters.ContourLevelBlend, 0.0, 1.0) * (maximum - minimum);
     ComputeContourRings(sub.Mesh, field, m, upperLevel, localLoop, result.Rings);
     result.RingSpacing = upperLevel / (m + 1);
   }
-  result.Valid = true;
+  result.Success = true;
   return result;
 }
 

@@ -2,7 +2,7 @@
 /**
  * @file NodeRings.h
  * @brief Node rings of one prominent branch S_i (paper section 5.2): level sets of the geodesic
- * distance sp(v) from the feature point PF_i, restricted to the branch, and the centre and radius
+ * distance sp(v) from the feature point PF_i, restricted to the branch, and the center and radius
  * of the connecting ring LOOP_i.
  *
  * With RingsFromMainTip (default), sp is measured from PF_i unless PF_i lies on a small
@@ -15,7 +15,7 @@
  *
  * Two definitions of the rings:
  * - VertexBands, the paper's: H_t = { v in S_i : dsp * t <= sp(v) <= asp * t }, t = 1..m, with
- *   asp = sp_max / m, dsp = sp_min / m (paper symbols "angle sp" and "delta sp"), centre = mean of
+ *   asp = sp_max / m, dsp = sp_min / m (paper symbols "angle sp" and "delta sp"), center = mean of
  *   the vertices (the paper's Center(H_t)). The bands have width t (sp_max - sp_min) / m: they
  *   overlap when the loop is tilted and are empty when the loop is a level set (sp_max = sp_min),
  *   and the vertex mean is biased by the mesh density. Implemented exactly, for fidelity.
@@ -33,7 +33,7 @@
  *   loop and close to sp near the tip, so its level sets turn from circles round the tip into the
  *   loop's own shape. Why: the levels of sp stop short of sp_min, and a loop tilted across its
  *   limb left the last stretch of the branch without rings: the polyline jumped from the last
- *   ring to the loop centre, straight in one pose and across an elbow in another, so that a pose
+ *   ring to the loop center, straight in one pose and across an elbow in another, so that a pose
  *   pair's branch lengths differed. Costs one more geodesic solve per branch, from the loop.
  */
 #ifndef MeshSkeleton_NodeRings_h
@@ -53,13 +53,13 @@ class TriangleMesh;
 /// How the node rings H_t are defined.
 enum class NodeRingMethod
 {
-  VertexBands, ///< paper section 5.2: vertex sets dsp*t <= sp(v) <= asp*t, vertex-mean centre
+  VertexBands, ///< paper section 5.2: vertex sets dsp*t <= sp(v) <= asp*t, vertex-mean center
   IsoContours, ///< iso-lines of sp across the triangles, length-weighted centroid
   /// iso-lines of the tip-to-loop blend L sp / (sp + sp_loop), which reach the loop (default)
   LoopBlendedContours
 };
 
-struct NodeRingOptions
+struct NodeRingParameters
 {
   /// Number m of node rings (paper: 20-30).
   int NumberOfNodeRings = 25;
@@ -67,7 +67,7 @@ struct NodeRingOptions
   /// Geodesic method on the branch sub-mesh. Heat gives smooth level sets; when its set-up fails
   /// (IsValid() false) the computation falls back to Dijkstra and says so in Warning.
   GeodesicMethod Geodesic = GeodesicMethod::Heat;
-  GeodesicOptions GeodesicParameters;
+  GeodesicSolverParameters GeodesicParameters;
   /// IsoContours only: highest level U = sp_min + ContourLevelBlend * (sp_max - sp_min), levels
   /// U * t / (m + 1), t = 1..m, so the last ring stays one spacing short of the loop (which is
   /// the (m+1)-th point). 0 (default): contours stay below sp_min and are all closed; towards 1
@@ -86,9 +86,9 @@ struct NodeRingOptions
 /// One node ring H_t.
 struct NodeRing
 {
-  /// Centre: vertex mean (VertexBands) or length-weighted centroid of the largest contour piece.
+  /// Center: vertex mean (VertexBands) or length-weighted centroid of the largest contour piece.
   Eigen::Vector3d Center = Eigen::Vector3d::Zero();
-  /// Mean distance from the centre to the ring (vertices, or contour length-weighted).
+  /// Mean distance from the center to the ring (vertices, or contour length-weighted).
   double Radius = 0.0;
   /// Level of sp: contour level, or middle of the band [LowerLevel, UpperLevel].
   double Level = 0.0;
@@ -133,12 +133,12 @@ struct BranchRings
   Eigen::Vector3d LoopCenter = Eigen::Vector3d::Zero();
   double LoopRadius = 0.0;
   double LoopLength = 0.0;
-  /// The paper's centre of LOOP_i: mean of its vertices.
+  /// The paper's center of LOOP_i: mean of its vertices.
   Eigen::Vector3d LoopVertexCenter = Eigen::Vector3d::Zero();
   int NumberOfLoopVertices = 0;
   GeodesicMethod UsedGeodesic = GeodesicMethod::Dijkstra;
-  bool Valid = false;
-  std::string Error;   ///< why Valid is false
+  bool Success = false;
+  std::string Error;   ///< why Success is false
   std::string Warning; ///< non-fatal remarks (fallback solver, unreachable loop vertices)
 };
 
@@ -152,12 +152,12 @@ std::vector<int> ComputeBranchLoopVertices(
 /**
  * Node rings of branch `segmentId` (>= 1) of `mesh`, per-vertex `segmentIds` (0 = core).
  * `featurePoint` is PF_i and must lie in the branch. `loopVertices` is LOOP_i; when empty it is
- * recomputed with ComputeBranchLoopVertices. Result.Valid is false (with Error) when PF_i is not
+ * recomputed with ComputeBranchLoopVertices. Result.Success is false (with Error) when PF_i is not
  * in the branch, the solver is unavailable or no loop vertex is reachable from the ring source.
  */
 BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& segmentIds,
   int segmentId, int featurePoint, const std::vector<int>& loopVertices,
-  const NodeRingOptions& options = {});
+  const NodeRingParameters& parameters = {});
 
 /**
  * The tip of the main sub-branch of a branch: the vertex where the distance from the loop

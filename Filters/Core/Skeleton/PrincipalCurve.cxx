@@ -15,7 +15,7 @@ namespace
 {
 
 /// A candidate segment needs at least this many points in its region V_c. One, so that sparse
-/// input (a few ring centres) can still grow segments; noise seeds are filtered by the gain.
+/// input (a few ring centers) can still grow segments; noise seeds are filtered by the gain.
 constexpr int MinimumSegmentSupport = 1;
 /// A segment whose own points leave a gap wider than this many sigma along it is split in two
 /// (it spans two separate pieces of the cloud; see SplitAtGap).
@@ -28,18 +28,18 @@ constexpr int InsertionPatience = 2;
 /// A line segment m -+ h u (a point when h = 0).
 struct LineSegment
 {
-  Eigen::Vector3d Centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
   Eigen::Vector3d Direction = Eigen::Vector3d::UnitX();
   double HalfLength = 0.0;
 
   /// End 0 is m - h u, end 1 is m + h u.
   Eigen::Vector3d End(int end) const
   {
-    return this->Centre + (end == 0 ? -this->HalfLength : this->HalfLength) * this->Direction;
+    return this->Center + (end == 0 ? -this->HalfLength : this->HalfLength) * this->Direction;
   }
   double SquaredDistance(const Eigen::Vector3d& point) const
   {
-    const Eigen::Vector3d offset = point - this->Centre;
+    const Eigen::Vector3d offset = point - this->Center;
     const double along =
       std::clamp(offset.dot(this->Direction), -this->HalfLength, this->HalfLength);
     return (offset - along * this->Direction).squaredNorm();
@@ -107,7 +107,7 @@ double FitSegment(const std::vector<Eigen::Vector3d>& points,
   {
     direction = -direction;
   }
-  segment.Centre = mean;
+  segment.Center = mean;
   segment.Direction = direction;
   segment.HalfLength = halfLengthInDeviations * std::sqrt(std::max(eigen.eigenvalues()(2), 0.0));
   return total;
@@ -273,7 +273,7 @@ private:
     return path;
   }
 
-  /// Nearest-neighbour chains from every start, then 2-opt (reverse a run of segments, which
+  /// Nearest-neighbor chains from every start, then 2-opt (reverse a run of segments, which
   /// also flips their orientation) and or-opt (move one segment) until no move improves.
   std::vector<int> SolveGreedily(double& cost) const
   {
@@ -618,7 +618,7 @@ public:
         }
       }
       const LineSegment& segment = segments[nearest];
-      members[nearest].emplace_back((this->Points[i] - segment.Centre).dot(segment.Direction), i);
+      members[nearest].emplace_back((this->Points[i] - segment.Center).dot(segment.Direction), i);
     }
     double widest = GapInDeviations * std::max(this->Deviation, 1e-300);
     std::size_t split = k;
@@ -659,7 +659,7 @@ public:
   /// fitting one flank of the noise tube): their union adds nothing to the curve but forces the
   /// path to double back; so can a blob (half-length below 4 sigma) fitted to a noise
   /// clump beside a segment. Removes the shorter of two segments when it is nearly parallel to
-  /// the longer one (within RedundantAngle) or a blob, and its centre projects inside the longer
+  /// the longer one (within RedundantAngle) or a blob, and its center projects inside the longer
   /// one within max(2 sigma, a quarter of the longer one's half-length) of it; EM and the next
   /// insertions then re-fit the stretch. False when there is no such pair. (A true hairpin whose
   /// strands are closer than that is merged: not a shape a skeleton core has.)
@@ -677,7 +677,7 @@ public:
         {
           continue;
         }
-        const Eigen::Vector3d offset = shorter.Centre - longer.Centre;
+        const Eigen::Vector3d offset = shorter.Center - longer.Center;
         const double along = offset.dot(longer.Direction);
         // A blob (shorter than the tube is wide) has no meaningful direction.
         const bool parallel =
@@ -767,7 +767,7 @@ public:
 
 private:
   const std::vector<Eigen::Vector3d>& Points;
-  const std::vector<double>& Weights; // normalised to sum 1
+  const std::vector<double>& Weights; // normalized to sum 1
   const PrincipalCurveParameters& Parameters;
   double MinimumVariance;
   double Deviation = 0.0; // sigma of the last EM iteration
@@ -796,7 +796,7 @@ PrincipalCurveResult FitPrincipalCurve(const std::vector<Eigen::Vector3d>& point
     result.Error = "the number of weights differs from the number of points";
     return result;
   }
-  std::vector<double> normalised(points.size(), 1.0);
+  std::vector<double> normalized(points.size(), 1.0);
   double total = 0.0;
   Eigen::Vector3d lower = points[0], upper = points[0];
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -807,8 +807,8 @@ PrincipalCurveResult FitPrincipalCurve(const std::vector<Eigen::Vector3d>& point
       result.Error = "non-finite point or negative / non-finite weight";
       return result;
     }
-    normalised[i] = weights.empty() ? 1.0 : weights[i];
-    total += normalised[i];
+    normalized[i] = weights.empty() ? 1.0 : weights[i];
+    total += normalized[i];
     lower = lower.cwiseMin(points[i]);
     upper = upper.cwiseMax(points[i]);
   }
@@ -817,7 +817,7 @@ PrincipalCurveResult FitPrincipalCurve(const std::vector<Eigen::Vector3d>& point
     result.Error = "zero total weight";
     return result;
   }
-  for (double& w : normalised)
+  for (double& w : normalized)
   {
     w /= total;
   }
@@ -830,7 +830,7 @@ PrincipalCurveResult FitPrincipalCurve(const std::vector<Eigen::Vector3d>& point
     // BIC of an isotropic residual in the 2 directions across the curve: 2 n ln E + 6 k ln n
     // (6 parameters per segment), n the effective (Kish) number of points.
     double sumSquares = 0.0;
-    for (double w : normalised)
+    for (double w : normalized)
     {
       sumSquares += w * w;
     }
@@ -838,9 +838,9 @@ PrincipalCurveResult FitPrincipalCurve(const std::vector<Eigen::Vector3d>& point
     requiredImprovement = 1.0 - std::exp(-3.0 * std::log(effective) / effective);
   }
 
-  SoftSegmentsFit fit(points, normalised, parameters, scale);
+  SoftSegmentsFit fit(points, normalized, parameters, scale);
   std::vector<LineSegment> segments(1);
-  FitSegment(points, normalised, parameters.SegmentHalfLength, segments[0]);
+  FitSegment(points, normalized, parameters.SegmentHalfLength, segments[0]);
   const bool freeStart = !parameters.StartPoint, freeEnd = !parameters.EndPoint;
   Connection best = ConnectSegments(segments, parameters, scale);
   fit.ExtendFreeEnds(best.Polyline, freeStart, freeEnd);

@@ -5,7 +5,7 @@
  *        the middle of a weighted 3-D point cloud, used for the skeleton of the core S_0.
  *
  * Written from the published description of the method:
- * 1. Segments. Each of the k segments s is a local principal component: centre m_s (weighted
+ * 1. Segments. Each of the k segments s is a local principal component: center m_s (weighted
  *    mean), direction u_s (first eigenvector of the weighted covariance), length 3 sigma_s
  *    (sigma_s^2 the first eigenvalue), i.e. end points m_s -+ 1.5 sigma_s u_s, as in the paper.
  *    Points are assigned softly: responsibility r_is proportional to exp(-d(x_i, s)^2 /
@@ -22,7 +22,7 @@
  *    segments and L the mean segment length, which makes lambda scale-free. The path is solved
  *    exactly (Held-Karp dynamic programming over segments and orientations) for k <=
  *    MaximumExactSegments, otherwise greedily and improved by 2-opt and or-opt moves.
- *    Optional fixed end points are extra terminals the path must start / end at (e.g. the centres
+ *    Optional fixed end points are extra terminals the path must start / end at (e.g. the centers
  *    of the connecting rings LOOP_i); a segment overshooting a fixed end is cut back to the end's
  *    projection, so the line does not double back.
  * 4. Number of segments. After each insertion the polygonal line's weighted mean squared

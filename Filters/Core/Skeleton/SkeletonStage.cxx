@@ -188,7 +188,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     {
       result.Warnings.push_back(name + ": " + rings.Warning);
     }
-    if (!rings.Valid)
+    if (!rings.Success)
     {
       result.Warnings.push_back(name + " has no node rings: " + rings.Error);
       continue;
@@ -205,7 +205,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     {
       result.Warnings.push_back(name + ": " + polyline.Warning);
     }
-    if (!polyline.Valid)
+    if (!polyline.Success)
     {
       result.Warnings.push_back(name + " has no skeleton: " + polyline.Error);
       continue;
@@ -332,9 +332,9 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       const MovePointInsideParameters moveParameters;
       for (const std::size_t end : { std::size_t(0), core.Points.size() - 1 })
       {
-        const std::size_t neighbour = end == 0 ? 1 : end - 1;
+        const std::size_t neighbor = end == 0 ? 1 : end - 1;
         if (!tester.IsInside(core.Points[end]) &&
-          SlidePointInside(tester, core.Points[end], core.Points[neighbour],
+          SlidePointInside(tester, core.Points[end], core.Points[neighbor],
             moveParameters.MinimumRelativeDepth * core.Radii[end]))
         {
           ++result.NumberOfPointsMovedInside;

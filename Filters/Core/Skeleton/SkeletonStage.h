@@ -41,11 +41,11 @@ class TriangleMesh;
 
 struct SkeletonStageParameters
 {
-  NodeRingOptions NodeRings;
-  BranchSkeletonOptions Branches;
+  NodeRingParameters NodeRings;
+  BranchSkeletonParameters Branches;
   CentralRingsParameters CentralRings;
   PrincipalCurveParameters CoreCurve;
-  SkeletonTreeOptions Tree;
+  SkeletonTreeParameters Tree;
   /// A core whose longest principal axis (area-weighted standard deviation of its vertices along
   /// it, see ComputePrincipalAxes) is less than this times the second one is round, and its
   /// skeleton is its center: a ball has no axis of its own. The default lies between the ratios

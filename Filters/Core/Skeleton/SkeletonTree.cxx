@@ -73,11 +73,11 @@ double RadiusOf(const SkeletonCurve& curve, std::size_t i)
   return curve.Radii.size() == curve.Points.size() ? curve.Radii[i] : 0.0;
 }
 
-double MergeDistance(double radiusA, double radiusB, const SkeletonTreeOptions& options)
+double MergeDistance(double radiusA, double radiusB, const SkeletonTreeParameters& parameters)
 {
   const double radius = std::min(radiusA, radiusB);
   return std::max(
-    options.MinimumMergeDistance, options.MergeRadiusFraction * std::max(0.0, radius));
+    parameters.MinimumMergeDistance, parameters.MergeRadiusFraction * std::max(0.0, radius));
 }
 
 std::vector<std::vector<int>> BuildIncidence(int numberOfNodes, const std::vector<WorkEdge>& edges)
@@ -196,7 +196,7 @@ void PruneTreeSpurs(SkeletonTree& tree, std::vector<char>& isTip, std::vector<ch
         length += (tree.Points[current] - tree.Points[previous]).norm();
       }
       largestRadius = std::max(largestRadius, tree.Radii[current]);
-      // The straight distance as well as the path: ring centres that crowd where a branch
+      // The straight distance as well as the path: ring centers that crowd where a branch
       // widens into the body (a cat's tail root) zigzag, and their path overstates the spur.
       const double reach = std::min(length, (tree.Points[current] - tree.Points[start]).norm());
       if (incidence[current].size() >= 3 && reach < spurFraction * largestRadius)
@@ -243,7 +243,7 @@ void PruneTreeSpurs(SkeletonTree& tree, std::vector<char>& isTip, std::vector<ch
 }
 
 /// Step 1: the trunk, the core curve or, without one, a single core node at the mean of the
-/// branches' loop centres. False when there is no point at all.
+/// branches' loop centers. False when there is no point at all.
 bool AddTrunk(
   const std::vector<SkeletonCurve>& branches, const SkeletonCurve& core, WorkGraph& graph)
 {
@@ -279,7 +279,7 @@ bool AddTrunk(
   return true;
 }
 
-/// The point of the trunk nearest to a loop centre: on core edge Edge (-1: the trunk has no
+/// The point of the trunk nearest to a loop center: on core edge Edge (-1: the trunk has no
 /// edge, the point is node 0) at Parameter (0 at its end A, 1 at B).
 struct TrunkPoint
 {
@@ -316,13 +316,13 @@ TrunkPoint FindNearestTrunkPoint(const WorkGraph& graph, const Eigen::Vector3d& 
 }
 
 /// A loop beyond an end of the core's curve: the curve goes on along its end edge to the loop
-/// centre's projection, so that the branch meets the core where its loop lies along the core's
+/// center's projection, so that the branch meets the core where its loop lies along the core's
 /// axis rather than where the principal curve happened to stop, which changes with the pose.
 /// Moves `nearest` to the end of the added edge when it extends the curve.
-void ExtendTrunkEnd(const Eigen::Vector3d& loopCenter, const SkeletonTreeOptions& options,
+void ExtendTrunkEnd(const Eigen::Vector3d& loopCenter, const SkeletonTreeParameters& parameters,
   WorkGraph& graph, TrunkPoint& nearest)
 {
-  if (nearest.Edge < 0 || !(options.MaximumCoreExtensionRadiusFraction > 0.0) ||
+  if (nearest.Edge < 0 || !(parameters.MaximumCoreExtensionRadiusFraction > 0.0) ||
     !(nearest.Parameter == 0.0 || nearest.Parameter == 1.0))
   {
     return;
@@ -343,9 +343,9 @@ void ExtendTrunkEnd(const Eigen::Vector3d& loopCenter, const SkeletonTreeOptions
   }
   const Eigen::Vector3d unit = direction / length;
   const double extension = std::min((loopCenter - graph.Nodes[endNode].Position).dot(unit),
-    options.MaximumCoreExtensionRadiusFraction * graph.Nodes[endNode].Radius);
+    parameters.MaximumCoreExtensionRadiusFraction * graph.Nodes[endNode].Radius);
   const double endRadius = graph.Nodes[endNode].Radius;
-  if (extension > MergeDistance(endRadius, endRadius, options))
+  if (extension > MergeDistance(endRadius, endRadius, parameters))
   {
     const int segmentId = endEdge.SegmentId;
     const int extended =
@@ -358,7 +358,8 @@ void ExtendTrunkEnd(const Eigen::Vector3d& loopCenter, const SkeletonTreeOptions
 
 /// The trunk node at `point`: an end of its edge when within the merge distance, else a new
 /// node splitting the edge; node 0 for a trunk without edges.
-int SplitTrunkAt(const TrunkPoint& point, const SkeletonTreeOptions& options, WorkGraph& graph)
+int SplitTrunkAt(
+  const TrunkPoint& point, const SkeletonTreeParameters& parameters, WorkGraph& graph)
 {
   if (point.Edge < 0)
   {
@@ -369,11 +370,11 @@ int SplitTrunkAt(const TrunkPoint& point, const SkeletonTreeOptions& options, Wo
   const WorkNode& b = graph.Nodes[split.B];
   const Eigen::Vector3d position = a.Position + point.Parameter * (b.Position - a.Position);
   const double radius = (1.0 - point.Parameter) * a.Radius + point.Parameter * b.Radius;
-  if ((position - a.Position).norm() <= MergeDistance(a.Radius, radius, options))
+  if ((position - a.Position).norm() <= MergeDistance(a.Radius, radius, parameters))
   {
     return split.A;
   }
-  if ((position - b.Position).norm() <= MergeDistance(b.Radius, radius, options))
+  if ((position - b.Position).norm() <= MergeDistance(b.Radius, radius, parameters))
   {
     return split.B;
   }
@@ -384,15 +385,16 @@ int SplitTrunkAt(const TrunkPoint& point, const SkeletonTreeOptions& options, Wo
   return attachment;
 }
 
-/// Step 2: attaches `branch` (not empty) at the point of the trunk nearest to its loop centre,
+/// Step 2: attaches `branch` (not empty) at the point of the trunk nearest to its loop center,
 /// trimming the part of the branch inside the junction ball. Returns the attachment node.
-int AttachBranch(const SkeletonCurve& branch, const SkeletonTreeOptions& options, WorkGraph& graph)
+int AttachBranch(
+  const SkeletonCurve& branch, const SkeletonTreeParameters& parameters, WorkGraph& graph)
 {
   const Eigen::Vector3d& loopCenter = branch.Points.back();
   const double loopRadius = RadiusOf(branch, branch.Points.size() - 1);
   TrunkPoint nearest = FindNearestTrunkPoint(graph, loopCenter);
-  ExtendTrunkEnd(loopCenter, options, graph, nearest);
-  const int attachment = SplitTrunkAt(nearest, options, graph);
+  ExtendTrunkEnd(loopCenter, parameters, graph, nearest);
+  const int attachment = SplitTrunkAt(nearest, parameters, graph);
   if (!(graph.Nodes[attachment].Radius > 0.0))
   {
     graph.Nodes[attachment].Radius = loopRadius;
@@ -403,7 +405,7 @@ int AttachBranch(const SkeletonCurve& branch, const SkeletonTreeOptions& options
   // Trim the part of the branch inside the junction ball; keep the tip-side point at least.
   std::size_t kept = branch.Points.size();
   while (kept > 1 &&
-    (branch.Points[kept - 1] - junction).norm() < options.TrimRadiusFraction * junctionRadius)
+    (branch.Points[kept - 1] - junction).norm() < parameters.TrimRadiusFraction * junctionRadius)
   {
     --kept;
   }
@@ -429,7 +431,7 @@ int AttachBranch(const SkeletonCurve& branch, const SkeletonTreeOptions& options
 /// body side by side meet the core at one node, whichever of the two points the pose happened
 /// to give first.
 std::vector<int> ClusterNodes(const std::vector<WorkNode>& nodes,
-  const std::vector<char>& isAttachment, const SkeletonTreeOptions& options)
+  const std::vector<char>& isAttachment, const SkeletonTreeParameters& parameters)
 {
   const int numberOfNodes = static_cast<int>(nodes.size());
   std::vector<int> representative(numberOfNodes, -1);
@@ -446,11 +448,11 @@ std::vector<int> ClusterNodes(const std::vector<WorkNode>& nodes,
       {
         continue;
       }
-      double limit = MergeDistance(nodes[i].Radius, nodes[j].Radius, options);
+      double limit = MergeDistance(nodes[i].Radius, nodes[j].Radius, parameters);
       if (isAttachment[i] && isAttachment[j])
       {
-        limit = std::max(
-          limit, options.JunctionMergeRadiusFraction * std::max(nodes[i].Radius, nodes[j].Radius));
+        limit = std::max(limit,
+          parameters.JunctionMergeRadiusFraction * std::max(nodes[i].Radius, nodes[j].Radius));
       }
       if ((nodes[i].Position - nodes[j].Position).norm() < limit)
       {
@@ -547,10 +549,10 @@ SkeletonTree MergeClusters(const WorkGraph& graph, const std::vector<int>& repre
 /// only; core arms keep their principal-curve nodes), smooths the chain with the junction and
 /// the far end fixed, and keeps the link's pieces next to the corner as nodes.
 void RoundArmCorner(int junction, int first, int second, int linkEdge,
-  const std::function<int(int node, int previous)>& nextAlong, const SkeletonTreeOptions& options,
-  SkeletonTree& tree)
+  const std::function<int(int node, int previous)>& nextAlong,
+  const SkeletonTreeParameters& parameters, SkeletonTree& tree)
 {
-  const int neighbourhood = std::max(0, options.JunctionSmoothingNeighbourhood);
+  const int neighborhood = std::max(0, parameters.JunctionSmoothingNeighborhood);
   const Eigen::Vector3d start = tree.Points[junction];
   const Eigen::Vector3d end = tree.Points[first];
   const double linkLength = (end - start).norm();
@@ -559,11 +561,11 @@ void RoundArmCorner(int junction, int first, int second, int linkEdge,
   const int pieces = isLink && spacing > 0.0 && linkLength > 1.5 * spacing
     ? std::min(MaximumLinkPieces, static_cast<int>(std::ceil(linkLength / spacing)))
     : 1;
-  // The arm: its first node and `neighbourhood` more, the far end fixed.
+  // The arm: its first node and `neighborhood` more, the far end fixed.
   std::vector<int> arm;
   int previous = junction;
   int current = first;
-  for (int step = 0; step <= neighbourhood && current >= 0; ++step)
+  for (int step = 0; step <= neighborhood && current >= 0; ++step)
   {
     arm.push_back(current);
     const int next = nextAlong(current, previous);
@@ -588,8 +590,8 @@ void RoundArmCorner(int junction, int first, int second, int linkEdge,
   {
     return;
   }
-  SmoothPolyline(
-    positions, radii, options.JunctionSmoothingIterations, options.JunctionSmoothingFactor, true);
+  SmoothPolyline(positions, radii, parameters.JunctionSmoothingIterations,
+    parameters.JunctionSmoothingFactor, true);
   const std::size_t firstArm = positions.size() - arm.size();
   for (std::size_t i = 0; i + 1 < arm.size(); ++i)
   {
@@ -598,7 +600,7 @@ void RoundArmCorner(int junction, int first, int second, int linkEdge,
   }
   // Only the link's pieces next to the corner bend; the rest stays one straight edge, so that a
   // long link does not become a row of nodes for the outside repair to push apart.
-  const std::size_t keptPieces = std::min<std::size_t>(firstArm - 1, neighbourhood);
+  const std::size_t keptPieces = std::min<std::size_t>(firstArm - 1, neighborhood);
   if (keptPieces == 0)
   {
     return;
@@ -627,11 +629,11 @@ void RoundArmCorner(int junction, int first, int second, int linkEdge,
 }
 
 /// Step 5: rounds the corner where each arm of an attachment point meets its link. The link
-/// (the attachment point to the arm's first node, e.g. a loop centre) can be ten ring spacings
+/// (the attachment point to the arm's first node, e.g. a loop center) can be ten ring spacings
 /// long; cut into pieces about as long as the arm's next edge, the smoothing bends the corner
-/// over a few spacings instead of dragging the loop centre towards the junction.
-void RoundJunctionCorners(
-  const std::vector<char>& isAttachment, const SkeletonTreeOptions& options, SkeletonTree& tree)
+/// over a few spacings instead of dragging the loop center towards the junction.
+void RoundJunctionCorners(const std::vector<char>& isAttachment,
+  const SkeletonTreeParameters& parameters, SkeletonTree& tree)
 {
   std::vector<std::vector<std::pair<int, int>>> incident(tree.Points.size()); // (node, edge)
   for (int e = 0; e < static_cast<int>(tree.Edges.size()); ++e)
@@ -658,7 +660,7 @@ void RoundJunctionCorners(
       const int second = nextAlong(first, junction);
       if (second >= 0)
       {
-        RoundArmCorner(junction, first, second, linkEdge, nextAlong, options, tree);
+        RoundArmCorner(junction, first, second, linkEdge, nextAlong, parameters, tree);
       }
     }
   }
@@ -684,7 +686,7 @@ void SkeletonTree::UpdateNodeTypes()
 }
 
 SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const SkeletonCurve& core,
-  const SkeletonTreeOptions& options)
+  const SkeletonTreeParameters& parameters)
 {
   WorkGraph graph;
   if (!AddTrunk(branches, core, graph))
@@ -696,7 +698,7 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
   {
     if (!branch.Points.empty())
     {
-      attachments.push_back(AttachBranch(branch, options, graph));
+      attachments.push_back(AttachBranch(branch, parameters, graph));
     }
   }
   std::vector<char> isAttachmentNode(graph.Nodes.size(), 0);
@@ -704,11 +706,11 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
   {
     isAttachmentNode[a] = 1;
   }
-  PruneCoreSpurs(graph.Nodes, graph.Edges, isAttachmentNode, options.SpurRadiusFraction);
+  PruneCoreSpurs(graph.Nodes, graph.Edges, isAttachmentNode, parameters.SpurRadiusFraction);
 
   std::vector<int> treeIndex;
   SkeletonTree tree = MergeClusters(
-    graph, ClusterNodes(graph.Nodes, isAttachmentNode, options), isAttachmentNode, treeIndex);
+    graph, ClusterNodes(graph.Nodes, isAttachmentNode, parameters), isAttachmentNode, treeIndex);
   std::vector<char> isTip(tree.Points.size(), 0);
   std::vector<char> isAttachment(tree.Points.size(), 0);
   for (std::size_t v = 0; v < graph.Nodes.size(); ++v)
@@ -722,7 +724,7 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
   {
     isAttachment[treeIndex[a]] = 1;
   }
-  PruneTreeSpurs(tree, isTip, isAttachment, options.SpurRadiusFraction);
+  PruneTreeSpurs(tree, isTip, isAttachment, parameters.SpurRadiusFraction);
   for (int v = 0; v < tree.GetNumberOfNodes(); ++v)
   {
     if (isAttachment[v])
@@ -730,13 +732,13 @@ SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const Skel
       tree.AttachmentNodes.push_back(v);
     }
   }
-  RoundJunctionCorners(isAttachment, options, tree);
+  RoundJunctionCorners(isAttachment, parameters, tree);
   tree.UpdateNodeTypes();
   return tree;
 }
 
 SkeletonTreeStatistics ComputeSkeletonTreeStatistics(
-  const SkeletonTree& tree, const SkeletonTreeOptions& options)
+  const SkeletonTree& tree, const SkeletonTreeParameters& parameters)
 {
   SkeletonTreeStatistics statistics;
   statistics.NumberOfNodes = tree.GetNumberOfNodes();
@@ -752,7 +754,7 @@ SkeletonTreeStatistics ComputeSkeletonTreeStatistics(
     const double radiusA = tree.Radii.size() == tree.Points.size() ? tree.Radii[edge[0]] : 0.0;
     const double radiusB = tree.Radii.size() == tree.Points.size() ? tree.Radii[edge[1]] : 0.0;
     if ((tree.Points[edge[0]] - tree.Points[edge[1]]).norm() <
-      MergeDistance(radiusA, radiusB, options))
+      MergeDistance(radiusA, radiusB, parameters))
     {
       ++statistics.NumberOfNearCoincidentPairs;
     }

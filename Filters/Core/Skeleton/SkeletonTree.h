@@ -5,16 +5,16 @@
  * smoothed junctions (the paper joins them "without trimming strategy", section 7).
  *
  * Joining, in order:
- * 1. The core curve (or a single core centre) is the trunk. Without any core point, the mean of
- *    the branch loop centres is used.
- * 2. Each branch (tip first, loop centre last) is attached at the point of the core curve
- *    nearest to its loop centre; the core edge is split there unless a core node is within the
+ * 1. The core curve (or a single core center) is the trunk. Without any core point, the mean of
+ *    the branch loop centers is used.
+ * 2. Each branch (tip first, loop center last) is attached at the point of the core curve
+ *    nearest to its loop center; the core edge is split there unless a core node is within the
  *    merge distance. Branch points inside the junction ball (TrimRadiusFraction times the
  *    junction radius around the attachment point) are trimmed (at least the first point stays),
  *    and the last remaining one is joined to the attachment point: no gap, no kink inside the
  *    core.
- *    A loop centre beyond an end of the core's curve (its nearest point is that end) gets the
- *    curve carried on along its end edge to the loop centre's projection (at most
+ *    A loop center beyond an end of the core's curve (its nearest point is that end) gets the
+ *    curve carried on along its end edge to the loop center's projection (at most
  *    MaximumCoreExtensionRadiusFraction end radii): the branch then meets the core where its
  *    loop lies along the core's axis, not where the principal curve happened to stop.
  * 3. Core spurs (core ends whose path to the nearest junction is shorter than
@@ -29,9 +29,9 @@
  * edges, so the result is a tree.
  * 5. Around every attachment point, the corner where each branch arm meets its link is rounded:
  *    a link longer than 1.5 times the arm's next edge is cut into pieces of that edge's length,
- *    and the link and the arm's first JunctionSmoothingNeighbourhood + 1 nodes are
+ *    and the link and the arm's first JunctionSmoothingNeighborhood + 1 nodes are
  *    Laplacian-smoothed with the junction and the far end fixed. Of the link's pieces, the
- *    JunctionSmoothingNeighbourhood next to the corner stay as nodes (SegmentId of the branch);
+ *    JunctionSmoothingNeighborhood next to the corner stay as nodes (SegmentId of the branch);
  *    the rest of the link is one straight edge. Core arms are smoothed without cutting.
  *
  * Merging compares all node pairs: O(n^2) in the number of skeleton nodes (a few hundred).
@@ -78,15 +78,15 @@ struct SkeletonTree
   void UpdateNodeTypes();
 };
 
-struct SkeletonTreeOptions
+struct SkeletonTreeParameters
 {
   /// Merge nodes closer than this fraction of the smaller radius of the two. Small, because ring
-  /// centres are legitimately ~0.1-0.2 radius apart (sp_min / (m + 1) along a thick branch).
+  /// centers are legitimately ~0.1-0.2 radius apart (sp_min / (m + 1) along a thick branch).
   double MergeRadiusFraction = 0.05;
   /// Absolute merge distance, used as well (nodes without radius only merge by this).
   double MinimumMergeDistance = 0.0;
-  /// A branch whose loop centre lies beyond an end of the core's curve attaches to the curve
-  /// carried on along its end edge to the loop centre's projection, by at most this fraction of
+  /// A branch whose loop center lies beyond an end of the core's curve attaches to the curve
+  /// carried on along its end edge to the loop center's projection, by at most this fraction of
   /// the end's radius (0: attach at the end).
   double MaximumCoreExtensionRadiusFraction = 2.0;
   /// Trim branch points closer to the attachment point than this fraction of the junction
@@ -103,14 +103,14 @@ struct SkeletonTreeOptions
   double JunctionMergeRadiusFraction = 1.5;
   /// Nodes smoothed on each arm of an attachment point beyond its first (also the link pieces
   /// kept by the corner), iterations and factor.
-  int JunctionSmoothingNeighbourhood = 3;
+  int JunctionSmoothingNeighborhood = 3;
   int JunctionSmoothingIterations = 5;
   double JunctionSmoothingFactor = 0.5;
 };
 
-/// Joins `branches` (each ordered tip -> loop centre) and `core` into one tree (see file doc).
+/// Joins `branches` (each ordered tip -> loop center) and `core` into one tree (see file doc).
 SkeletonTree JoinSkeleton(const std::vector<SkeletonCurve>& branches, const SkeletonCurve& core,
-  const SkeletonTreeOptions& options = {});
+  const SkeletonTreeParameters& parameters = {});
 
 struct SkeletonTreeStatistics
 {
@@ -122,15 +122,15 @@ struct SkeletonTreeStatistics
   int NumberOfComponents = 0;
   /// Independent cycles: edges - nodes + components (0 for a forest).
   int NumberOfCycles = 0;
-  /// Edges joining nodes closer than the merge rule of the options (should be 0).
+  /// Edges joining nodes closer than the merge rule of the parameters (should be 0).
   int NumberOfNearCoincidentPairs = 0;
   double TotalLength = 0.0;
   bool IsTree() const { return this->NumberOfComponents == 1 && this->NumberOfCycles == 0; }
 };
 
-/// Degrees, components and cycles of `tree`; near-coincident pairs with `options`' merge rule.
+/// Degrees, components and cycles of `tree`; near-coincident pairs with `parameters`' merge rule.
 SkeletonTreeStatistics ComputeSkeletonTreeStatistics(
-  const SkeletonTree& tree, const SkeletonTreeOptions& options = {});
+  const SkeletonTree& tree, const SkeletonTreeParameters& parameters = {});
 
 /// Points along the edges of a tree, at most `spacing` apart (nodes included once).
 struct SkeletonSamples
