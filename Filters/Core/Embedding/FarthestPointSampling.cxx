@@ -102,7 +102,7 @@ std::string DistanceRowFetcher::Deliver(int index, int source, const double* row
   {
     const double value = row[vertex * stride];
     // Written so that NaN fails too.
-    if (!(value >= 0.0 && value < std::numeric_limits<double>::infinity()))
+    if (!(value >= 0.0 && value < Infinity))
     {
       return "distance from vertex " + std::to_string(source) + " to vertex " +
         std::to_string(vertex) + " is not finite and non-negative (" + std::to_string(value) +

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ProcrustesAlignment.h"
 
+#include "Infinity.h"
+
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
@@ -15,7 +17,7 @@ ProcrustesResult AlignProcrustes(const Eigen::MatrixX3d& moving, const Eigen::Ma
   ProcrustesResult result;
   if (moving.rows() == 0 || moving.rows() != fixed.rows())
   {
-    result.RootMeanSquareDistance = std::numeric_limits<double>::infinity();
+    result.RootMeanSquareDistance = Infinity;
     return result;
   }
   const Eigen::RowVector3d movingCenter = moving.colwise().mean();

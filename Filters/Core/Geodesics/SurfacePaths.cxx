@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SurfacePaths.h"
 
+#include "Infinity.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
@@ -80,7 +81,7 @@ private:
     {
       component /= largest;
     }
-    double exitParameter = std::numeric_limits<double>::infinity();
+    double exitParameter = Infinity;
     int exitCorner = -1;
     for (int corner = 0; corner < 3; ++corner)
     {

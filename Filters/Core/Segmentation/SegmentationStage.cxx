@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SegmentationStage.h"
 
+#include "Infinity.h"
 #include "MeshEmbedding.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -15,11 +16,6 @@ namespace meshskeleton
 
 namespace
 {
-
-double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 /// The progress shares of the three steps: solver, embedding (or rows), segmentation.
 constexpr double SolverShare = 1.0 / 7.0;
@@ -37,7 +33,7 @@ SegmentationStageResult& Fail(SegmentationStageResult& result, const std::string
 bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& parameters,
   SegmentationStageResult& result)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   result.Solver = CreateGeodesicSolver(parameters.Geodesic, mesh, parameters.GeodesicParameters);
   if (!result.Solver || !result.Solver->IsValid())
   {
@@ -48,7 +44,7 @@ bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& pa
   }
   result.HeatCheck = CheckHeatAccuracy(
     *result.Solver, mesh, parameters.MDS.RandomSeed, parameters.HeatAccuracyTolerance);
-  result.GeodesicSeconds = SecondsSince(start); // set-up and check
+  result.GeodesicSeconds = timer.GetSeconds(); // set-up and check
   return true;
 }
 
@@ -56,7 +52,7 @@ bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& pa
 bool Segment(const TriangleMesh& mesh, const Eigen::MatrixXf& landmarkDistances,
   const SegmentationStageParameters& parameters, SegmentationStageResult& result)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   result.Segmentation = ComputeProminentSegmentation(
     mesh, result.Embedding, landmarkDistances, result.Solver.get(), parameters.Segmentation);
   if (!result.Segmentation.Success)
@@ -76,7 +72,7 @@ bool Segment(const TriangleMesh& mesh, const Eigen::MatrixXf& landmarkDistances,
     }
     result.RefinementSeconds = result.Refinement.Seconds;
   }
-  result.SegmentationSeconds = SecondsSince(start);
+  result.SegmentationSeconds = timer.GetSeconds();
   return true;
 }
 
@@ -105,7 +101,7 @@ SegmentationStageResult ComputeSegmentationStage(const TriangleMesh& mesh,
   }
 
   // S -> S_MDS (section 4).
-  auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   const LandmarkMDSResult embedding = ComputeMeshEmbedding(
     *result.Solver, mesh, parameters.MDS, parallelFor,
     [&](double fraction) { return report(SolverShare + EmbeddingShare * fraction); },
@@ -122,7 +118,7 @@ SegmentationStageResult ComputeSegmentationStage(const TriangleMesh& mesh,
   result.LandmarkIds = embedding.LandmarkIds;
   result.NormalizedStressBefore = embedding.NormalizedStressBefore;
   result.NormalizedStressAfter = embedding.NormalizedStressAfter;
-  result.MDSSeconds = SecondsSince(start);
+  result.MDSSeconds = timer.GetSeconds();
 
   // Core S_0 and branches S_i (sections 4 and 5.1); the landmark rows give the geodesic sums.
   if (!Segment(mesh, embedding.LandmarkDistances, parameters, result))
@@ -169,7 +165,7 @@ SegmentationStageResult ComputeSegmentationFromEmbedding(const TriangleMesh& mes
   result.Embedding = embedding;
 
   // The landmark rows, recomputed on the original coordinates.
-  const auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   Eigen::MatrixXf rows;
   if (!landmarkIds.empty())
   {
@@ -184,7 +180,7 @@ SegmentationStageResult ComputeSegmentationFromEmbedding(const TriangleMesh& mes
     const int count = std::max(1, std::min(parameters.MDS.NumberOfLandmarks, numberOfVertices));
     std::mt19937 generator(parameters.MDS.RandomSeed);
     int next = static_cast<int>(generator() % static_cast<std::uint32_t>(numberOfVertices));
-    std::vector<double> nearest(numberOfVertices, std::numeric_limits<double>::infinity());
+    std::vector<double> nearest(numberOfVertices, Infinity);
     rows.resize(count, numberOfVertices);
     for (int row = 0; row < count; ++row)
     {
@@ -212,7 +208,7 @@ SegmentationStageResult ComputeSegmentationFromEmbedding(const TriangleMesh& mes
       next = farthest;
     }
   }
-  result.MDSSeconds = SecondsSince(start);
+  result.MDSSeconds = timer.GetSeconds();
   if (progress && !progress(SolverShare + EmbeddingShare))
   {
     return std::move(Fail(result, "aborted"));

@@ -2,10 +2,10 @@
 #include "SkeletonStage.h"
 
 #include "InsideMesh.h"
+#include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace meshskeleton
@@ -159,7 +159,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   }
 
   // Branch skeletons from the node rings (section 5.2).
-  const auto start = std::chrono::steady_clock::now();
+  const Timer timer;
   const InsideMeshTester tester(mesh);
   std::vector<SkeletonCurve> branchCurves;
   const int numberOfBranches = segmentation.NumberOfBranches;
@@ -392,8 +392,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       std::count_if(winding.begin(), winding.end(), [](double w) { return w > 0.5; });
     result.InsideFraction = static_cast<double>(inside) / static_cast<double>(winding.size());
   }
-  result.SkeletonSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.SkeletonSeconds = timer.GetSeconds();
   if (progress)
   {
     progress(1.0);
