@@ -17,6 +17,7 @@ import tempfile
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkObject
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 MESH_ENDINGS = (".off", ".obj", ".ply", ".stl")
@@ -117,6 +118,9 @@ def compare(mesh, builds, extra):
 
 
 def main():
+    # An empty skeleton (a mesh without one) is a file without points: the reader's complaint about
+    # it is not a difference.
+    vtkObject.GlobalWarningDisplayOff()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("build_a")
     parser.add_argument("build_b")
