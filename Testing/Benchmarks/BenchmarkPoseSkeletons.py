@@ -35,19 +35,17 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList
 
 from meshskeleton import vtkMeshFileReader, vtkMeshGeodesicDistance
-from skeleton_runs import skeleton_pipeline, take_options
-
-OPTIONS = take_options()
+from skeleton_runs import Options, skeleton_pipeline, take_options
 
 PAIRS = [("wolf0", "wolf1"), ("centaur0", "centaur1"), ("cat0", "cat1")]
 RADIUS = 0.05
 
 
 class PoseSkeleton:
-    """What the benchmark reads from the skeleton of one pose."""
+    """What the benchmark reads from the skeleton of one pose (`options`: skeleton_runs's)."""
 
-    def __init__(self, path):
-        reader, skeleton = skeleton_pipeline(path, OPTIONS)
+    def __init__(self, path, options=Options()):
+        reader, skeleton = skeleton_pipeline(path, options)
         skeleton.Update()
         lines = skeleton.GetOutput(0)
         points = vtk_to_numpy(lines.GetPoints().GetData())
@@ -130,45 +128,64 @@ def apart(pose0, vertex0, vertex1):
     return float(np.linalg.norm(pose0.mesh[vertex0] - pose0.mesh[vertex1])) / pose0.diagonal
 
 
+def compare_poses(path0, path1, options):
+    """The figures of one pose pair (meshes `path0`, `path1`): a dict, NaN where undefined."""
+    pose0, pose1 = PoseSkeleton(path0, options), PoseSkeleton(path1, options)
+    pairs = [(b0, b1) for b0, b1 in correspond(pose0, pose1)
+             if pose0.lengths.get(b0) and len(pose0.loops[b0])]
+    ratios = [pose1.lengths.get(b1, 0.0) / pose0.lengths[b0] for b0, b1 in pairs]
+    deviations = [abs(r - 1.0) for r in ratios]
+    same_feature = sum(apart(pose0, pose0.features[b0], pose1.features[b1]) <= RADIUS
+                       for b0, b1 in pairs)
+    ends_apart = [apart(pose0, pose0.end_vertices[b0], pose1.end_vertices[b1])
+                  for b0, b1 in pairs
+                  if b0 in pose0.end_vertices and b1 in pose1.end_vertices]
+    surfaces = [SurfaceDistances(p) for p in (path0, path1)]
+    surface_ratios = [surfaces[1].mean(pose0.features[b0], pose0.loops[b0]) /
+                      surfaces[0].mean(pose0.features[b0], pose0.loops[b0])
+                      for b0, _ in pairs]
+    surface = [abs(r - 1.0) for r in surface_ratios]
+    beyond = [abs(r / q - 1.0) for r, q in zip(ratios, surface_ratios) if q > 0.0]
+    core = (pose1.lengths.get(0, 0.0) / pose0.lengths[0] if pose0.lengths.get(0)
+            else float("nan"))
+    nan = float("nan")
+    return {"ends": [pose0.ends, pose1.ends], "junctions": [pose0.junctions, pose1.junctions],
+            "matched": len(pairs), "branches": max(len(pose0.features), len(pose1.features)),
+            "same_feature": same_feature, "end_apart": max(ends_apart, default=nan),
+            "worst": max(deviations, default=nan),
+            "mean": float(np.mean(deviations)) if deviations else nan, "core": core,
+            "surface": max(surface, default=nan), "vs_surface": max(beyond, default=nan),
+            "ratios": ratios}
+
+
+PAIR_HEADER = (f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'PF':>3} {'end':>6} "
+               f"{'worst':>7} {'mean':>7} {'core':>6} {'surface':>7} {'vs surface':>10}  "
+               "branch length ratios (pose 1 / pose 0)")
+
+
+def pair_row(name, figures):
+    """One printed line of `figures` (from compare_poses) under PAIR_HEADER."""
+    return (f"{name:>18} {figures['ends'][0]:>3}/{figures['ends'][1]:<3} "
+            f"{figures['junctions'][0]:>3}/{figures['junctions'][1]:<3} "
+            f"{figures['matched']:>3}/{figures['branches']:<4} "
+            f"{figures['same_feature']:>3} {figures['end_apart']:>6.3f} "
+            f"{figures['worst']:>7.3f} {figures['mean']:>7.3f} {figures['core']:>6.3f} "
+            f"{figures['surface']:>7.3f} {figures['vs_surface']:>10.3f}  "
+            + " ".join(f"{r:.3f}" for r in figures["ratios"]))
+
+
 def main():
+    options = take_options()
     default = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared",
                            "data", "tosca")
     directory = sys.argv[1] if len(sys.argv) > 1 else default
-    print(f"{'pair':>18} {'ends':>7} {'junct':>7} {'matched':>8} {'PF':>3} {'end':>6} "
-          f"{'worst':>7} {'mean':>7} {'core':>6} {'surface':>7} {'vs surface':>10}  "
-          "branch length ratios (pose 1 / pose 0)")
+    print(PAIR_HEADER)
     for first, second in PAIRS:
         paths = [os.path.join(directory, name + ".off") for name in (first, second)]
         if not all(os.path.exists(p) for p in paths):
             print(f"{first + '/' + second:>18} missing, skipped")
             continue
-        pose0, pose1 = PoseSkeleton(paths[0]), PoseSkeleton(paths[1])
-        pairs = [(b0, b1) for b0, b1 in correspond(pose0, pose1)
-                 if pose0.lengths.get(b0) and len(pose0.loops[b0])]
-        ratios = [pose1.lengths.get(b1, 0.0) / pose0.lengths[b0] for b0, b1 in pairs]
-        deviations = [abs(r - 1.0) for r in ratios]
-        same_feature = sum(apart(pose0, pose0.features[b0], pose1.features[b1]) <= RADIUS
-                           for b0, b1 in pairs)
-        ends_apart = [apart(pose0, pose0.end_vertices[b0], pose1.end_vertices[b1])
-                      for b0, b1 in pairs
-                      if b0 in pose0.end_vertices and b1 in pose1.end_vertices]
-        surfaces = [SurfaceDistances(p) for p in paths]
-        surface_ratios = [surfaces[1].mean(pose0.features[b0], pose0.loops[b0]) /
-                          surfaces[0].mean(pose0.features[b0], pose0.loops[b0])
-                          for b0, _ in pairs]
-        surface = [abs(r - 1.0) for r in surface_ratios]
-        beyond = [abs(r / q - 1.0) for r, q in zip(ratios, surface_ratios) if q > 0.0]
-        core = (pose1.lengths.get(0, 0.0) / pose0.lengths[0] if pose0.lengths.get(0)
-                else float("nan"))
-        print(f"{first + '/' + second:>18} {pose0.ends:>3}/{pose1.ends:<3} "
-              f"{pose0.junctions:>3}/{pose1.junctions:<3} "
-              f"{len(pairs):>3}/{max(len(pose0.features), len(pose1.features)):<4} "
-              f"{same_feature:>3} {max(ends_apart, default=float('nan')):>6.3f} "
-              f"{max(deviations, default=float('nan')):>7.3f} "
-              f"{np.mean(deviations) if deviations else float('nan'):>7.3f} {core:>6.3f} "
-              f"{max(surface, default=float('nan')):>7.3f} "
-              f"{max(beyond, default=float('nan')):>10.3f}  "
-              + " ".join(f"{r:.3f}" for r in ratios))
+        print(pair_row(first + "/" + second, compare_poses(paths[0], paths[1], options)))
 
 
 if __name__ == "__main__":

@@ -26,9 +26,6 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from skeleton_runs import skeleton_pipeline, take_options
 
-# --inversion, --refine-boundaries, --band-width W: see skeleton_runs.py.
-OPTIONS = take_options()
-
 MODELS = [1, 81, 181, 281, 381]
 
 
@@ -103,7 +100,22 @@ def hamming(ours, human, areas):
     return missing, false_alarm, 0.5 * (missing + false_alarm)
 
 
+def human_scores(seg_dir, ours, areas):
+    """(Rand index error, Rm, Rf, Hamming) of the face labels `ours` against every human
+    segmentation in `seg_dir`, and the names of those skipped (label count != face count)."""
+    scores, skipped = [], []
+    for name in sorted(os.listdir(seg_dir)):
+        human = np.loadtxt(os.path.join(seg_dir, name), dtype=np.int64)
+        if len(human) != len(ours):
+            skipped.append((name, len(human)))
+            continue
+        scores.append((rand_index_error(ours, human),) + hamming(ours, human, areas))
+    return scores, skipped
+
+
 def main():
+    # --inversion, --refine-boundaries, --band-width W: see skeleton_runs.py.
+    options = take_options()
     default = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared",
                            "data", "seg_benchmark")
     arguments = sys.argv[1:]
@@ -111,26 +123,21 @@ def main():
     models = [int(a) for a in arguments] or MODELS
     header = f"{'model':>6} {'faces':>6} {'humans':>6} {'features':>8} {'segments':>8} " \
              f"{'unmatched':>9} {'RandErr':>8} {'Rm':>6} {'Rf':>6} {'Hamming':>7} {'seconds':>7}" \
-             f"{' refined rejected refineSec' if OPTIONS.refine else ''}"
+             f"{' refined rejected refineSec' if options.refine else ''}"
     print(header)
     rows = []
     for model in models:
         path = os.path.join(directory, "off", f"{model}.off")
         points, faces = read_off_faces(path)
         areas = face_areas(points, faces)
-        _, skeleton = skeleton_pipeline(path, OPTIONS)
+        _, skeleton = skeleton_pipeline(path, options)
         start = time.time()
         skeleton.Update()
         seconds = time.time() - start
         ours, unmatched = labels_per_original_face(skeleton.GetOutput(1), points, faces)
-        seg_dir = os.path.join(directory, "seg", str(model))
-        scores = []
-        for name in sorted(os.listdir(seg_dir)):
-            human = np.loadtxt(os.path.join(seg_dir, name), dtype=np.int64)
-            if len(human) != len(faces):
-                print(f"  {name}: {len(human)} labels for {len(faces)} faces, skipped")
-                continue
-            scores.append((rand_index_error(ours, human),) + hamming(ours, human, areas))
+        scores, skipped = human_scores(os.path.join(directory, "seg", str(model)), ours, areas)
+        for name, count in skipped:
+            print(f"  {name}: {count} labels for {len(faces)} faces, skipped")
         mean = np.mean(scores, axis=0)
         rows.append(mean)
         print(f"{model:>6} {len(faces):>6} {len(scores):>6} {skeleton.GetNumberOfFeaturePoints():>8} "
@@ -139,7 +146,7 @@ def main():
                   f" {skeleton.GetNumberOfRefinedBranches():>7} "
                   f"{skeleton.GetNumberOfRejectedRefinements():>8} "
                   f"{skeleton.GetOutput(0).GetFieldData().GetArray('RefinementSeconds').GetValue(0):>10.4f}"
-                  if OPTIONS.refine else ""))
+                  if options.refine else ""))
     mean = np.mean(rows, axis=0)
     print(f"{'mean':>6} {'':>6} {'':>6} {'':>8} {'':>8} {'':>9} {mean[0]:>8.3f} {mean[1]:>6.3f} "
           f"{mean[2]:>6.3f} {mean[3]:>7.3f}")
