@@ -494,10 +494,11 @@ def main():
     wall = time.time() - start
     print(f"\n{len(jobs)} runs with --jobs {arguments.jobs} in {wall:.0f} s")
     if arguments.json:
+        archived = CGAL_ARCHIVE + ":"  # the temporary folder's name says nothing
         record = {"data": os.path.normpath(arguments.data), "subset": arguments.subset,
                   "options": shared, "wall_seconds": wall, "totals": totals,
                   "meshes": [dict(dataset=m.dataset, name=m.name, group=m.group,
-                                  path=m.path, **m.figures)
+                                  path=m.path.replace(scratch + os.sep, archived), **m.figures)
                              for _, meshes in datasets for m in meshes],
                   "pairs": [dict(pair=name, **figures) for name, figures in pair_list]}
         with open(arguments.json, "w") as stream:
