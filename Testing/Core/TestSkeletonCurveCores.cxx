@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of the skeleton-curve cores without VTK: the soft k-segments principal curve, the central
-// rings of a core whose centroid is outside it, the generalized winding number and
-// MovePointInside. Prints the measured values; returns 0 when every check passes.
+// rings of a core whose centroid is outside it, the generalized winding number,
+// MovePointInside and the fairing of a skeleton tree. Prints the measured values; returns 0 when
+// every check passes.
 #include "CentralRings.h"
 #include "InsideMesh.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "PrincipalCurve.h"
+#include "SkeletonFairing.h"
 #include "SyntheticMeshes.h"
 #include "Timer.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -891,6 +894,122 @@ void TestSlidePointInside(testing::Checker& check)
       inGap == Eigen::Vector3d(1.5, 0.0, 2.0));
 }
 
+/// The largest turn (degrees) between successive steps of the path `nodes` of `tree` resampled
+/// by arc length every `step` (the kink measure of issue 16).
+double ComputeLargestTurn(const std::vector<Eigen::Vector3d>& path, double step)
+{
+  std::vector<Eigen::Vector3d> samples{ path.front() };
+  double carried = 0.0; // arc length since the last sample
+  for (std::size_t k = 1; k < path.size(); ++k)
+  {
+    const Eigen::Vector3d a = path[k - 1], b = path[k];
+    const double length = (b - a).norm();
+    double along = step - carried;
+    while (along <= length)
+    {
+      samples.push_back(a + (along / length) * (b - a));
+      along += step;
+    }
+    carried = length - (along - step);
+  }
+  double largest = 0.0;
+  for (std::size_t k = 2; k < samples.size(); ++k)
+  {
+    const Eigen::Vector3d u = (samples[k - 1] - samples[k - 2]).normalized();
+    const Eigen::Vector3d v = (samples[k] - samples[k - 1]).normalized();
+    largest = std::max(largest, std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / Pi);
+  }
+  return largest;
+}
+
+/// The path of `tree` from the end `start` to the first node of degree != 2.
+std::vector<Eigen::Vector3d> WalkChain(const SkeletonTree& tree, int start)
+{
+  std::vector<std::vector<int>> neighbors(tree.GetNumberOfNodes());
+  for (const auto& edge : tree.Edges)
+  {
+    neighbors[edge[0]].push_back(edge[1]);
+    neighbors[edge[1]].push_back(edge[0]);
+  }
+  std::vector<Eigen::Vector3d> path{ tree.Points[start] };
+  int previous = -1, node = start;
+  while (path.size() == 1 || neighbors[node].size() == 2)
+  {
+    const int next = neighbors[node][0] != previous ? neighbors[node][0] : neighbors[node][1];
+    previous = node;
+    node = next;
+    path.push_back(tree.Points[node]);
+  }
+  return path;
+}
+
+void TestSkeletonFairing(testing::Checker& check)
+{
+  std::printf("FairSkeletonTree (zigzag of centers along a C-shaped prism)\n");
+  std::vector<int> ring;
+  const TriangleMesh prism = MakeCPrism(4.0, 54, 8, ring);
+  const InsideMeshTester tester(prism);
+  const double diagonal = prism.GetBoundingBoxDiagonal();
+  // A chain from a tip at 60 degrees round the C to a junction at 300 degrees, its centers
+  // alternately 0.3 inside and outside the middle circle r = 1.5 (the C is 1 wide), and two
+  // short arms up and down from the junction.
+  SkeletonTree tree;
+  const int numberOfCenters = 49;
+  for (int k = 0; k < numberOfCenters; ++k)
+  {
+    const double angle = (60.0 + 240.0 * k / (numberOfCenters - 1)) * Pi / 180.0;
+    const double radius = 1.5 + (k == 0 || k + 1 == numberOfCenters ? 0.0 : (k % 2 ? 0.3 : -0.3));
+    tree.Points.push_back({ radius * std::cos(angle), radius * std::sin(angle), 2.0 });
+    if (k > 0)
+    {
+      tree.Edges.push_back({ k - 1, k });
+    }
+  }
+  const int junction = numberOfCenters - 1;
+  for (const double z : { 3.0, 1.0 })
+  {
+    tree.Points.push_back({ tree.Points[junction].x(), tree.Points[junction].y(), z });
+    tree.Edges.push_back({ junction, tree.GetNumberOfNodes() - 1 });
+  }
+  tree.Radii.assign(tree.Points.size(), 0.5);
+  tree.SegmentIds.assign(tree.Points.size(), 1);
+  tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
+  tree.UpdateNodeTypes();
+  const std::vector<Eigen::Vector3d> originalPoints = tree.Points;
+  const double step = 0.015 * diagonal;
+  const double turnBefore = ComputeLargestTurn(WalkChain(tree, 0), step);
+
+  SkeletonFairingParameters parameters;
+  parameters.SmoothingLength = 0.04;
+  FairSkeletonTree(tree, tester, diagonal, parameters);
+  const SkeletonTreeStatistics statistics = ComputeSkeletonTreeStatistics(tree);
+  const double turnAfter = ComputeLargestTurn(WalkChain(tree, 0), step);
+  int outside = 0;
+  double largestOffAxis = 0.0;
+  for (int node = 0; node < tree.GetNumberOfNodes(); ++node)
+  {
+    outside += tester.IsInside(tree.Points[node]) ? 0 : 1;
+    if (tree.Points[node].z() == 2.0)
+    {
+      largestOffAxis = std::max(largestOffAxis, std::abs(tree.Points[node].head<2>().norm() - 1.5));
+    }
+  }
+  std::printf("  largest turn at steps of %.3f: %.1f -> %.1f degrees; %d nodes, %d outside, "
+              "largest distance from the middle circle %.3f\n",
+    step, turnBefore, turnAfter, tree.GetNumberOfNodes(), outside, largestOffAxis);
+  check.True("the zigzag turns by more than 45 degrees before the fairing", turnBefore > 45.0);
+  check.True("no turn over 45 degrees after the fairing", turnAfter <= 45.0);
+  check.True("the fairing keeps every node inside", outside == 0);
+  check.True(
+    "the faired chain follows the middle of the C (within 0.1 of r = 1.5)", largestOffAxis < 0.1);
+  check.True("tip, junction and arm ends stay where they were",
+    tree.Points[0] == originalPoints[0] && tree.Points[junction] == originalPoints[junction] &&
+      tree.Points[junction + 1] == originalPoints[junction + 1] &&
+      tree.Points[junction + 2] == originalPoints[junction + 2]);
+  check.True("the fairing keeps the tree (3 ends, 1 junction)",
+    statistics.IsTree() && statistics.NumberOfEnds == 3 && statistics.NumberOfJunctions == 1);
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -906,6 +1025,7 @@ int main(int argc, char* argv[])
   TestWindingNumber(check);
   TestMovePointInside(check);
   TestSlidePointInside(check);
+  TestSkeletonFairing(check);
   std::printf("TestSkeletonCurveCores: %.2f s\n", timer.GetSeconds());
   return check.Result();
 }

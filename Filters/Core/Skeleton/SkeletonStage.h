@@ -18,7 +18,9 @@
  * than 0.3 of its ring's radius, is moved to the center of the largest inscribed ball in its
  * ring's plane; an end of the core's curve that lies outside first slides back along the curve
  * (SlidePointInside). The curves are joined
- * into one tree (SkeletonTree.h), whose samples are tested against the mesh for InsideFraction.
+ * into one tree (SkeletonTree.h), which can be faired (SkeletonFairing.h: each chain between tips
+ * and junctions a smooth curve inside the mesh; off by default) and whose samples are tested
+ * against the mesh for InsideFraction.
  */
 #ifndef MeshSkeleton_SkeletonStage_h
 #define MeshSkeleton_SkeletonStage_h
@@ -29,6 +31,7 @@
 #include "PrincipalCurve.h"
 #include "Progress.h"
 #include "ProminentSegmentation.h"
+#include "SkeletonFairing.h"
 #include "SkeletonTree.h"
 
 #include <string>
@@ -46,6 +49,9 @@ struct SkeletonStageParameters
   CentralRingsParameters CentralRings;
   PrincipalCurveParameters CoreCurve;
   SkeletonTreeParameters Tree;
+  /// Fairing of the joined tree's chains (SkeletonFairing.h): without it, ring centers on
+  /// alternate sides of thin or flat parts zigzag. Off by default (see SmoothingLength).
+  SkeletonFairingParameters Fairing;
   /// A core whose longest principal axis (area-weighted standard deviation of its vertices along
   /// it, see ComputePrincipalAxes) is less than this times the second one is round, and its
   /// skeleton is its center: a ball has no axis of its own. The default lies between the ratios

@@ -1,0 +1,271 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SkeletonFairing.h"
+
+#include "InsideMesh.h"
+
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+
+namespace meshskeleton
+{
+
+namespace
+{
+
+/// Rounds of pinning the nodes the smoothing takes outside (see FairSkeletonTree).
+constexpr int MaximumPinRounds = 8;
+/// Times the spacing of a chain is measured on its smoothed path (see FairSkeletonTree).
+constexpr int NumberOfSpacingEstimates = 3;
+
+/// Cuts every edge longer than `spacing` into equal pieces; radii are interpolated and the new
+/// nodes take the edge's segment. Returns the number of nodes added.
+int RefineEdges(SkeletonTree& tree, double spacing)
+{
+  int added = 0;
+  const std::size_t numberOfEdges = tree.Edges.size();
+  for (std::size_t edge = 0; edge < numberOfEdges; ++edge)
+  {
+    const int a = tree.Edges[edge][0];
+    const int b = tree.Edges[edge][1];
+    const Eigen::Vector3d pointA = tree.Points[a];
+    const Eigen::Vector3d pointB = tree.Points[b];
+    const int pieces =
+      std::min(1000, static_cast<int>(std::ceil((pointB - pointA).norm() / spacing)));
+    int previous = a;
+    for (int k = 1; k < pieces; ++k)
+    {
+      const double t = static_cast<double>(k) / pieces;
+      const int node = tree.GetNumberOfNodes();
+      tree.Points.push_back(pointA + t * (pointB - pointA));
+      if (!tree.Radii.empty())
+      {
+        tree.Radii.push_back((1.0 - t) * tree.Radii[a] + t * tree.Radii[b]);
+      }
+      tree.SegmentIds.push_back(tree.EdgeSegmentIds[edge]);
+      tree.NodeTypes.push_back(SkeletonNodeInterior);
+      if (previous == a)
+      {
+        tree.Edges[edge] = { a, node };
+      }
+      else
+      {
+        tree.Edges.push_back({ previous, node });
+        tree.EdgeSegmentIds.push_back(tree.EdgeSegmentIds[edge]);
+      }
+      previous = node;
+      ++added;
+    }
+    if (previous != a)
+    {
+      tree.Edges.push_back({ previous, b });
+      tree.EdgeSegmentIds.push_back(tree.EdgeSegmentIds[edge]);
+    }
+  }
+  return added;
+}
+
+/// The chains of `neighbors`: node paths between nodes of degree != 2, through nodes of degree 2
+/// (closed loops of degree-2 nodes are left out: they have no fixed end).
+std::vector<std::vector<int>> FindChains(const std::vector<std::vector<int>>& neighbors)
+{
+  std::vector<std::vector<int>> chains;
+  std::vector<char> visited(neighbors.size(), 0);
+  for (std::size_t start = 0; start < neighbors.size(); ++start)
+  {
+    if (neighbors[start].size() == 2)
+    {
+      continue;
+    }
+    for (int first : neighbors[start])
+    {
+      if (neighbors[first].size() == 2 && visited[first])
+      {
+        continue; // walked from its other end
+      }
+      std::vector<int> chain{ static_cast<int>(start), first };
+      while (neighbors[chain.back()].size() == 2 && chain.back() != static_cast<int>(start))
+      {
+        visited[chain.back()] = 1;
+        const auto& around = neighbors[chain.back()];
+        chain.push_back(around[0] == chain[chain.size() - 2] ? around[1] : around[0]);
+      }
+      if (chain.size() > 2)
+      {
+        chains.push_back(std::move(chain));
+      }
+    }
+  }
+  return chains;
+}
+
+/// Minimizes sum |p_i - q_i|^2 + stiffness * sum |p_{i-1} - 2 p_i + p_{i+1}|^2 over the interior
+/// points of `points` (q: their positions on entry; the first and the last fixed). The bending
+/// term, unlike a length term, leaves a limb's own gentle bend nearly as it is: the smoothing
+/// damps a wave of w nodes by about stiffness (2 pi / w)^4, so it removes zigzags of a few
+/// spacings but hardly shortens a bent limb (a length term shortened the limbs by how much they
+/// bend, which differs from pose to pose).
+void SmoothChain(std::vector<Eigen::Vector3d>& points, double stiffness)
+{
+  const int n = static_cast<int>(points.size());
+  if (n < 3)
+  {
+    return;
+  }
+  // Normal equations of the energy on all points, then the fixed ends moved to the right side.
+  const int m = n - 2;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX3d right(m, 3);
+  for (int i = 0; i < m; ++i)
+  {
+    right.row(i) = points[i + 1].transpose();
+    entries.emplace_back(i, i, 1.0);
+  }
+  // Second difference r = p_{c-1} - 2 p_c + p_{c+1}, for c = 1..n-2: stiffness * D^T D.
+  const double weights[3] = { 1.0, -2.0, 1.0 };
+  for (int c = 1; c + 1 < n; ++c)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const int row = c - 1 + a; // point index
+      if (row == 0 || row == n - 1)
+      {
+        continue;
+      }
+      for (int b = 0; b < 3; ++b)
+      {
+        const int column = c - 1 + b;
+        const double value = stiffness * weights[a] * weights[b];
+        if (column == 0 || column == n - 1)
+        {
+          right.row(row - 1) -= value * points[column].transpose();
+        }
+        else
+        {
+          entries.emplace_back(row - 1, column - 1, value);
+        }
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> system(m, m);
+  system.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success)
+  {
+    return;
+  }
+  const Eigen::MatrixX3d solution = solver.solve(right);
+  for (int i = 0; i < m; ++i)
+  {
+    points[i + 1] = solution.row(i).transpose();
+  }
+}
+
+} // namespace
+
+int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double diagonal,
+  const SkeletonFairingParameters& parameters)
+{
+  if (parameters.SmoothingLength <= 0.0 || tree.Edges.empty())
+  {
+    return 0;
+  }
+  const int added = parameters.Spacing > 0.0 ? RefineEdges(tree, parameters.Spacing * diagonal) : 0;
+  const int numberOfNodes = tree.GetNumberOfNodes();
+  std::vector<std::vector<int>> neighbors(numberOfNodes);
+  for (const auto& edge : tree.Edges)
+  {
+    if (edge[0] != edge[1])
+    {
+      neighbors[edge[0]].push_back(edge[1]);
+      neighbors[edge[1]].push_back(edge[0]);
+    }
+  }
+  for (const std::vector<int>& chain : FindChains(neighbors))
+  {
+    std::vector<Eigen::Vector3d> points;
+    double length = 0.0;
+    for (std::size_t k = 0; k < chain.size(); ++k)
+    {
+      points.push_back(tree.Points[chain[k]]);
+      length += k > 0 ? (points[k] - points[k - 1]).norm() : 0.0;
+    }
+    // The stiffness for a smoothing length of SmoothingLength * diagonal along the faired
+    // chain: a zigzag's path is much longer than its axis (on a zigzag across a part, several
+    // times), so the spacing is measured again on the smoothed chain, a few times.
+    double stiffness = 0.0;
+    for (int estimate = 0; estimate < NumberOfSpacingEstimates && length > 0.0; ++estimate)
+    {
+      const double smoothing =
+        parameters.SmoothingLength * diagonal * static_cast<double>(chain.size() - 1) / length;
+      stiffness = smoothing * smoothing * smoothing * smoothing;
+      std::vector<Eigen::Vector3d> smoothed(points);
+      SmoothChain(smoothed, stiffness);
+      length = 0.0;
+      for (std::size_t k = 1; k < smoothed.size(); ++k)
+      {
+        length += (smoothed[k] - smoothed[k - 1]).norm();
+      }
+    }
+    if (stiffness <= 0.0)
+    {
+      continue;
+    }
+    // A node that the smoothing takes out of the mesh is pinned at the nearest inside point
+    // towards where it was, and the pieces between pins are smoothed again: the curve bends
+    // round the surface like a string, rather than going back to its zigzag at one node.
+    std::vector<char> pinned(chain.size(), 0);
+    pinned.front() = pinned.back() = 1;
+    std::vector<Eigen::Vector3d> pins(points);
+    for (int round = 0; round < MaximumPinRounds; ++round)
+    {
+      std::vector<Eigen::Vector3d> smoothed(points);
+      for (std::size_t begin = 0; begin + 1 < chain.size();)
+      {
+        std::size_t end = begin + 1;
+        while (!pinned[end])
+        {
+          ++end;
+        }
+        std::vector<Eigen::Vector3d> piece(points.begin() + begin, points.begin() + end + 1);
+        piece.front() = pins[begin];
+        piece.back() = pins[end];
+        SmoothChain(piece, stiffness);
+        std::copy(piece.begin(), piece.end(), smoothed.begin() + begin);
+        begin = end;
+      }
+      bool newPins = false;
+      for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+      {
+        const Eigen::Vector3d& original = points[k];
+        if (pinned[k] || tester.IsInside(smoothed[k]) || !tester.IsInside(original))
+        {
+          tree.Points[chain[k]] = pinned[k] ? pins[k] : smoothed[k];
+          continue;
+        }
+        // The inside point nearest to the smoothed one towards where the node was.
+        pins[k] = original;
+        for (double weight = 0.5; weight > 0.1; weight *= 0.5)
+        {
+          const Eigen::Vector3d candidate = original + weight * (smoothed[k] - original);
+          if (tester.IsInside(candidate))
+          {
+            pins[k] = candidate;
+            break;
+          }
+        }
+        pinned[k] = 1;
+        newPins = true;
+        tree.Points[chain[k]] = pins[k];
+      }
+      if (!newPins)
+      {
+        break;
+      }
+    }
+  }
+  tree.UpdateNodeTypes();
+  return added;
+}
+
+} // namespace meshskeleton

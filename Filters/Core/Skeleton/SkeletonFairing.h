@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SkeletonFairing.h
+ * @brief Final fairing of the joined skeleton tree: every chain between nodes of degree != 2 is
+ *        refined and smoothed, its ends (tips and junctions) fixed, every node kept inside.
+ *
+ * Why: the branch polylines join ring centers one by one, and on thin or flat parts (wings,
+ * fins, tails, ears) successive centers fall on alternate sides of the part's middle; the corner
+ * rounding at the junctions and the splits of RepairTreeOutside leave turns too. Those zigzags
+ * are sharp turns at the scale of the part, although each center is inside. Smoothing each chain
+ * as a whole, after the joining, removes them wherever they come from, without moving what the
+ * other stages decided: the tips, the junctions and the tree's topology.
+ *
+ * Each chain's edges longer than Spacing are first cut into equal pieces (a turn at a node whose
+ * edges are long cannot be rounded otherwise). The chain is then the smoothing curve through its
+ * nodes, ends fixed: the minimum of sum |p_i - q_i|^2 + stiffness * sum |p_{i-1} - 2 p_i +
+ * p_{i+1}|^2 (one banded system per chain), whose stiffness makes it reach SmoothingLength along
+ * the chain. Plain Laplacian iterations needed hundreds of passes, each testing every node against
+ * the mesh, to smooth as far; Taubin's lambda|mu smoothing kept the zigzags, which are longer
+ * than its pass band at this spacing. A node that the curve takes out of the mesh is pinned
+ * inside, near where it was, and the pieces between pins are smoothed again.
+ */
+#ifndef MeshSkeleton_SkeletonFairing_h
+#define MeshSkeleton_SkeletonFairing_h
+
+#include "SkeletonTree.h"
+
+namespace meshskeleton
+{
+
+class InsideMeshTester;
+
+struct SkeletonFairingParameters
+{
+  /// How far along a chain the smoothing reaches, as a fraction of the bounding-box diagonal
+  /// (0: no fairing). Off by default: a reach long enough to remove the zigzags of thin parts
+  /// also changes a branch's length by a different amount in each pose, and the lengths of the
+  /// tests' pose pairs then drift apart by more than the tests allow (DESIGN.md, Skeleton).
+  double SmoothingLength = 0.0;
+  /// Chains are refined to edges at most this long (as a fraction of the bounding-box diagonal)
+  /// before the smoothing.
+  double Spacing = 0.005;
+};
+
+/// Fairs `tree` in place (see the file doc); `tester` is the mesh's inside test and
+/// `diagonal` is its bounding-box diagonal. Returns the number of nodes added.
+int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double diagonal,
+  const SkeletonFairingParameters& parameters);
+
+} // namespace meshskeleton
+
+#endif
