@@ -78,11 +78,9 @@ if (MESHSKELETON_BUILD_PLUGIN)
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${MESHSKELETON_SHARED_DATA_DIR}"
         "${_plugin_dir}/MeshSkeleton.so")
-    # It shows its outputs in render views, so it needs the display like the image tests. In
-    # fresh Debian roots it twice could not connect to Xvfb ("bad X server connection") while the
-    # other render tests of the same run passed, both times while MeshSkeleton.MDSEmbedding ran
-    # beside it, and also with the X clients serialized (RESOURCE_LOCK xdisplay). The cause is
-    # unknown; it now runs alone (RUN_SERIAL), which removes every interaction with other tests.
+    # It shows its outputs in render views, so it needs the display like the image tests. It runs
+    # alone (RUN_SERIAL). Its occasional "bad X server connection" came from Xvfb resetting when
+    # the last other client disconnected: scripts/build-and-test.sh starts Xvfb with -noreset.
     set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125
       LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE)
   endif ()

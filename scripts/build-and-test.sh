@@ -9,7 +9,10 @@ meshskeleton_build
 
 cd "$MESHSKELETON_BUILD"
 if [ "$(cat MeshSkeletonRendering.txt)" = "x11" ]; then
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --parallel "$(nproc)"
+  # -noreset: by default Xvfb resets when its last client disconnects, and a test that connects
+  # during the reset gets "bad X server connection" (the serial plugin test, started right after
+  # the others ended, did so in about one run in three).
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure --parallel "$(nproc)"
 else
   ctest --output-on-failure --parallel "$(nproc)"
 fi
