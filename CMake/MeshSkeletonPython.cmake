@@ -21,7 +21,16 @@ file(RELATIVE_PATH _meshskeleton_python_to_lib
 set_target_properties(MeshSkeletonFiltersPython PROPERTIES
   INSTALL_RPATH "$ORIGIN/${_meshskeleton_python_to_lib}")
 
-set(_meshskeleton_init "${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}/meshskeleton/__init__.py")
-configure_file("${CMAKE_SOURCE_DIR}/Filters/meshskeleton_init.py" "${_meshskeleton_init}" COPYONLY)
-install(FILES "${_meshskeleton_init}"
-  DESTINATION "${MESHSKELETON_PYTHON_DESTINATION}/meshskeleton")
+# The package's pure-Python modules: Filters/meshskeleton_<module>.py -> meshskeleton/<module>.py.
+foreach (_meshskeleton_module IN ITEMS init convenience)
+  set(_meshskeleton_file "${_meshskeleton_module}.py")
+  if (_meshskeleton_module STREQUAL "init")
+    set(_meshskeleton_file "__init__.py")
+  endif ()
+  set(_meshskeleton_file
+    "${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}/meshskeleton/${_meshskeleton_file}")
+  configure_file("${CMAKE_SOURCE_DIR}/Filters/meshskeleton_${_meshskeleton_module}.py"
+    "${_meshskeleton_file}" COPYONLY)
+  install(FILES "${_meshskeleton_file}"
+    DESTINATION "${MESHSKELETON_PYTHON_DESTINATION}/meshskeleton")
+endforeach ()

@@ -18,7 +18,11 @@ set(_meshskeleton_classes
   vtkNodeRingSkeleton
   vtkProminentSegmentation
   vtkSegmentationSettingsAlgorithm
-  vtkOFFReader)
+  vtkOFFReader
+  vtkSkeletonGraphWriter
+  vtkSkeletonSWCWriter
+  vtkSkeletonTGFWriter
+  vtkSkeletonWriter)
 
 set(_meshskeleton_sources)
 set(_meshskeleton_headers)
@@ -39,6 +43,7 @@ set(_meshskeleton_private_classes
   SegmentationArrays
   SegmentationFigures
   SkeletonFigures
+  SkeletonGraphConversion
   SkeletonPolylines
   SMPParallelFor)
 set(_meshskeleton_private_dir "${_meshskeleton_filters_dir}/Private")

@@ -8,3 +8,6 @@ the ones of ParaView's ``vtkmodules``.
 from vtkmodules import vtkCommonCore, vtkCommonDataModel, vtkCommonExecutionModel  # noqa: F401
 
 from .MeshSkeletonFilters import *  # noqa: F401,F403
+
+# The convenience layer: one call from a mesh to its skeleton as arrays, graphs and files.
+from .convenience import MeshSkeletonError, Skeleton, parameter_names, skeletonize  # noqa: F401,E402

@@ -6,7 +6,8 @@
 # every default and range (@Name@) is the value of the filter's Get<Name>(), so that it is written
 # once, in the core's parameters. Editing a template or a snippet, or a filter's default, rewrites
 # the XML and rebuilds the plugin.
-set(_meshskeleton_xmls "${CMAKE_CURRENT_SOURCE_DIR}/MeshSkeletonReaders.xml")
+set(_meshskeleton_xmls "${CMAKE_CURRENT_SOURCE_DIR}/MeshSkeletonReaders.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/MeshSkeletonWriters.xml")
 file(GLOB _meshskeleton_snippets CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Properties/*.xml")
 foreach (_meshskeleton_name IN ITEMS MeshSkeletonFilters MeshSkeletonMDS MeshSkeletonSkeleton)
   set(_meshskeleton_xml "${CMAKE_CURRENT_BINARY_DIR}/${_meshskeleton_name}.xml")

@@ -12,6 +12,8 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSkeletonWriter.h"
+#include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
@@ -51,6 +53,7 @@ struct Options
 {
   std::string Input;
   std::string SkeletonOutput;
+  std::string SkeletonFormat; ///< --format; empty: by the extension of -o
   std::string SegmentationOutput;
   std::string PngOutput;
   std::string PreparedOutput;
@@ -141,6 +144,8 @@ const std::vector<OptionDescription>& OptionTable()
   static const std::vector<OptionDescription> table = {
     { "-o, --output", "SKELETON.vtp",
       "write the skeleton (lines with Radius, SegmentId, NodeType; cell BranchId)" },
+    { "--format", "FORMAT",
+      "format of -o: vtp, swc, tgf, json or csv (default: its extension, else vtp)" },
     { "--segmentation", "SEG.vtp",
       "write the segmented mesh (SegmentId, FeaturePoint, ConnectingRing)" },
     { "--png", "VIEW.png",
@@ -320,6 +325,19 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
       if (!value(options.SkeletonOutput))
       {
         return false;
+      }
+    }
+    else if (argument == "--format")
+    {
+      if (!value(options.SkeletonFormat))
+      {
+        return false;
+      }
+      if (options.SkeletonFormat != "vtp" &&
+        vtkSkeletonWriter::FileFormatFromName(options.SkeletonFormat.c_str()) < 0)
+      {
+        return usageError(
+          "--format takes vtp, swc, tgf, json or csv, not '" + options.SkeletonFormat + "'");
       }
     }
     else if (argument == "--prepared")
@@ -561,9 +579,27 @@ int main(int argc, char* argv[])
     }
     return true;
   };
+  // The skeleton in the format of --format or of its extension (SWC, TGF, JSON, CSV), else VTP.
+  auto writeSkeleton = [&](vtkPolyData* data, const std::string& fileName)
+  {
+    auto writer = vtkSmartPointer<vtkSkeletonWriter>::Take(
+      vtkSkeletonWriter::NewForFileName(fileName.c_str(), options.SkeletonFormat.c_str()));
+    if (!writer || options.SkeletonFormat == "vtp")
+    {
+      return writeVTP(data, fileName);
+    }
+    writer->SetInputData(data);
+    writer->AddObserver(vtkCommand::ErrorEvent, errors);
+    if (!writer->Write() || errors->HasError())
+    {
+      std::cerr << "mesh-skeleton: " << errors->GetErrorMessage() << "\n";
+      return false;
+    }
+    return true;
+  };
   if ((!options.PreparedOutput.empty() && !writeVTP(mesh, options.PreparedOutput)) ||
     (!options.SkeletonOutput.empty() &&
-      !writeVTP(skeleton->GetOutput(0), options.SkeletonOutput)) ||
+      !writeSkeleton(skeleton->GetOutput(0), options.SkeletonOutput)) ||
     (!options.SegmentationOutput.empty() &&
       !writeVTP(skeleton->GetOutput(1), options.SegmentationOutput)))
   {
@@ -572,8 +608,8 @@ int main(int argc, char* argv[])
   if (!options.PngOutput.empty())
   {
     std::string error;
-    if (!meshskeleton::WriteSkeletonView(mesh, skeleton->GetOutput(0), skeleton->GetOutput(2),
-          options.PngOutput, 1000, 800, error))
+    if (!meshskeleton::WriteSkeletonView(skeleton->GetOutput(1), skeleton->GetOutput(0),
+          skeleton->GetOutput(2), options.PngOutput, 1000, 800, error))
     {
       std::cerr << "mesh-skeleton: cannot write '" << options.PngOutput << "': " << error << "\n";
       return ExitOutputFailed;

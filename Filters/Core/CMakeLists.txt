@@ -6,6 +6,8 @@
 #     ▲
 #   Geodesics ◄── Embedding ◄── Segmentation ◄── Skeleton ◄── Pipeline
 #
+#   Export (the skeleton's file formats) stands alone.
+#
 # MeshSkeletonCore is all of them, for the filters, tests and benchmarks.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -26,10 +28,12 @@ function (meshskeleton_add_core_library stage)
 endfunction ()
 
 if (NOT TARGET MeshSkeletonCore)
-  foreach (_stage IN ITEMS Common Preparation Geodesics Embedding Segmentation Skeleton Pipeline)
+  foreach (_stage IN ITEMS Common Preparation Geodesics Embedding Segmentation Skeleton Pipeline
+      Export)
     add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/${_stage}"
       "${CMAKE_CURRENT_BINARY_DIR}/${_stage}")
   endforeach ()
   add_library(MeshSkeletonCore INTERFACE)
-  target_link_libraries(MeshSkeletonCore INTERFACE MeshSkeletonPreparation MeshSkeletonPipeline)
+  target_link_libraries(MeshSkeletonCore INTERFACE MeshSkeletonPreparation MeshSkeletonPipeline
+    MeshSkeletonExport)
 endif ()

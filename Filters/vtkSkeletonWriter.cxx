@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSkeletonWriter.h"
+
+#include "GraphCSVFormat.h"
+#include "GraphJSONFormat.h"
+#include "SWCFormat.h"
+#include "SkeletonGraphConversion.h"
+#include "TGFFormat.h"
+#include "vtkErrorCode.h"
+#include "vtkInformation.h"
+#include "vtkPolyData.h"
+#include "vtkSkeletonGraphWriter.h"
+#include "vtkSkeletonSWCWriter.h"
+#include "vtkSkeletonTGFWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <utility>
+#include <vector>
+
+namespace
+{
+
+/// The formats by name, which is also their file extension.
+const char* const FormatNames[] = { "swc", "tgf", "json", "csv" };
+
+std::string Lowercase(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+/// Writes every (file, text) pair under a temporary name, then renames them all; on a failure
+/// removes what it wrote and returns the file that failed in `failed`.
+bool WriteAll(const std::vector<std::pair<std::string, std::string>>& files, std::string& failed)
+{
+  std::vector<std::string> written;
+  auto removeWritten = [&written]()
+  {
+    for (const std::string& temporary : written)
+    {
+      std::remove(temporary.c_str());
+    }
+  };
+  for (const auto& file : files)
+  {
+    const std::string temporary = file.first + ".part";
+    std::ofstream stream(temporary, std::ios::binary);
+    stream << file.second;
+    stream.close();
+    if (!stream)
+    {
+      std::remove(temporary.c_str());
+      removeWritten();
+      failed = file.first;
+      return false;
+    }
+    written.push_back(temporary);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i)
+  {
+    if (std::rename(written[i].c_str(), files[i].first.c_str()) != 0)
+    {
+      removeWritten();
+      failed = files[i].first;
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+vtkSkeletonWriter::vtkSkeletonWriter() = default;
+
+vtkSkeletonWriter::~vtkSkeletonWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+vtkPolyData* vtkSkeletonWriter::GetInput()
+{
+  return vtkPolyData::SafeDownCast(this->Superclass::GetInput());
+}
+
+int vtkSkeletonWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkSkeletonWriter::FileFormatFromName(const char* name)
+{
+  const std::string lower = Lowercase(name ? name : "");
+  for (int format = SWC; format <= CSV; ++format)
+  {
+    if (lower == FormatNames[format])
+    {
+      return format;
+    }
+  }
+  return -1;
+}
+
+int vtkSkeletonWriter::FileFormatFromFileName(const char* fileName)
+{
+  const std::string name = fileName ? fileName : "";
+  const std::size_t dot = name.find_last_of('.');
+  const std::size_t slash = name.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return -1;
+  }
+  return FileFormatFromName(name.c_str() + dot + 1);
+}
+
+vtkSkeletonWriter* vtkSkeletonWriter::NewForFileName(const char* fileName, const char* format)
+{
+  const int chosen =
+    format && *format ? FileFormatFromName(format) : FileFormatFromFileName(fileName);
+  vtkSkeletonWriter* writer = nullptr;
+  switch (chosen)
+  {
+    case SWC:
+      writer = vtkSkeletonSWCWriter::New();
+      break;
+    case TGF:
+      writer = vtkSkeletonTGFWriter::New();
+      break;
+    case JSON:
+    case CSV:
+    {
+      vtkSkeletonGraphWriter* graphWriter = vtkSkeletonGraphWriter::New();
+      graphWriter->SetFormat(chosen == CSV ? vtkSkeletonGraphWriter::CSV_TABLES
+                                           : vtkSkeletonGraphWriter::JSON_NODE_LINK);
+      writer = graphWriter;
+      break;
+    }
+    default:
+      return nullptr;
+  }
+  writer->SetFileName(fileName);
+  return writer;
+}
+
+void vtkSkeletonWriter::WriteData()
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("no FileName given");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return;
+  }
+  meshskeleton::SkeletonGraph graph;
+  std::string error;
+  if (!meshskeleton::ConvertToSkeletonGraph(this->GetInput(), graph, error))
+  {
+    vtkErrorMacro("cannot write '" << this->FileName << "': " << error);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  std::vector<std::pair<std::string, std::string>> files;
+  const int format = this->GetFileFormat();
+  if (format == SWC || format == TGF)
+  {
+    const meshskeleton::RootedSkeletonGraph rooted = meshskeleton::RootSkeletonGraph(graph);
+    if (rooted.NumberOfDroppedEdges > 0)
+    {
+      vtkWarningMacro("'" << this->FileName << "': " << rooted.NumberOfDroppedEdges
+                          << " edge(s) close cycles, which a tree format cannot hold; left out");
+    }
+    files.emplace_back(this->FileName,
+      format == SWC ? meshskeleton::FormatSWC(graph, rooted)
+                    : meshskeleton::FormatTGF(graph, rooted));
+  }
+  else if (format == JSON)
+  {
+    files.emplace_back(this->FileName, meshskeleton::FormatGraphJSON(graph));
+  }
+  else
+  {
+    files.emplace_back(this->FileName, meshskeleton::FormatGraphCSVNodes(graph));
+    files.emplace_back(meshskeleton::GraphCSVEdgesFileName(this->FileName),
+      meshskeleton::FormatGraphCSVEdges(graph));
+  }
+  std::string failed;
+  if (!WriteAll(files, failed))
+  {
+    vtkErrorMacro("cannot write '" << failed << "'");
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+  }
+}
+
+void vtkSkeletonWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
