@@ -33,7 +33,21 @@ std::string Lowercase(std::string text)
   return text;
 }
 
-/// Writes every (file, text) pair under a temporary name, then renames them all; on a failure
+/// True when `path` can be opened for writing (without changing it, and removing it again when
+/// it did not exist): renaming onto it will then not fail for want of access.
+bool CanReplace(const std::string& path)
+{
+  const bool existed = static_cast<bool>(std::ifstream(path));
+  const bool writable = static_cast<bool>(std::ofstream(path, std::ios::app));
+  if (writable && !existed)
+  {
+    std::remove(path.c_str());
+  }
+  return writable;
+}
+
+/// Writes every (file, text) pair under a temporary name, then, when every target can be
+/// replaced, renames them all; a format's files are thus all written or none. On a failure
 /// removes what it wrote and returns the file that failed in `failed`.
 bool WriteAll(const std::vector<std::pair<std::string, std::string>>& files, std::string& failed)
 {
@@ -51,7 +65,7 @@ bool WriteAll(const std::vector<std::pair<std::string, std::string>>& files, std
     std::ofstream stream(temporary, std::ios::binary);
     stream << file.second;
     stream.close();
-    if (!stream)
+    if (!stream || !CanReplace(file.first))
     {
       std::remove(temporary.c_str());
       removeWritten();
@@ -64,6 +78,12 @@ bool WriteAll(const std::vector<std::pair<std::string, std::string>>& files, std
   {
     if (std::rename(written[i].c_str(), files[i].first.c_str()) != 0)
     {
+      // Not seen once every target proved writable; leave no half of the format behind.
+      for (std::size_t renamed = 0; renamed < i; ++renamed)
+      {
+        std::remove(files[renamed].first.c_str());
+      }
+      written.erase(written.begin(), written.begin() + static_cast<std::ptrdiff_t>(i));
       removeWritten();
       failed = files[i].first;
       return false;

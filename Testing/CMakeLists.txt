@@ -152,8 +152,17 @@ meshskeleton_tool_test(SkeletonFastMarching 0
 meshskeleton_tool_test(SkeletonPicture 0
   ARGS "${_temp}/star5.off" --force --png "${_temp}/star5.png"
   STDOUT "wrote +[^\n]*star5.png")
+# The skeleton in the other tools' formats, by extension and by --format.
+meshskeleton_tool_test(SkeletonSWC 0 ARGS "${_temp}/star5.off" --force -o "${_temp}/star5-tool.swc"
+  STDOUT "wrote +[^\n]*star5-tool.swc")
+meshskeleton_tool_test(SkeletonFormatCSV 0
+  ARGS "${_temp}/star5.off" --force --format csv -o "${_temp}/star5-tool.txt"
+  STDOUT "wrote +[^\n]*star5-tool.txt")
+meshskeleton_tool_test(BadFormat 2 ARGS "${_data}/cube-awkward.off" --format obj
+  STDERR "--format takes vtp, swc, tgf, json or csv, not 'obj'")
 set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMarching
-  MeshSkeleton.Tool.SkeletonPicture PROPERTIES FIXTURES_REQUIRED star5)
+  MeshSkeleton.Tool.SkeletonPicture
+  MeshSkeleton.Tool.SkeletonSWC MeshSkeleton.Tool.SkeletonFormatCSV PROPERTIES FIXTURES_REQUIRED star5)
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)
@@ -176,6 +185,20 @@ add_test(NAME MeshSkeleton.FindPackage
     "-DWORK_DIR=${_temp}/find-package" "-DMESH=${_data}/cube-awkward.off"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFindPackage.cmake")
 set_tests_properties(MeshSkeleton.FindPackage PROPERTIES RUN_SERIAL ON)
+
+# ---- The skeleton writers and the convenience layer, read back by the tests' own parsers -----
+if (MESHSKELETON_WRAP_PYTHON)
+  add_test(NAME MeshSkeleton.PythonSkeletonWriters
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonWriters.py"
+      "${_temp}/star5.off" "${_temp}")
+  add_test(NAME MeshSkeleton.PythonConvenience
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestConvenience.py"
+      "${_temp}/data/meshes/dino.off" "${_temp}")
+  set_tests_properties(MeshSkeleton.PythonSkeletonWriters MeshSkeleton.PythonConvenience
+    PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
+  set_tests_properties(MeshSkeleton.PythonSkeletonWriters PROPERTIES FIXTURES_REQUIRED star5)
+  set_tests_properties(MeshSkeleton.PythonConvenience PROPERTIES FIXTURES_REQUIRED cgal_dino)
+endif ()
 
 # ---- The Python example --------------------------------------------------------------------
 if (MESHSKELETON_WRAP_PYTHON)
