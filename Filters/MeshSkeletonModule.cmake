@@ -22,6 +22,7 @@ set(_meshskeleton_classes
   vtkSkeletonGraphWriter
   vtkSkeletonSWCWriter
   vtkSkeletonTGFWriter
+  vtkSkeletonTubes
   vtkSkeletonWriter)
 
 set(_meshskeleton_sources)

@@ -3,7 +3,7 @@
 add_library(MeshSkeletonView STATIC SkeletonView.cxx)
 target_include_directories(MeshSkeletonView PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MeshSkeletonView PUBLIC VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::IOImage VTK::RenderingCore
+  PRIVATE MeshSkeleton::Filters VTK::FiltersCore VTK::FiltersSources VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS MeshSkeletonView MODULES VTK::RenderingOpenGL2)
 

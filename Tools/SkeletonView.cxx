@@ -3,24 +3,76 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkGlyph3D.h"
+#include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkRenderingOpenGLConfigure.h"
+#include "vtkSkeletonTubes.h"
+#include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
-#include "vtkTubeFilter.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
 namespace meshskeleton
 {
+
+namespace
+{
+
+/// A lookup table mapping each id 0..maximum of `array` (SegmentId, BranchId) to its color.
+vtkSmartPointer<vtkLookupTable> SegmentLookupTable(vtkDataArray* array)
+{
+  const int maximum = array ? std::max(0, static_cast<int>(array->GetRange()[1])) : 0;
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->SetNumberOfTableValues(maximum + 1);
+  table->SetTableRange(0, maximum);
+  for (int id = 0; id <= maximum; ++id)
+  {
+    double rgb[3];
+    vtkSkeletonTubes::GetSegmentColor(id, rgb);
+    table->SetTableValue(id, rgb[0], rgb[1], rgb[2], 1.0);
+  }
+  table->Build();
+  return table;
+}
+
+/// Colors `mapper` by the named point or cell array with SegmentLookupTable, or not at all
+/// when `data` has no such array.
+void ColorBySegment(vtkPolyDataMapper* mapper, vtkDataArray* array, bool cells)
+{
+  if (!array)
+  {
+    mapper->ScalarVisibilityOff();
+    return;
+  }
+  mapper->ScalarVisibilityOn();
+  if (cells)
+  {
+    mapper->SetScalarModeToUseCellFieldData();
+  }
+  else
+  {
+    mapper->SetScalarModeToUsePointFieldData();
+  }
+  mapper->SelectColorArray(array->GetName());
+  mapper->SetLookupTable(SegmentLookupTable(array));
+  mapper->SetScalarRange(0, std::max(0.0, array->GetRange()[1]));
+  mapper->SetColorModeToMapScalars();
+}
+
+} // namespace
 
 bool CanRender(std::string& why)
 {
@@ -54,25 +106,23 @@ bool WriteSkeletonView(vtkPolyData* mesh, vtkPolyData* skeleton, vtkPolyData* fe
 
   vtkNew<vtkPolyDataMapper> meshMapper;
   meshMapper->SetInputData(mesh);
-  meshMapper->ScalarVisibilityOff();
+  ColorBySegment(meshMapper, mesh->GetPointData()->GetArray("SegmentId"), false);
   vtkNew<vtkActor> meshActor;
   meshActor->SetMapper(meshMapper);
   meshActor->GetProperty()->SetColor(0.75, 0.75, 0.78);
-  meshActor->GetProperty()->SetOpacity(0.25);
+  meshActor->GetProperty()->SetOpacity(0.22);
   renderer->AddActor(meshActor);
 
-  // Tubes of a fixed fraction of the size, so every mesh's skeleton reads the same.
-  vtkNew<vtkTubeFilter> tubes;
+  vtkNew<vtkSkeletonTubes> tubes;
   tubes->SetInputData(skeleton);
-  tubes->SetRadius(0.005 * diagonal);
-  tubes->SetNumberOfSides(12);
-  tubes->CappingOn();
+  tubes->Update();
   vtkNew<vtkPolyDataMapper> skeletonMapper;
   skeletonMapper->SetInputConnection(tubes->GetOutputPort());
-  skeletonMapper->ScalarVisibilityOff();
+  ColorBySegment(skeletonMapper, tubes->GetOutput()->GetCellData()->GetArray("BranchId"), true);
   vtkNew<vtkActor> skeletonActor;
   skeletonActor->SetMapper(skeletonMapper);
   skeletonActor->GetProperty()->SetColor(0.85, 0.1, 0.1);
+  skeletonActor->GetProperty()->SetSpecular(0.3);
   renderer->AddActor(skeletonActor);
 
   if (featurePoints && featurePoints->GetNumberOfPoints() > 0)
@@ -90,7 +140,7 @@ bool WriteSkeletonView(vtkPolyData* mesh, vtkPolyData* skeleton, vtkPolyData* fe
     ballMapper->ScalarVisibilityOff();
     vtkNew<vtkActor> ballActor;
     ballActor->SetMapper(ballMapper);
-    ballActor->GetProperty()->SetColor(0.1, 0.65, 0.2);
+    ballActor->GetProperty()->SetColor(0.12, 0.12, 0.12);
     renderer->AddActor(ballActor);
   }
 

@@ -18,10 +18,11 @@ namespace meshskeleton
 bool CanRender(std::string& why);
 
 /**
- * Renders `skeleton` (lines: red tubes) and `featurePoints` (green balls, may be null) over
- * `mesh` (translucent gray) into a `width` x `height` image with a camera that frames the mesh,
- * seen from the front (-y) and slightly above, and writes it to `pngFile`. Returns false with
- * `error` set when rendering or writing fails.
+ * Renders `skeleton` as tubes (vtkSkeletonTubes: thickness from Radius, colored by BranchId) and
+ * `featurePoints` (dark balls, may be null) over `mesh` (translucent, colored by its point array
+ * SegmentId when it has one, else gray; vtkSkeletonTubes::GetSegmentColor) into a `width` x
+ * `height` image with a camera that frames the mesh, seen from the front (-y) and slightly above,
+ * and writes it to `pngFile`. Returns false with `error` set when rendering or writing fails.
  */
 bool WriteSkeletonView(vtkPolyData* mesh, vtkPolyData* skeleton, vtkPolyData* featurePoints,
   const std::string& pngFile, int width, int height, std::string& error);
