@@ -86,6 +86,21 @@ if (MESHSKELETON_BUILD_PLUGIN)
   endif ()
 endif ()
 
+# ---- The plugin in the real paraview GUI (Testing/GUI): a recorded test, a baseline image -----
+if (MESHSKELETON_BUILD_PLUGIN)
+  find_program(MESHSKELETON_PARAVIEW paraview HINTS "${ParaView_PREFIX_PATH}/bin")
+  if (MESHSKELETON_PARAVIEW)
+    add_test(NAME MeshSkeleton.PluginGUI
+      COMMAND "${CMAKE_COMMAND}" "-DPARAVIEW=${MESHSKELETON_PARAVIEW}"
+        "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/GUI/MeshSkeletonGUI.xml"
+        "-DDATA=${_temp}/data/meshes/dino.off" "-DBASELINE=${_baseline}/TestPluginGUI.png"
+        "-DTEST_DIR=${_temp}/gui" "-DPLUGIN_DIR=${_plugin_dir}"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/GUI/RunGUITest.cmake")
+    set_tests_properties(MeshSkeleton.PluginGUI PROPERTIES FIXTURES_REQUIRED cgal_dino
+      SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE)
+  endif ()
+endif ()
+
 # ---- The command line tool's exit statuses and messages ---------------------------------------
 set(_tool "$<TARGET_FILE:mesh-skeleton>")
 function (meshskeleton_tool_test name status)
