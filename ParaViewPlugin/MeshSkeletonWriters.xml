@@ -4,7 +4,7 @@
        (lines with Radius, NodeType, SegmentId, ComponentId and BranchId). -->
   <ProxyGroup name="writers">
     <WriterProxy name="MeshSkeletonSWCWriter" class="vtkSkeletonSWCWriter"
-                 label="SWC skeleton (MeshSkeleton)">
+                 label="SWC Skeleton Writer">
       <Documentation short_help="Writes a skeleton as SWC (NEURON, navis, skeletor).">
         One line per skeleton point: id type x y z radius parent. Each connected piece is one
         tree rooted (type 1) at the center of its core; the radius is the point array Radius.
@@ -23,7 +23,7 @@
       </Hints>
     </WriterProxy>
     <WriterProxy name="MeshSkeletonTGFWriter" class="vtkSkeletonTGFWriter"
-                 label="TGF skeleton (MeshSkeleton)">
+                 label="TGF Skeleton Writer">
       <Documentation short_help="Writes a skeleton as TGF joints and bones (libigl, rigs).">
         One line per joint (index x y z), a line #, then one line per bone (parent child 1 0 0),
         pointing away from the center of the core.
@@ -42,7 +42,7 @@
       </Hints>
     </WriterProxy>
     <WriterProxy name="MeshSkeletonGraphWriter" class="vtkSkeletonGraphWriter"
-                 label="Skeleton graph, JSON or CSV (MeshSkeleton)">
+                 label="Skeleton Graph Writer">
       <Documentation short_help="Writes a skeleton as a node/edge list (JSON node-link or CSV).">
         Nodes with position, radius, node type, segment and component; edges with branch and
         length. A .json file is networkx's node-link layout; a .csv file holds the nodes and the

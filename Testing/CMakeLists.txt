@@ -76,13 +76,13 @@ if (MESHSKELETON_BUILD_PLUGIN)
     endif ()
     add_test(NAME MeshSkeleton.SkeletonPlugin
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
-        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${MESHSKELETON_SHARED_DATA_DIR}"
-        "${_plugin_dir}/MeshSkeleton.so")
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${_temp}/data/meshes/dino.off"
+        "${_plugin_dir}/MeshSkeleton.so" "${_temp}")
     # It shows its outputs in render views, so it needs the display like the image tests. It runs
     # alone (RUN_SERIAL). Its occasional "bad X server connection" came from Xvfb resetting when
     # the last other client disconnected: scripts/build-and-test.sh starts Xvfb with -noreset.
     set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125
-      LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE)
+      LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE FIXTURES_REQUIRED cgal_dino)
   endif ()
 endif ()
 

@@ -1,18 +1,17 @@
-"""The skeleton filters of the ParaView plugin in pvbatch: the one-click Mesh Skeleton on TOSCA's
-wolf0 (a genus-0 quadruped), and the stage filters chained (MDS Embedding -> Prominent
-Segmentation -> Node Ring Skeleton).
+"""The skeleton filters of the ParaView plugin in pvbatch: the one-click Mesh Skeleton on a closed
+genus-0 mesh every clone has (ctest gives CGAL's dino from libcgal-demo), the stage filters chained
+(MDS Embedding -> Prominent Segmentation -> Node Ring Skeleton), the default look (tubes, spheres)
+and the skeleton writers through Save Data.
 
-usage: pvbatch TestSkeletonPlugin.py SHARED_DATA_DIR PLUGIN_FILE
-Exits 125 (skipped) when SHARED_DATA_DIR/tosca/wolf0.off is missing, unless CI=true (then fails).
+usage: pvbatch TestSkeletonPlugin.py MESH.off PLUGIN_FILE TEMP_DIR
 """
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import Checks, require_files  # noqa: E402
+from checks import Checks  # noqa: E402
 
-mesh_file = os.path.join(sys.argv[1], "tosca", "wolf0.off")
-require_files("TestSkeletonPlugin", [mesh_file])
+mesh_file, temp_dir = sys.argv[1], sys.argv[3]
 
 from paraview import servermanager  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
@@ -22,7 +21,8 @@ checks = Checks("TestSkeletonPlugin")
 check = checks.check
 
 LoadPlugin(sys.argv[2], remote=False, ns=globals())
-for name in ("MeshSkeleton", "ProminentSegmentation", "NodeRingSkeleton", "MDSEmbedding"):
+for name in ("MeshSkeleton", "ProminentSegmentation", "NodeRingSkeleton", "MDSEmbedding",
+             "SkeletonTubes"):
     check(f"{name} proxy exists", name in globals())
 if checks.failures:
     checks.finish()
@@ -111,6 +111,48 @@ check("segmented mesh is shown as Surface colored by SegmentId",
 skeleton_display = Show(OutputPort(skeleton_filter, 0), view)
 check("skeleton is shown as Wireframe", skeleton_display.Representation == "Wireframe",
       skeleton_display.Representation)
+feature_display = Show(OutputPort(skeleton_filter, 2), view)
+check("feature points are shown as spheres (Point Gaussian, Sphere shader)",
+      feature_display.Representation == "Point Gaussian" and feature_display.ShaderPreset == "Sphere",
+      f"{feature_display.Representation}, {feature_display.ShaderPreset}")
+tubes = SkeletonTubes(Input=OutputPort(skeleton_filter, 0))
+tubes_display = Show(tubes, view)
+tube_data = servermanager.Fetch(tubes)
+check("Skeleton Tubes: a surface colored by BranchId",
+      tubes_display.Representation == "Surface"
+      and list(tubes_display.ColorArrayName) == ["CELLS", "BranchId"]
+      and tube_data.GetNumberOfPolys() + tube_data.GetNumberOfStrips() > 0,
+      f"{tubes_display.Representation}, {list(tubes_display.ColorArrayName)}")
+radius_range = skeleton.GetPointData().GetArray("Radius").GetRange()
+tube_bounds = tube_data.GetBounds()
+skeleton_bounds = skeleton.GetBounds()
+grown = max(max(skeleton_bounds[2 * k] - tube_bounds[2 * k], tube_bounds[2 * k + 1]
+                - skeleton_bounds[2 * k + 1]) for k in range(3))
+thickest = max(tubes.RadiusScale * radius_range[1], tubes.MinimumRadiusFraction * skeleton.GetLength())
+check("Skeleton Tubes: thickness from Radius (the tubes stick out of the skeleton by at most "
+      "RadiusScale times the largest Radius)",
+      0 < grown <= thickest * (1 + 1e-9), f"{grown:.4g} <= {thickest:.4g}")
+
+# ---- File > Save Data: the skeleton in the other tools' formats ---------------------------------
+writer_factory = servermanager.vtkSMProxyManager.GetProxyManager().GetWriterFactory()
+file_types = writer_factory.GetSupportedFileTypes(skeleton_filter.SMProxy, 0)
+for description in ("SWC skeleton", "TGF skeleton", "Skeleton graph"):
+    check(f"Save Data offers '{description} (MeshSkeleton)'", description in file_types)
+# SaveData takes the first writer of an extension; ParaView's own CSV writer comes first for .csv,
+# so the graph writer is named for it (in the GUI: the file type of the Save Data dialog).
+for extension, first in (("swc", "# curve skeleton"), ("tgf", "1 "), ("json", "{"),
+                         ("csv", "id,x,y,z,radius")):
+    path = os.path.join(temp_dir, "plugin-skeleton." + extension)
+    if os.path.exists(path):
+        os.remove(path)
+    if extension == "csv":
+        servermanager.writers.SkeletonGraphWriter(Input=OutputPort(skeleton_filter, 0),
+                                                  FileName=path).UpdatePipeline()
+    else:
+        SaveData(path, proxy=OutputPort(skeleton_filter, 0))
+    with open(path) as stream:
+        check(f"the skeleton written as .{extension} through the plugin",
+              stream.readline().startswith(first))
 
 # ---- The stage filters chained ----------------------------------------------------------------
 embedding = MDSEmbedding(Input=MeshPreparation(Input=reader), LandmarksPerRound=1)
