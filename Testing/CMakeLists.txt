@@ -224,6 +224,31 @@ if (MESHSKELETON_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
     PASS_REGULAR_EXPRESSION "^8 vertices, 12 triangles, 1 component\\(s\\), genus 0")
 endif ()
+# The convenience-layer example on CGAL's dino; the ParaView example with the default look; the
+# README's gallery script (a smoke test: it renders into the build tree, no baseline).
+if (MESHSKELETON_WRAP_PYTHON)
+  add_test(NAME MeshSkeleton.PythonSkeletonizeExample
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/skeletonize.py"
+      "${_temp}/data/meshes/dino.off" "${_temp}/example-dino")
+  set_tests_properties(MeshSkeleton.PythonSkeletonizeExample PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
+    FIXTURES_REQUIRED cgal_dino
+    PASS_REGULAR_EXPRESSION "<Skeleton: [0-9]+ nodes, [0-9]+ edges.*wrote [^\n]*example-dino.csv")
+  add_test(NAME MeshSkeleton.Gallery
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/render-gallery.py"
+      "${CMAKE_BINARY_DIR}" "${_temp}/gallery")
+  set_tests_properties(MeshSkeleton.Gallery PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering
+    RESOURCE_LOCK xdisplay)
+  if (MESHSKELETON_BUILD_PLUGIN AND MESHSKELETON_PVBATCH)
+    add_test(NAME MeshSkeleton.ParaViewLookExample
+      COMMAND "${MESHSKELETON_PVBATCH}" "${CMAKE_SOURCE_DIR}/Examples/ParaView/skeleton_look.py"
+        "${_plugin_dir}/MeshSkeleton.so" "${_temp}/data/meshes/dino.off" "${_temp}/paraview-look.png")
+    set_tests_properties(MeshSkeleton.ParaViewLookExample PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
+      FIXTURES_REQUIRED cgal_dino PASS_REGULAR_EXPRESSION "wrote [^\n]*paraview-look.png"
+      LABELS Rendering RESOURCE_LOCK xdisplay)
+  endif ()
+endif ()
 add_subdirectory(Benchmarks)
 
 # ---- The tree as a VTK remote module: another project's vtk_module_build adds our top level --
