@@ -13,6 +13,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from checks import Checks  # noqa: E402
 
+from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
 from vtkmodules.vtkCommonTransforms import vtkTransform  # noqa: E402
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData  # noqa: E402
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter  # noqa: E402
@@ -228,6 +230,35 @@ check("NewForFileName('e.vtp') is None (VTK's XML writer's)",
 forced = vtkSkeletonWriter.NewForFileName(os.path.join(temp_dir, "forced.txt"), "csv")
 check("NewForFileName(..., 'csv') writes CSV to any name",
       forced.GetFileFormat() == vtkSkeletonWriter.CSV)
+
+# ---- Lines without the skeleton's arrays, closing a cycle ------------------------------------
+square = vtkPolyData()
+square_points = vtkPoints()
+for x, y in ((0, 0), (1, 0), (1, 1), (0, 1)):
+    square_points.InsertNextPoint(x, y, 0)
+square.SetPoints(square_points)
+square_lines = vtkCellArray()
+square_lines.InsertNextCell(5, [0, 1, 2, 3, 0])
+square.SetLines(square_lines)
+warnings = []
+square_writer = vtkSkeletonSWCWriter()
+square_writer.AddObserver("WarningEvent", lambda caller, event: warnings.append(event))
+square_path = os.path.join(temp_dir, "writers-square.swc")
+square_writer.SetFileName(square_path)
+square_writer.SetInputData(square)
+written = square_writer.Write() == 1
+rows = [line.split() for line in open(square_path) if not line.startswith("#")] if written else []
+check("a cycle is written as a tree (one edge left out, with a warning), radius 0 where there is "
+      "no Radius", written and len(rows) == 4 and [row[6] for row in rows].count("-1") == 1
+      and len(warnings) == 1 and all(float(row[5]) == 0.0 for row in rows),
+      f"{len(rows)} nodes, {len(warnings)} warning(s)")
+graph_path = os.path.join(temp_dir, "writers-square.json")
+write(vtkSkeletonGraphWriter, square, graph_path)
+with open(graph_path) as stream:
+    square_graph = json.load(stream)
+check("without NodeType, node types come from the degree (a cycle: all interior)",
+      [node["node_type"] for node in square_graph["nodes"]] == [0, 0, 0, 0]
+      and len(square_graph["links"]) == 4)
 
 # ---- Failures: clear errors, no file ---------------------------------------------------------
 messages = []
