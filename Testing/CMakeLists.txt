@@ -246,7 +246,7 @@ if (MESHSKELETON_WRAP_PYTHON)
     set_tests_properties(MeshSkeleton.ParaViewLookExample PROPERTIES
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
       FIXTURES_REQUIRED cgal_dino PASS_REGULAR_EXPRESSION "wrote [^\n]*paraview-look.png"
-      LABELS Rendering RESOURCE_LOCK xdisplay)
+      SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS Rendering RESOURCE_LOCK xdisplay)
   endif ()
 endif ()
 add_subdirectory(Benchmarks)

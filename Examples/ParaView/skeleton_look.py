@@ -5,6 +5,7 @@ Paste it into the GUI's Python shell, or run it in pvpython / pvbatch to save a 
 
 usage: PYTHONPATH=build/lib/python3.11/dist-packages pvbatch skeleton_look.py PLUGIN MESH [OUT.png]
 """
+import os
 import sys
 
 from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, GetDisplayProperties,
@@ -15,6 +16,10 @@ from meshskeleton import vtkSkeletonTubes  # the palette of the project's pictur
 
 if len(sys.argv) not in (3, 4):
     sys.exit(__doc__)
+if len(sys.argv) == 4 and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+    # Debian's ParaView renders through GLX only: without a display it would abort in Render.
+    print("SKIPPED: the screenshot needs an X display with this ParaView (run under xvfb-run)")
+    sys.exit(125)
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 
 mesh = OpenDataFile(sys.argv[2])
