@@ -166,6 +166,22 @@ vtkSkeletonWriter* vtkSkeletonWriter::NewForFileName(const char* fileName, const
   return writer;
 }
 
+int vtkSkeletonWriter::GetNumberOfOutputFiles()
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    return 0;
+  }
+  return this->GetFileFormat() == CSV ? 2 : 1;
+}
+
+std::string vtkSkeletonWriter::GetOutputFileName(int index)
+{
+  const std::string fileName = this->FileName ? this->FileName : "";
+  return index == 1 && this->GetFileFormat() == CSV ? meshskeleton::GraphCSVEdgesFileName(fileName)
+                                                    : fileName;
+}
+
 void vtkSkeletonWriter::WriteData()
 {
   this->SetErrorCode(vtkErrorCode::NoError);

@@ -57,6 +57,13 @@ public:
   /// The format this writer writes to FileName.
   virtual int GetFileFormat() = 0;
 
+  ///@{
+  /// The files Write() writes: FileName, and for CSV the edges' file beside it (none without
+  /// a FileName).
+  int GetNumberOfOutputFiles();
+  std::string GetOutputFileName(int index);
+  ///@}
+
   /**
    * A new writer for `format` ("swc", "tgf", "json" or "csv", any case), or, when `format` is
    * null or empty, for the extension of `fileName`, with its FileName set; nullptr for any other

@@ -185,6 +185,10 @@ file(WRITE "${_temp}/existing.vtp" "keep me")
 meshskeleton_tool_test(KeepsExistingOutput 2
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/existing.vtp"
   STDERR "exists; pass --force" UNCHANGED "${_temp}/existing.vtp")
+# CSV writes the edges beside the nodes: an existing edges file is kept too, without --force.
+file(WRITE "${_temp}/kept-edges.csv" "keep me")
+meshskeleton_tool_test(KeepsExistingEdges 2 ARGS "${_data}/cube-awkward.off" -o "${_temp}/kept.csv"
+  STDERR "kept-edges.csv' exists; pass --force" UNCHANGED "${_temp}/kept-edges.csv")
 meshskeleton_tool_test(WritesPrepared 0
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/prepared-cube.vtp" --force)
 meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"

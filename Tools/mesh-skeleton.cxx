@@ -492,6 +492,18 @@ int main(int argc, char* argv[])
       return ExitUsage;
     }
   }
+  // A skeleton format may write more than the file named (CSV: the edges beside the nodes).
+  auto skeletonWriter = vtkSmartPointer<vtkSkeletonWriter>::Take(vtkSkeletonWriter::NewForFileName(
+    options.SkeletonOutput.c_str(), options.SkeletonFormat.c_str()));
+  for (int i = 1; skeletonWriter && i < skeletonWriter->GetNumberOfOutputFiles(); ++i)
+  {
+    const std::string companion = skeletonWriter->GetOutputFileName(i);
+    if (!options.Force && FileExists(companion))
+    {
+      std::cerr << "mesh-skeleton: '" << companion << "' exists; pass --force to overwrite it\n";
+      return ExitUsage;
+    }
+  }
   if (!options.PngOutput.empty())
   {
     std::string why;
