@@ -188,7 +188,7 @@ meshskeleton_tool_test(KeepsExistingOutput 2
 # CSV writes the edges beside the nodes: an existing edges file is kept too, without --force.
 file(WRITE "${_temp}/kept-edges.csv" "keep me")
 meshskeleton_tool_test(KeepsExistingEdges 2 ARGS "${_data}/cube-awkward.off" -o "${_temp}/kept.csv"
-  STDERR "kept-edges.csv' exists; pass --force" UNCHANGED "${_temp}/kept-edges.csv")
+  STDERR "kept-edges.csv' exists. pass --force" UNCHANGED "${_temp}/kept-edges.csv")
 meshskeleton_tool_test(WritesPrepared 0
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/prepared-cube.vtp" --force)
 meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"
