@@ -187,6 +187,7 @@ if (MESHSKELETON_WRAP_PYTHON)
     PASS_REGULAR_EXPRESSION "^8 vertices, 12 triangles, 1 component\\(s\\), genus 0")
 endif ()
 add_subdirectory(Benchmarks)
+add_subdirectory(Batch)
 
 # ---- The tree as a VTK remote module: another project's vtk_module_build adds our top level --
 add_test(NAME MeshSkeleton.AsVTKModule

@@ -16,3 +16,23 @@ file(RELATIVE_PATH _meshskeleton_bin_to_lib
   "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(mesh-skeleton PROPERTIES INSTALL_RPATH "$ORIGIN/${_meshskeleton_bin_to_lib}")
 install(TARGETS mesh-skeleton RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# The batch driver `mesh-skeleton-batch.py` (pvbatch, or /usr/bin/python3 on one process) and its
+# package, copied beside mesh-skeleton in build/bin, which it runs for each mesh, and installed
+# there too.
+set(_batch_files mesh-skeleton-batch.py meshskeleton_batch/__init__.py
+  meshskeleton_batch/collection.py meshskeleton_batch/contact_sheet.py
+  meshskeleton_batch/distribution.py meshskeleton_batch/progress.py
+  meshskeleton_batch/runner.py meshskeleton_batch/summary.py)
+set(_batch_copies)
+foreach (_file IN LISTS _batch_files)
+  set(_copy "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${_file}")
+  add_custom_command(OUTPUT "${_copy}"
+    COMMAND "${CMAKE_COMMAND}" -E copy "${CMAKE_CURRENT_SOURCE_DIR}/${_file}" "${_copy}"
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_file}")
+  list(APPEND _batch_copies "${_copy}")
+endforeach ()
+add_custom_target(mesh-skeleton-batch ALL DEPENDS ${_batch_copies} mesh-skeleton)
+install(PROGRAMS mesh-skeleton-batch.py DESTINATION "${CMAKE_INSTALL_BINDIR}")
+list(FILTER _batch_files INCLUDE REGEX "^meshskeleton_batch/")
+install(FILES ${_batch_files} DESTINATION "${CMAKE_INSTALL_BINDIR}/meshskeleton_batch")

@@ -1,0 +1,216 @@
+"""One mesh in a child process: `mesh-skeleton INPUT --json` writing into temporary files, with a
+time limit, the outputs renamed into place only when the run succeeded, and a result record that
+says what happened. A crash, a hang or an allocation failure ends the child, never the rank."""
+import ctypes
+import json
+import os
+import resource
+import signal
+import subprocess
+import time
+
+from .collection import output_paths
+
+# mesh-skeleton's documented exit statuses (mesh-skeleton --help).
+EXIT_BAD_INPUT = 1
+EXIT_USAGE = 2
+EXIT_OUTPUT_FAILED = 4
+PARTIAL_FOLDER = ".partial"
+# Options the driver gives mesh-skeleton itself; passing them through would break the batch.
+RESERVED_OPTIONS = ("-o", "--output", "--segmentation", "--png", "--prepared", "--json",
+                    "--force", "--report-only", "-h", "--help", "--version")
+
+_PR_SET_PDEATHSIG = 1
+
+
+class UsageError(Exception):
+    """mesh-skeleton rejected the options the batch passes to every mesh."""
+
+
+def _child_setup(memory_limit_bytes):
+    """Runs in the child before mesh-skeleton starts: it dies with its rank (a killed job leaves
+    no orphan writing files), and its address space is bounded when asked."""
+    def setup():
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+        except (OSError, AttributeError):
+            pass  # not Linux: the rank's own signal handler still ends the child
+        if memory_limit_bytes:
+            resource.setrlimit(resource.RLIMIT_AS, (memory_limit_bytes, memory_limit_bytes))
+    return setup
+
+
+def _last_line(path, prefix="mesh-skeleton: "):
+    try:
+        with open(path, encoding="utf-8", errors="replace") as stream:
+            lines = [line.strip() for line in stream if line.strip()]
+    except OSError:
+        return ""
+    errors = [line for line in lines if not line.startswith(prefix + "warning:")]
+    line = (errors or lines or [""])[-1]
+    return line[len(prefix):] if line.startswith(prefix) else line
+
+
+def _remove(*paths):
+    for path in paths:
+        try:
+            os.remove(path)
+        except FileNotFoundError:
+            pass
+
+
+def _signal_name(number):
+    try:
+        return signal.Signals(number).name
+    except ValueError:
+        return f"signal {number}"
+
+
+class Settings:
+    """What every mesh of the batch runs with."""
+
+    def __init__(self, tool, tool_options, output_dir, timeout=None, threads=None,
+                 memory_limit_mb=None):
+        self.tool = tool
+        self.tool_options = list(tool_options)
+        self.output_dir = output_dir
+        self.timeout = timeout
+        self.threads = threads
+        self.memory_limit_mb = memory_limit_mb
+
+    def as_message(self):
+        return dict(vars(self))
+
+    @classmethod
+    def from_message(cls, message):
+        return cls(**message)
+
+
+class MeshRun:
+    """A mesh-skeleton child for one task ({"index", "path", "name"}) on `rank`. `poll()` returns
+    None while it runs, then its result record (see `result()`)."""
+
+    def __init__(self, task, settings, rank):
+        self.task = task
+        self.settings = settings
+        self.rank = rank
+        partial = os.path.join(settings.output_dir, PARTIAL_FOLDER)
+        os.makedirs(partial, exist_ok=True)
+        # Unique per rank and process: two ranks, or an orphan of a killed job, never share one.
+        base = os.path.join(partial, f"{task['index']}-r{rank}-p{os.getpid()}")
+        self.temporary = {"skeleton": base + ".skeleton.vtp",
+                          "segmentation": base + ".segmentation.vtp",
+                          "report": base + ".json", "stdout": base + ".stdout",
+                          "stderr": base + ".stderr"}
+        command = [settings.tool, task["path"], "--json", "--force",
+                   "-o", self.temporary["skeleton"],
+                   "--segmentation", self.temporary["segmentation"]] + settings.tool_options
+        environment = dict(os.environ)
+        if settings.threads:
+            environment["VTK_SMP_MAX_THREADS"] = str(settings.threads)
+        # Old outputs of this mesh (an incomplete earlier run, or one redone by --force) go first,
+        # report first: a mesh's outputs are complete or absent.
+        old = output_paths(settings.output_dir, task["name"])
+        _remove(old["report"], old["skeleton"], old["segmentation"])
+        memory = settings.memory_limit_mb * (1 << 20) if settings.memory_limit_mb else 0
+        self.start = time.monotonic()
+        with open(self.temporary["stdout"], "wb") as stdout, \
+             open(self.temporary["stderr"], "wb") as stderr:
+            # Its own session: a Ctrl-C on the terminal reaches the driver, which ends the child
+            # and records the mesh as interrupted, instead of the child dying as a crash.
+            self.process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=stdout,
+                                            stderr=stderr, env=environment,
+                                            start_new_session=True,
+                                            preexec_fn=_child_setup(memory))
+        self.record = None
+
+    def elapsed(self):
+        return time.monotonic() - self.start
+
+    def poll(self):
+        """The result once the child has ended (killing it past the time limit), else None."""
+        if self.record is None:
+            status = self.process.poll()
+            if status is not None:
+                self.record = self._finish(status)
+            elif self.settings.timeout and self.elapsed() > self.settings.timeout:
+                self.kill()
+                self.record = self._failed(
+                    "timeout", f"no result within the time limit of {self.settings.timeout:g} s")
+        return self.record
+
+    def pause(self, seconds):
+        """Waits up to `seconds` for the child to end."""
+        try:
+            self.process.wait(timeout=seconds)
+        except subprocess.TimeoutExpired:
+            pass
+
+    def wait(self):
+        """Blocks until the child ends or its time runs out; the result."""
+        while self.poll() is None:
+            try:
+                remaining = None
+                if self.settings.timeout:
+                    remaining = max(0.0, self.settings.timeout - self.elapsed()) + 0.01
+                self.process.wait(timeout=remaining)
+            except subprocess.TimeoutExpired:
+                pass
+        return self.record
+
+    def kill(self):
+        """Ends the child and everything it started, and removes its temporary files."""
+        if self.process.poll() is None:
+            try:
+                os.killpg(self.process.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            self.process.wait()
+        _remove(*self.temporary.values())
+
+    def interrupted(self):
+        self.kill()
+        self.record = self._failed("interrupted", "the batch was interrupted while it ran")
+        return self.record
+
+    def _base_record(self, status, reason):
+        return {"index": self.task["index"], "input": self.task["path"],
+                "name": self.task["name"], "status": status, "reason": reason,
+                "rank": self.rank, "wall_seconds": round(self.elapsed(), 3), "report": None}
+
+    def _failed(self, status, reason):
+        _remove(*self.temporary.values())
+        return self._base_record(status, reason)
+
+    def _finish(self, status):
+        message = _last_line(self.temporary["stderr"])
+        if status < 0:
+            return self._failed("crashed", f"mesh-skeleton was killed by {_signal_name(-status)}"
+                                + (f" after: {message}" if message else ""))
+        if status == EXIT_USAGE:
+            raise UsageError(message or "mesh-skeleton rejected the options")
+        if status != 0:
+            what = {EXIT_BAD_INPUT: "", EXIT_OUTPUT_FAILED: "output failed: "}.get(
+                status, f"exit status {status}: ")
+            return self._failed("failed", what + (message or "no message"))
+        try:
+            with open(self.temporary["stdout"], encoding="utf-8") as stream:
+                line = stream.read().strip().splitlines()[-1]
+            report = json.loads(line)
+        except (OSError, ValueError, IndexError):
+            return self._failed("failed", "mesh-skeleton printed no JSON report")
+        outputs = output_paths(self.settings.output_dir, self.task["name"])
+        try:
+            for kind in ("skeleton", "segmentation"):
+                os.makedirs(os.path.dirname(outputs[kind]), exist_ok=True)
+                os.replace(self.temporary[kind], outputs[kind])
+            # The report last: its presence says the mesh's outputs are complete.
+            with open(self.temporary["report"], "w", encoding="utf-8") as stream:
+                stream.write(line + "\n")
+            os.replace(self.temporary["report"], outputs["report"])
+        except OSError as error:
+            return self._failed("failed", f"output failed: {error}")
+        _remove(*self.temporary.values())
+        record = self._base_record("done", "")
+        record["report"] = report
+        return record
