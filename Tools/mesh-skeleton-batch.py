@@ -18,7 +18,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 
-from meshskeleton_batch import collection, contact_sheet, distribution, runner, summary  # noqa: E402
+from meshskeleton_batch import (  # noqa: E402 (after the path is set)
+    collection, contact_sheet, distribution, runner, summary)
 from meshskeleton_batch.progress import Progress, clock  # noqa: E402
 
 EXIT_ALL_DONE = 0

@@ -11,7 +11,7 @@ import socket
 import time
 import zlib
 
-from .runner import MeshRun, UsageError
+from .runner import STOPPED_REASON, MeshRun, UsageError
 
 TAG_REQUEST = 7301  # worker -> rank 0: {"rank": r, "result": record or None}
 TAG_TASK = 7302  # rank 0 -> worker: {"task": {...}} or {"stop": true}
@@ -111,8 +111,8 @@ class Outcome:
 
 def coordinate(tasks, settings, ranks, journal, interrupted):
     """Rank 0: runs `tasks` (in order) on every rank; `journal.finished(record)` gets each result
-    as it arrives and `journal.started(task, rank)` each start. `interrupted()` says when to stop: the
-    running meshes are then ended and reported as interrupted. Returns an Outcome."""
+    as it arrives and `journal.started(task, rank)` each start. `interrupted()` says when to
+    stop: the running meshes are then ended and reported as interrupted. Returns an Outcome."""
     outcome = Outcome()
     queue = collections.deque(tasks)
     local = None
@@ -133,8 +133,7 @@ def coordinate(tasks, settings, ranks, journal, interrupted):
                 journal.finished(local.interrupted())
                 local = None
             for rank, (task, _) in sorted(busy.items()):
-                journal.finished(
-                    interrupted_record(task, rank, "the batch was interrupted while it ran"))
+                journal.finished(interrupted_record(task, rank, STOPPED_REASON.format(rank)))
             busy.clear()
             return outcome  # the other ranks are ended with the job; no message is waited for
         if local is None:
@@ -187,8 +186,9 @@ def _detect_lost(busy, settings, outcome, stopped, journal):
             del busy[rank]
             outcome.lost.append(rank)
             stopped.add(rank)
-            journal.finished(interrupted_record(task, rank, f"rank {rank} gave no result within {limit:g} s "
-                                      "(the rank hung or died); the mesh was not finished", "lost"))
+            reason = (f"rank {rank} gave no result within {limit:g} s (the rank hung or died); "
+                      "the mesh was not finished")
+            journal.finished(interrupted_record(task, rank, reason, "lost"))
 
 
 def interrupted_record(task, rank, reason, status="interrupted"):

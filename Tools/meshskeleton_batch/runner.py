@@ -16,6 +16,8 @@ EXIT_BAD_INPUT = 1
 EXIT_USAGE = 2
 EXIT_OUTPUT_FAILED = 4
 PARTIAL_FOLDER = ".partial"
+# Ctrl-C, a job killed by its scheduler, or a rank that died (MPI then ends the whole job).
+STOPPED_REASON = "the batch stopped while it ran on rank {}"
 # Options the driver gives mesh-skeleton itself; passing them through would break the batch.
 RESERVED_OPTIONS = ("-o", "--output", "--segmentation", "--png", "--prepared", "--json",
                     "--force", "--report-only", "-h", "--help", "--version")
@@ -170,7 +172,7 @@ class MeshRun:
 
     def interrupted(self):
         self.kill()
-        self.record = self._failed("interrupted", "the batch was interrupted while it ran")
+        self.record = self._failed("interrupted", STOPPED_REASON.format(self.rank))
         return self.record
 
     def _base_record(self, status, reason):
