@@ -28,12 +28,13 @@ foreach (_meshskeleton_class IN LISTS _meshskeleton_classes)
 endforeach ()
 
 # Private/: the glue between the filters and the cores (conversion, the per-component driver,
-# the SMP parallel-for, the output arrays, the settings-to-parameters mapping). Internal, as VTK's
-# Private directories: compiled into the module, never installed, included by bare name from the
-# module's own sources only.
+# the SMP parallel-for, the output arrays, the settings-to-parameters mapping, the gathering of a
+# mesh split across MPI ranks). Internal, as VTK's Private directories: compiled into the module,
+# never installed, included by bare name from the module's own sources only.
 set(_meshskeleton_private_classes
   ComponentDriver
   DataArrays
+  DistributedMesh
   MeshConversion
   ParameterMapping
   SegmentationArrays

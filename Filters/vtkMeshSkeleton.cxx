@@ -3,6 +3,7 @@
 
 #include "ComponentDriver.h"
 #include "DataArrays.h"
+#include "DistributedMesh.h"
 #include "FilterDefaults.h"
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
@@ -48,6 +49,14 @@ int vtkMeshSkeleton::RequestData(
   this->NumberOfFeaturePoints = this->NumberOfBranches = this->NumberOfSkeletonComponents = 0;
   this->NumberOfRefinedBranches = this->NumberOfRejectedRefinements = 0;
   this->InsideFraction = 0.0;
+  // A parallel pipeline's pieces are computed on rank 0 as one mesh; the other ranks' outputs
+  // stay empty.
+  vtkSmartPointer<vtkPolyData> whole;
+  if (!meshskeleton::GatherDistributedMesh(input, outputVector->GetInformationObject(0), whole))
+  {
+    return 1;
+  }
+  input = whole;
 
   // Preparation; its error is reported as this filter's.
   const meshskeleton::Timer preparationTimer;

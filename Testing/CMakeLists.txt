@@ -149,6 +149,16 @@ meshskeleton_tool_test(SkeletonFastMarching 0
   ARGS "${_temp}/star5.off" --json --force --geodesic fastmarching
     -o "${_temp}/star5-skeleton-fastmarching.vtp"
   STDOUT "\"skeleton\": true, \"feature_points\": 5, \"branches\": 5, .*\"ends\": 5")
+# vtkMeshSkeleton on the star split across 2 MPI ranks: rank 0 gathers it and computes.
+find_program(MESHSKELETON_MPIEXEC NAMES mpiexec mpirun)
+if (MESHSKELETON_WRAP_PYTHON AND MESHSKELETON_PVBATCH AND MESHSKELETON_MPIEXEC)
+  add_test(NAME MeshSkeleton.PythonDistributedSkeleton
+    COMMAND "${MESHSKELETON_MPIEXEC}" -np 2 "${MESHSKELETON_PVBATCH}" --symmetric
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestDistributedSkeleton.py" "${_temp}/star5.off")
+  # Open MPI refuses root unless told (CI runs as root); other MPIs ignore these.
+  set_tests_properties(MeshSkeleton.PythonDistributedSkeleton PROPERTIES FIXTURES_REQUIRED star5
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif ()
 meshskeleton_tool_test(SkeletonPicture 0
   ARGS "${_temp}/star5.off" --force --png "${_temp}/star5.png"
   STDOUT "wrote +[^\n]*star5.png")

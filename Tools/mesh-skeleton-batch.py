@@ -185,6 +185,7 @@ def run_rank0(arguments, settings, ranks):
         return EXIT_USAGE
 
     stop = []
+    runner.wake_on_signals()
     for number in (signal.SIGINT, signal.SIGTERM):
         signal.signal(number, lambda *_: stop.append(True))
     if settings.tool is None:
@@ -304,4 +305,8 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_status = main()
+    # Success ends the script normally: pvbatch then finalizes MPI, which sys.exit(0) would skip
+    # (and Open MPI would report the job as failed).
+    if exit_status:
+        sys.exit(exit_status)

@@ -5,6 +5,9 @@ find_program(MESHSKELETON_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin")
 find_program(MESHSKELETON_MPIEXEC NAMES mpiexec mpirun)
 set(_batch_arguments --bin "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
   --data "${CMAKE_CURRENT_SOURCE_DIR}/../Data")
+add_test(NAME MeshSkeleton.BatchCollection
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBatchCollection.py"
+    "${CMAKE_CURRENT_BINARY_DIR}/BatchCollection")
 add_test(NAME MeshSkeleton.BatchResume
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBatchResume.py"
     ${_batch_arguments} --work "${CMAKE_CURRENT_BINARY_DIR}/BatchResume")

@@ -69,6 +69,15 @@ def main():
     checks.check("the report has mesh-skeleton's fields", {"input", "vertices", "faces", "ends",
                  "branches", "inside_fraction", "warnings"} <= set(report), str(sorted(report)))
 
+    # Only good meshes, from a list file: exit status 0 from every rank (a job whose ranks leave
+    # differently, or without finalizing MPI, is failed by the launcher).
+    list_file = os.path.join(arguments.work, "good.txt")
+    with open(list_file, "w", encoding="utf-8") as stream:
+        stream.write("".join(f"meshes/{name}\n" for name, *_ in bt.SHAPES))
+    status, _ = bt.run_driver(arguments, 2, [list_file], os.path.join(arguments.work, "good"))
+    checks.check("2 ranks, good meshes of a list file: exit status 0", status == 0,
+                 f"status {status}")
+
     sheet = os.path.join(two, "contact-sheet.png")
     if display:
         from vtkmodules.vtkIOImage import vtkPNGReader

@@ -170,7 +170,9 @@ def coordinate(tasks, settings, ranks, journal, interrupted):
                 not queue or outcome.usage_error is not None):
             return outcome
         if local is not None:
-            local.pause(POLL_SECONDS)
+            # Alone, only its own child or a signal can need rank 0; with other ranks it looks
+            # for their requests every POLL_SECONDS.
+            local.pause(POLL_SECONDS if ranks.size > 1 else local.time_left())
         else:
             time.sleep(POLL_SECONDS)
 

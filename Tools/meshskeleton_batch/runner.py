@@ -5,6 +5,7 @@ import ctypes
 import json
 import os
 import resource
+import select
 import signal
 import subprocess
 import time
@@ -23,6 +24,20 @@ RESERVED_OPTIONS = ("-o", "--output", "--segmentation", "--png", "--prepared", "
                     "--force", "--report-only", "-h", "--help", "--version")
 
 _PR_SET_PDEATHSIG = 1
+
+
+_wake_reader = None
+
+
+def wake_on_signals():
+    """Makes a signal end MeshRun.pause at once (Python's handler runs, then the wait ends).
+    Call it once, from the main thread, before handlers are set."""
+    global _wake_reader
+    if _wake_reader is None:
+        _wake_reader, writer = os.pipe()
+        os.set_blocking(_wake_reader, False)
+        os.set_blocking(writer, False)
+        signal.set_wakeup_fd(writer)
 
 
 class UsageError(Exception):
@@ -125,6 +140,11 @@ class MeshRun:
                                             start_new_session=True,
                                             preexec_fn=_child_setup(memory))
         self.record = None
+        # Readable once the child has ended (Linux 5.3 on); without it, waits poll.
+        try:
+            self.exit_watch = os.pidfd_open(self.process.pid)
+        except (AttributeError, OSError):
+            self.exit_watch = None
 
     def elapsed(self):
         return time.monotonic() - self.start
@@ -139,26 +159,43 @@ class MeshRun:
                 self.kill()
                 self.record = self._failed(
                     "timeout", f"no result within the time limit of {self.settings.timeout:g} s")
+            if self.record is not None:
+                self.close_watch()
         return self.record
 
-    def pause(self, seconds):
-        """Waits up to `seconds` for the child to end."""
-        try:
-            self.process.wait(timeout=seconds)
-        except subprocess.TimeoutExpired:
-            pass
+    def pause(self, seconds=None):
+        """Waits until the child ends, a signal arrives (see `wake_on_signals`) or `seconds`
+        (None: no limit) pass, without polling: a finished mesh is seen at once."""
+        if self.exit_watch is None:
+            try:
+                self.process.wait(timeout=seconds if seconds is not None else 0.05)
+            except subprocess.TimeoutExpired:
+                pass
+            return
+        watched = [self.exit_watch] + ([_wake_reader] if _wake_reader is not None else [])
+        readable, _, _ = select.select(watched, [], [], seconds)
+        if _wake_reader in readable:
+            try:
+                os.read(_wake_reader, 512)
+            except BlockingIOError:
+                pass
 
     def wait(self):
         """Blocks until the child ends or its time runs out; the result."""
         while self.poll() is None:
-            try:
-                remaining = None
-                if self.settings.timeout:
-                    remaining = max(0.0, self.settings.timeout - self.elapsed()) + 0.01
-                self.process.wait(timeout=remaining)
-            except subprocess.TimeoutExpired:
-                pass
+            self.pause(self.time_left())
         return self.record
+
+    def time_left(self):
+        """Seconds to its time limit (a little past it, so that poll sees it passed), or None."""
+        if not self.settings.timeout:
+            return None
+        return max(0.0, self.settings.timeout - self.elapsed()) + 0.01
+
+    def close_watch(self):
+        if self.exit_watch is not None:
+            os.close(self.exit_watch)
+            self.exit_watch = None
 
     def kill(self):
         """Ends the child and everything it started, and removes its temporary files."""
@@ -173,6 +210,7 @@ class MeshRun:
     def interrupted(self):
         self.kill()
         self.record = self._failed("interrupted", STOPPED_REASON.format(self.rank))
+        self.close_watch()
         return self.record
 
     def _base_record(self, status, reason):
