@@ -11,6 +11,7 @@ the child and not the rank; its skeleton, segmented mesh and JSON report are ren
 only when they are complete. Options after `--` go to every mesh-skeleton run."""
 import argparse
 import os
+import resource
 import shutil
 import signal
 import sys
@@ -136,8 +137,12 @@ class Journal:
     def write(self):
         self.last_write = time.monotonic()
         wall = time.monotonic() - self.progress.start
+        own, meshes = (resource.getrusage(who) for who in
+                       (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
         self.batch.update(wall_seconds=round(wall, 3),
-                          meshes_per_minute=round(self.progress.rate(), 3))
+                          meshes_per_minute=round(self.progress.rate(), 3),
+                          rank0_cpu_seconds=round(own.ru_utime + own.ru_stime, 3),
+                          rank0_mesh_cpu_seconds=round(meshes.ru_utime + meshes.ru_stime, 3))
         summary.write(self.output_dir, list(self.rows.values()), self.batch)
 
     def count(self, *statuses):

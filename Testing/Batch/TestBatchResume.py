@@ -115,6 +115,16 @@ def main():
                  status == 2 and "--resume" in output, f"status {status}")
     checks.check("without --resume or --force: no output changed",
                  all(os.stat(path).st_mtime_ns == stamp for path, stamp in stamps.items()))
+
+    # 5. Options after -- that mesh-skeleton rejects: the batch stops at the first mesh (they
+    # would fail every one) with a usage error.
+    status, output = bt.run_driver(arguments, 0, [folder], os.path.join(arguments.work, "bad"),
+                                   "--", "--geodesic", "bogus")
+    rows, _ = bt.read_summary(os.path.join(arguments.work, "bad"))
+    checks.check("options mesh-skeleton rejects: usage error, one mesh tried",
+                 status == 2 and "rejected the options" in output and
+                 sorted(row["status"] for row in rows.values()) == ["failed"] + ["pending"] * 4,
+                 f"status {status}")
     checks.finish()
 
 

@@ -2,7 +2,9 @@
 cost: one process per mesh, one after the other), then the driver on 1 rank (pvbatch) and on
 N ranks (mpirun -np N pvbatch --symmetric). Prints meshes per minute, wall times, the speed-up of
 N ranks over 1 and the driver's overhead per mesh over mesh-skeleton alone, with the machine's
-load average (the figures are only as quiet as the machine). Asserts nothing.
+load average (the figures are only as quiet as the machine), and the driver's own share read from
+summary.json: rank 0's CPU seconds and, on 1 rank, its seconds between one child's end and
+the next one's start. Asserts nothing.
 
   /usr/bin/python3 Testing/Benchmarks/BenchmarkBatchThroughput.py build/bin \\
       ../shared/data/seg_benchmark/off [--ranks 2] [--work /tmp/batch-benchmark]
@@ -60,7 +62,13 @@ def driver(command, output_dir, environment):
     cpu = children_cpu() - cpu
     with open(os.path.join(output_dir, "summary.json"), encoding="utf-8") as stream:
         document = json.load(stream)
-    return whole, cpu, document["batch"]["wall_seconds"], document["counts"]
+    batch = document["batch"]
+    # The driver's own share: rank 0's time outside its children (the batch's wall time less the
+    # children's wall times, one rank) and its own CPU time (pvbatch's start-up included).
+    gaps = batch["wall_seconds"] - sum(mesh["wall_seconds"] or 0 for mesh in document["meshes"])
+    counts = dict(document["counts"], rank0_cpu_seconds=batch.get("rank0_cpu_seconds"),
+                  seconds_between_meshes=round(gaps, 2) if batch["ranks"] == 1 else None)
+    return whole, cpu, batch["wall_seconds"], counts
 
 
 def main():

@@ -18,6 +18,7 @@ TAG_TASK = 7302  # rank 0 -> worker: {"task": {...}} or {"stop": true}
 POLL_SECONDS = 0.005
 # With a time limit per mesh, a rank that gives no result this long after it is lost.
 LOST_GRACE_SECONDS = 120.0
+USAGE_REASON = "mesh-skeleton rejected the options: {}"
 
 
 class RanksError(Exception):
@@ -133,7 +134,7 @@ def coordinate(tasks, settings, ranks, journal, interrupted):
                 journal.finished(local.interrupted())
                 local = None
             for rank, (task, _) in sorted(busy.items()):
-                journal.finished(interrupted_record(task, rank, STOPPED_REASON.format(rank)))
+                journal.finished(unfinished_record(task, rank, STOPPED_REASON.format(rank)))
             busy.clear()
             return outcome  # the other ranks are ended with the job; no message is waited for
         if local is None:
@@ -146,7 +147,7 @@ def coordinate(tasks, settings, ranks, journal, interrupted):
             busy.pop(source, None)
             if message.get("usage_error"):
                 outcome.usage_error = message["usage_error"]
-            elif message.get("result"):
+            if message.get("result"):
                 journal.finished(message["result"])
             task = next_task(source) if source not in outcome.lost else None
             if task is not None:
@@ -161,7 +162,7 @@ def coordinate(tasks, settings, ranks, journal, interrupted):
                 record = local.poll()
             except UsageError as error:
                 outcome.usage_error = str(error)
-                record, local = None, None
+                record = unfinished_record(local.task, 0, USAGE_REASON.format(error), "failed")
             if record is not None:
                 journal.finished(record)
                 local = None
@@ -190,10 +191,10 @@ def _detect_lost(busy, settings, outcome, stopped, journal):
             stopped.add(rank)
             reason = (f"rank {rank} gave no result within {limit:g} s (the rank hung or died); "
                       "the mesh was not finished")
-            journal.finished(interrupted_record(task, rank, reason, "lost"))
+            journal.finished(unfinished_record(task, rank, reason, "lost"))
 
 
-def interrupted_record(task, rank, reason, status="interrupted"):
+def unfinished_record(task, rank, reason, status="interrupted"):
     return {"index": task["index"], "input": task["path"], "name": task["name"],
             "status": status, "reason": reason, "rank": rank, "wall_seconds": None,
             "report": None}
@@ -215,7 +216,9 @@ def work(settings, ranks, current):
             message["result"] = current[0].wait()
         except UsageError as error:
             message["usage_error"] = str(error)
+            message["result"] = unfinished_record(
+                task, ranks.rank, USAGE_REASON.format(error), "failed")
         except Exception as error:  # a fault of this rank, not of the mesh: report it, go on
-            message["result"] = interrupted_record(
+            message["result"] = unfinished_record(
                 task, ranks.rank, f"driver error on rank {ranks.rank}: {error}", "failed")
         current[0] = None

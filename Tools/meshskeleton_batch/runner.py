@@ -228,6 +228,7 @@ class MeshRun:
             return self._failed("crashed", f"mesh-skeleton was killed by {_signal_name(-status)}"
                                 + (f" after: {message}" if message else ""))
         if status == EXIT_USAGE:
+            _remove(*self.temporary.values())
             raise UsageError(message or "mesh-skeleton rejected the options")
         if status != 0:
             what = {EXIT_BAD_INPUT: "", EXIT_OUTPUT_FAILED: "output failed: "}.get(
