@@ -74,8 +74,7 @@ def _tile(segmentation_file, skeleton_file, name):
     label.GetTextProperty().SetColor(0.1, 0.1, 0.1)
     label.SetPosition(4, 4)
     renderer.AddViewProp(label)
-    renderer.ResetCamera(bounds)
-    renderer.GetActiveCamera().Zoom(1.3)
+    renderer.ResetCamera(bounds)  # the whole bounding sphere: long shapes are not cut off
     return renderer, (readers, tubes)
 
 
