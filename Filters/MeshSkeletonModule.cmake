@@ -34,13 +34,19 @@ endforeach ()
 set(_meshskeleton_private_classes
   ComponentDriver
   DataArrays
+  HoleFilling
   MeshConversion
   ParameterMapping
+  PartContact
   SegmentationArrays
   SegmentationFigures
+  SegmentationTransfer
   SkeletonFigures
   SkeletonPolylines
-  SMPParallelFor)
+  SMPParallelFor
+  SurfaceRefinement
+  SurfaceRepair
+  SurfaceWrap)
 set(_meshskeleton_private_dir "${_meshskeleton_filters_dir}/Private")
 foreach (_meshskeleton_class IN LISTS _meshskeleton_private_classes)
   list(APPEND _meshskeleton_sources "${_meshskeleton_private_dir}/${_meshskeleton_class}.cxx")

@@ -5,10 +5,14 @@
 #include "MeshConversion.h"
 #include "MeshTopology.h"
 #include "PreparationParameters.h"
+#include "RepairParameters.h"
+#include "SurfaceRepair.h"
+#include "Timer.h"
 #include "TriangleOrientation.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -20,6 +24,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkStaticCleanPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 
 #include <array>
@@ -175,13 +180,83 @@ void AddComponentArrays(vtkPolyData* output, const meshskeleton::TriangleMesh& m
   output->GetCellData()->AddArray(cellComponent);
 }
 
+/// The repair's field data (see the class description).
+void AddRepairReport(vtkFieldData* fieldData, const std::string& description, vtkIdType filled,
+  vtkIdType open, double seconds)
+{
+  vtkNew<vtkStringArray> repair;
+  repair->SetName("Repair");
+  repair->InsertNextValue(description);
+  fieldData->AddArray(repair);
+  AddCount(fieldData, "NumberOfFilledHoles", filled);
+  AddCount(fieldData, "NumberOfOpenBoundaryLoops", open);
+  vtkNew<vtkDoubleArray> time;
+  time->SetName("RepairSeconds");
+  time->InsertNextValue(seconds);
+  fieldData->AddArray(time);
+}
+
+/// Whether `topology` (of a prepared mesh of `vertices` vertices) may need a repair under
+/// `parameters`: several parts, boundary loops, non-manifold edges or few vertices. A mesh of
+/// one closed, manifold, fine part needs none: Auto costs nothing on it.
+bool MayNeedRepair(const meshskeleton::MeshTopology& topology, vtkIdType vertices,
+  const meshskeleton::RepairParameters& parameters)
+{
+  return parameters.Mode != meshskeleton::RepairMode::Off &&
+    (parameters.Mode != meshskeleton::RepairMode::Auto || topology.NumberOfComponents > 1 ||
+      topology.NumberOfBoundaryLoops > 0 || topology.NumberOfNonManifoldEdges > 0 ||
+      vertices < parameters.MinimumPartVertices);
+}
+
 } // namespace
+
+bool vtkMeshPreparation::RepairOutput(
+  vtkPolyData* output, const meshskeleton::MeshTopology& topology)
+{
+  meshskeleton::RepairParameters parameters;
+  parameters.Mode = static_cast<meshskeleton::RepairMode>(this->Repair);
+  if (!MayNeedRepair(topology, output->GetNumberOfPoints(), parameters))
+  {
+    return true;
+  }
+  const meshskeleton::Timer timer;
+  meshskeleton::TriangleMesh mesh;
+  if (!ConvertPolygons(this, output, mesh))
+  {
+    return false;
+  }
+  const meshskeleton::SurfaceRepairResult repair =
+    meshskeleton::RepairPreparedSurface(output, mesh, topology, parameters);
+  if (repair.Repaired)
+  {
+    vtkNew<vtkMeshPreparation> again;
+    again->SetRepair(REPAIR_OFF);
+    again->SetMergeTolerance(this->MergeTolerance);
+    again->SetDegenerateAreaTolerance(this->DegenerateAreaTolerance);
+    again->SetInputData(repair.Repaired);
+    again->Update();
+    if (again->GetOutput()->GetNumberOfPolys() == 0)
+    {
+      vtkErrorMacro(<< "The repair (" << repair.Plan.Describe() << ") left no triangle.");
+      return false;
+    }
+    output->ShallowCopy(again->GetOutput());
+    output->GetFieldData()->Initialize();
+    this->NumberOfOpenBoundaryLoops = again->GetNumberOfBoundaryLoops();
+    this->NumberOfFilledHoles =
+      repair.Plan.Wrap ? 0 : this->NumberOfBoundaryLoops - this->NumberOfOpenBoundaryLoops;
+  }
+  this->RepairDescription = repair.Plan.Describe();
+  this->RepairSeconds = timer.GetSeconds();
+  return true;
+}
 
 vtkMeshPreparation::vtkMeshPreparation()
 {
   const meshskeleton::PreparationParameters defaults;
   this->MergeTolerance = defaults.MergeTolerance;
   this->DegenerateAreaTolerance = defaults.DegenerateAreaTolerance;
+  this->Repair = static_cast<int>(meshskeleton::RepairParameters().Mode);
 }
 
 int vtkMeshPreparation::RequestData(
@@ -193,6 +268,9 @@ int vtkMeshPreparation::RequestData(
   this->EulerCharacteristic = this->Genus = 0;
   this->NumberOfRemovedPoints = this->NumberOfDroppedCells = 0;
   this->NumberOfReorientedTriangles = 0;
+  this->RepairDescription = "none";
+  this->NumberOfFilledHoles = this->NumberOfOpenBoundaryLoops = 0;
+  this->RepairSeconds = 0.0;
 
   if (!input || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
@@ -295,6 +373,11 @@ int vtkMeshPreparation::RequestData(
     output->SetPolys(oriented);
   }
   AddComponentArrays(output, mesh, topology);
+  this->NumberOfOpenBoundaryLoops = this->NumberOfBoundaryLoops;
+  if (!this->RepairOutput(output, topology))
+  {
+    return 0;
+  }
   vtkFieldData* fieldData = output->GetFieldData();
   AddCount(fieldData, "NumberOfComponents", this->NumberOfComponents);
   AddCount(fieldData, "NumberOfBoundaryLoops", this->NumberOfBoundaryLoops);
@@ -304,6 +387,8 @@ int vtkMeshPreparation::RequestData(
   AddCount(fieldData, "NumberOfRemovedPoints", this->NumberOfRemovedPoints);
   AddCount(fieldData, "NumberOfDroppedCells", this->NumberOfDroppedCells);
   AddCount(fieldData, "NumberOfReorientedTriangles", this->NumberOfReorientedTriangles);
+  AddRepairReport(fieldData, this->RepairDescription, this->NumberOfFilledHoles,
+    this->NumberOfOpenBoundaryLoops, this->RepairSeconds);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -313,6 +398,7 @@ void vtkMeshPreparation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "DegenerateAreaTolerance: " << this->DegenerateAreaTolerance << "\n";
+  os << indent << "Repair: " << this->Repair << "\n";
   os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "NumberOfBoundaryLoops: " << this->NumberOfBoundaryLoops << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
@@ -321,4 +407,8 @@ void vtkMeshPreparation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfRemovedPoints: " << this->NumberOfRemovedPoints << "\n";
   os << indent << "NumberOfDroppedCells: " << this->NumberOfDroppedCells << "\n";
   os << indent << "NumberOfReorientedTriangles: " << this->NumberOfReorientedTriangles << "\n";
+  os << indent << "RepairDescription: " << this->RepairDescription << "\n";
+  os << indent << "NumberOfFilledHoles: " << this->NumberOfFilledHoles << "\n";
+  os << indent << "NumberOfOpenBoundaryLoops: " << this->NumberOfOpenBoundaryLoops << "\n";
+  os << indent << "RepairSeconds: " << this->RepairSeconds << "\n";
 }

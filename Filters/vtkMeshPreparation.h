@@ -31,6 +31,20 @@
  * merged and the unused ones, dropped cells the degenerate and repeated triangles and the vertices
  * and lines), also returned by the getters after an update.
  *
+ * Repair (default Auto, see RepairParameters.h): after the cleaning, a mesh that is not made of
+ * closed, finely sampled parts can be repaired so that every part gets a good skeleton.
+ * FILL_HOLES closes the boundary loops no larger than a fraction of their part
+ * (vtkFillHolesFilter, the patch refined to the mesh's edge length and relaxed); WRAP replaces
+ * the mesh with a watertight proxy of the union of its parts (a voxel volume at a resolution set
+ * from the parts' thickness, contoured, decimated and smoothed: touching parts fuse); AUTO wraps
+ * a mesh whose parts touch or overlap or that has non-manifold edges, else fills its holes and
+ * refines its closed parts that have too few vertices (vtkAdaptiveSubdivisionFilter). On a mesh
+ * of closed, manifold, apart and fine parts AUTO is a check that changes nothing. A repaired
+ * output is prepared again; the report above describes the input, the field data adds
+ * `Repair` (a string: "none", or the steps done, "fill-holes", "wrap", "refine", joined by '+'),
+ * `NumberOfFilledHoles`, `NumberOfOpenBoundaryLoops` (left in the output) and `RepairSeconds`;
+ * ComponentId describes the output.
+ *
  * The filter does the VTK part (triangulation, merging points, consistent windings, the arrays);
  * the dropped triangles, the report (whose inconsistent edges tell whether the windings need the
  * consistency step) and the outward turn of closed components are the core stage Preparation's
@@ -41,6 +55,13 @@
 
 #include "MeshSkeletonFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <string> // For RepairDescription
+
+namespace meshskeleton
+{
+struct MeshTopology;
+}
 
 class MESHSKELETONFILTERS_EXPORT vtkMeshPreparation : public vtkPolyDataAlgorithm
 {
@@ -64,8 +85,32 @@ public:
   vtkGetMacro(DegenerateAreaTolerance, double);
   ///@}
 
+  /// The values of Repair (see the class description and RepairMode in RepairParameters.h).
+  enum RepairModes
+  {
+    REPAIR_OFF = 0,
+    REPAIR_FILL_HOLES = 1,
+    REPAIR_WRAP = 2,
+    REPAIR_AUTO = 3
+  };
+
   ///@{
-  /// Topology of the last output (see the class description).
+  /// What the repair stage may do (default in RepairParameters.h: AUTO).
+  vtkSetClampMacro(Repair, int, REPAIR_OFF, REPAIR_AUTO);
+  vtkGetMacro(Repair, int);
+  ///@}
+
+  ///@{
+  /// The repair of the last output: the steps done ("none" when none), the holes filled, the
+  /// boundary loops left open in the output and the time taken.
+  const char* GetRepairDescription() const { return this->RepairDescription.c_str(); }
+  vtkGetMacro(NumberOfFilledHoles, vtkIdType);
+  vtkGetMacro(NumberOfOpenBoundaryLoops, vtkIdType);
+  vtkGetMacro(RepairSeconds, double);
+  ///@}
+
+  ///@{
+  /// Topology of the last input, as cleaned before any repair (see the class description).
   vtkGetMacro(NumberOfComponents, vtkIdType);
   vtkGetMacro(NumberOfBoundaryLoops, vtkIdType);
   vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
@@ -82,8 +127,14 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// Replaces `output` (prepared, with its ComponentId arrays; `topology` describes it) with its
+  /// repair under Repair, when one is needed. False, with the error reported, when the repaired
+  /// mesh cannot be prepared.
+  bool RepairOutput(vtkPolyData* output, const meshskeleton::MeshTopology& topology);
+
   double MergeTolerance;
   double DegenerateAreaTolerance;
+  int Repair;
 
   vtkIdType NumberOfComponents = 0;
   vtkIdType NumberOfBoundaryLoops = 0;
@@ -93,6 +144,10 @@ protected:
   vtkIdType NumberOfRemovedPoints = 0;
   vtkIdType NumberOfDroppedCells = 0;
   vtkIdType NumberOfReorientedTriangles = 0;
+  std::string RepairDescription = "none";
+  vtkIdType NumberOfFilledHoles = 0;
+  vtkIdType NumberOfOpenBoundaryLoops = 0;
+  double RepairSeconds = 0.0;
 
 private:
   vtkMeshPreparation(const vtkMeshPreparation&) = delete;

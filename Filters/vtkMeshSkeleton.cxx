@@ -7,9 +7,11 @@
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
 #include "PreparationParameters.h"
+#include "RepairParameters.h"
 #include "SMPParallelFor.h"
 #include "SegmentationArrays.h"
 #include "SegmentationFigures.h"
+#include "SegmentationTransfer.h"
 #include "SkeletonFigures.h"
 #include "SkeletonPipeline.h"
 #include "SkeletonPolylines.h"
@@ -25,10 +27,13 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <string>
+
 vtkStandardNewMacro(vtkMeshSkeleton);
 
 vtkMeshSkeleton::vtkMeshSkeleton()
   : MergeTolerance(meshskeleton::PreparationParameters().MergeTolerance)
+  , Repair(static_cast<int>(meshskeleton::RepairParameters().Mode))
 {
   this->SetNumberOfOutputPorts(3);
   meshskeleton::SetSkeletonSettings(this, meshskeleton::SkeletonPipelineParameters().Skeleton);
@@ -57,6 +62,7 @@ int vtkMeshSkeleton::RequestData(
   preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->SetInputData(input);
   preparation->SetMergeTolerance(this->MergeTolerance);
+  preparation->SetRepair(this->Repair);
   preparation->Update();
   if (errors->HasError())
   {
@@ -64,11 +70,13 @@ int vtkMeshSkeleton::RequestData(
     return 0;
   }
   vtkPolyData* prepared = preparation->GetOutput();
-  if (preparation->GetNumberOfBoundaryLoops() > 0)
+  if (preparation->GetNumberOfOpenBoundaryLoops() > 0)
   {
-    vtkWarningMacro(<< "The mesh has " << preparation->GetNumberOfBoundaryLoops()
-                    << " boundary loop(s): the skeleton is meant for closed surfaces.");
+    vtkWarningMacro(<< "The mesh has " << preparation->GetNumberOfOpenBoundaryLoops()
+                    << " boundary loop(s) left open (too large to fill, or not repaired): the "
+                       "skeleton is meant for closed surfaces.");
   }
+  const bool repaired = std::string(preparation->GetRepairDescription()) != "none";
   meshskeleton::TriangleMesh mesh;
   std::string error;
   if (!meshskeleton::ConvertToTriangleMesh(prepared, mesh, error))
@@ -139,9 +147,23 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::AddSegmentationArrays(segmented, arrays);
 
   meshskeleton::WriteFeaturePoints(mesh, arrays, featurePoints);
+  if (repaired)
+  {
+    // The skeleton is the repaired surface's; the segmentation goes on the mesh the user gave.
+    vtkNew<vtkPolyData> repairedSegmentation;
+    repairedSegmentation->ShallowCopy(segmented);
+    segmented->ShallowCopy(input);
+    meshskeleton::TransferSegmentation(repairedSegmentation, segmented, featurePoints);
+    segmented->GetFieldData()->DeepCopy(repairedSegmentation->GetFieldData());
+  }
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
   meshskeleton::AddFieldValue(fieldData, "PreparationSeconds", preparationSeconds);
+  for (const char* name :
+    { "Repair", "NumberOfFilledHoles", "NumberOfOpenBoundaryLoops", "RepairSeconds" })
+  {
+    fieldData->AddArray(prepared->GetFieldData()->GetAbstractArray(name));
+  }
   segmentationFigures.WriteTimings(fieldData);
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", skeletonSeconds);
   meshskeleton::AddFieldValue(fieldData, "TotalSeconds", total.GetSeconds());
@@ -163,6 +185,7 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "Repair: " << this->Repair << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";
   os << indent << "NumberOfSkeletonComponents: " << this->NumberOfSkeletonComponents << "\n";

@@ -12,8 +12,10 @@
  * The stages share their work: the landmark rows of the MDS give the geodesic sums of the
  * segmentation.
  *
- * Input: a closed surface mesh (any polygons; it is prepared first). Components with fewer than
- * MinimumComponentVertices vertices are skipped with a warning.
+ * Input: a surface mesh (any polygons; it is prepared first, and repaired as the preparation's
+ * Repair setting says: holes filled, part soups wrapped, low-poly parts refined; see
+ * vtkMeshPreparation). Components with fewer than MinimumComponentVertices vertices are skipped
+ * with a warning.
  *
  * Settings: those of the segmentation (geodesic method, MDS, feature points, mirroring, boundary
  * refinement, MinimumComponentVertices) are the superclass's, vtkSegmentationSettingsAlgorithm,
@@ -26,7 +28,8 @@
  * Defaults: the constructor takes every setting from the cores' default-constructed parameters:
  * SkeletonPipelineParameters (Filters/Core/Pipeline/SkeletonPipeline.h) and FilterDefaults
  * (Filters/Core/Pipeline/FilterDefaults.h) for the large-mesh switch, PreparationParameters
- * (Filters/Core/Preparation/PreparationParameters.h) for MergeTolerance.
+ * (Filters/Core/Preparation/PreparationParameters.h) for MergeTolerance, RepairParameters
+ * (Filters/Core/Preparation/RepairParameters.h) for Repair.
  *
  * Output port 0, the skeleton: polylines (one per chain between ends and junctions), point arrays
  * `Radius` (mean distance from a ring center to its ring: the local thickness), `SegmentId` (0
@@ -35,10 +38,13 @@
  * `SegmentationSeconds` (with the boundary refinement), `RefinementSeconds`, `SkeletonSeconds`,
  * `TotalSeconds`, `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
- * `NumberOfPointsMovedInside`, `NumberOfCavityRings` (rings left out at branch tips because their
- * centers lie in a cavity, such as an open mouth), `NumberOfMovedRingSources` (branches whose
+ * `NumberOfPointsMovedInside`, `Repair`, `NumberOfFilledHoles`, `NumberOfOpenBoundaryLoops`,
+ * `RepairSeconds` (the preparation's), `NumberOfCavityRings` (rings left out at branch tips because
+ * their centers lie in a cavity, such as an open mouth), `NumberOfMovedRingSources` (branches whose
  * rings start off PF_i, see RingsFromMainTip). Output port 1, the segmented mesh (prepared,
- * original coordinates): point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
+ * original coordinates; when the preparation repaired the mesh, the input itself, each point and
+ * cell with the arrays of the nearest point of the repaired surface, which the skeleton was
+ * computed on): point arrays `SegmentId`, `FeaturePoint`, `ConnectingRing`, `GeodesicSum`,
  * `EmbeddedCoordinates` (S_MDS), `ComponentId`; cell array `SegmentId`. Output port 2, the feature
  * points: vertices with point arrays `PointId` (in the segmented mesh), `SegmentId` and
  * `GeodesicSum`. Branch ids are unique over components; the cores of all components are segment 0.
@@ -95,10 +101,13 @@ public:
   ///@}
 
   ///@{
-  /// The merge tolerance of the preparation (see vtkMeshPreparation). The smallest component
-  /// that gets a skeleton is the superclass's MinimumComponentVertices.
+  /// The merge tolerance and the repair of the preparation (see vtkMeshPreparation, whose
+  /// RepairModes Repair takes). The smallest component that gets a skeleton is the
+  /// superclass's MinimumComponentVertices.
   vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
   vtkGetMacro(MergeTolerance, double);
+  vtkSetClampMacro(Repair, int, 0, 3);
+  vtkGetMacro(Repair, int);
   ///@}
 
   ///@{
@@ -124,6 +133,7 @@ protected:
   bool KeepInside{};
   int LargeMeshGeodesicMethod{};
   double MergeTolerance{};
+  int Repair{};
   int NodeRingMethod{};
   int NumberOfNodeRings{};
   bool RingsFromMainTip{};

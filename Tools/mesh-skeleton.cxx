@@ -66,6 +66,7 @@ struct Options
   int NumberOfLandmarks = DefaultSkeleton()->GetNumberOfLandmarks();
   int NumberOfNodeRings = DefaultSkeleton()->GetNumberOfNodeRings();
   int MirrorMethod = DefaultSkeleton()->GetMirrorMethod();
+  int Repair = DefaultPreparation()->GetRepair();
 };
 
 /// The values of --geodesic and --mirror: a name, the filter's enumeration value and a note.
@@ -81,6 +82,13 @@ const std::vector<Choice> GeodesicChoices = {
   { "fastmarching", vtkMeshSkeleton::FASTMARCHING, nullptr },
   { "exact", vtkMeshSkeleton::EXACT, nullptr },
   { "dijkstra", vtkMeshSkeleton::DIJKSTRA, nullptr },
+};
+
+const std::vector<Choice> RepairChoices = {
+  { "off", vtkMeshPreparation::REPAIR_OFF, nullptr },
+  { "fill-holes", vtkMeshPreparation::REPAIR_FILL_HOLES, nullptr },
+  { "wrap", vtkMeshPreparation::REPAIR_WRAP, "a watertight proxy of all parts" },
+  { "auto", vtkMeshPreparation::REPAIR_AUTO, "the least that closes every part" },
 };
 
 const std::vector<Choice> MirrorChoices = {
@@ -177,6 +185,9 @@ const std::vector<OptionDescription>& OptionTable()
         DefaultAndRange(preparation->GetMergeTolerance(), preparation->GetMergeToleranceMinValue(),
           preparation->GetMergeToleranceMaxValue()) +
         "; 0 merges only coincident points" },
+    { "--repair", "MODE",
+      "repair holes, part soups and low-poly parts: " +
+        ChoiceList(RepairChoices, true, preparation->GetRepair()) },
     { "--force", nullptr, "overwrite output files that already exist" },
     { "-h, --help", nullptr, "print this help and exit" },
     { "--version", nullptr, "print the version and exit" },
@@ -366,6 +377,13 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
         return false;
       }
     }
+    else if (argument == "--repair")
+    {
+      if (!choice(RepairChoices, options.Repair))
+      {
+        return false;
+      }
+    }
     else if (argument == "--mirror")
     {
       if (!choice(MirrorChoices, options.MirrorMethod))
@@ -507,6 +525,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkMeshPreparation> preparation;
   preparation->SetInputConnection(reader->GetOutputPort());
   preparation->SetMergeTolerance(options.MergeTolerance);
+  preparation->SetRepair(options.Repair);
   preparation->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->Update();
@@ -516,11 +535,22 @@ int main(int argc, char* argv[])
     return ExitBadInput;
   }
   vtkPolyData* mesh = preparation->GetOutput();
+  const std::string repair = preparation->GetRepairDescription();
 
   vtkNew<vtkMeshSkeleton> skeleton;
   if (!options.ReportOnly)
   {
-    skeleton->SetInputData(mesh);
+    // A repaired mesh is repaired again by the skeleton filter, whose segmentation then goes on
+    // the mesh that was read.
+    if (repair == "none")
+    {
+      skeleton->SetInputData(mesh);
+    }
+    else
+    {
+      skeleton->SetInputConnection(reader->GetOutputPort());
+    }
+    skeleton->SetRepair(options.Repair);
     skeleton->SetGeodesicMethod(options.GeodesicMethod);
     skeleton->SetNumberOfLandmarks(options.NumberOfLandmarks);
     skeleton->SetNumberOfNodeRings(options.NumberOfNodeRings);
@@ -610,6 +640,12 @@ int main(int argc, char* argv[])
               << ", \"removed_points\": " << preparation->GetNumberOfRemovedPoints()
               << ", \"dropped_cells\": " << preparation->GetNumberOfDroppedCells()
               << ", \"reoriented_triangles\": " << preparation->GetNumberOfReorientedTriangles()
+              << ", \"repair\": {\"mode\": " << JsonString(RepairChoices[options.Repair].Name)
+              << ", \"done\": " << JsonString(repair)
+              << ", \"filled_holes\": " << preparation->GetNumberOfFilledHoles()
+              << ", \"open_boundary_loops\": " << preparation->GetNumberOfOpenBoundaryLoops()
+              << ", \"vertices\": " << mesh->GetNumberOfPoints()
+              << ", \"seconds\": " << preparation->GetRepairSeconds() << "}"
               << ", \"skeleton\": " << (options.ReportOnly ? "false" : "true");
     if (!options.ReportOnly)
     {
@@ -649,7 +685,11 @@ int main(int argc, char* argv[])
             << "  removed points       " << preparation->GetNumberOfRemovedPoints() << "\n"
             << "  dropped cells        " << preparation->GetNumberOfDroppedCells() << "\n"
             << "  reoriented triangles " << preparation->GetNumberOfReorientedTriangles()
-            << " (closed components wound inwards, turned round)\n";
+            << " (closed components wound inwards, turned round)\n"
+            << "  repair               " << repair << " (" << preparation->GetNumberOfFilledHoles()
+            << " holes filled, " << preparation->GetNumberOfOpenBoundaryLoops()
+            << " boundary loops left open; --repair " << RepairChoices[options.Repair].Name
+            << ")\n";
   if (options.ReportOnly)
   {
     std::cout << "  seconds              " << std::setprecision(3) << seconds << "\n"

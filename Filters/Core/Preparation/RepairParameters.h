@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file RepairParameters.h
+ * @brief The settings of the preparation's repair stage (vtkMeshPreparation's Repair, and
+ *        vtkMeshSkeleton's), written once. Sizes are relative to the mesh or to the part they
+ *        apply to, never absolute, so that one setting fits every scale.
+ */
+#ifndef MeshSkeleton_RepairParameters_h
+#define MeshSkeleton_RepairParameters_h
+
+namespace meshskeleton
+{
+
+/// What the repair may do. The values are those of the filters' Repair setting.
+enum class RepairMode
+{
+  Off = 0,       ///< the mesh is used as it is
+  FillHoles = 1, ///< boundary loops up to MaximumHoleFraction are closed; low-poly parts refined
+  Wrap = 2,      ///< a watertight proxy of the union of all parts replaces the mesh
+  Auto = 3       ///< the least intrusive of the above that makes every part closed and fine enough
+};
+
+struct RepairParameters
+{
+  RepairMode Mode = RepairMode::Auto;
+  /// A boundary loop is a hole to fill when the diagonal of its bounding box is at most this
+  /// fraction of its component's: the mouth of a scan or a cut-off limb tip, not the rim of a
+  /// sheet (whose loop spans the sheet).
+  double MaximumHoleFraction = 0.35;
+  /// A closed part with fewer vertices is low-poly: too few samples for geodesics that separate
+  /// its limbs (a 93-vertex bird loses its wings). Below the smallest fine meshes of the
+  /// benchmarks (a 620-vertex cactus), so that they are left alone.
+  int MinimumPartVertices = 500;
+  /// A low-poly part is refined (vtkAdaptiveSubdivisionFilter) until it has about this many
+  /// vertices: its edges are split down to the length of an even mesh of this size.
+  int RefinedPartVertices = 3000;
+  /// Wrap: the voxel size is the feature size (the area-weighted lower quantile of the parts'
+  /// thickness 2 V / A, about half a limb's width, see FeatureQuantile) divided by this: the
+  /// thinnest limbs are four voxels across, enough to stay whole, and the contour small enough
+  /// to need little decimation (the wrap's costliest step).
+  double VoxelsPerFeature = 2.0;
+  /// The area fraction of the parts that may be thinner than the feature size: thin details
+  /// (antennae, whiskers) do not force the grid of a whole animal.
+  double FeatureQuantile = 0.1;
+  /// Wrap: bounds on the number of voxels along the longest side of the bounding box. The
+  /// upper bound caps time and memory; the lower one keeps a blocky part from a coarse grid.
+  int MinimumVoxelsPerSide = 64;
+  int MaximumVoxelsPerSide = 128;
+  /// Wrap: an iso-surface with more vertices is decimated (vtkQuadricDecimation) to this many.
+  int WrappedVertices = 12000;
+  /// Parts touch when a vertex of one lies within this fraction of the diagonal of the other's
+  /// surface, or an edge of one crosses the other's surface.
+  double ContactFraction = 1e-4;
+};
+
+} // namespace meshskeleton
+
+#endif

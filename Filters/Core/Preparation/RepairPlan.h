@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file RepairPlan.h
+ * @brief What the preparation's repair stage does to a prepared mesh: the measures it decides
+ *        from (the parts' size, thickness and openness, the boundary loops) and the decision
+ *        (fill holes, wrap, refine low-poly parts), with the sizes the VTK side needs.
+ */
+#ifndef MeshSkeleton_RepairPlan_h
+#define MeshSkeleton_RepairPlan_h
+
+#include "MeshTopology.h"
+#include "RepairParameters.h"
+#include "TriangleMesh.h"
+
+#include <Eigen/Geometry>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace meshskeleton
+{
+
+/// One connected component (part) of a prepared mesh, as MeshTopology numbers them.
+struct PartMeasures
+{
+  int NumberOfVertices = 0;
+  double Area = 0.0;
+  /// Enclosed volume (divergence theorem); meaningful for a closed part wound outwards.
+  double Volume = 0.0;
+  bool Closed = false;
+  Eigen::AlignedBox3d Bounds;
+  /// 2 V / A: the radius of a long round limb, half the side of a square one.
+  double GetThickness() const { return this->Area > 0.0 ? 2.0 * this->Volume / this->Area : 0.0; }
+};
+
+std::vector<PartMeasures> MeasureParts(const TriangleMesh& mesh, const MeshTopology& topology);
+
+/// A connected piece of the boundary edges.
+struct BoundaryLoop
+{
+  int Part = 0;
+  Eigen::AlignedBox3d Bounds;
+  double LongestEdge = 0.0;
+};
+
+std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const MeshTopology& topology);
+
+/// Pairs of parts (i < j) whose bounding boxes, grown by `padding`, overlap: the only ones that
+/// can touch.
+std::vector<std::pair<int, int>> FindNearbyParts(
+  const std::vector<PartMeasures>& parts, double padding);
+
+struct RepairPlan
+{
+  bool FillHoles = false;
+  bool Wrap = false;
+  bool Refine = false;
+  /// FillHoles: the loops to close, their number, the circumradius bound that selects them
+  /// (vtkFillHolesFilter's HoleSize) and the edge length the patches are refined to.
+  int NumberOfHolesToFill = 0;
+  double HoleRadius = 0.0;
+  double PatchEdgeLength = 0.0;
+  /// Refine: the low-poly parts (1 per part to refine) and the edge length they are split down
+  /// to.
+  std::vector<char> PartsToRefine;
+  double RefinedEdgeLength = 0.0;
+  /// Wrap: the voxel size of the distance volume.
+  double VoxelSize = 0.0;
+  /// "none", or the steps done joined by '+': "fill-holes", "wrap", "refine".
+  std::string Describe() const;
+  bool IsEmpty() const { return !this->FillHoles && !this->Wrap && !this->Refine; }
+};
+
+/**
+ * The repair of `mesh` under `parameters.Mode`. Wrap (Auto: when the mesh has non-manifold edges
+ * or `partsTouch`, parts that touch or overlap) replaces the whole mesh, so nothing else is
+ * done; otherwise holes no larger than MaximumHoleFraction of their part are filled (FillHoles,
+ * Auto) and, in Auto, closed parts with fewer than MinimumPartVertices vertices (counting those
+ * closed by the filling) are refined.
+ */
+RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<PartMeasures>& parts, const std::vector<BoundaryLoop>& loops, bool partsTouch,
+  const RepairParameters& parameters);
+
+} // namespace meshskeleton
+
+#endif

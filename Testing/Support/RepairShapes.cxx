@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "RepairShapes.h"
+
+#include "ArticulatedShapes.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCubeSource.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkQuadricDecimation.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshskeleton
+{
+namespace synthetic
+{
+
+namespace
+{
+
+/// A closed box of 8 vertices and 12 triangles between `low` and `high`.
+vtkSmartPointer<vtkPolyData> MakeBox(const Eigen::Vector3d& low, const Eigen::Vector3d& high)
+{
+  vtkNew<vtkPoints> points;
+  for (int k = 0; k < 8; ++k)
+  {
+    points->InsertNextPoint(
+      k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
+  }
+  // Quads wound counter-clockwise seen from outside, split into triangles.
+  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  vtkNew<vtkCellArray> triangles;
+  for (const auto& quad : quads)
+  {
+    const vtkIdType first[3] = { quad[0], quad[1], quad[2] };
+    const vtkIdType second[3] = { quad[0], quad[2], quad[3] };
+    triangles->InsertNextCell(3, first);
+    triangles->InsertNextCell(3, second);
+  }
+  auto box = vtkSmartPointer<vtkPolyData>::New();
+  box->SetPoints(points);
+  box->SetPolys(triangles);
+  return box;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkPolyData> MakeBoxAnimal(int copies, double gap)
+{
+  vtkNew<vtkAppendPolyData> append;
+  const double bodyLength = 3.0;
+  for (int copy = 0; copy < copies; ++copy)
+  {
+    const Eigen::Vector3d shift(0.0, 0.0, copy * (1.0 + gap) * bodyLength);
+    auto add = [&](Eigen::Vector3d low, Eigen::Vector3d high)
+    { append->AddInputData(MakeBox(low + shift, high + shift)); };
+    add({ -1.5, -0.5, -0.5 }, { 1.5, 0.5, 0.5 });    // body
+    add({ 1.3, -0.1, -0.35 }, { 2.3, 0.6, 0.35 });   // head, overlapping the body
+    add({ -2.8, 0.1, -0.12 }, { -1.5, 0.35, 0.12 }); // tail, touching the body's back face
+    for (const double x : { -1.0, 1.0 })
+    {
+      for (const double z : { -0.3, 0.3 })
+      {
+        const double side = z < 0 ? -1.0 : 1.0;
+        // Upper leg sunk into the body, lower leg overlapping the upper one.
+        add({ x - 0.15, -1.4, z - 0.15 + side * 0.05 }, { x + 0.15, -0.3, z + 0.15 + side * 0.05 });
+        add({ x - 0.12, -2.4, z - 0.12 + side * 0.05 }, { x + 0.12, -1.3, z + 0.12 + side * 0.05 });
+      }
+    }
+  }
+  append->Update();
+  return append->GetOutput();
+}
+
+std::vector<Eigen::Vector3d> StarHoleCenters(const ArticulatedShape& star)
+{
+  std::vector<Eigen::Vector3d> centers;
+  std::vector<Eigen::Vector3d> directions;
+  const Eigen::Vector3d body = star.Axes[0].front();
+  for (std::size_t axis = 1; axis < star.Axes.size(); ++axis)
+  {
+    // The tip center lies a tip radius (the star's 0.3) inside the surface tip.
+    const std::vector<Eigen::Vector3d>& limb = star.Axes[axis];
+    const Eigen::Vector3d direction = (limb.back() - limb[limb.size() - 2]).normalized();
+    centers.push_back(limb.back() + 0.3 * direction);
+    directions.push_back((limb.front() - body).normalized());
+  }
+  // The body: of the six axis directions, the one furthest from every limb.
+  Eigen::Vector3d best = Eigen::Vector3d::UnitX();
+  double bestCosine = 2.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (const double sign : { -1.0, 1.0 })
+    {
+      const Eigen::Vector3d candidate = sign * Eigen::Vector3d::Unit(axis);
+      double cosine = -1.0;
+      for (const Eigen::Vector3d& direction : directions)
+      {
+        cosine = std::max(cosine, candidate.dot(direction));
+      }
+      if (cosine < bestCosine)
+      {
+        bestCosine = cosine;
+        best = candidate;
+      }
+    }
+  }
+  centers.push_back(body + best); // body radius 1
+  return centers;
+}
+
+vtkSmartPointer<vtkPolyData> CutHoles(
+  vtkPolyData* closed, const std::vector<Eigen::Vector3d>& centers, double radius)
+{
+  vtkNew<vtkCellArray> kept;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < closed->GetNumberOfPolys(); ++cell)
+  {
+    closed->GetPolys()->GetCellAtId(cell, ids);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      closed->GetPoint(ids->GetId(k), p);
+      centroid += Eigen::Vector3d(p[0], p[1], p[2]) / static_cast<double>(ids->GetNumberOfIds());
+    }
+    bool inHole = false;
+    for (const Eigen::Vector3d& center : centers)
+    {
+      inHole = inHole || (centroid - center).norm() < radius;
+    }
+    if (!inHole)
+    {
+      kept->InsertNextCell(ids);
+    }
+  }
+  auto holed = vtkSmartPointer<vtkPolyData>::New();
+  holed->SetPoints(closed->GetPoints());
+  holed->SetPolys(kept);
+  return holed;
+}
+
+vtkSmartPointer<vtkPolyData> DecimateTo(vtkPolyData* mesh, int vertices)
+{
+  vtkNew<vtkQuadricDecimation> decimation;
+  decimation->SetInputData(mesh);
+  decimation->SetTargetReduction(
+    1.0 - static_cast<double>(vertices) / static_cast<double>(mesh->GetNumberOfPoints()));
+  decimation->VolumePreservationOn();
+  decimation->Update();
+  return decimation->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> MakeEllipsoidSoup(int limbs, int vertices)
+{
+  // Each part a UV sphere of about vertices / (limbs + 1) points: theta = 2 phi resolution.
+  const int perPart = vertices / (limbs + 1);
+  const int phi = static_cast<int>(std::sqrt(perPart / 2.0));
+  vtkNew<vtkAppendPolyData> append;
+  for (int part = 0; part <= limbs; ++part)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(2 * phi);
+    sphere->SetPhiResolution(phi);
+    vtkNew<vtkTransform> transform;
+    if (part > 0)
+    {
+      // Limbs spread round the equator, alternately tilted up and down, sunk 0.3 into the body.
+      const double angle = 360.0 * (part - 1) / limbs;
+      transform->RotateY(angle);
+      transform->RotateZ(part % 2 ? 20.0 : -20.0);
+      transform->Translate(2.2, 0.0, 0.0);
+      transform->Scale(1.5, 0.3, 0.3);
+    }
+    vtkNew<vtkTransformPolyDataFilter> placed;
+    placed->SetInputConnection(sphere->GetOutputPort());
+    placed->SetTransform(transform);
+    append->AddInputConnection(placed->GetOutputPort());
+  }
+  append->Update();
+  return append->GetOutput();
+}
+
+} // namespace synthetic
+} // namespace meshskeleton

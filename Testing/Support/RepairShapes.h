@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file RepairShapes.h
+ * @brief Generated meshes that need the preparation's repair: soups of closed boxes (an animal
+ *        built of 8-vertex boxes that touch and overlap), a closed shape with holes cut into it,
+ *        a shape decimated to a low-poly mesh and a soup of fine overlapping ellipsoids. For the
+ *        repair tests and benchmarks and the WriteRepairShape tool.
+ */
+#ifndef MeshSkeleton_RepairShapes_h
+#define MeshSkeleton_RepairShapes_h
+
+#include <Eigen/Core>
+#include <vector>
+#include <vtkSmartPointer.h>
+
+class vtkPolyData;
+
+namespace meshskeleton
+{
+namespace synthetic
+{
+
+/// A four-legged animal of separate closed boxes (8 vertices, 12 triangles each): a body along
+/// x, a head box overlapping its front, a tail box touching its back, and four legs of two boxes
+/// each (the upper overlapping the body, the lower the upper). Six limbs: legs, head, tail.
+/// `copies` animals stand side by side, `gap` apart (a multiple of the body length).
+vtkSmartPointer<vtkPolyData> MakeBoxAnimal(int copies = 1, double gap = 0.5);
+constexpr int BoxAnimalLimbs = 6;
+
+struct ArticulatedShape;
+
+/// Where to cut holes into a star (MakeStarParameters): the surface tip of each limb and the
+/// point of the body furthest from the limbs; of radius StarHoleRadius, they take some 6% of
+/// the area of the 5-limbed star.
+std::vector<Eigen::Vector3d> StarHoleCenters(const ArticulatedShape& star);
+constexpr double StarHoleRadius = 0.35;
+
+/// `closed` without the triangles whose centroid lies within `radius` of one of `centers`.
+vtkSmartPointer<vtkPolyData> CutHoles(
+  vtkPolyData* closed, const std::vector<Eigen::Vector3d>& centers, double radius);
+
+/// `mesh` decimated (vtkQuadricDecimation) to about `vertices` vertices.
+vtkSmartPointer<vtkPolyData> DecimateTo(vtkPolyData* mesh, int vertices);
+
+/// A soup of fine closed parts: a sphere body and `limbs` elongated ellipsoids sunk into it, of
+/// about `vertices` vertices in all.
+vtkSmartPointer<vtkPolyData> MakeEllipsoidSoup(int limbs, int vertices);
+
+} // namespace synthetic
+} // namespace meshskeleton
+
+#endif

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Writes a generated mesh that needs the preparation's repair (see RepairShapes.h) as OFF, for
+// the repair's tool tests, pictures and benchmarks (generated at run time: no mesh is stored).
+// usage: WriteRepairShape box-animal|box-herd|holed|closed|low-poly|ellipsoid-soup OUT.off [N]
+//   box-animal      the box-built animal (11 boxes of 8 vertices)
+//   box-herd        N box animals (default 2) side by side, apart
+//   closed, holed   the five-limbed star of WriteArticulatedShape (5 straight limbs, 4000
+//                   vertices) and the same with holes cut at its limb tips and on its body
+//   low-poly        the star decimated to N vertices (default 150)
+//   ellipsoid-soup  a sphere and 6 sunk ellipsoids, N vertices in all (default 100000)
+#include "ArticulatedShapes.h"
+#include "RepairShapes.h"
+#include "vtkCellArray.h"
+#include "vtkPolyData.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+namespace
+{
+
+bool WriteOFF(vtkPolyData* mesh, const std::string& fileName)
+{
+  std::ofstream out(fileName);
+  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
+  out << std::setprecision(9);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  vtkIdType size;
+  const vtkIdType* ids;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfPolys(); ++cell)
+  {
+    mesh->GetPolys()->GetCellAtId(cell, size, ids);
+    out << size;
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      out << " " << ids[k];
+    }
+    out << "\n";
+  }
+  return static_cast<bool>(out);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  namespace synthetic = meshskeleton::synthetic;
+  if (argc < 3 || argc > 4)
+  {
+    std::cerr << "usage: WriteRepairShape box-animal|box-herd|holed|closed|low-poly|"
+                 "ellipsoid-soup OUT.off [N]\n";
+    return 2;
+  }
+  const std::string kind = argv[1];
+  const int count = argc == 4 ? std::atoi(argv[3]) : 0;
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (kind == "box-animal" || kind == "box-herd")
+  {
+    mesh = synthetic::MakeBoxAnimal(kind == "box-animal" ? 1 : (count > 0 ? count : 2));
+  }
+  else if (kind == "ellipsoid-soup")
+  {
+    mesh = synthetic::MakeEllipsoidSoup(6, count > 0 ? count : 100000);
+  }
+  else if (kind == "closed" || kind == "holed" || kind == "low-poly")
+  {
+    const synthetic::ArticulatedShape star = synthetic::MakeArticulatedShape(
+      synthetic::MakeStarParameters(5, synthetic::LimbPose::Straight, 0.0, 4000));
+    if (!star.Success)
+    {
+      std::cerr << "WriteRepairShape: " << star.Error << "\n";
+      return 1;
+    }
+    mesh = kind == "closed" ? star.PolyData
+      : kind == "holed"     ? synthetic::CutHoles(star.PolyData, synthetic::StarHoleCenters(star),
+                                synthetic::StarHoleRadius)
+                            : synthetic::DecimateTo(star.PolyData, count > 0 ? count : 150);
+  }
+  else
+  {
+    std::cerr << "WriteRepairShape: unknown shape '" << kind << "'\n";
+    return 2;
+  }
+  if (!WriteOFF(mesh, argv[2]))
+  {
+    std::cerr << "WriteRepairShape: cannot write '" << argv[2] << "'\n";
+    return 1;
+  }
+  return 0;
+}
