@@ -157,6 +157,28 @@ set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMa
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)
+# The repair on generated meshes: a box-built animal (a soup of 8-vertex boxes), a star with
+# holes and one decimated to 150 vertices.
+foreach (_shape IN ITEMS box-animal holed low-poly)
+  add_test(NAME MeshSkeleton.Tool.Generate-${_shape}
+    COMMAND WriteRepairShape ${_shape} "${_temp}/repair-${_shape}.off")
+  set_tests_properties(MeshSkeleton.Tool.Generate-${_shape} PROPERTIES FIXTURES_SETUP repair-${_shape})
+endforeach ()
+meshskeleton_tool_test(RepairWrap 0 ARGS "${_temp}/repair-box-animal.off" --json
+  STDOUT "\"components\": 11, .*\"repair\": {\"mode\": \"auto\", \"done\": \"wrap\", .*\"ends\": 6, .*\"warnings\": \\[\\]")
+meshskeleton_tool_test(RepairOff 0 ARGS "${_temp}/repair-box-animal.off" --json --repair off
+  STDOUT "\"done\": \"none\", .*\"ends\": 0,")
+meshskeleton_tool_test(RepairFillHoles 0
+  ARGS "${_temp}/repair-holed.off" --json --repair fill-holes
+  STDOUT "\"boundary_loops\": 6, .*\"done\": \"fill-holes\", \"filled_holes\": 6, \"open_boundary_loops\": 0, .*\"ends\": 5, .*\"warnings\": \\[\\]")
+meshskeleton_tool_test(RepairLowPoly 0 ARGS "${_temp}/repair-low-poly.off" --json
+  STDOUT "\"done\": \"refine\", .*\"ends\": 5,")
+set_tests_properties(MeshSkeleton.Tool.RepairWrap MeshSkeleton.Tool.RepairOff
+  PROPERTIES FIXTURES_REQUIRED repair-box-animal)
+set_tests_properties(MeshSkeleton.Tool.RepairFillHoles PROPERTIES FIXTURES_REQUIRED repair-holed)
+set_tests_properties(MeshSkeleton.Tool.RepairLowPoly PROPERTIES FIXTURES_REQUIRED repair-low-poly)
+meshskeleton_tool_test(BadRepair 2 ARGS "${_data}/cube-awkward.off" --repair fix
+  STDERR "off, fill-holes, wrap or auto")
 file(WRITE "${_temp}/existing.vtp" "keep me")
 meshskeleton_tool_test(KeepsExistingOutput 2
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/existing.vtp"

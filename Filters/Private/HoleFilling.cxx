@@ -2,7 +2,7 @@
 #include "HoleFilling.h"
 
 #include "MeshConversion.h"
-#include "PatchSmoothing.h"
+#include "PatchFairing.h"
 #include "SurfaceRefinement.h"
 #include "vtkCellArray.h"
 #include "vtkFillHolesFilter.h"
@@ -21,9 +21,6 @@ namespace meshskeleton
 
 namespace
 {
-
-/// Umbrella steps of the patch's own vertices: enough to relax a refined fan of some ten rings.
-constexpr int PatchSmoothingIterations = 50;
 
 /// The cells [first, end) of `cells` as a cell array.
 vtkSmartPointer<vtkCellArray> CellRange(vtkCellArray* cells, vtkIdType first, vtkIdType end)
@@ -94,7 +91,7 @@ vtkSmartPointer<vtkPolyData> FillSmallHoles(
   result->SetPoints(allPoints);
   result->SetPolys(triangles);
 
-  // Relax the new vertices: the split fan becomes a membrane spanning the loop.
+  // Fair the new vertices: the split fan becomes a smooth cap continuing the surface.
   TriangleMesh mesh;
   std::string error;
   if (allPoints->GetNumberOfPoints() > points->GetNumberOfPoints() &&
@@ -105,8 +102,7 @@ vtkSmartPointer<vtkPolyData> FillSmallHoles(
     {
       free[v] = 1;
     }
-    const std::vector<Eigen::Vector3d> relaxed =
-      SmoothPatchVertices(mesh, free, PatchSmoothingIterations);
+    const std::vector<Eigen::Vector3d> relaxed = FairPatchVertices(mesh, free);
     for (int v = static_cast<int>(points->GetNumberOfPoints()); v < mesh.GetNumberOfVertices(); ++v)
     {
       allPoints->SetPoint(v, relaxed[v].data());

@@ -6,6 +6,7 @@ set(_cxx_tests
   TestMeshGeodesicDistance
   TestMDSEmbedding
   TestMeshSkeleton
+  TestMeshRepair
   TestSkeletonRendering
   TestMeshRendering)
 set(_cxx_test_sources)
@@ -36,11 +37,15 @@ add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMesh
 add_test(NAME MeshSkeleton.MeshGeodesicDistance COMMAND MeshSkeletonCxxTests TestMeshGeodesicDistance)
 add_test(NAME MeshSkeleton.MDSEmbedding COMMAND MeshSkeletonCxxTests TestMDSEmbedding)
 add_test(NAME MeshSkeleton.MeshSkeleton COMMAND MeshSkeletonCxxTests TestMeshSkeleton)
+add_test(NAME MeshSkeleton.MeshRepair COMMAND MeshSkeletonCxxTests TestMeshRepair)
 # Baseline images of the skeleton over its mesh: a synthetic shape, and CGAL's dino (extracted
 # from the libcgal-demo package at test time).
 add_test(NAME MeshSkeleton.SkeletonRendering.Synthetic
   COMMAND MeshSkeletonCxxTests TestSkeletonRendering synthetic "${_temp}"
     -V "${_baseline}/TestSkeletonRendering-synthetic.png" -T "${_temp}")
+add_test(NAME MeshSkeleton.SkeletonRendering.BoxAnimal
+  COMMAND MeshSkeletonCxxTests TestSkeletonRendering box-animal "${_temp}"
+    -V "${_baseline}/TestSkeletonRendering-box-animal.png" -T "${_temp}")
 add_test(NAME MeshSkeleton.ExtractCGALDino
   COMMAND "${CMAKE_COMMAND}" -E chdir "${_temp}" "${CMAKE_COMMAND}" -E tar xzf
     /usr/share/doc/libcgal-demo/data.tar.gz data/meshes/dino.off)
@@ -50,7 +55,7 @@ add_test(NAME MeshSkeleton.SkeletonRendering.Dino
     -V "${_baseline}/TestSkeletonRendering-dino.png" -T "${_temp}")
 set_tests_properties(MeshSkeleton.SkeletonRendering.Dino PROPERTIES FIXTURES_REQUIRED cgal_dino)
 set_tests_properties(MeshSkeleton.SkeletonRendering.Synthetic MeshSkeleton.SkeletonRendering.Dino
-  PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering RESOURCE_LOCK xdisplay)
+  MeshSkeleton.SkeletonRendering.BoxAnimal PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering RESOURCE_LOCK xdisplay)
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The skeleton over its translucent mesh, as mesh-skeleton --png draws it, compared with a
-// baseline image: a synthetic five-limbed shape, or a mesh file given on the command line.
-// usage: TestSkeletonRendering synthetic|MESH_FILE TEMP_DIR -V BASELINE.png -T TEMP_DIR
+// baseline image: a synthetic five-limbed shape, the box-built animal (wrapped by the repair),
+// or a mesh file given on the command line.
+// usage: TestSkeletonRendering synthetic|box-animal|MESH_FILE TEMP_DIR -V BASELINE.png -T DIR
 #include "ArticulatedShapes.h"
 #include "MeshSkeletonTestUtilities.h"
+#include "RepairShapes.h"
 #include "SkeletonView.h"
 #include "vtkMeshFileReader.h"
 #include "vtkMeshSkeleton.h"
@@ -43,6 +45,10 @@ int TestSkeletonRendering(int argc, char* argv[])
     }
     mesh = shape.PolyData;
   }
+  else if (source == "box-animal")
+  {
+    mesh = meshskeleton::synthetic::MakeBoxAnimal();
+  }
   else
   {
     if (!meshskeleton::testing::RequireSharedFile(source))
@@ -59,7 +65,7 @@ int TestSkeletonRendering(int argc, char* argv[])
   skeleton->Update();
   // Not the name vtkTesting gives the image it writes beside the baseline.
   const std::string picture = std::string(argv[2]) + "/SkeletonView-" +
-    (source == "synthetic" ? std::string("synthetic") : std::string("mesh")) + ".png";
+    (source == "synthetic" || source == "box-animal" ? source : std::string("mesh")) + ".png";
   if (!meshskeleton::WriteSkeletonView(skeleton->GetOutput(1), skeleton->GetOutput(0),
         skeleton->GetOutput(2), picture, 400, 320, why))
   {

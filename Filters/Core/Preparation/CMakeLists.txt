@@ -2,6 +2,6 @@
 # report, and closed components turned outward (after vtkMeshPreparation made the windings
 # consistent with vtkPolyDataNormals); and the repair stage's decisions and voxel and patch work.
 meshskeleton_add_core_library(Preparation
-  SOURCES DroppedTriangles.cxx EnclosedVoxels.cxx MeshTopology.cxx PatchSmoothing.cxx
+  SOURCES DroppedTriangles.cxx EnclosedVoxels.cxx MeshTopology.cxx PatchFairing.cxx
     RepairPlan.cxx TriangleOrientation.cxx
   DEPENDS MeshSkeletonCommon)

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The preparation's repair stage through vtkMeshSkeleton, on generated meshes (RepairShapes.h):
+// soups of 8-vertex boxes are wrapped into one tree per touching group with one end per limb;
+// holes cut into a closed shape are filled and give its ends and skeleton; a low-poly shape is
+// refined and gives one end per limb; a closed, fine mesh is left as it is (a check, no remesh);
+// the segmentation lands on the input's own points and cells.
+#include "ArticulatedShapes.h"
+#include "MeshSkeletonTestUtilities.h"
+#include "RepairShapes.h"
+#include "SkeletonMetrics.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkMath.h"
+#include "vtkMeshPreparation.h"
+#include "vtkMeshSkeleton.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using meshskeleton::testing::Checker;
+using meshskeleton::testing::CountPointsWithValue;
+namespace synthetic = meshskeleton::synthetic;
+
+struct Run
+{
+  vtkSmartPointer<vtkMeshSkeleton> Filter;
+  std::string Repair;
+  double FilledHoles = 0.0;
+  double OpenLoops = 0.0;
+  int Ends = 0;
+};
+
+Run Skeletonize(vtkPolyData* mesh, int repair = vtkMeshPreparation::REPAIR_AUTO)
+{
+  Run run;
+  run.Filter = vtkSmartPointer<vtkMeshSkeleton>::New();
+  run.Filter->SetInputData(mesh);
+  run.Filter->SetRepair(repair);
+  run.Filter->Update();
+  vtkPolyData* skeleton = run.Filter->GetOutput(0);
+  vtkFieldData* fieldData = skeleton->GetFieldData();
+  if (auto* description = vtkStringArray::SafeDownCast(fieldData->GetAbstractArray("Repair")))
+  {
+    run.Repair = description->GetValue(0);
+  }
+  if (vtkDataArray* filled = fieldData->GetArray("NumberOfFilledHoles"))
+  {
+    run.FilledHoles = filled->GetTuple1(0);
+  }
+  if (vtkDataArray* open = fieldData->GetArray("NumberOfOpenBoundaryLoops"))
+  {
+    run.OpenLoops = open->GetTuple1(0);
+  }
+  run.Ends = CountPointsWithValue(skeleton, "NodeType", 1);
+  return run;
+}
+
+double Diagonal(vtkPolyData* mesh)
+{
+  double b[6];
+  mesh->GetBounds(b);
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+/// Mean distance from each point of `a` to the nearest of `b`.
+double MeanNearest(vtkPolyData* a, vtkPolyData* b, int nodeType = -1)
+{
+  vtkDataArray* typesA = a->GetPointData()->GetArray("NodeType");
+  vtkDataArray* typesB = b->GetPointData()->GetArray("NodeType");
+  double sum = 0.0;
+  int count = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    if (nodeType >= 0 && typesA->GetTuple1(i) != nodeType)
+    {
+      continue;
+    }
+    double p[3];
+    a->GetPoint(i, p);
+    double best = std::numeric_limits<double>::infinity();
+    for (vtkIdType j = 0; j < b->GetNumberOfPoints(); ++j)
+    {
+      if (nodeType >= 0 && typesB->GetTuple1(j) != nodeType)
+      {
+        continue;
+      }
+      double q[3];
+      b->GetPoint(j, q);
+      best = std::min(best, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+    }
+    sum += best;
+    ++count;
+  }
+  return count > 0 ? sum / count : std::numeric_limits<double>::infinity();
+}
+
+/// Largest distance from an end of `a` to the nearest end of `b`.
+double WorstEndDistance(vtkPolyData* a, vtkPolyData* b)
+{
+  vtkDataArray* typesA = a->GetPointData()->GetArray("NodeType");
+  vtkDataArray* typesB = b->GetPointData()->GetArray("NodeType");
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    if (typesA->GetTuple1(i) != 1)
+    {
+      continue;
+    }
+    double p[3], best = std::numeric_limits<double>::infinity();
+    a->GetPoint(i, p);
+    for (vtkIdType j = 0; j < b->GetNumberOfPoints(); ++j)
+    {
+      if (typesB->GetTuple1(j) == 1)
+      {
+        double q[3];
+        b->GetPoint(j, q);
+        best = std::min(best, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+      }
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+/// The segmented output is the input mesh: its points and cells, each with a segment.
+void CheckOnInput(
+  Checker& check, const std::string& name, vtkMeshSkeleton* filter, vtkPolyData* input)
+{
+  vtkPolyData* segmented = filter->GetOutput(1);
+  check.Equal(name + ": segmentation on the input's points", segmented->GetNumberOfPoints(),
+    input->GetNumberOfPoints());
+  check.Equal(name + ": and cells", segmented->GetNumberOfCells(), input->GetNumberOfCells());
+  vtkDataArray* points = segmented->GetPointData()->GetArray("SegmentId");
+  vtkDataArray* cells = segmented->GetCellData()->GetArray("SegmentId");
+  if (check.True(name + ": SegmentId arrays", points && cells))
+  {
+    double lowest = 0.0;
+    for (vtkIdType i = 0; i < points->GetNumberOfTuples(); ++i)
+    {
+      lowest = std::min(lowest, points->GetTuple1(i));
+    }
+    check.True(name + ": every point in a segment", lowest >= 0.0);
+  }
+}
+
+} // namespace
+
+int TestMeshRepair(int, char*[])
+{
+  Checker check("TestMeshRepair");
+
+  // The box-built animal: 11 boxes that overlap or touch, each under MinimumComponentVertices.
+  {
+    vtkSmartPointer<vtkPolyData> animal = synthetic::MakeBoxAnimal();
+    const Run off = Skeletonize(animal, vtkMeshPreparation::REPAIR_OFF);
+    check.Equal("box animal, Off: no part big enough, no skeleton",
+      off.Filter->GetNumberOfSkeletonComponents(), 0);
+    for (const int mode : { vtkMeshPreparation::REPAIR_AUTO, vtkMeshPreparation::REPAIR_WRAP })
+    {
+      const std::string name = std::string("box animal, ") + (mode == 3 ? "Auto" : "Wrap");
+      const Run run = Skeletonize(animal, mode);
+      check.True(name + ": wrapped", run.Repair == "wrap", run.Repair);
+      check.Equal(name + ": one tree", run.Filter->GetNumberOfSkeletonComponents(), 1);
+      check.Equal(name + ": one end per limb", run.Ends, synthetic::BoxAnimalLimbs);
+      check.Measured(name + ": inside the union", run.Filter->GetInsideFraction() >= 0.98,
+        run.Filter->GetInsideFraction(), 0.98);
+      CheckOnInput(check, name, run.Filter, animal);
+    }
+  }
+  // Two animals apart: one tree each.
+  {
+    vtkSmartPointer<vtkPolyData> herd = synthetic::MakeBoxAnimal(2);
+    const Run run = Skeletonize(herd);
+    check.Equal("two box animals: one tree each", run.Filter->GetNumberOfSkeletonComponents(), 2);
+    check.Equal("two box animals: one end per limb", run.Ends, 2 * synthetic::BoxAnimalLimbs);
+  }
+
+  const synthetic::ArticulatedShape star = synthetic::MakeArticulatedShape(
+    synthetic::MakeStarParameters(5, synthetic::LimbPose::Straight, 0.0, 4000));
+  if (!check.True("star generated", star.Success, star.Error))
+  {
+    return check.Result();
+  }
+  const Run closed = Skeletonize(star.PolyData);
+  check.True("closed star: nothing to repair", closed.Repair == "none", closed.Repair);
+  check.Equal("closed star: five ends", closed.Ends, 5);
+  {
+    // Auto on a closed, fine mesh is a check: the same skeleton as without repair.
+    const Run off = Skeletonize(star.PolyData, vtkMeshPreparation::REPAIR_OFF);
+    check.Equal("closed star: Auto and Off, same skeleton points",
+      closed.Filter->GetOutput(0)->GetNumberOfPoints(),
+      off.Filter->GetOutput(0)->GetNumberOfPoints());
+    check.True("closed star: Auto and Off, same skeleton",
+      MeanNearest(closed.Filter->GetOutput(0), off.Filter->GetOutput(0)) == 0.0);
+    check.Equal("closed star: segmentation on the prepared mesh itself",
+      closed.Filter->GetOutput(1)->GetNumberOfPoints(), star.PolyData->GetNumberOfPoints());
+  }
+
+  // Holes at the limb tips and on the body (some 6% of the area).
+  {
+    vtkSmartPointer<vtkPolyData> holed = synthetic::CutHoles(
+      star.PolyData, synthetic::StarHoleCenters(star), synthetic::StarHoleRadius);
+    const double diagonal = Diagonal(star.PolyData);
+    for (const int mode :
+      { vtkMeshPreparation::REPAIR_AUTO, vtkMeshPreparation::REPAIR_FILL_HOLES })
+    {
+      const std::string name = std::string("holed star, ") + (mode == 3 ? "Auto" : "FillHoles");
+      const Run run = Skeletonize(holed, mode);
+      check.True(name + ": filled", run.Repair == "fill-holes", run.Repair);
+      check.Equal(name + ": six holes filled", run.FilledHoles, 6.0);
+      check.Equal(name + ": none left open", run.OpenLoops, 0.0);
+      check.Equal(name + ": the closed star's ends", run.Ends, closed.Ends);
+      // An end cannot be surer than the surface cut away round it: within a hole's radius.
+      const double ends = WorstEndDistance(run.Filter->GetOutput(0), closed.Filter->GetOutput(0));
+      check.Measured(name + ": ends where the closed star's are (fraction of the diagonal)",
+        ends <= synthetic::StarHoleRadius, ends / diagonal, synthetic::StarHoleRadius / diagonal);
+      const double chamfer = 0.5 *
+        (MeanNearest(run.Filter->GetOutput(0), closed.Filter->GetOutput(0)) +
+          MeanNearest(closed.Filter->GetOutput(0), run.Filter->GetOutput(0)));
+      check.Measured(name + ": skeleton chamfer to the closed star's (fraction of the diagonal)",
+        chamfer <= 0.01 * diagonal, chamfer / diagonal, 0.01);
+      CheckOnInput(check, name, run.Filter, holed);
+    }
+  }
+
+  // Low-poly: the star decimated to 100-200 vertices.
+  for (const int vertices : { 100, 150, 200 })
+  {
+    vtkSmartPointer<vtkPolyData> lowPoly = synthetic::DecimateTo(star.PolyData, vertices);
+    const std::string name =
+      "star of " + std::to_string(lowPoly->GetNumberOfPoints()) + " vertices";
+    const Run run = Skeletonize(lowPoly);
+    check.True(name + ": refined", run.Repair == "refine", run.Repair);
+    check.Equal(name + ": one end per limb", run.Ends, 5);
+    CheckOnInput(check, name, run.Filter, lowPoly);
+  }
+  return check.Result();
+}
