@@ -5,7 +5,6 @@
 #include "PatchFairing.h"
 #include "SurfaceRefinement.h"
 #include "vtkCellArray.h"
-#include "vtkFillHolesFilter.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -38,22 +37,26 @@ vtkSmartPointer<vtkCellArray> CellRange(vtkCellArray* cells, vtkIdType first, vt
 
 } // namespace
 
-vtkSmartPointer<vtkPolyData> FillSmallHoles(
-  vtkPolyData* prepared, double holeRadius, double patchEdgeLength)
+vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* prepared, const TriangleMesh& mesh,
+  const std::vector<BoundaryLoop>& holes, double patchEdgeLength)
 {
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(prepared->GetPoints());
-  surface->SetPolys(prepared->GetPolys());
-  vtkNew<vtkFillHolesFilter> fill;
-  fill->SetInputData(surface);
-  fill->SetHoleSize(holeRadius);
-  fill->Update();
-  // vtkFillHolesFilter appends the patch triangles after the input's.
-  vtkCellArray* filled = fill->GetOutput()->GetPolys();
-  const vtkIdType kept = prepared->GetNumberOfPolys();
+  const HolePatches fans = MakeHolePatches(mesh, holes);
+  vtkNew<vtkPoints> fanPoints;
+  fanPoints->SetDataTypeToDouble();
+  fanPoints->DeepCopy(prepared->GetPoints());
+  for (const Eigen::Vector3d& center : fans.Centers)
+  {
+    fanPoints->InsertNextPoint(center.data());
+  }
+  vtkNew<vtkCellArray> fanTriangles;
+  for (const std::array<int, 3>& triangle : fans.Triangles)
+  {
+    const vtkIdType ids[3] = { triangle[0], triangle[1], triangle[2] };
+    fanTriangles->InsertNextCell(3, ids);
+  }
   vtkNew<vtkPolyData> patches;
-  patches->SetPoints(prepared->GetPoints());
-  patches->SetPolys(CellRange(filled, kept, filled->GetNumberOfCells()));
+  patches->SetPoints(fanPoints);
+  patches->SetPolys(fanTriangles);
   vtkSmartPointer<vtkPolyData> refined = SplitLongEdges(patches, patchEdgeLength);
 
   // The refined patches' points: the loop's are the prepared mesh's (found within rounding of
@@ -76,7 +79,8 @@ vtkSmartPointer<vtkPolyData> FillSmallHoles(
     idOf[i] =
       vtkMath::Distance2BetweenPoints(p, q) <= same2 ? nearest : allPoints->InsertNextPoint(p);
   }
-  vtkSmartPointer<vtkCellArray> triangles = CellRange(filled, 0, kept);
+  vtkSmartPointer<vtkCellArray> triangles =
+    CellRange(prepared->GetPolys(), 0, prepared->GetNumberOfPolys());
   vtkNew<vtkIdList> ids;
   for (vtkIdType cell = 0; cell < refined->GetNumberOfPolys(); ++cell)
   {
@@ -92,18 +96,20 @@ vtkSmartPointer<vtkPolyData> FillSmallHoles(
   result->SetPolys(triangles);
 
   // Fair the new vertices: the split fan becomes a smooth cap continuing the surface.
-  TriangleMesh mesh;
+  TriangleMesh filled;
   std::string error;
   if (allPoints->GetNumberOfPoints() > points->GetNumberOfPoints() &&
-    ConvertToTriangleMesh(result, mesh, error))
+    ConvertToTriangleMesh(result, filled, error))
   {
-    std::vector<char> free(static_cast<std::size_t>(mesh.GetNumberOfVertices()), 0);
-    for (int v = static_cast<int>(points->GetNumberOfPoints()); v < mesh.GetNumberOfVertices(); ++v)
+    std::vector<char> free(static_cast<std::size_t>(filled.GetNumberOfVertices()), 0);
+    for (int v = static_cast<int>(points->GetNumberOfPoints()); v < filled.GetNumberOfVertices();
+         ++v)
     {
       free[v] = 1;
     }
-    const std::vector<Eigen::Vector3d> relaxed = FairPatchVertices(mesh, free);
-    for (int v = static_cast<int>(points->GetNumberOfPoints()); v < mesh.GetNumberOfVertices(); ++v)
+    const std::vector<Eigen::Vector3d> relaxed = FairPatchVertices(filled, free);
+    for (int v = static_cast<int>(points->GetNumberOfPoints()); v < filled.GetNumberOfVertices();
+         ++v)
     {
       allPoints->SetPoint(v, relaxed[v].data());
     }

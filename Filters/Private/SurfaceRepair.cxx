@@ -76,7 +76,7 @@ SurfaceRepairResult RepairPreparedSurface(vtkPolyData* prepared, const TriangleM
   vtkSmartPointer<vtkPolyData> surface = prepared;
   if (plan.FillHoles)
   {
-    surface = FillSmallHoles(surface, plan.HoleRadius, plan.PatchEdgeLength);
+    surface = FillHoles(surface, mesh, plan.HolesToFill, plan.PatchEdgeLength);
   }
   if (plan.Refine)
   {

@@ -59,7 +59,9 @@ vtkSmartPointer<vtkPolyData> WrapSurface(vtkPolyData* surface, double voxelSize,
   voxels->SetInputData(triangles);
   voxels->SetModelBounds(modelBounds);
   voxels->SetSampleDimensions(dimensions[0], dimensions[1], dimensions[2]);
-  voxels->SetMaximumDistance(std::min(1.0, 1.5 * voxelSize / longest));
+  // Each triangle is tested against the voxels whose centers lie within half a voxel of its
+  // box (the criterion's reach), which keeps the test to a few voxels per small triangle.
+  voxels->SetMaximumDistance(std::min(1.0, 0.5 * voxelSize / longest));
   voxels->SetScalarTypeToUnsignedChar();
   voxels->Update();
   vtkDataArray* marks = voxels->GetOutput()->GetPointData()->GetScalars();

@@ -170,6 +170,7 @@ vtkSmartPointer<vtkPolyData> MakeEllipsoidSoup(int limbs, int vertices)
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(2 * phi);
     sphere->SetPhiResolution(phi);
+    sphere->SetRadius(1.0);
     vtkNew<vtkTransform> transform;
     if (part > 0)
     {

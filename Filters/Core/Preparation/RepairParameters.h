@@ -31,8 +31,9 @@ struct RepairParameters
   /// its limbs (a 93-vertex bird loses its wings). Below the smallest fine meshes of the
   /// benchmarks (a 620-vertex cactus), so that they are left alone.
   int MinimumPartVertices = 500;
-  /// A low-poly part is refined (vtkAdaptiveSubdivisionFilter) until it has about this many
-  /// vertices: its edges are split down to the length of an even mesh of this size.
+  /// The low-poly parts are refined (vtkAdaptiveSubdivisionFilter) until they have about this
+  /// many vertices in all: their edges are split down to the length of an even mesh of this
+  /// size over their area.
   int RefinedPartVertices = 3000;
   /// Wrap: the voxel size is the feature size (the area-weighted lower quantile of the parts'
   /// thickness 2 V / A, about half a limb's width, see FeatureQuantile) divided by this: the

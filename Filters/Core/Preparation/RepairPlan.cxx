@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <unordered_map>
 
 namespace meshskeleton
 {
@@ -37,8 +37,8 @@ std::vector<PartMeasures> MeasureParts(const TriangleMesh& mesh, const MeshTopol
 
 std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const MeshTopology& topology)
 {
-  // Boundary edges: crossed by one triangle only.
-  std::map<std::uint64_t, int> edgeUses;
+  // Boundary edges: crossed by one triangle only, kept as that triangle crosses them.
+  std::unordered_map<std::uint64_t, int> edgeUses;
   for (const std::array<int, 3>& triangle : mesh.GetTriangles())
   {
     for (int corner = 0; corner < 3; ++corner)
@@ -46,34 +46,94 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const Mesh
       ++edgeUses[UndirectedEdgeKey(triangle[corner], triangle[(corner + 1) % 3])];
     }
   }
-  DisjointSets<int> pieces(mesh.GetNumberOfVertices());
-  std::vector<std::pair<int, int>> boundaryEdges;
-  for (const auto& [key, uses] : edgeUses)
+  std::unordered_map<int, std::vector<int>> next; // a -> b for each boundary edge (a, b)
+  for (const std::array<int, 3>& triangle : mesh.GetTriangles())
   {
-    if (uses == 1)
+    for (int corner = 0; corner < 3; ++corner)
     {
-      const int a = static_cast<int>(key >> 32);
-      const int b = static_cast<int>(key & 0xffffffffu);
-      pieces.Union(a, b);
-      boundaryEdges.emplace_back(a, b);
+      const int a = triangle[corner], b = triangle[(corner + 1) % 3];
+      if (edgeUses[UndirectedEdgeKey(a, b)] == 1)
+      {
+        next[a].push_back(b);
+      }
     }
   }
-  std::map<int, BoundaryLoop> loops;
-  for (const auto& [a, b] : boundaryEdges)
+  // Walk the edges; a walk that comes back to a vertex on its path closes a simple cycle there.
+  std::vector<BoundaryLoop> loops;
+  std::vector<int> starts;
+  for (const auto& entry : next)
   {
-    BoundaryLoop& loop = loops[pieces.Find(a)];
-    loop.Part = topology.ComponentOfVertex[a];
-    loop.Bounds.extend(mesh.GetPoint(a));
-    loop.Bounds.extend(mesh.GetPoint(b));
-    loop.LongestEdge = std::max(loop.LongestEdge, (mesh.GetPoint(a) - mesh.GetPoint(b)).norm());
+    starts.push_back(entry.first);
   }
-  std::vector<BoundaryLoop> result;
-  result.reserve(loops.size());
-  for (auto& entry : loops)
+  std::sort(starts.begin(), starts.end()); // deterministic order
+  for (const int start : starts)
   {
-    result.push_back(entry.second);
+    std::vector<int> path;
+    std::unordered_map<int, std::size_t> onPath;
+    int vertex = start;
+    while (true)
+    {
+      auto found = next.find(vertex);
+      if (found == next.end() || found->second.empty())
+      {
+        break; // open chain: edges of inconsistent windings, not a rim
+      }
+      onPath[vertex] = path.size();
+      path.push_back(vertex);
+      const int following = found->second.back();
+      found->second.pop_back();
+      auto repeated = onPath.find(following);
+      if (repeated != onPath.end())
+      {
+        BoundaryLoop loop;
+        loop.Part = topology.ComponentOfVertex[following];
+        loop.Vertices.assign(
+          path.begin() + static_cast<std::ptrdiff_t>(repeated->second), path.end());
+        for (std::size_t k = 0; k < loop.Vertices.size(); ++k)
+        {
+          const Eigen::Vector3d& p = mesh.GetPoint(loop.Vertices[k]);
+          loop.Bounds.extend(p);
+          loop.LongestEdge = std::max(loop.LongestEdge,
+            (p - mesh.GetPoint(loop.Vertices[(k + 1) % loop.Vertices.size()])).norm());
+        }
+        loops.push_back(std::move(loop));
+        for (std::size_t k = repeated->second; k < path.size(); ++k)
+        {
+          onPath.erase(path[k]);
+        }
+        path.resize(repeated->second);
+      }
+      vertex = following;
+      if (path.empty() && (next[vertex].empty()))
+      {
+        break;
+      }
+    }
   }
-  return result;
+  return loops;
+}
+
+HolePatches MakeHolePatches(const TriangleMesh& mesh, const std::vector<BoundaryLoop>& loops)
+{
+  HolePatches patches;
+  for (const BoundaryLoop& loop : loops)
+  {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    for (const int vertex : loop.Vertices)
+    {
+      center += mesh.GetPoint(vertex);
+    }
+    const int centerId = mesh.GetNumberOfVertices() + static_cast<int>(patches.Centers.size());
+    patches.Centers.push_back(center / static_cast<double>(loop.Vertices.size()));
+    // The mesh's triangle crosses (a, b); the patch's crosses it back.
+    for (std::size_t k = 0; k < loop.Vertices.size(); ++k)
+    {
+      const int a = loop.Vertices[k];
+      const int b = loop.Vertices[(k + 1) % loop.Vertices.size()];
+      patches.Triangles.push_back({ b, a, centerId });
+    }
+  }
+  return patches;
 }
 
 std::vector<std::pair<int, int>> FindNearbyParts(
@@ -196,10 +256,9 @@ RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
   {
     const double partDiagonal = parts[loop.Part].Bounds.diagonal().norm();
     const double loopDiagonal = loop.Bounds.diagonal().norm();
-    if (loopDiagonal <= parameters.MaximumHoleFraction * partDiagonal)
+    if (loop.Vertices.size() >= 3 && loopDiagonal <= parameters.MaximumHoleFraction * partDiagonal)
     {
-      ++plan.NumberOfHolesToFill;
-      plan.HoleRadius = std::max(plan.HoleRadius, 0.5 * loopDiagonal);
+      plan.HolesToFill.push_back(loop);
       plan.PatchEdgeLength = std::max(plan.PatchEdgeLength, loop.LongestEdge);
     }
     else
@@ -207,14 +266,11 @@ RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
       ++openLoops[loop.Part];
     }
   }
-  plan.FillHoles = plan.NumberOfHolesToFill > 0;
+  plan.FillHoles = !plan.HolesToFill.empty();
   if (plan.FillHoles)
   {
     // Patch triangles as long as the mesh's edges, and never shorter than the loop's own edges
     // (the loop is not split, so the patch joins the mesh without T-junctions).
-    // vtkFillHolesFilter measures a loop by an approximate bounding sphere (Ritter's), which can
-    // exceed half the box diagonal by some percent.
-    plan.HoleRadius *= 1.25;
     plan.PatchEdgeLength = std::max(plan.PatchEdgeLength, mesh.GetMeanEdgeLength());
   }
   if (mode != RepairMode::Auto)
@@ -222,6 +278,7 @@ RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
     return plan;
   }
   plan.PartsToRefine.assign(parts.size(), 0);
+  double lowPolyArea = 0.0;
   for (std::size_t i = 0; i < parts.size(); ++i)
   {
     const PartMeasures& part = parts[i];
@@ -229,11 +286,16 @@ RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
     if (closedAfterFilling && part.NumberOfVertices >= 4 &&
       part.NumberOfVertices < parameters.MinimumPartVertices)
     {
-      const double edge = RefinementEdgeLength(part.Area, parameters.RefinedPartVertices);
-      plan.RefinedEdgeLength = plan.Refine ? std::min(plan.RefinedEdgeLength, edge) : edge;
       plan.Refine = true;
       plan.PartsToRefine[i] = 1;
+      lowPolyArea += part.Area;
     }
+  }
+  if (plan.Refine)
+  {
+    // The low-poly parts share RefinedPartVertices by area: one low-poly object gets them all, a
+    // mesh of many small parts (a machine of 47 pieces) no more in all.
+    plan.RefinedEdgeLength = RefinementEdgeLength(lowPolyArea, parameters.RefinedPartVertices);
   }
   return plan;
 }

@@ -35,15 +35,28 @@ struct PartMeasures
 
 std::vector<PartMeasures> MeasureParts(const TriangleMesh& mesh, const MeshTopology& topology);
 
-/// A connected piece of the boundary edges.
+/// A simple cycle of boundary edges: a hole's rim. A rim that touches itself at a vertex (a
+/// pinch) is split there into simple cycles.
 struct BoundaryLoop
 {
   int Part = 0;
+  /// Each edge (Edges[k], Edges[k + 1 mod n]) as its triangle crosses it.
+  std::vector<int> Vertices;
   Eigen::AlignedBox3d Bounds;
   double LongestEdge = 0.0;
 };
 
 std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const MeshTopology& topology);
+
+/// A patch for each of `loops`: a vertex at the loop's centroid and a fan of triangles, wound
+/// as the mesh's, joining it to the loop's edges.
+struct HolePatches
+{
+  std::vector<Eigen::Vector3d> Centers; ///< new vertex k is mesh vertex count + k
+  std::vector<std::array<int, 3>> Triangles;
+};
+
+HolePatches MakeHolePatches(const TriangleMesh& mesh, const std::vector<BoundaryLoop>& loops);
 
 /// Pairs of parts (i < j) whose bounding boxes, grown by `padding`, overlap: the only ones that
 /// can touch.
@@ -55,10 +68,8 @@ struct RepairPlan
   bool FillHoles = false;
   bool Wrap = false;
   bool Refine = false;
-  /// FillHoles: the loops to close, their number, the circumradius bound that selects them
-  /// (vtkFillHolesFilter's HoleSize) and the edge length the patches are refined to.
-  int NumberOfHolesToFill = 0;
-  double HoleRadius = 0.0;
+  /// FillHoles: the loops to close and the edge length their patches are refined to.
+  std::vector<BoundaryLoop> HolesToFill;
   double PatchEdgeLength = 0.0;
   /// Refine: the low-poly parts (1 per part to refine) and the edge length they are split down
   /// to.
