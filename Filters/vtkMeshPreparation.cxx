@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshPreparation.h"
 
+#include "DataArrays.h"
 #include "DroppedTriangles.h"
 #include "MeshConversion.h"
 #include "MeshTopology.h"
@@ -12,7 +13,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -190,10 +190,7 @@ void AddRepairReport(vtkFieldData* fieldData, const std::string& description, vt
   fieldData->AddArray(repair);
   AddCount(fieldData, "NumberOfFilledHoles", filled);
   AddCount(fieldData, "NumberOfOpenBoundaryLoops", open);
-  vtkNew<vtkDoubleArray> time;
-  time->SetName("RepairSeconds");
-  time->InsertNextValue(seconds);
-  fieldData->AddArray(time);
+  meshskeleton::AddFieldValue(fieldData, "RepairSeconds", seconds);
 }
 
 /// Whether `topology` (of a prepared mesh of `vertices` vertices) may need a repair under

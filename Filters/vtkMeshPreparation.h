@@ -33,8 +33,8 @@
  *
  * Repair (default Auto, see RepairParameters.h): after the cleaning, a mesh that is not made of
  * closed, finely sampled parts can be repaired so that every part gets a good skeleton.
- * FILL_HOLES closes the boundary loops no larger than a fraction of their part
- * (vtkFillHolesFilter, the patch refined to the mesh's edge length and relaxed); WRAP replaces
+ * FILL_HOLES closes the boundary loops no larger than a fraction of their part (a fan
+ * refined to the rim's edge length, vtkAdaptiveSubdivisionFilter, and faired); WRAP replaces
  * the mesh with a watertight proxy of the union of its parts (a voxel volume at a resolution set
  * from the parts' thickness, contoured, decimated and smoothed: touching parts fuse); AUTO wraps
  * a mesh whose parts touch or overlap or that has non-manifold edges, else fills its holes and

@@ -602,8 +602,9 @@ int main(int argc, char* argv[])
   if (!options.PngOutput.empty())
   {
     std::string error;
-    if (!meshskeleton::WriteSkeletonView(mesh, skeleton->GetOutput(0), skeleton->GetOutput(2),
-          options.PngOutput, 1000, 800, error))
+    // The segmented mesh: the one read, also when the skeleton is a repaired proxy's.
+    if (!meshskeleton::WriteSkeletonView(skeleton->GetOutput(1), skeleton->GetOutput(0),
+          skeleton->GetOutput(2), options.PngOutput, 1000, 800, error))
     {
       std::cerr << "mesh-skeleton: cannot write '" << options.PngOutput << "': " << error << "\n";
       return ExitOutputFailed;
