@@ -224,6 +224,12 @@ bool vtkMeshPreparation::RepairOutput(
   }
   const meshskeleton::SurfaceRepairResult repair =
     meshskeleton::RepairPreparedSurface(output, mesh, topology, parameters);
+  if (repair.Repaired && repair.Repaired->GetNumberOfPolys() == 0)
+  {
+    vtkWarningMacro(<< "The repair (" << repair.Plan.Describe()
+                    << ") left no triangle: the mesh is used as it is.");
+    return true;
+  }
   if (repair.Repaired)
   {
     vtkNew<vtkMeshPreparation> again;

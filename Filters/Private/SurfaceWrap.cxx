@@ -26,8 +26,9 @@ namespace
 
 /// Empty voxels around the surface, so that the outside is connected round it.
 constexpr int BorderVoxels = 3;
-/// The blur's standard deviation, in voxels: rounds the voxel steps, keeps one-voxel gaps.
-constexpr double BlurVoxels = 0.8;
+/// The blur's standard deviation, in voxels: rounds the voxel steps, keeps one-voxel gaps, and
+/// keeps a one-voxel sheet (an open part's shell) above the contour value (0.59 at 0.6 voxel).
+constexpr double BlurVoxels = 0.6;
 /// Windowed-sinc smoothing of the decimated contour (VTK's recommended pass band).
 constexpr int SmoothingIterations = 15;
 constexpr double SmoothingPassBand = 0.1;
@@ -97,6 +98,10 @@ vtkSmartPointer<vtkPolyData> WrapSurface(vtkPolyData* surface, double voxelSize,
   contour->ComputeScalarsOff();
   contour->Update();
   vtkSmartPointer<vtkPolyData> wrapped = contour->GetOutput();
+  if (wrapped->GetNumberOfPolys() == 0)
+  {
+    return wrapped;
+  }
   if (wrapped->GetNumberOfPoints() > targetVertices)
   {
     vtkNew<vtkQuadricDecimation> decimation;

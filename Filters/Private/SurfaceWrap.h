@@ -19,7 +19,7 @@ namespace meshskeleton
 {
 
 /// The wrap of the triangles of `surface` on a grid of `voxelSize`, with about `targetVertices`
-/// vertices (fewer when the contour has fewer).
+/// vertices (fewer when the contour has fewer); empty when nothing is left at that grid.
 vtkSmartPointer<vtkPolyData> WrapSurface(
   vtkPolyData* surface, double voxelSize, int targetVertices);
 
