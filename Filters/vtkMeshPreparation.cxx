@@ -259,7 +259,7 @@ vtkMeshPreparation::vtkMeshPreparation()
   const meshskeleton::PreparationParameters defaults;
   this->MergeTolerance = defaults.MergeTolerance;
   this->DegenerateAreaTolerance = defaults.DegenerateAreaTolerance;
-  this->Repair = static_cast<int>(meshskeleton::RepairParameters().Mode);
+  this->Repair = static_cast<int>(defaults.Repair);
 }
 
 int vtkMeshPreparation::RequestData(
@@ -271,6 +271,7 @@ int vtkMeshPreparation::RequestData(
   this->EulerCharacteristic = this->Genus = 0;
   this->NumberOfRemovedPoints = this->NumberOfDroppedCells = 0;
   this->NumberOfReorientedTriangles = 0;
+  this->NumberOfCleanedPoints = this->NumberOfCleanedTriangles = 0;
   this->RepairDescription = "none";
   this->NumberOfFilledHoles = this->NumberOfOpenBoundaryLoops = 0;
   this->RepairSeconds = 0.0;
@@ -344,6 +345,8 @@ int vtkMeshPreparation::RequestData(
   {
     return 0;
   }
+  this->NumberOfCleanedPoints = prepared->GetNumberOfPoints();
+  this->NumberOfCleanedTriangles = prepared->GetNumberOfPolys();
   this->NumberOfRemovedPoints = input->GetNumberOfPoints() - prepared->GetNumberOfPoints();
   this->NumberOfDroppedCells = triangulatedCount - prepared->GetNumberOfPolys() +
     input->GetNumberOfVerts() + input->GetNumberOfLines();
@@ -410,6 +413,8 @@ void vtkMeshPreparation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfRemovedPoints: " << this->NumberOfRemovedPoints << "\n";
   os << indent << "NumberOfDroppedCells: " << this->NumberOfDroppedCells << "\n";
   os << indent << "NumberOfReorientedTriangles: " << this->NumberOfReorientedTriangles << "\n";
+  os << indent << "NumberOfCleanedPoints: " << this->NumberOfCleanedPoints << "\n";
+  os << indent << "NumberOfCleanedTriangles: " << this->NumberOfCleanedTriangles << "\n";
   os << indent << "RepairDescription: " << this->RepairDescription << "\n";
   os << indent << "NumberOfFilledHoles: " << this->NumberOfFilledHoles << "\n";
   os << indent << "NumberOfOpenBoundaryLoops: " << this->NumberOfOpenBoundaryLoops << "\n";

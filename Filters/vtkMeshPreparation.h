@@ -31,7 +31,8 @@
  * merged and the unused ones, dropped cells the degenerate and repeated triangles and the vertices
  * and lines), also returned by the getters after an update.
  *
- * Repair (default Auto, see RepairParameters.h): after the cleaning, a mesh that is not made of
+ * Repair (default Off here, Auto in vtkMeshSkeleton; see PreparationParameters.h and
+ * RepairParameters.h): after the cleaning, a mesh that is not made of
  * closed, finely sampled parts can be repaired so that every part gets a good skeleton.
  * FILL_HOLES closes the boundary loops no larger than a fraction of their part (a fan
  * refined to the rim's edge length, vtkAdaptiveSubdivisionFilter, and faired); WRAP replaces
@@ -95,7 +96,8 @@ public:
   };
 
   ///@{
-  /// What the repair stage may do (default in RepairParameters.h: AUTO).
+  /// What the repair stage may do (default in PreparationParameters.h: OFF, so that the filter
+  /// alone changes a mesh no more than cleaning needs; vtkMeshSkeleton's is AUTO).
   vtkSetClampMacro(Repair, int, REPAIR_OFF, REPAIR_AUTO);
   vtkGetMacro(Repair, int);
   ///@}
@@ -119,6 +121,9 @@ public:
   vtkGetMacro(NumberOfRemovedPoints, vtkIdType);
   vtkGetMacro(NumberOfDroppedCells, vtkIdType);
   vtkGetMacro(NumberOfReorientedTriangles, vtkIdType);
+  /// The size of the cleaned mesh, before any repair (the output's when nothing was repaired).
+  vtkGetMacro(NumberOfCleanedPoints, vtkIdType);
+  vtkGetMacro(NumberOfCleanedTriangles, vtkIdType);
   ///@}
 
 protected:
@@ -144,6 +149,8 @@ protected:
   vtkIdType NumberOfRemovedPoints = 0;
   vtkIdType NumberOfDroppedCells = 0;
   vtkIdType NumberOfReorientedTriangles = 0;
+  vtkIdType NumberOfCleanedPoints = 0;
+  vtkIdType NumberOfCleanedTriangles = 0;
   std::string RepairDescription = "none";
   vtkIdType NumberOfFilledHoles = 0;
   vtkIdType NumberOfOpenBoundaryLoops = 0;

@@ -66,7 +66,7 @@ struct Options
   int NumberOfLandmarks = DefaultSkeleton()->GetNumberOfLandmarks();
   int NumberOfNodeRings = DefaultSkeleton()->GetNumberOfNodeRings();
   int MirrorMethod = DefaultSkeleton()->GetMirrorMethod();
-  int Repair = DefaultPreparation()->GetRepair();
+  int Repair = DefaultSkeleton()->GetRepair();
 };
 
 /// The values of --geodesic and --mirror: a name, the filter's enumeration value and a note.
@@ -187,7 +187,7 @@ const std::vector<OptionDescription>& OptionTable()
         "; 0 merges only coincident points" },
     { "--repair", "MODE",
       "repair holes, part soups and low-poly parts: " +
-        ChoiceList(RepairChoices, true, preparation->GetRepair()) },
+        ChoiceList(RepairChoices, true, skeleton->GetRepair()) },
     { "--force", nullptr, "overwrite output files that already exist" },
     { "-h, --help", nullptr, "print this help and exit" },
     { "--version", nullptr, "print the version and exit" },
@@ -631,8 +631,8 @@ int main(int argc, char* argv[])
   if (options.Json)
   {
     std::cout << std::setprecision(6) << "{\"input\": " << JsonString(options.Input)
-              << ", \"vertices\": " << mesh->GetNumberOfPoints()
-              << ", \"faces\": " << mesh->GetNumberOfPolys()
+              << ", \"vertices\": " << preparation->GetNumberOfCleanedPoints()
+              << ", \"faces\": " << preparation->GetNumberOfCleanedTriangles()
               << ", \"components\": " << preparation->GetNumberOfComponents()
               << ", \"boundary_loops\": " << preparation->GetNumberOfBoundaryLoops()
               << ", \"non_manifold_edges\": " << preparation->GetNumberOfNonManifoldEdges()
@@ -673,8 +673,8 @@ int main(int argc, char* argv[])
     return ExitSuccess;
   }
   std::cout << options.Input << "\n"
-            << "  vertices             " << mesh->GetNumberOfPoints() << "\n"
-            << "  faces                " << mesh->GetNumberOfPolys() << "\n"
+            << "  vertices             " << preparation->GetNumberOfCleanedPoints() << "\n"
+            << "  faces                " << preparation->GetNumberOfCleanedTriangles() << "\n"
             << "  components           " << preparation->GetNumberOfComponents() << "\n"
             << "  boundary loops       " << preparation->GetNumberOfBoundaryLoops() << "\n"
             << "  non-manifold edges   " << preparation->GetNumberOfNonManifoldEdges() << "\n"
@@ -689,8 +689,8 @@ int main(int argc, char* argv[])
             << " (closed components wound inwards, turned round)\n"
             << "  repair               " << repair << " (" << preparation->GetNumberOfFilledHoles()
             << " holes filled, " << preparation->GetNumberOfOpenBoundaryLoops()
-            << " boundary loops left open; --repair " << RepairChoices[options.Repair].Name
-            << ")\n";
+            << " boundary loops left open, " << mesh->GetNumberOfPoints() << " vertices; --repair "
+            << RepairChoices[options.Repair].Name << ")\n";
   if (options.ReportOnly)
   {
     std::cout << "  seconds              " << std::setprecision(3) << seconds << "\n"

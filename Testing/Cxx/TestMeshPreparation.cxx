@@ -213,7 +213,6 @@ int TestMeshPreparation(int, char*[])
     vtkPolyData* outward = sphere->GetOutput();
     const vtkIdType numberOfTriangles = outward->GetNumberOfPolys();
     vtkNew<vtkMeshPreparation> preparation;
-    preparation->SetRepair(vtkMeshPreparation::REPAIR_OFF); // the windings, as given
     preparation->SetInputData(reversed(outward, -1));
     preparation->Update();
     const double volume = SignedVolume(preparation->GetOutput());
@@ -254,7 +253,6 @@ int TestMeshPreparation(int, char*[])
       { 0, 0, 1 } };
     using Polygons = std::vector<std::vector<vtkIdType>>;
     vtkNew<vtkMeshPreparation> preparation;
-    preparation->SetRepair(vtkMeshPreparation::REPAIR_OFF); // the windings, as given
     preparation->SetInputData(
       MakePolyData(points, { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 2, 3 }, { 1, 2, 3 } }));
     preparation->Update();

@@ -7,6 +7,8 @@
 #ifndef MeshSkeleton_PreparationParameters_h
 #define MeshSkeleton_PreparationParameters_h
 
+#include "RepairParameters.h"
+
 namespace meshskeleton
 {
 
@@ -19,6 +21,10 @@ struct PreparationParameters
   /// (FindDroppedTriangles): its cotangent weights and normal are meaningless. Small enough to
   /// keep every triangle of a finely sampled scan.
   double DegenerateAreaTolerance = 1e-14;
+  /// The repair of vtkMeshPreparation used alone: off, so that the filter changes a mesh no more
+  /// than cleaning needs (a clean mesh keeps its points). vtkMeshSkeleton and mesh-skeleton
+  /// repair by default (RepairParameters::Mode, Auto).
+  RepairMode Repair = RepairMode::Off;
 };
 
 } // namespace meshskeleton
