@@ -40,14 +40,20 @@ set(_meshskeleton_private_classes
   ComponentDriver
   DataArrays
   DistributedMesh
+  HoleFilling
   MeshConversion
   ParameterMapping
+  PartContact
   SegmentationArrays
   SegmentationFigures
+  SegmentationTransfer
   SkeletonFigures
   SkeletonGraphConversion
   SkeletonPolylines
-  SMPParallelFor)
+  SMPParallelFor
+  SurfaceRefinement
+  SurfaceRepair
+  SurfaceWrap)
 set(_meshskeleton_private_dir "${_meshskeleton_filters_dir}/Private")
 foreach (_meshskeleton_class IN LISTS _meshskeleton_private_classes)
   list(APPEND _meshskeleton_sources "${_meshskeleton_private_dir}/${_meshskeleton_class}.cxx")

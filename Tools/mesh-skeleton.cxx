@@ -69,6 +69,7 @@ struct Options
   int NumberOfLandmarks = DefaultSkeleton()->GetNumberOfLandmarks();
   int NumberOfNodeRings = DefaultSkeleton()->GetNumberOfNodeRings();
   int MirrorMethod = DefaultSkeleton()->GetMirrorMethod();
+  int Repair = DefaultSkeleton()->GetRepair();
 };
 
 /// The values of --geodesic and --mirror: a name, the filter's enumeration value and a note.
@@ -84,6 +85,13 @@ const std::vector<Choice> GeodesicChoices = {
   { "fastmarching", vtkMeshSkeleton::FASTMARCHING, nullptr },
   { "exact", vtkMeshSkeleton::EXACT, nullptr },
   { "dijkstra", vtkMeshSkeleton::DIJKSTRA, nullptr },
+};
+
+const std::vector<Choice> RepairChoices = {
+  { "off", vtkMeshPreparation::REPAIR_OFF, nullptr },
+  { "fill-holes", vtkMeshPreparation::REPAIR_FILL_HOLES, nullptr },
+  { "wrap", vtkMeshPreparation::REPAIR_WRAP, "a watertight proxy of all parts" },
+  { "auto", vtkMeshPreparation::REPAIR_AUTO, "the least that closes every part" },
 };
 
 const std::vector<Choice> MirrorChoices = {
@@ -182,6 +190,9 @@ const std::vector<OptionDescription>& OptionTable()
         DefaultAndRange(preparation->GetMergeTolerance(), preparation->GetMergeToleranceMinValue(),
           preparation->GetMergeToleranceMaxValue()) +
         "; 0 merges only coincident points" },
+    { "--repair", "MODE",
+      "repair holes, part soups and low-poly parts: " +
+        ChoiceList(RepairChoices, true, skeleton->GetRepair()) },
     { "--force", nullptr, "overwrite output files that already exist" },
     { "-h, --help", nullptr, "print this help and exit" },
     { "--version", nullptr, "print the version and exit" },
@@ -384,6 +395,13 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
         return false;
       }
     }
+    else if (argument == "--repair")
+    {
+      if (!choice(RepairChoices, options.Repair))
+      {
+        return false;
+      }
+    }
     else if (argument == "--mirror")
     {
       if (!choice(MirrorChoices, options.MirrorMethod))
@@ -537,6 +555,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkMeshPreparation> preparation;
   preparation->SetInputConnection(reader->GetOutputPort());
   preparation->SetMergeTolerance(options.MergeTolerance);
+  preparation->SetRepair(options.Repair);
   preparation->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->Update();
@@ -546,11 +565,22 @@ int main(int argc, char* argv[])
     return ExitBadInput;
   }
   vtkPolyData* mesh = preparation->GetOutput();
+  const std::string repair = preparation->GetRepairDescription();
 
   vtkNew<vtkMeshSkeleton> skeleton;
   if (!options.ReportOnly)
   {
-    skeleton->SetInputData(mesh);
+    // A repaired mesh is repaired again by the skeleton filter, whose segmentation then goes on
+    // the mesh that was read.
+    if (repair == "none")
+    {
+      skeleton->SetInputData(mesh);
+    }
+    else
+    {
+      skeleton->SetInputConnection(reader->GetOutputPort());
+    }
+    skeleton->SetRepair(options.Repair);
     skeleton->SetGeodesicMethod(options.GeodesicMethod);
     skeleton->SetNumberOfLandmarks(options.NumberOfLandmarks);
     skeleton->SetNumberOfNodeRings(options.NumberOfNodeRings);
@@ -620,6 +650,7 @@ int main(int argc, char* argv[])
   if (!options.PngOutput.empty())
   {
     std::string error;
+    // The segmented mesh: the one read, also when the skeleton is a repaired proxy's.
     if (!meshskeleton::WriteSkeletonView(skeleton->GetOutput(1), skeleton->GetOutput(0),
           skeleton->GetOutput(2), options.PngOutput, 1000, 800, error))
     {
@@ -648,8 +679,8 @@ int main(int argc, char* argv[])
   if (options.Json)
   {
     std::cout << std::setprecision(6) << "{\"input\": " << JsonString(options.Input)
-              << ", \"vertices\": " << mesh->GetNumberOfPoints()
-              << ", \"faces\": " << mesh->GetNumberOfPolys()
+              << ", \"vertices\": " << preparation->GetNumberOfCleanedPoints()
+              << ", \"faces\": " << preparation->GetNumberOfCleanedTriangles()
               << ", \"components\": " << preparation->GetNumberOfComponents()
               << ", \"boundary_loops\": " << preparation->GetNumberOfBoundaryLoops()
               << ", \"non_manifold_edges\": " << preparation->GetNumberOfNonManifoldEdges()
@@ -658,6 +689,12 @@ int main(int argc, char* argv[])
               << ", \"removed_points\": " << preparation->GetNumberOfRemovedPoints()
               << ", \"dropped_cells\": " << preparation->GetNumberOfDroppedCells()
               << ", \"reoriented_triangles\": " << preparation->GetNumberOfReorientedTriangles()
+              << ", \"repair\": {\"mode\": " << JsonString(RepairChoices[options.Repair].Name)
+              << ", \"done\": " << JsonString(repair)
+              << ", \"filled_holes\": " << preparation->GetNumberOfFilledHoles()
+              << ", \"open_boundary_loops\": " << preparation->GetNumberOfOpenBoundaryLoops()
+              << ", \"vertices\": " << mesh->GetNumberOfPoints()
+              << ", \"seconds\": " << preparation->GetRepairSeconds() << "}"
               << ", \"skeleton\": " << (options.ReportOnly ? "false" : "true");
     if (!options.ReportOnly)
     {
@@ -684,8 +721,8 @@ int main(int argc, char* argv[])
     return ExitSuccess;
   }
   std::cout << options.Input << "\n"
-            << "  vertices             " << mesh->GetNumberOfPoints() << "\n"
-            << "  faces                " << mesh->GetNumberOfPolys() << "\n"
+            << "  vertices             " << preparation->GetNumberOfCleanedPoints() << "\n"
+            << "  faces                " << preparation->GetNumberOfCleanedTriangles() << "\n"
             << "  components           " << preparation->GetNumberOfComponents() << "\n"
             << "  boundary loops       " << preparation->GetNumberOfBoundaryLoops() << "\n"
             << "  non-manifold edges   " << preparation->GetNumberOfNonManifoldEdges() << "\n"
@@ -697,7 +734,11 @@ int main(int argc, char* argv[])
             << "  removed points       " << preparation->GetNumberOfRemovedPoints() << "\n"
             << "  dropped cells        " << preparation->GetNumberOfDroppedCells() << "\n"
             << "  reoriented triangles " << preparation->GetNumberOfReorientedTriangles()
-            << " (closed components wound inwards, turned round)\n";
+            << " (closed components wound inwards, turned round)\n"
+            << "  repair               " << repair << " (" << preparation->GetNumberOfFilledHoles()
+            << " holes filled, " << preparation->GetNumberOfOpenBoundaryLoops()
+            << " boundary loops left open, " << mesh->GetNumberOfPoints() << " vertices; --repair "
+            << RepairChoices[options.Repair].Name << ")\n";
   if (options.ReportOnly)
   {
     std::cout << "  seconds              " << std::setprecision(3) << seconds << "\n"
