@@ -423,63 +423,71 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
     return result;
   }
 
-  // Candidates in the plane: on the rays from the projected point and from the centroid to each
-  // projected ring vertex.
-  std::vector<Eigen::Vector3d> candidates;
-  const Eigen::Vector3d origins[2] = { project(point), centroid };
-  const int samples = std::max(1, parameters.SamplesPerRay);
-  const std::size_t rays =
-    std::min<std::size_t>(ring.size(), std::max(1, parameters.MaximumNumberOfRays));
-  candidates.push_back(origins[0]);
-  candidates.push_back(origins[1]);
-  for (std::size_t r = 0; r < rays; ++r)
+  // What a move is worth: the depth it reaches less MoveCost times its length. Where the depth
+  // grows as fast as the move (towards the axis of a round section, across the thickness of a
+  // flat one) a point goes all the way; along the ridge of a flat section (a wing's chord, where
+  // the depth hardly changes) it stays. Climbing to the deepest ball instead sent successive
+  // centers of a thin wing to wherever each section happened to be thickest, a zigzag along
+  // the chord.
+  const double cost = std::max(0.0, parameters.MoveCost);
+  Eigen::Vector3d best = point;
+  double bestDepth = inputDepth;
+  double bestWinding = winding;
+  Eigen::Vector3d anchor = point;
+  if (!(inputDepth > 0.0))
   {
-    const Eigen::Vector3d target = project(ring[r * ring.size() / rays]);
-    for (const Eigen::Vector3d& origin : origins)
+    // Outside: start from the in-plane candidate (on the rays from the projected point and from
+    // the centroid to each projected ring vertex) of best worth, measured from the point, or
+    // with a `hint` (the previous point of a polyline) from the hint: successive centers round a
+    // cavity (an open mouth whose jaws are about as thick) then stay on the hint's side.
+    std::vector<Eigen::Vector3d> candidates;
+    const Eigen::Vector3d origins[2] = { project(point), centroid };
+    const int samples = std::max(1, parameters.SamplesPerRay);
+    const std::size_t rays =
+      std::min<std::size_t>(ring.size(), std::max(1, parameters.MaximumNumberOfRays));
+    candidates.push_back(origins[0]);
+    candidates.push_back(origins[1]);
+    for (std::size_t r = 0; r < rays; ++r)
     {
-      for (int s = 1; s <= samples; ++s)
+      const Eigen::Vector3d target = project(ring[r * ring.size() / rays]);
+      for (const Eigen::Vector3d& origin : origins)
       {
-        candidates.push_back(origin + (static_cast<double>(s) / (samples + 1)) * (target - origin));
+        for (int s = 1; s <= samples; ++s)
+        {
+          candidates.push_back(
+            origin + (static_cast<double>(s) / (samples + 1)) * (target - origin));
+        }
       }
     }
-  }
-  std::vector<double> depths(candidates.size());
-  double deepest = 0.0;
-  for (std::size_t c = 0; c < candidates.size(); ++c)
-  {
-    double w = 0.0;
-    depths[c] = score(candidates[c], w);
-    deepest = std::max(deepest, depths[c]);
-  }
-  if (!(deepest > 0.0))
-  {
-    return result;
-  }
-  // Of the candidates within 10% of the deepest, start from the one nearest the input point:
-  // a flat ridge of maximal balls (a tube's axis) then resolves towards where the point was.
-  // With a hint (the previous point of a polyline), of those within half the deepest, the one
-  // nearest the hint: the ascent below then stays on the hint's side of a cavity (an open mouth
-  // whose jaws are about as thick) instead of alternating from one ring to the next.
-  const Eigen::Vector3d target = hint ? project(*hint) : origins[0];
-  const double share = hint ? 0.5 : 0.9;
-  Eigen::Vector3d best = candidates[0];
-  double bestDistance = Infinity;
-  for (std::size_t c = 0; c < candidates.size(); ++c)
-  {
-    const double distance = (candidates[c] - target).squaredNorm();
-    if (depths[c] >= share * deepest && distance < bestDistance)
+    anchor = hint ? project(*hint) : origins[0];
+    double bestWorth = -Infinity;
+    for (const Eigen::Vector3d& candidate : candidates)
     {
-      bestDistance = distance;
-      best = candidates[c];
+      double w = 0.0;
+      const double depth = score(candidate, w);
+      const double worth = depth - cost * (candidate - anchor).norm();
+      if (depth > 0.0 && worth > bestWorth)
+      {
+        bestWorth = worth;
+        best = candidate;
+        bestDepth = depth;
+        bestWinding = w;
+      }
+    }
+    if (!(bestDepth > 0.0))
+    {
+      return result;
     }
   }
-  double bestWinding = 0.0;
-  // Pattern search in the plane: 8 directions, halve the step when none improves.
+  // Pattern search in the plane for the best worth: 8 directions, halve the step when none
+  // improves.
+  auto worthOf = [&](const Eigen::Vector3d& q, double depth)
+  { return depth - cost * (q - anchor).norm(); };
+  double bestWorth = worthOf(best, bestDepth);
   double step = 0.25 * meanRadius;
   const double minimumStep = parameters.RelativeTolerance * meanRadius;
   const double directions[8][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 }, { 0.7071, 0.7071 },
     { -0.7071, 0.7071 }, { 0.7071, -0.7071 }, { -0.7071, -0.7071 } };
-  double bestDepth = score(best, bestWinding);
   while (step > minimumStep)
   {
     bool improved = false;
@@ -492,8 +500,9 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
       }
       double w = 0.0;
       const double depth = score(q, w);
-      if (depth > bestDepth)
+      if (depth > 0.0 && worthOf(q, depth) > bestWorth)
       {
+        bestWorth = worthOf(q, depth);
         bestDepth = depth;
         best = q;
         bestWinding = w;
@@ -506,7 +515,7 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
     }
   }
   result.Success = true;
-  result.Moved = true;
+  result.Moved = (best - point).norm() > 0.0;
   result.Point = best;
   result.Depth = bestDepth;
   result.WindingNumber = bestWinding;
@@ -522,7 +531,28 @@ bool PushPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point, dou
     return false;
   }
   const Eigen::Vector3d inward = (closest - point) / distance;
-  for (double d = depth; d > 1e-3 * depth; d *= 0.5)
+  // The deepest point of the inward segment [closest, closest + depth * inward]: the distance to
+  // the surface grows from the surface point up to the middle of the part, then falls, so a
+  // ternary search finds it. On a tube of radius r with depth r that is the axis; across a part
+  // thinner than 2 depth it is the middle of its thickness, where a push by the whole depth
+  // went through the part and out of its far side.
+  auto depthAt = [&](double t) { return tester.ComputeDistance(closest + t * inward); };
+  double lower = 0.0;
+  double upper = depth;
+  for (int iteration = 0; iteration < 64 && upper - lower > 1e-3 * depth; ++iteration)
+  {
+    const double first = lower + (upper - lower) / 3.0;
+    const double second = upper - (upper - lower) / 3.0;
+    if (depthAt(first) < depthAt(second))
+    {
+      lower = first;
+    }
+    else
+    {
+      upper = second;
+    }
+  }
+  for (double d = 0.5 * (lower + upper); d > 1e-3 * depth; d *= 0.5)
   {
     const Eigen::Vector3d candidate = closest + d * inward;
     if (tester.IsInside(candidate))

@@ -102,6 +102,8 @@ struct MovePointInsideParameters
   int SamplesPerRay = 6;
   /// At most this many ring vertices (evenly strided) spawn rays.
   int MaximumNumberOfRays = 32;
+  /// A move is worth the depth it reaches less MoveCost times its length (see MovePointInside).
+  double MoveCost = 0.5;
   /// The in-plane pattern search stops when its step falls below this fraction of the radius.
   double RelativeTolerance = 1e-2;
 };
@@ -118,21 +120,24 @@ struct MovePointInsideResult
 };
 
 /**
- * Moves `point` (a ring centroid outside the mesh or too close to its surface) to the center of
- * the largest inscribed ball found in the plane of the ring it came from.
+ * Moves `point` (a ring centroid outside the mesh or too close to its surface) within the plane
+ * of the ring it came from, towards the middle of the ring's cross-section, as far as the move
+ * pays: to the in-plane point q of greatest worth depth(q) - MoveCost |q - start|, depth(q)
+ * being q's distance to the surface (the radius of the largest ball centered there) and -1
+ * outside (w <= 1/2).
  *
- * The ring's plane is the best-fit plane of its vertices (least-variance PCA axis as normal).
- * Candidates are sampled in that plane on the segments from the projected point and from the
- * ring centroid to each projected ring vertex; each inside candidate (w > 1/2) scores its
- * distance to the surface, i.e. the radius of the largest ball centered there. A pattern search
- * in the plane, kept within the ring's extent so that it cannot wander to another part of the
- * mesh, then climbs to the local maximum: the center of the largest inscribed ball of the ring's
- * cross-section near the start. The start is, of the candidates within 10% of the deepest, the
- * one nearest the input point, so that a flat ridge of maximal balls (the axis of a tube)
- * resolves towards where the point was. With a `hint` (the previous point of a polyline), the
- * start is instead, of the candidates within half the deepest, the one nearest the hint: the
- * centers of successive rings round a cavity (an animal's open mouth) then stay on one side of
- * it instead of alternating between jaws.
+ * The ring's plane is the best-fit plane of its vertices (least-variance PCA axis as normal). An
+ * inside point starts where it is. An outside point starts from the inside candidate of greatest
+ * worth, measured from the point, or with a `hint` (the previous point of a polyline) from the
+ * hint, candidates being sampled on the segments from the projected point and from the ring
+ * centroid to each projected ring vertex; with the hint, the centers of successive rings round a
+ * cavity (an animal's open mouth) stay on one side of it instead of alternating between jaws. A
+ * pattern search in the plane, kept within the ring's extent so that it cannot wander to another
+ * part of the mesh, then climbs to the local maximum of the worth. Where the depth grows as fast
+ * as the move (towards the axis of a round section, across the thickness of a flat one) the
+ * point goes to the middle; along the ridge of a flat section, where the depth barely changes, it
+ * stays: a climb to the deepest ball instead sent the centers of successive rings of a thin wing
+ * wherever each section was thickest, a zigzag along the chord.
  * Fails (Success false, Point = input) when the ring has fewer than 3 distinct vertices or no
  * candidate is inside.
  */
@@ -141,11 +146,12 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
   const Eigen::Vector3d* hint = nullptr);
 
 /**
- * Moves `point` to `depth` below its nearest surface point, on the line from the point through
- * that surface point (inwards for an outside point), halving the depth until the result is
- * inside. On a tube of radius r, depth r lands on the axis. Returns false (point unchanged) when
- * no inside position is found. Used on skeleton nodes that the joining left outside, which have
- * no ring to search in.
+ * Moves `point` to the deepest point (farthest from the surface) of the inward segment from its
+ * nearest surface point, at most `depth` long, on the line from the point through that surface
+ * point; when that is not inside, halves the depth until it is. On a tube of radius r, depth r
+ * lands on the axis; across a part thinner than 2 depth, in the middle of its thickness. Returns
+ * false (point unchanged) when no inside position is found. Used on skeleton nodes that the joining
+ * left outside, which have no ring to search in.
  */
 bool PushPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point, double depth);
 
