@@ -76,13 +76,28 @@ if (MESHSKELETON_BUILD_PLUGIN)
     endif ()
     add_test(NAME MeshSkeleton.SkeletonPlugin
       COMMAND "${MESHSKELETON_PVBATCH}" --force-offscreen-rendering
-        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${MESHSKELETON_SHARED_DATA_DIR}"
-        "${_plugin_dir}/MeshSkeleton.so")
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonPlugin.py" "${_temp}/data/meshes/dino.off"
+        "${_plugin_dir}/MeshSkeleton.so" "${_temp}")
     # It shows its outputs in render views, so it needs the display like the image tests. It runs
     # alone (RUN_SERIAL). Its occasional "bad X server connection" came from Xvfb resetting when
     # the last other client disconnected: scripts/build-and-test.sh starts Xvfb with -noreset.
     set_tests_properties(MeshSkeleton.SkeletonPlugin PROPERTIES SKIP_RETURN_CODE 125
-      LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE)
+      LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE FIXTURES_REQUIRED cgal_dino)
+  endif ()
+endif ()
+
+# ---- The plugin in the real paraview GUI (Testing/GUI): a recorded test, a baseline image -----
+if (MESHSKELETON_BUILD_PLUGIN)
+  find_program(MESHSKELETON_PARAVIEW paraview HINTS "${ParaView_PREFIX_PATH}/bin")
+  if (MESHSKELETON_PARAVIEW)
+    add_test(NAME MeshSkeleton.PluginGUI
+      COMMAND "${CMAKE_COMMAND}" "-DPARAVIEW=${MESHSKELETON_PARAVIEW}"
+        "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/GUI/MeshSkeletonGUI.xml"
+        "-DDATA=${_temp}/data/meshes/dino.off" "-DBASELINE=${_baseline}/TestPluginGUI.png"
+        "-DTEST_DIR=${_temp}/gui" "-DPLUGIN_DIR=${_plugin_dir}"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/GUI/RunGUITest.cmake")
+    set_tests_properties(MeshSkeleton.PluginGUI PROPERTIES FIXTURES_REQUIRED cgal_dino
+      SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS Rendering RESOURCE_LOCK xdisplay RUN_SERIAL TRUE)
   endif ()
 endif ()
 
@@ -152,8 +167,17 @@ meshskeleton_tool_test(SkeletonFastMarching 0
 meshskeleton_tool_test(SkeletonPicture 0
   ARGS "${_temp}/star5.off" --force --png "${_temp}/star5.png"
   STDOUT "wrote +[^\n]*star5.png")
+# The skeleton in the other tools' formats, by extension and by --format.
+meshskeleton_tool_test(SkeletonSWC 0 ARGS "${_temp}/star5.off" --force -o "${_temp}/star5-tool.swc"
+  STDOUT "wrote +[^\n]*star5-tool.swc")
+meshskeleton_tool_test(SkeletonFormatCSV 0
+  ARGS "${_temp}/star5.off" --force --format csv -o "${_temp}/star5-tool.txt"
+  STDOUT "wrote +[^\n]*star5-tool.txt")
+meshskeleton_tool_test(BadFormat 2 ARGS "${_data}/cube-awkward.off" --format obj
+  STDERR "--format takes vtp, swc, tgf, json or csv, not 'obj'")
 set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMarching
-  MeshSkeleton.Tool.SkeletonPicture PROPERTIES FIXTURES_REQUIRED star5)
+  MeshSkeleton.Tool.SkeletonPicture
+  MeshSkeleton.Tool.SkeletonSWC MeshSkeleton.Tool.SkeletonFormatCSV PROPERTIES FIXTURES_REQUIRED star5)
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)
@@ -161,6 +185,10 @@ file(WRITE "${_temp}/existing.vtp" "keep me")
 meshskeleton_tool_test(KeepsExistingOutput 2
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/existing.vtp"
   STDERR "exists; pass --force" UNCHANGED "${_temp}/existing.vtp")
+# CSV writes the edges beside the nodes: an existing edges file is kept too, without --force.
+file(WRITE "${_temp}/kept-edges.csv" "keep me")
+meshskeleton_tool_test(KeepsExistingEdges 2 ARGS "${_data}/cube-awkward.off" -o "${_temp}/kept.csv"
+  STDERR "kept-edges.csv' exists. pass --force" UNCHANGED "${_temp}/kept-edges.csv")
 meshskeleton_tool_test(WritesPrepared 0
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/prepared-cube.vtp" --force)
 meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"
@@ -177,6 +205,20 @@ add_test(NAME MeshSkeleton.FindPackage
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFindPackage.cmake")
 set_tests_properties(MeshSkeleton.FindPackage PROPERTIES RUN_SERIAL ON)
 
+# ---- The skeleton writers and the convenience layer, read back by the tests' own parsers -----
+if (MESHSKELETON_WRAP_PYTHON)
+  add_test(NAME MeshSkeleton.PythonSkeletonWriters
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSkeletonWriters.py"
+      "${_temp}/star5.off" "${_temp}")
+  add_test(NAME MeshSkeleton.PythonConvenience
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestConvenience.py"
+      "${_temp}/data/meshes/dino.off" "${_temp}")
+  set_tests_properties(MeshSkeleton.PythonSkeletonWriters MeshSkeleton.PythonConvenience
+    PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
+  set_tests_properties(MeshSkeleton.PythonSkeletonWriters PROPERTIES FIXTURES_REQUIRED star5)
+  set_tests_properties(MeshSkeleton.PythonConvenience PROPERTIES FIXTURES_REQUIRED cgal_dino)
+endif ()
+
 # ---- The Python example --------------------------------------------------------------------
 if (MESHSKELETON_WRAP_PYTHON)
   add_test(NAME MeshSkeleton.PythonExample
@@ -185,6 +227,31 @@ if (MESHSKELETON_WRAP_PYTHON)
   set_tests_properties(MeshSkeleton.PythonExample PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
     PASS_REGULAR_EXPRESSION "^8 vertices, 12 triangles, 1 component\\(s\\), genus 0")
+endif ()
+# The convenience-layer example on CGAL's dino; the ParaView example with the default look; the
+# README's gallery script (a smoke test: it renders into the build tree, no baseline).
+if (MESHSKELETON_WRAP_PYTHON)
+  add_test(NAME MeshSkeleton.PythonSkeletonizeExample
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/skeletonize.py"
+      "${_temp}/data/meshes/dino.off" "${_temp}/example-dino")
+  set_tests_properties(MeshSkeleton.PythonSkeletonizeExample PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
+    FIXTURES_REQUIRED cgal_dino
+    PASS_REGULAR_EXPRESSION "<Skeleton: [0-9]+ nodes, [0-9]+ edges.*wrote [^\n]*example-dino.csv")
+  add_test(NAME MeshSkeleton.Gallery
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/render-gallery.py"
+      "${CMAKE_BINARY_DIR}" "${_temp}/gallery")
+  set_tests_properties(MeshSkeleton.Gallery PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering
+    RESOURCE_LOCK xdisplay)
+  if (MESHSKELETON_BUILD_PLUGIN AND MESHSKELETON_PVBATCH)
+    add_test(NAME MeshSkeleton.ParaViewLookExample
+      COMMAND "${MESHSKELETON_PVBATCH}" "${CMAKE_SOURCE_DIR}/Examples/ParaView/skeleton_look.py"
+        "${_plugin_dir}/MeshSkeleton.so" "${_temp}/data/meshes/dino.off" "${_temp}/paraview-look.png")
+    set_tests_properties(MeshSkeleton.ParaViewLookExample PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}"
+      FIXTURES_REQUIRED cgal_dino PASS_REGULAR_EXPRESSION "wrote [^\n]*paraview-look.png"
+      SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS Rendering RESOURCE_LOCK xdisplay)
+  endif ()
 endif ()
 add_subdirectory(Benchmarks)
 
