@@ -105,7 +105,7 @@ std::vector<std::vector<int>> FindChains(const std::vector<std::vector<int>>& ne
 /// damps a wave of w nodes by about stiffness (2 pi / w)^4, so it removes zigzags of a few
 /// spacings but hardly shortens a bent limb (a length term shortened the limbs by how much they
 /// bend, which differs from pose to pose).
-void SmoothChain(std::vector<Eigen::Vector3d>& points, double stiffness)
+void SmoothChain(std::vector<Eigen::Vector3d>& points, const std::vector<double>& stiffnesses)
 {
   const int n = static_cast<int>(points.size());
   if (n < 3)
@@ -125,6 +125,7 @@ void SmoothChain(std::vector<Eigen::Vector3d>& points, double stiffness)
   const double weights[3] = { 1.0, -2.0, 1.0 };
   for (int c = 1; c + 1 < n; ++c)
   {
+    const double stiffness = stiffnesses[c];
     for (int a = 0; a < 3; ++a)
     {
       const int row = c - 1 + a; // point index
@@ -166,7 +167,8 @@ void SmoothChain(std::vector<Eigen::Vector3d>& points, double stiffness)
 int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double diagonal,
   const SkeletonFairingParameters& parameters)
 {
-  if (parameters.SmoothingLength <= 0.0 || tree.Edges.empty())
+  const double smoothingRadii = parameters.SmoothingRadii;
+  if (smoothingRadii <= 0.0 || tree.Edges.empty())
   {
     return 0;
   }
@@ -190,24 +192,44 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
       points.push_back(tree.Points[chain[k]]);
       length += k > 0 ? (points[k] - points[k - 1]).norm() : 0.0;
     }
-    // The stiffness for a smoothing length of SmoothingLength * diagonal along the faired
-    // chain: a zigzag's path is much longer than its axis (on a zigzag across a part, several
-    // times), so the spacing is measured again on the smoothed chain, a few times.
-    double stiffness = 0.0;
+    // The stiffness of each node for a smoothing length of SmoothingRadii times its radius
+    // along the faired chain: a zigzag's path is much longer than its axis (on a zigzag across
+    // a part, several times), so the spacing is measured again on the smoothed chain, a few
+    // times.
+    // A node's radius is capped at the chain's median: the nodes of a branch's link to the core
+    // take the core's radius near the junction, and smoothing a limb's root at the scale of the
+    // body cut the corner between limb and body by as much as the limb's angle to the body,
+    // which differs from pose to pose.
+    std::vector<double> radii(chain.size(), 0.0);
+    for (std::size_t k = 0; k < chain.size(); ++k)
+    {
+      radii[k] = chain[k] < static_cast<int>(tree.Radii.size()) ? tree.Radii[chain[k]] : 0.0;
+    }
+    std::vector<double> sortedRadii(radii);
+    std::nth_element(
+      sortedRadii.begin(), sortedRadii.begin() + sortedRadii.size() / 2, sortedRadii.end());
+    const double medianRadius = sortedRadii[sortedRadii.size() / 2];
+    std::vector<double> stiffnesses(chain.size(), 0.0);
+    bool stiff = false;
     for (int estimate = 0; estimate < NumberOfSpacingEstimates && length > 0.0; ++estimate)
     {
-      const double smoothing =
-        parameters.SmoothingLength * diagonal * static_cast<double>(chain.size() - 1) / length;
-      stiffness = smoothing * smoothing * smoothing * smoothing;
+      const double spacing = length / static_cast<double>(chain.size() - 1);
+      stiff = false;
+      for (std::size_t k = 0; k < chain.size(); ++k)
+      {
+        const double reach = smoothingRadii * std::min(radii[k], medianRadius) / spacing;
+        stiffnesses[k] = reach * reach * reach * reach;
+        stiff = stiff || stiffnesses[k] > 0.0;
+      }
       std::vector<Eigen::Vector3d> smoothed(points);
-      SmoothChain(smoothed, stiffness);
+      SmoothChain(smoothed, stiffnesses);
       length = 0.0;
       for (std::size_t k = 1; k < smoothed.size(); ++k)
       {
         length += (smoothed[k] - smoothed[k - 1]).norm();
       }
     }
-    if (stiffness <= 0.0)
+    if (!stiff)
     {
       continue;
     }
@@ -230,7 +252,8 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
         std::vector<Eigen::Vector3d> piece(points.begin() + begin, points.begin() + end + 1);
         piece.front() = pins[begin];
         piece.back() = pins[end];
-        SmoothChain(piece, stiffness);
+        SmoothChain(
+          piece, std::vector<double>(stiffnesses.begin() + begin, stiffnesses.begin() + end + 1));
         std::copy(piece.begin(), piece.end(), smoothed.begin() + begin);
         begin = end;
       }

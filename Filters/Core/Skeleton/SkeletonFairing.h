@@ -14,7 +14,8 @@
  * Each chain's edges longer than Spacing are first cut into equal pieces (a turn at a node whose
  * edges are long cannot be rounded otherwise). The chain is then the smoothing curve through its
  * nodes, ends fixed: the minimum of sum |p_i - q_i|^2 + stiffness * sum |p_{i-1} - 2 p_i +
- * p_{i+1}|^2 (one banded system per chain), whose stiffness makes it reach SmoothingLength along
+ * p_{i+1}|^2 (one banded system per chain), whose stiffness at each node makes it reach
+ * SmoothingRadii times the node's radius along
  * the chain. Plain Laplacian iterations needed hundreds of passes, each testing every node against
  * the mesh, to smooth as far; Taubin's lambda|mu smoothing kept the zigzags, which are longer
  * than its pass band at this spacing. A node that the curve takes out of the mesh is pinned
@@ -32,11 +33,14 @@ class InsideMeshTester;
 
 struct SkeletonFairingParameters
 {
-  /// How far along a chain the smoothing reaches, as a fraction of the bounding-box diagonal
-  /// (0: no fairing). Off by default: a reach long enough to remove the zigzags of thin parts
-  /// also changes a branch's length by a different amount in each pose, and the lengths of the
-  /// tests' pose pairs then drift apart by more than the tests allow (DESIGN.md, Skeleton).
-  double SmoothingLength = 0.0;
+  /// How far along a chain the smoothing reaches, in radii of the part at each node (capped at
+  /// the chain's median radius; 0: no fairing). Bends much sharper than the part's own
+  /// thickness are noise (centers of successive rings on alternate sides of a thin part, the
+  /// splits of RepairTreeOutside), while a limb's joint, whose axis bends over about a radius,
+  /// keeps most of its bend. Half a radius keeps the synthetic axes and pose pairs near their
+  /// unfaired figures; a whole radius removed more kinks but cut the corners of bent joints by
+  /// amounts that differ between poses (DESIGN.md, Skeleton).
+  double SmoothingRadii = 0.5;
   /// Chains are refined to edges at most this long (as a fraction of the bounding-box diagonal)
   /// before the smoothing.
   double Spacing = 0.005;

@@ -49,8 +49,8 @@ struct SkeletonStageParameters
   CentralRingsParameters CentralRings;
   PrincipalCurveParameters CoreCurve;
   SkeletonTreeParameters Tree;
-  /// Fairing of the joined tree's chains (SkeletonFairing.h): without it, ring centers on
-  /// alternate sides of thin or flat parts zigzag. Off by default (see SmoothingLength).
+  /// Fairing of the joined tree's chains (SkeletonFairing.h): bends sharper than the part's own
+  /// radius are smoothed out, every node kept inside.
   SkeletonFairingParameters Fairing;
   /// A core whose longest principal axis (area-weighted standard deviation of its vertices along
   /// it, see ComputePrincipalAxes) is less than this times the second one is round, and its
