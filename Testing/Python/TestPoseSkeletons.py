@@ -1,14 +1,14 @@
 """vtkMeshSkeleton on real pose pairs: TOSCA's wolf, centaur and cat, each in two poses with the
-same connectivity. Asserted, per pair: the same number of ends and of junctions, every branch
-matched to one of the other pose by its segment (as BenchmarkPoseSkeletons matches them: the
-segments are each other's best overlap, at least one half), and every matched branch's length
-within 10% of its length in the other pose (the issue's pose target).
-
-The cat's head is the hard case: its feature point is the mouth in cat0 and an ear in cat1 (the
-two meshes are not isometric: from cat0 to cat1 the mean geodesic distance from the mouth drops
-by 11%, from the ear it rises by 2%). Its rings start at the top of the head's largest part in
-cat0, where the mouth is a small appendage (RingsFromMainTip); from the feature points, the
-head's lengths differ by 30%.
+same connectivity. Asserted per pair, with the figures of BenchmarkPoseSkeletons.compare_poses
+(the real-mesh benchmark's pose columns): the same number of ends and of junctions; every branch
+matched to one of the other pose by its segment (the segments are each other's best overlap, at
+least one half); and the skeleton's change within the surface's own: for every matched branch,
+|length ratio / surface ratio - 1| <= 0.12, the surface ratio being that of the mean geodesic
+distance from PF_i to LOOP_i (the same vertex ids in both poses). Where the surface changes by
+less than 5% on every branch, the mean |length ratio - 1| is also at most 5%. These are issue
+16's pose targets. A plain bound on the length ratio would ask the skeleton to stay closer than
+the surface itself: TOSCA's poses are not isometric (from cat0 to cat1 the mean geodesic
+distance from the mouth drops by 11%; on the centaur a branch's surface ratio is 0.89).
 
 usage: /usr/bin/python3 TestPoseSkeletons.py SHARED_DATA_DIR   (with PYTHONPATH holding the
        package). When the meshes are missing the test is skipped (exit 125), or fails under
@@ -18,12 +18,13 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Benchmarks"))
-from BenchmarkPoseSkeletons import PoseSkeleton, correspond  # noqa: E402
+from BenchmarkPoseSkeletons import compare_poses  # noqa: E402
 from checks import Checks, require_files  # noqa: E402
+from skeleton_runs import Options  # noqa: E402
 
-# Measured with the defaults (worst |length ratio - 1| over the matched branches): wolf 0.022,
-# centaur 0.086, cat 0.059, all branches matched.
-LENGTH_TOLERANCE = 0.10
+VERSUS_SURFACE_TOLERANCE = 0.12
+NEAR_ISOMETRIC_SURFACE = 0.05
+NEAR_ISOMETRIC_MEAN_TOLERANCE = 0.05
 PAIRS = [("wolf0", "wolf1"), ("centaur0", "centaur1"), ("cat0", "cat1")]
 
 default_shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
@@ -35,22 +36,25 @@ require_files("TestPoseSkeletons", paths.values())
 
 checks = Checks("TestPoseSkeletons")
 for first, second in PAIRS:
-    pose0, pose1 = PoseSkeleton(paths[first]), PoseSkeleton(paths[second])
-    pairs = correspond(pose0, pose1)
-    deviations = [abs(pose1.lengths.get(b1, 0.0) / pose0.lengths[b0] - 1.0)
-                  for b0, b1 in pairs if pose0.lengths.get(b0)]
-    worst = max(deviations, default=float("inf"))
-    branches = max(len(pose0.features), len(pose1.features))
-    print(f"{first}/{second}: ends {pose0.ends}/{pose1.ends}, "
-          f"junctions {pose0.junctions}/{pose1.junctions}, matched {len(pairs)}/{branches}, "
-          f"worst length deviation {worst:.3f}")
-    checks.check(f"{first}/{second}: same number of ends", pose0.ends == pose1.ends,
-                 f"{pose0.ends} vs {pose1.ends}")
-    checks.check(f"{first}/{second}: same number of junctions",
-                 pose0.junctions == pose1.junctions, f"{pose0.junctions} vs {pose1.junctions}")
-    checks.check(f"{first}/{second}: every branch matched",
-                 len(pairs) == branches and len(pose0.features) == len(pose1.features),
-                 f"{len(pairs)} of {branches}")
-    checks.check(f"{first}/{second}: matched branch lengths within {LENGTH_TOLERANCE:.0%}",
-                 worst <= LENGTH_TOLERANCE, f"worst {worst:.3f}")
+    name = f"{first}/{second}"
+    figures = compare_poses(paths[first], paths[second], Options())
+    ends, junctions = figures["ends"], figures["junctions"]
+    print(f"{name}: ends {ends[0]}/{ends[1]}, junctions {junctions[0]}/{junctions[1]}, "
+          f"matched {figures['matched']}/{figures['branches']}, worst {figures['worst']:.3f}, "
+          f"mean {figures['mean']:.3f}, surface {figures['surface']:.3f}, "
+          f"vs surface {figures['vs_surface']:.3f}")
+    checks.check(f"{name}: same number of ends", ends[0] == ends[1], f"{ends[0]} vs {ends[1]}")
+    checks.check(f"{name}: same number of junctions", junctions[0] == junctions[1],
+                 f"{junctions[0]} vs {junctions[1]}")
+    checks.check(f"{name}: every branch matched", figures["matched"] == figures["branches"],
+                 f"{figures['matched']} of {figures['branches']}")
+    checks.check(f"{name}: branch lengths change within the surface's change "
+                 f"(vs surface <= {VERSUS_SURFACE_TOLERANCE})",
+                 figures["vs_surface"] <= VERSUS_SURFACE_TOLERANCE,
+                 f"vs surface {figures['vs_surface']:.3f}")
+    if figures["surface"] < NEAR_ISOMETRIC_SURFACE:
+        checks.check(f"{name}: near-isometric pair, mean length change "
+                     f"<= {NEAR_ISOMETRIC_MEAN_TOLERANCE:.0%}",
+                     figures["mean"] <= NEAR_ISOMETRIC_MEAN_TOLERANCE,
+                     f"mean {figures['mean']:.3f} (surface {figures['surface']:.3f})")
 checks.finish()
