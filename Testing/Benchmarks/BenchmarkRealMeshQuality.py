@@ -1,7 +1,7 @@
 """How good are the skeletons of real meshes the code was never tuned on (issue 16)?
 
 usage: /usr/bin/python3 BenchmarkRealMeshQuality.py [--inversion] [--refine-boundaries]
-           [--band-width W] [--rings-from-feature] [--subset] [--jobs N] [--json FILE]
+           [--band-width W] [--rings-from-feature] [--repair MODE] [--subset] [--jobs N] [--json FILE]
            [--timeout SECONDS] [DATA_DIR]
        /usr/bin/python3 BenchmarkRealMeshQuality.py --self-test
        (PYTHONPATH holding the meshskeleton package, e.g. <build>/lib/python3.11/dist-packages.
@@ -243,6 +243,8 @@ def option_arguments(options):
                                        ("--rings-from-feature", options.rings_from_feature)) if on]
     if options.band_width is not None:
         arguments += ["--band-width", repr(options.band_width)]
+    if options.repair is not None:
+        arguments += ["--repair", options.repair]
     return arguments
 
 

@@ -9,6 +9,9 @@ less than 5% on every branch, the mean |length ratio - 1| is also at most 5%. Th
 16's pose targets. A plain bound on the length ratio would ask the skeleton to stay closer than
 the surface itself: TOSCA's poses are not isometric (from cat0 to cat1 the mean geodesic
 distance from the mouth drops by 11%; on the centaur a branch's surface ratio is 0.89).
+The meshes are skeletonized as they are (Repair off): the test is about the skeleton of a pose,
+and the default repair fills the cat's two holes, which moves the cat's figure from
+0.117 to 0.126 (issue 18 has it as not done).
 
 usage: /usr/bin/python3 TestPoseSkeletons.py SHARED_DATA_DIR   (with PYTHONPATH holding the
        package). When the meshes are missing the test is skipped (exit 125), or fails under
@@ -37,7 +40,9 @@ require_files("TestPoseSkeletons", paths.values())
 checks = Checks("TestPoseSkeletons")
 for first, second in PAIRS:
     name = f"{first}/{second}"
-    figures = compare_poses(paths[first], paths[second], Options())
+    options = Options()
+    options.repair = "off"
+    figures = compare_poses(paths[first], paths[second], options)
     ends, junctions = figures["ends"], figures["junctions"]
     print(f"{name}: ends {ends[0]}/{ends[1]}, junctions {junctions[0]}/{junctions[1]}, "
           f"matched {figures['matched']}/{figures['branches']}, worst {figures['worst']:.3f}, "
