@@ -15,17 +15,7 @@ import sys
 import tempfile
 import time
 
-MESH_ENDINGS = (".off", ".obj", ".ply", ".stl")
-
-
-def meshes(arguments):
-    for argument in arguments:
-        if os.path.isdir(argument):
-            for name in sorted(os.listdir(argument)):
-                if name.lower().endswith(MESH_ENDINGS):
-                    yield os.path.join(argument, name)
-        else:
-            yield argument
+from CompareBuilds import meshes  # noqa: E402  (the same listing of files and folders)
 
 
 def prepare(meshskeleton, path, repair):

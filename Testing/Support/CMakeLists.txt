@@ -4,7 +4,7 @@ add_library(MeshSkeletonTestSupport STATIC SyntheticMeshes.cxx)
 target_include_directories(MeshSkeletonTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MeshSkeletonTestSupport PUBLIC MeshSkeletonCore)
 # Synthetic articulated shapes with known axes (VTK contours an implicit union of limbs).
-add_library(MeshSkeletonTestShapes STATIC ArticulatedShapes.cxx RepairShapes.cxx
+add_library(MeshSkeletonTestShapes STATIC ArticulatedShapes.cxx OFFWriting.cxx RepairShapes.cxx
   SkeletonMetrics.cxx)
 target_link_libraries(MeshSkeletonTestShapes PUBLIC MeshSkeletonTestSupport
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore

@@ -6,8 +6,7 @@
 //        BenchmarkSkeleton does; AXES.txt gets the true axes, one "x y z" line per point and an
 //        empty line after each axis, body first)
 #include "ArticulatedShapes.h"
-#include "vtkCellArray.h"
-#include "vtkPolyData.h"
+#include "OFFWriting.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -44,28 +43,10 @@ int main(int argc, char* argv[])
     std::cerr << "WriteArticulatedShape: " << shape.Error << "\n";
     return 1;
   }
-  vtkPolyData* mesh = shape.PolyData;
-  std::ofstream out(argv[5]);
-  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
-  out << std::setprecision(9);
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  if (!meshskeleton::synthetic::WriteOFFFile(shape.PolyData, argv[5]))
   {
-    double p[3];
-    mesh->GetPoint(i, p);
-    out << p[0] << " " << p[1] << " " << p[2] << "\n";
-  }
-  const vtkIdType* ids;
-  vtkIdType size;
-  auto polys = mesh->GetPolys();
-  polys->InitTraversal();
-  while (polys->GetNextCell(size, ids))
-  {
-    out << size;
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      out << " " << ids[k];
-    }
-    out << "\n";
+    std::cerr << "WriteArticulatedShape: cannot write " << argv[5] << "\n";
+    return 1;
   }
   if (argc == 8)
   {
@@ -84,5 +65,5 @@ int main(int argc, char* argv[])
       return 1;
     }
   }
-  return out ? 0 : 1;
+  return 0;
 }

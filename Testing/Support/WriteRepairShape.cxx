@@ -9,46 +9,13 @@
 //   low-poly        the star decimated to N vertices (default 150)
 //   ellipsoid-soup  a sphere and 6 sunk ellipsoids, N vertices in all (default 100000)
 #include "ArticulatedShapes.h"
+#include "OFFWriting.h"
 #include "RepairShapes.h"
-#include "vtkCellArray.h"
 #include "vtkPolyData.h"
 
 #include <cstdlib>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <string>
-
-namespace
-{
-
-bool WriteOFF(vtkPolyData* mesh, const std::string& fileName)
-{
-  std::ofstream out(fileName);
-  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
-  out << std::setprecision(9);
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    out << p[0] << " " << p[1] << " " << p[2] << "\n";
-  }
-  vtkIdType size;
-  const vtkIdType* ids;
-  for (vtkIdType cell = 0; cell < mesh->GetNumberOfPolys(); ++cell)
-  {
-    mesh->GetPolys()->GetCellAtId(cell, size, ids);
-    out << size;
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      out << " " << ids[k];
-    }
-    out << "\n";
-  }
-  return static_cast<bool>(out);
-}
-
-} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -89,7 +56,7 @@ int main(int argc, char* argv[])
     std::cerr << "WriteRepairShape: unknown shape '" << kind << "'\n";
     return 2;
   }
-  if (!WriteOFF(mesh, argv[2]))
+  if (!synthetic::WriteOFFFile(mesh, argv[2]))
   {
     std::cerr << "WriteRepairShape: cannot write '" << argv[2] << "'\n";
     return 1;
