@@ -36,6 +36,8 @@ set(_meshskeleton_private_classes
   DataArrays
   MeshConversion
   ParameterMapping
+  PolyDataInputGate
+  PolygonMeshConversion
   SegmentationArrays
   SegmentationFigures
   SkeletonFigures

@@ -7,6 +7,10 @@
  * object prefix; this observer keeps the text after that prefix so that a tool can print one clear
  * line, and a test can check what was said. Attach it with
  * `object->AddObserver(vtkCommand::ErrorEvent, observer)` (and WarningEvent for warnings).
+ *
+ * What VTK prints through its output window instead (objects nobody observes, such as the
+ * internals of a reader) is caught too while CaptureOutputWindow is on: errors are kept as errors,
+ * all other text as warnings. A message is kept as the first line of its text.
  */
 #ifndef vtkErrorMessageObserver_h
 #define vtkErrorMessageObserver_h
@@ -40,15 +44,24 @@ public:
   /// Forget the messages.
   void Clear();
 
-  /// The message of VTK's error text: what follows "): " on its first line, without the newline.
+  /// The message of VTK's error text: the first line after the "ERROR: In file, line n" line,
+  /// from what follows "): ", without the newline.
   static std::string StripPrefix(const std::string& text);
+
+  ///@{
+  /// While on, VTK's output window reports to this observer instead of printing; off restores the
+  /// previous window. Off by default, and when the observer is destroyed.
+  void SetCaptureOutputWindow(bool capture);
+  bool GetCaptureOutputWindow() const { return this->PreviousOutputWindow != nullptr; }
+  ///@}
 
 protected:
   vtkErrorMessageObserver() = default;
-  ~vtkErrorMessageObserver() override = default;
+  ~vtkErrorMessageObserver() override;
 
   std::string ErrorMessage;
   std::vector<std::string> Warnings;
+  vtkObject* PreviousOutputWindow = nullptr;
 
 private:
   vtkErrorMessageObserver(const vtkErrorMessageObserver&) = delete;

@@ -1,42 +1,65 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshFileReader.h"
 
+#include "MeshFile.h"
+#include "MeshFileParser.h"
+#include "PolyDataInputGate.h"
+#include "PolygonMeshConversion.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkOFFReader.h"
 #include "vtkObjectFactory.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
-#include "vtkSTLReader.h"
-#include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataReader.h"
-
-#include <algorithm>
-#include <cctype>
-#include <fstream>
 
 vtkStandardNewMacro(vtkMeshFileReader);
 
 namespace
 {
 
-std::string LowerCaseExtension(const std::string& fileName)
+/// Reads `text` (the bytes of a `.vtk` or `.vtp` file) with VTK's reader into `output`; false,
+/// with `error` set to the reader's first message (or what VTK printed), when it failed.
+bool ReadWithVTK(meshskeleton::MeshFileFormat format, const std::string& text, vtkPolyData* output,
+  std::string& error)
 {
-  const std::size_t dot = fileName.find_last_of('.');
-  const std::size_t slash = fileName.find_last_of("/\\");
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (format == meshskeleton::MeshFileFormat::LegacyVTK)
   {
-    return std::string();
+    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+    legacy->ReadFromInputStringOn();
+    legacy->SetInputString(text);
+    reader = legacy;
   }
-  std::string extension = fileName.substr(dot + 1);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
+  else
+  {
+    auto xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    xml->ReadFromInputStringOn();
+    xml->SetInputString(text);
+    reader = xml;
+  }
+  // The reader's error, its executive's, and what its internals print, kept as one message.
+  vtkNew<vtkErrorMessageObserver> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  errors->SetCaptureOutputWindow(true);
+  reader->Update();
+  errors->SetCaptureOutputWindow(false);
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (errors->HasError() || !mesh)
+  {
+    error = errors->HasError() ? errors->GetErrorMessage() : "the reader gave no polydata";
+    return false;
+  }
+  if (errors->GetNumberOfWarnings() > 0 && mesh->GetNumberOfPoints() == 0)
+  {
+    error = errors->GetWarningMessage();
+    return false;
+  }
+  output->ShallowCopy(mesh);
+  return true;
 }
 
 } // namespace
@@ -53,18 +76,13 @@ vtkMeshFileReader::~vtkMeshFileReader()
 
 const char* vtkMeshFileReader::GetSupportedExtensions()
 {
-  return "off obj ply stl vtp vtk";
+  return meshskeleton::GetSupportedMeshExtensions();
 }
 
 bool vtkMeshFileReader::IsSupportedExtension(const char* fileName)
 {
-  if (!fileName)
-  {
-    return false;
-  }
-  const std::string extension = LowerCaseExtension(fileName);
-  return extension == "off" || extension == "obj" || extension == "ply" || extension == "stl" ||
-    extension == "vtp" || extension == "vtk";
+  return fileName &&
+    meshskeleton::FindMeshFileFormat(fileName) != meshskeleton::MeshFileFormat::Unsupported;
 }
 
 int vtkMeshFileReader::RequestData(
@@ -72,9 +90,10 @@ int vtkMeshFileReader::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ErrorMessage.clear();
-  auto fail = [this](const std::string& message)
+  auto fail = [this, output](const std::string& message)
   {
     this->ErrorMessage = message;
+    output->Initialize();
     vtkErrorMacro(<< message);
     return 0;
   };
@@ -84,75 +103,45 @@ int vtkMeshFileReader::RequestData(
     return fail("No file name was set.");
   }
   const std::string fileName = this->FileName;
-  if (!std::ifstream(fileName, std::ios::binary))
+  const meshskeleton::MeshFileFormat format = meshskeleton::FindMeshFileFormat(fileName);
+  if (format == meshskeleton::MeshFileFormat::Unsupported)
   {
-    return fail("Cannot open '" + fileName + "'.");
+    return fail("Unsupported file format '" + fileName + "': expected one of ." +
+      std::string("off .obj .ply .stl .vtp .vtk") + ".");
   }
-  const std::string extension = LowerCaseExtension(fileName);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (extension == "off")
+  // The file is opened once, here; the parsers and VTK's readers read these bytes.
+  std::string text, error;
+  if (!meshskeleton::ReadRegularFile(fileName, text, error))
   {
-    auto off = vtkSmartPointer<vtkOFFReader>::New();
-    off->SetFileName(fileName.c_str());
-    reader = off;
+    return fail(error);
   }
-  else if (extension == "obj")
+  meshskeleton::PolygonMesh mesh;
+  if (format != meshskeleton::MeshFileFormat::XMLPolyData &&
+    !meshskeleton::ParseMeshFile(format, text, fileName, mesh, error))
   {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(fileName.c_str());
-    reader = obj;
+    return fail(error);
   }
-  else if (extension == "ply")
+  if (format == meshskeleton::MeshFileFormat::LegacyVTK ||
+    format == meshskeleton::MeshFileFormat::XMLPolyData)
   {
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(fileName.c_str());
-    reader = ply;
-  }
-  else if (extension == "stl")
-  {
-    auto stl = vtkSmartPointer<vtkSTLReader>::New();
-    stl->SetFileName(fileName.c_str());
-    reader = stl;
-  }
-  else if (extension == "vtp")
-  {
-    auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    vtp->SetFileName(fileName.c_str());
-    reader = vtp;
-  }
-  else if (extension == "vtk")
-  {
-    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
-    legacy->SetFileName(fileName.c_str());
-    reader = legacy;
+    if (!ReadWithVTK(format, text, output, error))
+    {
+      return fail(fileName + ": " + error);
+    }
+    // VTK's readers do not check what the cells refer to.
+    if (!meshskeleton::CheckPolyDataInput(output, error))
+    {
+      return fail(fileName + ": " + error);
+    }
   }
   else
   {
-    return fail("Unsupported file format '" + (extension.empty() ? fileName : "." + extension) +
-      "': expected one of ." + std::string("off .obj .ply .stl .vtp .vtk") + ".");
+    meshskeleton::CopyToPolyData(mesh, output);
   }
-
-  // The wrapped reader's error is kept (not printed with VTK's prefix) and reported as this
-  // reader's own, in one line.
-  vtkNew<vtkErrorMessageObserver> errorObserver;
-  reader->AddObserver(vtkCommand::ErrorEvent, errorObserver);
-  // Some readers report pipeline errors on their executive rather than on the algorithm.
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errorObserver);
-  reader->Update();
-  vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (errorObserver->HasError())
+  if (output->GetNumberOfPoints() == 0)
   {
-    const std::string message = errorObserver->GetErrorMessage();
-    // Readers that already name the file (as vtkOFFReader does) are not prefixed twice.
-    return fail(
-      message.compare(0, fileName.size(), fileName) == 0 ? message : fileName + ": " + message);
+    return fail(fileName + ": the file holds no points (not a mesh).");
   }
-  if (!mesh || mesh->GetNumberOfPoints() == 0)
-  {
-    return fail(fileName + ": the file holds no points (not a mesh, or not a readable " +
-      extension + " file).");
-  }
-  output->ShallowCopy(mesh);
   return 1;
 }
 

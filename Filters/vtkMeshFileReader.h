@@ -3,11 +3,17 @@
  * @class   vtkMeshFileReader
  * @brief   Reads a surface mesh from any of the formats the tools accept, chosen by extension.
  *
- * `.off` (vtkOFFReader), `.obj` (vtkOBJReader), `.ply` (vtkPLYReader), `.stl` (vtkSTLReader),
- * `.vtp` (vtkXMLPolyDataReader) and `.vtk` (legacy vtkPolyDataReader); the extension is compared
- * without regard to case. The output is the reader's polydata unchanged. A missing or unreadable
- * file, an unsupported extension, a reader error or a file without points gives an error whose
- * one-line text GetErrorMessage() returns, and an empty output.
+ * `.off`, `.obj`, `.ply` and `.stl` by the cores' strict parsers (MeshFileParser.h), `.vtk` by
+ * vtkPolyDataReader after the cores' check of its sizes, `.vtp` by vtkXMLPolyDataReader; the
+ * extension is compared without regard to case. The file must be a regular file; it is read once,
+ * into memory, and the readers read those bytes. After VTK's readers, every cell's point ids are
+ * checked (PolyDataInputGate.h). The output is the polydata as in the file.
+ *
+ * A missing or unreadable file, an unsupported extension, a parse or reader error (with what VTK
+ * printed folded in) or a file without points gives an error whose one-line text, naming the
+ * file, GetErrorMessage() returns, and an empty output.
+ *
+ * @sa vtkOFFReader
  */
 #ifndef vtkMeshFileReader_h
 #define vtkMeshFileReader_h

@@ -4,8 +4,10 @@
 #include "DroppedTriangles.h"
 #include "MeshConversion.h"
 #include "MeshTopology.h"
+#include "PolyDataInputGate.h"
 #include "PreparationParameters.h"
 #include "TriangleOrientation.h"
+#include "UnitScale.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
@@ -22,6 +24,7 @@
 #include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -175,6 +178,39 @@ void AddComponentArrays(vtkPolyData* output, const meshskeleton::TriangleMesh& m
   output->GetCellData()->AddArray(cellComponent);
 }
 
+/// A copy of `points` with its coordinates multiplied by 2^`exponent` (UnitScale.h), in their
+/// own precision; with exponent 0, `points` itself.
+vtkSmartPointer<vtkPoints> ScaledPoints(vtkPoints* points, int exponent)
+{
+  if (exponent == 0 || !points)
+  {
+    return points;
+  }
+  auto scaled = vtkSmartPointer<vtkPoints>::Take(points->NewInstance());
+  scaled->DeepCopy(points);
+  for (auto value : vtk::DataArrayValueRange(scaled->GetData()))
+  {
+    value = std::ldexp(static_cast<double>(value), exponent);
+  }
+  scaled->GetData()->Modified(); // The bounds that the copy cached are stale.
+  scaled->Modified();
+  return scaled;
+}
+
+/// The UnitScale.h exponent of the coordinates of `points`.
+int UnitScaleExponentOf(vtkPoints* points)
+{
+  double largestMagnitude = 0.0;
+  if (points)
+  {
+    for (const auto value : vtk::DataArrayValueRange(points->GetData()))
+    {
+      largestMagnitude = std::max(largestMagnitude, std::abs(static_cast<double>(value)));
+    }
+  }
+  return meshskeleton::UnitScaleExponent(largestMagnitude);
+}
+
 } // namespace
 
 vtkMeshPreparation::vtkMeshPreparation()
@@ -199,19 +235,20 @@ int vtkMeshPreparation::RequestData(
     vtkErrorMacro(<< "The input has no polygons: a surface mesh is needed.");
     return 0;
   }
-  if (vtkDataArray* coordinates = input->GetPoints()->GetData())
+  std::string error;
+  if (!meshskeleton::CheckPolyDataInput(input, error))
   {
-    for (const auto value : vtk::DataArrayValueRange(coordinates))
-    {
-      if (!std::isfinite(static_cast<double>(value)))
-      {
-        vtkErrorMacro(<< "The input has a point with a NaN or infinite coordinate.");
-        return 0;
-      }
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
+  // Scale-free (UnitScale.h): the work is done on the points scaled into [-1, 1], so that tiny
+  // areas do not underflow and huge bounds do not overflow; the output's points are mapped back.
+  const int exponent = UnitScaleExponentOf(input->GetPoints());
+  vtkNew<vtkPolyData> scaledInput;
+  scaledInput->ShallowCopy(input);
+  scaledInput->SetPoints(ScaledPoints(input->GetPoints(), exponent));
 
-  vtkSmartPointer<vtkPolyData> triangulated = TriangulateSurface(input);
+  vtkSmartPointer<vtkPolyData> triangulated = TriangulateSurface(scaledInput);
   this->UpdateProgress(0.3);
   if (this->GetAbortExecute())
   {
@@ -283,6 +320,7 @@ int vtkMeshPreparation::RequestData(
   this->NumberOfReorientedTriangles = orientation.NumberOfReorientedTriangles;
 
   output->ShallowCopy(prepared);
+  output->SetPoints(ScaledPoints(prepared->GetPoints(), -exponent));
   if (orientation.CornersChanged)
   {
     vtkNew<vtkCellArray> oriented;

@@ -4,17 +4,9 @@
  * @brief   Reads Object File Format (OFF) meshes, as used by the Princeton Shape and
  *          Segmentation Benchmarks and TOSCA, into vtkPolyData.
  *
- * Accepted: the `OFF` keyword followed by the counts `vertices faces edges` on the same line or on
- * a later one; `#` comments and blank lines anywhere; one vertex per line (`x y z`, any further
- * columns ignored); one face per line (`n i_1 ... i_n`, polygons of any size n >= 3, trailing
- * color columns ignored); Windows line ends. The variants `COFF`, `NOFF`, `CNOFF`, `STOFF` and
- * their combinations are read with their per-vertex colors, normals and texture coordinates
- * ignored. `4OFF`, `nOFF` and `OFF BINARY` are refused by name.
- *
- * The reader is strict: a short file, a token that is not a number, a vertex index out of range,
- * a negative or absurd count, or a NaN/Inf coordinate produce an error naming the line, and the
- * output is left empty. The counts of the header are checked against the size of the file before
- * any memory is allocated, so a corrupt header cannot exhaust memory.
+ * The parsing is the core's (OFFParser.h, which lists what is accepted): strict, with an error
+ * naming the line for anything it does not read, and memory bounded by the file. The file must
+ * be a regular file, read once.
  *
  * Output: points in double precision and polygons exactly as in the file (no triangulation; see
  * vtkMeshPreparation). After an update, GetErrorMessage() returns the last error, or an empty

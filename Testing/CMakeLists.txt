@@ -162,7 +162,7 @@ meshskeleton_tool_test(KeepsExistingOutput 2
   ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/existing.vtp"
   STDERR "exists; pass --force" UNCHANGED "${_temp}/existing.vtp")
 meshskeleton_tool_test(WritesPrepared 0
-  ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/prepared-cube.vtp" --force)
+  ARGS "${_data}/cube-awkward.off" --report-only --prepared "${_temp}/prepared-cube.vtp" --force)
 meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"
   STDERR "exceeds the supported maximum"
   REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off")

@@ -8,7 +8,7 @@ target_link_libraries(MeshSkeletonView PUBLIC VTK::CommonCore VTK::CommonDataMod
 vtk_module_autoinit(TARGETS MeshSkeletonView MODULES VTK::RenderingOpenGL2)
 
 add_executable(mesh-skeleton mesh-skeleton.cxx)
-target_link_libraries(mesh-skeleton PRIVATE MeshSkeleton::Filters MeshSkeletonView VTK::IOXML
+target_link_libraries(mesh-skeleton PRIVATE MeshSkeleton::Filters MeshSkeletonIO MeshSkeletonView VTK::IOXML
   VTK::CommonCore)
 vtk_module_autoinit(TARGETS mesh-skeleton MODULES VTK::RenderingOpenGL2)
 target_compile_definitions(mesh-skeleton PRIVATE MESHSKELETON_VERSION="${PROJECT_VERSION}")

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // mesh-skeleton: reads a closed surface mesh, checks and prepares it, computes its curve skeleton
 // with vtkMeshSkeleton and writes the skeleton, the segmented mesh and a picture on request.
+#include "OutputFile.h"
 #include "SkeletonView.h"
 #include "vtkDataArray.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkLogger.h"
 #include "vtkMeshFileReader.h"
 #include "vtkMeshPreparation.h"
 #include "vtkMeshSkeleton.h"
@@ -19,6 +21,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -433,10 +436,141 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
   return true;
 }
 
-bool FileExists(const std::string& path)
+/// The outputs asked for, with what each one is for, as the messages name them.
+std::vector<std::pair<const std::string*, const char*>> RequestedOutputs(const Options& options)
 {
-  return static_cast<bool>(std::ifstream(path));
+  std::vector<std::pair<const std::string*, const char*>> outputs;
+  for (const auto& output : { std::make_pair(&options.SkeletonOutput, "--output"),
+         std::make_pair(&options.SegmentationOutput, "--segmentation"),
+         std::make_pair(&options.PngOutput, "--png"),
+         std::make_pair(&options.PreparedOutput, "--prepared") })
+  {
+    if (!output.first->empty())
+    {
+      outputs.push_back(output);
+    }
+  }
+  return outputs;
 }
+
+/// Checks every output before any work, so that nothing is computed for an output that cannot
+/// be written: none is the input or another output (by file identity), an existing one needs
+/// --force, and each folder must exist and be writable. Prints one line and returns the exit
+/// status on failure; ExitSuccess when all are fine.
+int CheckOutputs(const Options& options)
+{
+  const auto outputs = RequestedOutputs(options);
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    const std::string& output = *outputs[i].first;
+    if (meshskeleton::IsSameFile(output, options.Input))
+    {
+      std::cerr << "mesh-skeleton: the output '" << output << "' is the input file\n";
+      return ExitUsage;
+    }
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      if (meshskeleton::IsSameFile(output, *outputs[j].first))
+      {
+        std::cerr << "mesh-skeleton: " << outputs[j].second << " and " << outputs[i].second
+                  << " name the same file '" << output << "'\n";
+        return ExitUsage;
+      }
+    }
+    if (!options.Force && meshskeleton::FileExists(output))
+    {
+      std::cerr << "mesh-skeleton: '" << output << "' exists; pass --force to overwrite it\n";
+      return ExitUsage;
+    }
+    const std::string problem = meshskeleton::CheckOutputPath(output);
+    if (!problem.empty())
+    {
+      std::cerr << "mesh-skeleton: cannot write '" << output << "': " << problem << "\n";
+      return ExitOutputFailed;
+    }
+  }
+  return ExitSuccess;
+}
+
+/// Writes the outputs complete or not at all: each to a temporary file beside its target, all
+/// renamed over their targets only once every one was written.
+class OutputWriter
+{
+public:
+  /// Writes `data` as VTK XML polydata for `target`; false after printing why it failed.
+  bool WritePolyData(vtkPolyData* data, const std::string& target)
+  {
+    meshskeleton::OutputFile* file = this->Begin(target);
+    if (!file)
+    {
+      return false;
+    }
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(file->GetTemporaryPath().c_str());
+    writer->SetInputData(data);
+    writer->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    this->Errors->Clear();
+    if (!writer->Write() || this->Errors->HasError())
+    {
+      return this->Fail(
+        target, this->Errors->HasError() ? this->Errors->GetErrorMessage() : "the writer failed");
+    }
+    return true;
+  }
+
+  /// Renders the picture of the skeleton over `mesh` for `target`; false after printing why not.
+  bool WritePicture(
+    vtkPolyData* mesh, vtkPolyData* lines, vtkPolyData* featurePoints, const std::string& target)
+  {
+    meshskeleton::OutputFile* file = this->Begin(target);
+    std::string error;
+    if (!file)
+    {
+      return false;
+    }
+    if (!meshskeleton::WriteSkeletonView(
+          mesh, lines, featurePoints, file->GetTemporaryPath(), 1000, 800, error))
+    {
+      return this->Fail(target, error);
+    }
+    return true;
+  }
+
+  /// Renames every written file over its target; false after printing the first failure.
+  bool Commit()
+  {
+    for (const auto& file : this->Files)
+    {
+      if (!file->Commit())
+      {
+        return this->Fail(file->GetTarget(), file->GetError());
+      }
+    }
+    return true;
+  }
+
+private:
+  meshskeleton::OutputFile* Begin(const std::string& target)
+  {
+    this->Files.push_back(std::make_unique<meshskeleton::OutputFile>(target));
+    if (this->Files.back()->GetTemporaryPath().empty())
+    {
+      this->Fail(target, this->Files.back()->GetError());
+      return nullptr;
+    }
+    return this->Files.back().get();
+  }
+
+  bool Fail(const std::string& target, const std::string& reason)
+  {
+    std::cerr << "mesh-skeleton: cannot write '" << target << "': " << reason << "\n";
+    return false;
+  }
+
+  vtkNew<vtkErrorMessageObserver> Errors;
+  std::vector<std::unique_ptr<meshskeleton::OutputFile>> Files;
+};
 
 } // namespace
 
@@ -456,23 +590,10 @@ int main(int argc, char* argv[])
                  "-o, --segmentation or --png\n";
     return ExitUsage;
   }
-  for (const std::string* output : { &options.SkeletonOutput, &options.SegmentationOutput,
-         &options.PngOutput, &options.PreparedOutput })
+  status = CheckOutputs(options);
+  if (status != ExitSuccess)
   {
-    if (output->empty())
-    {
-      continue;
-    }
-    if (*output == options.Input)
-    {
-      std::cerr << "mesh-skeleton: the output '" << *output << "' is the input file\n";
-      return ExitUsage;
-    }
-    if (!options.Force && FileExists(*output))
-    {
-      std::cerr << "mesh-skeleton: '" << *output << "' exists; pass --force to overwrite it\n";
-      return ExitUsage;
-    }
+    return status;
   }
   if (!options.PngOutput.empty())
   {
@@ -491,7 +612,10 @@ int main(int argc, char* argv[])
               << "': expected .off .obj .ply .stl .vtp or .vtk\n";
     return ExitBadInput;
   }
+  // VTK's messages come to `errors` rather than to the terminal: each failure is one line.
   vtkNew<vtkErrorMessageObserver> errors;
+  errors->SetCaptureOutputWindow(true);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkNew<vtkMeshFileReader> reader;
   reader->SetFileName(options.Input.c_str());
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -533,51 +657,46 @@ int main(int argc, char* argv[])
     skeleton->AddObserver(vtkCommand::WarningEvent, errors);
     skeleton->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
     skeleton->Update();
-    for (int i = 0; i < errors->GetNumberOfWarnings(); ++i)
-    {
-      std::cerr << "mesh-skeleton: warning: " << errors->GetWarning(i) << "\n";
-    }
     if (errors->HasError())
     {
       std::cerr << "mesh-skeleton: " << options.Input
                 << ": no skeleton: " << errors->GetErrorMessage() << "\n";
       return ExitBadInput;
     }
+    // A skeleton needs a point, and lines wherever it has branches.
+    vtkPolyData* lines = skeleton->GetOutput(0);
+    if (lines->GetNumberOfPoints() == 0 ||
+      (skeleton->GetNumberOfBranches() > 0 && lines->GetNumberOfLines() == 0))
+    {
+      std::cerr << "mesh-skeleton: " << options.Input << ": no skeleton: "
+                << (errors->GetNumberOfWarnings() > 0
+                       ? std::string(errors->GetWarning(errors->GetNumberOfWarnings() - 1))
+                       : std::to_string(skeleton->GetNumberOfBranches()) +
+                         " branches were found but no skeleton line joins them.")
+                << "\n";
+      return ExitBadInput;
+    }
+    for (int i = 0; i < errors->GetNumberOfWarnings(); ++i)
+    {
+      std::cerr << "mesh-skeleton: warning: " << errors->GetWarning(i) << "\n";
+    }
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // Outputs, each only when asked for.
-  auto writeVTP = [&errors](vtkPolyData* data, const std::string& fileName)
-  {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(fileName.c_str());
-    writer->SetInputData(data);
-    writer->AddObserver(vtkCommand::ErrorEvent, errors);
-    if (!writer->Write() || errors->HasError())
-    {
-      std::cerr << "mesh-skeleton: cannot write '" << fileName << "'\n";
-      return false;
-    }
-    return true;
-  };
-  if ((!options.PreparedOutput.empty() && !writeVTP(mesh, options.PreparedOutput)) ||
+  // Outputs, each only when asked for, complete or not at all.
+  OutputWriter writer;
+  if ((!options.PreparedOutput.empty() && !writer.WritePolyData(mesh, options.PreparedOutput)) ||
     (!options.SkeletonOutput.empty() &&
-      !writeVTP(skeleton->GetOutput(0), options.SkeletonOutput)) ||
+      !writer.WritePolyData(skeleton->GetOutput(0), options.SkeletonOutput)) ||
     (!options.SegmentationOutput.empty() &&
-      !writeVTP(skeleton->GetOutput(1), options.SegmentationOutput)))
+      !writer.WritePolyData(skeleton->GetOutput(1), options.SegmentationOutput)) ||
+    (!options.PngOutput.empty() &&
+      !writer.WritePicture(
+        mesh, skeleton->GetOutput(0), skeleton->GetOutput(2), options.PngOutput)) ||
+    !writer.Commit())
   {
     return ExitOutputFailed;
-  }
-  if (!options.PngOutput.empty())
-  {
-    std::string error;
-    if (!meshskeleton::WriteSkeletonView(mesh, skeleton->GetOutput(0), skeleton->GetOutput(2),
-          options.PngOutput, 1000, 800, error))
-    {
-      std::cerr << "mesh-skeleton: cannot write '" << options.PngOutput << "': " << error << "\n";
-      return ExitOutputFailed;
-    }
   }
 
   // Ends and junctions of the skeleton, and the stage times of its field data.

@@ -2,6 +2,7 @@
 # stages it depends on declared (as TTK's core/base modules), so that the build enforces the
 # layering: a core can include only the headers of the libraries it links.
 #
+#   IO (file parsing, on its own)
 #   Common ◄── Preparation
 #     ▲
 #   Geodesics ◄── Embedding ◄── Segmentation ◄── Skeleton ◄── Pipeline
@@ -26,10 +27,11 @@ function (meshskeleton_add_core_library stage)
 endfunction ()
 
 if (NOT TARGET MeshSkeletonCore)
-  foreach (_stage IN ITEMS Common Preparation Geodesics Embedding Segmentation Skeleton Pipeline)
+  foreach (_stage IN ITEMS Common IO Preparation Geodesics Embedding Segmentation Skeleton Pipeline)
     add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/${_stage}"
       "${CMAKE_CURRENT_BINARY_DIR}/${_stage}")
   endforeach ()
   add_library(MeshSkeletonCore INTERFACE)
-  target_link_libraries(MeshSkeletonCore INTERFACE MeshSkeletonPreparation MeshSkeletonPipeline)
+  target_link_libraries(MeshSkeletonCore INTERFACE MeshSkeletonIO MeshSkeletonPreparation
+    MeshSkeletonPipeline)
 endif ()

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshConversion.h"
 
+#include "PolyDataInputGate.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkPolyData.h"
@@ -21,6 +22,10 @@ bool ConvertToTriangleMesh(vtkPolyData* input, TriangleMesh& mesh, std::string& 
   if (input->GetNumberOfPoints() > std::numeric_limits<int>::max())
   {
     error = "The input mesh has more points than supported (2^31 - 1).";
+    return false;
+  }
+  if (!CheckPolyDataInput(input, error))
+  {
     return false;
   }
   if (input->GetNumberOfPolys() == 0 || input->GetNumberOfStrips() > 0 ||

@@ -2,9 +2,81 @@
 #include "SkeletonPipeline.h"
 
 #include "TriangleMesh.h"
+#include "UnitScale.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace meshskeleton
 {
+
+namespace
+{
+
+/// `mesh` with its coordinates multiplied by 2^`exponent`.
+TriangleMesh ScaledMesh(const TriangleMesh& mesh, int exponent)
+{
+  std::vector<Eigen::Vector3d> points = mesh.GetPoints();
+  for (Eigen::Vector3d& point : points)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      point[axis] = std::ldexp(point[axis], exponent);
+    }
+  }
+  return TriangleMesh(std::move(points), mesh.GetTriangles());
+}
+
+/// Multiplies every length that `result` holds by 2^`exponent`: positions, radii, geodesic
+/// levels and sums, the embedding, and the lengths of the figures.
+void ScaleLengths(SkeletonPipelineResult& result, int exponent)
+{
+  auto scale = [exponent](double& value) { value = std::ldexp(value, exponent); };
+  auto scaleAll = [&scale](auto& values)
+  {
+    for (auto& value : values)
+    {
+      scale(value);
+    }
+  };
+  auto scalePoints = [&scale](std::vector<Eigen::Vector3d>& points)
+  {
+    for (Eigen::Vector3d& point : points)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        scale(point[axis]);
+      }
+    }
+  };
+  SegmentationStageResult& segmentation = result.Segmentation;
+  for (Eigen::Index i = 0; i < segmentation.Embedding.size(); ++i)
+  {
+    scale(segmentation.Embedding.data()[i]);
+  }
+  scaleAll(segmentation.Segmentation.GeodesicSums);
+  scaleAll(segmentation.Segmentation.FeaturePointSums);
+  scale(segmentation.Segmentation.MirrorRadius);
+  scale(segmentation.Segmentation.NeighborhoodRadius);
+  SkeletonStageResult& skeleton = result.Skeleton;
+  for (BranchPolyline& branch : skeleton.Branches)
+  {
+    scalePoints(branch.Points);
+    scaleAll(branch.Radii);
+    scaleAll(branch.Levels);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      scale(branch.FeaturePointPosition[axis]);
+    }
+  }
+  scalePoints(skeleton.Core.Points);
+  scaleAll(skeleton.Core.Radii);
+  scalePoints(skeleton.Tree.Points);
+  scaleAll(skeleton.Tree.Radii);
+  scale(skeleton.TreeStatistics.TotalLength);
+}
+
+} // namespace
 
 std::vector<std::string> SkeletonPipelineResult::GetWarnings() const
 {
@@ -21,6 +93,23 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   const SkeletonPipelineParameters& parameters, const ParallelFor& parallelFor,
   const ProgressFunction& progress)
 {
+  // Scale-free (UnitScale.h): the stages run on the mesh scaled into [-1, 1], and the lengths of
+  // their results are mapped back.
+  double largestMagnitude = 0.0;
+  for (const Eigen::Vector3d& point : mesh.GetPoints())
+  {
+    largestMagnitude = std::max(largestMagnitude, point.cwiseAbs().maxCoeff());
+  }
+  const int exponent = UnitScaleExponent(largestMagnitude);
+  if (exponent != 0)
+  {
+    SkeletonPipelineResult result =
+      ComputeSkeletonPipeline(ScaledMesh(mesh, exponent), parameters, parallelFor, progress);
+    ScaleLengths(result, -exponent);
+    result.Segmentation.Solver.reset(); // It refers to the scaled mesh, gone here.
+    return result;
+  }
+
   SkeletonPipelineResult result;
   if (mesh.GetNumberOfVertices() < 4 || mesh.GetNumberOfTriangles() < 4)
   {
