@@ -186,29 +186,76 @@ vtkSmartPointer<vtkPoints> ScaledPoints(vtkPoints* points, int exponent)
   {
     return points;
   }
-  auto scaled = vtkSmartPointer<vtkPoints>::Take(points->NewInstance());
-  scaled->DeepCopy(points);
-  for (auto value : vtk::DataArrayValueRange(scaled->GetData()))
+  // A copy of the array itself: vtkPoints::DeepCopy would convert it to the points' own type.
+  auto coordinates = vtkSmartPointer<vtkDataArray>::Take(points->GetData()->NewInstance());
+  coordinates->DeepCopy(points->GetData());
+  for (auto value : vtk::DataArrayValueRange(coordinates))
   {
     value = std::ldexp(static_cast<double>(value), exponent);
   }
-  scaled->GetData()->Modified(); // The bounds that the copy cached are stale.
-  scaled->Modified();
-  return scaled;
+  vtkNew<vtkPoints> scaled;
+  scaled->SetData(coordinates);
+  return scaled.GetPointer();
 }
 
-/// The UnitScale.h exponent of the coordinates of `points`.
-int UnitScaleExponentOf(vtkPoints* points)
+/// The UnitScale.h exponent of the points that the polygons and strips of `input` use: a point
+/// that no surface cell uses is removed, and must not set the scale.
+int UnitScaleExponentOf(vtkPolyData* input)
 {
   double largestMagnitude = 0.0;
-  if (points)
+  vtkPoints* points = input->GetPoints();
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
   {
-    for (const auto value : vtk::DataArrayValueRange(points->GetData()))
+    for (const auto id : vtk::DataArrayValueRange<1>(cells->GetConnectivityArray()))
     {
-      largestMagnitude = std::max(largestMagnitude, std::abs(static_cast<double>(value)));
+      double point[3];
+      points->GetPoint(static_cast<vtkIdType>(id), point);
+      largestMagnitude =
+        std::max({ largestMagnitude, std::abs(point[0]), std::abs(point[1]), std::abs(point[2]) });
     }
   }
   return meshskeleton::UnitScaleExponent(largestMagnitude);
+}
+
+/// `surface` (triangles only) without the points that no triangle uses, with its point data; the
+/// triangles keep their order, the points theirs. A stray point far away (or made infinite by the
+/// scaling) would otherwise overflow the bounds the cleaning works in.
+vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
+{
+  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
+  vtkDataArray* connectivity = surface->GetPolys()->GetConnectivityArray();
+  std::vector<vtkIdType> newIds(static_cast<std::size_t>(numberOfPoints), -1);
+  for (const auto id : vtk::DataArrayValueRange<1>(connectivity))
+  {
+    newIds[static_cast<std::size_t>(id)] = 0;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataType(surface->GetPoints()->GetDataType());
+  vtkNew<vtkPolyData> compact;
+  compact->GetPointData()->CopyAllocate(surface->GetPointData(), numberOfPoints);
+  for (vtkIdType id = 0; id < numberOfPoints; ++id)
+  {
+    if (newIds[static_cast<std::size_t>(id)] == 0)
+    {
+      newIds[static_cast<std::size_t>(id)] = points->InsertNextPoint(surface->GetPoint(id));
+      compact->GetPointData()->CopyData(
+        surface->GetPointData(), id, newIds[static_cast<std::size_t>(id)]);
+    }
+  }
+  if (points->GetNumberOfPoints() == numberOfPoints)
+  {
+    return surface;
+  }
+  vtkNew<vtkCellArray> triangles;
+  triangles->DeepCopy(surface->GetPolys());
+  for (auto id : vtk::DataArrayValueRange<1>(triangles->GetConnectivityArray()))
+  {
+    id = newIds[static_cast<std::size_t>(id)];
+  }
+  compact->SetPoints(points);
+  compact->SetPolys(triangles);
+  compact->GetCellData()->PassData(surface->GetCellData());
+  return compact.GetPointer();
 }
 
 } // namespace
@@ -243,12 +290,11 @@ int vtkMeshPreparation::RequestData(
   }
   // Scale-free (UnitScale.h): the work is done on the points scaled into [-1, 1], so that tiny
   // areas do not underflow and huge bounds do not overflow; the output's points are mapped back.
-  const int exponent = UnitScaleExponentOf(input->GetPoints());
+  const int exponent = UnitScaleExponentOf(input);
   vtkNew<vtkPolyData> scaledInput;
   scaledInput->ShallowCopy(input);
   scaledInput->SetPoints(ScaledPoints(input->GetPoints(), exponent));
-
-  vtkSmartPointer<vtkPolyData> triangulated = TriangulateSurface(scaledInput);
+  vtkSmartPointer<vtkPolyData> triangulated = WithoutUnusedPoints(TriangulateSurface(scaledInput));
   this->UpdateProgress(0.3);
   if (this->GetAbortExecute())
   {

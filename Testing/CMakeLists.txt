@@ -152,8 +152,12 @@ meshskeleton_tool_test(SkeletonFastMarching 0
 meshskeleton_tool_test(SkeletonPicture 0
   ARGS "${_temp}/star5.off" --force --png "${_temp}/star5.png"
   STDOUT "wrote +[^\n]*star5.png")
+# Bad and awkward inputs (issue 17), each made by the test: exit status, one line, bounded memory.
+add_test(NAME MeshSkeleton.Tool.BadInputs
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadInputs.py" "${_tool}"
+    "${_temp}/bad-inputs" "${_temp}/star5.off")
 set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMarching
-  MeshSkeleton.Tool.SkeletonPicture PROPERTIES FIXTURES_REQUIRED star5)
+  MeshSkeleton.Tool.SkeletonPicture MeshSkeleton.Tool.BadInputs PROPERTIES FIXTURES_REQUIRED star5)
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)

@@ -27,26 +27,8 @@ MEMORY_ALLOWANCE_KB = 64 * 1024
 MEMORY_PER_FILE_BYTE = 4
 
 
-def run(tool, arguments, cwd):
-    """Exit status, stdout, stderr, peak RSS (kB) and seconds of one run (status None: timed out)."""
-    start = time.monotonic()
-    process = subprocess.Popen([tool] + arguments, cwd=cwd, stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE)
-    try:
-        stdout, stderr = process.communicate(timeout=TIMEOUT)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        stdout, stderr = process.communicate()
-        return None, stdout.decode(errors="replace"), stderr.decode(errors="replace"), 0, TIMEOUT
-    # communicate() reaped the child; its rusage is the children's maximum so far only when it is
-    # the largest, so measure it with wait4 instead: Popen is reaped by us through a second run.
-    seconds = time.monotonic() - start
-    return (process.returncode, stdout.decode(errors="replace"), stderr.decode(errors="replace"),
-            process.peak_rss, seconds)
-
-
 class MeasuredPopen(subprocess.Popen):
-    """Popen that keeps the peak resident memory of the child, from wait4."""
+    """Popen that keeps the peak resident memory (kB) of its child, from wait4."""
     peak_rss = 0
 
     def _try_wait(self, wait_flags):
@@ -59,7 +41,20 @@ class MeasuredPopen(subprocess.Popen):
         return pid, status
 
 
-subprocess.Popen = MeasuredPopen
+def run(tool, arguments, cwd):
+    """Exit status (None: timed out), stdout, stderr, peak RSS (kB) and seconds of one run."""
+    start = time.monotonic()
+    process = MeasuredPopen([tool] + arguments, cwd=cwd, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    try:
+        stdout, stderr = process.communicate(timeout=TIMEOUT)
+        code = process.returncode
+    except subprocess.TimeoutExpired:
+        process.kill()
+        stdout, stderr = process.communicate()
+        code = None
+    return (code, stdout.decode(errors="replace"), stderr.decode(errors="replace"),
+            process.peak_rss, time.monotonic() - start)
 
 
 def icosphere(subdivisions, scale=1.0):
@@ -180,8 +175,8 @@ def cases(star):
          r"one\.off: no skeleton: ", None),
         ("300 tetrahedra", 8, "many.off", off_text(many, many_faces), [], 1,
          r"many\.off: no skeleton: ", None),
-        ("100-gon prism", 8, "prism.off", off_text(prism, prism_faces), [], 1,
-         r"prism\.off: no skeleton: ", None),
+        ("100-gon prism", 8, "prism.off", off_text(prism, prism_faces), [], 0, None,
+         r"skeleton points +[1-9]"),
         ("OBJ bad number", 9, "abc.obj", CUBE_OBJ.replace("v 1 0 0", "v 1 abc 5"), [], 1,
          r"abc\.obj, line 2: vertex coordinate 'abc' is not a finite number", None),
         ("STL cut short", 9, "cut.stl", binary_stl([[TET_POINTS[i] for i in f]

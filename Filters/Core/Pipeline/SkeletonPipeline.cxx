@@ -28,7 +28,7 @@ TriangleMesh ScaledMesh(const TriangleMesh& mesh, int exponent)
 }
 
 /// Multiplies every length that `result` holds by 2^`exponent`: positions, radii, geodesic
-/// levels and sums, the embedding, and the lengths of the figures.
+/// levels, the embedding and its mirror, and the lengths of the figures.
 void ScaleLengths(SkeletonPipelineResult& result, int exponent)
 {
   auto scale = [exponent](double& value) { value = std::ldexp(value, exponent); };
@@ -54,8 +54,11 @@ void ScaleLengths(SkeletonPipelineResult& result, int exponent)
   {
     scale(segmentation.Embedding.data()[i]);
   }
-  scaleAll(segmentation.Segmentation.GeodesicSums);
-  scaleAll(segmentation.Segmentation.FeaturePointSums);
+  // The geodesic sums are normalized: they have no unit to map back.
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    scale(segmentation.Segmentation.MirrorCenter[axis]);
+  }
   scale(segmentation.Segmentation.MirrorRadius);
   scale(segmentation.Segmentation.NeighborhoodRadius);
   SkeletonStageResult& skeleton = result.Skeleton;
