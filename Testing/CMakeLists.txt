@@ -40,6 +40,11 @@ if (MESHSKELETON_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonImport.py" "${_data}")
   set_tests_properties(MeshSkeleton.PythonImport PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
+  # A broken vtkPolyData from Python: a VTK error and empty outputs, never a dead interpreter.
+  add_test(NAME MeshSkeleton.PythonBadPolyData
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadPolyData.py")
+  set_tests_properties(MeshSkeleton.PythonBadPolyData PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
   add_test(NAME MeshSkeleton.PythonMDSEmbedding
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestMDSEmbedding.py"
       "${MESHSKELETON_SHARED_DATA_DIR}")
