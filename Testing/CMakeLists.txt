@@ -33,6 +33,7 @@ message(STATUS "MeshSkeleton image tests render: ${_render_mode}")
 add_subdirectory(Support)
 add_subdirectory(Core)
 add_subdirectory(Cxx)
+add_subdirectory(Fuzz)
 
 # ---- Python: the package in /usr/bin/python3, the plugin in pvbatch -------------------------
 if (MESHSKELETON_WRAP_PYTHON)
