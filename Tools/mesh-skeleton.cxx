@@ -4,6 +4,7 @@
 #include "OutputFile.h"
 #include "SkeletonView.h"
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -513,8 +514,13 @@ public:
     this->Errors->Clear();
     if (!writer->Write() || this->Errors->HasError())
     {
-      return this->Fail(
-        target, this->Errors->HasError() ? this->Errors->GetErrorMessage() : "the writer failed");
+      // The writer's error code says why (out of disk space, say); its executive only that it
+      // failed.
+      const unsigned long code = writer->GetErrorCode();
+      return this->Fail(target,
+        code != vtkErrorCode::NoError ? vtkErrorCode::GetStringFromErrorCode(code)
+          : this->Errors->HasError()  ? this->Errors->GetErrorMessage()
+                                      : "the writer failed");
     }
     return true;
   }

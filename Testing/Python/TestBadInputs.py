@@ -12,7 +12,9 @@ import math
 import os
 import random
 import re
+import resource
 import shutil
+import signal
 import struct
 import subprocess
 import sys
@@ -41,11 +43,18 @@ class MeasuredPopen(subprocess.Popen):
         return pid, status
 
 
-def run(tool, arguments, cwd):
+def limit_file_size():
+    """In the child: files cannot grow past 4 kB, and writing more fails instead of killing."""
+    resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+
+
+def run(tool, arguments, cwd, small_files=False):
     """Exit status (None: timed out), stdout, stderr, peak RSS (kB) and seconds of one run."""
     start = time.monotonic()
     process = MeasuredPopen([tool] + arguments, cwd=cwd, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE)
+                            stderr=subprocess.PIPE,
+                            preexec_fn=limit_file_size if small_files else None)
     try:
         stdout, stderr = process.communicate(timeout=TIMEOUT)
         code = process.returncode
@@ -213,6 +222,8 @@ def cases(star):
         ("scale 1e120", 15, "star-large.off", star_text, ["--json"], 0, None, "STAR"),
         ("not a PLY file", 16, "text.ply", "hello\n", [], 1,
          r"text\.ply: not a PLY file", None),
+        ("write failure (file size limit)", 16, "star.off", star_text,
+         ["--segmentation", "seg.vtp", "--force"], 4, r"cannot write 'seg\.vtp': ", "SMALL"),
         ("FIFO", 17, "fifo.off", "FIFO", [], 1, r"fifo\.off: a FIFO, not a mesh file", None),
         ("vertex count past int", 0, "oom.off", "OFF\n3000000000 1 0\n", [], 1,
          r"oom\.off, line 2: the vertex count 3000000000 exceeds the supported maximum", None),
@@ -273,14 +284,14 @@ def main():
     failures = []
     rows = []
     for name, item, file_name, content, extra, status, pattern, check in cases(star):
-        for p in ("p.vtp", "X.vtp", "s.vtp"):
+        for p in ("p.vtp", "X.vtp", "s.vtp", "seg.vtp"):
             if os.path.exists(os.path.join(work, p)):
                 os.remove(os.path.join(work, p))
         results = []
         for tool in tools:
             path = make_file(work, file_name, content, star_text)
             size = os.path.getsize(path) if os.path.isfile(path) else 0
-            results.append(run(tool, [file_name] + extra, work) + (size,))
+            results.append(run(tool, [file_name] + extra, work, check == "SMALL") + (size,))
         if table:
             row = [str(item), name]
             for code, stdout, stderr, rss, seconds, size in results:
@@ -308,6 +319,9 @@ def main():
                 reference = skeleton_figures(run(tools[0], [star, "--json"], work)[1])
             if code == 0 and skeleton_figures(stdout) != reference:
                 problems.append("skeleton %s, unscaled %s" % (skeleton_figures(stdout), reference))
+        elif check == "SMALL":
+            if [name for name in os.listdir(work) if name.startswith(("seg.vtp", ".seg.vtp"))]:
+                problems.append("seg.vtp or its temporary file was left behind")
         elif check and check.startswith("absent:"):
             if os.path.exists(os.path.join(work, check[7:])):
                 problems.append("%s was left behind" % check[7:])
