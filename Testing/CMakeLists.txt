@@ -173,9 +173,10 @@ meshskeleton_tool_test(KeepsExistingOutput 2
   STDERR "exists; pass --force" UNCHANGED "${_temp}/existing.vtp")
 meshskeleton_tool_test(WritesPrepared 0
   ARGS "${_data}/cube-awkward.off" --report-only --prepared "${_temp}/prepared-cube.vtp" --force)
-meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"
-  STDERR "exceeds the supported maximum"
-  REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off")
+# The header of ../shared's broken/OutOfMemory.off, written here so that a plain clone runs it.
+file(WRITE "${_temp}/out-of-memory.off" "OFF\n353535235358 3535 0\n0 0 0\n")
+meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${_temp}/out-of-memory.off"
+  STDERR "exceeds the supported maximum")
 meshskeleton_tool_test(OpenSurface 0 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json
   STDOUT "\"boundary_loops\": 1"
   REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl")

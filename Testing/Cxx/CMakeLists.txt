@@ -31,7 +31,7 @@ target_link_libraries(MeshSkeletonCxxTests PRIVATE
 vtk_module_autoinit(TARGETS MeshSkeletonCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 add_test(NAME MeshSkeleton.OFFReader
-  COMMAND MeshSkeletonCxxTests TestOFFReader "${_data}" "${_temp}" "${MESHSKELETON_SHARED_DATA_DIR}")
+  COMMAND MeshSkeletonCxxTests TestOFFReader "${_data}" "${_temp}")
 add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMeshPreparation)
 add_test(NAME MeshSkeleton.MeshGeodesicDistance COMMAND MeshSkeletonCxxTests TestMeshGeodesicDistance)
 add_test(NAME MeshSkeleton.MDSEmbedding COMMAND MeshSkeletonCxxTests TestMDSEmbedding)
@@ -54,7 +54,6 @@ set_tests_properties(MeshSkeleton.SkeletonRendering.Synthetic MeshSkeleton.Skele
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")
-set_tests_properties(MeshSkeleton.OFFReader PROPERTIES SKIP_RETURN_CODE 125)
 set_tests_properties(MeshSkeleton.MeshRendering PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering
   RESOURCE_LOCK xdisplay)
 

@@ -58,14 +58,13 @@ long PeakResidentKilobytes()
 
 int TestOFFReader(int argc, char* argv[])
 {
-  if (argc < 4)
+  if (argc < 3)
   {
-    std::cerr << "usage: TestOFFReader DATA_DIR TEMP_DIR SHARED_DATA_DIR\n";
+    std::cerr << "usage: TestOFFReader DATA_DIR TEMP_DIR\n";
     return EXIT_FAILURE;
   }
   const std::string dataDir = argv[1];
   const std::string tempDir = argv[2];
-  const std::string sharedDir = argv[3];
   meshskeleton::testing::Checker check("TestOFFReader");
 
   // Good and awkward files.
@@ -172,22 +171,16 @@ int TestOFFReader(int argc, char* argv[])
       "missing file", missing.Error.find("Cannot open") != std::string::npos, missing.Error);
   }
 
-  // The header of OutOfMemory.off claims 353,535,235,358 vertices: refused before allocating.
-  const std::string outOfMemory = sharedDir + "/broken/OutOfMemory.off";
-  if (check.HasFailures())
-  {
-    return check.Result(); // A skip below must not hide these.
-  }
-  if (!meshskeleton::testing::RequireSharedFile(outOfMemory))
-  {
-    return check.Result();
-  }
+  // A header that claims 353,535,235,358 vertices, as ../shared's broken/out-of-memory.off does,
+  // made here so that a plain clone runs it: refused before allocating.
+  const std::string outOfMemory =
+    write("out-of-memory.off", "OFF\n353535235358 3535 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   const long before = PeakResidentKilobytes();
   const ReadResult huge = Read(outOfMemory);
   const long growth = PeakResidentKilobytes() - before;
-  check.True("OutOfMemory.off refused", !huge.Error.empty() && huge.Points == 0, huge.Error);
-  std::cout << "OutOfMemory.off: peak resident memory grew by " << growth << " KiB\n";
-  check.True("OutOfMemory.off: peak memory grows by less than 16 MiB", growth < 16 * 1024,
+  check.True("out-of-memory.off refused", !huge.Error.empty() && huge.Points == 0, huge.Error);
+  std::cout << "out-of-memory.off: peak resident memory grew by " << growth << " KiB\n";
+  check.True("out-of-memory.off: peak memory grows by less than 16 MiB", growth < 16 * 1024,
     std::to_string(growth) + " KiB");
   return check.Result();
 }
