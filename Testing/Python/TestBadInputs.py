@@ -29,20 +29,6 @@ MEMORY_ALLOWANCE_KB = 64 * 1024
 MEMORY_PER_FILE_BYTE = 4
 
 
-class MeasuredPopen(subprocess.Popen):
-    """Popen that keeps the peak resident memory (kB) of its child, from wait4."""
-    peak_rss = 0
-
-    def _try_wait(self, wait_flags):
-        try:
-            pid, status, usage = os.wait4(self.pid, wait_flags)
-        except ChildProcessError:
-            return self.pid, 0
-        if pid == self.pid:
-            self.peak_rss = usage.ru_maxrss
-        return pid, status
-
-
 def limit_file_size():
     """In the child: files cannot grow past 4 kB, and writing more fails instead of killing."""
     resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
@@ -50,11 +36,14 @@ def limit_file_size():
 
 
 def run(tool, arguments, cwd, small_files=False):
-    """Exit status (None: timed out), stdout, stderr, peak RSS (kB) and seconds of one run."""
+    """Exit status (negative: the signal; None: timed out), stdout, stderr, peak RSS (kB) and
+    seconds of one run. GNU time measures the memory: a child forked from this process would
+    count this process's own memory in its peak (Linux keeps it across exec)."""
     start = time.monotonic()
-    process = MeasuredPopen([tool] + arguments, cwd=cwd, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE,
-                            preexec_fn=limit_file_size if small_files else None)
+    measure = os.path.abspath(os.path.join(cwd, ".time"))
+    process = subprocess.Popen(["/usr/bin/time", "-o", measure, "-f", "%M", tool] + arguments,
+                               cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               preexec_fn=limit_file_size if small_files else None)
     try:
         stdout, stderr = process.communicate(timeout=TIMEOUT)
         code = process.returncode
@@ -62,8 +51,17 @@ def run(tool, arguments, cwd, small_files=False):
         process.kill()
         stdout, stderr = process.communicate()
         code = None
-    return (code, stdout.decode(errors="replace"), stderr.decode(errors="replace"),
-            process.peak_rss, time.monotonic() - start)
+    rss = 0
+    if os.path.exists(measure):
+        for line in open(measure).read().split("\n"):
+            signal_match = re.match(r"Command terminated by signal (\d+)", line)
+            if signal_match:
+                code = -int(signal_match.group(1))
+            elif line.strip().isdigit():
+                rss = int(line)
+        os.remove(measure)
+    return (code, stdout.decode(errors="replace"), stderr.decode(errors="replace"), rss,
+            time.monotonic() - start)
 
 
 def icosphere(subdivisions, scale=1.0):
@@ -284,11 +282,11 @@ def main():
     failures = []
     rows = []
     for name, item, file_name, content, extra, status, pattern, check in cases(star):
-        for p in ("p.vtp", "X.vtp", "s.vtp", "seg.vtp"):
-            if os.path.exists(os.path.join(work, p)):
-                os.remove(os.path.join(work, p))
         results = []
         for tool in tools:
+            for output in ("p.vtp", "X.vtp", "s.vtp", "seg.vtp"):
+                if os.path.exists(os.path.join(work, output)):
+                    os.remove(os.path.join(work, output))
             path = make_file(work, file_name, content, star_text)
             size = os.path.getsize(path) if os.path.isfile(path) else 0
             results.append(run(tool, [file_name] + extra, work, check == "SMALL") + (size,))
