@@ -14,14 +14,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     return 0;
   }
-  static const char* const names[] = { "fuzz.off", "fuzz.obj", "fuzz.ply", "fuzz.stl",
-    "fuzz.vtk" };
+  static const char* const names[] = { "fuzz.off", "fuzz.obj", "fuzz.ply", "fuzz.stl", "fuzz.vtk" };
   const std::string name = names[data[0] % 5];
   const meshskeleton::MeshFileFormat format = meshskeleton::FindMeshFileFormat(name);
   meshskeleton::PolygonMesh mesh;
   std::string error;
-  const bool parsed = meshskeleton::ParseMeshFile(format,
-    std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1), name, mesh, error);
+  const bool parsed = meshskeleton::ParseMeshFile(
+    format, std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1), name, mesh, error);
   meshskeleton::CheckParse(parsed, mesh, error);
   return 0;
 }

@@ -26,8 +26,8 @@ namespace
 {
 
 /// The octahedron, each triangle split in four `levels` times, its vertices on the unit sphere.
-void Octasphere(int levels, std::vector<Eigen::Vector3d>& points,
-  std::vector<std::array<int, 3>>& triangles)
+void Octasphere(
+  int levels, std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& triangles)
 {
   points = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
   triangles = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 },
