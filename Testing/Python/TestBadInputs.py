@@ -43,12 +43,13 @@ def run(tool, arguments, cwd, small_files=False):
     measure = os.path.abspath(os.path.join(cwd, ".time"))
     process = subprocess.Popen(["/usr/bin/time", "-o", measure, "-f", "%M", tool] + arguments,
                                cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               preexec_fn=limit_file_size if small_files else None)
+                               preexec_fn=limit_file_size if small_files else None,
+                               start_new_session=True)
     try:
         stdout, stderr = process.communicate(timeout=TIMEOUT)
         code = process.returncode
     except subprocess.TimeoutExpired:
-        process.kill()
+        os.killpg(process.pid, signal.SIGKILL)  # GNU time and the tool under it
         stdout, stderr = process.communicate()
         code = None
     rss = 0
