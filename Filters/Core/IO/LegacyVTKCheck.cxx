@@ -64,7 +64,7 @@ public:
   {
   }
 
-  void SetPosition(std::size_t position) { this->Position = position; }
+  void SetPosition(std::size_t position) { this->Position = std::min(position, this->Text.size()); }
   void SetBinary(bool binary) { this->BinaryBlocks = binary; }
   bool IsBinary() const { return this->BinaryBlocks; }
 
@@ -167,8 +167,9 @@ bool CheckLegacyVTK(std::string_view text, const std::string& fileName, std::str
     return fail("not a legacy VTK file: it does not start with '# vtk DataFile Version'.");
   }
   const double version = tokens.size() >= 5 ? std::atof(std::string(tokens[4]).c_str()) : 0.0;
-  std::size_t titleEnd = text.find('\n');
-  titleEnd = titleEnd == std::string_view::npos ? text.size() : text.find('\n', titleEnd + 1);
+  const std::size_t versionEnd = text.find('\n');
+  const std::size_t titleEnd =
+    versionEnd == std::string_view::npos ? versionEnd : text.find('\n', versionEnd + 1);
   if (titleEnd == std::string_view::npos)
   {
     return fail("the file ends inside its header.");
