@@ -308,6 +308,7 @@ def main():
         if status != 0:
             if stderr.count("\n") != 1:
                 problems.append("%d lines on stderr, expected 1" % stderr.count("\n"))
+        if status in (1, 2):  # refused, or stopped before computing: bounded by the file
             limit = baseline + MEMORY_ALLOWANCE_KB + MEMORY_PER_FILE_BYTE * size // 1024
             if rss > limit:
                 problems.append("peak RSS %d kB, more than %d kB" % (rss, limit))
