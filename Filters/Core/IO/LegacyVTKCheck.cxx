@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -21,6 +22,14 @@ std::string Lower(std::string_view text)
   std::transform(lower.begin(), lower.end(), lower.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return lower;
+}
+
+/// `value`, a count that may exceed any integer type, as decimal text.
+std::string Figure(double value)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.0f", value);
+  return text;
 }
 
 /// Bytes per binary value of a legacy type name; 0 for `bit` (packed), -1 when unknown.
@@ -111,9 +120,8 @@ public:
       const std::size_t left = this->Text.size() - this->Position;
       if (!(bytes <= static_cast<double>(left)))
       {
-        error = what + " declares " + std::to_string(static_cast<long long>(count)) + " values (" +
-          std::to_string(static_cast<long long>(bytes)) + " bytes), more than the " +
-          std::to_string(left) + " bytes left in the file.";
+        error = what + " declares " + Figure(count) + " values (" + Figure(bytes) +
+          " bytes), more than the " + std::to_string(left) + " bytes left in the file.";
         return false;
       }
       this->Position += static_cast<std::size_t>(bytes);
@@ -121,8 +129,8 @@ public:
     }
     if (!(2.0 * count <= static_cast<double>(remaining) + 1.0))
     {
-      error = what + " declares " + std::to_string(static_cast<long long>(count)) +
-        " values, more than the " + std::to_string(remaining) + " bytes left in the file hold.";
+      error = what + " declares " + Figure(count) + " values, more than the " +
+        std::to_string(remaining) + " bytes left in the file hold.";
       return false;
     }
     for (long long i = 0; i < static_cast<long long>(count); ++i)
@@ -131,8 +139,8 @@ public:
       double value = 0.0;
       if (token.empty())
       {
-        error = "the file ends after " + std::to_string(i) + " of the " +
-          std::to_string(static_cast<long long>(count)) + " values of " + what + ".";
+        error = "the file ends after " + std::to_string(i) + " of the " + Figure(count) +
+          " values of " + what + ".";
         return false;
       }
       if (!ParseFiniteDouble(token, value))

@@ -385,7 +385,17 @@ bool ParsePLY(
         }
         if (!type.Floating)
         {
+          // Within the declared type, so that counts and indices convert back exactly.
+          const double bits = 8.0 * static_cast<double>(type.Size);
+          const double lowest = type.Signed ? -std::ldexp(1.0, static_cast<int>(bits) - 1) : 0.0;
+          const double highest = std::ldexp(1.0, static_cast<int>(bits) - (type.Signed ? 1 : 0));
           value = static_cast<double>(integer);
+          if (value < lowest || value >= highest)
+          {
+            return failHere("'" + std::string(Excerpt(tokens[token])) +
+              "' is out of the range of "
+              "its type.");
+          }
         }
         ++token;
         return true;
@@ -442,8 +452,11 @@ bool ParsePLY(
           }
           if (indices)
           {
-            if (property.Type.Floating || value < 0 ||
-              value >= static_cast<double>(numberOfVertices))
+            if (property.Type.Floating)
+            {
+              return failHere("the vertex indices of '" + property.Name + "' are not integers.");
+            }
+            if (value < 0 || value >= static_cast<double>(numberOfVertices))
             {
               return failHere("vertex index " + std::to_string(static_cast<long long>(value)) +
                 " is out of range [0, " + std::to_string(numberOfVertices) + ").");
