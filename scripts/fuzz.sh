@@ -16,10 +16,11 @@ LAUNCHER=()
 if command -v ccache > /dev/null; then
   LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
+mkdir -p "$BUILD"
 cmake -S "$MESHSKELETON_ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release \
   -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   "${LAUNCHER[@]}" "-DCMAKE_C_FLAGS=$FLAGS" "-DCMAKE_CXX_FLAGS=$FLAGS" \
-  -DMESHSKELETON_BUILD_FUZZERS=ON > "$BUILD.configure.log"
+  -DMESHSKELETON_BUILD_FUZZERS=ON > "$BUILD/configure.log"
 HARNESSES=(OFFParser MeshFileParser Pipeline)
 cmake --build "$BUILD" --parallel "$(nproc)" --target "${HARNESSES[@]/#/Fuzz}"
 
