@@ -510,9 +510,11 @@ void TestParallelForIndependence(testing::Checker& check)
   {
     const Eigen::MatrixX3d truth = MakeRandomConfiguration(count, 3);
     // Not Euclidean (squared distances), so the refinement has work to do.
-    DistanceRowFunction distorted = [&](int source, double* row)
+    // A copy: a structured binding cannot be captured before C++20 (clang refuses it).
+    const int size = count;
+    DistanceRowFunction distorted = [&truth, size](int source, double* row)
     {
-      for (int i = 0; i < count; ++i)
+      for (int i = 0; i < size; ++i)
       {
         row[i] = (truth.row(i) - truth.row(source)).squaredNorm();
       }
