@@ -44,6 +44,8 @@ set(_meshskeleton_private_classes
   MeshConversion
   ParameterMapping
   PartContact
+  PolyDataInputGate
+  PolygonMeshConversion
   SegmentationArrays
   SegmentationFigures
   SegmentationTransfer

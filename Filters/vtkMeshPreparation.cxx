@@ -5,11 +5,13 @@
 #include "DroppedTriangles.h"
 #include "MeshConversion.h"
 #include "MeshTopology.h"
+#include "PolyDataInputGate.h"
 #include "PreparationParameters.h"
 #include "RepairParameters.h"
 #include "SurfaceRepair.h"
 #include "Timer.h"
 #include "TriangleOrientation.h"
+#include "UnitScale.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
@@ -27,6 +29,7 @@
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -205,6 +208,86 @@ bool MayNeedRepair(const meshskeleton::MeshTopology& topology, vtkIdType vertice
       vertices < parameters.MinimumPartVertices);
 }
 
+/// A copy of `points` with its coordinates multiplied by 2^`exponent` (UnitScale.h), in their
+/// own precision; with exponent 0, `points` itself.
+vtkSmartPointer<vtkPoints> ScaledPoints(vtkPoints* points, int exponent)
+{
+  if (exponent == 0 || !points)
+  {
+    return points;
+  }
+  // A copy of the array itself: vtkPoints::DeepCopy would convert it to the points' own type.
+  auto coordinates = vtkSmartPointer<vtkDataArray>::Take(points->GetData()->NewInstance());
+  coordinates->DeepCopy(points->GetData());
+  for (auto value : vtk::DataArrayValueRange(coordinates))
+  {
+    value = std::ldexp(static_cast<double>(value), exponent);
+  }
+  vtkNew<vtkPoints> scaled;
+  scaled->SetData(coordinates);
+  return scaled.GetPointer();
+}
+
+/// The UnitScale.h exponent of the points that the polygons and strips of `input` use: a point
+/// that no surface cell uses is removed, and must not set the scale.
+int UnitScaleExponentOf(vtkPolyData* input)
+{
+  double largestMagnitude = 0.0;
+  vtkPoints* points = input->GetPoints();
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    for (const auto id : vtk::DataArrayValueRange<1>(cells->GetConnectivityArray()))
+    {
+      double point[3];
+      points->GetPoint(static_cast<vtkIdType>(id), point);
+      largestMagnitude =
+        std::max({ largestMagnitude, std::abs(point[0]), std::abs(point[1]), std::abs(point[2]) });
+    }
+  }
+  return meshskeleton::UnitScaleExponent(largestMagnitude);
+}
+
+/// `surface` (triangles only) without the points that no triangle uses, with its point data; the
+/// triangles keep their order, the points theirs. A stray point far away (or made infinite by the
+/// scaling) would otherwise overflow the bounds the cleaning works in.
+vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
+{
+  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
+  vtkDataArray* connectivity = surface->GetPolys()->GetConnectivityArray();
+  std::vector<vtkIdType> newIds(static_cast<std::size_t>(numberOfPoints), -1);
+  for (const auto id : vtk::DataArrayValueRange<1>(connectivity))
+  {
+    newIds[static_cast<std::size_t>(id)] = 0;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataType(surface->GetPoints()->GetDataType());
+  vtkNew<vtkPolyData> compact;
+  compact->GetPointData()->CopyAllocate(surface->GetPointData(), numberOfPoints);
+  for (vtkIdType id = 0; id < numberOfPoints; ++id)
+  {
+    if (newIds[static_cast<std::size_t>(id)] == 0)
+    {
+      newIds[static_cast<std::size_t>(id)] = points->InsertNextPoint(surface->GetPoint(id));
+      compact->GetPointData()->CopyData(
+        surface->GetPointData(), id, newIds[static_cast<std::size_t>(id)]);
+    }
+  }
+  if (points->GetNumberOfPoints() == numberOfPoints)
+  {
+    return surface;
+  }
+  vtkNew<vtkCellArray> triangles;
+  triangles->DeepCopy(surface->GetPolys());
+  for (auto id : vtk::DataArrayValueRange<1>(triangles->GetConnectivityArray()))
+  {
+    id = newIds[static_cast<std::size_t>(id)];
+  }
+  compact->SetPoints(points);
+  compact->SetPolys(triangles);
+  compact->GetCellData()->PassData(surface->GetCellData());
+  return compact.GetPointer();
+}
+
 } // namespace
 
 bool vtkMeshPreparation::RepairOutput(
@@ -281,19 +364,19 @@ int vtkMeshPreparation::RequestData(
     vtkErrorMacro(<< "The input has no polygons: a surface mesh is needed.");
     return 0;
   }
-  if (vtkDataArray* coordinates = input->GetPoints()->GetData())
+  std::string error;
+  if (!meshskeleton::CheckPolyDataInput(input, error))
   {
-    for (const auto value : vtk::DataArrayValueRange(coordinates))
-    {
-      if (!std::isfinite(static_cast<double>(value)))
-      {
-        vtkErrorMacro(<< "The input has a point with a NaN or infinite coordinate.");
-        return 0;
-      }
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
-
-  vtkSmartPointer<vtkPolyData> triangulated = TriangulateSurface(input);
+  // Scale-free (UnitScale.h): the work is done on the points scaled into [-1, 1], so that tiny
+  // areas do not underflow and huge bounds do not overflow; the output's points are mapped back.
+  const int exponent = UnitScaleExponentOf(input);
+  vtkNew<vtkPolyData> scaledInput;
+  scaledInput->ShallowCopy(input);
+  scaledInput->SetPoints(ScaledPoints(input->GetPoints(), exponent));
+  vtkSmartPointer<vtkPolyData> triangulated = WithoutUnusedPoints(TriangulateSurface(scaledInput));
   this->UpdateProgress(0.3);
   if (this->GetAbortExecute())
   {
@@ -367,6 +450,7 @@ int vtkMeshPreparation::RequestData(
   this->NumberOfReorientedTriangles = orientation.NumberOfReorientedTriangles;
 
   output->ShallowCopy(prepared);
+  output->SetPoints(ScaledPoints(prepared->GetPoints(), -exponent));
   if (orientation.CornersChanged)
   {
     vtkNew<vtkCellArray> oriented;

@@ -33,12 +33,18 @@ message(STATUS "MeshSkeleton image tests render: ${_render_mode}")
 add_subdirectory(Support)
 add_subdirectory(Core)
 add_subdirectory(Cxx)
+add_subdirectory(Fuzz)
 
 # ---- Python: the package in /usr/bin/python3, the plugin in pvbatch -------------------------
 if (MESHSKELETON_WRAP_PYTHON)
   add_test(NAME MeshSkeleton.PythonImport
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonImport.py" "${_data}")
   set_tests_properties(MeshSkeleton.PythonImport PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
+  # A broken vtkPolyData from Python: a VTK error and empty outputs, never a dead interpreter.
+  add_test(NAME MeshSkeleton.PythonBadPolyData
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadPolyData.py")
+  set_tests_properties(MeshSkeleton.PythonBadPolyData PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MESHSKELETON_PYTHON_DESTINATION}")
   add_test(NAME MeshSkeleton.PythonMDSEmbedding
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestMDSEmbedding.py"
@@ -185,9 +191,13 @@ meshskeleton_tool_test(SkeletonFormatCSV 0
   STDOUT "wrote +[^\n]*star5-tool.txt")
 meshskeleton_tool_test(BadFormat 2 ARGS "${_data}/cube-awkward.off" --format obj
   STDERR "--format takes vtp, swc, tgf, json or csv, not 'obj'")
+# Bad and awkward inputs (issue 17), each made by the test: exit status, one line, bounded memory.
+add_test(NAME MeshSkeleton.Tool.BadInputs
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadInputs.py" "${_tool}"
+    "${_temp}/bad-inputs" "${_temp}/star5.off")
 set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMarching
-  MeshSkeleton.Tool.SkeletonPicture
-  MeshSkeleton.Tool.SkeletonSWC MeshSkeleton.Tool.SkeletonFormatCSV PROPERTIES FIXTURES_REQUIRED star5)
+  MeshSkeleton.Tool.SkeletonPicture MeshSkeleton.Tool.SkeletonSWC MeshSkeleton.Tool.SkeletonFormatCSV
+  MeshSkeleton.Tool.BadInputs PROPERTIES FIXTURES_REQUIRED star5)
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)
@@ -222,10 +232,11 @@ file(WRITE "${_temp}/kept-edges.csv" "keep me")
 meshskeleton_tool_test(KeepsExistingEdges 2 ARGS "${_data}/cube-awkward.off" -o "${_temp}/kept.csv"
   STDERR "kept-edges.csv' exists. pass --force" UNCHANGED "${_temp}/kept-edges.csv")
 meshskeleton_tool_test(WritesPrepared 0
-  ARGS "${_data}/cube-awkward.off" --prepared "${_temp}/prepared-cube.vtp" --force)
-meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off"
-  STDERR "exceeds the supported maximum"
-  REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/OutOfMemory.off")
+  ARGS "${_data}/cube-awkward.off" --report-only --prepared "${_temp}/prepared-cube.vtp" --force)
+# The header of ../shared's broken/OutOfMemory.off, written here so that a plain clone runs it.
+file(WRITE "${_temp}/out-of-memory.off" "OFF\n353535235358 3535 0\n0 0 0\n")
+meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${_temp}/out-of-memory.off"
+  STDERR "exceeds the supported maximum")
 meshskeleton_tool_test(OpenSurface 0 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json
   STDOUT "\"boundary_loops\": 1"
   REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl")

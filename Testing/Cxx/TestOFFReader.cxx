@@ -58,14 +58,13 @@ long PeakResidentKilobytes()
 
 int TestOFFReader(int argc, char* argv[])
 {
-  if (argc < 4)
+  if (argc < 3)
   {
-    std::cerr << "usage: TestOFFReader DATA_DIR TEMP_DIR SHARED_DATA_DIR\n";
+    std::cerr << "usage: TestOFFReader DATA_DIR TEMP_DIR\n";
     return EXIT_FAILURE;
   }
   const std::string dataDir = argv[1];
   const std::string tempDir = argv[2];
-  const std::string sharedDir = argv[3];
   meshskeleton::testing::Checker check("TestOFFReader");
 
   // Good and awkward files.
@@ -126,21 +125,22 @@ int TestOFFReader(int argc, char* argv[])
     { "one-count.off", "OFF\n3\n", "line 2: expected the counts" },
     { "negative.off", "OFF\n-3 1 0\n", "line 2: negative" },
     { "fractional.off", "OFF\n3.5 1 0\n", "line 2: the counts '3.5 1' are not integers" },
-    { "absurd.off", "OFF\n100000000 200000000 0\n0 0 0\n", "more than the remaining" },
+    { "absurd.off", "OFF\n100000000 200000000 0\n0 0 0\n",
+      "the file ends after 1 of 100000000 vertices" },
     { "short-vertices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n# padding past the size check\n",
       "ends after 2 of 3 vertices" },
     { "short-faces.off",
       "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n# padding past the size check\n",
       "ends after 1 of 2 faces" },
     { "non-numeric.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n",
-      "line 4: 'x' is not a number" },
+      "line 4: vertex coordinate 'x' is not a finite number" },
     { "nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n",
-      "line 4: vertex coordinate 'nan' is not finite" },
+      "line 4: vertex coordinate 'nan' is not a finite number" },
     { "inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 -inf 0\n3 0 1 2\n",
       "line 5: vertex coordinate '-inf'" },
     { "two-coordinates.off",
       "OFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n3 0 1 2\n# padding past the size check\n",
-      "line 3: a vertex needs 3" },
+      "line 3: vertex 0 has 2 values, not 3" },
     { "index-range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
       "line 6: vertex index 3 is out of range" },
     { "negative-index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n",
@@ -171,22 +171,16 @@ int TestOFFReader(int argc, char* argv[])
       "missing file", missing.Error.find("Cannot open") != std::string::npos, missing.Error);
   }
 
-  // The header of OutOfMemory.off claims 353,535,235,358 vertices: refused before allocating.
-  const std::string outOfMemory = sharedDir + "/broken/OutOfMemory.off";
-  if (check.HasFailures())
-  {
-    return check.Result(); // A skip below must not hide these.
-  }
-  if (!meshskeleton::testing::RequireSharedFile(outOfMemory))
-  {
-    return check.Result();
-  }
+  // A header that claims 353,535,235,358 vertices, as ../shared's broken/out-of-memory.off does,
+  // made here so that a plain clone runs it: refused before allocating.
+  const std::string outOfMemory =
+    write("out-of-memory.off", "OFF\n353535235358 3535 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   const long before = PeakResidentKilobytes();
   const ReadResult huge = Read(outOfMemory);
   const long growth = PeakResidentKilobytes() - before;
-  check.True("OutOfMemory.off refused", !huge.Error.empty() && huge.Points == 0, huge.Error);
-  std::cout << "OutOfMemory.off: peak resident memory grew by " << growth << " KiB\n";
-  check.True("OutOfMemory.off: peak memory grows by less than 16 MiB", growth < 16 * 1024,
+  check.True("out-of-memory.off refused", !huge.Error.empty() && huge.Points == 0, huge.Error);
+  std::cout << "out-of-memory.off: peak resident memory grew by " << growth << " KiB\n";
+  check.True("out-of-memory.off: peak memory grows by less than 16 MiB", growth < 16 * 1024,
     std::to_string(growth) + " KiB");
   return check.Result();
 }
