@@ -665,7 +665,7 @@ int main(int argc, char* argv[])
   for (int i = 1; skeletonWriter && i < skeletonWriter->GetNumberOfOutputFiles(); ++i)
   {
     const std::string companion = skeletonWriter->GetOutputFileName(i);
-    if (!options.Force && FileExists(companion))
+    if (!options.Force && meshskeleton::FileExists(companion))
     {
       std::cerr << "mesh-skeleton: '" << companion << "' exists; pass --force to overwrite it\n";
       return ExitUsage;

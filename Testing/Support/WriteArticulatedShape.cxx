@@ -7,6 +7,7 @@
 //        empty line after each axis, body first)
 #include "ArticulatedShapes.h"
 #include "OFFWriting.h"
+#include "vtkPolyData.h"
 
 #include <cstdlib>
 #include <fstream>
