@@ -577,8 +577,8 @@ public:
     this->Errors->Clear();
     if (!writer->Write() || this->Errors->HasError())
     {
-      return this->Fail(target,
-        this->Errors->HasError() ? this->Errors->GetErrorMessage() : "the writer failed");
+      return this->Fail(
+        target, this->Errors->HasError() ? this->Errors->GetErrorMessage() : "the writer failed");
     }
     return true;
   }
@@ -776,15 +776,15 @@ int main(int argc, char* argv[])
   OutputWriter writer;
   if ((!options.PreparedOutput.empty() && !writer.WritePolyData(mesh, options.PreparedOutput)) ||
     (!options.SkeletonOutput.empty() &&
-      !writer.WriteSkeleton(skeleton->GetOutput(0), options.SkeletonOutput,
-        options.SkeletonFormat)) ||
+      !writer.WriteSkeleton(
+        skeleton->GetOutput(0), options.SkeletonOutput, options.SkeletonFormat)) ||
     (!options.SegmentationOutput.empty() &&
       !writer.WritePolyData(skeleton->GetOutput(1), options.SegmentationOutput)) ||
     // The segmented mesh under the picture: the one read, also when the skeleton is a repaired
     // proxy's.
     (!options.PngOutput.empty() &&
-      !writer.WritePicture(skeleton->GetOutput(1), skeleton->GetOutput(0),
-        skeleton->GetOutput(2), options.PngOutput)) ||
+      !writer.WritePicture(skeleton->GetOutput(1), skeleton->GetOutput(0), skeleton->GetOutput(2),
+        options.PngOutput)) ||
     !writer.Commit())
   {
     return ExitOutputFailed;
