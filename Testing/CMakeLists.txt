@@ -210,8 +210,8 @@ foreach (_shape IN ITEMS box-animal holed low-poly)
 endforeach ()
 meshskeleton_tool_test(RepairWrap 0 ARGS "${_temp}/repair-box-animal.off" --json
   STDOUT "\"components\": 11, .*\"repair\": {\"mode\": \"auto\", \"done\": \"wrap\", .*\"ends\": 6, .*\"warnings\": \\[\\]")
-meshskeleton_tool_test(RepairOff 0 ARGS "${_temp}/repair-box-animal.off" --json --repair off
-  STDOUT "\"done\": \"none\", .*\"ends\": 0,")
+meshskeleton_tool_test(RepairOff 1 ARGS "${_temp}/repair-box-animal.off" --json --repair off
+  STDERR "no skeleton: Component [0-9]+ has 8 vertices, fewer than MinimumComponentVertices")
 meshskeleton_tool_test(RepairFillHoles 0
   ARGS "${_temp}/repair-holed.off" --json --repair fill-holes
   STDOUT "\"boundary_loops\": 6, .*\"done\": \"fill-holes\", \"filled_holes\": 6, \"open_boundary_loops\": 0, .*\"ends\": 5, .*\"warnings\": \\[\\]")
@@ -237,7 +237,8 @@ meshskeleton_tool_test(WritesPrepared 0
 file(WRITE "${_temp}/out-of-memory.off" "OFF\n353535235358 3535 0\n0 0 0\n")
 meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${_temp}/out-of-memory.off"
   STDERR "exceeds the supported maximum")
-meshskeleton_tool_test(OpenSurface 0 ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json
+meshskeleton_tool_test(OpenSurface 0
+  ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json --repair off
   STDOUT "\"boundary_loops\": 1"
   REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl")
 
