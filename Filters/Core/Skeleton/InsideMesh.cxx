@@ -434,6 +434,8 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
   double bestDepth = inputDepth;
   double bestWinding = winding;
   Eigen::Vector3d anchor = point;
+  auto worthOf = [&](const Eigen::Vector3d& q, double depth)
+  { return depth - cost * (q - anchor).norm(); };
   if (!(inputDepth > 0.0))
   {
     // Outside: start from the in-plane candidate (on the rays from the projected point and from
@@ -465,7 +467,7 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
     {
       double w = 0.0;
       const double depth = score(candidate, w);
-      const double worth = depth - cost * (candidate - anchor).norm();
+      const double worth = worthOf(candidate, depth);
       if (depth > 0.0 && worth > bestWorth)
       {
         bestWorth = worth;
@@ -481,8 +483,6 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
   }
   // Pattern search in the plane for the best worth: 8 directions, halve the step when none
   // improves.
-  auto worthOf = [&](const Eigen::Vector3d& q, double depth)
-  { return depth - cost * (q - anchor).norm(); };
   double bestWorth = worthOf(best, bestDepth);
   double step = 0.25 * meanRadius;
   const double minimumStep = parameters.RelativeTolerance * meanRadius;
@@ -500,9 +500,10 @@ MovePointInsideResult MovePointInside(const InsideMeshTester& tester, const Eige
       }
       double w = 0.0;
       const double depth = score(q, w);
-      if (depth > 0.0 && worthOf(q, depth) > bestWorth)
+      const double worth = depth > 0.0 ? worthOf(q, depth) : -Infinity;
+      if (worth > bestWorth)
       {
-        bestWorth = worthOf(q, depth);
+        bestWorth = worth;
         bestDepth = depth;
         best = q;
         bestWinding = w;

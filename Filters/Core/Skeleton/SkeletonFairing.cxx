@@ -238,6 +238,13 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
     // round the surface like a string, rather than going back to its zigzag at one node.
     std::vector<char> pinned(chain.size(), 0);
     pinned.front() = pinned.back() = 1;
+    // A node that was outside already is left where the smoothing takes it (it has no inside
+    // point to go back to); its test does not change from round to round.
+    std::vector<char> originallyInside(chain.size(), 0);
+    for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+    {
+      originallyInside[k] = tester.IsInside(points[k]) ? 1 : 0;
+    }
     std::vector<Eigen::Vector3d> pins(points);
     for (int round = 0; round < MaximumPinRounds; ++round)
     {
@@ -261,7 +268,7 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
       for (std::size_t k = 1; k + 1 < chain.size(); ++k)
       {
         const Eigen::Vector3d& original = points[k];
-        if (pinned[k] || tester.IsInside(smoothed[k]) || !tester.IsInside(original))
+        if (pinned[k] || !originallyInside[k] || tester.IsInside(smoothed[k]))
         {
           tree.Points[chain[k]] = pinned[k] ? pins[k] : smoothed[k];
           continue;
