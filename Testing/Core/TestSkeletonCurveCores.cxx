@@ -1011,6 +1011,94 @@ void TestSkeletonFairing(testing::Checker& check)
     statistics.IsTree() && statistics.NumberOfEnds == 3 && statistics.NumberOfJunctions == 1);
 }
 
+/// A chain round the middle of the C that runs on to 230 degrees, goes back to 180 (further
+/// than the smoothing reaches) and then on to 300: a fold, as ring centers make where a part is
+/// not a tube.
+SkeletonTree MakeFoldedChain(int& last)
+{
+  std::vector<double> angles;
+  for (double angle = 60.0; angle < 230.0 + 1e-9; angle += 2.5)
+  {
+    angles.push_back(angle);
+  }
+  for (double angle = 227.5; angle > 180.0 + 1e-9; angle -= 2.5)
+  {
+    angles.push_back(angle);
+  }
+  for (double angle = 180.0; angle < 300.0 + 1e-9; angle += 2.5)
+  {
+    angles.push_back(angle);
+  }
+  SkeletonTree tree;
+  for (const double angle : angles)
+  {
+    tree.Points.push_back(
+      { 1.5 * std::cos(angle * Pi / 180.0), 1.5 * std::sin(angle * Pi / 180.0), 2.0 });
+    if (tree.Points.size() > 1)
+    {
+      tree.Edges.push_back({ tree.GetNumberOfNodes() - 2, tree.GetNumberOfNodes() - 1 });
+    }
+  }
+  last = tree.GetNumberOfNodes() - 1;
+  tree.Radii.assign(tree.Points.size(), 0.5);
+  tree.SegmentIds.assign(tree.Points.size(), 1);
+  tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
+  tree.UpdateNodeTypes();
+  return tree;
+}
+
+double ComputePathLength(const std::vector<Eigen::Vector3d>& path)
+{
+  double length = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k)
+  {
+    length += (path[k] - path[k - 1]).norm();
+  }
+  return length;
+}
+
+void TestSkeletonFolds(testing::Checker& check)
+{
+  std::printf("FairSkeletonTree (a fold of the chain along a C-shaped prism)\n");
+  std::vector<int> ring;
+  const TriangleMesh prism = MakeCPrism(4.0, 54, 8, ring);
+  const InsideMeshTester tester(prism);
+  const double diagonal = prism.GetBoundingBoxDiagonal();
+  const double step = 0.015 * diagonal;
+  const double arc = 1.5 * 240.0 * Pi / 180.0;
+  int last = 0;
+  SkeletonTree tree = MakeFoldedChain(last);
+  const double turnBefore = ComputeLargestTurn(WalkChain(tree, 0), step);
+  SkeletonTree kept = tree;
+  SkeletonFairingParameters noCut;
+  noCut.FoldRadii = 0.0;
+  FairSkeletonTree(kept, tester, diagonal, noCut);
+  const double turnKept = ComputeLargestTurn(WalkChain(kept, 0), step);
+  const double lengthKept = ComputePathLength(WalkChain(kept, 0));
+  FairSkeletonTree(tree, tester, diagonal, SkeletonFairingParameters());
+  const std::vector<Eigen::Vector3d> path = WalkChain(tree, 0);
+  const double turnAfter = ComputeLargestTurn(path, step);
+  int outside = 0;
+  for (const Eigen::Vector3d& point : tree.Points)
+  {
+    outside += tester.IsInside(point) ? 0 : 1;
+  }
+  std::printf("  largest turn at steps of %.3f: %.1f, faired without the cut %.1f, with it %.1f "
+              "degrees; length without the cut %.3f, with it %.3f (arc %.3f), %d outside\n",
+    step, turnBefore, turnKept, turnAfter, lengthKept, ComputePathLength(path), arc, outside);
+  check.True("the fold turns back (more than 90 degrees)", turnBefore > 90.0);
+  // The fold is 50 degrees of the C long (1.3): the smoothing alone folds it up but keeps it.
+  check.True(
+    "the smoothing alone keeps running over the fold (length > arc + 1)", lengthKept > arc + 0.5);
+  check.True("no turn over 45 degrees once the fold is cut", turnAfter <= 45.0);
+  check.True("the chain no longer runs twice over the fold (length within 2% of the arc)",
+    std::abs(ComputePathLength(path) - arc) < 0.02 * arc);
+  check.True("every node stays inside", outside == 0);
+  check.True("the ends stay where they were",
+    tree.Points[0] == kept.Points[0] &&
+      (path.back() - MakeFoldedChain(last).Points[last]).norm() == 0.0);
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -1027,6 +1115,7 @@ int main(int argc, char* argv[])
   TestMovePointInside(check);
   TestSlidePointInside(check);
   TestSkeletonFairing(check);
+  TestSkeletonFolds(check);
   std::printf("TestSkeletonCurveCores: %.2f s\n", timer.GetSeconds());
   return check.Result();
 }

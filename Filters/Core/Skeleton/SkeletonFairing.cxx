@@ -162,6 +162,72 @@ void SmoothChain(std::vector<Eigen::Vector3d>& points, const std::vector<double>
   }
 }
 
+/// Cuts the folds of one chain (see SkeletonFairingParameters::FoldRadii): from node i, the
+/// farthest later node j back within its ball after a path more than `pathRatio` times as long
+/// as the way back. The chain between the last node before i and the first node after j outside
+/// that ball becomes a straight line, nodes evenly by their path: the chain goes through the
+/// ball from where it entered to where it finally leaves, as if it had never turned back (a
+/// chord from i to j would point anywhere). A cut whose line leaves the mesh where the chain
+/// was inside is not made: pinning some of its nodes back would make a zigzag of the rest.
+/// Returns the number of nodes moved.
+int CutFolds(std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii,
+  const InsideMeshTester& tester, double foldRadii, double pathRatio)
+{
+  const int n = static_cast<int>(points.size());
+  std::vector<double> path(n, 0.0); // path length from the first node
+  for (int k = 1; k < n; ++k)
+  {
+    path[k] = path[k - 1] + (points[k] - points[k - 1]).norm();
+  }
+  int moved = 0;
+  int settled = 0; // nodes before it are final
+  for (int i = 0; i + 2 < n;)
+  {
+    const double ball = foldRadii * radii[i];
+    int fold = -1;
+    for (int j = n - 1; j > i + 1 && fold < 0; --j)
+    {
+      const double back = (points[j] - points[i]).norm();
+      if (back <= ball && path[j] - path[i] > pathRatio * back)
+      {
+        fold = j;
+      }
+    }
+    if (fold < 0)
+    {
+      ++i;
+      continue;
+    }
+    int entry = i;
+    while (entry > settled && (points[entry] - points[i]).norm() <= ball)
+    {
+      --entry;
+    }
+    const int exit = std::min(n - 1, fold + 1);
+    const double span = path[exit] - path[entry];
+    const Eigen::Vector3d from = points[entry];
+    const Eigen::Vector3d to = points[exit];
+    std::vector<Eigen::Vector3d> line;
+    bool leaves = false;
+    for (int k = entry + 1; k < exit && !leaves; ++k)
+    {
+      const double t = span > 0.0 ? (path[k] - path[entry]) / span : 0.0;
+      line.push_back(from + t * (to - from));
+      leaves = !tester.IsInside(line.back()) && tester.IsInside(points[k]);
+    }
+    if (leaves)
+    {
+      ++i;
+      continue;
+    }
+    std::copy(line.begin(), line.end(), points.begin() + entry + 1);
+    moved += static_cast<int>(line.size());
+    settled = exit;
+    i = exit;
+  }
+  return moved;
+}
+
 } // namespace
 
 int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double diagonal,
@@ -209,6 +275,20 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
     std::nth_element(
       sortedRadii.begin(), sortedRadii.begin() + sortedRadii.size() / 2, sortedRadii.end());
     const double medianRadius = sortedRadii[sortedRadii.size() / 2];
+    std::vector<double> cappedRadii(radii);
+    for (double& radius : cappedRadii)
+    {
+      radius = std::min(radius, medianRadius);
+    }
+    if (parameters.FoldRadii > 0.0)
+    {
+      CutFolds(points, cappedRadii, tester, parameters.FoldRadii, parameters.FoldPathRatio);
+      length = 0.0;
+      for (std::size_t k = 1; k < points.size(); ++k)
+      {
+        length += (points[k] - points[k - 1]).norm();
+      }
+    }
     std::vector<double> stiffnesses(chain.size(), 0.0);
     bool stiff = false;
     for (int estimate = 0; estimate < NumberOfSpacingEstimates && length > 0.0; ++estimate)
@@ -217,7 +297,7 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
       stiff = false;
       for (std::size_t k = 0; k < chain.size(); ++k)
       {
-        const double reach = smoothingRadii * std::min(radii[k], medianRadius) / spacing;
+        const double reach = smoothingRadii * cappedRadii[k] / spacing;
         stiffnesses[k] = reach * reach * reach * reach;
         stiff = stiff || stiffnesses[k] > 0.0;
       }

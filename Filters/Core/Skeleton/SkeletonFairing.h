@@ -20,6 +20,14 @@
  * the mesh, to smooth as far; Taubin's lambda|mu smoothing kept the zigzags, which are longer
  * than its pass band at this spacing. A node that the curve takes out of the mesh is pinned
  * inside, near where it was, and the pieces between pins are smoothed again.
+ *
+ * Before the smoothing, folds are cut: a chain that comes back within FoldRadii radii of one of
+ * its nodes after a path much longer than the way back (FoldPathRatio) has doubled back on
+ * itself, which the axis of a part never does (two stretches of one tube are at least its
+ * diameter apart); the chain crosses that ball in a straight line instead. Such folds come from
+ * ring centers that go back and forth where a part's cross-section is not a tube (the wall of a
+ * cup, a limb's wide root) and are too long for the smoothing, whose reach is a fraction of a
+ * radius.
  */
 #ifndef MeshSkeleton_SkeletonFairing_h
 #define MeshSkeleton_SkeletonFairing_h
@@ -41,6 +49,12 @@ struct SkeletonFairingParameters
   /// unfaired figures; a whole radius removed more kinks but cut the corners of bent joints by
   /// amounts that differ between poses (DESIGN.md, Skeleton).
   double SmoothingRadii = 0.5;
+  /// A fold: the chain comes back within FoldRadii times a node's radius of that node after a
+  /// path longer than FoldPathRatio times the distance (0: folds are kept). Half a radius: a
+  /// limb's axis bent at a joint leaves that ball for good; only a chain that turns back inside
+  /// its own part returns.
+  double FoldRadii = 0.5;
+  double FoldPathRatio = 2.0;
   /// Chains are refined to edges at most this long (as a fraction of the bounding-box diagonal)
   /// before the smoothing.
   double Spacing = 0.005;
