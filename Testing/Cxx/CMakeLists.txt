@@ -54,8 +54,20 @@ add_test(NAME MeshSkeleton.SkeletonRendering.Dino
   COMMAND MeshSkeletonCxxTests TestSkeletonRendering "${_temp}/data/meshes/dino.off" "${_temp}"
     -V "${_baseline}/TestSkeletonRendering-dino.png" -T "${_temp}")
 set_tests_properties(MeshSkeleton.SkeletonRendering.Dino PROPERTIES FIXTURES_REQUIRED cgal_dino)
+# Princeton benchmark models from ../shared (skipped without it, failed under CI=true): a bird
+# (thin, flat wings and tail) and a humanoid (legs meeting the core at the pelvis).
+foreach (_model IN ITEMS "Bird;245" "Humanoid;1")
+  list(GET _model 0 _name)
+  list(GET _model 1 _id)
+  string(TOLOWER "${_name}" _lower)
+  add_test(NAME MeshSkeleton.SkeletonRendering.${_name}
+    COMMAND MeshSkeletonCxxTests TestSkeletonRendering
+      "${MESHSKELETON_SHARED_DATA_DIR}/seg_benchmark/off/${_id}.off" "${_temp}"
+      -V "${_baseline}/TestSkeletonRendering-${_lower}.png" -T "${_temp}")
+endforeach ()
 set_tests_properties(MeshSkeleton.SkeletonRendering.Synthetic MeshSkeleton.SkeletonRendering.Dino
-  MeshSkeleton.SkeletonRendering.BoxAnimal PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering RESOURCE_LOCK xdisplay)
+  MeshSkeleton.SkeletonRendering.BoxAnimal MeshSkeleton.SkeletonRendering.Bird
+  MeshSkeleton.SkeletonRendering.Humanoid PROPERTIES SKIP_RETURN_CODE 125 LABELS Rendering RESOURCE_LOCK xdisplay)
 add_test(NAME MeshSkeleton.MeshRendering
   COMMAND MeshSkeletonCxxTests TestMeshRendering "${_data}"
     -V "${_baseline}/TestMeshRendering.png" -T "${_temp}")

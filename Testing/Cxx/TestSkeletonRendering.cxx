@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The skeleton over its translucent mesh, as mesh-skeleton --png draws it, compared with a
 // baseline image: a synthetic five-limbed shape, the box-built animal (wrapped by the repair),
-// or a mesh file given on the command line.
+// or a mesh file given on the command line (CGAL's dino; from ../shared, a Princeton bird, whose
+// thin flat wings and tail once zigzagged, and a humanoid, whose legs meet the core at the
+// pelvis).
 // usage: TestSkeletonRendering synthetic|box-animal|MESH_FILE TEMP_DIR -V BASELINE.png -T DIR
 #include "ArticulatedShapes.h"
 #include "MeshSkeletonTestUtilities.h"
@@ -15,6 +17,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTesting.h"
 
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -65,7 +68,10 @@ int TestSkeletonRendering(int argc, char* argv[])
   skeleton->Update();
   // Not the name vtkTesting gives the image it writes beside the baseline.
   const std::string picture = std::string(argv[2]) + "/SkeletonView-" +
-    (source == "synthetic" || source == "box-animal" ? source : std::string("mesh")) + ".png";
+    (source == "synthetic" || source == "box-animal"
+        ? source
+        : std::filesystem::path(source).stem().string()) +
+    ".png";
   if (!meshskeleton::WriteSkeletonView(skeleton->GetOutput(1), skeleton->GetOutput(0),
         skeleton->GetOutput(2), picture, 400, 320, why))
   {
