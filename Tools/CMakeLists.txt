@@ -1,19 +1,27 @@
 # The command line tool `mesh-skeleton`, built into build/bin and installed, and the picture of a
 # skeleton over its mesh (SkeletonView), which the skeleton's image tests use too.
-add_library(MeshSkeletonView STATIC SkeletonView.cxx)
+file(RELATIVE_PATH _meshskeleton_bin_to_lib
+  "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+
+# The picture is a shared library with all of VTK's rendering: the image tests link it, and
+# mesh-skeleton loads it (SkeletonViewLoader) only for --png, so that a run without a picture loads
+# no rendering or OpenGL library. It is installed beside MeshSkeletonFilters, which it links.
+add_library(MeshSkeletonView SHARED SkeletonView.cxx)
 target_include_directories(MeshSkeletonView PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MeshSkeletonView PUBLIC VTK::CommonCore VTK::CommonDataModel
   PRIVATE MeshSkeleton::Filters VTK::FiltersCore VTK::FiltersSources VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS MeshSkeletonView MODULES VTK::RenderingOpenGL2)
+set_target_properties(MeshSkeletonView PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS MeshSkeletonView LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
-add_executable(mesh-skeleton mesh-skeleton.cxx)
-target_link_libraries(mesh-skeleton PRIVATE MeshSkeleton::Filters MeshSkeletonIO MeshSkeletonView VTK::IOXML
-  VTK::CommonCore)
-vtk_module_autoinit(TARGETS mesh-skeleton MODULES VTK::RenderingOpenGL2)
-target_compile_definitions(mesh-skeleton PRIVATE MESHSKELETON_VERSION="${PROJECT_VERSION}")
-file(RELATIVE_PATH _meshskeleton_bin_to_lib
-  "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+add_executable(mesh-skeleton mesh-skeleton.cxx SkeletonViewLoader.cxx)
+target_link_libraries(mesh-skeleton PRIVATE MeshSkeleton::Filters MeshSkeletonIO VTK::IOXML
+  VTK::CommonCore VTK::CommonMisc ${CMAKE_DL_LIBS})
+# Built after the picture library it loads, whose file name it is given.
+add_dependencies(mesh-skeleton MeshSkeletonView)
+target_compile_definitions(mesh-skeleton PRIVATE MESHSKELETON_VERSION="${PROJECT_VERSION}"
+  MESHSKELETON_VIEW_LIBRARY="$<TARGET_FILE_NAME:MeshSkeletonView>")
 set_target_properties(mesh-skeleton PROPERTIES INSTALL_RPATH "$ORIGIN/${_meshskeleton_bin_to_lib}")
 install(TARGETS mesh-skeleton RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 

@@ -178,3 +178,10 @@ bool WriteSkeletonView(vtkPolyData* mesh, vtkPolyData* skeleton, vtkPolyData* fe
 }
 
 } // namespace meshskeleton
+
+const meshskeleton::SkeletonViewFunctions* MeshSkeletonViewFunctions()
+{
+  static const meshskeleton::SkeletonViewFunctions functions = { &meshskeleton::CanRender,
+    &meshskeleton::WriteSkeletonView };
+  return &functions;
+}

@@ -3,6 +3,11 @@
  * @file SkeletonView.h
  * @brief A picture of a skeleton over its translucent mesh, written as PNG: what
  *        `mesh-skeleton --png` shows and what the skeleton's baseline-image tests compare.
+ *
+ * The shared library libMeshSkeletonView holds it with VTK's rendering. The tests link it;
+ * mesh-skeleton loads it with dlopen only for --png (SkeletonViewLoader.h), so that a run without
+ * a picture loads no rendering or OpenGL library, and finds the functions through
+ * MeshSkeletonViewFunctions.
  */
 #ifndef MeshSkeletonSkeletonView_h
 #define MeshSkeletonSkeletonView_h
@@ -27,6 +32,18 @@ bool CanRender(std::string& why);
 bool WriteSkeletonView(vtkPolyData* mesh, vtkPolyData* skeleton, vtkPolyData* featurePoints,
   const std::string& pngFile, int width, int height, std::string& error);
 
+/// The functions above, as MeshSkeletonViewFunctions hands them to a program that loaded this
+/// library at run time.
+struct SkeletonViewFunctions
+{
+  bool (*CanRender)(std::string& why);
+  bool (*WriteSkeletonView)(vtkPolyData* mesh, vtkPolyData* skeleton, vtkPolyData* featurePoints,
+    const std::string& pngFile, int width, int height, std::string& error);
+};
+
 } // namespace meshskeleton
+
+/// The one unmangled name of the library, for dlsym.
+extern "C" const meshskeleton::SkeletonViewFunctions* MeshSkeletonViewFunctions();
 
 #endif

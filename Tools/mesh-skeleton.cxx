@@ -2,7 +2,7 @@
 // mesh-skeleton: reads a closed surface mesh, checks and prepares it, computes its curve skeleton
 // with vtkMeshSkeleton and writes the skeleton, the segmented mesh and a picture on request.
 #include "OutputFile.h"
-#include "SkeletonView.h"
+#include "SkeletonViewLoader.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkErrorMessageObserver.h"
@@ -593,8 +593,10 @@ public:
     {
       return false;
     }
-    if (!meshskeleton::WriteSkeletonView(
-          mesh, lines, featurePoints, file->GetTemporaryPath(), 1000, 800, error))
+    const meshskeleton::SkeletonViewFunctions* view = meshskeleton::LoadSkeletonView(error);
+    if (!view ||
+      !view->WriteSkeletonView(
+        mesh, lines, featurePoints, file->GetTemporaryPath(), 1000, 800, error))
     {
       return this->Fail(target, error);
     }
@@ -673,8 +675,10 @@ int main(int argc, char* argv[])
   }
   if (!options.PngOutput.empty())
   {
+    // The picture library is loaded here, before any work, and only for a picture.
     std::string why;
-    if (!meshskeleton::CanRender(why))
+    const meshskeleton::SkeletonViewFunctions* view = meshskeleton::LoadSkeletonView(why);
+    if (!view || !view->CanRender(why))
     {
       std::cerr << "mesh-skeleton: cannot write '" << options.PngOutput << "': " << why << "\n";
       return ExitOutputFailed;
