@@ -944,13 +944,22 @@ std::vector<Eigen::Vector3d> WalkChain(const SkeletonTree& tree, int start)
   return path;
 }
 
+/// The C-shaped prism of the fairing tests (the C is 1 wide round the circle r = 1.5, z in
+/// [0, 4]) with its inside test.
+struct FairingScene
+{
+  std::vector<int> Ring;
+  TriangleMesh Prism = MakeCPrism(4.0, 54, 8, Ring);
+  InsideMeshTester Tester{ Prism };
+  double Diagonal = Prism.GetBoundingBoxDiagonal();
+};
+
 void TestSkeletonFairing(testing::Checker& check)
 {
   std::printf("FairSkeletonTree (zigzag of centers along a C-shaped prism)\n");
-  std::vector<int> ring;
-  const TriangleMesh prism = MakeCPrism(4.0, 54, 8, ring);
-  const InsideMeshTester tester(prism);
-  const double diagonal = prism.GetBoundingBoxDiagonal();
+  const FairingScene scene;
+  const InsideMeshTester& tester = scene.Tester;
+  const double diagonal = scene.Diagonal;
   // A chain from a tip at 60 degrees round the C to a junction at 300 degrees, its centers
   // alternately 0.3 inside and outside the middle circle r = 1.5 (the C is 1 wide), and two
   // short arms up and down from the junction.
@@ -1060,10 +1069,9 @@ double ComputePathLength(const std::vector<Eigen::Vector3d>& path)
 void TestSkeletonFolds(testing::Checker& check)
 {
   std::printf("FairSkeletonTree (a fold of the chain along a C-shaped prism)\n");
-  std::vector<int> ring;
-  const TriangleMesh prism = MakeCPrism(4.0, 54, 8, ring);
-  const InsideMeshTester tester(prism);
-  const double diagonal = prism.GetBoundingBoxDiagonal();
+  const FairingScene scene;
+  const InsideMeshTester& tester = scene.Tester;
+  const double diagonal = scene.Diagonal;
   const double step = 0.015 * diagonal;
   const double arc = 1.5 * 240.0 * Pi / 180.0;
   int last = 0;
