@@ -42,6 +42,7 @@ set(_meshskeleton_private_classes
   DistributedMesh
   HoleFilling
   MeshConversion
+  MeshSimplification
   ParameterMapping
   PartContact
   PolyDataInputGate
@@ -69,5 +70,7 @@ vtk_module_add_module(MeshSkeleton::Filters
 vtk_module_include(MeshSkeleton::Filters
   PUBLIC "$<BUILD_INTERFACE:${_meshskeleton_filters_dir}>"
   PRIVATE "$<BUILD_INTERFACE:${_meshskeleton_private_dir}>")
+# meshoptimizer simplifies large meshes into the proxies of the intrinsic analysis.
+find_package(meshoptimizer REQUIRED)
 vtk_module_link(MeshSkeleton::Filters
-  PRIVATE "$<BUILD_INTERFACE:MeshSkeletonCore>")
+  PRIVATE "$<BUILD_INTERFACE:MeshSkeletonCore>" meshoptimizer::meshoptimizer)

@@ -6,6 +6,7 @@
 #include "DistributedMesh.h"
 #include "FilterDefaults.h"
 #include "MeshConversion.h"
+#include "MeshSimplification.h"
 #include "ParameterMapping.h"
 #include "PreparationParameters.h"
 #include "RepairParameters.h"
@@ -28,12 +29,14 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <memory>
 #include <string>
 
 vtkStandardNewMacro(vtkMeshSkeleton);
 
 vtkMeshSkeleton::vtkMeshSkeleton()
   : MergeTolerance(meshskeleton::PreparationParameters().MergeTolerance)
+  , ProxyVertices(meshskeleton::SkeletonPipelineParameters().ProxyVertices)
   , Repair(static_cast<int>(meshskeleton::RepairParameters().Mode))
 {
   this->SetNumberOfOutputPorts(3);
@@ -107,22 +110,46 @@ int vtkMeshSkeleton::RequestData(
 
   meshskeleton::SegmentationFiguresAccumulator segmentationFigures;
   meshskeleton::SkeletonFiguresAccumulator skeletonFigures;
-  double skeletonSeconds = 0.0;
+  double skeletonSeconds = 0.0, proxySeconds = 0.0;
+  int proxyVertices = 0;
   meshskeleton::ComponentDriver driver(this, mesh);
   driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "no skeleton");
   auto skeletonize =
     [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
   {
+    const int count = component.Mesh.GetNumberOfVertices();
+    const meshskeleton::Timer proxyTimer;
+    std::unique_ptr<meshskeleton::MeshProxy> proxy;
+    if (this->ProxyVertices > 0 && count > this->ProxyVertices)
+    {
+      proxy.reset(new meshskeleton::MeshProxy);
+      std::string reason;
+      if (!meshskeleton::MakeMeshProxy(
+            component.Mesh, this->ProxyVertices, parallelFor, *proxy, reason))
+      {
+        driver.Warn("Segmented at full resolution, " + std::to_string(count) +
+          " vertices, without a proxy: " + reason + ".");
+        proxy.reset();
+      }
+    }
+    const double simplificationSeconds = proxyTimer.GetSeconds();
     meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
     componentParameters.Segmentation.Geodesic = largeMesh.Choose(
-      parameters.Segmentation.Geodesic, static_cast<long long>(component.Vertices.size()));
-    if (componentParameters.Segmentation.Geodesic != parameters.Segmentation.Geodesic)
+      parameters.Segmentation.Geodesic, proxy ? proxy->Mesh.GetNumberOfVertices() : count);
+    if (largeMesh.Choose(parameters.Segmentation.Geodesic, count) !=
+      parameters.Segmentation.Geodesic)
     {
       // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.
       componentParameters.Skeleton.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
     }
     const meshskeleton::SkeletonPipelineResult result = meshskeleton::ComputeSkeletonPipeline(
-      component.Mesh, componentParameters, parallelFor, component.Progress);
+      component.Mesh, componentParameters, parallelFor, component.Progress, proxy.get());
+    proxy.reset();
+    if (result.ProxyVertices > 0)
+    {
+      proxyVertices += result.ProxyVertices;
+      proxySeconds += simplificationSeconds + result.ProxyTransferSeconds;
+    }
     if (!result.Success)
     {
       failure = result.Error;
@@ -168,6 +195,8 @@ int vtkMeshSkeleton::RequestData(
 
   vtkFieldData* fieldData = skeleton->GetFieldData();
   meshskeleton::AddFieldValue(fieldData, "PreparationSeconds", preparationSeconds);
+  meshskeleton::AddFieldValue(fieldData, "ProxyVertices", proxyVertices);
+  meshskeleton::AddFieldValue(fieldData, "ProxySeconds", proxySeconds);
   for (const char* name :
     { "Repair", "NumberOfFilledHoles", "NumberOfOpenBoundaryLoops", "RepairSeconds" })
   {
@@ -194,6 +223,7 @@ void vtkMeshSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RoundCoreAxisRatio: " << this->RoundCoreAxisRatio << "\n";
   os << indent << "KeepInside: " << this->KeepInside << "\n";
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "ProxyVertices: " << this->ProxyVertices << "\n";
   os << indent << "Repair: " << this->Repair << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfBranches: " << this->NumberOfBranches << "\n";

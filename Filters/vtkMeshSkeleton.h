@@ -22,8 +22,10 @@
  * shared with vtkProminentSegmentation. This class adds the node-ring settings and KeepInside,
  * as vtkNodeRingSkeleton's settings of the same names (documented there); the large-mesh switch
  * of the geodesics, as vtkMDSEmbedding's (documented there), except that a switched component's
- * node rings are measured with FASTMARCHING, which gives them smooth, accurate level sets; and
- * the preparation's MergeTolerance.
+ * node rings are measured with FASTMARCHING, which gives them smooth, accurate level sets; the
+ * preparation's MergeTolerance; and ProxyVertices, the working size above which a component's
+ * geodesics, S_MDS and segmentation are computed on a simplification of it (MeshProxy.h), whose
+ * segmentation is carried onto the component for the node rings and the rest of the skeleton.
  *
  * Defaults: the constructor takes every setting from the cores' default-constructed parameters:
  * SkeletonPipelineParameters (Filters/Core/Pipeline/SkeletonPipeline.h) and FilterDefaults
@@ -39,7 +41,9 @@
  * `TotalSeconds`, `NumberOfFeaturePoints`,
  * `NumberOfBranches`, `InsideFraction` (samples of the skeleton inside the mesh),
  * `NumberOfPointsMovedInside`, `Repair`, `NumberOfFilledHoles`, `NumberOfOpenBoundaryLoops`,
- * `RepairSeconds` (the preparation's), `NumberOfCavityRings` (rings left out at branch tips because
+ * `RepairSeconds` (the preparation's), `ProxyVertices` (vertices of the proxies, summed over
+ * the components that took one; 0 when none did), `ProxySeconds` (their simplification and
+ * transfer), `NumberOfCavityRings` (rings left out at branch tips because
  * their centers lie in a cavity, such as an open mouth), `NumberOfMovedRingSources` (branches whose
  * rings start off PF_i, see RingsFromMainTip). Output port 1, the segmented mesh (prepared,
  * original coordinates; when the preparation repaired the mesh, the input itself, each point and
@@ -101,6 +105,15 @@ public:
   ///@}
 
   ///@{
+  /// The working size: a component with more vertices is segmented on a simplification of about
+  /// this many vertices, and its skeleton computed on the component itself; 0 never simplifies.
+  /// A simplification that is not one closed manifold surface of the component's genus is not
+  /// used (with a warning). The large-mesh switch above counts the vertices that are segmented.
+  vtkSetClampMacro(ProxyVertices, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ProxyVertices, int);
+  ///@}
+
+  ///@{
   /// The merge tolerance and the repair of the preparation (see vtkMeshPreparation, whose
   /// RepairModes Repair takes). The smallest component that gets a skeleton is the
   /// superclass's MinimumComponentVertices.
@@ -133,6 +146,7 @@ protected:
   bool KeepInside{};
   int LargeMeshGeodesicMethod{};
   double MergeTolerance{};
+  int ProxyVertices{};
   int Repair{};
   int NodeRingMethod{};
   int NumberOfNodeRings{};

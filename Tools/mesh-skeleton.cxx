@@ -74,6 +74,7 @@ struct Options
   int NumberOfNodeRings = DefaultSkeleton()->GetNumberOfNodeRings();
   int MirrorMethod = DefaultSkeleton()->GetMirrorMethod();
   int Repair = DefaultSkeleton()->GetRepair();
+  int ProxyVertices = DefaultSkeleton()->GetProxyVertices();
 };
 
 /// The values of --geodesic and --mirror: a name, the filter's enumeration value and a note.
@@ -197,6 +198,10 @@ const std::vector<OptionDescription>& OptionTable()
     { "--repair", "MODE",
       "repair holes, part soups and low-poly parts: " +
         ChoiceList(RepairChoices, true, skeleton->GetRepair()) },
+    { "--proxy-vertices", "N",
+      "segment a larger component on a simplification of about N vertices, 0 never " +
+        DefaultAndRange(skeleton->GetProxyVertices(), skeleton->GetProxyVerticesMinValue(),
+          skeleton->GetProxyVerticesMaxValue()) },
     { "--force", nullptr, "overwrite output files that already exist" },
     { "-h, --help", nullptr, "print this help and exit" },
     { "--version", nullptr, "print the version and exit" },
@@ -417,6 +422,14 @@ bool ParseArguments(int argc, char* argv[], Options& options, int& status)
     {
       if (!number(options.NumberOfLandmarks, skeleton->GetNumberOfLandmarksMinValue(),
             skeleton->GetNumberOfLandmarksMaxValue()))
+      {
+        return false;
+      }
+    }
+    else if (argument == "--proxy-vertices")
+    {
+      if (!number(options.ProxyVertices, skeleton->GetProxyVerticesMinValue(),
+            skeleton->GetProxyVerticesMaxValue()))
       {
         return false;
       }
@@ -741,6 +754,7 @@ int main(int argc, char* argv[])
     skeleton->SetRefineBoundaries(options.RefineBoundaries);
     skeleton->SetRoundCoreAxisRatio(options.RoundCoreAxisRatio);
     skeleton->SetKeepInside(options.KeepInside);
+    skeleton->SetProxyVertices(options.ProxyVertices);
     skeleton->AddObserver(vtkCommand::ErrorEvent, errors);
     skeleton->AddObserver(vtkCommand::WarningEvent, errors);
     skeleton->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -837,6 +851,8 @@ int main(int argc, char* argv[])
                 << ", \"skeleton_lines\": " << lines->GetNumberOfLines() << ", \"ends\": " << ends
                 << ", \"junctions\": " << junctions
                 << ", \"inside_fraction\": " << skeleton->GetInsideFraction()
+                << ", \"proxy\": {\"vertices\": " << field("ProxyVertices")
+                << ", \"seconds\": " << field("ProxySeconds") << "}"
                 << ", \"stage_seconds\": {\"preparation\": " << field("PreparationSeconds")
                 << ", \"geodesic\": " << field("GeodesicSeconds")
                 << ", \"mds\": " << field("MDSSeconds")
@@ -887,6 +903,11 @@ int main(int argc, char* argv[])
             << junctions << " junctions)\n"
             << "  inside the mesh      " << std::setprecision(3)
             << 100.0 * skeleton->GetInsideFraction() << "% of the skeleton\n"
+            << "  proxy                "
+            << (field("ProxyVertices") > 0
+                   ? std::to_string(static_cast<long long>(field("ProxyVertices"))) +
+                     " vertices segmented for the mesh\n"
+                   : std::string("none (segmented at full resolution)\n"))
             << "  seconds              " << seconds << " (geodesic " << field("GeodesicSeconds")
             << ", MDS " << field("MDSSeconds") << ", segmentation " << field("SegmentationSeconds")
             << ", skeleton " << field("SkeletonSeconds") << ")\n";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SkeletonPipeline.h"
 
+#include "Timer.h"
 #include "TriangleMesh.h"
 #include "UnitScale.h"
 
@@ -94,7 +95,7 @@ std::vector<std::string> SkeletonPipelineResult::GetWarnings() const
 
 SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   const SkeletonPipelineParameters& parameters, const ParallelFor& parallelFor,
-  const ProgressFunction& progress)
+  const ProgressFunction& progress, const MeshProxy* proxy)
 {
   // Scale-free (UnitScale.h): the stages run on the mesh scaled into [-1, 1], and the lengths of
   // their results are mapped back.
@@ -106,8 +107,14 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   const int exponent = UnitScaleExponent(largestMagnitude);
   if (exponent != 0)
   {
-    SkeletonPipelineResult result =
-      ComputeSkeletonPipeline(ScaledMesh(mesh, exponent), parameters, parallelFor, progress);
+    MeshProxy scaledProxy;
+    if (proxy)
+    {
+      scaledProxy = { ScaledMesh(proxy->Mesh, exponent), proxy->NearestProxyVertex,
+        proxy->NearestMeshVertex };
+    }
+    SkeletonPipelineResult result = ComputeSkeletonPipeline(ScaledMesh(mesh, exponent), parameters,
+      parallelFor, progress, proxy ? &scaledProxy : nullptr);
     ScaleLengths(result, -exponent);
     result.Segmentation.Solver.reset(); // It refers to the scaled mesh, gone here.
     return result;
@@ -123,8 +130,30 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   // Geodesics, S_MDS and the segmentation into S_0 and S_i (sections 3, 4 and 5.1): the first
   // 70% of the progress.
   constexpr double SegmentationShare = 0.7, SkeletonShare = 0.3;
-  result.Segmentation = ComputeSegmentationStage(mesh, parameters.Segmentation, parallelFor,
-    [&](double fraction) { return !progress || progress(SegmentationShare * fraction); });
+  const ProgressFunction segmentationProgress = [&](double fraction)
+  { return !progress || progress(SegmentationShare * fraction); };
+  if (!proxy)
+  {
+    result.Segmentation =
+      ComputeSegmentationStage(mesh, parameters.Segmentation, parallelFor, segmentationProgress);
+  }
+  else
+  {
+    result.Segmentation = ComputeSegmentationStage(
+      proxy->Mesh, parameters.Segmentation, parallelFor, segmentationProgress);
+    result.ProxyVertices = proxy->Mesh.GetNumberOfVertices();
+    // The proxy's solver and landmark rows are not needed on the mesh: freed here.
+    result.Segmentation.Solver.reset();
+    if (result.Segmentation.Success)
+    {
+      const Timer transferTimer;
+      Eigen::MatrixX3d embedding;
+      result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy,
+        result.Segmentation.Segmentation, result.Segmentation.Embedding, embedding, parallelFor);
+      result.Segmentation.Embedding = std::move(embedding);
+      result.ProxyTransferSeconds = transferTimer.GetSeconds();
+    }
+  }
   if (!result.Segmentation.Success)
   {
     result.Error = result.Segmentation.Error;

@@ -21,12 +21,17 @@
  *
  * Staying inside (paper section 7): see SkeletonStage.h (KeepInside).
  *
+ * Large meshes (ProxyVertices): the segmentation stage runs on a simplified proxy of the mesh
+ * (MeshProxy.h), its segmentation and S_MDS are carried onto the mesh, and the skeleton stage
+ * runs on the mesh itself. The proxy's solver and landmark rows are freed before it starts.
+ *
  * The parameters and results hold each stage's own struct: a setting or a figure exists once,
  * in the stage that uses or makes it, with its default there.
  */
 #ifndef MeshSkeleton_SkeletonPipeline_h
 #define MeshSkeleton_SkeletonPipeline_h
 
+#include "MeshProxy.h"
 #include "SegmentationStage.h"
 #include "SkeletonStage.h"
 
@@ -44,6 +49,12 @@ struct SkeletonPipelineParameters
   SegmentationStageParameters Segmentation;
   /// Node rings, branch polylines, the core's curve, the tree and KeepInside.
   SkeletonStageParameters Skeleton;
+  /// The working size: a mesh with more vertices than this is segmented on a simplified proxy of
+  /// about this many vertices (MeshProxy.h); 0 never simplifies. The pipeline uses a proxy it is
+  /// given; the filters make one above this size. The default keeps the limbs' metric and
+  /// feature points of the shapes measured in DESIGN.md (Pipeline, Proxy) at a fraction of the
+  /// cost.
+  int ProxyVertices = 60000;
 };
 
 struct SkeletonPipelineResult
@@ -55,6 +66,10 @@ struct SkeletonPipelineResult
   SegmentationStageResult Segmentation;
   /// The skeleton stage's result (default when the segmentation failed).
   SkeletonStageResult Skeleton;
+  /// Vertices of the proxy the segmentation ran on (0: it ran on the mesh), and the seconds of
+  /// the transfer onto the mesh.
+  int ProxyVertices = 0;
+  double ProxyTransferSeconds = 0.0;
 
   /// Non-fatal remarks of both stages: heat's accuracy warning first, then the skeleton's.
   std::vector<std::string> GetWarnings() const;
@@ -64,11 +79,14 @@ struct SkeletonPipelineResult
  * Runs every stage on `mesh`, which must be one connected closed triangle mesh (see
  * MeshComponents.h to split a mesh first). `parallelFor` runs the geodesic rows (empty: the
  * std::thread default); `progress` receives the fraction done (the segmentation stage up to 0.7)
- * and returns false to abort (the result then fails with Error "aborted").
+ * and returns false to abort (the result then fails with Error "aborted"). With `proxy` (a
+ * simplification of `mesh`, see MeshProxy.h), the segmentation stage runs on the proxy and the
+ * skeleton stage on `mesh`; Segmentation.Embedding and Segmentation.Segmentation are then
+ * `mesh`'s, while Segmentation.LandmarkIds are the proxy's vertices.
  */
 SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   const SkeletonPipelineParameters& parameters = {}, const ParallelFor& parallelFor = ParallelFor(),
-  const ProgressFunction& progress = ProgressFunction());
+  const ProgressFunction& progress = ProgressFunction(), const MeshProxy* proxy = nullptr);
 
 } // namespace meshskeleton
 

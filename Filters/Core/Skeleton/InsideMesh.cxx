@@ -2,6 +2,7 @@
 #include "InsideMesh.h"
 
 #include "Infinity.h"
+#include "TriangleGeometry.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -28,51 +29,6 @@ double SolidAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eige
   const double numerator = a.dot(b.cross(c));
   const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
   return 2.0 * std::atan2(numerator, denominator);
-}
-
-/// Closest point of triangle (a, b, c) to p (Voronoi regions of the vertices, edges, face).
-Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c)
-{
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    return a;
-  }
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    return b;
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    return a + (d1 / (d1 - d3)) * ab;
-  }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    return c;
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    return a + (d2 / (d2 - d6)) * ac;
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-  {
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  }
-  const double denominator = va + vb + vc;
-  if (!(denominator > 0.0))
-  {
-    return a; // degenerate triangle: fall back to a vertex
-  }
-  return a + ab * (vb / denominator) + ac * (vc / denominator);
 }
 
 double SquaredDistanceToBox(
@@ -334,7 +290,7 @@ double InsideMeshTester::ComputeDistance(
       for (int t = node.TriangleBegin; t < node.TriangleEnd; ++t)
       {
         const auto& tri = this->Triangles[t];
-        const Eigen::Vector3d candidate = ClosestPointOnTriangle(
+        const Eigen::Vector3d candidate = ComputeClosestPointOnTriangle(
           point, this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
         const double distance = (candidate - point).squaredNorm();
         if (distance < best)

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MeshSimplification.h
+ * @brief The proxy of a large connected mesh (MeshProxy.h) for vtkMeshSkeleton: simplified by
+ *        meshoptimizer's quadric edge collapses, checked to be one closed manifold component of
+ *        its source's genus, with the nearest vertices each way (internal to
+ *        MeshSkeleton::Filters).
+ *
+ * meshoptimizer rather than vtkQuadricDecimation or vtkDecimatePro, which keep the topology but
+ * take tens of seconds on a mesh of half a million vertices, and vtkQuadricClustering, which is
+ * linear but leaves non-manifold edges at every resolution (figures in DESIGN.md, Pipeline).
+ */
+#ifndef MeshSkeleton_MeshSimplification_h
+#define MeshSkeleton_MeshSimplification_h
+
+#include "MeshProxy.h"
+
+#include <string>
+
+namespace meshskeleton
+{
+
+/**
+ * Fills `proxy` with a simplification of `mesh` (one connected closed manifold triangle mesh)
+ * to about `numberOfVertices` vertices. The simplification keeps a subset of `mesh`'s vertices,
+ * so that NearestMeshVertex names the same points; NearestProxyVertex comes from a
+ * vtkStaticPointLocator, queried through `parallelFor`. Coincident triangle pairs that collapses
+ * fold together are removed. Returns false, with `reason` set, when the result is not one closed
+ * manifold component with `mesh`'s Euler characteristic.
+ */
+bool MakeMeshProxy(const TriangleMesh& mesh, int numberOfVertices, const ParallelFor& parallelFor,
+  MeshProxy& proxy, std::string& reason);
+
+} // namespace meshskeleton
+
+#endif
