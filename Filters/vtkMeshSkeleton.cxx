@@ -127,8 +127,8 @@ int vtkMeshSkeleton::RequestData(
       if (!meshskeleton::MakeMeshProxy(
             component.Mesh, this->ProxyVertices, parallelFor, *proxy, reason))
       {
-        driver.Warn("Segmented at full resolution, " + std::to_string(count) +
-          " vertices, without a proxy: " + reason + ".");
+        driver.Warn(
+          "Segmented at full resolution, " + std::to_string(count) + " vertices: " + reason + ".");
         proxy.reset();
       }
     }

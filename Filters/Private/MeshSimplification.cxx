@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshSimplification.h"
 
+#include "DisjointSets.h"
 #include "MeshTopology.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -48,6 +49,52 @@ std::vector<std::array<int, 3>> RemoveCoincidentTriangles(const std::vector<unsi
     }
   }
   return triangles;
+}
+
+/// The largest set of `triangles` connected through edges of exactly two triangles: collapses
+/// can also close small pockets (a tetrahedron's four faces) onto an edge of the surface, which
+/// this leaves out.
+std::vector<std::array<int, 3>> KeepLargestManifoldPiece(
+  const std::vector<std::array<int, 3>>& triangles)
+{
+  const int count = static_cast<int>(triangles.size());
+  std::unordered_map<std::uint64_t, std::vector<int>> edgeTriangles;
+  edgeTriangles.reserve(3 * triangles.size() / 2);
+  for (int t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edgeTriangles[UndirectedEdgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(t);
+    }
+  }
+  DisjointSets<int> pieces(count);
+  for (const auto& edge : edgeTriangles)
+  {
+    if (edge.second.size() == 2)
+    {
+      pieces.Union(edge.second[0], edge.second[1]);
+    }
+  }
+  std::vector<int> size(count, 0);
+  int largest = 0;
+  for (int t = 0; t < count; ++t)
+  {
+    const int root = pieces.Find(t);
+    if (++size[root] > size[largest])
+    {
+      largest = root;
+    }
+  }
+  std::vector<std::array<int, 3>> kept;
+  kept.reserve(count);
+  for (int t = 0; t < count; ++t)
+  {
+    if (pieces.Find(t) == largest)
+    {
+      kept.push_back(triangles[t]);
+    }
+  }
+  return kept;
 }
 
 /// True when the triangles around every vertex of `mesh` form one fan closed around it (no two
@@ -124,7 +171,8 @@ bool MakeMeshProxy(const TriangleMesh& mesh, int numberOfVertices, const Paralle
   indices = std::vector<unsigned int>();
 
   // Keep the vertices the triangles use, numbered in the source's order.
-  std::vector<std::array<int, 3>> triangles = RemoveCoincidentTriangles(simplified);
+  std::vector<std::array<int, 3>> triangles =
+    KeepLargestManifoldPiece(RemoveCoincidentTriangles(simplified));
   std::vector<int> proxyIndex(sourceVertices, -1);
   for (const std::array<int, 3>& triangle : triangles)
   {
@@ -156,12 +204,29 @@ bool MakeMeshProxy(const TriangleMesh& mesh, int numberOfVertices, const Paralle
   // A closed manifold surface has E = 3F / 2, so chi = V - F / 2.
   const long long sourceEuler = sourceVertices - mesh.GetNumberOfTriangles() / 2;
   const MeshTopology topology = AnalyzeMeshTopology(proxy.Mesh);
-  if (topology.NumberOfComponents != 1 || topology.NumberOfBoundaryLoops != 0 ||
-    topology.NumberOfNonManifoldEdges != 0 || topology.NumberOfInconsistentEdges != 0 ||
-    topology.EulerCharacteristic != sourceEuler || !HasManifoldVertices(proxy.Mesh))
+  std::string defect;
+  if (topology.NumberOfComponents != 1)
   {
-    reason = "the simplification to " + std::to_string(proxy.Mesh.GetNumberOfVertices()) +
-      " vertices is not one closed manifold surface of the mesh's genus";
+    defect = std::to_string(topology.NumberOfComponents) + " components";
+  }
+  else if (topology.NumberOfBoundaryLoops != 0 || topology.NumberOfNonManifoldEdges != 0 ||
+    topology.NumberOfInconsistentEdges != 0)
+  {
+    defect = "open, non-manifold or inconsistently wound edges";
+  }
+  else if (topology.EulerCharacteristic != sourceEuler)
+  {
+    defect = "Euler characteristic " + std::to_string(topology.EulerCharacteristic) +
+      " instead of " + std::to_string(sourceEuler);
+  }
+  else if (!HasManifoldVertices(proxy.Mesh))
+  {
+    defect = "a vertex where two sheets meet";
+  }
+  if (!defect.empty())
+  {
+    reason = "its simplification to " + std::to_string(proxy.Mesh.GetNumberOfVertices()) +
+      " vertices is not one closed manifold surface of its genus (" + defect + ")";
     return false;
   }
 

@@ -24,9 +24,10 @@ namespace meshskeleton
  * Fills `proxy` with a simplification of `mesh` (one connected closed manifold triangle mesh)
  * to about `numberOfVertices` vertices. The simplification keeps a subset of `mesh`'s vertices,
  * so that NearestMeshVertex names the same points; NearestProxyVertex comes from a
- * vtkStaticPointLocator, queried through `parallelFor`. Coincident triangle pairs that collapses
- * fold together are removed. Returns false, with `reason` set, when the result is not one closed
- * manifold component with `mesh`'s Euler characteristic.
+ * vtkStaticPointLocator, queried through `parallelFor`. What the collapses fold onto the surface
+ * (coincident triangle pairs, closed pockets hanging on an edge) is removed. Returns false, with
+ * `reason` set (starting "its simplification"), when the result is not one closed manifold
+ * component with `mesh`'s Euler characteristic.
  */
 bool MakeMeshProxy(const TriangleMesh& mesh, int numberOfVertices, const ParallelFor& parallelFor,
   MeshProxy& proxy, std::string& reason);

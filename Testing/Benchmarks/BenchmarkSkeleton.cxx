@@ -6,13 +6,16 @@
 // "joined" is the mean distance again with each limb axis carried on inside the body to the body's
 // axis, where a connected skeleton must run (the target is judged on "axisdist" alone).
 // usage: BenchmarkSkeleton [--large] [--inversion] [--refine-boundaries] [--scale S] [--write DIR]
-//                          [--geodesic heat|fastmarching|exact|dijkstra]
+//                          [--geodesic heat|fastmarching|exact|dijkstra] [--proxy N,N,...]
 //   --large adds the 100k-vertex run; --inversion finds the cores by the paper's inversion
 //   instead of flipping; --refine-boundaries moves the connecting rings to minimum cuts; --scale
 //   multiplies the vertex counts of the shapes and pose pairs (4000 and 6000 by default);
 //   --write DIR writes each run's skeleton and segmented mesh there as NAME-skeleton.vtp and
 //   NAME-segmentation.vtp, to be looked at in ParaView; --geodesic sets every run's geodesic
-//   method (default heat, vtkMeshSkeleton's).
+//   method (default heat, vtkMeshSkeleton's); --proxy N,N,... runs only the multi-resolution
+//   comparison: the 5-limb star and the quadruped at each vertex count, segmented on the proxy
+//   (vtkMeshSkeleton's default ProxyVertices) and at full resolution (ProxyVertices 0), with both
+//   runs' figures and their differences.
 #include "ArticulatedShapes.h"
 #include "SkeletonMetrics.h"
 #include "vtkDataArray.h"
@@ -28,6 +31,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -51,6 +55,8 @@ int GeodesicMethod = vtkMeshSkeleton::HEAT;
 double VertexScale = 1.0;
 /// Directory the outputs are written to (--write); empty: none.
 std::string OutputDirectory;
+/// vtkMeshSkeleton's ProxyVertices for every run; negative: the filter's default.
+int ProxyVertices = -1;
 
 /// "3 folded 150" -> "3_folded_150", for file names.
 std::string FileStem(const std::string& name)
@@ -94,6 +100,10 @@ Run Skeletonize(const meshskeleton::synthetic::ArticulatedShape& shape, const st
   filter->SetMirrorMethod(MirrorMethod);
   filter->SetRefineBoundaries(RefineBoundaries);
   filter->SetGeodesicMethod(GeodesicMethod);
+  if (ProxyVertices >= 0)
+  {
+    filter->SetProxyVertices(ProxyVertices);
+  }
   const auto start = std::chrono::steady_clock::now();
   filter->Update();
   Run run;
@@ -150,11 +160,51 @@ meshskeleton::synthetic::ArticulatedShapeParameters MakeShape(
   return parameters;
 }
 
+/// The multi-resolution comparison of --proxy at each of `sizes` (vertex counts).
+void CompareProxy(const std::vector<int>& sizes)
+{
+  std::printf("%-18s %8s %6s %5s %7s %8s %7s  %5s %7s %8s %7s  %7s %8s\n", "shape", "verts",
+    "proxy", "ends", "inside", "axisdist", "seconds", "ends", "inside", "axisdist", "seconds",
+    "dinside", "daxis");
+  const struct
+  {
+    const char* Name;
+    bool Quadruped;
+  } shapes[] = { { "5 bent 60", false }, { "quadruped bent 60", true } };
+  vtkNew<vtkMeshSkeleton> defaults;
+  for (int vertices : sizes)
+  {
+    for (const auto& kind : shapes)
+    {
+      const auto parameters = kind.Quadruped
+        ? meshskeleton::synthetic::MakeQuadrupedParameters(LimbPose::Joint, 60.0, vertices)
+        : meshskeleton::synthetic::MakeStarParameters(5, LimbPose::Joint, 60.0, vertices);
+      const auto shape = meshskeleton::synthetic::MakeArticulatedShape(parameters);
+      if (!shape.Success)
+      {
+        std::printf("%-18s %8d shape failed: %s\n", kind.Name, vertices, shape.Error.c_str());
+        continue;
+      }
+      ProxyVertices = -1;
+      const Run proxy = Skeletonize(shape, kind.Name);
+      ProxyVertices = 0;
+      const Run full = Skeletonize(shape, kind.Name);
+      const auto& p = proxy.Figures;
+      const auto& f = full.Figures;
+      std::printf("%-18s %8d %6d %5d %7.4f %8.5f %7.2f  %5d %7.4f %8.5f %7.2f  %7.4f %8.5f\n",
+        kind.Name, proxy.Vertices, defaults->GetProxyVertices(), p.Ends, p.Inside,
+        p.MeanSymmetricDistance, proxy.Seconds, f.Ends, f.Inside, f.MeanSymmetricDistance,
+        full.Seconds, p.Inside - f.Inside, p.MeanSymmetricDistance - f.MeanSymmetricDistance);
+    }
+  }
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
   bool large = false;
+  std::vector<int> proxySizes;
   for (int a = 1; a < argc; ++a)
   {
     if (std::strcmp(argv[a], "--large") == 0)
@@ -183,14 +233,34 @@ int main(int argc, char* argv[])
     {
       OutputDirectory = argv[++a];
     }
+    else if (std::strcmp(argv[a], "--proxy") == 0 && a + 1 < argc)
+    {
+      for (const char* p = argv[++a]; *p;)
+      {
+        char* end = nullptr;
+        const long size = std::strtol(p, &end, 10);
+        if (end == p || size < 1000 || size > 10000000)
+        {
+          std::fprintf(stderr, "--proxy takes vertex counts in [1000, 10000000]: %s\n", argv[a]);
+          return 2;
+        }
+        proxySizes.push_back(static_cast<int>(size));
+        p = *end == ',' ? end + 1 : end;
+      }
+    }
     else
     {
       std::fprintf(stderr,
         "usage: BenchmarkSkeleton [--large] [--inversion] [--refine-boundaries]"
         " [--scale S] [--write DIR] [--geodesic heat|fastmarching|exact|dijkstra]"
-        "   (S in [0.25, 25])\n");
+        " [--proxy N,N,...]   (S in [0.25, 25])\n");
       return 2;
     }
+  }
+  if (!proxySizes.empty())
+  {
+    CompareProxy(proxySizes);
+    return 0;
   }
   std::printf("%-28s %6s %5s %5s %4s %5s %4s %6s %7s %8s %7s %7s\n", "shape", "verts", "limbs",
     "feat", "ends", "junct", "comp", "cycles", "inside", "axisdist", "joined", "seconds");

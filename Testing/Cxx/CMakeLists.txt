@@ -6,6 +6,7 @@ set(_cxx_tests
   TestMeshGeodesicDistance
   TestMDSEmbedding
   TestMeshSkeleton
+  TestMeshSkeletonProxy
   TestMeshRepair
   TestSkeletonRendering
   TestMeshRendering)
@@ -37,6 +38,7 @@ add_test(NAME MeshSkeleton.MeshPreparation COMMAND MeshSkeletonCxxTests TestMesh
 add_test(NAME MeshSkeleton.MeshGeodesicDistance COMMAND MeshSkeletonCxxTests TestMeshGeodesicDistance)
 add_test(NAME MeshSkeleton.MDSEmbedding COMMAND MeshSkeletonCxxTests TestMDSEmbedding)
 add_test(NAME MeshSkeleton.MeshSkeleton COMMAND MeshSkeletonCxxTests TestMeshSkeleton)
+add_test(NAME MeshSkeleton.MeshSkeletonProxy COMMAND MeshSkeletonCxxTests TestMeshSkeletonProxy)
 add_test(NAME MeshSkeleton.MeshRepair COMMAND MeshSkeletonCxxTests TestMeshRepair)
 # Baseline images of the skeleton over its mesh: a synthetic shape, and CGAL's dino (extracted
 # from the libcgal-demo package at test time).
