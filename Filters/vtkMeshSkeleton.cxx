@@ -124,8 +124,7 @@ int vtkMeshSkeleton::RequestData(
     {
       proxy.reset(new meshskeleton::MeshProxy);
       std::string reason;
-      if (!meshskeleton::MakeMeshProxy(
-            component.Mesh, this->ProxyVertices, parallelFor, *proxy, reason))
+      if (!meshskeleton::MakeMeshProxy(component.Mesh, this->ProxyVertices, *proxy, reason))
       {
         driver.Warn(
           "Segmented at full resolution, " + std::to_string(count) + " vertices: " + reason + ".");

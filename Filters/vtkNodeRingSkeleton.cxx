@@ -5,6 +5,7 @@
 #include "DataArrays.h"
 #include "MeshConversion.h"
 #include "ParameterMapping.h"
+#include "SMPParallelFor.h"
 #include "SegmentationArrays.h"
 #include "SkeletonFigures.h"
 #include "SkeletonPolylines.h"
@@ -189,9 +190,9 @@ int vtkNodeRingSkeleton::RequestData(
 
     // S_MDS, when the segmentation left it (vtkProminentSegmentation, vtkMeshSkeleton port 1).
     const Eigen::MatrixX3d embedding = meshskeleton::ReadEmbeddedCoordinates(input, vertices);
-    const meshskeleton::SkeletonStageResult result =
-      meshskeleton::ComputeSkeletonStage(component.Mesh, segmentation, parameters,
-        component.Progress, embedding.rows() == count ? &embedding : nullptr);
+    const meshskeleton::SkeletonStageResult result = meshskeleton::ComputeSkeletonStage(
+      component.Mesh, segmentation, parameters, component.Progress,
+      embedding.rows() == count ? &embedding : nullptr, meshskeleton::MakeSMPParallelFor());
     if (!result.Success)
     {
       failure = result.Error;

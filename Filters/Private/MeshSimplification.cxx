@@ -2,11 +2,8 @@
 #include "MeshSimplification.h"
 
 #include "DisjointSets.h"
+#include "EdgeGraphDijkstra.h"
 #include "MeshTopology.h"
-#include "vtkNew.h"
-#include "vtkPoints.h"
-#include "vtkPolyData.h"
-#include "vtkStaticPointLocator.h"
 
 #include <algorithm>
 #include <array>
@@ -142,8 +139,8 @@ bool HasManifoldVertices(const TriangleMesh& mesh)
 
 } // namespace
 
-bool MakeMeshProxy(const TriangleMesh& mesh, int numberOfVertices, const ParallelFor& parallelFor,
-  MeshProxy& proxy, std::string& reason)
+bool MakeMeshProxy(
+  const TriangleMesh& mesh, int numberOfVertices, MeshProxy& proxy, std::string& reason)
 {
   const int sourceVertices = mesh.GetNumberOfVertices();
   const std::vector<Eigen::Vector3d>& points = mesh.GetPoints();
@@ -230,28 +227,17 @@ bool MakeMeshProxy(const TriangleMesh& mesh, int numberOfVertices, const Paralle
     return false;
   }
 
-  vtkNew<vtkPoints> proxyPositions;
-  proxyPositions->SetDataTypeToDouble();
-  proxyPositions->SetNumberOfPoints(proxy.Mesh.GetNumberOfVertices());
-  for (int v = 0; v < proxy.Mesh.GetNumberOfVertices(); ++v)
+  // Each vertex of the mesh goes to the proxy vertex nearest along the mesh's edges: the proxy's
+  // vertices are the mesh's own, so one search from all of them finds it.
+  proxy.NearestProxyVertex.assign(sourceVertices, -1);
+  for (int p = 0; p < proxy.Mesh.GetNumberOfVertices(); ++p)
   {
-    proxyPositions->SetPoint(v, proxy.Mesh.GetPoint(v).data());
+    proxy.NearestProxyVertex[proxy.NearestMeshVertex[p]] = p;
   }
-  vtkNew<vtkPolyData> proxyPointSet;
-  proxyPointSet->SetPoints(proxyPositions);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(proxyPointSet);
-  locator->BuildLocator();
-  proxy.NearestProxyVertex.assign(sourceVertices, 0);
-  // FindClosestPoint of a built static locator is thread safe.
-  RunParallelFor(parallelFor, sourceVertices,
-    [&](std::int64_t begin, std::int64_t end)
-    {
-      for (std::int64_t v = begin; v < end; ++v)
-      {
-        proxy.NearestProxyVertex[v] = static_cast<int>(locator->FindClosestPoint(points[v].data()));
-      }
-    });
+  std::vector<double> distances(sourceVertices, Infinity);
+  EdgeGraphSearch search;
+  search.Owner = &proxy.NearestProxyVertex;
+  RunEdgeGraphDijkstra(mesh, proxy.NearestMeshVertex, distances, search);
   return true;
 }
 

@@ -4,7 +4,8 @@
  * @brief The proxy of a large connected mesh (MeshProxy.h) for vtkMeshSkeleton: simplified by
  *        meshoptimizer's quadric edge collapses, checked to be one closed manifold component of
  *        its source's genus, with the nearest vertices each way (internal to
- *        MeshSkeleton::Filters).
+ *        MeshSkeleton::Filters; it uses no VTK, but the cores depend on no simplification
+ *        library).
  *
  * meshoptimizer rather than vtkQuadricDecimation or vtkDecimatePro, which keep the topology but
  * take tens of seconds on a mesh of half a million vertices, and vtkQuadricClustering, which is
@@ -23,14 +24,14 @@ namespace meshskeleton
 /**
  * Fills `proxy` with a simplification of `mesh` (one connected closed manifold triangle mesh)
  * to about `numberOfVertices` vertices. The simplification keeps a subset of `mesh`'s vertices,
- * so that NearestMeshVertex names the same points; NearestProxyVertex comes from a
- * vtkStaticPointLocator, queried through `parallelFor`. What the collapses fold onto the surface
- * (coincident triangle pairs, closed pockets hanging on an edge) is removed. Returns false, with
- * `reason` set (starting "its simplification"), when the result is not one closed manifold
+ * so that NearestMeshVertex names the same points; NearestProxyVertex is the kept vertex nearest
+ * along the mesh's edges (one multi-source Dijkstra search). What the collapses fold onto the
+ * surface (coincident triangle pairs, closed pockets hanging on an edge) is removed. Returns false,
+ * with `reason` set (starting "its simplification"), when the result is not one closed manifold
  * component with `mesh`'s Euler characteristic.
  */
-bool MakeMeshProxy(const TriangleMesh& mesh, int numberOfVertices, const ParallelFor& parallelFor,
-  MeshProxy& proxy, std::string& reason);
+bool MakeMeshProxy(
+  const TriangleMesh& mesh, int numberOfVertices, MeshProxy& proxy, std::string& reason);
 
 } // namespace meshskeleton
 

@@ -165,7 +165,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     mesh, result.Segmentation.Segmentation, parameters.Skeleton,
     [&](double fraction)
     { return !progress || progress(SegmentationShare + SkeletonShare * fraction); },
-    &result.Segmentation.Embedding);
+    &result.Segmentation.Embedding, parallelFor);
   result.Segmentation.Solver.reset();
   result.Success = result.Skeleton.Success;
   result.Error = result.Skeleton.Error;

@@ -77,10 +77,10 @@ struct SkeletonPipelineResult
 
 /**
  * Runs every stage on `mesh`, which must be one connected closed triangle mesh (see
- * MeshComponents.h to split a mesh first). `parallelFor` runs the geodesic rows (empty: the
- * std::thread default); `progress` receives the fraction done (the segmentation stage up to 0.7)
- * and returns false to abort (the result then fails with Error "aborted"). With `proxy` (a
- * simplification of `mesh`, see MeshProxy.h), the segmentation stage runs on the proxy and the
+ * MeshComponents.h to split a mesh first). `parallelFor` runs the geodesic rows and the branches
+ * (empty: the std::thread default); `progress` receives the fraction done (the segmentation stage
+ * up to 0.7) and returns false to abort (the result then fails with Error "aborted"). With `proxy`
+ * (a simplification of `mesh`, see MeshProxy.h), the segmentation stage runs on the proxy and the
  * skeleton stage on `mesh`; Segmentation.Embedding and Segmentation.Segmentation are then
  * `mesh`'s, while Segmentation.LandmarkIds are the proxy's vertices.
  */

@@ -142,7 +142,8 @@ int RepairTreeOutside(
 
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
-  const ProgressFunction& progress, const Eigen::MatrixX3d* embedding)
+  const ProgressFunction& progress, const Eigen::MatrixX3d* embedding,
+  const ParallelFor& parallelFor)
 {
   SkeletonStageResult result;
   auto fail = [&result](const std::string& error)
@@ -163,7 +164,26 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const InsideMeshTester tester(mesh);
   std::vector<SkeletonCurve> branchCurves;
   const int numberOfBranches = segmentation.NumberOfBranches;
-  for (int branch = 1; branch <= numberOfBranches; ++branch)
+  // LOOP_i of every branch in one pass over the vertices.
+  std::vector<std::vector<int>> loops(numberOfBranches + 1);
+  for (int vertex = 0; vertex < numberOfVertices; ++vertex)
+  {
+    const int ring = segmentation.ConnectingRing[vertex];
+    if (ring > 0 && ring <= numberOfBranches)
+    {
+      loops[ring].push_back(vertex);
+    }
+  }
+  // What one branch gives; the branches run concurrently and are gathered in their order.
+  struct BranchOutcome
+  {
+    std::vector<std::string> Warnings;
+    bool Success = false;
+    BranchPolyline Polyline;
+    bool MovedRingSource = false;
+    int NumberOfPointsMovedInside = 0;
+  };
+  auto computeBranch = [&](int branch, BranchOutcome& outcome)
   {
     const std::string name = "branch " + std::to_string(branch);
     const int featurePoint = branch <= static_cast<int>(segmentation.FeaturePointIds.size())
@@ -171,44 +191,37 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       : -1;
     if (featurePoint < 0 || featurePoint >= numberOfVertices)
     {
-      result.Warnings.push_back(name + " has no feature point: no skeleton.");
-      continue;
+      outcome.Warnings.push_back(name + " has no feature point: no skeleton.");
+      return;
     }
-    std::vector<int> loopVertices;
-    for (int vertex = 0; vertex < numberOfVertices; ++vertex)
-    {
-      if (segmentation.ConnectingRing[vertex] == branch)
-      {
-        loopVertices.push_back(vertex);
-      }
-    }
+    const std::vector<int>& loopVertices = loops[branch];
     const BranchRings rings = ComputeNodeRings(
       mesh, segmentation.SegmentIds, branch, featurePoint, loopVertices, parameters.NodeRings);
     if (!rings.Warning.empty())
     {
-      result.Warnings.push_back(name + ": " + rings.Warning);
+      outcome.Warnings.push_back(name + ": " + rings.Warning);
     }
     if (!rings.Success)
     {
-      result.Warnings.push_back(name + " has no node rings: " + rings.Error);
-      continue;
+      outcome.Warnings.push_back(name + " has no node rings: " + rings.Error);
+      return;
     }
-    result.NumberOfMovedRingSources += rings.RingSource != featurePoint ? 1 : 0;
+    outcome.MovedRingSource = rings.RingSource != featurePoint;
     // A branch whose tip lies in a cavity starts where its rings first enclose the solid.
     const int firstRing = parameters.KeepInside
       ? FindFirstSolidRing(
           rings, [&tester](const Eigen::Vector3d& p) { return tester.IsInside(p); })
       : 0;
-    BranchPolyline polyline = BuildBranchSkeleton(mesh, rings, parameters.Branches, firstRing);
-    result.NumberOfCavityRings += polyline.NumberOfCavityRings;
+    BranchPolyline& polyline = outcome.Polyline;
+    polyline = BuildBranchSkeleton(mesh, rings, parameters.Branches, firstRing);
     if (!polyline.Warning.empty())
     {
-      result.Warnings.push_back(name + ": " + polyline.Warning);
+      outcome.Warnings.push_back(name + ": " + polyline.Warning);
     }
     if (!polyline.Success)
     {
-      result.Warnings.push_back(name + " has no skeleton: " + polyline.Error);
-      continue;
+      outcome.Warnings.push_back(name + " has no skeleton: " + polyline.Error);
+      return;
     }
     if (parameters.KeepInside)
     {
@@ -235,20 +248,42 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
         }
         // The previous center hints where to go, so that successive moves stay on one side.
         const Eigen::Vector3d* hint = point > 0 ? &polyline.Points[point - 1] : nullptr;
-        result.NumberOfPointsMovedInside +=
+        outcome.NumberOfPointsMovedInside +=
           KeepPointInside(tester, polyline.Points[point], ringVertices, hint) ? 1 : 0;
       }
     }
+    outcome.Success = true;
+  };
+  std::vector<BranchOutcome> outcomes(numberOfBranches);
+  RunParallelFor(parallelFor, numberOfBranches,
+    [&](std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t index = begin; index < end; ++index)
+      {
+        computeBranch(static_cast<int>(index) + 1, outcomes[index]);
+      }
+    });
+  if (progress && !progress(BranchShare))
+  {
+    return fail("aborted");
+  }
+  for (int branch = 1; branch <= numberOfBranches; ++branch)
+  {
+    BranchOutcome& outcome = outcomes[branch - 1];
+    result.Warnings.insert(result.Warnings.end(), outcome.Warnings.begin(), outcome.Warnings.end());
+    result.NumberOfMovedRingSources += outcome.MovedRingSource ? 1 : 0;
+    result.NumberOfCavityRings += outcome.Polyline.NumberOfCavityRings;
+    if (!outcome.Success)
+    {
+      continue;
+    }
+    result.NumberOfPointsMovedInside += outcome.NumberOfPointsMovedInside;
     SkeletonCurve curve;
-    curve.Points = polyline.Points;
-    curve.Radii = polyline.Radii;
+    curve.Points = outcome.Polyline.Points;
+    curve.Radii = outcome.Polyline.Radii;
     curve.SegmentId = branch;
     branchCurves.push_back(std::move(curve));
-    result.Branches.push_back(std::move(polyline));
-    if (progress && !progress(BranchShare * branch / std::max(1, numberOfBranches)))
-    {
-      return fail("aborted");
-    }
+    result.Branches.push_back(std::move(outcome.Polyline));
   }
 
   // The core's curve (section 5.3): principal curve through its central-ring centers.

@@ -28,6 +28,7 @@
 #include "BranchSkeleton.h"
 #include "CentralRings.h"
 #include "NodeRings.h"
+#include "Parallel.h"
 #include "PrincipalCurve.h"
 #include "Progress.h"
 #include "ProminentSegmentation.h"
@@ -97,13 +98,15 @@ struct SkeletonStageResult
  * NumberOfBranches. `embedding` (optional: S_MDS, one row per vertex of `mesh`) cuts the core's
  * central rings across its intrinsic long axis and decides whether it is round (see
  * CentralRings.h); without it the rings are cut in `mesh`'s own coordinates, as the paper does.
- * `progress` receives the fraction done after each branch and at the end, and returns false to
- * abort (Error "aborted").
+ * The branches are computed concurrently through `parallelFor` (empty: the std::thread default)
+ * and gathered in their order, so that the result does not depend on the threads. `progress`
+ * receives the fraction done after the branches and at the end, and returns false to abort
+ * (Error "aborted").
  */
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
   const ProgressFunction& progress = ProgressFunction(),
-  const Eigen::MatrixX3d* embedding = nullptr);
+  const Eigen::MatrixX3d* embedding = nullptr, const ParallelFor& parallelFor = ParallelFor());
 
 } // namespace meshskeleton
 
