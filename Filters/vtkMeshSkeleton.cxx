@@ -66,6 +66,8 @@ int vtkMeshSkeleton::RequestData(
   }
   input = whole;
 
+  // Made first: it selects a threaded SMP backend, which the preparation's VTK filters use too.
+  const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
   // Preparation; its error is reported as this filter's.
   const meshskeleton::Timer preparationTimer;
   vtkNew<vtkMeshPreparation> preparation;
@@ -102,7 +104,6 @@ int vtkMeshSkeleton::RequestData(
   meshskeleton::CopySegmentationSettings(this, parameters.Segmentation);
   meshskeleton::CopySkeletonSettings(this, parameters.Skeleton);
   const meshskeleton::LargeMeshGeodesics largeMesh = meshskeleton::GetLargeMeshSettings(this);
-  const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const int numberOfTriangles = mesh.GetNumberOfTriangles();

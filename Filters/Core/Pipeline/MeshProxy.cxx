@@ -214,10 +214,14 @@ ProminentSegmentationResult TransferProxySegmentation(const TriangleMesh& mesh,
   result.SegmentIds.assign(numberOfVertices, 0);
   result.GeodesicSums.assign(numberOfVertices, 0.0);
   embedding.resize(hasEmbedding ? numberOfVertices : 0, 3);
-  RunParallelFor(parallelFor, numberOfVertices,
-    [&](std::int64_t begin, std::int64_t end)
+  // In blocks of vertices: the parallel-for may hand out one index at a time.
+  constexpr std::int64_t BlockSize = 4096;
+  const std::int64_t numberOfBlocks = (numberOfVertices + BlockSize - 1) / BlockSize;
+  RunParallelFor(parallelFor, numberOfBlocks,
+    [&](std::int64_t firstBlock, std::int64_t lastBlock)
     {
-      for (std::int64_t v = begin; v < end; ++v)
+      const std::int64_t end = std::min<std::int64_t>(lastBlock * BlockSize, numberOfVertices);
+      for (std::int64_t v = firstBlock * BlockSize; v < end; ++v)
       {
         const int vertex = static_cast<int>(v);
         const ProxyLocation location =
