@@ -6,6 +6,7 @@
 #ifdef MESHSKELETON_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport> // cholmod.h and viewAsCholmod
 #include <dlfcn.h>              // run-time lookup of openblas_set_num_threads
+#include <mutex>
 #else
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
@@ -28,34 +29,56 @@ namespace
  * While alive, limits OpenBLAS (when it is the BLAS CHOLMOD resolved to) to one thread, so that
  * factorizations running concurrently on our own threads do not oversubscribe the cores. The
  * functions are looked up at run time: no link dependency, and a no-op with any other BLAS.
+ * Counted over the concurrent scopes: the first one saves the thread count and the last one
+ * restores it, so that a scope that ends does not hand the others' BLAS calls several threads
+ * (which would change their sums' order, and their results in the last bits).
  */
 class ScopedSingleThreadedBlas
 {
 public:
   ScopedSingleThreadedBlas()
   {
-    this->SetThreads =
-      reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-    auto getThreads = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-    if (this->SetThreads && getThreads)
+    State& state = GetState();
+    std::lock_guard<std::mutex> lock(state.Mutex);
+    if (state.Scopes++ == 0)
     {
-      this->PreviousThreads = getThreads();
-      this->SetThreads(1);
+      state.SetThreads =
+        reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+      auto getThreads =
+        reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+      state.PreviousThreads = 0;
+      if (state.SetThreads && getThreads)
+      {
+        state.PreviousThreads = getThreads();
+        state.SetThreads(1);
+      }
     }
   }
   ~ScopedSingleThreadedBlas()
   {
-    if (this->SetThreads && this->PreviousThreads > 0)
+    State& state = GetState();
+    std::lock_guard<std::mutex> lock(state.Mutex);
+    if (--state.Scopes == 0 && state.SetThreads && state.PreviousThreads > 0)
     {
-      this->SetThreads(this->PreviousThreads);
+      state.SetThreads(state.PreviousThreads);
     }
   }
   ScopedSingleThreadedBlas(const ScopedSingleThreadedBlas&) = delete;
   ScopedSingleThreadedBlas& operator=(const ScopedSingleThreadedBlas&) = delete;
 
 private:
-  void (*SetThreads)(int) = nullptr;
-  int PreviousThreads = 0;
+  struct State
+  {
+    std::mutex Mutex;
+    int Scopes = 0;
+    void (*SetThreads)(int) = nullptr;
+    int PreviousThreads = 0;
+  };
+  static State& GetState()
+  {
+    static State state;
+    return state;
+  }
 };
 
 /// One cholmod_common (CHOLMOD's parameters, workspace and status). CHOLMOD is thread-safe
