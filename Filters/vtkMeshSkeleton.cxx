@@ -133,17 +133,30 @@ int vtkMeshSkeleton::RequestData(
       }
     }
     const double simplificationSeconds = proxyTimer.GetSeconds();
-    meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
-    componentParameters.Segmentation.Geodesic = largeMesh.Choose(
-      parameters.Segmentation.Geodesic, proxy ? proxy->Mesh.GetNumberOfVertices() : count);
-    if (largeMesh.Choose(parameters.Segmentation.Geodesic, count) !=
-      parameters.Segmentation.Geodesic)
+    // The geodesics of the segmentation follow the size it runs on; the node rings the mesh's.
+    auto run = [&](const meshskeleton::MeshProxy* used)
     {
-      // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.
-      componentParameters.Skeleton.NodeRings.Geodesic = meshskeleton::GeodesicMethod::FastMarching;
+      meshskeleton::SkeletonPipelineParameters componentParameters = parameters;
+      componentParameters.Segmentation.Geodesic = largeMesh.Choose(
+        parameters.Segmentation.Geodesic, used ? used->Mesh.GetNumberOfVertices() : count);
+      if (largeMesh.Choose(parameters.Segmentation.Geodesic, count) !=
+        parameters.Segmentation.Geodesic)
+      {
+        // Rings need smooth, accurate level sets; the landmark rows only need to be cheap.
+        componentParameters.Skeleton.NodeRings.Geodesic =
+          meshskeleton::GeodesicMethod::FastMarching;
+      }
+      return meshskeleton::ComputeSkeletonPipeline(
+        component.Mesh, componentParameters, parallelFor, component.Progress, used);
+    };
+    meshskeleton::SkeletonPipelineResult result = run(proxy.get());
+    if (proxy && !result.Success && !this->GetAbortExecute())
+    {
+      driver.Warn("Segmented at full resolution, " + std::to_string(count) +
+        " vertices: the segmentation of its simplification failed (" + result.Error + ").");
+      proxy.reset();
+      result = run(nullptr);
     }
-    const meshskeleton::SkeletonPipelineResult result = meshskeleton::ComputeSkeletonPipeline(
-      component.Mesh, componentParameters, parallelFor, component.Progress, proxy.get());
     proxy.reset();
     if (result.ProxyVertices > 0)
     {

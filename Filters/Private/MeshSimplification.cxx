@@ -5,6 +5,7 @@
 #include "EdgeGraphDijkstra.h"
 #include "MeshTopology.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -137,6 +138,24 @@ bool HasManifoldVertices(const TriangleMesh& mesh)
   return true;
 }
 
+/// True when a triangle of `mesh` has (almost) no area: its corners on one line, which the
+/// geodesic solvers' matrices cannot take.
+bool HasFlatTriangle(const TriangleMesh& mesh)
+{
+  // Relative to the squared mean edge length; far below any triangle a collapse means to keep.
+  constexpr double FlatRatio = 1e-12;
+  const double threshold = FlatRatio * mesh.GetMeanEdgeLength() * mesh.GetMeanEdgeLength();
+  for (const std::array<int, 3>& corners : mesh.GetTriangles())
+  {
+    const Eigen::Vector3d& a = mesh.GetPoint(corners[0]);
+    if ((mesh.GetPoint(corners[1]) - a).cross(mesh.GetPoint(corners[2]) - a).norm() <= threshold)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace
 
 bool MakeMeshProxy(
@@ -219,6 +238,10 @@ bool MakeMeshProxy(
   else if (!HasManifoldVertices(proxy.Mesh))
   {
     defect = "a vertex where two sheets meet";
+  }
+  else if (HasFlatTriangle(proxy.Mesh))
+  {
+    defect = "a triangle without area";
   }
   if (!defect.empty())
   {

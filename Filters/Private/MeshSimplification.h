@@ -28,7 +28,7 @@ namespace meshskeleton
  * along the mesh's edges (one multi-source Dijkstra search). What the collapses fold onto the
  * surface (coincident triangle pairs, closed pockets hanging on an edge) is removed. Returns false,
  * with `reason` set (starting "its simplification"), when the result is not one closed manifold
- * component with `mesh`'s Euler characteristic.
+ * component with `mesh`'s Euler characteristic and no flat triangle.
  */
 bool MakeMeshProxy(
   const TriangleMesh& mesh, int numberOfVertices, MeshProxy& proxy, std::string& reason);
