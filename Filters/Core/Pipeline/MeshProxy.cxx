@@ -193,21 +193,8 @@ ProminentSegmentationResult TransferProxySegmentation(const TriangleMesh& mesh,
   const Eigen::MatrixX3d& proxyEmbedding, Eigen::MatrixX3d& embedding,
   const ParallelFor& parallelFor)
 {
-  ProminentSegmentationResult result;
-  // The figures of the whole shape are the proxy's; the per-vertex fields are replaced below.
-  result.Success = proxySegmentation.Success;
-  result.Error = proxySegmentation.Error;
-  result.FeaturePointSums = proxySegmentation.FeaturePointSums;
-  result.FeaturePointProminences = proxySegmentation.FeaturePointProminences;
-  result.NumberOfBranches = proxySegmentation.NumberOfBranches;
-  result.NumberOfCoreCandidates = proxySegmentation.NumberOfCoreCandidates;
-  result.NumberOfSeparations = proxySegmentation.NumberOfSeparations;
-  result.MirrorCenter = proxySegmentation.MirrorCenter;
-  result.MirrorRadius = proxySegmentation.MirrorRadius;
-  result.NeighborhoodRadius = proxySegmentation.NeighborhoodRadius;
-  result.FeatureSeconds = proxySegmentation.FeatureSeconds;
-  result.CoreSeconds = proxySegmentation.CoreSeconds;
-  result.BranchSeconds = proxySegmentation.BranchSeconds;
+  // The figures of the whole shape are the proxy's; every per-vertex field is replaced below.
+  ProminentSegmentationResult result = proxySegmentation;
 
   const int numberOfVertices = mesh.GetNumberOfVertices();
   const bool hasEmbedding = proxyEmbedding.rows() == proxy.Mesh.GetNumberOfVertices();
