@@ -9,7 +9,8 @@
  *
  * meshoptimizer rather than vtkQuadricDecimation or vtkDecimatePro, which keep the topology but
  * take tens of seconds on a mesh of half a million vertices, and vtkQuadricClustering, which is
- * linear but leaves non-manifold edges at every resolution (figures in DESIGN.md, Pipeline).
+ * linear but leaves non-manifold edges at every resolution (figures in DESIGN.md, Multi-resolution
+ * pipeline).
  */
 #ifndef MeshSkeleton_MeshSimplification_h
 #define MeshSkeleton_MeshSimplification_h

@@ -56,9 +56,11 @@ double FieldValue(vtkPolyData* data, const char* name)
 int TestMeshSkeletonProxy(int, char*[])
 {
   meshskeleton::testing::Checker check("TestMeshSkeletonProxy");
-  // The symmetric chamfer distance between the two skeletons: the rings are the same surface's,
-  // only the segmentation's boundaries move by about a proxy edge.
-  constexpr double ChamferFraction = 0.01;
+  // The symmetric chamfer distance between the two skeletons, as a fraction of the diagonal: the
+  // rings are the same surface's, only the segmentation's boundaries move by about a proxy edge
+  // (measured 0.0012-0.0014 on these shapes; the skeleton's own distance to the true axes is
+  // about 0.005).
+  constexpr double ChamferFraction = 0.004;
   const struct
   {
     const char* Name;

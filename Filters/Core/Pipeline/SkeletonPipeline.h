@@ -52,8 +52,8 @@ struct SkeletonPipelineParameters
   /// The working size: a mesh with more vertices than this is segmented on a simplified proxy of
   /// about this many vertices (MeshProxy.h); 0 never simplifies. The pipeline uses a proxy it is
   /// given; the filters make one above this size. The default keeps the limbs' metric and
-  /// feature points of the shapes measured in DESIGN.md (Pipeline, Proxy) at a fraction of the
-  /// cost.
+  /// feature points of the shapes measured in DESIGN.md (Multi-resolution pipeline) at a fraction
+  /// of the cost.
   int ProxyVertices = 60000;
 };
 
