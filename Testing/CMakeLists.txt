@@ -202,8 +202,8 @@ set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMa
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)
 # The repair on generated meshes: a box-built animal (a soup of 8-vertex boxes), a star with
-# holes and one decimated to 150 vertices.
-foreach (_shape IN ITEMS box-animal holed low-poly)
+# holes, one decimated to 150 vertices and a coarse sphere whose holes touch at a vertex.
+foreach (_shape IN ITEMS box-animal holed low-poly pinched-holes)
   add_test(NAME MeshSkeleton.Tool.Generate-${_shape}
     COMMAND WriteRepairShape ${_shape} "${_temp}/repair-${_shape}.off")
   set_tests_properties(MeshSkeleton.Tool.Generate-${_shape} PROPERTIES FIXTURES_SETUP repair-${_shape})
@@ -237,10 +237,13 @@ meshskeleton_tool_test(WritesPrepared 0
 file(WRITE "${_temp}/out-of-memory.off" "OFF\n353535235358 3535 0\n0 0 0\n")
 meshskeleton_tool_test(OutOfMemoryFile 1 ARGS "${_temp}/out-of-memory.off"
   STDERR "exceeds the supported maximum")
-meshskeleton_tool_test(OpenSurface 0
-  ARGS "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl" --json --repair off
-  STDOUT "\"boundary_loops\": 1"
-  REQUIRES "${MESHSKELETON_SHARED_DATA_DIR}/broken/sphereWithHole.stl")
+# An open surface as it is, and repaired: filled, it is a sphere, whose skeleton is one node.
+meshskeleton_tool_test(OpenSurface 0 ARGS "${_temp}/repair-pinched-holes.off" --json --repair off
+  STDOUT "\"boundary_loops\": 1, .*\"skeleton\": true, .*\"warnings\": \\[\"The mesh has 1 boundary loop")
+meshskeleton_tool_test(OpenSurfaceRepaired 0 ARGS "${_temp}/repair-pinched-holes.off" --json
+  STDOUT "\"done\": \"fill-holes\\+refine\", \"filled_holes\": 1, \"open_boundary_loops\": 0, .*\"skeleton_points\": 1, \"skeleton_lines\": 0, \"ends\": 1, .*\"warnings\": \\[\\]")
+set_tests_properties(MeshSkeleton.Tool.OpenSurface MeshSkeleton.Tool.OpenSurfaceRepaired
+  PROPERTIES FIXTURES_REQUIRED repair-pinched-holes)
 
 # ---- C++ users: install, find_package(MeshSkeleton), build and run the example ------------
 add_test(NAME MeshSkeleton.FindPackage

@@ -21,6 +21,9 @@ namespace meshskeleton
 namespace
 {
 
+/// Relative margin of the refinement's length limit over the rims' longest edge.
+constexpr double RimLengthMargin = 1e-6;
+
 /// The cells [first, end) of `cells` as a cell array.
 vtkSmartPointer<vtkCellArray> CellRange(vtkCellArray* cells, vtkIdType first, vtkIdType end)
 {
@@ -57,7 +60,11 @@ vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* prepared, const TriangleMesh
   vtkNew<vtkPolyData> patches;
   patches->SetPoints(fanPoints);
   patches->SetPolys(fanTriangles);
-  vtkSmartPointer<vtkPolyData> refined = SplitLongEdges(patches, patchEdgeLength);
+  // The rims' longest edge is patchEdgeLength itself: a margin above the rounding of the
+  // refinement's scaling keeps it whole, since a split rim edge is a T-junction that leaves the
+  // hole open beside it.
+  vtkSmartPointer<vtkPolyData> refined =
+    SplitLongEdges(patches, patchEdgeLength * (1.0 + RimLengthMargin));
 
   // The refined patches' points: the loop's are the prepared mesh's (found within rounding of
   // the refinement's scaling), the others new, numbered after them.

@@ -12,6 +12,7 @@
 #include "TriangleOrientation.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -149,6 +150,35 @@ int main()
 
   const TriangleMesh cylinder = synthetic::MakeOpenCylinder(1.0, 2.0, 10, 4);
   CheckTopology(check, "open cylinder", AnalyzeMeshTopology(cylinder), 1, 2, 0, 0, 0);
+
+  // Two holes whose rims touch at a vertex (a pinch): the boundary is one connected loop, the
+  // genus undefined (B counts rims, which meet there).
+  {
+    const TriangleMesh sphere = synthetic::MakeIcosphere(1);
+    Triangles kept;
+    std::vector<std::array<int, 3>> removed;
+    for (const std::array<int, 3>& triangle : sphere.GetTriangles())
+    {
+      const bool atPinch = std::count(triangle.begin(), triangle.end(), 0) > 0;
+      const bool sharesEdge = std::any_of(removed.begin(), removed.end(),
+        [&](const std::array<int, 3>& other)
+        {
+          return std::count_if(triangle.begin(), triangle.end(),
+                   [&](int v) { return std::count(other.begin(), other.end(), v) > 0; }) >= 2;
+        });
+      if (atPinch && !sharesEdge && removed.size() < 2)
+      {
+        removed.push_back(triangle);
+      }
+      else
+      {
+        kept.push_back(triangle);
+      }
+    }
+    const MeshTopology pinched = AnalyzeMeshTopology(TriangleMesh(sphere.GetPoints(), kept));
+    CheckTopology(check, "holes touching at a vertex", pinched, 1, 1, 0, 0, -1);
+    check.Equal("holes touching at a vertex: one pinch", pinched.NumberOfPinchVertices, 1);
+  }
 
   // A fin on the tetrahedron's edge {0, 1}: three triangles there, the genus undefined.
   std::vector<Eigen::Vector3d> finPoints = TetrahedronPoints;

@@ -2,7 +2,8 @@
 // The preparation's repair stage through vtkMeshSkeleton, on generated meshes (RepairShapes.h):
 // soups of 8-vertex boxes are wrapped into one tree per touching group with one end per limb;
 // holes cut into a closed shape are filled and give its ends and skeleton; a low-poly shape is
-// refined and gives one end per limb; a closed, fine mesh is left as it is (a check, no remesh);
+// refined and gives one end per limb; a sphere whose holes touch at a vertex is closed at any
+// scale and gives one node; a closed, fine mesh is left as it is (a check, no remesh);
 // the segmentation lands on the input's own points and cells.
 #include "ArticulatedShapes.h"
 #include "MeshSkeletonTestUtilities.h"
@@ -18,6 +19,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -233,6 +236,52 @@ int TestMeshRepair(int, char*[])
         chamfer <= 0.01 * diagonal, chamfer / diagonal, 0.01);
       CheckOnInput(check, name, run.Filter, holed);
     }
+  }
+
+  // A coarse sphere whose holes touch at a vertex, their rims as long as the mesh's longest
+  // edges: filled at every scale (a rim edge split by the patch refinement would leave a
+  // T-junction open), and, closed, a sphere: one node at its center.
+  {
+    vtkSmartPointer<vtkPolyData> pinched = synthetic::MakePinchedHolesSphere();
+    int open = 0;
+    constexpr int Scales = 40;
+    for (int k = 0; k < Scales; ++k)
+    {
+      vtkNew<vtkTransform> scaling;
+      const double scale = 1.0 + 0.037 * k;
+      scaling->Scale(scale, scale, scale);
+      vtkNew<vtkTransformPolyDataFilter> scaled;
+      scaled->SetInputData(pinched);
+      scaled->SetTransform(scaling);
+      vtkNew<vtkMeshPreparation> preparation;
+      preparation->SetInputConnection(scaled->GetOutputPort());
+      preparation->SetRepair(vtkMeshPreparation::REPAIR_FILL_HOLES);
+      preparation->Update();
+      open += preparation->GetNumberOfOpenBoundaryLoops() > 0 ? 1 : 0;
+    }
+    check.Equal("pinched holes: closed at every scale (scales left open)", open, 0);
+    const Run run = Skeletonize(pinched);
+    check.True(
+      "pinched holes, Auto: filled and refined", run.Repair == "fill-holes+refine", run.Repair);
+    check.Equal("pinched holes, Auto: none left open", run.OpenLoops, 0.0);
+    vtkPolyData* skeleton = run.Filter->GetOutput(0);
+    check.Equal("pinched holes, Auto: one node", skeleton->GetNumberOfPoints(), 1);
+    double bounds[6], center[3] = { 0.0, 0.0, 0.0 };
+    pinched->GetBounds(bounds);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      center[axis] = 0.5 * (bounds[2 * axis] + bounds[2 * axis + 1]);
+    }
+    if (skeleton->GetNumberOfPoints() == 1)
+    {
+      const double offset =
+        std::sqrt(vtkMath::Distance2BetweenPoints(skeleton->GetPoint(0), center));
+      // Within a tenth of the radius (the holes and the fill shift the centroid a little).
+      const double radius = 0.5 * (bounds[1] - bounds[0]);
+      check.Measured("pinched holes, Auto: the node at the center (fraction of the radius)",
+        offset <= 0.1 * radius, offset / radius, 0.1);
+    }
+    CheckOnInput(check, "pinched holes", run.Filter, pinched);
   }
 
   // Low-poly: the star decimated to 100-200 vertices.

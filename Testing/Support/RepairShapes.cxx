@@ -15,6 +15,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace meshskeleton
@@ -138,6 +139,50 @@ vtkSmartPointer<vtkPolyData> CutHoles(
       inHole = inHole || (centroid - center).norm() < radius;
     }
     if (!inHole)
+    {
+      kept->InsertNextCell(ids);
+    }
+  }
+  auto holed = vtkSmartPointer<vtkPolyData>::New();
+  holed->SetPoints(closed->GetPoints());
+  holed->SetPolys(kept);
+  return holed;
+}
+
+vtkSmartPointer<vtkPolyData> MakePinchedHolesSphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(12);
+  sphere->SetPhiResolution(14);
+  sphere->SetRadius(1.5);
+  sphere->SetCenter(1.5, 1.5, 1.5);
+  sphere->Update();
+  vtkPolyData* closed = sphere->GetOutput();
+  double onEquator[3] = { 3.0, 1.5, 1.5 };
+  const vtkIdType pinch = closed->FindPoint(onEquator);
+  vtkNew<vtkCellArray> kept;
+  std::vector<std::array<vtkIdType, 3>> removed;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < closed->GetNumberOfPolys(); ++cell)
+  {
+    closed->GetPolys()->GetCellAtId(cell, ids);
+    const std::array<vtkIdType, 3> triangle = { ids->GetId(0), ids->GetId(1), ids->GetId(2) };
+    // Two triangles round the pinch share an edge when they share a second vertex.
+    auto sharesEdge = [&](const std::array<vtkIdType, 3>& other)
+    {
+      int shared = 0;
+      for (const vtkIdType a : triangle)
+      {
+        shared += std::count(other.begin(), other.end(), a) > 0 ? 1 : 0;
+      }
+      return shared >= 2;
+    };
+    if (std::count(triangle.begin(), triangle.end(), pinch) > 0 &&
+      std::none_of(removed.begin(), removed.end(), sharesEdge))
+    {
+      removed.push_back(triangle);
+    }
+    else
     {
       kept->InsertNextCell(ids);
     }

@@ -3,8 +3,8 @@
  * @file RepairShapes.h
  * @brief Generated meshes that need the preparation's repair: soups of closed boxes (an animal
  *        built of 8-vertex boxes that touch and overlap), a closed shape with holes cut into it,
- *        a shape decimated to a low-poly mesh and a soup of fine overlapping ellipsoids. For the
- *        repair tests and benchmarks and the WriteRepairShape tool.
+ *        a sphere whose holes touch, a shape decimated to a low-poly mesh and a soup of fine
+ * overlapping ellipsoids. For the repair tests and benchmarks and the WriteRepairShape tool.
  */
 #ifndef MeshSkeleton_RepairShapes_h
 #define MeshSkeleton_RepairShapes_h
@@ -38,6 +38,11 @@ constexpr double StarHoleRadius = 0.35;
 /// `closed` without the triangles whose centroid lies within `radius` of one of `centers`.
 vtkSmartPointer<vtkPolyData> CutHoles(
   vtkPolyData* closed, const std::vector<Eigen::Vector3d>& centers, double radius);
+
+/// A coarse UV sphere (146 vertices, as ../shared's broken/sphereWithHole.stl) with holes that
+/// touch at a vertex on its equator: of the triangles round that vertex, those that share no edge
+/// are left out, so the rims meet there (a pinch) and are as long as the mesh's longest edges.
+vtkSmartPointer<vtkPolyData> MakePinchedHolesSphere();
 
 /// `mesh` decimated (vtkQuadricDecimation) to about `vertices` vertices.
 vtkSmartPointer<vtkPolyData> DecimateTo(vtkPolyData* mesh, int vertices);

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Writes a generated mesh that needs the preparation's repair (see RepairShapes.h) as OFF, for
 // the repair's tool tests, pictures and benchmarks (generated at run time: no mesh is stored).
-// usage: WriteRepairShape box-animal|box-herd|holed|closed|low-poly|ellipsoid-soup OUT.off [N]
+// usage: WriteRepairShape box-animal|box-herd|holed|closed|low-poly|ellipsoid-soup|
+//                         pinched-holes OUT.off [N]
 //   box-animal      the box-built animal (11 boxes of 8 vertices)
 //   box-herd        N box animals (default 2) side by side, apart
 //   closed, holed   the five-limbed star of WriteArticulatedShape (5 straight limbs, 4000
 //                   vertices) and the same with holes cut at its limb tips and on its body
 //   low-poly        the star decimated to N vertices (default 150)
 //   ellipsoid-soup  a sphere and 6 sunk ellipsoids, N vertices in all (default 100000)
+//   pinched-holes   a coarse sphere with holes whose rims touch at a vertex
 #include "ArticulatedShapes.h"
 #include "OFFWriting.h"
 #include "RepairShapes.h"
@@ -23,7 +25,7 @@ int main(int argc, char* argv[])
   if (argc < 3 || argc > 4)
   {
     std::cerr << "usage: WriteRepairShape box-animal|box-herd|holed|closed|low-poly|"
-                 "ellipsoid-soup OUT.off [N]\n";
+                 "ellipsoid-soup|pinched-holes OUT.off [N]\n";
     return 2;
   }
   const std::string kind = argv[1];
@@ -36,6 +38,10 @@ int main(int argc, char* argv[])
   else if (kind == "ellipsoid-soup")
   {
     mesh = synthetic::MakeEllipsoidSoup(6, count > 0 ? count : 100000);
+  }
+  else if (kind == "pinched-holes")
+  {
+    mesh = synthetic::MakePinchedHolesSphere();
   }
   else if (kind == "closed" || kind == "holed" || kind == "low-poly")
   {

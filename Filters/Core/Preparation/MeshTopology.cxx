@@ -35,7 +35,7 @@ void NumberComponents(const TriangleMesh& mesh, MeshTopology& topology)
 void ClassifyEdges(const TriangleMesh& mesh, MeshTopology& topology)
 {
   DisjointSets<int> boundary(mesh.GetNumberOfVertices());
-  std::vector<char> onBoundary(mesh.GetNumberOfVertices(), 0);
+  std::vector<int> boundaryEdges(mesh.GetNumberOfVertices(), 0);
   for (int vertex = 0; vertex < mesh.GetNumberOfVertices(); ++vertex)
   {
     for (const int* neighbor = mesh.NeighborsBegin(vertex); neighbor != mesh.NeighborsEnd(vertex);
@@ -59,7 +59,8 @@ void ClassifyEdges(const TriangleMesh& mesh, MeshTopology& topology)
       if (incidence == 1)
       {
         boundary.Union(vertex, *neighbor);
-        onBoundary[vertex] = onBoundary[*neighbor] = 1;
+        ++boundaryEdges[vertex];
+        ++boundaryEdges[*neighbor];
       }
       else if (incidence == 2)
       {
@@ -74,10 +75,11 @@ void ClassifyEdges(const TriangleMesh& mesh, MeshTopology& topology)
   topology.ComponentIsOpen.assign(topology.NumberOfComponents, 0);
   for (int vertex = 0; vertex < mesh.GetNumberOfVertices(); ++vertex)
   {
-    if (onBoundary[vertex])
+    if (boundaryEdges[vertex] > 0)
     {
       topology.ComponentIsOpen[topology.ComponentOfVertex[vertex]] = 1;
       topology.NumberOfBoundaryLoops += boundary.Find(vertex) == vertex ? 1 : 0;
+      topology.NumberOfPinchVertices += boundaryEdges[vertex] > 2 ? 1 : 0;
     }
   }
 }
@@ -93,7 +95,8 @@ MeshTopology AnalyzeMeshTopology(const TriangleMesh& mesh)
     mesh.GetNumberOfVertices() - topology.NumberOfEdges + mesh.GetNumberOfTriangles();
   const long long twiceGenus = 2LL * topology.NumberOfComponents - topology.EulerCharacteristic -
     topology.NumberOfBoundaryLoops;
-  topology.Genus = (topology.NumberOfNonManifoldEdges > 0 || twiceGenus < 0 || twiceGenus % 2 != 0)
+  topology.Genus = (topology.NumberOfNonManifoldEdges > 0 || topology.NumberOfPinchVertices > 0 ||
+                     twiceGenus < 0 || twiceGenus % 2 != 0)
     ? -1
     : twiceGenus / 2;
   return topology;

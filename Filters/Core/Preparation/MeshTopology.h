@@ -28,12 +28,16 @@ struct MeshTopology
   int NumberOfBoundaryLoops = 0;
   /// Edges of three triangles or more.
   long long NumberOfNonManifoldEdges = 0;
+  /// Vertices where the boundary touches itself (more than two boundary edges): the rims of
+  /// several holes meet there, and the loop count above, which joins them, says nothing of the
+  /// genus.
+  long long NumberOfPinchVertices = 0;
   /// Edges of two triangles that cross them the same way: windings against each other.
   long long NumberOfInconsistentEdges = 0;
   /// chi = V - E + F.
   long long EulerCharacteristic = 0;
   /// g = (2 C - chi - B) / 2, summed over the components; -1 (undefined) when the mesh has
-  /// non-manifold edges or 2 C - chi - B is negative or odd.
+  /// non-manifold edges or pinch vertices, or 2 C - chi - B is negative or odd.
   long long Genus = 0;
 };
 
