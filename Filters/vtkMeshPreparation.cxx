@@ -479,6 +479,9 @@ int vtkMeshPreparation::RequestData(
   AddCount(fieldData, "NumberOfReorientedTriangles", this->NumberOfReorientedTriangles);
   AddRepairReport(fieldData, this->RepairDescription, this->NumberOfFilledHoles,
     this->NumberOfOpenBoundaryLoops, this->RepairSeconds);
+  // The size of the surface a skeleton is computed on, which a pipeline that repairs inside
+  // (vtkMeshSkeleton) does not output.
+  AddCount(fieldData, "NumberOfOutputPoints", output->GetNumberOfPoints());
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -20,7 +20,7 @@
  * edges), boundary loops and non-manifold edges (edges of one triangle and of three or more;
  * loops are the connected pieces of the boundary edges), the Euler characteristic V - E + F, and
  * the genus g = (2 C - chi - B) / 2, summed over components, which is -1 (undefined) when the mesh
- * has non-manifold edges.
+ * has non-manifold edges or rims that touch at a vertex.
  *
  * Input: vtkPolyData with polygons (or strips). A mesh without any polygon, or with a NaN/Inf
  * coordinate, is an error.
@@ -43,8 +43,8 @@
  * of closed, manifold, apart and fine parts AUTO is a check that changes nothing. A repaired
  * output is prepared again; the report above describes the input, the field data adds
  * `Repair` (a string: "none", or the steps done, "fill-holes", "wrap", "refine", joined by '+'),
- * `NumberOfFilledHoles`, `NumberOfOpenBoundaryLoops` (left in the output) and `RepairSeconds`;
- * ComponentId describes the output.
+ * `NumberOfFilledHoles`, `NumberOfOpenBoundaryLoops` (left in the output), `RepairSeconds` and
+ * `NumberOfOutputPoints` (the output's, repaired or not); ComponentId describes the output.
  *
  * The filter does the VTK part (triangulation, merging points, consistent windings, the arrays);
  * the dropped triangles, the report (whose inconsistent edges tell whether the windings need the

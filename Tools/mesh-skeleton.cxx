@@ -17,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkSkeletonWriter.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
@@ -529,6 +530,34 @@ int CheckOutputs(const Options& options)
   return ExitSuccess;
 }
 
+/// What the preparation's repair did, from the field data of its output, which the skeleton
+/// filter's segmented mesh carries too (see vtkMeshPreparation).
+struct RepairReport
+{
+  explicit RepairReport(vtkFieldData* fieldData)
+  {
+    if (auto* done = vtkStringArray::SafeDownCast(fieldData->GetAbstractArray("Repair")))
+    {
+      this->Done = done->GetValue(0);
+    }
+    auto value = [fieldData](const char* name)
+    {
+      vtkDataArray* array = fieldData->GetArray(name);
+      return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
+    };
+    this->FilledHoles = static_cast<vtkIdType>(value("NumberOfFilledHoles"));
+    this->OpenBoundaryLoops = static_cast<vtkIdType>(value("NumberOfOpenBoundaryLoops"));
+    this->Vertices = static_cast<vtkIdType>(value("NumberOfOutputPoints"));
+    this->Seconds = value("RepairSeconds");
+  }
+
+  std::string Done = "none";
+  vtkIdType FilledHoles = 0;
+  vtkIdType OpenBoundaryLoops = 0;
+  vtkIdType Vertices = 0;
+  double Seconds = 0.0;
+};
+
 /// Writes the outputs complete or not at all: each to a temporary file beside its target, all
 /// renamed over their targets only once every one was written.
 class OutputWriter
@@ -702,12 +731,14 @@ int main(int argc, char* argv[])
     std::cerr << "mesh-skeleton: " << reader->GetErrorMessage() << "\n";
     return ExitBadInput;
   }
-  // The preparation report; the skeleton filter prepares the mesh the same way, so its segmented
-  // output carries the same report in its field data.
+  // The preparation's report of the mesh as read. It repairs only when its own output is asked
+  // for (--report-only, --prepared); otherwise the skeleton filter does the one repair, on the
+  // mesh it maps its segmentation back to, and the repair's figures come from its output.
+  const bool preparationRepairs = options.ReportOnly || !options.PreparedOutput.empty();
   vtkNew<vtkMeshPreparation> preparation;
   preparation->SetInputConnection(reader->GetOutputPort());
   preparation->SetMergeTolerance(options.MergeTolerance);
-  preparation->SetRepair(options.Repair);
+  preparation->SetRepair(preparationRepairs ? options.Repair : vtkMeshPreparation::REPAIR_OFF);
   preparation->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->Update();
@@ -717,14 +748,13 @@ int main(int argc, char* argv[])
     return ExitBadInput;
   }
   vtkPolyData* mesh = preparation->GetOutput();
-  const std::string repair = preparation->GetRepairDescription();
 
   vtkNew<vtkMeshSkeleton> skeleton;
   if (!options.ReportOnly)
   {
-    // A repaired mesh is repaired again by the skeleton filter, whose segmentation then goes on
-    // the mesh that was read.
-    if (repair == "none")
+    // The skeleton filter repairs the mesh that was read, on which its segmentation then goes;
+    // only a mesh written with --prepared and repaired is repaired twice (it needs both).
+    if (preparationRepairs && std::string(preparation->GetRepairDescription()) == "none")
     {
       skeleton->SetInputData(mesh);
     }
@@ -771,6 +801,8 @@ int main(int argc, char* argv[])
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const RepairReport repair(
+    preparationRepairs ? mesh->GetFieldData() : skeleton->GetOutput(1)->GetFieldData());
 
   // Outputs, each only when asked for, complete or not at all.
   OutputWriter writer;
@@ -821,11 +853,10 @@ int main(int argc, char* argv[])
               << ", \"dropped_cells\": " << preparation->GetNumberOfDroppedCells()
               << ", \"reoriented_triangles\": " << preparation->GetNumberOfReorientedTriangles()
               << ", \"repair\": {\"mode\": " << JsonString(RepairChoices[options.Repair].Name)
-              << ", \"done\": " << JsonString(repair)
-              << ", \"filled_holes\": " << preparation->GetNumberOfFilledHoles()
-              << ", \"open_boundary_loops\": " << preparation->GetNumberOfOpenBoundaryLoops()
-              << ", \"vertices\": " << mesh->GetNumberOfPoints()
-              << ", \"seconds\": " << preparation->GetRepairSeconds() << "}"
+              << ", \"done\": " << JsonString(repair.Done)
+              << ", \"filled_holes\": " << repair.FilledHoles
+              << ", \"open_boundary_loops\": " << repair.OpenBoundaryLoops
+              << ", \"vertices\": " << repair.Vertices << ", \"seconds\": " << repair.Seconds << "}"
               << ", \"skeleton\": " << (options.ReportOnly ? "false" : "true");
     if (!options.ReportOnly)
     {
@@ -866,10 +897,10 @@ int main(int argc, char* argv[])
             << "  dropped cells        " << preparation->GetNumberOfDroppedCells() << "\n"
             << "  reoriented triangles " << preparation->GetNumberOfReorientedTriangles()
             << " (closed components wound inwards, turned round)\n"
-            << "  repair               " << repair << " (" << preparation->GetNumberOfFilledHoles()
-            << " holes filled, " << preparation->GetNumberOfOpenBoundaryLoops()
-            << " boundary loops left open, " << mesh->GetNumberOfPoints() << " vertices; --repair "
-            << RepairChoices[options.Repair].Name << ")\n";
+            << "  repair               " << repair.Done << " (" << repair.FilledHoles
+            << " holes filled, " << repair.OpenBoundaryLoops << " boundary loops left open, "
+            << repair.Vertices << " vertices; --repair " << RepairChoices[options.Repair].Name
+            << ")\n";
   if (options.ReportOnly)
   {
     std::cout << "  seconds              " << std::setprecision(3) << seconds << "\n"
