@@ -3,6 +3,7 @@
 
 #include "GraphCSVFormat.h"
 #include "GraphJSONFormat.h"
+#include "OutputFile.h"
 #include "SWCFormat.h"
 #include "SkeletonGraphConversion.h"
 #include "TGFFormat.h"
@@ -15,7 +16,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <utility>
 #include <vector>
@@ -31,65 +33,6 @@ std::string Lowercase(std::string text)
   std::transform(text.begin(), text.end(), text.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
-}
-
-/// True when `path` can be opened for writing (without changing it, and removing it again when
-/// it did not exist): renaming onto it will then not fail for want of access.
-bool CanReplace(const std::string& path)
-{
-  const bool existed = static_cast<bool>(std::ifstream(path));
-  const bool writable = static_cast<bool>(std::ofstream(path, std::ios::app));
-  if (writable && !existed)
-  {
-    std::remove(path.c_str());
-  }
-  return writable;
-}
-
-/// Writes every (file, text) pair under a temporary name, then, when every target can be
-/// replaced, renames them all; a format's files are thus all written or none. On a failure
-/// removes what it wrote and returns the file that failed in `failed`.
-bool WriteAll(const std::vector<std::pair<std::string, std::string>>& files, std::string& failed)
-{
-  std::vector<std::string> written;
-  auto removeWritten = [&written]()
-  {
-    for (const std::string& temporary : written)
-    {
-      std::remove(temporary.c_str());
-    }
-  };
-  for (const auto& file : files)
-  {
-    const std::string temporary = file.first + ".part";
-    std::ofstream stream(temporary, std::ios::binary);
-    stream << file.second;
-    stream.close();
-    if (!stream || !CanReplace(file.first))
-    {
-      std::remove(temporary.c_str());
-      removeWritten();
-      failed = file.first;
-      return false;
-    }
-    written.push_back(temporary);
-  }
-  for (std::size_t i = 0; i < files.size(); ++i)
-  {
-    if (std::rename(written[i].c_str(), files[i].first.c_str()) != 0)
-    {
-      // Not seen once every target proved writable; leave no half of the format behind.
-      for (std::size_t renamed = 0; renamed < i; ++renamed)
-      {
-        std::remove(files[renamed].first.c_str());
-      }
-      written.erase(written.begin(), written.begin() + static_cast<std::ptrdiff_t>(i));
-      removeWritten();
-      failed = files[i].first;
-      return false;
-    }
-  }
-  return true;
 }
 
 } // namespace
@@ -184,20 +127,38 @@ std::string vtkSkeletonWriter::GetOutputFileName(int index)
 
 void vtkSkeletonWriter::WriteData()
 {
+  meshskeleton::OutputFileSet outputs;
+  if (this->WriteInto(outputs) && !outputs.Commit())
+  {
+    vtkErrorMacro(<< outputs.GetError());
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+  }
+}
+
+bool vtkSkeletonWriter::WriteInto(meshskeleton::OutputFileSet& outputs)
+{
   this->SetErrorCode(vtkErrorCode::NoError);
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("no FileName given");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return;
+    return false;
   }
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    vtkErrorMacro("no input skeleton");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return false;
+  }
+  // Write() updates the input itself; WriteInto() is called without it.
+  this->GetInputAlgorithm()->Update();
   meshskeleton::SkeletonGraph graph;
   std::string error;
   if (!meshskeleton::ConvertToSkeletonGraph(this->GetInput(), graph, error))
   {
     vtkErrorMacro("cannot write '" << this->FileName << "': " << error);
     this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
+    return false;
   }
   std::vector<std::pair<std::string, std::string>> files;
   const int format = this->GetFileFormat();
@@ -223,12 +184,26 @@ void vtkSkeletonWriter::WriteData()
     files.emplace_back(meshskeleton::GraphCSVEdgesFileName(this->FileName),
       meshskeleton::FormatGraphCSVEdges(graph));
   }
-  std::string failed;
-  if (!WriteAll(files, failed))
+  for (const auto& [target, text] : files)
   {
-    vtkErrorMacro("cannot write '" << failed << "'");
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    meshskeleton::OutputFile* file = outputs.Add(target);
+    if (!file)
+    {
+      vtkErrorMacro(<< outputs.GetError());
+      this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+      return false;
+    }
+    std::ofstream stream(file->GetTemporaryPath(), std::ios::binary);
+    stream << text;
+    stream.close();
+    if (!stream)
+    {
+      vtkErrorMacro("cannot write '" << target << "': " << std::strerror(errno));
+      this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+      return false;
+    }
   }
+  return true;
 }
 
 void vtkSkeletonWriter::PrintSelf(ostream& os, vtkIndent indent)

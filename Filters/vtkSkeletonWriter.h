@@ -11,7 +11,8 @@
  * mesh (polygons) or a non-finite value is refused with an error, and nothing is written.
  *
  * The files are written complete or not at all: each is written beside its target under a
- * temporary name and renamed when every file of the format is written. GetErrorCode() is
+ * temporary name and renamed when every file of the format is written (a program that writes
+ * other outputs too commits them all together through WriteInto()). GetErrorCode() is
  * vtkErrorCode::NoError after a successful Write(), which returns 1.
  *
  * NewForFileName() picks the writer of a file name's extension (or of a named format), which the
@@ -29,6 +30,10 @@
 #include <string> // For the file names
 
 class vtkPolyData;
+namespace meshskeleton
+{
+class OutputFileSet;
+}
 
 class MESHSKELETONFILTERS_EXPORT vtkSkeletonWriter : public vtkWriter
 {
@@ -77,6 +82,15 @@ public:
 
   /// The format of `fileName`'s extension (.swc, .tgf, .json, .csv, any case), or -1.
   static int FileFormatFromFileName(const char* fileName);
+
+#ifndef __VTK_WRAP__
+  /**
+   * Writes the files of the input (updated first) into temporary files of `outputs`, which the
+   * caller commits with its other outputs, so that those of one run are complete or absent
+   * together (mesh-skeleton). False, with the error reported, when a file could not be written.
+   */
+  bool WriteInto(meshskeleton::OutputFileSet& outputs);
+#endif
 
 protected:
   vtkSkeletonWriter();

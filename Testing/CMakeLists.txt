@@ -195,9 +195,13 @@ meshskeleton_tool_test(BadFormat 2 ARGS "${_data}/cube-awkward.off" --format obj
 add_test(NAME MeshSkeleton.Tool.BadInputs
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadInputs.py" "${_tool}"
     "${_temp}/bad-inputs" "${_temp}/star5.off")
+# A write that fails late in the run leaves none of its outputs and every existing file as it was.
+add_test(NAME MeshSkeleton.Tool.OutputsTogether
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestOutputsTogether.py"
+    "${_tool}" "${_temp}/outputs-together" "${_temp}/star5.off")
 set_tests_properties(MeshSkeleton.Tool.Skeleton MeshSkeleton.Tool.SkeletonFastMarching
   MeshSkeleton.Tool.SkeletonPicture MeshSkeleton.Tool.SkeletonSWC MeshSkeleton.Tool.SkeletonFormatCSV
-  MeshSkeleton.Tool.BadInputs PROPERTIES FIXTURES_REQUIRED star5)
+  MeshSkeleton.Tool.BadInputs MeshSkeleton.Tool.OutputsTogether PROPERTIES FIXTURES_REQUIRED star5)
 # Without a display on a GLX-only VTK the picture cannot be made: skipped, not passed.
 set_tests_properties(MeshSkeleton.Tool.SkeletonPicture PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED:;needs an X display" LABELS Rendering RESOURCE_LOCK xdisplay)

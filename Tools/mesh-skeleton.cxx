@@ -25,7 +25,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -559,7 +558,8 @@ struct RepairReport
 };
 
 /// Writes the outputs complete or not at all: each to a temporary file beside its target, all
-/// renamed over their targets only once every one was written.
+/// renamed over their targets together only once every one was written (a failure late in the
+/// run leaves none of them, and every file they would replace as it was).
 class OutputWriter
 {
 public:
@@ -591,8 +591,7 @@ public:
   }
 
   /// Writes the skeleton `data` for `target` in `format` (or its extension's: SWC, TGF, JSON,
-  /// CSV), else as VTK XML polydata. The format writers replace their targets themselves, complete
-  /// or not at all (vtkSkeletonWriter), so they are not renamed by Commit.
+  /// CSV, whose writer may add a file beside it), else as VTK XML polydata.
   bool WriteSkeleton(vtkPolyData* data, const std::string& target, const std::string& format)
   {
     auto writer = vtkSmartPointer<vtkSkeletonWriter>::Take(
@@ -604,10 +603,14 @@ public:
     writer->SetInputData(data);
     writer->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     this->Errors->Clear();
-    if (!writer->Write() || this->Errors->HasError())
+    if (!writer->WriteInto(this->Files))
     {
-      return this->Fail(
-        target, this->Errors->HasError() ? this->Errors->GetErrorMessage() : "the writer failed");
+      // The writer's own message names the file and the reason.
+      std::cerr << "mesh-skeleton: "
+                << (this->Errors->HasError() ? this->Errors->GetErrorMessage()
+                                             : "cannot write '" + target + "'")
+                << "\n";
+      return false;
     }
     return true;
   }
@@ -630,15 +633,13 @@ public:
     return true;
   }
 
-  /// Renames every written file over its target; false after printing the first failure.
+  /// Renames every written file over its target, all or none; false after printing why not.
   bool Commit()
   {
-    for (const auto& file : this->Files)
+    if (!this->Files.Commit())
     {
-      if (!file->Commit())
-      {
-        return this->Fail(file->GetTarget(), file->GetError());
-      }
+      std::cerr << "mesh-skeleton: " << this->Files.GetError() << "\n";
+      return false;
     }
     return true;
   }
@@ -646,13 +647,12 @@ public:
 private:
   meshskeleton::OutputFile* Begin(const std::string& target)
   {
-    this->Files.push_back(std::make_unique<meshskeleton::OutputFile>(target));
-    if (this->Files.back()->GetTemporaryPath().empty())
+    meshskeleton::OutputFile* file = this->Files.Add(target);
+    if (!file)
     {
-      this->Fail(target, this->Files.back()->GetError());
-      return nullptr;
+      std::cerr << "mesh-skeleton: " << this->Files.GetError() << "\n";
     }
-    return this->Files.back().get();
+    return file;
   }
 
   bool Fail(const std::string& target, const std::string& reason)
@@ -662,7 +662,7 @@ private:
   }
 
   vtkNew<vtkErrorMessageObserver> Errors;
-  std::vector<std::unique_ptr<meshskeleton::OutputFile>> Files;
+  meshskeleton::OutputFileSet Files;
 };
 
 } // namespace

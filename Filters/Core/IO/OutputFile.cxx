@@ -133,4 +133,78 @@ bool OutputFile::Commit()
   return true;
 }
 
+OutputFileSet::~OutputFileSet() = default;
+
+OutputFile* OutputFileSet::Add(const std::string& target)
+{
+  this->Files.push_back(std::make_unique<OutputFile>(target));
+  OutputFile* file = this->Files.back().get();
+  if (file->GetTemporaryPath().empty())
+  {
+    this->Error = "cannot write '" + target + "': " + file->GetError();
+    return nullptr;
+  }
+  return file;
+}
+
+bool OutputFileSet::Commit()
+{
+  for (const auto& file : this->Files)
+  {
+    if (file->GetTemporaryPath().empty())
+    {
+      this->Error = "cannot write '" + file->GetTarget() + "': " + file->GetError();
+      return false;
+    }
+  }
+  // A hard link to each file about to be replaced, so that a failed rename can put it back.
+  std::vector<std::string> backups(this->Files.size());
+  std::vector<char> existed(this->Files.size(), 0);
+  for (std::size_t i = 0; i < this->Files.size(); ++i)
+  {
+    const std::string& target = this->Files[i]->GetTarget();
+    existed[i] = FileExists(target) ? 1 : 0;
+    if (existed[i])
+    {
+      const std::string candidate = this->Files[i]->GetTemporaryPath() + ".old";
+      if (::link(target.c_str(), candidate.c_str()) == 0)
+      {
+        backups[i] = candidate;
+      }
+    }
+  }
+  std::size_t renamed = 0;
+  for (; renamed < this->Files.size(); ++renamed)
+  {
+    if (!this->Files[renamed]->Commit())
+    {
+      this->Error = "cannot write '" + this->Files[renamed]->GetTarget() +
+        "': " + this->Files[renamed]->GetError();
+      break;
+    }
+  }
+  const bool committed = renamed == this->Files.size();
+  for (std::size_t i = 0; i < this->Files.size(); ++i)
+  {
+    const std::string& target = this->Files[i]->GetTarget();
+    if (!committed && i < renamed)
+    {
+      // Undone: the file it replaced back, or none where there was none.
+      if (!backups[i].empty())
+      {
+        ::rename(backups[i].c_str(), target.c_str());
+      }
+      else if (!existed[i])
+      {
+        ::unlink(target.c_str());
+      }
+    }
+    if (!backups[i].empty())
+    {
+      ::unlink(backups[i].c_str());
+    }
+  }
+  return committed;
+}
+
 } // namespace meshskeleton

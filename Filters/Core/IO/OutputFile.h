@@ -2,7 +2,8 @@
 /**
  * @file OutputFile.h
  * @brief Output files that are complete or absent: checked before any work, written to a
- *        temporary file in their own folder and renamed over the target only when complete.
+ *        temporary file in their own folder and renamed over the target only when complete, the
+ *        outputs of one run all together.
  *
  * Files are compared by identity (device and inode) where they exist and by their resolved
  * folder and name where they do not, so `./in.off` is `in.off`, and a link is its target.
@@ -10,7 +11,9 @@
 #ifndef MeshSkeleton_OutputFile_h
 #define MeshSkeleton_OutputFile_h
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace meshskeleton
 {
@@ -48,6 +51,31 @@ private:
   std::string TemporaryPath;
   std::string Error;
   bool Committed = false;
+};
+
+/// The outputs of one run, complete or absent together: each is written to its temporary file,
+/// and Commit() renames them all only once every one was written. A rename that fails part way
+/// undoes the renames before it: a replaced file is restored from a hard link kept beside it.
+/// Files not committed are removed with the set.
+class OutputFileSet
+{
+public:
+  OutputFileSet() = default;
+  ~OutputFileSet();
+  OutputFileSet(const OutputFileSet&) = delete;
+  OutputFileSet& operator=(const OutputFileSet&) = delete;
+
+  /// A new temporary file for `target`; nullptr, with GetError() set, when it could not be made.
+  OutputFile* Add(const std::string& target);
+
+  /// Renames every file over its target; on a failure, none is (GetError() names the file).
+  bool Commit();
+
+  const std::string& GetError() const { return this->Error; }
+
+private:
+  std::vector<std::unique_ptr<OutputFile>> Files;
+  std::string Error;
 };
 
 } // namespace meshskeleton
