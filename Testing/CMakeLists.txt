@@ -195,6 +195,10 @@ meshskeleton_tool_test(BadFormat 2 ARGS "${_data}/cube-awkward.off" --format obj
 add_test(NAME MeshSkeleton.Tool.BadInputs
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadInputs.py" "${_tool}"
     "${_temp}/bad-inputs" "${_temp}/star5.off")
+# A 100-gon prism, squat and tall (issue 17, item 8), made by the test.
+add_test(NAME MeshSkeleton.Tool.Prism
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPrismSkeleton.py"
+    "${_tool}" "${_temp}/prism")
 # A write that fails late in the run leaves none of its outputs and every existing file as it was.
 add_test(NAME MeshSkeleton.Tool.OutputsTogether
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestOutputsTogether.py"
