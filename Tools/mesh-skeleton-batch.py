@@ -32,6 +32,9 @@ CONTACT_SHEET_MESHES = 36
 # How often the summary files are rewritten while the batch runs, so that a killed job leaves
 # one that is at most this old (the per-mesh reports are written as each mesh finishes).
 SUMMARY_SECONDS = 30.0
+# Silence, in seconds, after which a busy rank is judged lost: many heartbeats, so that a loaded
+# machine or network does not lose a live rank.
+RANK_TIMEOUT_SECONDS = 60.0
 EPILOG = """exit status: 0 every mesh done, 1 some meshes failed (see summary.csv), 2 usage error
 (also when mesh-skeleton rejects the options after --), 3 interrupted (run again with --resume),
 4 the summary or the contact sheet could not be written."""
@@ -82,9 +85,17 @@ def parse_arguments(argv, quiet):
     parser.add_argument("--memory-limit", type=int, metavar="MB",
                         help="address space limit of each mesh-skeleton run; a mesh over it "
                         "fails alone")
+    parser.add_argument("--rank-timeout", type=float, default=RANK_TIMEOUT_SECONDS,
+                        metavar="S", help="a rank that sends nothing (a heartbeat every "
+                        f"{distribution.HEARTBEAT_SECONDS:g} s) for S seconds while its mesh "
+                        "runs died or hung: its mesh is recorded as lost (default "
+                        f"{RANK_TIMEOUT_SECONDS:g}; needs an MPI that outlives a dead rank, "
+                        "such as mpirun --mca orte_enable_recovery 1)")
     arguments = parser.parse_args(argv)
     if arguments.timeout is not None and arguments.timeout <= 0:
         parser.error("--timeout needs a positive number of seconds")
+    if arguments.rank_timeout <= 0:
+        parser.error("--rank-timeout needs a positive number of seconds")
     if arguments.resume and arguments.force:
         parser.error("--resume keeps complete outputs and --force redoes them: give one")
     for option in tool_options:
@@ -183,11 +194,12 @@ def write_contact_sheet(journal, count):
 
 
 def run_rank0(arguments, settings, ranks):
-    """Rank 0: the collection, the distribution, the progress and the summary. The exit status."""
+    """Rank 0: the collection, the distribution, the progress and the summary. The exit status
+    and the ranks that were lost."""
     def fail(message):
         sys.stderr.write(f"mesh-skeleton-batch: {message}\n")
         ranks.stop_workers()
-        return EXIT_USAGE
+        return EXIT_USAGE, []
 
     stop = []
     runner.wake_on_signals()
@@ -262,10 +274,10 @@ def run_rank0(arguments, settings, ranks):
     except OSError:
         pass  # not empty: the next run clears it
     sys.stdout.flush()
-    if outcome.lost or outcome.interrupted:
-        # A lost or killed rank cannot take part in MPI's finalization: leave without it.
+    if outcome.interrupted:
+        # The job is ending (a signal): leave without MPI's finalization.
         os._exit(status)
-    return status
+    return status, outcome.lost
 
 
 def run_worker(settings, ranks):
@@ -294,19 +306,13 @@ def main():
     threads = arguments.threads or max(1, available_cores() // ranks.ranks_on_this_host())
     settings = runner.Settings(find_tool(arguments.mesh_skeleton), arguments.tool_options,
                                os.path.abspath(arguments.output_dir), arguments.timeout, threads,
-                               arguments.memory_limit)
-    status = run_rank0(arguments, settings, ranks) if ranks.rank == 0 else None
-    if ranks.rank != 0:
+                               arguments.memory_limit, arguments.rank_timeout)
+    status, lost = EXIT_ALL_DONE, []
+    if ranks.rank == 0:
+        status, lost = run_rank0(arguments, settings, ranks)
+    else:
         run_worker(settings, ranks)
-    if ranks.controller is not None:
-        # Every rank leaves with rank 0's status: MPI reports a job whose ranks differ as failed.
-        from vtkmodules.vtkCommonCore import vtkIntArray
-        shared = vtkIntArray()
-        shared.SetNumberOfValues(1)
-        shared.SetValue(0, status or 0)
-        ranks.controller.Broadcast(shared, 0)
-        status = shared.GetValue(0)
-    return status
+    return distribution.end(ranks, status, lost)
 
 
 if __name__ == "__main__":

@@ -17,7 +17,7 @@ EXIT_BAD_INPUT = 1
 EXIT_USAGE = 2
 EXIT_OUTPUT_FAILED = 4
 PARTIAL_FOLDER = ".partial"
-# Ctrl-C, a job killed by its scheduler, or a rank that died (MPI then ends the whole job).
+# Ctrl-C, a job killed by its scheduler, or another rank that died (MPI then ends the job).
 STOPPED_REASON = "the batch stopped while it ran on rank {}"
 # Options the driver gives mesh-skeleton itself; passing them through would break the batch.
 RESERVED_OPTIONS = ("-o", "--output", "--segmentation", "--png", "--prepared", "--json",
@@ -87,20 +87,14 @@ class Settings:
     """What every mesh of the batch runs with."""
 
     def __init__(self, tool, tool_options, output_dir, timeout=None, threads=None,
-                 memory_limit_mb=None):
+                 memory_limit_mb=None, rank_timeout=None):
         self.tool = tool
         self.tool_options = list(tool_options)
         self.output_dir = output_dir
         self.timeout = timeout
         self.threads = threads
         self.memory_limit_mb = memory_limit_mb
-
-    def as_message(self):
-        return dict(vars(self))
-
-    @classmethod
-    def from_message(cls, message):
-        return cls(**message)
+        self.rank_timeout = rank_timeout
 
 
 class MeshRun:
@@ -179,12 +173,6 @@ class MeshRun:
                 os.read(_wake_reader, 512)
             except BlockingIOError:
                 pass
-
-    def wait(self):
-        """Blocks until the child ends or its time runs out; the result."""
-        while self.poll() is None:
-            self.pause(self.time_left())
-        return self.record
 
     def time_left(self):
         """Seconds to its time limit (a little past it, so that poll sees it passed), or None."""
