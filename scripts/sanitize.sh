@@ -16,6 +16,11 @@ meshskeleton_install_packages
 BUILD="$MESHSKELETON_ROOT/build-sanitize"
 RUNTIME=$(clang-14 -print-file-name=libclang_rt.asan-x86_64.so)
 FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -shared-libasan"
+# The instrumented programs find the shared runtime themselves: the build runs some of them
+# (WritePluginXML generates the plugin's XML), before anything is preloaded.
+LINK_FLAGS="$FLAGS -Wl,-rpath,$(dirname "$RUNTIME")"
+export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1:abort_on_error=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 LAUNCHER=()
 if command -v ccache > /dev/null; then
   LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
@@ -23,13 +28,11 @@ fi
 cmake -S "$MESHSKELETON_ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   "${LAUNCHER[@]}" "-DCMAKE_C_FLAGS=$FLAGS" "-DCMAKE_CXX_FLAGS=$FLAGS" \
-  "-DCMAKE_EXE_LINKER_FLAGS=$FLAGS" "-DCMAKE_SHARED_LINKER_FLAGS=$FLAGS" \
-  "-DCMAKE_MODULE_LINKER_FLAGS=$FLAGS"
+  "-DCMAKE_EXE_LINKER_FLAGS=$LINK_FLAGS" "-DCMAKE_SHARED_LINKER_FLAGS=$LINK_FLAGS" \
+  "-DCMAKE_MODULE_LINKER_FLAGS=$LINK_FLAGS"
 cmake --build "$BUILD" --parallel "$(nproc)"
 
 export LD_PRELOAD="$RUNTIME"
-export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1:abort_on_error=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$BUILD"
 CTEST=(ctest --output-on-failure --parallel "$(nproc)" -E "MeshSkeleton\.(AsVTKModule|FindPackage)"
   "$@")

@@ -85,10 +85,11 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const Mesh
       auto repeated = onPath.find(following);
       if (repeated != onPath.end())
       {
+        // By value: the erasing below removes `repeated` itself.
+        const std::size_t first = repeated->second;
         BoundaryLoop loop;
         loop.Part = topology.ComponentOfVertex[following];
-        loop.Vertices.assign(
-          path.begin() + static_cast<std::ptrdiff_t>(repeated->second), path.end());
+        loop.Vertices.assign(path.begin() + static_cast<std::ptrdiff_t>(first), path.end());
         for (std::size_t k = 0; k < loop.Vertices.size(); ++k)
         {
           const Eigen::Vector3d& p = mesh.GetPoint(loop.Vertices[k]);
@@ -97,11 +98,11 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const Mesh
             (p - mesh.GetPoint(loop.Vertices[(k + 1) % loop.Vertices.size()])).norm());
         }
         loops.push_back(std::move(loop));
-        for (std::size_t k = repeated->second; k < path.size(); ++k)
+        for (std::size_t k = first; k < path.size(); ++k)
         {
           onPath.erase(path[k]);
         }
-        path.resize(repeated->second);
+        path.resize(first);
       }
       vertex = following;
       if (path.empty() && (next[vertex].empty()))
