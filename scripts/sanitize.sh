@@ -19,7 +19,8 @@ FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 # The instrumented programs find the shared runtime themselves: the build runs some of them
 # (WritePluginXML generates the plugin's XML), before anything is preloaded.
 LINK_FLAGS="$FLAGS -Wl,-rpath,$(dirname "$RUNTIME")"
-export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1:abort_on_error=0"
+SUPPRESSIONS="$MESHSKELETON_ROOT/scripts/sanitizers/asan.supp" # why: see the file
+export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1:abort_on_error=0:suppressions=$SUPPRESSIONS"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 LAUNCHER=()
 if command -v ccache > /dev/null; then

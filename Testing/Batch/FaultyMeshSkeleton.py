@@ -12,6 +12,9 @@ name = os.path.basename(sys.argv[1]) if len(sys.argv) > 1 else ""
 if "hang" in name:
     time.sleep(3600)
 if "crash" in name:
+    # The default action, whatever handler a preloaded runtime installed (scripts/sanitize.sh's
+    # AddressSanitizer would report the signal and exit 1 instead).
+    signal.signal(signal.SIGSEGV, signal.SIG_DFL)
     os.kill(os.getpid(), signal.SIGSEGV)
 if "slow" in name:
     time.sleep(float(os.environ.get("MESHSKELETON_SLOW_SECONDS", "5")))

@@ -49,7 +49,10 @@ add_test(NAME MeshSkeleton.SkeletonRendering.BoxAnimal
 add_test(NAME MeshSkeleton.ExtractCGALDino
   COMMAND "${CMAKE_COMMAND}" -E chdir "${_temp}" "${CMAKE_COMMAND}" -E tar xzf
     /usr/share/doc/libcgal-demo/data.tar.gz data/meshes/dino.off)
-set_tests_properties(MeshSkeleton.ExtractCGALDino PROPERTIES FIXTURES_SETUP cgal_dino)
+# cmake's tar deadlocks (a futex, at once) with the sanitizer runtime that scripts/sanitize.sh
+# preloads for the uninstrumented interpreters; it runs no project code, so it goes without.
+set_tests_properties(MeshSkeleton.ExtractCGALDino PROPERTIES FIXTURES_SETUP cgal_dino
+  ENVIRONMENT "LD_PRELOAD=")
 add_test(NAME MeshSkeleton.SkeletonRendering.Dino
   COMMAND MeshSkeletonCxxTests TestSkeletonRendering "${_temp}/data/meshes/dino.off" "${_temp}"
     -V "${_baseline}/TestSkeletonRendering-dino.png" -T "${_temp}")
