@@ -18,10 +18,12 @@ install(TARGETS MeshSkeletonView LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 add_executable(mesh-skeleton mesh-skeleton.cxx SkeletonViewLoader.cxx)
 target_link_libraries(mesh-skeleton PRIVATE MeshSkeleton::Filters MeshSkeletonIO VTK::IOXML
   VTK::CommonCore VTK::CommonMisc ${CMAKE_DL_LIBS})
-# Built after the picture library it loads, whose file name it is given.
+# Built after the picture library it loads, whose file name it is given, and the way from its
+# own folder to the library's (the same in the build tree, which mirrors the installed layout).
 add_dependencies(mesh-skeleton MeshSkeletonView)
 target_compile_definitions(mesh-skeleton PRIVATE MESHSKELETON_VERSION="${PROJECT_VERSION}"
-  MESHSKELETON_VIEW_LIBRARY="$<TARGET_FILE_NAME:MeshSkeletonView>")
+  MESHSKELETON_VIEW_LIBRARY="$<TARGET_FILE_NAME:MeshSkeletonView>"
+  MESHSKELETON_BIN_TO_LIB="${_meshskeleton_bin_to_lib}")
 set_target_properties(mesh-skeleton PROPERTIES INSTALL_RPATH "$ORIGIN/${_meshskeleton_bin_to_lib}")
 install(TARGETS mesh-skeleton RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
