@@ -198,6 +198,9 @@ class Skeleton:
                                         "json and csv")
             writer = vtkXMLPolyDataWriter()
             writer.SetFileName(path)
+            # Inline binary data, as mesh-skeleton writes it: VTK 9.2's reader fails on some
+            # appended files with Debian 12's current expat.
+            writer.SetDataModeToBinary()
         writer.SetInputData(self.skeleton)
         messages = _Messages(writer)
         if not writer.Write() or messages.errors:

@@ -587,6 +587,10 @@ public:
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName(file->GetTemporaryPath().c_str());
     writer->SetInputData(data);
+    // Binary data inside each array, not appended after the XML: VTK 9.2's XML reader (ParaView
+    // 5.11's) fails on some appended files with Debian 12's current expat (its reparse
+    // deferral), and every reader takes inline data.
+    writer->SetDataModeToBinary();
     writer->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     this->Errors->Clear();

@@ -60,6 +60,11 @@ def main():
             check(name + ": every branch has lines",
                   report["branches"] == 0 or report["skeleton_lines"] > 0,
                   "%d branches, %d lines" % (report["branches"], report["skeleton_lines"]))
+            # VTK 9.2's reader fails on some appended-data files with Debian 12's current expat
+            # (its reparse deferral): the tool writes the arrays inline.
+            with open(output, "rb") as stream:
+                check(name + ": the arrays are inline (no AppendedData section)",
+                      b"<AppendedData" not in stream.read())
             points = skeleton_points(output)
             # Inside: within the inscribed circle of the 100-gon and between the caps.
             inscribed = math.cos(math.pi / SIDES)
