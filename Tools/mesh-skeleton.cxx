@@ -20,8 +20,10 @@
 #include "vtkStringArray.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -584,25 +586,30 @@ public:
     {
       return false;
     }
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(file->GetTemporaryPath().c_str());
-    writer->SetInputData(data);
     // Binary data inside each array, not appended after the XML: VTK 9.2's XML reader (ParaView
     // 5.11's) fails on some appended files with Debian 12's current expat (its reparse
-    // deferral), and every reader takes inline data.
+    // deferral), and every reader takes inline data. VTK's inline writer crashes when its file
+    // write fails (a full disk), so it writes to a string and the file is written here.
+    vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetDataModeToBinary();
+    writer->WriteToOutputStringOn();
+    writer->SetInputData(data);
     writer->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     this->Errors->Clear();
     if (!writer->Write() || this->Errors->HasError())
     {
-      // The writer's error code says why (out of disk space, say); its executive only that it
-      // failed.
-      const unsigned long code = writer->GetErrorCode();
-      return this->Fail(target,
-        code != vtkErrorCode::NoError ? vtkErrorCode::GetStringFromErrorCode(code)
-          : this->Errors->HasError()  ? this->Errors->GetErrorMessage()
-                                      : "the writer failed");
+      return this->Fail(
+        target, this->Errors->HasError() ? this->Errors->GetErrorMessage() : "the writer failed");
+    }
+    const std::string text = writer->GetOutputString();
+    std::ofstream stream(file->GetTemporaryPath(), std::ios::binary | std::ios::trunc);
+    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+    stream.close();
+    if (!stream)
+    {
+      const int error = errno;
+      return this->Fail(target, error != 0 ? std::strerror(error) : "the write failed");
     }
     return true;
   }
