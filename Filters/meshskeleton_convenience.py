@@ -196,15 +196,22 @@ class Skeleton:
             if (format or os.path.splitext(path)[1][1:]).lower() != "vtp":
                 raise MeshSkeletonError(f"cannot write '{path}': the formats are vtp, swc, tgf, "
                                         "json and csv")
+            # Inline binary data, as mesh-skeleton writes it (VTK 9.2's reader fails on some
+            # appended files with Debian 12's current expat), into a string written here:
+            # VTK's inline writer crashes when its own file write fails.
             writer = vtkXMLPolyDataWriter()
-            writer.SetFileName(path)
-            # Inline binary data, as mesh-skeleton writes it: VTK 9.2's reader fails on some
-            # appended files with Debian 12's current expat.
             writer.SetDataModeToBinary()
+            writer.WriteToOutputStringOn()
         writer.SetInputData(self.skeleton)
         messages = _Messages(writer)
         if not writer.Write() or messages.errors:
             raise MeshSkeletonError(messages.first_error() or f"cannot write '{path}'")
+        if writer.IsA("vtkXMLPolyDataWriter"):
+            try:
+                with open(path, "w") as stream:
+                    stream.write(writer.GetOutputString())
+            except OSError as error:
+                raise MeshSkeletonError(f"cannot write '{path}': {error.strerror}") from None
 
     def __repr__(self):
         return (f"<Skeleton: {len(self.nodes)} nodes, {len(self.edges)} edges, "
