@@ -192,7 +192,8 @@ class Skeleton:
         the edges beside them in ``NAME-edges.csv``). Raises MeshSkeletonError when it cannot."""
         path = os.fspath(path)
         writer = vtkSkeletonWriter.NewForFileName(path, format or "")
-        if writer is None:
+        xml = writer is None
+        if xml:
             if (format or os.path.splitext(path)[1][1:]).lower() != "vtp":
                 raise MeshSkeletonError(f"cannot write '{path}': the formats are vtp, swc, tgf, "
                                         "json and csv")
@@ -206,7 +207,7 @@ class Skeleton:
         messages = _Messages(writer)
         if not writer.Write() or messages.errors:
             raise MeshSkeletonError(messages.first_error() or f"cannot write '{path}'")
-        if writer.IsA("vtkXMLPolyDataWriter"):
+        if xml:
             try:
                 with open(path, "w") as stream:
                     stream.write(writer.GetOutputString())

@@ -4,7 +4,6 @@
 #include "OutputFile.h"
 #include "SkeletonViewLoader.h"
 #include "vtkDataArray.h"
-#include "vtkErrorCode.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"

@@ -169,8 +169,7 @@ void SmoothChain(std::vector<Eigen::Vector3d>& points, const std::vector<double>
 /// ball from where it entered to where it finally leaves, as if it had never turned back (a
 /// chord from i to j would point anywhere). A cut whose line leaves the mesh where the chain
 /// was inside is not made: pinning some of its nodes back would make a zigzag of the rest.
-/// Returns the number of nodes moved.
-int CutFolds(std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii,
+void CutFolds(std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii,
   const InsideMeshTester& tester, double foldRadii, double pathRatio)
 {
   const int n = static_cast<int>(points.size());
@@ -179,7 +178,6 @@ int CutFolds(std::vector<Eigen::Vector3d>& points, const std::vector<double>& ra
   {
     path[k] = path[k - 1] + (points[k] - points[k - 1]).norm();
   }
-  int moved = 0;
   int settled = 0; // nodes before it are final
   for (int i = 0; i + 2 < n;)
   {
@@ -221,11 +219,9 @@ int CutFolds(std::vector<Eigen::Vector3d>& points, const std::vector<double>& ra
       continue;
     }
     std::copy(line.begin(), line.end(), points.begin() + entry + 1);
-    moved += static_cast<int>(line.size());
     settled = exit;
     i = exit;
   }
-  return moved;
 }
 
 } // namespace
