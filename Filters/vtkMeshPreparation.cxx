@@ -8,6 +8,7 @@
 #include "PolyDataInputGate.h"
 #include "PreparationParameters.h"
 #include "RepairParameters.h"
+#include "SMPParallelFor.h"
 #include "SurfaceRepair.h"
 #include "Timer.h"
 #include "TriangleOrientation.h"
@@ -364,6 +365,8 @@ int vtkMeshPreparation::RequestData(
     vtkErrorMacro(<< "The input has no polygons: a surface mesh is needed.");
     return 0;
   }
+  // The cleaning's point locator and the repair's VTK filters run threaded.
+  meshskeleton::SelectThreadedSMPBackend();
   std::string error;
   if (!meshskeleton::CheckPolyDataInput(input, error))
   {

@@ -18,6 +18,7 @@
 #include "SkeletonPipeline.h"
 #include "SkeletonPolylines.h"
 #include "Timer.h"
+#include "vtkDataArray.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -28,6 +29,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <memory>
 #include <string>
@@ -39,6 +41,7 @@ vtkMeshSkeleton::vtkMeshSkeleton()
   , ProxyVertices(meshskeleton::SkeletonPipelineParameters().ProxyVertices)
   , Repair(static_cast<int>(meshskeleton::RepairParameters().Mode))
 {
+  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
   meshskeleton::SetSkeletonSettings(this, meshskeleton::SkeletonPipelineParameters().Skeleton);
   meshskeleton::SetLargeMeshSettings(this, meshskeleton::FilterDefaults().LargeMesh);
@@ -64,33 +67,45 @@ int vtkMeshSkeleton::RequestData(
   {
     return 1;
   }
+  // The pieces of a prepared mesh are not one prepared mesh: a gathered input is prepared here.
+  vtkPolyData* givenPreparation =
+    whole == input ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
   input = whole;
 
   // Made first: it selects a threaded SMP backend, which the preparation's VTK filters use too.
   const meshskeleton::ParallelFor parallelFor = meshskeleton::MakeSMPParallelFor();
-  // Preparation; its error is reported as this filter's.
   const meshskeleton::Timer preparationTimer;
-  vtkNew<vtkMeshPreparation> preparation;
-  vtkNew<vtkErrorMessageObserver> errors;
-  preparation->AddObserver(vtkCommand::ErrorEvent, errors);
-  preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  preparation->SetInputData(input);
-  preparation->SetMergeTolerance(this->MergeTolerance);
-  preparation->SetRepair(this->Repair);
-  preparation->Update();
-  if (errors->HasError())
+  vtkSmartPointer<vtkPolyData> prepared = givenPreparation;
+  if (!prepared)
   {
-    vtkErrorMacro(<< errors->GetErrorMessage());
-    return 0;
+    // Preparation; its error is reported as this filter's.
+    vtkNew<vtkMeshPreparation> preparation;
+    vtkNew<vtkErrorMessageObserver> errors;
+    preparation->AddObserver(vtkCommand::ErrorEvent, errors);
+    preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+    preparation->SetInputData(input);
+    preparation->SetMergeTolerance(this->MergeTolerance);
+    preparation->SetRepair(this->Repair);
+    preparation->Update();
+    if (errors->HasError())
+    {
+      vtkErrorMacro(<< errors->GetErrorMessage());
+      return 0;
+    }
+    prepared = preparation->GetOutput();
   }
-  vtkPolyData* prepared = preparation->GetOutput();
-  if (preparation->GetNumberOfOpenBoundaryLoops() > 0)
+  // The preparation's report, in its field data (see vtkMeshPreparation).
+  vtkFieldData* preparationReport = prepared->GetFieldData();
+  vtkDataArray* openLoops = preparationReport->GetArray("NumberOfOpenBoundaryLoops");
+  if (openLoops && openLoops->GetNumberOfTuples() > 0 && openLoops->GetTuple1(0) > 0)
   {
-    vtkWarningMacro(<< "The mesh has " << preparation->GetNumberOfOpenBoundaryLoops()
+    vtkWarningMacro(<< "The mesh has " << static_cast<vtkIdType>(openLoops->GetTuple1(0))
                     << " boundary loop(s) left open (too large to fill, or not repaired): the "
                        "skeleton is meant for closed surfaces.");
   }
-  const bool repaired = std::string(preparation->GetRepairDescription()) != "none";
+  auto* repairDone = vtkStringArray::SafeDownCast(preparationReport->GetAbstractArray("Repair"));
+  const bool repaired =
+    repairDone && repairDone->GetNumberOfValues() > 0 && repairDone->GetValue(0) != "none";
   meshskeleton::TriangleMesh mesh;
   std::string error;
   if (!meshskeleton::ConvertToTriangleMesh(prepared, mesh, error))
@@ -213,7 +228,10 @@ int vtkMeshSkeleton::RequestData(
   for (const char* name :
     { "Repair", "NumberOfFilledHoles", "NumberOfOpenBoundaryLoops", "RepairSeconds" })
   {
-    fieldData->AddArray(prepared->GetFieldData()->GetAbstractArray(name));
+    if (vtkAbstractArray* array = preparationReport->GetAbstractArray(name))
+    {
+      fieldData->AddArray(array);
+    }
   }
   segmentationFigures.WriteTimings(fieldData);
   meshskeleton::AddFieldValue(fieldData, "SkeletonSeconds", skeletonSeconds);
@@ -222,6 +240,16 @@ int vtkMeshSkeleton::RequestData(
   skeletonFigures.WriteFieldData(fieldData);
   skeleton->GetPointData()->SetActiveScalars("SegmentId");
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkMeshSkeleton::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 

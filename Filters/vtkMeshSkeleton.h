@@ -15,7 +15,10 @@
  * Input: a surface mesh (any polygons; it is prepared first, and repaired as the preparation's
  * Repair setting says: holes filled, part soups wrapped, low-poly parts refined; see
  * vtkMeshPreparation). Components with fewer than MinimumComponentVertices vertices are skipped
- * with a warning.
+ * with a warning. Optional input port 1: that preparation already done, vtkMeshPreparation's
+ * output for port 0's mesh (as mesh-skeleton has it for its report), which the filter then uses
+ * instead of preparing port 0 again (MergeTolerance and Repair are then the given preparation's;
+ * PreparationSeconds counts only the conversion; a distributed input is still prepared here).
  *
  * Settings: those of the segmentation (geodesic method, MDS, feature points, mirroring, boundary
  * refinement, MinimumComponentVertices) are the superclass's, vtkSegmentationSettingsAlgorithm,
@@ -140,6 +143,7 @@ protected:
   ~vtkMeshSkeleton() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
   // Value-initialized here; the constructor sets the defaults (see the class description).
   vtkIdType HeatMaximumVertices{};

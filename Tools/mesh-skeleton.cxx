@@ -758,14 +758,15 @@ int main(int argc, char* argv[])
     std::cerr << "mesh-skeleton: " << reader->GetErrorMessage() << "\n";
     return ExitBadInput;
   }
-  // The preparation's report of the mesh as read. It repairs only when its own output is asked
-  // for (--report-only, --prepared); otherwise the skeleton filter does the one repair, on the
-  // mesh it maps its segmentation back to, and the repair's figures come from its output.
-  const bool preparationRepairs = options.ReportOnly || !options.PreparedOutput.empty();
+  // The one preparation of the run: its report describes the mesh as read, its output is what
+  // --prepared writes and what the skeleton filter computes on (port 1), so that the filter does
+  // not prepare the mesh again; the filter keeps the mesh as read (port 0), onto which it maps
+  // the segmentation of a repaired mesh.
+  const auto preparationStart = std::chrono::steady_clock::now();
   vtkNew<vtkMeshPreparation> preparation;
   preparation->SetInputConnection(reader->GetOutputPort());
   preparation->SetMergeTolerance(options.MergeTolerance);
-  preparation->SetRepair(preparationRepairs ? options.Repair : vtkMeshPreparation::REPAIR_OFF);
+  preparation->SetRepair(options.Repair);
   preparation->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   preparation->Update();
@@ -774,22 +775,15 @@ int main(int argc, char* argv[])
     std::cerr << "mesh-skeleton: " << options.Input << ": " << errors->GetErrorMessage() << "\n";
     return ExitBadInput;
   }
+  const double preparationSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - preparationStart).count();
   vtkPolyData* mesh = preparation->GetOutput();
 
   vtkNew<vtkMeshSkeleton> skeleton;
   if (!options.ReportOnly)
   {
-    // The skeleton filter repairs the mesh that was read, on which its segmentation then goes;
-    // only a mesh written with --prepared and repaired is repaired twice (it needs both).
-    if (preparationRepairs && std::string(preparation->GetRepairDescription()) == "none")
-    {
-      skeleton->SetInputData(mesh);
-    }
-    else
-    {
-      skeleton->SetInputConnection(reader->GetOutputPort());
-    }
-    skeleton->SetRepair(options.Repair);
+    skeleton->SetInputConnection(0, reader->GetOutputPort());
+    skeleton->SetInputConnection(1, preparation->GetOutputPort());
     skeleton->SetGeodesicMethod(options.GeodesicMethod);
     skeleton->SetNumberOfLandmarks(options.NumberOfLandmarks);
     skeleton->SetNumberOfNodeRings(options.NumberOfNodeRings);
@@ -829,8 +823,7 @@ int main(int argc, char* argv[])
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const RepairReport repair(
-    preparationRepairs ? mesh->GetFieldData() : skeleton->GetOutput(1)->GetFieldData());
+  const RepairReport repair(mesh->GetFieldData());
 
   // Outputs, each only when asked for, complete or not at all.
   OutputWriter writer;
@@ -898,7 +891,8 @@ int main(int argc, char* argv[])
                 << ", \"inside_fraction\": " << skeleton->GetInsideFraction()
                 << ", \"proxy\": {\"vertices\": " << field("ProxyVertices")
                 << ", \"seconds\": " << field("ProxySeconds") << "}"
-                << ", \"stage_seconds\": {\"preparation\": " << field("PreparationSeconds")
+                << ", \"stage_seconds\": {\"preparation\": "
+                << preparationSeconds + field("PreparationSeconds")
                 << ", \"geodesic\": " << field("GeodesicSeconds")
                 << ", \"mds\": " << field("MDSSeconds")
                 << ", \"segmentation\": " << field("SegmentationSeconds")

@@ -9,13 +9,18 @@
 namespace meshskeleton
 {
 
-ParallelFor MakeSMPParallelFor()
+void SelectThreadedSMPBackend()
 {
   if (!std::getenv("VTK_SMP_BACKEND_IN_USE") &&
     std::string(vtkSMPTools::GetBackend()) == "Sequential")
   {
     vtkSMPTools::SetBackend("STDThread");
   }
+}
+
+ParallelFor MakeSMPParallelFor()
+{
+  SelectThreadedSMPBackend();
   return [](std::int64_t begin, std::int64_t end,
            const std::function<void(std::int64_t, std::int64_t)>& body)
   {

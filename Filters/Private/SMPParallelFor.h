@@ -13,8 +13,11 @@
 namespace meshskeleton
 {
 
-/// A ParallelFor running on vtkSMPTools. VTK's default SMP backend is Sequential; when it is,
-/// and VTK_SMP_BACKEND_IN_USE does not ask for it, this selects STDThread.
+/// VTK's default SMP backend is Sequential; when it is, and VTK_SMP_BACKEND_IN_USE does not ask
+/// for it, selects STDThread, for the cores and for the VTK filters run after.
+void SelectThreadedSMPBackend();
+
+/// A ParallelFor running on vtkSMPTools, with the backend SelectThreadedSMPBackend selects.
 ParallelFor MakeSMPParallelFor();
 
 } // namespace meshskeleton

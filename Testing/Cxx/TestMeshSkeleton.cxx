@@ -16,6 +16,7 @@
 #include "vtkDataArray.h"
 #include "vtkErrorMessageObserver.h"
 #include "vtkMath.h"
+#include "vtkMeshPreparation.h"
 #include "vtkMeshSkeleton.h"
 #include "vtkNew.h"
 #include "vtkNodeRingSkeleton.h"
@@ -252,20 +253,42 @@ int TestMeshSkeleton(int, char*[])
       stages->Update();
       check.True(name + ": the segmentation carries EmbeddedCoordinates",
         segmentation->GetOutput()->GetPointData()->GetArray("EmbeddedCoordinates") != nullptr);
+      // The largest distance between the same points of two skeletons; 1e300 when their
+      // numbers of points differ.
+      auto largestDifference = [](vtkPolyData* a, vtkPolyData* b)
+      {
+        double largest = a->GetNumberOfPoints() == b->GetNumberOfPoints() ? 0.0 : 1e300;
+        for (vtkIdType i = 0; largest < 1e300 && i < a->GetNumberOfPoints(); ++i)
+        {
+          double p[3], q[3];
+          a->GetPoint(i, p);
+          b->GetPoint(i, q);
+          largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+        }
+        return largest;
+      };
       vtkPolyData* a = composite->GetOutput(0);
       vtkPolyData* b = stages->GetOutput();
-      double largest = a->GetNumberOfPoints() == b->GetNumberOfPoints() ? 0.0 : 1e300;
-      for (vtkIdType i = 0; largest < 1e300 && i < a->GetNumberOfPoints(); ++i)
-      {
-        double p[3], q[3];
-        a->GetPoint(i, p);
-        b->GetPoint(i, q);
-        largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-      }
+      const double largest = largestDifference(a, b);
       std::cout << name << ": " << a->GetNumberOfPoints() << " and " << b->GetNumberOfPoints()
                 << " skeleton points, largest difference " << largest << "\n";
       check.True(name + ": the same skeleton as vtkMeshSkeleton",
         largest <= 1e-9 * shape.PolyData->GetLength(), std::to_string(largest));
+      // The preparation given on port 1 (as mesh-skeleton gives its own) is not done again, and
+      // the skeleton and the segmented mesh are those of the filter's own preparation.
+      vtkNew<vtkMeshPreparation> preparation;
+      preparation->SetInputData(shape.PolyData);
+      preparation->SetRepair(composite->GetRepair());
+      vtkNew<vtkMeshSkeleton> givenPreparation;
+      givenPreparation->SetInputData(0, shape.PolyData);
+      givenPreparation->SetInputConnection(1, preparation->GetOutputPort());
+      givenPreparation->Update();
+      const double givenDifference = largestDifference(a, givenPreparation->GetOutput(0));
+      check.True(name + ": a given preparation gives the same skeleton", givenDifference == 0.0,
+        std::to_string(givenDifference));
+      check.Equal(name + ": a given preparation gives the same segmented mesh",
+        givenPreparation->GetOutput(1)->GetNumberOfPoints(),
+        composite->GetOutput(1)->GetNumberOfPoints());
       // Without the embedding the rings are cut in the mesh's coordinates, as the paper does.
       vtkNew<vtkPolyData> plain;
       plain->ShallowCopy(segmentation->GetOutput());
