@@ -33,6 +33,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMeshSkeleton);
 
@@ -130,8 +131,16 @@ int vtkMeshSkeleton::RequestData(
   int proxyVertices = 0;
   meshskeleton::ComponentDriver driver(this, mesh);
   driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "no skeleton");
-  auto skeletonize =
-    [&](const meshskeleton::ComponentDriver::Component& component, std::string& failure)
+  // Each component's pipeline result, kept from its computation to its storing.
+  struct ComponentSkeleton
+  {
+    meshskeleton::SkeletonPipelineResult Result;
+    double ProxySeconds = 0.0;
+  };
+  std::vector<ComponentSkeleton> skeletons(driver.GetNumberOfComponents());
+  // Runs on the components concurrently: no VTK object is touched here.
+  auto skeletonize = [&](const meshskeleton::ComponentDriver::Component& component,
+                       std::vector<std::string>& warnings, std::string& failure)
   {
     const int count = component.Mesh.GetNumberOfVertices();
     const meshskeleton::Timer proxyTimer;
@@ -142,7 +151,7 @@ int vtkMeshSkeleton::RequestData(
       std::string reason;
       if (!meshskeleton::MakeMeshProxy(component.Mesh, this->ProxyVertices, *proxy, reason))
       {
-        driver.Warn(
+        warnings.push_back(
           "Segmented at full resolution, " + std::to_string(count) + " vertices: " + reason + ".");
         proxy.reset();
       }
@@ -167,37 +176,44 @@ int vtkMeshSkeleton::RequestData(
     meshskeleton::SkeletonPipelineResult result = run(proxy.get());
     if (proxy && !result.Success && !this->GetAbortExecute())
     {
-      driver.Warn("Segmented at full resolution, " + std::to_string(count) +
+      warnings.push_back("Segmented at full resolution, " + std::to_string(count) +
         " vertices: the segmentation of its simplification failed (" + result.Error + ").");
       proxy.reset();
       result = run(nullptr);
     }
     proxy.reset();
-    if (result.ProxyVertices > 0)
-    {
-      proxyVertices += result.ProxyVertices;
-      proxySeconds += simplificationSeconds + result.ProxyTransferSeconds;
-    }
     if (!result.Success)
     {
       failure = result.Error;
       return false;
     }
-    for (const std::string& warning : result.GetWarnings())
-    {
-      driver.Warn(warning);
-    }
+    const std::vector<std::string> resultWarnings = result.GetWarnings();
+    warnings.insert(warnings.end(), resultWarnings.begin(), resultWarnings.end());
+    ComponentSkeleton& done = skeletons[component.Index];
+    done.ProxySeconds =
+      result.ProxyVertices > 0 ? simplificationSeconds + result.ProxyTransferSeconds : 0.0;
+    done.Result = std::move(result);
+    return true;
+  };
+  // In component order, as the branch ids and the outputs' order are.
+  auto store = [&](int index)
+  {
+    meshskeleton::SkeletonPipelineResult& result = skeletons[index].Result;
+    proxyVertices += result.ProxyVertices;
+    proxySeconds += skeletons[index].ProxySeconds;
     const int branchOffset = segmentationFigures.GetNumberOfBranches();
-    meshskeleton::StoreSegmentation(result.Segmentation.Segmentation, component.Vertices,
-      component.Triangles, branchOffset, arrays, &result.Segmentation.Embedding);
-    meshskeleton::AppendSkeletonTree(result.Skeleton.Tree, branchOffset, component.Index, skeleton);
+    meshskeleton::StoreSegmentation(result.Segmentation.Segmentation,
+      driver.GetComponents().Vertices[index], driver.GetComponents().Triangles[index], branchOffset,
+      arrays, &result.Segmentation.Embedding);
+    meshskeleton::AppendSkeletonTree(result.Skeleton.Tree, branchOffset, index, skeleton);
     ++this->NumberOfSkeletonComponents;
     segmentationFigures.Add(result.Segmentation);
     skeletonFigures.Add(result.Skeleton);
     skeletonSeconds += result.Skeleton.SkeletonSeconds;
-    return true;
+    result = meshskeleton::SkeletonPipelineResult(); // Stored: its memory is not needed.
   };
-  if (!driver.Run(skeletonize, { skeleton, segmented, featurePoints }))
+  if (!driver.RunConcurrently(
+        skeletonize, store, parallelFor, { skeleton, segmented, featurePoints }))
   {
     return driver.GetRequestDataResult();
   }

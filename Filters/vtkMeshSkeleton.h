@@ -4,13 +4,14 @@
  * @brief   The curve skeleton of a closed triangle mesh by prominent segmentation: the whole
  *          pipeline in one filter.
  *
- * Runs, on each connected component of the input: mesh preparation (vtkMeshPreparation),
- * geodesic distances (one solver set up once), the MDS embedding S_MDS (landmark MDS with stress
- * refinement), the prominent segmentation into a core S_0 and branches S_i (feature points on the
- * convex hull of S_MDS, core by spherical mirroring), node rings and branch polylines, the core's
- * principal curve, and the joining into one tree (see Filters/Core/Pipeline/SkeletonPipeline.h).
- * The stages share their work: the landmark rows of the MDS give the geodesic sums of the
- * segmentation.
+ * Runs, on each connected component of the input (the components at the same time, through the
+ * one parallel-for, each giving the skeleton it would alone; stored in component order): mesh
+ * preparation (vtkMeshPreparation), geodesic distances (one solver set up once), the MDS embedding
+ * S_MDS (landmark MDS with stress refinement), the prominent segmentation into a core S_0 and
+ * branches S_i (feature points on the convex hull of S_MDS, core by spherical mirroring), node
+ * rings and branch polylines, the core's principal curve, and the joining into one tree (see
+ * Filters/Core/Pipeline/SkeletonPipeline.h). The stages share their work: the landmark rows of the
+ * MDS give the geodesic sums of the segmentation.
  *
  * Input: a surface mesh (any polygons; it is prepared first, and repaired as the preparation's
  * Repair setting says: holes filled, part soups wrapped, low-poly parts refined; see

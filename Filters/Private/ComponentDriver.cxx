@@ -3,6 +3,10 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
+#include "vtkSMPTools.h"
+
+#include <mutex>
+#include <thread>
 
 namespace meshskeleton
 {
@@ -20,6 +24,12 @@ void ComponentDriver::SkipComponentsSmallerThan(int minimumVertices, const std::
   this->SkipConsequence = consequence;
 }
 
+bool ComponentDriver::IsWhole(int index) const
+{
+  return this->GetNumberOfComponents() == 1 &&
+    static_cast<int>(this->Components.Vertices[index].size()) == this->Mesh.GetNumberOfVertices();
+}
+
 std::string ComponentDriver::GetPrefix() const
 {
   return this->GetNumberOfComponents() > 1 ? "Component " + std::to_string(this->Current) + ": "
@@ -31,33 +41,53 @@ void ComponentDriver::Warn(const std::string& message) const
   vtkWarningWithObjectMacro(this->Filter, << this->GetPrefix() << message);
 }
 
+bool ComponentDriver::Skip(int index) const
+{
+  const int count = static_cast<int>(this->Components.Vertices[index].size());
+  if (count >= this->MinimumVertices)
+  {
+    return false;
+  }
+  vtkWarningWithObjectMacro(this->Filter,
+    << "Component " << index << " has " << count
+    << " vertices, fewer than MinimumComponentVertices: " << this->SkipConsequence << ".");
+  return true;
+}
+
+bool ComponentDriver::Abort(std::initializer_list<vtkDataObject*> outputs)
+{
+  for (vtkDataObject* output : outputs)
+  {
+    output->Initialize();
+  }
+  this->Aborted = true;
+  return false;
+}
+
+TriangleMesh ComponentDriver::Extract(int index) const
+{
+  std::vector<int> localIndex;
+  return ExtractMeshComponent(this->Mesh, this->Components, index, localIndex);
+}
+
 bool ComponentDriver::Run(const Body& body, std::initializer_list<vtkDataObject*> outputs)
 {
   const int numberOfVertices = this->Mesh.GetNumberOfVertices();
   const int numberOfComponents = this->GetNumberOfComponents();
   double verticesDone = 0.0;
-  std::vector<int> localIndex;
   this->Aborted = false;
   for (int component = 0; component < numberOfComponents; ++component)
   {
     this->Current = component;
     const std::vector<int>& vertices = this->Components.Vertices[component];
     const int count = static_cast<int>(vertices.size());
-    if (count < this->MinimumVertices)
+    if (this->Skip(component))
     {
-      vtkWarningWithObjectMacro(this->Filter,
-        << "Component " << component << " has " << count
-        << " vertices, fewer than MinimumComponentVertices: " << this->SkipConsequence << ".");
       verticesDone += count;
       continue;
     }
-    // The only component that covers the mesh is the mesh itself: no copy.
-    const bool whole = numberOfComponents == 1 && count == numberOfVertices;
-    TriangleMesh extracted;
-    if (!whole)
-    {
-      extracted = ExtractMeshComponent(this->Mesh, this->Components, component, localIndex);
-    }
+    const bool whole = this->IsWhole(component);
+    const TriangleMesh extracted = whole ? TriangleMesh() : this->Extract(component);
     const ProgressFunction progress = [&](double fraction)
     {
       this->Filter->UpdateProgress((verticesDone + fraction * count) / numberOfVertices);
@@ -70,18 +100,105 @@ bool ComponentDriver::Run(const Body& body, std::initializer_list<vtkDataObject*
     verticesDone += count;
     if (this->Filter->GetAbortExecute())
     {
-      for (vtkDataObject* output : outputs)
-      {
-        output->Initialize();
-      }
-      this->Aborted = true;
-      return false;
+      return this->Abort(outputs);
     }
     if (!done)
     {
       vtkErrorWithObjectMacro(this->Filter, << this->GetPrefix() << error);
       return false;
     }
+  }
+  return true;
+}
+
+bool ComponentDriver::RunConcurrently(const ComputeBody& compute, const StoreBody& store,
+  const ParallelFor& parallelFor, std::initializer_list<vtkDataObject*> outputs)
+{
+  const int numberOfVertices = this->Mesh.GetNumberOfVertices();
+  const int numberOfComponents = this->GetNumberOfComponents();
+  this->Aborted = false;
+  std::vector<int> computed;
+  for (int component = 0; component < numberOfComponents; ++component)
+  {
+    if (static_cast<int>(this->Components.Vertices[component].size()) >= this->MinimumVertices)
+    {
+      computed.push_back(component);
+    }
+  }
+  struct Outcome
+  {
+    bool Done = false;
+    std::vector<std::string> Warnings;
+    std::string Error;
+    double Fraction = 0.0; ///< of the component done, under `progressMutex`
+  };
+  std::vector<Outcome> outcomes(computed.size());
+  std::mutex progressMutex;
+  const std::thread::id caller = std::this_thread::get_id();
+  auto computeOne = [&](std::size_t k)
+  {
+    const int component = computed[k];
+    const std::vector<int>& vertices = this->Components.Vertices[component];
+    const bool whole = this->IsWhole(component);
+    const TriangleMesh extracted = whole ? TriangleMesh() : this->Extract(component);
+    const ProgressFunction progress = [&, k](double fraction)
+    {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      outcomes[k].Fraction = fraction;
+      if (std::this_thread::get_id() == caller)
+      {
+        double done = 0.0;
+        for (std::size_t j = 0; j < computed.size(); ++j)
+        {
+          done += outcomes[j].Fraction * this->Components.Vertices[computed[j]].size();
+        }
+        this->Filter->UpdateProgress(done / numberOfVertices);
+      }
+      return !this->Filter->GetAbortExecute();
+    };
+    Outcome& outcome = outcomes[k];
+    outcome.Done = compute({ component, vertices, this->Components.Triangles[component],
+                             whole ? this->Mesh : extracted, progress },
+      outcome.Warnings, outcome.Error);
+  };
+  vtkSMPTools::LocalScope(vtkSMPTools::Config(true),
+    [&]()
+    {
+      RunParallelFor(parallelFor, static_cast<std::int64_t>(computed.size()),
+        [&](std::int64_t begin, std::int64_t end)
+        {
+          for (std::int64_t k = begin; k < end; ++k)
+          {
+            computeOne(static_cast<std::size_t>(k));
+          }
+        });
+    });
+  if (this->Filter->GetAbortExecute())
+  {
+    return this->Abort(outputs);
+  }
+  double verticesDone = 0.0;
+  std::size_t next = 0;
+  for (int component = 0; component < numberOfComponents; ++component)
+  {
+    this->Current = component;
+    verticesDone += static_cast<double>(this->Components.Vertices[component].size());
+    if (this->Skip(component))
+    {
+      continue;
+    }
+    const Outcome& outcome = outcomes[next++];
+    for (const std::string& warning : outcome.Warnings)
+    {
+      this->Warn(warning);
+    }
+    if (!outcome.Done)
+    {
+      vtkErrorWithObjectMacro(this->Filter, << this->GetPrefix() << outcome.Error);
+      return false;
+    }
+    store(component);
+    this->Filter->UpdateProgress(verticesDone / numberOfVertices);
   }
   return true;
 }

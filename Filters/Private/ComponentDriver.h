@@ -16,6 +16,7 @@
 #define MeshSkeleton_ComponentDriver_h
 
 #include "MeshComponents.h"
+#include "Parallel.h"
 #include "Progress.h"
 #include "TriangleMesh.h"
 
@@ -64,6 +65,25 @@ public:
    * reported with the component's prefix): RequestData then returns GetRequestDataResult().
    */
   bool Run(const Body& body, std::initializer_list<vtkDataObject*> outputs);
+
+  /// Computes one component concurrently with the others: like Body, but it must not touch VTK
+  /// objects, and it returns its warnings in `warnings` instead of issuing them.
+  using ComputeBody = std::function<bool(
+    const Component& component, std::vector<std::string>& warnings, std::string& error)>;
+  /// Stores what ComputeBody computed for component `index` in the outputs.
+  using StoreBody = std::function<void(int index)>;
+  /**
+   * Run with the components computed at the same time: `compute` runs on every component that
+   * is not skipped through `parallelFor`, with VTK's nested parallelism on, so that a large
+   * component's stages keep their threads beside the small ones; then, in component order, each
+   * one's warnings are issued (prefixed) and `store` takes it, as Run would have. Outcome, abort
+   * and errors as Run's (the first failed component's error). The progress functions poll the
+   * abort; the progress itself is reported from the calling thread only (VTK's progress events
+   * are not thread-safe): by a component computed there, and as the components are stored.
+   */
+  bool RunConcurrently(const ComputeBody& compute, const StoreBody& store,
+    const ParallelFor& parallelFor, std::initializer_list<vtkDataObject*> outputs);
+
   /// After Run returned false: 1 when aborted (empty outputs, no error), 0 when failed.
   int GetRequestDataResult() const { return this->Aborted ? 1 : 0; }
 
@@ -74,6 +94,15 @@ public:
   int GetNumberOfComponents() const { return static_cast<int>(this->Components.Vertices.size()); }
 
 private:
+  /// Whether component `index` is skipped; warns when it is.
+  bool Skip(int index) const;
+  /// Whether component `index` is the whole mesh, which is then used without a copy.
+  bool IsWhole(int index) const;
+  /// Component `index` as a mesh of its own.
+  TriangleMesh Extract(int index) const;
+  /// Empties `outputs` and records the abort; returns false, for Run.
+  bool Abort(std::initializer_list<vtkDataObject*> outputs);
+
   /// "Component i: " for the component being processed when there are several, else empty.
   std::string GetPrefix() const;
 

@@ -301,6 +301,75 @@ int TestMeshSkeleton(int, char*[])
       check.Equal(name + ": without the embedding, one end per limb too", fallbackEnds, 6);
     }
   }
+  // Separate shapes, skeletonized concurrently, give each the skeleton it has alone, point for
+  // point; the trees come in component order, each with one end per limb.
+  {
+    const int limbs[] = { 3, 6, 5 };
+    vtkNew<vtkAppendPolyData> together;
+    std::vector<vtkSmartPointer<vtkPolyData>> alone;
+    double offset = 0.0;
+    for (const int count : limbs)
+    {
+      const auto shape = meshskeleton::synthetic::MakeArticulatedShape(count == 6
+          ? meshskeleton::synthetic::MakeQuadrupedParameters(LimbPose::Joint, 30.0, 5000)
+          : meshskeleton::synthetic::MakeStarParameters(count, LimbPose::Joint, 45.0, 3000));
+      if (!check.True("separate shapes: shape generated", shape.Success, shape.Error))
+      {
+        return check.Result();
+      }
+      // Side by side along x, a diagonal apart.
+      double bounds[6];
+      shape.PolyData->GetBounds(bounds);
+      auto moved = vtkSmartPointer<vtkPolyData>::New();
+      moved->DeepCopy(shape.PolyData);
+      for (vtkIdType i = 0; i < moved->GetNumberOfPoints(); ++i)
+      {
+        double point[3];
+        moved->GetPoint(i, point);
+        point[0] += offset - bounds[0];
+        moved->GetPoints()->SetPoint(i, point);
+      }
+      offset += bounds[1] - bounds[0] + shape.PolyData->GetLength();
+      together->AddInputData(moved);
+      alone.push_back(moved);
+    }
+    vtkNew<vtkMeshSkeleton> all;
+    all->SetInputConnection(together->GetOutputPort());
+    all->Update();
+    vtkPolyData* trees = all->GetOutput(0);
+    vtkDataArray* componentIds = trees->GetPointData()->GetArray("ComponentId");
+    check.Equal("separate shapes: one tree each", all->GetNumberOfSkeletonComponents(), 3);
+    for (int component = 0; componentIds && component < 3; ++component)
+    {
+      const std::string name = "separate shapes, component " + std::to_string(component);
+      vtkNew<vtkMeshSkeleton> one;
+      one->SetInputData(alone[component]);
+      one->Update();
+      vtkPolyData* lone = one->GetOutput(0);
+      vtkIdType matched = 0, different = 0;
+      for (vtkIdType i = 0; i < trees->GetNumberOfPoints(); ++i)
+      {
+        if (componentIds->GetTuple1(i) != component)
+        {
+          continue;
+        }
+        double p[3], q[3] = { 0.0, 0.0, 0.0 };
+        trees->GetPoint(i, p);
+        if (matched < lone->GetNumberOfPoints())
+        {
+          lone->GetPoint(matched, q);
+        }
+        different += p[0] == q[0] && p[1] == q[1] && p[2] == q[2] ? 0 : 1;
+        ++matched;
+      }
+      std::cout << name << ": " << matched << " skeleton points, " << lone->GetNumberOfPoints()
+                << " alone, " << different << " different\n";
+      check.Equal(name + ": as many points as alone", matched, lone->GetNumberOfPoints());
+      check.Equal(name + ": the same points as alone", different, static_cast<vtkIdType>(0));
+      check.Equal(name + ": one end per limb",
+        meshskeleton::testing::CountPointsWithValue(lone, "NodeType", 1), limbs[component]);
+    }
+  }
   // Abort from a progress observer in the second of two components, after the first one's
   // results were stored: the three filters alike leave every output empty, without an error.
   {
