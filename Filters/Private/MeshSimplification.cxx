@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <iterator>
 #include <meshoptimizer.h>
 #include <unordered_map>
 
@@ -138,22 +139,317 @@ bool HasManifoldVertices(const TriangleMesh& mesh)
   return true;
 }
 
-/// True when a triangle of `mesh` has (almost) no area: its corners on one line, which the
-/// geodesic solvers' matrices cannot take.
+/// Twice the area at or below which a triangle with edges of mean length `meanEdgeLength` is flat
+/// (its corners on one line), which the geodesic solvers' matrices cannot take. Relative to the
+/// squared mean edge length; far below any triangle a collapse means to keep.
+double FlatAreaThreshold(double meanEdgeLength)
+{
+  constexpr double FlatRatio = 1e-12;
+  return FlatRatio * meanEdgeLength * meanEdgeLength;
+}
+
+bool IsFlat(
+  const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double threshold)
+{
+  return (b - a).cross(c - a).norm() <= threshold;
+}
+
+/// True when a triangle of `mesh` is flat (FlatAreaThreshold).
 bool HasFlatTriangle(const TriangleMesh& mesh)
 {
-  // Relative to the squared mean edge length; far below any triangle a collapse means to keep.
-  constexpr double FlatRatio = 1e-12;
-  const double threshold = FlatRatio * mesh.GetMeanEdgeLength() * mesh.GetMeanEdgeLength();
+  const double threshold = FlatAreaThreshold(mesh.GetMeanEdgeLength());
   for (const std::array<int, 3>& corners : mesh.GetTriangles())
   {
-    const Eigen::Vector3d& a = mesh.GetPoint(corners[0]);
-    if ((mesh.GetPoint(corners[1]) - a).cross(mesh.GetPoint(corners[2]) - a).norm() <= threshold)
+    if (IsFlat(mesh.GetPoint(corners[0]), mesh.GetPoint(corners[1]), mesh.GetPoint(corners[2]),
+          threshold))
     {
       return true;
     }
   }
   return false;
+}
+
+/**
+ * Removes the flat triangles that collapses leave in `triangles` (a closed manifold surface on
+ * `points`) by flipping their longest edge: the corner opposite it lies on it, so the two
+ * triangles that the flip makes with the neighbor across it have the neighbor's orientation and
+ * an area, and no vertex moves (the proxy's vertices stay the mesh's own). A flip that would
+ * repeat an edge is not done: that triangle stays, and the proxy is refused.
+ */
+void FlipFlatTriangles(
+  std::vector<std::array<int, 3>>& triangles, const std::vector<Eigen::Vector3d>& points)
+{
+  const int count = static_cast<int>(triangles.size());
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edgeTriangles;
+  edgeTriangles.reserve(3 * triangles.size() / 2);
+  double lengths = 0.0;
+  for (int t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      auto inserted = edgeTriangles.emplace(UndirectedEdgeKey(a, b), std::array<int, 2>{ t, -1 });
+      if (!inserted.second)
+      {
+        inserted.first->second[1] = t;
+      }
+      lengths += (points[a] - points[b]).norm();
+    }
+  }
+  if (count == 0)
+  {
+    return;
+  }
+  const double threshold = FlatAreaThreshold(lengths / (3.0 * count));
+  auto flat = [&](int t)
+  {
+    const std::array<int, 3>& c = triangles[t];
+    return IsFlat(points[c[0]], points[c[1]], points[c[2]], threshold);
+  };
+  // The triangle across edge (a, b) from t.
+  auto across = [&](int t, int a, int b)
+  {
+    const std::array<int, 2>& pair = edgeTriangles.at(UndirectedEdgeKey(a, b));
+    return pair[0] == t ? pair[1] : pair[0];
+  };
+  auto replace = [&](int a, int b, int from, int to)
+  {
+    std::array<int, 2>& pair = edgeTriangles.at(UndirectedEdgeKey(a, b));
+    pair[pair[0] == from ? 0 : 1] = to;
+  };
+  // A flip can make its neighbor flat in turn, when that one's far corner is on the line too.
+  std::vector<int> pending;
+  for (int t = 0; t < count; ++t)
+  {
+    if (flat(t))
+    {
+      pending.push_back(t);
+    }
+  }
+  for (std::size_t flips = 0; !pending.empty() && flips < 3 * triangles.size();)
+  {
+    const int t = pending.back();
+    pending.pop_back();
+    if (!flat(t))
+    {
+      continue;
+    }
+    // (a, b, m): m opposite the longest edge (a, b).
+    std::array<int, 3> corners = triangles[t];
+    int longest = 0;
+    for (int k = 1; k < 3; ++k)
+    {
+      const double length = (points[corners[k]] - points[corners[(k + 1) % 3]]).squaredNorm();
+      if (length > (points[corners[longest]] - points[corners[(longest + 1) % 3]]).squaredNorm())
+      {
+        longest = k;
+      }
+    }
+    const int a = corners[longest], b = corners[(longest + 1) % 3], m = corners[(longest + 2) % 3];
+    const int neighbor = across(t, a, b);
+    if (neighbor < 0)
+    {
+      continue;
+    }
+    const std::array<int, 3>& other = triangles[neighbor];
+    const int d = other[0] != a && other[0] != b
+      ? other[0]
+      : (other[1] != a && other[1] != b ? other[1] : other[2]);
+    if (d == m || edgeTriangles.count(UndirectedEdgeKey(m, d)) != 0)
+    {
+      continue;
+    }
+    // The quad a -> d -> b -> m: (a, b, m) and (b, a, d) become (a, d, m) and (d, b, m).
+    triangles[t] = { { a, d, m } };
+    triangles[neighbor] = { { d, b, m } };
+    edgeTriangles.erase(UndirectedEdgeKey(a, b));
+    edgeTriangles.emplace(UndirectedEdgeKey(m, d), std::array<int, 2>{ t, neighbor });
+    replace(a, d, neighbor, t);
+    replace(b, m, t, neighbor);
+    ++flips;
+    for (const int changed : { t, neighbor })
+    {
+      if (flat(changed))
+      {
+        pending.push_back(changed);
+      }
+    }
+  }
+}
+
+/**
+ * Removes the flat triangles that flips could not (FlipFlatTriangles: the new edge was there
+ * already, or the neighbor is on the line too) by collapsing their shortest edge: the corner
+ * between the other two goes onto the nearer one, whose position it takes. Done only where the
+ * surface stays a manifold (the two ends share no neighbor but the two triangles' far corners)
+ * and no triangle around turns over or becomes flat; where neither end can take it, the corner
+ * moves instead to the mean of its neighbors, on the same conditions, and its new position goes
+ * into `moved`. Each step scans the triangles: they are few.
+ */
+void CollapseFlatTriangles(std::vector<std::array<int, 3>>& triangles,
+  const std::vector<Eigen::Vector3d>& source, std::unordered_map<int, Eigen::Vector3d>& moved)
+{
+  auto position = [&](int v) -> const Eigen::Vector3d&
+  {
+    const auto found = moved.find(v);
+    return found == moved.end() ? source[v] : found->second;
+  };
+  if (triangles.empty())
+  {
+    return;
+  }
+  double lengths = 0.0;
+  for (const std::array<int, 3>& c : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lengths += (position(c[k]) - position(c[(k + 1) % 3])).norm();
+    }
+  }
+  const double threshold = FlatAreaThreshold(lengths / (3.0 * triangles.size()));
+  auto normal = [&position](const std::array<int, 3>& c)
+  { return (position(c[1]) - position(c[0])).cross(position(c[2]) - position(c[0])); };
+  // Moves `from` onto `to` (an edge of the surface); false, with nothing changed, when invalid.
+  auto collapse = [&](int from, int to)
+  {
+    std::vector<int> fromNeighbors, toNeighbors;
+    int shared = 0;
+    for (const std::array<int, 3>& c : triangles)
+    {
+      const bool hasFrom = c[0] == from || c[1] == from || c[2] == from;
+      const bool hasTo = c[0] == to || c[1] == to || c[2] == to;
+      shared += hasFrom && hasTo ? 1 : 0;
+      for (const int v : c)
+      {
+        if (hasFrom && v != from)
+        {
+          fromNeighbors.push_back(v);
+        }
+        if (hasTo && v != to)
+        {
+          toNeighbors.push_back(v);
+        }
+      }
+    }
+    std::sort(fromNeighbors.begin(), fromNeighbors.end());
+    fromNeighbors.erase(
+      std::unique(fromNeighbors.begin(), fromNeighbors.end()), fromNeighbors.end());
+    std::sort(toNeighbors.begin(), toNeighbors.end());
+    toNeighbors.erase(std::unique(toNeighbors.begin(), toNeighbors.end()), toNeighbors.end());
+    std::vector<int> common;
+    std::set_intersection(fromNeighbors.begin(), fromNeighbors.end(), toNeighbors.begin(),
+      toNeighbors.end(), std::back_inserter(common));
+    if (shared != 2 || common.size() != 2)
+    {
+      return false;
+    }
+    std::vector<std::size_t> moved;
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      std::array<int, 3> c = triangles[t];
+      const bool hasTo = c[0] == to || c[1] == to || c[2] == to;
+      for (int& v : c)
+      {
+        if (v == from && !hasTo)
+        {
+          v = to;
+          // A triangle that was flat has no orientation to keep.
+          const std::array<int, 3>& before = triangles[t];
+          if (IsFlat(position(c[0]), position(c[1]), position(c[2]), threshold) ||
+            (!IsFlat(position(before[0]), position(before[1]), position(before[2]), threshold) &&
+              normal(c).dot(normal(before)) <= 0.0))
+          {
+            return false;
+          }
+          moved.push_back(t);
+        }
+      }
+    }
+    for (const std::size_t t : moved)
+    {
+      for (int& v : triangles[t])
+      {
+        v = v == from ? to : v;
+      }
+    }
+    triangles.erase(std::remove_if(triangles.begin(), triangles.end(),
+                      [from](const std::array<int, 3>& c)
+                      { return c[0] == from || c[1] == from || c[2] == from; }),
+      triangles.end());
+    return true;
+  };
+  // Moves `vertex` to the mean of its neighbors; false, with nothing changed, when invalid.
+  auto relax = [&](int vertex)
+  {
+    if (moved.count(vertex) != 0)
+    {
+      return false;
+    }
+    std::vector<std::size_t> around;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      const std::array<int, 3>& c = triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        if (c[k] == vertex)
+        {
+          around.push_back(t);
+          sum += position(c[(k + 1) % 3]);
+        }
+      }
+    }
+    if (around.empty())
+    {
+      return false;
+    }
+    std::vector<Eigen::Vector3d> before;
+    for (const std::size_t t : around)
+    {
+      before.push_back(normal(triangles[t]));
+    }
+    moved[vertex] = sum / static_cast<double>(around.size());
+    for (std::size_t k = 0; k < around.size(); ++k)
+    {
+      const std::array<int, 3>& c = triangles[around[k]];
+      if (IsFlat(position(c[0]), position(c[1]), position(c[2]), threshold) ||
+        (before[k].norm() > threshold && normal(c).dot(before[k]) <= 0.0))
+      {
+        moved.erase(vertex);
+        return false;
+      }
+    }
+    return true;
+  };
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (std::size_t t = 0; t < triangles.size() && !changed; ++t)
+    {
+      const std::array<int, 3> c = triangles[t];
+      if (!IsFlat(position(c[0]), position(c[1]), position(c[2]), threshold))
+      {
+        continue;
+      }
+      // m: the corner opposite the longest edge, between the other two.
+      int m = 0;
+      double longest = -1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double length = (position(c[(k + 1) % 3]) - position(c[(k + 2) % 3])).squaredNorm();
+        if (length > longest)
+        {
+          longest = length;
+          m = k;
+        }
+      }
+      const int middle = c[m], first = c[(m + 1) % 3], second = c[(m + 2) % 3];
+      const bool firstNearer = (position(first) - position(middle)).squaredNorm() <=
+        (position(second) - position(middle)).squaredNorm();
+      changed = collapse(middle, firstNearer ? first : second) ||
+        collapse(middle, firstNearer ? second : first) || relax(middle);
+    }
+  }
 }
 
 } // namespace
@@ -189,6 +485,9 @@ bool MakeMeshProxy(
   // Keep the vertices the triangles use, numbered in the source's order.
   std::vector<std::array<int, 3>> triangles =
     KeepLargestManifoldPiece(RemoveCoincidentTriangles(simplified));
+  FlipFlatTriangles(triangles, points);
+  std::unordered_map<int, Eigen::Vector3d> moved;
+  CollapseFlatTriangles(triangles, points, moved);
   std::vector<int> proxyIndex(sourceVertices, -1);
   for (const std::array<int, 3>& triangle : triangles)
   {
@@ -204,7 +503,8 @@ bool MakeMeshProxy(
     if (proxyIndex[v] == 0)
     {
       proxyIndex[v] = static_cast<int>(proxyPoints.size());
-      proxyPoints.push_back(points[v]);
+      const auto relaxed = moved.find(v);
+      proxyPoints.push_back(relaxed == moved.end() ? points[v] : relaxed->second);
       proxy.NearestMeshVertex.push_back(v);
     }
   }

@@ -5,7 +5,7 @@
 // much inside, and its points are within a small fraction of the diagonal of the full-resolution
 // skeleton's (symmetric chamfer distance); the segmented mesh carries a label on every vertex of
 // the input. A mesh below the working size takes no proxy and gives
-// the same skeleton point for point.
+// the same skeleton point for point. A simplification with flat triangles is repaired and used.
 #include "ArticulatedShapes.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "SkeletonMetrics.h"
@@ -70,6 +70,10 @@ int TestMeshSkeletonProxy(int, char*[])
   } cases[] = {
     { "5 limbs bent 60 degrees", false, 12000, 4000 },
     { "quadruped bent 60 degrees", true, 15000, 5000 },
+    // Its simplification has flat triangles (the trunk's vertices lie on straight lines, and
+    // collapses keep three in a row): they are flipped or collapsed away, not a reason to
+    // segment at full resolution.
+    { "quadruped whose simplification has flat triangles", true, 30000, 10000 },
   };
   for (const auto& shapeCase : cases)
   {
