@@ -199,6 +199,10 @@ bool ComponentDriver::RunConcurrently(const ComputeBody& compute, const StoreBod
     }
     store(component);
     this->Filter->UpdateProgress(verticesDone / numberOfVertices);
+    if (this->Filter->GetAbortExecute())
+    {
+      return this->Abort(outputs);
+    }
   }
   return true;
 }

@@ -343,7 +343,7 @@ def main():
     print()
     print("whole s: the whole process, best of the runs (cpu s: its user + system seconds); "
           "tool s: its --json seconds (reading to skeleton), of which the stages and other "
-          "(reading, the report's preparation); rest: start-up, writing, exit")
+          "(reading, and what the stages do not count); rest: start-up, writing, exit")
     header = (f"{'vertices':>9} | {'whole s':>7} {'cpu s':>7} {'tool s':>7} {'rest s':>6} "
               f"{'RSS MB':>7} | "
               f"{'prep':>6} {'geod':>6} {'mds':>6} {'segm':>6} {'skel':>6} {'other':>6} | "

@@ -8,8 +8,12 @@
 #include <numeric>
 #include <random>
 #include <thread>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>
+#include <vtkCommand.h>
+#include <vtkDecimatePro.h>
+#include <vtkExecutive.h>
 #include <vtkFloatArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkIdList.h>
@@ -555,25 +559,71 @@ ArticulatedShape MakeArticulatedShape(const ArticulatedShapeParameters& paramete
     return shape;
   }
 
-  vtkSmartPointer<vtkPolyData> decimated = contoured;
-  if (contouredPoints > decimatedTarget)
+  // A failed VTK step is reported as the shape's Error, one line, not by VTK's output window.
+  vtkNew<vtkCallbackCommand> quiet;
+  auto quietly = [&quiet](vtkAlgorithm* algorithm)
   {
-    vtkNew<vtkQuadricDecimation> decimate;
-    decimate->SetInputData(contoured);
-    decimate->SetTargetReduction(1.0 - static_cast<double>(decimatedTarget) / contouredPoints);
-    decimate->VolumePreservationOn();
-    decimate->Update();
-    decimated = decimate->GetOutput();
-  }
-  vtkSmartPointer<vtkPolyData> refined = decimated;
+    algorithm->AddObserver(vtkCommand::ErrorEvent, quiet);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+    algorithm->Update();
+    return vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(0));
+  };
+  // The contour decimated to the target: by quadric collapses (the better triangles), or, when
+  // `keepTopology`, by vtkDecimatePro without splitting, which keeps the surface manifold.
+  auto decimate = [&](bool keepTopology) -> vtkSmartPointer<vtkPolyData>
+  {
+    if (contouredPoints <= decimatedTarget)
+    {
+      return contoured;
+    }
+    const double reduction = 1.0 - static_cast<double>(decimatedTarget) / contouredPoints;
+    if (keepTopology)
+    {
+      vtkNew<vtkDecimatePro> decimator;
+      decimator->SetInputData(contoured);
+      decimator->SetTargetReduction(reduction);
+      decimator->PreserveTopologyOn();
+      decimator->SplittingOff();
+      decimator->BoundaryVertexDeletionOff();
+      return quietly(decimator);
+    }
+    vtkNew<vtkQuadricDecimation> decimator;
+    decimator->SetInputData(contoured);
+    decimator->SetTargetReduction(reduction);
+    decimator->VolumePreservationOn();
+    return quietly(decimator);
+  };
+  vtkSmartPointer<vtkPolyData> refined = decimate(false);
   if (subdivide)
   {
-    vtkNew<vtkLoopSubdivisionFilter> loop;
-    loop->SetInputData(decimated);
-    loop->SetNumberOfSubdivisions(1);
-    loop->Update();
-    refined = loop->GetOutput();
+    // The quadric collapses can leave non-manifold edges (the 4- and 6-limb stars at about 2M
+    // vertices, decimated to 480k), which Loop subdivision refuses: the slower decimation that
+    // keeps the topology is used then.
+    for (const bool keepTopology : { false, true })
+    {
+      const vtkSmartPointer<vtkPolyData> decimated = keepTopology ? decimate(true) : refined;
+      vtkNew<vtkLoopSubdivisionFilter> loop;
+      loop->SetInputData(decimated);
+      loop->SetNumberOfSubdivisions(1);
+      refined = quietly(loop);
+      if (refined->GetNumberOfPolys() > 0)
+      {
+        break;
+      }
+      shape.Error = "the Loop subdivision of the decimated contour (" +
+        std::to_string(decimated->GetNumberOfPoints()) +
+        " vertices) failed: it is not a manifold surface";
+    }
   }
+  if (refined->GetNumberOfPolys() == 0)
+  {
+    if (shape.Error.empty())
+    {
+      shape.Error = "the decimation of the contour left no triangle";
+    }
+    return shape;
+  }
+  shape.Error.clear();
 
   std::vector<Eigen::Vector3d> points;
   std::vector<std::array<int, 3>> triangles;

@@ -43,9 +43,10 @@ int main(int argc, char* argv[])
   }
   const meshskeleton::synthetic::ArticulatedShape shape =
     meshskeleton::synthetic::MakeArticulatedShape(parameters);
-  if (!shape.Success)
+  if (!shape.Success || shape.PolyData->GetNumberOfPolys() == 0)
   {
-    std::cerr << "WriteArticulatedShape: " << shape.Error << "\n";
+    std::cerr << "WriteArticulatedShape: " << argv[5]
+              << ": no shape: " << (shape.Success ? "it has no triangle" : shape.Error) << "\n";
     return 1;
   }
   if (!meshskeleton::synthetic::WriteOFFFile(shape.PolyData, argv[5]))
