@@ -144,15 +144,19 @@ struct ShapeKind
   bool Quadruped = false; ///< MakeQuadrupedParameters (6 limbs) instead of a star
   /// Decimated as the stars are: long triangles along the trunk, as modeling tools make them.
   bool Decimated = false;
+  bool Humanoid = false; ///< MakeHumanoidParameters (5 limbs, legs side by side)
 };
 
 meshskeleton::synthetic::ArticulatedShapeParameters MakeShape(
   ShapeKind kind, int limbs, LimbPose pose, double angle, double noise)
 {
-  auto parameters = kind.Quadruped ? meshskeleton::synthetic::MakeQuadrupedParameters(
-                                       pose, angle, static_cast<int>(6000 * VertexScale), noise)
-                                   : meshskeleton::synthetic::MakeStarParameters(limbs, pose, angle,
-                                       static_cast<int>(4000 * VertexScale), noise);
+  const int bodyVertices = static_cast<int>(6000 * VertexScale);
+  auto parameters = kind.Quadruped
+    ? meshskeleton::synthetic::MakeQuadrupedParameters(pose, angle, bodyVertices, noise)
+    : (kind.Humanoid
+          ? meshskeleton::synthetic::MakeHumanoidParameters(pose, angle, bodyVertices, noise)
+          : meshskeleton::synthetic::MakeStarParameters(
+              limbs, pose, angle, static_cast<int>(4000 * VertexScale), noise));
   if (kind.Decimated)
   {
     parameters.OversamplingFactor = 2.0;
@@ -287,6 +291,8 @@ int main(int argc, char* argv[])
     { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60", { true } },
     { 6, LimbPose::Arc, 90.0, 0.3, "quadruped arc 90 noisy", { true } },
     { 6, LimbPose::Joint, 60.0, 0.0, "quadruped bent 60 decimated", { true, true } },
+    { 5, LimbPose::Straight, 0.0, 0.0, "humanoid straight", { false, false, true } },
+    { 5, LimbPose::Joint, 40.0, 0.3, "humanoid bent 40 noisy", { false, false, true } },
   };
   for (const auto& c : cases)
   {
@@ -329,6 +335,7 @@ int main(int argc, char* argv[])
     { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70", { true } },
     { 6, LimbPose::Arc, 0.0, 90.0, "quadruped arc 0/90", { true } },
     { 6, LimbPose::Joint, 10.0, 70.0, "quadruped 10/70 decimated", { true, true } },
+    { 5, LimbPose::Joint, 10.0, 70.0, "humanoid 10/70", { false, false, true } },
   };
   std::printf("\n%-26s %9s %9s %8s %7s %7s %7s\n", "pose pair", "ends", "junctions", "matched",
     "worst", "mean", "total");

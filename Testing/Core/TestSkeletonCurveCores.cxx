@@ -1107,6 +1107,76 @@ void TestSkeletonFolds(testing::Checker& check)
       (path.back() - MakeFoldedChain(last).Points[last]).norm() == 0.0);
 }
 
+/// A chain round the middle of the C from a tip to a junction at 300 degrees (with two short
+/// arms) whose last centers before the tip turn by 90 degrees, out towards the C's outer wall,
+/// while their radii fall to nearly zero as the rings of a rounded end of radius 0.5 do.
+SkeletonTree MakeHookedTip(int& junction)
+{
+  SkeletonTree tree;
+  const double tipAngle = 60.0 * Pi / 180.0;
+  const Eigen::Vector3d outward(std::cos(tipAngle), std::sin(tipAngle), 0.0);
+  for (int k = 0; k < 5; ++k) // the hook, 0.2 long, from the tip inwards
+  {
+    tree.Points.push_back((1.7 - 0.2 * k / 5.0) * outward + Eigen::Vector3d(0.0, 0.0, 2.0));
+  }
+  const int numberOfArcCenters = 97;
+  for (int k = 0; k < numberOfArcCenters; ++k)
+  {
+    const double angle = tipAngle + (240.0 * k / (numberOfArcCenters - 1)) * Pi / 180.0;
+    tree.Points.push_back({ 1.5 * std::cos(angle), 1.5 * std::sin(angle), 2.0 });
+  }
+  double fromTip = 0.0;
+  for (int k = 0; k < tree.GetNumberOfNodes(); ++k)
+  {
+    if (k > 0)
+    {
+      tree.Edges.push_back({ k - 1, k });
+      fromTip += (tree.Points[k] - tree.Points[k - 1]).norm();
+    }
+    const double capRadius = 0.5; // a sphere's cap: r(s)^2 = 2 R s - s^2 up to s = R
+    const double inCap = std::min(fromTip, capRadius);
+    tree.Radii.push_back(std::sqrt(std::max(0.0025, 2.0 * capRadius * inCap - inCap * inCap)));
+  }
+  junction = tree.GetNumberOfNodes() - 1;
+  for (const double z : { 3.0, 1.0 })
+  {
+    tree.Points.push_back({ tree.Points[junction].x(), tree.Points[junction].y(), z });
+    tree.Radii.push_back(0.5);
+    tree.Edges.push_back({ junction, tree.GetNumberOfNodes() - 1 });
+  }
+  tree.SegmentIds.assign(tree.Points.size(), 1);
+  tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
+  tree.UpdateNodeTypes();
+  return tree;
+}
+
+void TestSkeletonTipCap(testing::Checker& check)
+{
+  std::printf("FairSkeletonTree (a hook in the rounded cap of a tip along a C-shaped prism)\n");
+  const FairingScene scene;
+  const double step = 0.015 * scene.Diagonal;
+  int junction = 0;
+  SkeletonTree tree = MakeHookedTip(junction);
+  const Eigen::Vector3d junctionBefore = tree.Points[junction];
+  const double turnBefore = ComputeLargestTurn(WalkChain(tree, 0), step);
+  FairSkeletonTree(tree, scene.Tester, scene.Diagonal, SkeletonFairingParameters());
+  const std::vector<Eigen::Vector3d> path = WalkChain(tree, 0);
+  const double turnAfter = ComputeLargestTurn(path, step);
+  int outside = 0;
+  for (const Eigen::Vector3d& point : tree.Points)
+  {
+    outside += scene.Tester.IsInside(point) ? 0 : 1;
+  }
+  std::printf("  largest turn at steps of %.3f: %.1f -> %.1f degrees; tip %.3f from the middle "
+              "circle, %d outside\n",
+    step, turnBefore, turnAfter, std::abs(path.front().head<2>().norm() - 1.5), outside);
+  check.True("the hook turns by more than 45 degrees before the fairing", turnBefore > 45.0);
+  // With the cap's own radii the smoothing reaches a few hundredths there and keeps the hook.
+  check.True("no turn over 45 degrees once faired at the part's radius", turnAfter <= 45.0);
+  check.True("every node stays inside", outside == 0);
+  check.True("the junction stays where it was", tree.Points[junction] == junctionBefore);
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -1124,6 +1194,7 @@ int main(int argc, char* argv[])
   TestSlidePointInside(check);
   TestSkeletonFairing(check);
   TestSkeletonFolds(check);
+  TestSkeletonTipCap(check);
   std::printf("TestSkeletonCurveCores: %.2f s\n", timer.GetSeconds());
   return check.Result();
 }

@@ -742,6 +742,47 @@ ArticulatedShapeParameters MakeQuadrupedParameters(
   return parameters;
 }
 
+ArticulatedShapeParameters MakeHumanoidParameters(
+  LimbPose pose, double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude)
+{
+  ArticulatedShapeParameters parameters;
+  parameters.TargetNumberOfVertices = targetNumberOfVertices;
+  parameters.NoiseAmplitude = noiseAmplitude;
+  parameters.OversamplingFactor = 1.0; // as the quadruped: decimation empties a capsule's middle
+  parameters.BodyAxis = Eigen::Vector3d::UnitZ();
+  parameters.BodyHalfLength = 0.9;
+  parameters.BodyRadius = 0.55;
+  for (const double side : { -1.0, 1.0 })
+  {
+    LimbSpecification leg;
+    leg.Direction = Eigen::Vector3d(0.15 * side, 0.0, -1.0);
+    leg.BodyAxisParameter = -1.0;
+    leg.Length = 3.0;
+    leg.RootRadius = 0.28;
+    leg.TipRadius = 0.18;
+    leg.Pose = pose;
+    leg.JointAngleDegrees = jointAngleDegrees;
+    parameters.Limbs.push_back(leg);
+    LimbSpecification arm;
+    arm.Direction = Eigen::Vector3d(side, 0.0, -0.3);
+    arm.BodyAxisParameter = 0.8;
+    arm.Length = 2.2;
+    arm.RootRadius = 0.18;
+    arm.TipRadius = 0.13;
+    arm.Pose = pose;
+    arm.JointAngleDegrees = jointAngleDegrees;
+    parameters.Limbs.push_back(arm);
+  }
+  LimbSpecification head;
+  head.Direction = Eigen::Vector3d::UnitZ();
+  head.BodyAxisParameter = 1.0;
+  head.Length = 0.9;
+  head.RootRadius = 0.2;
+  head.TipRadius = 0.3;
+  parameters.Limbs.push_back(head);
+  return parameters;
+}
+
 PosePair MakePosePair(
   const ArticulatedShapeParameters& poseA, const ArticulatedShapeParameters& poseB)
 {

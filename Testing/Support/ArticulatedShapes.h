@@ -166,6 +166,13 @@ ArticulatedShapeParameters MakeStarParameters(int numberOfLimbs, LimbPose pose,
 ArticulatedShapeParameters MakeQuadrupedParameters(
   LimbPose pose, double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude = 0.0);
 
+/// A standing human: a capsule torso along z (half length 0.9, radius 0.55), two legs leaving
+/// its lower end side by side (so that a crotch lies between them, below the torso's end),
+/// two arms from its shoulders and a head on top; the legs and arms take `pose` and
+/// `jointAngleDegrees` (knees and elbows), the head stays straight.
+ArticulatedShapeParameters MakeHumanoidParameters(
+  LimbPose pose, double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude = 0.0);
+
 /// Same connectivity in two poses.
 struct PosePair
 {

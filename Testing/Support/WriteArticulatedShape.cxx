@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Writes a synthetic articulated shape as OFF, for the tool's tests (generated at test time, so
 // no mesh is stored in the repository).
-// usage: WriteArticulatedShape NUMBER_OF_LIMBS|quadruped straight|joint|arc ANGLE_DEGREES VERTICES
-//        OUT.off [JOINT_BLEND_FRACTION [AXES.txt]]   (quadruped: MakeQuadrupedParameters, the
-//        legs in the pose; 1 rounds the crease of a folded limb, as
-//        BenchmarkSkeleton does; AXES.txt gets the true axes, one "x y z" line per point and an
-//        empty line after each axis, body first)
+// usage: WriteArticulatedShape NUMBER_OF_LIMBS|quadruped|humanoid straight|joint|arc ANGLE_DEGREES
+//        VERTICES OUT.off [JOINT_BLEND_FRACTION [AXES.txt]]   (quadruped, humanoid:
+//        MakeQuadrupedParameters, MakeHumanoidParameters, the legs (and arms) in the pose; 1
+//        rounds the crease of a folded limb, as BenchmarkSkeleton does; AXES.txt gets the true
+//        axes, one "x y z" line per point and an empty line after each axis, body first)
 #include "ArticulatedShapes.h"
 #include "OFFWriting.h"
 #include "vtkPolyData.h"
@@ -20,8 +20,9 @@ int main(int argc, char* argv[])
 {
   if (argc < 6 || argc > 8)
   {
-    std::cerr << "usage: WriteArticulatedShape LIMBS|quadruped straight|joint|arc ANGLE VERTICES "
-                 "OUT.off [JOINT_BLEND [AXES.txt]]\n";
+    std::cerr
+      << "usage: WriteArticulatedShape LIMBS|quadruped|humanoid straight|joint|arc ANGLE VERTICES "
+         "OUT.off [JOINT_BLEND [AXES.txt]]\n";
     return 2;
   }
   const std::string pose = argv[2];
@@ -29,11 +30,14 @@ int main(int argc, char* argv[])
     ? meshskeleton::synthetic::LimbPose::Joint
     : (pose == "arc" ? meshskeleton::synthetic::LimbPose::Arc
                      : meshskeleton::synthetic::LimbPose::Straight);
-  auto parameters = std::string(argv[1]) == "quadruped"
+  const std::string family = argv[1];
+  auto parameters = family == "quadruped"
     ? meshskeleton::synthetic::MakeQuadrupedParameters(
         limbPose, std::atof(argv[3]), std::atoi(argv[4]))
-    : meshskeleton::synthetic::MakeStarParameters(
-        std::atoi(argv[1]), limbPose, std::atof(argv[3]), std::atoi(argv[4]));
+    : (family == "humanoid" ? meshskeleton::synthetic::MakeHumanoidParameters(
+                                limbPose, std::atof(argv[3]), std::atoi(argv[4]))
+                            : meshskeleton::synthetic::MakeStarParameters(std::atoi(argv[1]),
+                                limbPose, std::atof(argv[3]), std::atoi(argv[4])));
   if (argc >= 7)
   {
     for (auto& limb : parameters.Limbs)

@@ -224,6 +224,27 @@ void CutFolds(std::vector<Eigen::Vector3d>& points, const std::vector<double>& r
   }
 }
 
+/// Widens the radii of a chain's cap at its first node, a tip: the rings there are sections of
+/// the end's rounded cap, whose radii fall to zero at the tip although the part is as thick as
+/// the ball that ends it. Nodes nearer the tip (along the chain) than their own radius lie in
+/// that ball; they take the radius of the first node beyond it, so that the smoothing reaches as
+/// far there as on the rest of the part (with the cap's radii it reached a few hundredths of
+/// the part and kept the hook that the last ring centers make).
+void WidenTipCap(const std::vector<Eigen::Vector3d>& points, std::vector<double>& radii)
+{
+  double path = 0.0;
+  std::size_t boundary = 0;
+  while (boundary + 1 < points.size() && radii[boundary] > path)
+  {
+    ++boundary;
+    path += (points[boundary] - points[boundary - 1]).norm();
+  }
+  for (std::size_t k = 0; k < boundary; ++k)
+  {
+    radii[k] = std::max(radii[k], radii[boundary]);
+  }
+}
+
 } // namespace
 
 int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double diagonal,
@@ -275,6 +296,18 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
     for (double& radius : cappedRadii)
     {
       radius = std::min(radius, medianRadius);
+    }
+    if (neighbors[chain.front()].size() == 1)
+    {
+      WidenTipCap(points, cappedRadii);
+    }
+    if (neighbors[chain.back()].size() == 1)
+    {
+      std::reverse(points.begin(), points.end());
+      std::reverse(cappedRadii.begin(), cappedRadii.end());
+      WidenTipCap(points, cappedRadii);
+      std::reverse(points.begin(), points.end());
+      std::reverse(cappedRadii.begin(), cappedRadii.end());
     }
     if (parameters.FoldRadii > 0.0)
     {

@@ -21,6 +21,11 @@
  * than its pass band at this spacing. A node that the curve takes out of the mesh is pinned
  * inside, near where it was, and the pieces between pins are smoothed again.
  *
+ * Near a tip the rings are sections of the part's rounded end, whose radii fall to zero; the
+ * nodes nearer the tip than their own radius (inside the ball that ends the part) are smoothed
+ * with the radius of the first node beyond it, so that the last ring centers' hook is smoothed
+ * like any other bend sharper than the part.
+ *
  * Before the smoothing, folds are cut: a chain that comes back within FoldRadii radii of one of
  * its nodes after a path much longer than the way back (FoldPathRatio) has doubled back on
  * itself, which the axis of a part never does (two stretches of one tube are at least its
