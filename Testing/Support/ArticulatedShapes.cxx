@@ -430,6 +430,22 @@ void LabelVertices(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>&
   }
 }
 
+/// A limb of the families below (see LimbSpecification for the fields).
+LimbSpecification MakeLimb(const Eigen::Vector3d& direction, double bodyAxisParameter,
+  double length, double rootRadius, double tipRadius, LimbPose pose = LimbPose::Straight,
+  double jointAngleDegrees = 0.0)
+{
+  LimbSpecification limb;
+  limb.Direction = direction;
+  limb.BodyAxisParameter = bodyAxisParameter;
+  limb.Length = length;
+  limb.RootRadius = rootRadius;
+  limb.TipRadius = tipRadius;
+  limb.Pose = pose;
+  limb.JointAngleDegrees = jointAngleDegrees;
+  return limb;
+}
+
 } // namespace
 
 MeshTopologyReport ComputeTopology(vtkPolyData* polyData)
@@ -714,31 +730,12 @@ ArticulatedShapeParameters MakeQuadrupedParameters(
   {
     for (const double side : { -0.45, 0.45 })
     {
-      LimbSpecification leg;
-      leg.Direction = Eigen::Vector3d(0.0, side, -1.0);
-      leg.BodyAxisParameter = end;
-      leg.Length = 2.0;
-      leg.RootRadius = 0.28;
-      leg.TipRadius = 0.22;
-      leg.Pose = pose;
-      leg.JointAngleDegrees = jointAngleDegrees;
-      parameters.Limbs.push_back(leg);
+      parameters.Limbs.push_back(
+        MakeLimb({ 0.0, side, -1.0 }, end, 2.0, 0.28, 0.22, pose, jointAngleDegrees));
     }
   }
-  LimbSpecification tail;
-  tail.Direction = Eigen::Vector3d(1.0, 0.0, 0.4);
-  tail.BodyAxisParameter = 1.0;
-  tail.Length = 2.4;
-  tail.RootRadius = 0.18;
-  tail.TipRadius = 0.12;
-  parameters.Limbs.push_back(tail);
-  LimbSpecification head;
-  head.Direction = Eigen::Vector3d(-1.0, 0.0, 0.7);
-  head.BodyAxisParameter = -1.0;
-  head.Length = 1.6;
-  head.RootRadius = 0.4;
-  head.TipRadius = 0.35;
-  parameters.Limbs.push_back(head);
+  parameters.Limbs.push_back(MakeLimb({ 1.0, 0.0, 0.4 }, 1.0, 2.4, 0.18, 0.12));  // tail
+  parameters.Limbs.push_back(MakeLimb({ -1.0, 0.0, 0.7 }, -1.0, 1.6, 0.4, 0.35)); // head
   return parameters;
 }
 
@@ -754,32 +751,12 @@ ArticulatedShapeParameters MakeHumanoidParameters(
   parameters.BodyRadius = 0.55;
   for (const double side : { -1.0, 1.0 })
   {
-    LimbSpecification leg;
-    leg.Direction = Eigen::Vector3d(0.15 * side, 0.0, -1.0);
-    leg.BodyAxisParameter = -1.0;
-    leg.Length = 3.0;
-    leg.RootRadius = 0.28;
-    leg.TipRadius = 0.18;
-    leg.Pose = pose;
-    leg.JointAngleDegrees = jointAngleDegrees;
-    parameters.Limbs.push_back(leg);
-    LimbSpecification arm;
-    arm.Direction = Eigen::Vector3d(side, 0.0, -0.3);
-    arm.BodyAxisParameter = 0.8;
-    arm.Length = 2.2;
-    arm.RootRadius = 0.18;
-    arm.TipRadius = 0.13;
-    arm.Pose = pose;
-    arm.JointAngleDegrees = jointAngleDegrees;
-    parameters.Limbs.push_back(arm);
+    parameters.Limbs.push_back(
+      MakeLimb({ 0.15 * side, 0.0, -1.0 }, -1.0, 3.0, 0.28, 0.18, pose, jointAngleDegrees)); // leg
+    parameters.Limbs.push_back(
+      MakeLimb({ side, 0.0, -0.3 }, 0.8, 2.2, 0.18, 0.13, pose, jointAngleDegrees)); // arm
   }
-  LimbSpecification head;
-  head.Direction = Eigen::Vector3d::UnitZ();
-  head.BodyAxisParameter = 1.0;
-  head.Length = 0.9;
-  head.RootRadius = 0.2;
-  head.TipRadius = 0.3;
-  parameters.Limbs.push_back(head);
+  parameters.Limbs.push_back(MakeLimb(Eigen::Vector3d::UnitZ(), 1.0, 0.9, 0.2, 0.3)); // head
   return parameters;
 }
 
