@@ -27,6 +27,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkStaticCleanPolyData.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 
@@ -289,6 +290,43 @@ vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
   return compact.GetPointer();
 }
 
+/// Whether cleaning `surface` (triangles only, every point used) with a merge tolerance of 0 would
+/// change it: two points at the same place, or a triangle that repeats a corner (which
+/// vtkStaticCleanPolyData drops). Most meshes have neither, and the cleaning's copy of every cell
+/// and point is then avoidable; the test uses the cleaning's own criterion, the static locator's
+/// exact merge.
+bool NeedsExactCleaning(vtkPolyData* surface)
+{
+  vtkCellArray* polys = surface->GetPolys();
+  vtkDataArray* connectivity = polys->GetConnectivityArray();
+  if (polys->IsHomogeneous() != 3)
+  {
+    return true;
+  }
+  const auto ids = vtk::DataArrayValueRange<1>(connectivity);
+  for (vtkIdType t = 0; 3 * t + 2 < static_cast<vtkIdType>(ids.size()); ++t)
+  {
+    const auto a = ids[3 * t], b = ids[3 * t + 1], c = ids[3 * t + 2];
+    if (a == b || b == c || c == a)
+    {
+      return true;
+    }
+  }
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(surface);
+  locator->BuildLocator();
+  std::vector<vtkIdType> mergeMap(static_cast<std::size_t>(surface->GetNumberOfPoints()));
+  locator->MergePoints(0.0, mergeMap.data());
+  for (vtkIdType id = 0; id < static_cast<vtkIdType>(mergeMap.size()); ++id)
+  {
+    if (mergeMap[static_cast<std::size_t>(id)] != id)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace
 
 bool vtkMeshPreparation::RepairOutput(
@@ -388,13 +426,17 @@ int vtkMeshPreparation::RequestData(
 
   // Merge coincident points and remove unused ones. vtkStaticCleanPolyData keeps the order of
   // the points (vtkCleanPolyData renumbers them in cell order), so a clean mesh keeps its ids.
+  vtkPolyData* cleaned = triangulated;
   vtkNew<vtkStaticCleanPolyData> clean;
-  clean->SetInputData(triangulated);
-  clean->ToleranceIsAbsoluteOff();
-  clean->SetTolerance(this->MergeTolerance);
-  clean->RemoveUnusedPointsOn();
-  clean->Update();
-  vtkPolyData* cleaned = clean->GetOutput();
+  if (this->MergeTolerance > 0.0 || NeedsExactCleaning(triangulated))
+  {
+    clean->SetInputData(triangulated);
+    clean->ToleranceIsAbsoluteOff();
+    clean->SetTolerance(this->MergeTolerance);
+    clean->RemoveUnusedPointsOn();
+    clean->Update();
+    cleaned = clean->GetOutput();
+  }
   const vtkIdType triangulatedCount = triangulated->GetNumberOfPolys();
   this->UpdateProgress(0.6);
   if (this->GetAbortExecute())
