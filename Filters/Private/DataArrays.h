@@ -2,11 +2,13 @@
 /**
  * @file DataArrays.h
  * @brief Writing the filters' values into VTK arrays: field-data figures (timings, counts) and
- *        point or cell arrays from std::vector (internal to MeshSkeleton::Filters).
+ *        point or cell arrays from std::vector; reading arrays in their own value type
+ *        (internal to MeshSkeleton::Filters).
  */
 #ifndef MeshSkeleton_DataArrays_h
 #define MeshSkeleton_DataArrays_h
 
+#include "vtkArrayDispatch.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkNew.h"
 #include "vtkType.h"
@@ -56,6 +58,18 @@ ArrayType* GetOrAddArray(vtkDataSetAttributes* attributes, const char* name)
   array->SetName(name);
   attributes->AddArray(array);
   return array;
+}
+
+/// Calls `worker` with `array` as its own array type when it is one of VTK's usual arrays, so that
+/// a loop over its values makes no virtual call per value (points and connectivity of millions of
+/// entries); with `array` as a vtkDataArray otherwise.
+template <typename Worker>
+void VisitDataArray(vtkDataArray* array, Worker&& worker)
+{
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker))
+  {
+    worker(array);
+  }
 }
 
 } // namespace meshskeleton

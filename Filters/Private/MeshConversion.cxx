@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshConversion.h"
 
+#include "DataArrays.h"
 #include "PolyDataInputGate.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkDataArrayRange.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -35,12 +38,35 @@ bool ConvertToTriangleMesh(vtkPolyData* input, TriangleMesh& mesh, std::string& 
     return false;
   }
   std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(input->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    input->GetPoint(i, points[static_cast<std::size_t>(i)].data());
-  }
+  VisitDataArray(input->GetPoints()->GetData(),
+    [&points](auto* coordinates)
+    {
+      const auto tuples = vtk::DataArrayTupleRange<3>(coordinates);
+      for (vtkIdType i = 0; i < tuples.size(); ++i)
+      {
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          points[static_cast<std::size_t>(i)][axis] = static_cast<double>(tuples[i][axis]);
+        }
+      }
+    });
   std::vector<std::array<int, 3>> triangles;
   triangles.reserve(static_cast<std::size_t>(input->GetNumberOfPolys()));
+  if (input->GetPolys()->IsHomogeneous() == 3)
+  {
+    VisitDataArray(input->GetPolys()->GetConnectivityArray(),
+      [&triangles](auto* connectivity)
+      {
+        const auto ids = vtk::DataArrayValueRange<1>(connectivity);
+        for (vtkIdType t = 0; 3 * t + 2 < ids.size(); ++t)
+        {
+          triangles.push_back({ static_cast<int>(ids[3 * t]), static_cast<int>(ids[3 * t + 1]),
+            static_cast<int>(ids[3 * t + 2]) });
+        }
+      });
+    mesh = TriangleMesh(std::move(points), std::move(triangles));
+    return true;
+  }
   auto iterator = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
   for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
   {

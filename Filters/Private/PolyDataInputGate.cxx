@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PolyDataInputGate.h"
 
+#include "DataArrays.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -29,20 +30,25 @@ std::string CheckCells(vtkCellArray* cells, const char* kind, vtkIdType numberOf
       " cell array is inconsistent (its offsets do not fit "
       "its connectivity)";
   }
-  vtkDataArray* connectivity = cells->GetConnectivityArray();
-  vtkIdType position = 0;
-  for (const auto id : vtk::DataArrayValueRange<1>(connectivity))
-  {
-    if (id < 0 || id >= numberOfPoints)
+  std::string reason;
+  VisitDataArray(cells->GetConnectivityArray(),
+    [&](auto* connectivity)
     {
-      return std::string("a cell of the ") + kind + " refers to point " +
-        std::to_string(static_cast<long long>(id)) + ", outside [0, " +
-        std::to_string(static_cast<long long>(numberOfPoints)) + ") (connectivity entry " +
-        std::to_string(static_cast<long long>(position)) + ")";
-    }
-    ++position;
-  }
-  return std::string();
+      vtkIdType position = 0;
+      for (const auto id : vtk::DataArrayValueRange<1>(connectivity))
+      {
+        if (id < 0 || id >= numberOfPoints)
+        {
+          reason = std::string("a cell of the ") + kind + " refers to point " +
+            std::to_string(static_cast<long long>(id)) + ", outside [0, " +
+            std::to_string(static_cast<long long>(numberOfPoints)) + ") (connectivity entry " +
+            std::to_string(static_cast<long long>(position)) + ")";
+          return;
+        }
+        ++position;
+      }
+    });
+  return reason;
 }
 
 } // namespace
@@ -57,13 +63,19 @@ bool CheckPolyDataInput(vtkPolyData* input, std::string& error)
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   if (vtkPoints* points = input->GetPoints())
   {
-    for (const auto value : vtk::DataArrayValueRange(points->GetData()))
-    {
-      if (!std::isfinite(static_cast<double>(value)))
+    bool finite = true;
+    VisitDataArray(points->GetData(),
+      [&finite](auto* coordinates)
       {
-        error = "The input has a point with a NaN or infinite coordinate.";
-        return false;
-      }
+        for (const auto value : vtk::DataArrayValueRange(coordinates))
+        {
+          finite = finite && std::isfinite(static_cast<double>(value));
+        }
+      });
+    if (!finite)
+    {
+      error = "The input has a point with a NaN or infinite coordinate.";
+      return false;
     }
   }
   const std::pair<vtkCellArray*, const char*> cellArrays[] = { { input->GetVerts(), "vertices" },
