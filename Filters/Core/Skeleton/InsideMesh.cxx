@@ -73,7 +73,7 @@ std::vector<std::array<int, 2>> CancelEdges(const std::vector<std::array<int, 2>
 
 } // namespace
 
-InsideMeshTester::InsideMeshTester(const TriangleMesh& mesh)
+InsideMeshTester::InsideMeshTester(const TriangleMesh& mesh, const ParallelFor& parallelFor)
   : Points(mesh.GetPoints())
   , Triangles(mesh.GetTriangles())
 {
@@ -88,10 +88,26 @@ InsideMeshTester::InsideMeshTester(const TriangleMesh& mesh)
     const auto& tri = this->Triangles[t];
     centroids[t] = (this->Points[tri[0]] + this->Points[tri[1]] + this->Points[tri[2]]) / 3.0;
   }
-  this->Nodes.reserve(4 * this->Triangles.size() / LeafSize + 2);
+  const int count = static_cast<int>(this->Triangles.size());
+  std::vector<std::pair<int, int>> counts;
+  this->Nodes.resize(CountNodes(count, counts));
   this->Order.resize(this->Triangles.size());
   std::iota(this->Order.begin(), this->Order.end(), 0);
-  this->Build(0, static_cast<int>(this->Triangles.size()), centroids);
+  // The top levels split the whole range on this thread; their 2^JobDepth subtrees are jobs.
+  constexpr int JobDepth = 4;
+  std::vector<Subtree> jobs;
+  this->Build(0, count, 0, centroids, 0, JobDepth, &jobs, counts);
+  RunParallelFor(parallelFor, static_cast<std::int64_t>(jobs.size()),
+    [&](std::int64_t first, std::int64_t last)
+    {
+      std::vector<std::pair<int, int>> jobCounts = counts;
+      for (std::int64_t j = first; j < last; ++j)
+      {
+        Subtree& job = jobs[j];
+        this->Build(job.Begin, job.End, job.Index, centroids, 0, -1, nullptr, jobCounts);
+      }
+    });
+  std::vector<Eigen::Vector3d>().swap(centroids);
   std::vector<std::array<int, 3>> ordered(this->Triangles.size());
   for (std::size_t i = 0; i < ordered.size(); ++i)
   {
@@ -100,51 +116,71 @@ InsideMeshTester::InsideMeshTester(const TriangleMesh& mesh)
   this->Triangles.swap(ordered);
   std::vector<int>().swap(this->Order);
 
-  // Boundaries bottom-up: children have larger indices than their parent.
-  std::vector<std::vector<std::array<int, 2>>> boundaries(this->Nodes.size());
-  for (int index = static_cast<int>(this->Nodes.size()) - 1; index >= 0; --index)
+  // Boundaries bottom-up: each job's subtree on its own, then the top levels from theirs.
+  RunParallelFor(parallelFor, static_cast<std::int64_t>(jobs.size()),
+    [&](std::int64_t first, std::int64_t last)
+    {
+      for (std::int64_t j = first; j < last; ++j)
+      {
+        jobs[j].Boundary =
+          this->ComputeBoundary(jobs[j].Index, jobs[j].Kept, 0, -1, nullptr, nullptr);
+      }
+    });
+  std::size_t keptEdges = 0;
+  for (const Subtree& job : jobs)
   {
-    const Node& node = this->Nodes[index];
-    std::vector<std::array<int, 2>> edges;
-    if (node.Children[0] < 0)
-    {
-      for (int t = node.TriangleBegin; t < node.TriangleEnd; ++t)
-      {
-        const auto& tri = this->Triangles[t];
-        edges.push_back({ tri[0], tri[1] });
-        edges.push_back({ tri[1], tri[2] });
-        edges.push_back({ tri[2], tri[0] });
-      }
-    }
-    else
-    {
-      for (int child : node.Children)
-      {
-        edges.insert(edges.end(), boundaries[child].begin(), boundaries[child].end());
-        // A child's boundary is only needed until its parent's is known.
-        std::vector<std::array<int, 2>>().swap(boundaries[child]);
-      }
-    }
-    boundaries[index] = CancelEdges(edges);
-    // Keep it only where the fan is cheaper than the triangles themselves.
-    Node& stored = this->Nodes[index];
-    const std::size_t triangles = stored.TriangleEnd - stored.TriangleBegin;
-    if (boundaries[index].size() < triangles)
-    {
-      stored.UseBoundary = true;
-      stored.EdgeBegin = static_cast<int>(this->BoundaryEdges.size());
-      this->BoundaryEdges.insert(
-        this->BoundaryEdges.end(), boundaries[index].begin(), boundaries[index].end());
-      stored.EdgeEnd = static_cast<int>(this->BoundaryEdges.size());
-    }
+    keptEdges += job.Kept.size();
   }
+  this->BoundaryEdges.reserve(keptEdges);
+  for (Subtree& job : jobs)
+  {
+    const int offset = static_cast<int>(this->BoundaryEdges.size());
+    const int end = job.Index + CountNodes(job.End - job.Begin, counts);
+    for (int index = job.Index; index < end; ++index)
+    {
+      Node& node = this->Nodes[index];
+      node.EdgeBegin += node.UseBoundary ? offset : 0;
+      node.EdgeEnd += node.UseBoundary ? offset : 0;
+    }
+    this->BoundaryEdges.insert(this->BoundaryEdges.end(), job.Kept.begin(), job.Kept.end());
+    std::vector<Edge>().swap(job.Kept);
+  }
+  std::size_t nextJob = 0;
+  this->ComputeBoundary(0, this->BoundaryEdges, 0, JobDepth, &jobs, &nextJob);
 }
 
-int InsideMeshTester::Build(int begin, int end, const std::vector<Eigen::Vector3d>& centroids)
+int InsideMeshTester::CountNodes(int count, std::vector<std::pair<int, int>>& counts)
 {
+  if (count <= LeafSize)
+  {
+    return 1;
+  }
+  for (const std::pair<int, int>& known : counts)
+  {
+    if (known.first == count)
+    {
+      return known.second;
+    }
+  }
+  const int nodes = 1 + CountNodes(count / 2, counts) + CountNodes(count - count / 2, counts);
+  counts.emplace_back(count, nodes);
+  return nodes;
+}
+
+void InsideMeshTester::Build(int begin, int end, int index,
+  const std::vector<Eigen::Vector3d>& centroids, int depth, int jobDepth,
+  std::vector<Subtree>* jobs, std::vector<std::pair<int, int>>& counts)
+{
+  if (depth == jobDepth)
+  {
+    Subtree job;
+    job.Begin = begin;
+    job.End = end;
+    job.Index = index;
+    jobs->push_back(std::move(job));
+    return;
+  }
   // Works on the permutation Order[begin, end); Triangles are reordered once at the end.
-  const int index = static_cast<int>(this->Nodes.size());
-  this->Nodes.emplace_back();
   Eigen::Vector3d lower = Eigen::Vector3d::Constant(Infinity);
   Eigen::Vector3d upper = Eigen::Vector3d::Constant(-Infinity);
   Eigen::Vector3d centroidLower = lower, centroidUpper = upper;
@@ -159,16 +195,14 @@ int InsideMeshTester::Build(int begin, int end, const std::vector<Eigen::Vector3
     centroidLower = centroidLower.cwiseMin(centroids[t]);
     centroidUpper = centroidUpper.cwiseMax(centroids[t]);
   }
-  {
-    Node& node = this->Nodes[index];
-    node.Lower = lower;
-    node.Upper = upper;
-    node.TriangleBegin = begin;
-    node.TriangleEnd = end;
-  }
+  Node& node = this->Nodes[index];
+  node.Lower = lower;
+  node.Upper = upper;
+  node.TriangleBegin = begin;
+  node.TriangleEnd = end;
   if (end - begin <= LeafSize)
   {
-    return index;
+    return;
   }
   // Median split of the centroids along their longest extent (ties by index: deterministic).
   Eigen::Index axis = 0;
@@ -181,11 +215,53 @@ int InsideMeshTester::Build(int begin, int end, const std::vector<Eigen::Vector3
       return centroids[a](axis) < centroids[b](axis) ||
         (centroids[a](axis) == centroids[b](axis) && a < b);
     });
-  const int left = this->Build(begin, middle, centroids);
-  const int right = this->Build(middle, end, centroids);
-  this->Nodes[index].Children[0] = left;
-  this->Nodes[index].Children[1] = right;
-  return index;
+  node.Children[0] = index + 1;
+  node.Children[1] = index + 1 + CountNodes(middle - begin, counts);
+  this->Build(begin, middle, node.Children[0], centroids, depth + 1, jobDepth, jobs, counts);
+  this->Build(middle, end, node.Children[1], centroids, depth + 1, jobDepth, jobs, counts);
+}
+
+std::vector<InsideMeshTester::Edge> InsideMeshTester::ComputeBoundary(int index,
+  std::vector<Edge>& kept, int depth, int jobDepth, std::vector<Subtree>* jobs,
+  std::size_t* nextJob)
+{
+  if (depth == jobDepth)
+  {
+    return std::move((*jobs)[(*nextJob)++].Boundary);
+  }
+  std::vector<Edge> edges;
+  const Node& node = this->Nodes[index];
+  if (node.Children[0] < 0)
+  {
+    for (int t = node.TriangleBegin; t < node.TriangleEnd; ++t)
+    {
+      const auto& tri = this->Triangles[t];
+      edges.push_back({ tri[0], tri[1] });
+      edges.push_back({ tri[1], tri[2] });
+      edges.push_back({ tri[2], tri[0] });
+    }
+  }
+  else
+  {
+    for (int child : node.Children)
+    {
+      const std::vector<Edge> boundary =
+        this->ComputeBoundary(child, kept, depth + 1, jobDepth, jobs, nextJob);
+      edges.insert(edges.end(), boundary.begin(), boundary.end());
+    }
+  }
+  std::vector<Edge> boundary = CancelEdges(edges);
+  // Kept only where the fan is cheaper than the triangles themselves.
+  Node& stored = this->Nodes[index];
+  const std::size_t triangles = stored.TriangleEnd - stored.TriangleBegin;
+  if (boundary.size() < triangles)
+  {
+    stored.UseBoundary = true;
+    stored.EdgeBegin = static_cast<int>(kept.size());
+    kept.insert(kept.end(), boundary.begin(), boundary.end());
+    stored.EdgeEnd = static_cast<int>(kept.size());
+  }
+  return boundary;
 }
 
 double InsideMeshTester::SumTriangles(const Eigen::Vector3d& point, int begin, int end) const

@@ -38,8 +38,10 @@ namespace meshskeleton
 class InsideMeshTester
 {
 public:
-  /// Copies the mesh's points and triangles and builds the tree (O(F log F)).
-  explicit InsideMeshTester(const TriangleMesh& mesh);
+  /// Copies the mesh's points and triangles and builds the tree (O(F log F)), its subtrees
+  /// through `parallelFor` (empty: the std::thread runner of GetDefaultParallelFor); the tree,
+  /// and so every query's result, is the same whatever the runner.
+  explicit InsideMeshTester(const TriangleMesh& mesh, const ParallelFor& parallelFor = {});
 
   /// Generalized winding number of the mesh at `point` (hierarchical, exact up to rounding).
   double ComputeWindingNumber(const Eigen::Vector3d& point) const;
@@ -78,7 +80,28 @@ private:
     bool UseBoundary = false;
   };
 
-  int Build(int begin, int end, const std::vector<Eigen::Vector3d>& centroids);
+  using Edge = std::array<int, 2>;
+  /// A subtree built, and its boundaries computed, as one job.
+  struct Subtree
+  {
+    int Begin = 0, End = 0, Index = 0;
+    /// The boundary edges of the nodes that keep theirs, their EdgeBegin and EdgeEnd counted
+    /// from the first of these until they are stored; and the boundary of the subtree's patch.
+    std::vector<Edge> Kept, Boundary;
+  };
+
+  /// Nodes of the subtree over `count` triangles; `counts` remembers them (two sizes a level).
+  static int CountNodes(int count, std::vector<std::pair<int, int>>& counts);
+  /// Builds node `index` over Order[begin, end) and its subtree in preorder (the left child is
+  /// index + 1); the subtrees at depth `jobDepth` go into `jobs` instead, to be built
+  /// concurrently (a negative depth builds them all here).
+  void Build(int begin, int end, int index, const std::vector<Eigen::Vector3d>& centroids,
+    int depth, int jobDepth, std::vector<Subtree>* jobs, std::vector<std::pair<int, int>>& counts);
+  /// The boundary of node `index`'s patch from its children's (its triangles' edges at a leaf);
+  /// a node whose boundary has fewer edges than it has triangles keeps it in `kept`. The nodes at
+  /// `jobDepth` take theirs from `jobs`, in Build's order.
+  std::vector<Edge> ComputeBoundary(int index, std::vector<Edge>& kept, int depth, int jobDepth,
+    std::vector<Subtree>* jobs, std::size_t* nextJob);
   double SumTriangles(const Eigen::Vector3d& point, int begin, int end) const;
   double SumBoundaryFan(const Eigen::Vector3d& point, const Node& node) const;
 

@@ -161,7 +161,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
 
   // Branch skeletons from the node rings (section 5.2).
   const Timer timer;
-  const InsideMeshTester tester(mesh);
+  const InsideMeshTester tester(mesh, parallelFor);
   std::vector<SkeletonCurve> branchCurves;
   const int numberOfBranches = segmentation.NumberOfBranches;
   // LOOP_i of every branch in one pass over the vertices.
