@@ -95,10 +95,15 @@ vtkSmartPointer<vtkPolyData> TriangulateSurface(vtkPolyData* input)
 }
 
 /// `cleaned` without the triangles `dropped` marks (`mesh` holds its triangles), with the point
-/// and cell data of what is kept, and without the points that only dropped triangles used.
+/// and cell data of what is kept, and without the points that only dropped triangles used;
+/// `cleaned` itself when none is dropped.
 vtkSmartPointer<vtkPolyData> KeepTriangles(
   vtkPolyData* cleaned, const meshskeleton::TriangleMesh& mesh, const std::vector<char>& dropped)
 {
+  if (std::find(dropped.begin(), dropped.end(), 1) == dropped.end())
+  {
+    return cleaned;
+  }
   vtkNew<vtkCellArray> triangles;
   triangles->AllocateEstimate(cleaned->GetNumberOfPolys(), 3);
   vtkNew<vtkPolyData> kept;
@@ -115,10 +120,6 @@ vtkSmartPointer<vtkPolyData> KeepTriangles(
     }
   }
   kept->SetPolys(triangles);
-  if (triangles->GetNumberOfCells() == cleaned->GetNumberOfPolys())
-  {
-    return kept;
-  }
   vtkNew<vtkStaticCleanPolyData> removeUnused;
   removeUnused->SetInputData(kept);
   removeUnused->SetTolerance(0.0);

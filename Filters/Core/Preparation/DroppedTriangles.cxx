@@ -23,26 +23,26 @@ double TriangleArea(const TriangleMesh& mesh, const std::array<int, 3>& triangle
   return 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
 }
 
-/// 1 for each triangle whose corners, in any order, are those of an earlier triangle. Sorting
-/// the sorted corner triples finds them exactly and, unlike a hash set, cheaply on millions of
-/// triangles.
-std::vector<char> FindRepeatedTriangles(const std::vector<std::array<int, 3>>& triangles)
+/// 1 for each triangle whose corners, in any order, are those of an earlier triangle. Such a
+/// triangle is among those around each of its corners, so the few around its first corner are
+/// all it is compared with: linear in the triangles, where sorting all of them is not.
+std::vector<char> FindRepeatedTriangles(const TriangleMesh& mesh)
 {
-  std::vector<std::pair<std::array<int, 3>, int>> sortedTriangles;
-  sortedTriangles.reserve(triangles.size());
+  const std::vector<std::array<int, 3>>& triangles = mesh.GetTriangles();
+  std::vector<char> isRepeat(triangles.size(), 0);
   for (std::size_t t = 0; t < triangles.size(); ++t)
   {
     std::array<int, 3> corners = triangles[t];
     std::sort(corners.begin(), corners.end());
-    sortedTriangles.emplace_back(corners, static_cast<int>(t));
-  }
-  std::sort(sortedTriangles.begin(), sortedTriangles.end());
-  std::vector<char> isRepeat(triangles.size(), 0);
-  for (std::size_t i = 1; i < sortedTriangles.size(); ++i)
-  {
-    if (sortedTriangles[i].first == sortedTriangles[i - 1].first)
+    for (const int* other = mesh.TrianglesBegin(triangles[t][0]);
+         other != mesh.TrianglesEnd(triangles[t][0]) && !isRepeat[t]; ++other)
     {
-      isRepeat[sortedTriangles[i].second] = 1;
+      if (static_cast<std::size_t>(*other) < t)
+      {
+        std::array<int, 3> otherCorners = triangles[*other];
+        std::sort(otherCorners.begin(), otherCorners.end());
+        isRepeat[t] = otherCorners == corners ? 1 : 0;
+      }
     }
   }
   return isRepeat;
@@ -53,7 +53,7 @@ std::vector<char> FindRepeatedTriangles(const std::vector<std::array<int, 3>>& t
 std::vector<char> FindDroppedTriangles(const TriangleMesh& mesh, double minimumArea)
 {
   const std::vector<std::array<int, 3>>& triangles = mesh.GetTriangles();
-  std::vector<char> dropped = FindRepeatedTriangles(triangles);
+  std::vector<char> dropped = FindRepeatedTriangles(mesh);
   for (std::size_t t = 0; t < triangles.size(); ++t)
   {
     const std::array<int, 3>& triangle = triangles[t];
