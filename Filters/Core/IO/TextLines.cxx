@@ -40,40 +40,44 @@ TextLines::TextLines(std::string_view text, char comment)
 
 bool TextLines::NextContentLine(std::vector<std::string_view>& tokens)
 {
-  while (this->Position < this->Text.size())
+  // One pass over each line's characters finds its end, its comment and its tokens: files of
+  // millions of lines are read here.
+  const char* const text = this->Text.data();
+  const std::size_t size = this->Text.size();
+  while (this->Position < size)
   {
-    const std::size_t stop = this->Text.find_first_of("\r\n", this->Position);
-    const std::size_t end = stop == std::string_view::npos ? this->Text.size() : stop;
-    std::string_view line = this->Text.substr(this->Position, end - this->Position);
-    this->Position = end;
-    if (this->Position < this->Text.size())
-    {
-      const bool crlf = this->Text[this->Position] == '\r' &&
-        this->Position + 1 < this->Text.size() && this->Text[this->Position + 1] == '\n';
-      this->Position += crlf ? 2 : 1;
-    }
     ++this->LineNumber;
-    if (this->Comment != '\0')
-    {
-      line = line.substr(0, line.find(this->Comment));
-    }
     tokens.clear();
-    std::size_t cursor = 0;
-    while (cursor < line.size())
+    std::size_t cursor = this->Position, first = std::string_view::npos;
+    bool comment = false;
+    for (; cursor < size && text[cursor] != '\n' && text[cursor] != '\r'; ++cursor)
     {
-      while (cursor < line.size() && IsSpace(line[cursor]))
+      const char c = text[cursor];
+      if (comment)
       {
-        ++cursor;
+        continue;
       }
-      const std::size_t first = cursor;
-      while (cursor < line.size() && !IsSpace(line[cursor]))
+      const bool separator = IsSpace(c) || (c == this->Comment && c != '\0');
+      comment = c == this->Comment && c != '\0';
+      if (separator && first != std::string_view::npos)
       {
-        ++cursor;
+        tokens.push_back(this->Text.substr(first, cursor - first));
+        first = std::string_view::npos;
       }
-      if (cursor > first)
+      else if (!separator && first == std::string_view::npos)
       {
-        tokens.push_back(line.substr(first, cursor - first));
+        first = cursor;
       }
+    }
+    if (first != std::string_view::npos)
+    {
+      tokens.push_back(this->Text.substr(first, cursor - first));
+    }
+    this->Position = cursor;
+    if (cursor < size)
+    {
+      const bool crlf = text[cursor] == '\r' && cursor + 1 < size && text[cursor + 1] == '\n';
+      this->Position += crlf ? 2 : 1;
     }
     if (!tokens.empty())
     {
