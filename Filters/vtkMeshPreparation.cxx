@@ -35,6 +35,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkMeshPreparation);
@@ -328,6 +329,39 @@ bool NeedsExactCleaning(vtkPolyData* surface)
   return false;
 }
 
+/// `surface` as the cleaning gives it when it merges and drops nothing: the same points and
+/// triangles, with the point and cell arrays its copy keeps, i.e. without the attributes that a
+/// copy leaves out (the global ids).
+vtkSmartPointer<vtkPolyData> AsCleaned(vtkPolyData* surface)
+{
+  vtkNew<vtkPolyData> cleaned;
+  cleaned->SetPoints(surface->GetPoints());
+  cleaned->SetPolys(surface->GetPolys());
+  const std::pair<vtkDataSetAttributes*, vtkDataSetAttributes*> attributes[] = {
+    { surface->GetPointData(), cleaned->GetPointData() },
+    { surface->GetCellData(), cleaned->GetCellData() }
+  };
+  for (const auto& pair : attributes)
+  {
+    vtkDataSetAttributes* kept = pair.second;
+    kept->PassData(pair.first);
+    for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
+    {
+      vtkAbstractArray* array = kept->GetAbstractAttribute(attribute);
+      for (int index = 0; array && index < kept->GetNumberOfArrays(); ++index)
+      {
+        if (kept->GetAbstractArray(index) == array &&
+          !kept->GetCopyAttribute(attribute, vtkDataSetAttributes::COPYTUPLE))
+        {
+          kept->RemoveArray(index);
+          break;
+        }
+      }
+    }
+  }
+  return cleaned.GetPointer();
+}
+
 } // namespace
 
 bool vtkMeshPreparation::RepairOutput(
@@ -427,9 +461,13 @@ int vtkMeshPreparation::RequestData(
 
   // Merge coincident points and remove unused ones. vtkStaticCleanPolyData keeps the order of
   // the points (vtkCleanPolyData renumbers them in cell order), so a clean mesh keeps its ids.
-  vtkPolyData* cleaned = triangulated;
+  vtkSmartPointer<vtkPolyData> cleaned;
   vtkNew<vtkStaticCleanPolyData> clean;
-  if (this->MergeTolerance > 0.0 || NeedsExactCleaning(triangulated))
+  if (this->MergeTolerance == 0.0 && !NeedsExactCleaning(triangulated))
+  {
+    cleaned = AsCleaned(triangulated);
+  }
+  else
   {
     clean->SetInputData(triangulated);
     clean->ToleranceIsAbsoluteOff();
