@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -113,6 +114,20 @@ std::vector<double> TriangleMesh::ComputeVertexAreas() const
     }
   }
   return areas;
+}
+
+TriangleMesh TriangleMesh::Scaled(int exponent) const
+{
+  TriangleMesh scaled = *this;
+  for (Eigen::Vector3d& point : scaled.Points)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      point[axis] = std::ldexp(point[axis], exponent);
+    }
+  }
+  scaled.MeanEdgeLength = std::ldexp(this->MeanEdgeLength, exponent);
+  return scaled;
 }
 
 } // namespace meshskeleton

@@ -68,6 +68,11 @@ public:
   /// One third of the area of the triangles around each vertex (lumped mass), per vertex.
   std::vector<double> ComputeVertexAreas() const;
 
+  /// This mesh with its coordinates multiplied by 2^`exponent` (UnitScale.h). The adjacency is
+  /// copied, not rebuilt, and the mean edge length scaled: a power of two scales every length
+  /// and sum exactly, so both are what the scaled points give.
+  TriangleMesh Scaled(int exponent) const;
+
 private:
   void BuildAdjacency();
 

@@ -14,20 +14,6 @@ namespace meshskeleton
 namespace
 {
 
-/// `mesh` with its coordinates multiplied by 2^`exponent`.
-TriangleMesh ScaledMesh(const TriangleMesh& mesh, int exponent)
-{
-  std::vector<Eigen::Vector3d> points = mesh.GetPoints();
-  for (Eigen::Vector3d& point : points)
-  {
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      point[axis] = std::ldexp(point[axis], exponent);
-    }
-  }
-  return TriangleMesh(std::move(points), mesh.GetTriangles());
-}
-
 /// Multiplies every length that `result` holds by 2^`exponent`: positions, radii, geodesic
 /// levels, the embedding and its mirror, and the lengths of the figures.
 void ScaleLengths(SkeletonPipelineResult& result, int exponent)
@@ -110,11 +96,11 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     MeshProxy scaledProxy;
     if (proxy)
     {
-      scaledProxy = { ScaledMesh(proxy->Mesh, exponent), proxy->NearestProxyVertex,
+      scaledProxy = { proxy->Mesh.Scaled(exponent), proxy->NearestProxyVertex,
         proxy->NearestMeshVertex };
     }
-    SkeletonPipelineResult result = ComputeSkeletonPipeline(ScaledMesh(mesh, exponent), parameters,
-      parallelFor, progress, proxy ? &scaledProxy : nullptr);
+    SkeletonPipelineResult result = ComputeSkeletonPipeline(
+      mesh.Scaled(exponent), parameters, parallelFor, progress, proxy ? &scaledProxy : nullptr);
     ScaleLengths(result, -exponent);
     result.Segmentation.Solver.reset(); // It refers to the scaled mesh, gone here.
     return result;
