@@ -592,6 +592,19 @@ void TestWindingNumber(testing::Checker& check)
       same = same && batch[i] == tester.ComputeWindingNumber(all[i]);
     }
     check.True("batch on the default runner equals one-by-one evaluation", same);
+
+    // The tree's subtrees built on the default runner's threads (the tester above) give the tree
+    // built on one thread: the same stored fans, winding numbers and distances, to the bit.
+    const InsideMeshTester serialTester(sphere, GetSerialParallelFor());
+    bool sameTree =
+      serialTester.GetNumberOfStoredBoundaryEdges() == tester.GetNumberOfStoredBoundaryEdges();
+    for (const Eigen::Vector3d& point : all)
+    {
+      sameTree = sameTree &&
+        serialTester.ComputeWindingNumber(point) == tester.ComputeWindingNumber(point) &&
+        serialTester.ComputeDistance(point) == tester.ComputeDistance(point);
+    }
+    check.True("tree built on threads equals the tree built on one thread", sameTree);
   }
 
   // Cube, 4 x 4 quads per face: flat faces, sharp edges and corners.
