@@ -27,6 +27,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkStaticCleanPolyData.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 
@@ -34,6 +35,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkMeshPreparation);
@@ -94,10 +96,15 @@ vtkSmartPointer<vtkPolyData> TriangulateSurface(vtkPolyData* input)
 }
 
 /// `cleaned` without the triangles `dropped` marks (`mesh` holds its triangles), with the point
-/// and cell data of what is kept, and without the points that only dropped triangles used.
+/// and cell data of what is kept, and without the points that only dropped triangles used;
+/// `cleaned` itself when none is dropped.
 vtkSmartPointer<vtkPolyData> KeepTriangles(
   vtkPolyData* cleaned, const meshskeleton::TriangleMesh& mesh, const std::vector<char>& dropped)
 {
+  if (std::find(dropped.begin(), dropped.end(), 1) == dropped.end())
+  {
+    return cleaned;
+  }
   vtkNew<vtkCellArray> triangles;
   triangles->AllocateEstimate(cleaned->GetNumberOfPolys(), 3);
   vtkNew<vtkPolyData> kept;
@@ -114,10 +121,6 @@ vtkSmartPointer<vtkPolyData> KeepTriangles(
     }
   }
   kept->SetPolys(triangles);
-  if (triangles->GetNumberOfCells() == cleaned->GetNumberOfPolys())
-  {
-    return kept;
-  }
   vtkNew<vtkStaticCleanPolyData> removeUnused;
   removeUnused->SetInputData(kept);
   removeUnused->SetTolerance(0.0);
@@ -289,6 +292,76 @@ vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
   return compact.GetPointer();
 }
 
+/// Whether cleaning `surface` (triangles only, every point used) with a merge tolerance of 0 would
+/// change it: two points at the same place, or a triangle that repeats a corner (which
+/// vtkStaticCleanPolyData drops). Most meshes have neither, and the cleaning's copy of every cell
+/// and point is then avoidable; the test uses the cleaning's own criterion, the static locator's
+/// exact merge.
+bool NeedsExactCleaning(vtkPolyData* surface)
+{
+  vtkCellArray* polys = surface->GetPolys();
+  vtkDataArray* connectivity = polys->GetConnectivityArray();
+  if (polys->IsHomogeneous() != 3)
+  {
+    return true;
+  }
+  const auto ids = vtk::DataArrayValueRange<1>(connectivity);
+  for (vtkIdType t = 0; 3 * t + 2 < static_cast<vtkIdType>(ids.size()); ++t)
+  {
+    const auto a = ids[3 * t], b = ids[3 * t + 1], c = ids[3 * t + 2];
+    if (a == b || b == c || c == a)
+    {
+      return true;
+    }
+  }
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(surface);
+  locator->BuildLocator();
+  std::vector<vtkIdType> mergeMap(static_cast<std::size_t>(surface->GetNumberOfPoints()));
+  locator->MergePoints(0.0, mergeMap.data());
+  for (vtkIdType id = 0; id < static_cast<vtkIdType>(mergeMap.size()); ++id)
+  {
+    if (mergeMap[static_cast<std::size_t>(id)] != id)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// `surface` as the cleaning gives it when it merges and drops nothing: the same points and
+/// triangles, with the point and cell arrays its copy keeps, i.e. without the attributes that a
+/// copy leaves out (the global ids).
+vtkSmartPointer<vtkPolyData> AsCleaned(vtkPolyData* surface)
+{
+  vtkNew<vtkPolyData> cleaned;
+  cleaned->SetPoints(surface->GetPoints());
+  cleaned->SetPolys(surface->GetPolys());
+  const std::pair<vtkDataSetAttributes*, vtkDataSetAttributes*> attributes[] = {
+    { surface->GetPointData(), cleaned->GetPointData() },
+    { surface->GetCellData(), cleaned->GetCellData() }
+  };
+  for (const auto& pair : attributes)
+  {
+    vtkDataSetAttributes* kept = pair.second;
+    kept->PassData(pair.first);
+    for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
+    {
+      vtkAbstractArray* array = kept->GetAbstractAttribute(attribute);
+      for (int index = 0; array && index < kept->GetNumberOfArrays(); ++index)
+      {
+        if (kept->GetAbstractArray(index) == array &&
+          !kept->GetCopyAttribute(attribute, vtkDataSetAttributes::COPYTUPLE))
+        {
+          kept->RemoveArray(index);
+          break;
+        }
+      }
+    }
+  }
+  return cleaned.GetPointer();
+}
+
 } // namespace
 
 bool vtkMeshPreparation::RepairOutput(
@@ -388,13 +461,21 @@ int vtkMeshPreparation::RequestData(
 
   // Merge coincident points and remove unused ones. vtkStaticCleanPolyData keeps the order of
   // the points (vtkCleanPolyData renumbers them in cell order), so a clean mesh keeps its ids.
+  vtkSmartPointer<vtkPolyData> cleaned;
   vtkNew<vtkStaticCleanPolyData> clean;
-  clean->SetInputData(triangulated);
-  clean->ToleranceIsAbsoluteOff();
-  clean->SetTolerance(this->MergeTolerance);
-  clean->RemoveUnusedPointsOn();
-  clean->Update();
-  vtkPolyData* cleaned = clean->GetOutput();
+  if (this->MergeTolerance == 0.0 && !NeedsExactCleaning(triangulated))
+  {
+    cleaned = AsCleaned(triangulated);
+  }
+  else
+  {
+    clean->SetInputData(triangulated);
+    clean->ToleranceIsAbsoluteOff();
+    clean->SetTolerance(this->MergeTolerance);
+    clean->RemoveUnusedPointsOn();
+    clean->Update();
+    cleaned = clean->GetOutput();
+  }
   const vtkIdType triangulatedCount = triangulated->GetNumberOfPolys();
   this->UpdateProgress(0.6);
   if (this->GetAbortExecute())
