@@ -430,6 +430,22 @@ void LabelVertices(const Skeleton& skeleton, const std::vector<Eigen::Vector3d>&
   }
 }
 
+/// The parameters of a shape with a capsule body along `axis` and no limbs yet. No decimation:
+/// the quadric error of a cylinder is zero along its axis, and decimating a capsule body left
+/// no vertex within 0.7 of its middle (triangles spanning the whole trunk).
+ArticulatedShapeParameters MakeCapsuleBody(const Eigen::Vector3d& axis, double halfLength,
+  double radius, int targetNumberOfVertices, double noiseAmplitude)
+{
+  ArticulatedShapeParameters parameters;
+  parameters.TargetNumberOfVertices = targetNumberOfVertices;
+  parameters.NoiseAmplitude = noiseAmplitude;
+  parameters.OversamplingFactor = 1.0;
+  parameters.BodyAxis = axis;
+  parameters.BodyHalfLength = halfLength;
+  parameters.BodyRadius = radius;
+  return parameters;
+}
+
 /// A limb of the families below (see LimbSpecification for the fields).
 LimbSpecification MakeLimb(const Eigen::Vector3d& direction, double bodyAxisParameter,
   double length, double rootRadius, double tipRadius, LimbPose pose = LimbPose::Straight,
@@ -717,15 +733,8 @@ ArticulatedShapeParameters MakeStarParameters(int numberOfLimbs, LimbPose pose,
 ArticulatedShapeParameters MakeQuadrupedParameters(
   LimbPose pose, double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude)
 {
-  ArticulatedShapeParameters parameters;
-  parameters.TargetNumberOfVertices = targetNumberOfVertices;
-  parameters.NoiseAmplitude = noiseAmplitude;
-  // No decimation: the quadric error of a cylinder is zero along its axis, and decimating the
-  // body left no vertex within 0.7 of its middle (triangles spanning the whole trunk).
-  parameters.OversamplingFactor = 1.0;
-  parameters.BodyAxis = Eigen::Vector3d::UnitX();
-  parameters.BodyHalfLength = 1.6;
-  parameters.BodyRadius = 0.7;
+  ArticulatedShapeParameters parameters =
+    MakeCapsuleBody(Eigen::Vector3d::UnitX(), 1.6, 0.7, targetNumberOfVertices, noiseAmplitude);
   for (const double end : { -0.8, 0.8 })
   {
     for (const double side : { -0.45, 0.45 })
@@ -742,13 +751,8 @@ ArticulatedShapeParameters MakeQuadrupedParameters(
 ArticulatedShapeParameters MakeHumanoidParameters(
   LimbPose pose, double jointAngleDegrees, int targetNumberOfVertices, double noiseAmplitude)
 {
-  ArticulatedShapeParameters parameters;
-  parameters.TargetNumberOfVertices = targetNumberOfVertices;
-  parameters.NoiseAmplitude = noiseAmplitude;
-  parameters.OversamplingFactor = 1.0; // as the quadruped: decimation empties a capsule's middle
-  parameters.BodyAxis = Eigen::Vector3d::UnitZ();
-  parameters.BodyHalfLength = 0.9;
-  parameters.BodyRadius = 0.55;
+  ArticulatedShapeParameters parameters =
+    MakeCapsuleBody(Eigen::Vector3d::UnitZ(), 0.9, 0.55, targetNumberOfVertices, noiseAmplitude);
   for (const double side : { -1.0, 1.0 })
   {
     parameters.Limbs.push_back(
