@@ -148,6 +148,22 @@ double FlatAreaThreshold(double meanEdgeLength)
   return FlatRatio * meanEdgeLength * meanEdgeLength;
 }
 
+/// FlatAreaThreshold for the surface `triangles` whose vertex `v` lies at `position(v)`: from the
+/// mean length of their edges (each interior edge counted from both sides, as often as any other).
+template <typename Position>
+double FlatAreaThresholdOf(const std::vector<std::array<int, 3>>& triangles, Position&& position)
+{
+  double lengths = 0.0;
+  for (const std::array<int, 3>& c : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lengths += (position(c[k]) - position(c[(k + 1) % 3])).norm();
+    }
+  }
+  return FlatAreaThreshold(lengths / (3.0 * static_cast<double>(triangles.size())));
+}
+
 bool IsFlat(
   const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double threshold)
 {
@@ -182,7 +198,6 @@ void FlipFlatTriangles(
   const int count = static_cast<int>(triangles.size());
   std::unordered_map<std::uint64_t, std::array<int, 2>> edgeTriangles;
   edgeTriangles.reserve(3 * triangles.size() / 2);
-  double lengths = 0.0;
   for (int t = 0; t < count; ++t)
   {
     for (int k = 0; k < 3; ++k)
@@ -193,14 +208,14 @@ void FlipFlatTriangles(
       {
         inserted.first->second[1] = t;
       }
-      lengths += (points[a] - points[b]).norm();
     }
   }
   if (count == 0)
   {
     return;
   }
-  const double threshold = FlatAreaThreshold(lengths / (3.0 * count));
+  const double threshold = FlatAreaThresholdOf(
+    triangles, [&points](int v) -> const Eigen::Vector3d& { return points[v]; });
   auto flat = [&](int t)
   {
     const std::array<int, 3>& c = triangles[t];
@@ -298,15 +313,7 @@ void CollapseFlatTriangles(std::vector<std::array<int, 3>>& triangles,
   {
     return;
   }
-  double lengths = 0.0;
-  for (const std::array<int, 3>& c : triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      lengths += (position(c[k]) - position(c[(k + 1) % 3])).norm();
-    }
-  }
-  const double threshold = FlatAreaThreshold(lengths / (3.0 * triangles.size()));
+  const double threshold = FlatAreaThresholdOf(triangles, position);
   auto normal = [&position](const std::array<int, 3>& c)
   { return (position(c[1]) - position(c[0])).cross(position(c[2]) - position(c[0])); };
   // Moves `from` onto `to` (an edge of the surface); false, with nothing changed, when invalid.
