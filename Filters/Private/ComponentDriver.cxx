@@ -41,13 +41,18 @@ void ComponentDriver::Warn(const std::string& message) const
   vtkWarningWithObjectMacro(this->Filter, << this->GetPrefix() << message);
 }
 
+bool ComponentDriver::IsTooSmall(int index) const
+{
+  return static_cast<int>(this->Components.Vertices[index].size()) < this->MinimumVertices;
+}
+
 bool ComponentDriver::Skip(int index) const
 {
-  const int count = static_cast<int>(this->Components.Vertices[index].size());
-  if (count >= this->MinimumVertices)
+  if (!this->IsTooSmall(index))
   {
     return false;
   }
+  const int count = static_cast<int>(this->Components.Vertices[index].size());
   vtkWarningWithObjectMacro(this->Filter,
     << "Component " << index << " has " << count
     << " vertices, fewer than MinimumComponentVertices: " << this->SkipConsequence << ".");
@@ -120,7 +125,7 @@ bool ComponentDriver::RunConcurrently(const ComputeBody& compute, const StoreBod
   std::vector<int> computed;
   for (int component = 0; component < numberOfComponents; ++component)
   {
-    if (static_cast<int>(this->Components.Vertices[component].size()) >= this->MinimumVertices)
+    if (!this->IsTooSmall(component))
     {
       computed.push_back(component);
     }

@@ -94,7 +94,9 @@ public:
   int GetNumberOfComponents() const { return static_cast<int>(this->Components.Vertices.size()); }
 
 private:
-  /// Whether component `index` is skipped; warns when it is.
+  /// Whether component `index` has fewer vertices than the smallest kept.
+  bool IsTooSmall(int index) const;
+  /// Whether component `index` is skipped (IsTooSmall); warns when it is.
   bool Skip(int index) const;
   /// Whether component `index` is the whole mesh, which is then used without a copy.
   bool IsWhole(int index) const;
