@@ -663,10 +663,14 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
     minimum = std::min(minimum, d);
     maximum = std::max(maximum, d);
   }
-  if (unreachable > 0)
+  // Loop vertices that the branch's own triangles do not reach (corners of a jagged boundary
+  // whose branch side is another piece) are left out of sp_min and sp_max, which the others
+  // give; only a connecting ring mostly cut off from the feature point tells of a bad branch.
+  if (2 * unreachable > static_cast<int>(loop.size()))
   {
-    result.Warning +=
-      std::to_string(unreachable) + " loop vertices unreachable inside the branch; ";
+    result.Warning += std::to_string(unreachable) + " of the " + std::to_string(loop.size()) +
+      " vertices of its connecting ring cannot be reached from the feature point inside the "
+      "branch; ";
   }
   if (!std::isfinite(minimum) || !(maximum > 0.0))
   {

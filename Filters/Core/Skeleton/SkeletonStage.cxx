@@ -199,7 +199,9 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       mesh, segmentation.SegmentIds, branch, featurePoint, loopVertices, parameters.NodeRings);
     if (!rings.Warning.empty())
     {
-      outcome.Warnings.push_back(name + ": " + rings.Warning);
+      // The rings' remarks end with "; " each.
+      outcome.Warnings.push_back(
+        name + ": " + rings.Warning.substr(0, rings.Warning.find_last_not_of("; ") + 1));
     }
     if (!rings.Success)
     {
