@@ -6,7 +6,9 @@ import os
 
 import batch_testing as bt
 
-TIMEOUT_SECONDS = 8
+# Far above a good mesh's run: the sanitized build on a loaded 2-core machine took more than 8 s
+# for the 6-limb star on one of two ranks (recorded as a timeout, the test failed).
+TIMEOUT_SECONDS = 30
 # (file name, what) added to the generated shapes: see batch_testing.make_collection.
 FAULTS = (("bad-index.off", "bad"), ("hang.off", "star3.off"), ("crash.off", "star4.off"))
 EXPECTED_FAILURES = {"bad-index": ("failed", "vertex index 4 is out of range"),
