@@ -13,54 +13,77 @@ namespace meshskeleton
 TriangleMesh::TriangleMesh(
   std::vector<Eigen::Vector3d> points, std::vector<std::array<int, 3>> triangles)
   : Points(std::move(points))
-  , Triangles(std::move(triangles))
 {
-  this->BuildAdjacency();
+  auto connectivity = std::make_shared<TriangleConnectivity>();
+  connectivity->Triangles = std::move(triangles);
+  this->MeanEdgeLength = this->BuildAdjacency(*connectivity);
+  this->Connectivity = std::move(connectivity);
+  this->ViewConnectivity();
 }
 
-void TriangleMesh::BuildAdjacency()
+const std::vector<std::array<int, 3>>& TriangleMesh::GetTriangles() const
+{
+  static const std::vector<std::array<int, 3>> none;
+  return this->Connectivity ? this->Connectivity->Triangles : none;
+}
+
+void TriangleMesh::ViewConnectivity()
+{
+  this->TriangleData = this->Connectivity->Triangles.data();
+  this->NeighborOffsets = this->Connectivity->NeighborOffsets.data();
+  this->NeighborIndex = this->Connectivity->NeighborIndex.data();
+  this->VertexTriangleOffsets = this->Connectivity->VertexTriangleOffsets.data();
+  this->VertexTriangleIndex = this->Connectivity->VertexTriangleIndex.data();
+}
+
+double TriangleMesh::BuildAdjacency(TriangleConnectivity& connectivity) const
 {
   const std::size_t numberOfVertices = this->Points.size();
+  const std::vector<std::array<int, 3>>& triangles = connectivity.Triangles;
+  std::vector<std::int64_t>& vertexTriangleOffsets = connectivity.VertexTriangleOffsets;
+  std::vector<int>& vertexTriangleIndex = connectivity.VertexTriangleIndex;
+  std::vector<std::int64_t>& neighborOffsets = connectivity.NeighborOffsets;
+  std::vector<int>& neighborIndex = connectivity.NeighborIndex;
 
   // Vertex -> triangles, by counting sort.
-  this->VertexTriangleOffsets.assign(numberOfVertices + 1, 0);
-  for (const auto& triangle : this->Triangles)
+  vertexTriangleOffsets.assign(numberOfVertices + 1, 0);
+  for (const auto& triangle : triangles)
   {
     for (int corner : triangle)
     {
-      ++this->VertexTriangleOffsets[corner + 1];
+      ++vertexTriangleOffsets[corner + 1];
     }
   }
   for (std::size_t v = 0; v < numberOfVertices; ++v)
   {
-    this->VertexTriangleOffsets[v + 1] += this->VertexTriangleOffsets[v];
+    vertexTriangleOffsets[v + 1] += vertexTriangleOffsets[v];
   }
-  this->VertexTriangleIndex.resize(this->VertexTriangleOffsets.back());
+  vertexTriangleIndex.resize(vertexTriangleOffsets.back());
   {
     std::vector<std::int64_t> cursor(
-      this->VertexTriangleOffsets.begin(), this->VertexTriangleOffsets.end() - 1);
-    for (std::size_t t = 0; t < this->Triangles.size(); ++t)
+      vertexTriangleOffsets.begin(), vertexTriangleOffsets.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
     {
-      for (int corner : this->Triangles[t])
+      for (int corner : triangles[t])
       {
-        this->VertexTriangleIndex[cursor[corner]++] = static_cast<int>(t);
+        vertexTriangleIndex[cursor[corner]++] = static_cast<int>(t);
       }
     }
   }
 
   // Vertex -> neighbors: the other corners of the incident triangles, deduplicated.
-  this->NeighborOffsets.assign(numberOfVertices + 1, 0);
-  this->NeighborIndex.clear();
-  this->NeighborIndex.reserve(this->VertexTriangleIndex.size() * 2);
+  neighborOffsets.assign(numberOfVertices + 1, 0);
+  neighborIndex.clear();
+  neighborIndex.reserve(vertexTriangleIndex.size() * 2);
   double edgeLengthSum = 0.0;
   std::int64_t edgeCount = 0;
   std::vector<int> scratch;
   for (std::size_t v = 0; v < numberOfVertices; ++v)
   {
     scratch.clear();
-    for (auto i = this->VertexTriangleOffsets[v]; i < this->VertexTriangleOffsets[v + 1]; ++i)
+    for (auto i = vertexTriangleOffsets[v]; i < vertexTriangleOffsets[v + 1]; ++i)
     {
-      for (int corner : this->Triangles[this->VertexTriangleIndex[i]])
+      for (int corner : triangles[vertexTriangleIndex[i]])
       {
         if (corner != static_cast<int>(v))
         {
@@ -72,16 +95,16 @@ void TriangleMesh::BuildAdjacency()
     scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
     for (int neighbor : scratch)
     {
-      this->NeighborIndex.push_back(neighbor);
+      neighborIndex.push_back(neighbor);
       if (neighbor > static_cast<int>(v))
       {
         edgeLengthSum += (this->Points[neighbor] - this->Points[v]).norm();
         ++edgeCount;
       }
     }
-    this->NeighborOffsets[v + 1] = static_cast<std::int64_t>(this->NeighborIndex.size());
+    neighborOffsets[v + 1] = static_cast<std::int64_t>(neighborIndex.size());
   }
-  this->MeanEdgeLength = edgeCount > 0 ? edgeLengthSum / static_cast<double>(edgeCount) : 0.0;
+  return edgeCount > 0 ? edgeLengthSum / static_cast<double>(edgeCount) : 0.0;
 }
 
 double TriangleMesh::GetBoundingBoxDiagonal() const
@@ -103,7 +126,7 @@ double TriangleMesh::GetBoundingBoxDiagonal() const
 std::vector<double> TriangleMesh::ComputeVertexAreas() const
 {
   std::vector<double> areas(this->Points.size(), 0.0);
-  for (const auto& triangle : this->Triangles)
+  for (const auto& triangle : this->GetTriangles())
   {
     const Eigen::Vector3d& a = this->Points[triangle[0]];
     const double third =

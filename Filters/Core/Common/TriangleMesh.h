@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace meshskeleton
@@ -36,29 +37,30 @@ public:
   TriangleMesh(std::vector<Eigen::Vector3d> points, std::vector<std::array<int, 3>> triangles);
 
   int GetNumberOfVertices() const { return static_cast<int>(this->Points.size()); }
-  int GetNumberOfTriangles() const { return static_cast<int>(this->Triangles.size()); }
+  int GetNumberOfTriangles() const { return static_cast<int>(this->GetTriangles().size()); }
   const Eigen::Vector3d& GetPoint(int vertex) const { return this->Points[vertex]; }
-  const std::array<int, 3>& GetTriangle(int triangle) const { return this->Triangles[triangle]; }
+  const std::array<int, 3>& GetTriangle(int triangle) const { return this->TriangleData[triangle]; }
   const std::vector<Eigen::Vector3d>& GetPoints() const { return this->Points; }
-  const std::vector<std::array<int, 3>>& GetTriangles() const { return this->Triangles; }
+  /// The triangles; none for a default-constructed (or moved-from) mesh.
+  const std::vector<std::array<int, 3>>& GetTriangles() const;
 
   /// Vertices sharing an edge with `vertex`: [NeighborsBegin(v), NeighborsEnd(v)).
   const int* NeighborsBegin(int vertex) const
   {
-    return this->NeighborIndex.data() + this->NeighborOffsets[vertex];
+    return this->NeighborIndex + this->NeighborOffsets[vertex];
   }
   const int* NeighborsEnd(int vertex) const
   {
-    return this->NeighborIndex.data() + this->NeighborOffsets[vertex + 1];
+    return this->NeighborIndex + this->NeighborOffsets[vertex + 1];
   }
   /// Triangles incident to `vertex`: [TrianglesBegin(v), TrianglesEnd(v)).
   const int* TrianglesBegin(int vertex) const
   {
-    return this->VertexTriangleIndex.data() + this->VertexTriangleOffsets[vertex];
+    return this->VertexTriangleIndex + this->VertexTriangleOffsets[vertex];
   }
   const int* TrianglesEnd(int vertex) const
   {
-    return this->VertexTriangleIndex.data() + this->VertexTriangleOffsets[vertex + 1];
+    return this->VertexTriangleIndex + this->VertexTriangleOffsets[vertex + 1];
   }
 
   /// Mean length of the edges (each undirected edge counted once); 0 for an empty mesh.
@@ -68,20 +70,34 @@ public:
   /// One third of the area of the triangles around each vertex (lumped mass), per vertex.
   std::vector<double> ComputeVertexAreas() const;
 
-  /// This mesh with its coordinates multiplied by 2^`exponent` (UnitScale.h). The adjacency is
-  /// copied, not rebuilt, and the mean edge length scaled: a power of two scales every length
-  /// and sum exactly, so both are what the scaled points give.
+  /// This mesh with its coordinates multiplied by 2^`exponent` (UnitScale.h). The triangles
+  /// and the adjacency are shared, not copied or rebuilt, and the mean edge length scaled: a
+  /// power of two scales every length and sum exactly, so both are what the scaled points give.
   TriangleMesh Scaled(int exponent) const;
 
 private:
-  void BuildAdjacency();
+  /// The triangles and the adjacency built from them: never changed once built, so copies of
+  /// a mesh (and its scaled copies) share them.
+  struct TriangleConnectivity
+  {
+    std::vector<std::array<int, 3>> Triangles;
+    std::vector<std::int64_t> NeighborOffsets;
+    std::vector<int> NeighborIndex;
+    std::vector<std::int64_t> VertexTriangleOffsets;
+    std::vector<int> VertexTriangleIndex;
+  };
+  /// Builds `connectivity`'s adjacency for the points of this mesh; returns the mean edge length.
+  double BuildAdjacency(TriangleConnectivity& connectivity) const;
+  /// Points the raw views below at Connectivity's arrays (one load per lookup, as with members).
+  void ViewConnectivity();
 
   std::vector<Eigen::Vector3d> Points;
-  std::vector<std::array<int, 3>> Triangles;
-  std::vector<std::int64_t> NeighborOffsets;
-  std::vector<int> NeighborIndex;
-  std::vector<std::int64_t> VertexTriangleOffsets;
-  std::vector<int> VertexTriangleIndex;
+  std::shared_ptr<const TriangleConnectivity> Connectivity;
+  const std::array<int, 3>* TriangleData = nullptr;
+  const std::int64_t* NeighborOffsets = nullptr;
+  const int* NeighborIndex = nullptr;
+  const std::int64_t* VertexTriangleOffsets = nullptr;
+  const int* VertexTriangleIndex = nullptr;
   double MeanEdgeLength = 0.0;
 };
 
