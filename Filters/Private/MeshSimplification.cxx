@@ -298,8 +298,9 @@ void FlipFlatTriangles(
  * between the other two goes onto the nearer one, whose position it takes. Done only where the
  * surface stays a manifold (the two ends share no neighbor but the two triangles' far corners)
  * and no triangle around turns over or becomes flat; where neither end can take it, the corner
- * moves instead to the mean of its neighbors, on the same conditions, and its new position goes
- * into `moved`. Each step scans the triangles: they are few.
+ * moves instead to the mean of its neighbors, on the same conditions, else one of the two other
+ * corners does (nearer first), and the new position goes into `moved`. Each step scans the
+ * triangles: they are few.
  */
 void CollapseFlatTriangles(std::vector<std::array<int, 3>>& triangles,
   const std::vector<Eigen::Vector3d>& source, std::unordered_map<int, Eigen::Vector3d>& moved)
@@ -453,8 +454,11 @@ void CollapseFlatTriangles(std::vector<std::array<int, 3>>& triangles,
       const int middle = c[m], first = c[(m + 1) % 3], second = c[(m + 2) % 3];
       const bool firstNearer = (position(first) - position(middle)).squaredNorm() <=
         (position(second) - position(middle)).squaredNorm();
-      changed = collapse(middle, firstNearer ? first : second) ||
-        collapse(middle, firstNearer ? second : first) || relax(middle);
+      const int nearer = firstNearer ? first : second, farther = firstNearer ? second : first;
+      // The ends move last: when the middle can neither go onto an end (a three-edge cycle
+      // through them that is not a triangle) nor off the line, an end can still leave it.
+      changed = collapse(middle, nearer) || collapse(middle, farther) || relax(middle) ||
+        relax(nearer) || relax(farther);
     }
   }
 }

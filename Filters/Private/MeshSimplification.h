@@ -29,10 +29,10 @@ namespace meshskeleton
  * along the mesh's edges (one multi-source Dijkstra search). What the collapses fold onto the
  * surface (coincident triangle pairs, closed pockets hanging on an edge) is removed, and the flat
  * triangles they leave (three kept vertices in a row) are flipped or collapsed away, or, where
- * neither keeps the surface manifold and unfolded, their middle vertex moves to the mean of its
- * neighbors (the one case where a proxy vertex is not exactly at its mesh vertex). Returns false,
- * with `reason` set (starting "its simplification"), when the result is not one closed manifold
- * component with `mesh`'s Euler characteristic and no flat triangle.
+ * neither keeps the surface manifold and unfolded, their middle vertex, else an end, moves to the
+ * mean of its neighbors (the one case where a proxy vertex is not exactly at its mesh vertex).
+ * Returns false, with `reason` set (starting "its simplification"), when the result is not one
+ * closed manifold component with `mesh`'s Euler characteristic and no flat triangle.
  */
 bool MakeMeshProxy(
   const TriangleMesh& mesh, int numberOfVertices, MeshProxy& proxy, std::string& reason);
