@@ -2,7 +2,6 @@
 #include "MeshSimplification.h"
 
 #include "DisjointSets.h"
-#include "EdgeGraphDijkstra.h"
 #include "MeshTopology.h"
 
 #include <Eigen/Geometry>
@@ -561,17 +560,6 @@ bool MakeMeshProxy(
     return false;
   }
 
-  // Each vertex of the mesh goes to the proxy vertex nearest along the mesh's edges: the proxy's
-  // vertices are the mesh's own, so one search from all of them finds it.
-  proxy.NearestProxyVertex.assign(sourceVertices, -1);
-  for (int p = 0; p < proxy.Mesh.GetNumberOfVertices(); ++p)
-  {
-    proxy.NearestProxyVertex[proxy.NearestMeshVertex[p]] = p;
-  }
-  std::vector<double> distances(sourceVertices, Infinity);
-  EdgeGraphSearch search;
-  search.Owner = &proxy.NearestProxyVertex;
-  RunEdgeGraphDijkstra(mesh, proxy.NearestMeshVertex, distances, search);
   return true;
 }
 

@@ -3,7 +3,7 @@
  * @file MeshSimplification.h
  * @brief The proxy of a large connected mesh (MeshProxy.h) for vtkMeshSkeleton: simplified by
  *        meshoptimizer's quadric edge collapses, checked to be one closed manifold component of
- *        its source's genus, with the nearest vertices each way (internal to
+ *        its source's genus, with the mesh vertex of each proxy vertex (internal to
  *        MeshSkeleton::Filters; it uses no VTK, but the cores depend on no simplification
  *        library).
  *
@@ -25,8 +25,7 @@ namespace meshskeleton
 /**
  * Fills `proxy` with a simplification of `mesh` (one connected closed manifold triangle mesh)
  * to about `numberOfVertices` vertices. The simplification keeps a subset of `mesh`'s vertices,
- * so that NearestMeshVertex names the same points; NearestProxyVertex is the kept vertex nearest
- * along the mesh's edges (one multi-source Dijkstra search). What the collapses fold onto the
+ * so that NearestMeshVertex names the same points. What the collapses fold onto the
  * surface (coincident triangle pairs, closed pockets hanging on an edge) is removed, and the flat
  * triangles they leave (three kept vertices in a row) are flipped or collapsed away, or, where
  * neither keeps the surface manifold and unfolded, their middle vertex, else an end, moves to the

@@ -2,6 +2,7 @@
 #include "MeshProxy.h"
 
 #include "DisjointSets.h"
+#include "EdgeGraphDijkstra.h"
 #include "Infinity.h"
 #include "TriangleGeometry.h"
 
@@ -188,10 +189,24 @@ void RemoveLabelSpikes(const TriangleMesh& mesh, const std::vector<unsigned char
 
 } // namespace
 
+std::vector<int> FindNearestProxyVertices(const TriangleMesh& mesh, const MeshProxy& proxy)
+{
+  std::vector<int> nearest(mesh.GetNumberOfVertices(), -1);
+  for (int p = 0; p < proxy.Mesh.GetNumberOfVertices(); ++p)
+  {
+    nearest[proxy.NearestMeshVertex[p]] = p;
+  }
+  std::vector<double> distances(mesh.GetNumberOfVertices(), Infinity);
+  EdgeGraphSearch search;
+  search.Owner = &nearest;
+  RunEdgeGraphDijkstra(mesh, proxy.NearestMeshVertex, distances, search);
+  return nearest;
+}
+
 ProminentSegmentationResult TransferProxySegmentation(const TriangleMesh& mesh,
-  const MeshProxy& proxy, const ProminentSegmentationResult& proxySegmentation,
-  const Eigen::MatrixX3d& proxyEmbedding, Eigen::MatrixX3d& embedding,
-  const ParallelFor& parallelFor)
+  const MeshProxy& proxy, const std::vector<int>& nearestProxyVertex,
+  const ProminentSegmentationResult& proxySegmentation, const Eigen::MatrixX3d& proxyEmbedding,
+  Eigen::MatrixX3d& embedding, const ParallelFor& parallelFor)
 {
   // The figures of the whole shape are the proxy's; every per-vertex field is replaced below.
   ProminentSegmentationResult result = proxySegmentation;
@@ -212,7 +227,7 @@ ProminentSegmentationResult TransferProxySegmentation(const TriangleMesh& mesh,
       {
         const int vertex = static_cast<int>(v);
         const ProxyLocation location =
-          LocateOnProxy(proxy.Mesh, proxy.NearestProxyVertex[vertex], mesh.GetPoint(vertex));
+          LocateOnProxy(proxy.Mesh, nearestProxyVertex[vertex], mesh.GetPoint(vertex));
         result.SegmentIds[vertex] =
           proxySegmentation.SegmentIds[location.Corners[location.NearestCorner]];
         double sum = 0.0;

@@ -29,15 +29,20 @@ struct MeshProxy
 {
   /// The simplified surface: one closed manifold component, of its source's genus.
   TriangleMesh Mesh;
-  /// Per vertex of the source mesh: the proxy vertex nearest to it.
-  std::vector<int> NearestProxyVertex;
-  /// Per proxy vertex: the source vertex nearest to it.
+  /// Per proxy vertex: the source vertex nearest to it (the one it was, for a simplification
+  /// that keeps a subset of the source's vertices).
   std::vector<int> NearestMeshVertex;
 };
 
+/// Per vertex of `mesh`, the proxy's source: the proxy vertex nearest to it along the mesh's
+/// edges (one multi-source Dijkstra search from the NearestMeshVertex of every proxy vertex).
+/// The pipeline runs it beside the proxy's segmentation, which does not need it.
+std::vector<int> FindNearestProxyVertices(const TriangleMesh& mesh, const MeshProxy& proxy);
+
 /**
  * `proxySegmentation` (of `proxy.Mesh`) carried onto `mesh`, the proxy's source. Each vertex of
- * `mesh` takes its closest point on the triangles around its nearest proxy vertex: its label is
+ * `mesh` takes its closest point on the triangles around its nearest proxy vertex
+ * (`nearestProxyVertex`, FindNearestProxyVertices): its label is
  * that of the triangle's corner nearest to the point, its geodesic sum and its row of
  * `embedding` (out: one row per vertex of `mesh`, from `proxyEmbedding`, one row per proxy
  * vertex) are interpolated there. The triangle labels, LOOP_i and their counts are recomputed on
@@ -45,9 +50,9 @@ struct MeshProxy
  * counts, seconds) are the proxy's.
  */
 ProminentSegmentationResult TransferProxySegmentation(const TriangleMesh& mesh,
-  const MeshProxy& proxy, const ProminentSegmentationResult& proxySegmentation,
-  const Eigen::MatrixX3d& proxyEmbedding, Eigen::MatrixX3d& embedding,
-  const ParallelFor& parallelFor = ParallelFor());
+  const MeshProxy& proxy, const std::vector<int>& nearestProxyVertex,
+  const ProminentSegmentationResult& proxySegmentation, const Eigen::MatrixX3d& proxyEmbedding,
+  Eigen::MatrixX3d& embedding, const ParallelFor& parallelFor = ParallelFor());
 
 } // namespace meshskeleton
 

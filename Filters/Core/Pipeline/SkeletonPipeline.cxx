@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace meshskeleton
 {
@@ -96,8 +97,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     MeshProxy scaledProxy;
     if (proxy)
     {
-      scaledProxy = { proxy->Mesh.Scaled(exponent), proxy->NearestProxyVertex,
-        proxy->NearestMeshVertex };
+      scaledProxy = { proxy->Mesh.Scaled(exponent), proxy->NearestMeshVertex };
     }
     SkeletonPipelineResult result = ComputeSkeletonPipeline(
       mesh.Scaled(exponent), parameters, parallelFor, progress, proxy ? &scaledProxy : nullptr);
@@ -118,6 +118,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   constexpr double SegmentationShare = 0.7, SkeletonShare = 0.3;
   const ProgressFunction segmentationProgress = [&](double fraction)
   { return !progress || progress(SegmentationShare * fraction); };
+  std::unique_ptr<InsideMeshTester> tester;
   if (!proxy)
   {
     result.Segmentation =
@@ -125,19 +126,34 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   }
   else
   {
-    result.Segmentation = ComputeSegmentationStage(
-      proxy->Mesh, parameters.Segmentation, parallelFor, segmentationProgress);
+    // The proxy's segmentation does not need the mesh, and the mesh's nearest proxy vertices and
+    // inside test do not need the segmentation: both run at once.
+    std::vector<int> nearestProxyVertex;
+    double nearestSeconds = 0.0;
+    auto segmentProxy = [&]()
+    {
+      result.Segmentation = ComputeSegmentationStage(
+        proxy->Mesh, parameters.Segmentation, parallelFor, segmentationProgress);
+      // The proxy's solver and landmark rows are not needed on the mesh: freed here.
+      result.Segmentation.Solver.reset();
+    };
+    auto prepareMesh = [&]()
+    {
+      const Timer nearestTimer;
+      nearestProxyVertex = FindNearestProxyVertices(mesh, *proxy);
+      nearestSeconds = nearestTimer.GetSeconds();
+      tester = std::make_unique<InsideMeshTester>(mesh, parallelFor);
+    };
+    RunConcurrently({ segmentProxy, prepareMesh }, parallelFor);
     result.ProxyVertices = proxy->Mesh.GetNumberOfVertices();
-    // The proxy's solver and landmark rows are not needed on the mesh: freed here.
-    result.Segmentation.Solver.reset();
     if (result.Segmentation.Success)
     {
       const Timer transferTimer;
       Eigen::MatrixX3d embedding;
-      result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy,
+      result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy, nearestProxyVertex,
         result.Segmentation.Segmentation, result.Segmentation.Embedding, embedding, parallelFor);
       result.Segmentation.Embedding = std::move(embedding);
-      result.ProxyTransferSeconds = transferTimer.GetSeconds();
+      result.ProxyTransferSeconds = nearestSeconds + transferTimer.GetSeconds();
     }
   }
   if (!result.Segmentation.Success)
@@ -151,7 +167,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     mesh, result.Segmentation.Segmentation, parameters.Skeleton,
     [&](double fraction)
     { return !progress || progress(SegmentationShare + SkeletonShare * fraction); },
-    &result.Segmentation.Embedding, parallelFor);
+    &result.Segmentation.Embedding, parallelFor, tester.get());
   result.Segmentation.Solver.reset();
   result.Success = result.Skeleton.Success;
   result.Error = result.Skeleton.Error;

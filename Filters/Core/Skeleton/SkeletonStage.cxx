@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace meshskeleton
 {
@@ -143,7 +144,7 @@ int RepairTreeOutside(
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
   const ProgressFunction& progress, const Eigen::MatrixX3d* embedding,
-  const ParallelFor& parallelFor)
+  const ParallelFor& parallelFor, const InsideMeshTester* givenTester)
 {
   SkeletonStageResult result;
   auto fail = [&result](const std::string& error)
@@ -161,7 +162,12 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
 
   // Branch skeletons from the node rings (section 5.2).
   const Timer timer;
-  const InsideMeshTester tester(mesh, parallelFor);
+  std::unique_ptr<InsideMeshTester> ownTester;
+  if (!givenTester)
+  {
+    ownTester = std::make_unique<InsideMeshTester>(mesh, parallelFor);
+  }
+  const InsideMeshTester& tester = givenTester ? *givenTester : *ownTester;
   std::vector<SkeletonCurve> branchCurves;
   const int numberOfBranches = segmentation.NumberOfBranches;
   // LOOP_i of every branch in one pass over the vertices.
