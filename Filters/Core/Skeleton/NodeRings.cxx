@@ -255,13 +255,40 @@ void ComputeContourRings(const TriangleMesh& subMesh, const std::vector<double>&
   int numberOfRings, double upperLevel, const std::vector<int>& localLoopVertices,
   std::vector<NodeRing>& rings)
 {
+  // The triangles each level crosses, from one pass over them (one per level would scan the
+  // branch's triangles NumberOfNodeRings times): triangle T crosses level L when one of its
+  // corners is at or above L and another below, i.e. min(T) < L <= max(T).
+  std::vector<double> levels(numberOfRings);
+  for (int t = 1; t <= numberOfRings; ++t)
+  {
+    levels[t - 1] = upperLevel * t / (numberOfRings + 1);
+  }
+  std::vector<std::vector<int>> crossing(numberOfRings);
+  for (int triangle = 0; triangle < subMesh.GetNumberOfTriangles(); ++triangle)
+  {
+    const std::array<int, 3>& corners = subMesh.GetTriangle(triangle);
+    const double values[3] = { distances[corners[0]], distances[corners[1]],
+      distances[corners[2]] };
+    if (!std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
+    {
+      continue;
+    }
+    const double lowest = std::min({ values[0], values[1], values[2] });
+    const double highest = std::max({ values[0], values[1], values[2] });
+    for (auto level = std::upper_bound(levels.begin(), levels.end(), lowest);
+         level != levels.end() && *level <= highest; ++level)
+    {
+      crossing[level - levels.begin()].push_back(triangle);
+    }
+  }
   for (int t = 1; t <= numberOfRings; ++t)
   {
     NodeRing ring;
-    ring.Level = upperLevel * t / (numberOfRings + 1);
+    ring.Level = levels[t - 1];
     ring.LowerLevel = ring.Level;
     ring.UpperLevel = ring.Level;
-    const std::vector<ContourPolyline> pieces = ExtractIsoContours(subMesh, distances, ring.Level);
+    const std::vector<ContourPolyline> pieces =
+      ExtractIsoContours(subMesh, distances, ring.Level, &crossing[t - 1]);
     ring.NumberOfPieces = static_cast<int>(pieces.size());
     // Split contours (a level crossing a fork, a folded elbow, noise): keep the longest piece
     // that bounds the part leading to the loop; the longest of all when none does.
@@ -448,8 +475,8 @@ std::vector<int> ComputeBranchLoopVertices(
   return loop;
 }
 
-std::vector<ContourPolyline> ExtractIsoContours(
-  const TriangleMesh& mesh, const std::vector<double>& field, double level)
+std::vector<ContourPolyline> ExtractIsoContours(const TriangleMesh& mesh,
+  const std::vector<double>& field, double level, const std::vector<int>* triangles)
 {
   // Crossing points are keyed by their undirected edge so that the two triangles sharing an
   // edge produce the same point, which chains the segments.
@@ -486,12 +513,12 @@ std::vector<ContourPolyline> ExtractIsoContours(
     }
   };
 
-  for (const auto& triangle : mesh.GetTriangles())
+  auto cut = [&](const std::array<int, 3>& triangle)
   {
     const double values[3] = { field[triangle[0]], field[triangle[1]], field[triangle[2]] };
     if (!std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
     {
-      continue;
+      return;
     }
     int ends[2];
     int numberOfEnds = 0;
@@ -508,6 +535,20 @@ std::vector<ContourPolyline> ExtractIsoContours(
     {
       link(ends[0], ends[1]);
       link(ends[1], ends[0]);
+    }
+  };
+  if (triangles)
+  {
+    for (const int t : *triangles)
+    {
+      cut(mesh.GetTriangle(t));
+    }
+  }
+  else
+  {
+    for (const auto& triangle : mesh.GetTriangles())
+    {
+      cut(triangle);
     }
   }
 

@@ -195,9 +195,11 @@ struct ContourPolyline
  * Iso-line field == level of a piecewise-linear per-vertex field on `mesh`, chained into
  * polylines. A vertex with field >= level counts as above, so every triangle is cut zero or two
  * times and the pieces never branch. Triangles with a non-finite corner value are skipped.
+ * `triangles` (optional, increasing indices) holds the only triangles that can cross the level:
+ * the same pieces as from all of them, without scanning the rest.
  */
-std::vector<ContourPolyline> ExtractIsoContours(
-  const TriangleMesh& mesh, const std::vector<double>& field, double level);
+std::vector<ContourPolyline> ExtractIsoContours(const TriangleMesh& mesh,
+  const std::vector<double>& field, double level, const std::vector<int>* triangles = nullptr);
 
 /// Length-weighted centroid of a polyline (closing segment included when Closed), its mean
 /// distance to the centroid (Simpson rule per segment) and length. Returns false for length 0.
