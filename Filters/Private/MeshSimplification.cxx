@@ -11,6 +11,7 @@
 #include <iterator>
 #include <meshoptimizer.h>
 #include <unordered_map>
+#include <utility>
 
 namespace meshskeleton
 {
@@ -22,25 +23,30 @@ namespace
 /// vertices: an edge collapse can fold two triangles onto each other, a fin with no inside.
 std::vector<std::array<int, 3>> RemoveCoincidentTriangles(const std::vector<unsigned int>& indices)
 {
-  auto key = [&indices](std::size_t t)
+  const std::size_t count = indices.size() / 3;
+  // (sorted corners, triangle), sorted: the triangles on the same three vertices are adjacent.
+  std::vector<std::pair<std::uint64_t, std::size_t>> keys(count);
+  for (std::size_t t = 0; t < count; ++t)
   {
     std::array<std::uint64_t, 3> corners = { indices[3 * t], indices[3 * t + 1],
       indices[3 * t + 2] };
     std::sort(corners.begin(), corners.end());
-    return (corners[0] << 42) | (corners[1] << 21) | corners[2];
-  };
-  const std::size_t count = indices.size() / 3;
-  std::unordered_map<std::uint64_t, int> uses;
-  uses.reserve(count);
-  for (std::size_t t = 0; t < count; ++t)
+    keys[t] = { (corners[0] << 42) | (corners[1] << 21) | corners[2], t };
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<char> repeated(count, 0);
+  for (std::size_t k = 0; k + 1 < count; ++k)
   {
-    ++uses[key(t)];
+    if (keys[k].first == keys[k + 1].first)
+    {
+      repeated[keys[k].second] = repeated[keys[k + 1].second] = 1;
+    }
   }
   std::vector<std::array<int, 3>> triangles;
   triangles.reserve(count);
   for (std::size_t t = 0; t < count; ++t)
   {
-    if (uses[key(t)] == 1)
+    if (!repeated[t])
     {
       triangles.push_back({ { static_cast<int>(indices[3 * t]),
         static_cast<int>(indices[3 * t + 1]), static_cast<int>(indices[3 * t + 2]) } });
@@ -56,22 +62,30 @@ std::vector<std::array<int, 3>> KeepLargestManifoldPiece(
   const std::vector<std::array<int, 3>>& triangles)
 {
   const int count = static_cast<int>(triangles.size());
-  std::unordered_map<std::uint64_t, std::vector<int>> edgeTriangles;
-  edgeTriangles.reserve(3 * triangles.size() / 2);
+  // (edge, triangle) for every side, sorted: the triangles on one edge are adjacent.
+  std::vector<std::pair<std::uint64_t, int>> sides;
+  sides.reserve(3 * triangles.size());
   for (int t = 0; t < count; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
-      edgeTriangles[UndirectedEdgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(t);
+      sides.emplace_back(UndirectedEdgeKey(triangles[t][k], triangles[t][(k + 1) % 3]), t);
     }
   }
+  std::sort(sides.begin(), sides.end());
   DisjointSets<int> pieces(count);
-  for (const auto& edge : edgeTriangles)
+  for (std::size_t first = 0; first < sides.size();)
   {
-    if (edge.second.size() == 2)
+    std::size_t end = first + 1;
+    while (end < sides.size() && sides[end].first == sides[first].first)
     {
-      pieces.Union(edge.second[0], edge.second[1]);
+      ++end;
     }
+    if (end - first == 2)
+    {
+      pieces.Union(sides[first].second, sides[first + 1].second);
+    }
+    first = end;
   }
   std::vector<int> size(count, 0);
   int largest = 0;
@@ -99,7 +113,14 @@ std::vector<std::array<int, 3>> KeepLargestManifoldPiece(
 /// surface sheets meet at a vertex).
 bool HasManifoldVertices(const TriangleMesh& mesh)
 {
-  std::unordered_map<int, int> next;
+  // (corner after the vertex, corner before it) per triangle around the vertex: a few, so a
+  // linear search.
+  std::vector<std::pair<int, int>> next;
+  auto find = [&next](int from)
+  {
+    return std::find_if(next.begin(), next.end(),
+      [from](const std::pair<int, int>& link) { return link.first == from; });
+  };
   for (int vertex = 0; vertex < mesh.GetNumberOfVertices(); ++vertex)
   {
     next.clear();
@@ -107,22 +128,23 @@ bool HasManifoldVertices(const TriangleMesh& mesh)
     {
       const std::array<int, 3>& corners = mesh.GetTriangle(*t);
       const int k = corners[0] == vertex ? 0 : (corners[1] == vertex ? 1 : 2);
-      if (!next.emplace(corners[(k + 1) % 3], corners[(k + 2) % 3]).second)
+      if (find(corners[(k + 1) % 3]) != next.end())
       {
         return false;
       }
+      next.emplace_back(corners[(k + 1) % 3], corners[(k + 2) % 3]);
     }
     if (next.empty())
     {
       return false;
     }
     // Walk the link from one neighbor: a single fan comes back after visiting all of them.
-    const int first = next.begin()->first;
+    const int first = next.front().first;
     int current = first;
     std::size_t steps = 0;
     do
     {
-      const auto found = next.find(current);
+      const auto found = find(current);
       if (found == next.end())
       {
         return false;
