@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "NodeRings.h"
 
+#include "DisjointSets.h"
 #include "Infinity.h"
 #include "TriangleMesh.h"
 
@@ -369,6 +370,42 @@ int FindMainTip(const TriangleMesh& mesh, const std::vector<double>& fromLoop,
     return tip;
   }
   int preferred = preferredVertex >= 0 && preferredVertex < numberOfVertices ? preferredVertex : -1;
+  // How many components each superlevel set { fromLoop >= level } has, from one sweep down the
+  // values (union-find over the edges): a level whose set is one component needs no flood fill,
+  // since the followed part (a component of a lower level's set, which holds every higher
+  // level's component it meets) then keeps its vertices at or above the level, and the fill's
+  // top would be the maximum. Only when the maximum is unique: among equal tops the fill keeps
+  // the first it meets.
+  std::vector<int> descending = kept;
+  std::sort(descending.begin(), descending.end(),
+    [&fromLoop](int a, int b) { return fromLoop[a] > fromLoop[b]; });
+  const bool uniqueTop = descending.size() < 2 || fromLoop[descending[1]] < maximum;
+  std::vector<int> componentsAfter(descending.size());
+  {
+    DisjointSets<int> sets(numberOfVertices);
+    std::vector<char> added(numberOfVertices, 0);
+    int components = 0;
+    for (std::size_t i = 0; i < descending.size(); ++i)
+    {
+      const int v = descending[i];
+      added[v] = 1;
+      ++components;
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (added[*n] && sets.Union(v, *n))
+        {
+          --components;
+        }
+      }
+      componentsAfter[i] = components;
+    }
+  }
+  auto isOneComponent = [&](double level)
+  {
+    const auto end = std::partition_point(descending.begin(), descending.end(),
+      [&fromLoop, level](int v) { return fromLoop[v] >= level; });
+    return end != descending.begin() && componentsAfter[end - descending.begin() - 1] == 1;
+  };
   // label[v]: component of v at the current level, -1 outside; inKept marks the followed part.
   std::vector<int> label(numberOfVertices, -1);
   std::vector<char> inKept(numberOfVertices, 0);
@@ -381,6 +418,26 @@ int FindMainTip(const TriangleMesh& mesh, const std::vector<double>& fromLoop,
     if (preferred >= 0 && !(fromLoop[preferred] >= level))
     {
       break; // PF_i's part was kept up to PF_i itself
+    }
+    if (uniqueTop && isOneComponent(level))
+    {
+      // The fill's outcome: that component, if it lies in the followed part, is chosen (PF_i,
+      // at or above the level, is in it), and its top is the maximum.
+      std::vector<int> next;
+      for (int v : kept)
+      {
+        if (fromLoop[v] >= level)
+        {
+          next.push_back(v);
+        }
+      }
+      if (next.empty())
+      {
+        break;
+      }
+      tip = descending.front();
+      kept.swap(next);
+      continue;
     }
     for (int v : kept)
     {
