@@ -2,7 +2,7 @@
 by default, build/bin/WriteArticulatedShape) at several sizes, each run as a whole process. Prints,
 per size, the best of N runs' seconds (whole process; the tool's own --json seconds, i.e. reading
 to skeleton; and the rest, which is start-up, writing and exit), the peak RSS, the --json stage
-seconds, the skeleton's quality against the generator's true axes, and beside it CGAL 5.5's
+and proxy seconds, the skeleton's quality against the generator's true axes, and beside it CGAL 5.5's
 mean-curvature-flow skeleton with its defaults (Testing/Benchmarks/CGALPeer, configured and built
 here in a scratch folder when libcgal-dev is installed). Then the growth exponents (log-log least
 squares of seconds and peak RSS against vertices, from --fit-from up) and `mesh-skeleton --help`
@@ -272,8 +272,10 @@ def ours(tool, tool_args, mesh, work, size, repeat):
         if best is None or wall < best["seconds"]:
             report = json.loads(out)
             best = {"seconds": wall, "cpu_seconds": cpu, "tool_seconds": report["seconds"],
-                    "stage_seconds": report["stage_seconds"], "ends": report["ends"],
-                    "reported_inside": report["inside_fraction"], "load": load()}
+                    "stage_seconds": report["stage_seconds"],
+                    "proxy_seconds": report.get("proxy", {}).get("seconds", 0.0),
+                    "ends": report["ends"], "reported_inside": report["inside_fraction"],
+                    "load": load()}
     best["rss_mb"] = peak
     best["rest_seconds"] = best["seconds"] - best["tool_seconds"]
     best["polylines"], _ = our_skeleton(skeleton)
@@ -342,11 +344,13 @@ def main():
           f"{max(5, args.repeat)}")
     print()
     print("whole s: the whole process, best of the runs (cpu s: its user + system seconds); "
-          "tool s: its --json seconds (reading to skeleton), of which the stages and other "
-          "(reading, and what the stages do not count); rest: start-up, writing, exit")
+          "tool s: its --json seconds (reading to skeleton), of which the stages, proxy (the "
+          "simplification and the transfer of its segmentation) and other (reading, and what "
+          "neither counts); rest: start-up, writing, exit")
     header = (f"{'vertices':>9} | {'whole s':>7} {'cpu s':>7} {'tool s':>7} {'rest s':>6} "
               f"{'RSS MB':>7} | "
-              f"{'prep':>6} {'geod':>6} {'mds':>6} {'segm':>6} {'skel':>6} {'other':>6} | "
+              f"{'prep':>6} {'geod':>6} {'mds':>6} {'segm':>6} {'skel':>6} {'proxy':>6} "
+              f"{'other':>6} | "
               f"{'CGAL s':>7} {'RSS MB':>7} | {'ours/CGAL':>9} | load")
     print(header)
     print("-" * len(header))
@@ -378,9 +382,10 @@ def main():
         if "error" in o:
             print(f"{row['vertices']:>9} | mesh-skeleton failed: {o['error']}")
         else:
-            other = o["tool_seconds"] - sum(o["stage_seconds"][stage] for stage in STAGES)
+            other = o["tool_seconds"] - o["proxy_seconds"] - sum(
+                o["stage_seconds"][stage] for stage in STAGES)
             stages = " ".join(f"{o['stage_seconds'][stage]:6.2f}" for stage in STAGES)
-            stages += f" {other:6.2f}"
+            stages += f" {o['proxy_seconds']:6.2f} {other:6.2f}"
             cgal_text = (f"{c['seconds']:7.2f} {c['rss_mb']:7.0f} | "
                          f"{o['seconds'] / c['seconds']:9.3f}" if "seconds" in c
                          else f"{c.get('error', 'not run'):>27}")

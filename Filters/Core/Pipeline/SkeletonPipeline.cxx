@@ -127,9 +127,9 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   else
   {
     // The proxy's segmentation does not need the mesh, and the mesh's nearest proxy vertices and
-    // inside test do not need the segmentation: both run at once.
+    // inside test do not need the segmentation: both run at once (so their seconds are within
+    // the segmentation's).
     std::vector<int> nearestProxyVertex;
-    double nearestSeconds = 0.0;
     auto segmentProxy = [&]()
     {
       result.Segmentation = ComputeSegmentationStage(
@@ -139,9 +139,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     };
     auto prepareMesh = [&]()
     {
-      const Timer nearestTimer;
       nearestProxyVertex = FindNearestProxyVertices(mesh, *proxy);
-      nearestSeconds = nearestTimer.GetSeconds();
       tester = std::make_unique<InsideMeshTester>(mesh, parallelFor);
     };
     RunConcurrently({ segmentProxy, prepareMesh }, parallelFor);
@@ -153,7 +151,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
       result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy, nearestProxyVertex,
         result.Segmentation.Segmentation, result.Segmentation.Embedding, embedding, parallelFor);
       result.Segmentation.Embedding = std::move(embedding);
-      result.ProxyTransferSeconds = nearestSeconds + transferTimer.GetSeconds();
+      result.ProxyTransferSeconds = transferTimer.GetSeconds();
     }
   }
   if (!result.Segmentation.Success)
