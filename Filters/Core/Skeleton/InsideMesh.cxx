@@ -107,6 +107,7 @@ InsideMeshTester::InsideMeshTester(const TriangleMesh& mesh, const ParallelFor& 
         this->Build(job.Begin, job.End, job.Index, centroids, 0, -1, nullptr, jobCounts);
       }
     });
+  this->UniteTopBounds(0, 0, JobDepth);
   std::vector<Eigen::Vector3d>().swap(centroids);
   std::vector<std::array<int, 3>> ordered(this->Triangles.size());
   for (std::size_t i = 0; i < ordered.size(); ++i)
@@ -181,28 +182,32 @@ void InsideMeshTester::Build(int begin, int end, int index,
     return;
   }
   // Works on the permutation Order[begin, end); Triangles are reordered once at the end.
-  Eigen::Vector3d lower = Eigen::Vector3d::Constant(Infinity);
-  Eigen::Vector3d upper = Eigen::Vector3d::Constant(-Infinity);
-  Eigen::Vector3d centroidLower = lower, centroidUpper = upper;
-  for (int i = begin; i < end; ++i)
-  {
-    const int t = this->Order[i];
-    for (int v : this->Triangles[t])
-    {
-      lower = lower.cwiseMin(this->Points[v]);
-      upper = upper.cwiseMax(this->Points[v]);
-    }
-    centroidLower = centroidLower.cwiseMin(centroids[t]);
-    centroidUpper = centroidUpper.cwiseMax(centroids[t]);
-  }
   Node& node = this->Nodes[index];
-  node.Lower = lower;
-  node.Upper = upper;
   node.TriangleBegin = begin;
   node.TriangleEnd = end;
   if (end - begin <= LeafSize)
   {
+    node.Lower = Eigen::Vector3d::Constant(Infinity);
+    node.Upper = Eigen::Vector3d::Constant(-Infinity);
+    for (int i = begin; i < end; ++i)
+    {
+      for (int v : this->Triangles[this->Order[i]])
+      {
+        node.Lower = node.Lower.cwiseMin(this->Points[v]);
+        node.Upper = node.Upper.cwiseMax(this->Points[v]);
+      }
+    }
     return;
+  }
+  // An inner node's box is its children's (set once they are built, UniteChildBounds): the same
+  // minima and maxima without reading every triangle's corners again at each level.
+  Eigen::Vector3d centroidLower = Eigen::Vector3d::Constant(Infinity);
+  Eigen::Vector3d centroidUpper = Eigen::Vector3d::Constant(-Infinity);
+  for (int i = begin; i < end; ++i)
+  {
+    const Eigen::Vector3d& centroid = centroids[this->Order[i]];
+    centroidLower = centroidLower.cwiseMin(centroid);
+    centroidUpper = centroidUpper.cwiseMax(centroid);
   }
   // Median split of the centroids along their longest extent (ties by index: deterministic).
   Eigen::Index axis = 0;
@@ -219,6 +224,30 @@ void InsideMeshTester::Build(int begin, int end, int index,
   node.Children[1] = index + 1 + CountNodes(middle - begin, counts);
   this->Build(begin, middle, node.Children[0], centroids, depth + 1, jobDepth, jobs, counts);
   this->Build(middle, end, node.Children[1], centroids, depth + 1, jobDepth, jobs, counts);
+  if (jobDepth < 0) // above the jobs' depth, the children are not built yet: UniteTopBounds
+  {
+    this->UniteChildBounds(node);
+  }
+}
+
+void InsideMeshTester::UniteChildBounds(Node& node)
+{
+  const Node& left = this->Nodes[node.Children[0]];
+  const Node& right = this->Nodes[node.Children[1]];
+  node.Lower = left.Lower.cwiseMin(right.Lower);
+  node.Upper = left.Upper.cwiseMax(right.Upper);
+}
+
+void InsideMeshTester::UniteTopBounds(int index, int depth, int jobDepth)
+{
+  Node& node = this->Nodes[index];
+  if (depth == jobDepth || node.Children[0] < 0)
+  {
+    return;
+  }
+  this->UniteTopBounds(node.Children[0], depth + 1, jobDepth);
+  this->UniteTopBounds(node.Children[1], depth + 1, jobDepth);
+  this->UniteChildBounds(node);
 }
 
 std::vector<InsideMeshTester::Edge> InsideMeshTester::ComputeBoundary(int index,

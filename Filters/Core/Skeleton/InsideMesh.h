@@ -97,6 +97,11 @@ private:
   /// concurrently (a negative depth builds them all here).
   void Build(int begin, int end, int index, const std::vector<Eigen::Vector3d>& centroids,
     int depth, int jobDepth, std::vector<Subtree>* jobs, std::vector<std::pair<int, int>>& counts);
+  /// An inner node's box from its children's.
+  void UniteChildBounds(Node& node);
+  /// The boxes of the nodes above depth `jobDepth` (built before their subtrees' jobs), from
+  /// their children's once the jobs are done.
+  void UniteTopBounds(int index, int depth, int jobDepth);
   /// The boundary of node `index`'s patch from its children's (its triangles' edges at a leaf);
   /// a node whose boundary has fewer edges than it has triangles keeps it in `kept`. The nodes at
   /// `jobDepth` take theirs from `jobs`, in Build's order.
