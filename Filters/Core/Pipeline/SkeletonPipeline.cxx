@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 namespace meshskeleton
 {
@@ -118,7 +117,6 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   constexpr double SegmentationShare = 0.7, SkeletonShare = 0.3;
   const ProgressFunction segmentationProgress = [&](double fraction)
   { return !progress || progress(SegmentationShare * fraction); };
-  std::unique_ptr<InsideMeshTester> tester;
   if (!proxy)
   {
     result.Segmentation =
@@ -126,27 +124,15 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   }
   else
   {
-    // The proxy's segmentation does not need the mesh, and the mesh's nearest proxy vertices and
-    // inside test do not need the segmentation: both run at once (so their seconds are within
-    // the segmentation's).
-    std::vector<int> nearestProxyVertex;
-    auto segmentProxy = [&]()
-    {
-      result.Segmentation = ComputeSegmentationStage(
-        proxy->Mesh, parameters.Segmentation, parallelFor, segmentationProgress);
-      // The proxy's solver and landmark rows are not needed on the mesh: freed here.
-      result.Segmentation.Solver.reset();
-    };
-    auto prepareMesh = [&]()
-    {
-      nearestProxyVertex = FindNearestProxyVertices(mesh, *proxy);
-      tester = std::make_unique<InsideMeshTester>(mesh, parallelFor);
-    };
-    RunConcurrently({ segmentProxy, prepareMesh }, parallelFor);
+    result.Segmentation = ComputeSegmentationStage(
+      proxy->Mesh, parameters.Segmentation, parallelFor, segmentationProgress);
     result.ProxyVertices = proxy->Mesh.GetNumberOfVertices();
+    // The proxy's solver and landmark rows are not needed on the mesh: freed here.
+    result.Segmentation.Solver.reset();
     if (result.Segmentation.Success)
     {
       const Timer transferTimer;
+      const std::vector<int> nearestProxyVertex = FindNearestProxyVertices(mesh, *proxy);
       Eigen::MatrixX3d embedding;
       result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy, nearestProxyVertex,
         result.Segmentation.Segmentation, result.Segmentation.Embedding, embedding, parallelFor);
@@ -165,7 +151,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     mesh, result.Segmentation.Segmentation, parameters.Skeleton,
     [&](double fraction)
     { return !progress || progress(SegmentationShare + SkeletonShare * fraction); },
-    &result.Segmentation.Embedding, parallelFor, tester.get());
+    &result.Segmentation.Embedding, parallelFor);
   result.Segmentation.Solver.reset();
   result.Success = result.Skeleton.Success;
   result.Error = result.Skeleton.Error;

@@ -67,7 +67,7 @@ struct SkeletonPipelineResult
   /// The skeleton stage's result (default when the segmentation failed).
   SkeletonStageResult Skeleton;
   /// Vertices of the proxy the segmentation ran on (0: it ran on the mesh), and the seconds of
-  /// the transfer onto the mesh.
+  /// the transfer onto the mesh (the nearest proxy vertices included).
   int ProxyVertices = 0;
   double ProxyTransferSeconds = 0.0;
 

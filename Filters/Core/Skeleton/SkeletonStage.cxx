@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 namespace meshskeleton
 {
@@ -144,7 +143,7 @@ int RepairTreeOutside(
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
   const ProgressFunction& progress, const Eigen::MatrixX3d* embedding,
-  const ParallelFor& parallelFor, const InsideMeshTester* givenTester)
+  const ParallelFor& parallelFor)
 {
   SkeletonStageResult result;
   auto fail = [&result](const std::string& error)
@@ -162,12 +161,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
 
   // Branch skeletons from the node rings (section 5.2).
   const Timer timer;
-  std::unique_ptr<InsideMeshTester> ownTester;
-  if (!givenTester)
-  {
-    ownTester = std::make_unique<InsideMeshTester>(mesh, parallelFor);
-  }
-  const InsideMeshTester& tester = givenTester ? *givenTester : *ownTester;
+  const InsideMeshTester tester(mesh, parallelFor);
   std::vector<SkeletonCurve> branchCurves;
   const int numberOfBranches = segmentation.NumberOfBranches;
   // LOOP_i of every branch in one pass over the vertices.

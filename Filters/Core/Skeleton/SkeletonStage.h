@@ -27,7 +27,6 @@
 
 #include "BranchSkeleton.h"
 #include "CentralRings.h"
-#include "InsideMesh.h"
 #include "NodeRings.h"
 #include "Parallel.h"
 #include "PrincipalCurve.h"
@@ -102,14 +101,12 @@ struct SkeletonStageResult
  * The branches are computed concurrently through `parallelFor` (empty: the std::thread default)
  * and gathered in their order, so that the result does not depend on the threads. `progress`
  * receives the fraction done after the branches and at the end, and returns false to abort
- * (Error "aborted"). `tester` (optional: built here when null) is `mesh`'s inside test, for a
- * caller that built it beside other work.
+ * (Error "aborted").
  */
 SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const ProminentSegmentationResult& segmentation, const SkeletonStageParameters& parameters,
   const ProgressFunction& progress = ProgressFunction(),
-  const Eigen::MatrixX3d* embedding = nullptr, const ParallelFor& parallelFor = ParallelFor(),
-  const InsideMeshTester* tester = nullptr);
+  const Eigen::MatrixX3d* embedding = nullptr, const ParallelFor& parallelFor = ParallelFor());
 
 } // namespace meshskeleton
 
