@@ -96,8 +96,7 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     MeshProxy scaledProxy;
     if (proxy)
     {
-      scaledProxy = { proxy->Mesh.Scaled(exponent), proxy->NearestProxyVertex,
-        proxy->NearestMeshVertex };
+      scaledProxy = { proxy->Mesh.Scaled(exponent), proxy->NearestMeshVertex };
     }
     SkeletonPipelineResult result = ComputeSkeletonPipeline(
       mesh.Scaled(exponent), parameters, parallelFor, progress, proxy ? &scaledProxy : nullptr);
@@ -133,8 +132,9 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
     if (result.Segmentation.Success)
     {
       const Timer transferTimer;
+      const std::vector<int> nearestProxyVertex = FindNearestProxyVertices(mesh, *proxy);
       Eigen::MatrixX3d embedding;
-      result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy,
+      result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy, nearestProxyVertex,
         result.Segmentation.Segmentation, result.Segmentation.Embedding, embedding, parallelFor);
       result.Segmentation.Embedding = std::move(embedding);
       result.ProxyTransferSeconds = transferTimer.GetSeconds();

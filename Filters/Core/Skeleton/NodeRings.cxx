@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "NodeRings.h"
 
+#include "DisjointSets.h"
 #include "Infinity.h"
 #include "TriangleMesh.h"
 
@@ -255,13 +256,40 @@ void ComputeContourRings(const TriangleMesh& subMesh, const std::vector<double>&
   int numberOfRings, double upperLevel, const std::vector<int>& localLoopVertices,
   std::vector<NodeRing>& rings)
 {
+  // The triangles each level crosses, from one pass over them (one per level would scan the
+  // branch's triangles NumberOfNodeRings times): triangle T crosses level L when one of its
+  // corners is at or above L and another below, i.e. min(T) < L <= max(T).
+  std::vector<double> levels(numberOfRings);
+  for (int t = 1; t <= numberOfRings; ++t)
+  {
+    levels[t - 1] = upperLevel * t / (numberOfRings + 1);
+  }
+  std::vector<std::vector<int>> crossing(numberOfRings);
+  for (int triangle = 0; triangle < subMesh.GetNumberOfTriangles(); ++triangle)
+  {
+    const std::array<int, 3>& corners = subMesh.GetTriangle(triangle);
+    const double values[3] = { distances[corners[0]], distances[corners[1]],
+      distances[corners[2]] };
+    if (!std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
+    {
+      continue;
+    }
+    const double lowest = std::min({ values[0], values[1], values[2] });
+    const double highest = std::max({ values[0], values[1], values[2] });
+    for (auto level = std::upper_bound(levels.begin(), levels.end(), lowest);
+         level != levels.end() && *level <= highest; ++level)
+    {
+      crossing[level - levels.begin()].push_back(triangle);
+    }
+  }
   for (int t = 1; t <= numberOfRings; ++t)
   {
     NodeRing ring;
-    ring.Level = upperLevel * t / (numberOfRings + 1);
+    ring.Level = levels[t - 1];
     ring.LowerLevel = ring.Level;
     ring.UpperLevel = ring.Level;
-    const std::vector<ContourPolyline> pieces = ExtractIsoContours(subMesh, distances, ring.Level);
+    const std::vector<ContourPolyline> pieces =
+      ExtractIsoContours(subMesh, distances, ring.Level, &crossing[t - 1]);
     ring.NumberOfPieces = static_cast<int>(pieces.size());
     // Split contours (a level crossing a fork, a folded elbow, noise): keep the longest piece
     // that bounds the part leading to the loop; the longest of all when none does.
@@ -342,6 +370,42 @@ int FindMainTip(const TriangleMesh& mesh, const std::vector<double>& fromLoop,
     return tip;
   }
   int preferred = preferredVertex >= 0 && preferredVertex < numberOfVertices ? preferredVertex : -1;
+  // How many components each superlevel set { fromLoop >= level } has, from one sweep down the
+  // values (union-find over the edges): a level whose set is one component needs no flood fill,
+  // since the followed part (a component of a lower level's set, which holds every higher
+  // level's component it meets) then keeps its vertices at or above the level, and the fill's
+  // top would be the maximum. Only when the maximum is unique: among equal tops the fill keeps
+  // the first it meets.
+  std::vector<int> descending = kept;
+  std::sort(descending.begin(), descending.end(),
+    [&fromLoop](int a, int b) { return fromLoop[a] > fromLoop[b]; });
+  const bool uniqueTop = descending.size() < 2 || fromLoop[descending[1]] < maximum;
+  std::vector<int> componentsAfter(descending.size());
+  {
+    DisjointSets<int> sets(numberOfVertices);
+    std::vector<char> added(numberOfVertices, 0);
+    int components = 0;
+    for (std::size_t i = 0; i < descending.size(); ++i)
+    {
+      const int v = descending[i];
+      added[v] = 1;
+      ++components;
+      for (const int* n = mesh.NeighborsBegin(v); n != mesh.NeighborsEnd(v); ++n)
+      {
+        if (added[*n] && sets.Union(v, *n))
+        {
+          --components;
+        }
+      }
+      componentsAfter[i] = components;
+    }
+  }
+  auto isOneComponent = [&](double level)
+  {
+    const auto end = std::partition_point(descending.begin(), descending.end(),
+      [&fromLoop, level](int v) { return fromLoop[v] >= level; });
+    return end != descending.begin() && componentsAfter[end - descending.begin() - 1] == 1;
+  };
   // label[v]: component of v at the current level, -1 outside; inKept marks the followed part.
   std::vector<int> label(numberOfVertices, -1);
   std::vector<char> inKept(numberOfVertices, 0);
@@ -354,6 +418,26 @@ int FindMainTip(const TriangleMesh& mesh, const std::vector<double>& fromLoop,
     if (preferred >= 0 && !(fromLoop[preferred] >= level))
     {
       break; // PF_i's part was kept up to PF_i itself
+    }
+    if (uniqueTop && isOneComponent(level))
+    {
+      // The fill's outcome: that component, if it lies in the followed part, is chosen (PF_i,
+      // at or above the level, is in it), and its top is the maximum.
+      std::vector<int> next;
+      for (int v : kept)
+      {
+        if (fromLoop[v] >= level)
+        {
+          next.push_back(v);
+        }
+      }
+      if (next.empty())
+      {
+        break;
+      }
+      tip = descending.front();
+      kept.swap(next);
+      continue;
     }
     for (int v : kept)
     {
@@ -448,8 +532,8 @@ std::vector<int> ComputeBranchLoopVertices(
   return loop;
 }
 
-std::vector<ContourPolyline> ExtractIsoContours(
-  const TriangleMesh& mesh, const std::vector<double>& field, double level)
+std::vector<ContourPolyline> ExtractIsoContours(const TriangleMesh& mesh,
+  const std::vector<double>& field, double level, const std::vector<int>* triangles)
 {
   // Crossing points are keyed by their undirected edge so that the two triangles sharing an
   // edge produce the same point, which chains the segments.
@@ -486,12 +570,12 @@ std::vector<ContourPolyline> ExtractIsoContours(
     }
   };
 
-  for (const auto& triangle : mesh.GetTriangles())
+  auto cut = [&](const std::array<int, 3>& triangle)
   {
     const double values[3] = { field[triangle[0]], field[triangle[1]], field[triangle[2]] };
     if (!std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
     {
-      continue;
+      return;
     }
     int ends[2];
     int numberOfEnds = 0;
@@ -508,6 +592,20 @@ std::vector<ContourPolyline> ExtractIsoContours(
     {
       link(ends[0], ends[1]);
       link(ends[1], ends[0]);
+    }
+  };
+  if (triangles)
+  {
+    for (const int t : *triangles)
+    {
+      cut(mesh.GetTriangle(t));
+    }
+  }
+  else
+  {
+    for (const auto& triangle : mesh.GetTriangles())
+    {
+      cut(triangle);
     }
   }
 
