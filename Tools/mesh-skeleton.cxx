@@ -808,12 +808,21 @@ int main(int argc, char* argv[])
     if (lines->GetNumberOfPoints() == 0 ||
       (skeleton->GetNumberOfBranches() > 0 && lines->GetNumberOfLines() == 0))
     {
-      std::cerr << "mesh-skeleton: " << options.Input << ": no skeleton: "
-                << (errors->GetNumberOfWarnings() > 0
-                       ? std::string(errors->GetWarning(errors->GetNumberOfWarnings() - 1))
-                       : std::to_string(skeleton->GetNumberOfBranches()) +
-                         " branches were found but no skeleton line joins them.")
-                << "\n";
+      // One line: the first remark (what the mesh is, e.g. an open surface) and the last (what
+      // failed at the end), or what was found.
+      const int remarks = errors->GetNumberOfWarnings();
+      std::string reason = remarks > 0 ? errors->GetWarning(0)
+                                       : std::to_string(skeleton->GetNumberOfBranches()) +
+          " branches were found but no skeleton line joins them.";
+      if (remarks > 1 && reason != errors->GetWarning(remarks - 1))
+      {
+        if (!reason.empty() && reason.back() == '.')
+        {
+          reason.pop_back();
+        }
+        reason += "; last: " + std::string(errors->GetWarning(remarks - 1));
+      }
+      std::cerr << "mesh-skeleton: " << options.Input << ": no skeleton: " << reason << "\n";
       return ExitBadInput;
     }
     for (int i = 0; i < errors->GetNumberOfWarnings(); ++i)
