@@ -299,11 +299,11 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
   }
   if (result.Points.size() < 2)
   {
-    result.Warning += "no valid node ring: the branch is its loop center only; ";
+    result.Warning += "no valid node ring: the branch is its loop center only";
   }
   else if (result.DirectionAgreement < 0.0)
   {
-    result.Warning += "polyline runs against the feature-point direction; ";
+    result.Warning += "polyline runs against the feature-point direction";
   }
   result.Success = true;
   return result;

@@ -718,7 +718,7 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   {
     result.Warning += std::string(GetGeodesicMethodName(parameters.Geodesic)) +
       " solver unavailable on the branch sub-mesh (" + (solver ? solver->GetError() : "") +
-      "), used dijkstra; ";
+      "), used dijkstra";
     solver = CreateGeodesicSolver(GeodesicMethod::Dijkstra, sub.Mesh);
     result.UsedGeodesic = GeodesicMethod::Dijkstra;
   }
@@ -766,9 +766,9 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   // give; only a connecting ring mostly cut off from the feature point tells of a bad branch.
   if (2 * unreachable > static_cast<int>(loop.size()))
   {
-    result.Warning += std::to_string(unreachable) + " of the " + std::to_string(loop.size()) +
-      " vertices of its connecting ring cannot be reached from the feature point inside the "
-      "branch; ";
+    result.Warning += (result.Warning.empty() ? "" : "; ") + std::to_string(unreachable) +
+      " of the " + std::to_string(loop.size()) +
+      " vertices of its connecting ring cannot be reached from the feature point inside the branch";
   }
   if (!std::isfinite(minimum) || !(maximum > 0.0))
   {

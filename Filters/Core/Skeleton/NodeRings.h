@@ -139,7 +139,7 @@ struct BranchRings
   GeodesicMethod UsedGeodesic = GeodesicMethod::Dijkstra;
   bool Success = false;
   std::string Error;   ///< why Success is false
-  std::string Warning; ///< non-fatal remarks (fallback solver, unreachable loop vertices)
+  std::string Warning; ///< non-fatal remarks (fallback solver, unreachable loop), "; " between
 };
 
 /**

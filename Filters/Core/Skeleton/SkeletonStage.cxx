@@ -32,12 +32,6 @@ bool KeepPointInside(const InsideMeshTester& tester, Eigen::Vector3d& point,
   return false;
 }
 
-/// `remarks` without the "; " that ends each of the rings' and the branch curve's remarks.
-std::string WithoutLastSeparator(const std::string& remarks)
-{
-  return remarks.substr(0, remarks.find_last_not_of("; ") + 1);
-}
-
 /// An edge split by RepairTreeOutside may get at most this much longer.
 constexpr double MaximumSplitDetour = 1.5;
 
@@ -205,7 +199,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       mesh, segmentation.SegmentIds, branch, featurePoint, loopVertices, parameters.NodeRings);
     if (!rings.Warning.empty())
     {
-      outcome.Warnings.push_back(name + ": " + WithoutLastSeparator(rings.Warning));
+      outcome.Warnings.push_back(name + ": " + rings.Warning);
     }
     if (!rings.Success)
     {
@@ -222,7 +216,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     polyline = BuildBranchSkeleton(mesh, rings, parameters.Branches, firstRing);
     if (!polyline.Warning.empty())
     {
-      outcome.Warnings.push_back(name + ": " + WithoutLastSeparator(polyline.Warning));
+      outcome.Warnings.push_back(name + ": " + polyline.Warning);
     }
     if (!polyline.Success)
     {
