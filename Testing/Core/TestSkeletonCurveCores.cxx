@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of the skeleton-curve cores without VTK: the soft k-segments principal curve, the central
-// rings of a core whose centroid is outside it, the generalized winding number,
-// MovePointInside and the fairing of a skeleton tree. Prints the measured values; returns 0 when
-// every check passes.
+// rings of a core whose centroid is outside it, the trunk pieces of its slabs, the generalized
+// winding number, MovePointInside and the fairing of a skeleton tree. Prints the measured values;
+// returns 0 when every check passes.
 #include "CentralRings.h"
 #include "InsideMesh.h"
 #include "MeshSkeletonTestUtilities.h"
@@ -11,6 +11,7 @@
 #include "SyntheticMeshes.h"
 #include "Timer.h"
 #include "TriangleMesh.h"
+#include "TrunkPieces.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -381,6 +382,217 @@ void TestCentralRings(testing::Checker& check)
 
   check.True("too few vertices fail",
     !ComputeCentralRings(std::vector<Eigen::Vector3d>(3, Eigen::Vector3d::Zero())).Success);
+}
+
+/// A core built of rings of vertices, one central ring per level, joined by strips of triangles
+/// (only the adjacency matters to the trunk's pieces), with unit vertex areas.
+struct RingCore
+{
+  TriangleMesh Mesh;
+  std::vector<int> CoreVertices, RingOfVertex, SegmentIds;
+  std::vector<double> Areas;
+};
+
+class RingCoreBuilder
+{
+public:
+  /// A ring of `count` vertices around (x, 0, level); returns its first vertex.
+  int Ring(int count, double x, double radius, int level)
+  {
+    const int first = static_cast<int>(this->Points.size());
+    for (int j = 0; j < count; ++j)
+    {
+      const double a = 2.0 * Pi * j / count;
+      this->Points.emplace_back(x + radius * std::cos(a), radius * std::sin(a), level);
+      this->Levels.push_back(level);
+    }
+    return first;
+  }
+
+  /// Triangles joining `span` steps of ring `lower` to ring `upper` from its vertex `offset` on.
+  void Strip(int lower, int lowerCount, int upper, int upperCount, int offset, int span)
+  {
+    for (int j = 0; j < span; ++j)
+    {
+      const int a = lower + j % lowerCount, b = lower + (j + 1) % lowerCount;
+      const int c = upper + (offset + j) % upperCount, d = upper + (offset + j + 1) % upperCount;
+      this->Triangles.push_back({ a, c, d });
+      this->Triangles.push_back({ a, d, b });
+    }
+  }
+
+  /// The core: every vertex whose `segmentIds` entry is 0 (all when empty).
+  RingCore Finish(std::vector<int> segmentIds = {})
+  {
+    RingCore core;
+    core.SegmentIds =
+      segmentIds.empty() ? std::vector<int>(this->Points.size(), 0) : std::move(segmentIds);
+    for (int v = 0; v < static_cast<int>(this->Points.size()); ++v)
+    {
+      if (core.SegmentIds[v] == 0)
+      {
+        core.CoreVertices.push_back(v);
+        core.RingOfVertex.push_back(this->Levels[v]);
+      }
+    }
+    core.Areas.assign(this->Points.size(), 1.0);
+    core.Mesh = TriangleMesh(std::move(this->Points), std::move(this->Triangles));
+    return core;
+  }
+
+  std::size_t Size() const { return this->Points.size(); }
+
+private:
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<int> Levels;
+};
+
+/// A pair of trousers: a torso of rings of 12 vertices (levels 3-9) over two legs of 5 (levels
+/// 0-2) that share no vertex (a crotch); `holed` cuts two limbs' holes through levels 7-9 (three
+/// vertices wide, branches 1 and 2), which leave each of those slabs two arcs.
+RingCore MakeTrousers(bool holed)
+{
+  RingCoreBuilder builder;
+  std::array<int, 3> left{}, right{};
+  for (int level = 0; level < 3; ++level)
+  {
+    left[level] = builder.Ring(5, -0.5, 0.4, level);
+    right[level] = builder.Ring(5, 0.5, 0.4, level);
+    if (level > 0)
+    {
+      builder.Strip(left[level - 1], 5, left[level], 5, 0, 5);
+      builder.Strip(right[level - 1], 5, right[level], 5, 0, 5);
+    }
+  }
+  int previous = -1;
+  const int torsoStart = static_cast<int>(builder.Size());
+  for (int level = 3; level < 10; ++level)
+  {
+    const int torso = builder.Ring(12, 0.0, 1.0, level);
+    if (previous >= 0)
+    {
+      builder.Strip(previous, 12, torso, 12, 0, 12);
+    }
+    else
+    {
+      builder.Strip(left[2], 5, torso, 12, 3, 5);
+      builder.Strip(right[2], 5, torso, 12, 9, 5);
+    }
+    previous = torso;
+  }
+  std::vector<int> segmentIds(builder.Size(), 0);
+  for (int level = 7; holed && level < 10; ++level)
+  {
+    for (int j : { 11, 0, 1 })
+    {
+      segmentIds[torsoStart + 12 * (level - 3) + j] = 1;
+    }
+    for (int j : { 5, 6, 7 })
+    {
+      segmentIds[torsoStart + 12 * (level - 3) + j] = 2;
+    }
+  }
+  return builder.Finish(std::move(segmentIds));
+}
+
+/// A hand: a wrist of rings of 16 vertices (levels 3-6) over a palm of 10 (levels 1-2) that
+/// forks into two fingers of 5 (level 0), and beside the palm a thumb's stub of 5 (level 2) half
+/// the palm's girth.
+RingCore MakeHand()
+{
+  RingCoreBuilder builder;
+  const int first = builder.Ring(5, -0.8, 0.3, 0), second = builder.Ring(5, -0.2, 0.3, 0);
+  const int palmLow = builder.Ring(10, -0.5, 0.6, 1), palmHigh = builder.Ring(10, -0.5, 0.6, 2);
+  const int thumb = builder.Ring(5, 0.6, 0.3, 2);
+  builder.Strip(first, 5, palmLow, 10, 0, 5);
+  builder.Strip(second, 5, palmLow, 10, 5, 5);
+  builder.Strip(palmLow, 10, palmHigh, 10, 0, 10);
+  int previous = -1;
+  for (int level = 3; level < 7; ++level)
+  {
+    const int wrist = builder.Ring(16, 0.0, 1.2, level);
+    if (previous >= 0)
+    {
+      builder.Strip(previous, 16, wrist, 16, 0, 16);
+    }
+    else
+    {
+      builder.Strip(palmHigh, 10, wrist, 16, 4, 10);
+      builder.Strip(thumb, 5, wrist, 16, 14, 5);
+    }
+    previous = wrist;
+  }
+  return builder.Finish();
+}
+
+std::vector<int> PieceSizes(const TrunkPiecesResult& trunk, std::string& text)
+{
+  std::vector<int> sizes;
+  for (const std::vector<int>& piece : trunk.PieceVertices)
+  {
+    sizes.push_back(static_cast<int>(piece.size()));
+    text += std::to_string(piece.size()) + " ";
+  }
+  return sizes;
+}
+
+void TestTrunkPieces(testing::Checker& check)
+{
+  std::printf("Trunk pieces (a torso over two legs, slabs cut by limbs' holes, a hand)\n");
+  for (const bool holed : { false, true })
+  {
+    const RingCore trousers = MakeTrousers(holed);
+    const TrunkPiecesResult trunk = FollowTrunkPieces(trousers.Mesh, trousers.CoreVertices,
+      trousers.RingOfVertex, 10, trousers.Areas, trousers.SegmentIds);
+    std::string text;
+    const std::vector<int> sizes = PieceSizes(trunk, text);
+    std::printf("  %s: piece sizes per level %s, forks %d\n", holed ? "holed" : "whole",
+      text.c_str(), trunk.NumberOfForks);
+    const std::string name = holed ? " (holes through levels 7-9)" : "";
+    check.True("the trunk is followed" + name, trunk.Success && sizes.size() == 10);
+    if (sizes.size() != 10)
+    {
+      continue;
+    }
+    check.True("the trunk stops above the legs' fork" + name,
+      sizes[0] == 0 && sizes[1] == 0 && sizes[2] == 0 && trunk.NumberOfForks == 1);
+    const int torsoSize = holed ? 6 : 12;
+    check.True("the trunk holds the whole torso, both arcs beside a hole" + name,
+      sizes[3] == 12 && sizes[4] == 12 && sizes[5] == 12 && sizes[6] == 12 &&
+        sizes[7] == torsoSize && sizes[8] == torsoSize && sizes[9] == torsoSize);
+  }
+  // Without the second leg the first one is the trunk's continuation.
+  RingCore oneLeg = MakeTrousers(false);
+  std::vector<int> core, rings;
+  for (std::size_t k = 0; k < oneLeg.CoreVertices.size(); ++k)
+  {
+    const int v = oneLeg.CoreVertices[k];
+    const bool rightLeg = oneLeg.RingOfVertex[k] < 3 && oneLeg.Mesh.GetPoint(v).x() > 0.0;
+    oneLeg.SegmentIds[v] = rightLeg ? 1 : 0;
+    if (!rightLeg)
+    {
+      core.push_back(v);
+      rings.push_back(oneLeg.RingOfVertex[k]);
+    }
+  }
+  const TrunkPiecesResult single =
+    FollowTrunkPieces(oneLeg.Mesh, core, rings, 10, oneLeg.Areas, oneLeg.SegmentIds);
+  check.True("one leg left: the trunk runs down it",
+    single.Success && single.NumberOfForks == 0 && single.PieceVertices.size() == 10 &&
+      single.PieceVertices[0].size() == 5);
+  // The palm and the thumb's stub are a fork by their girths, but only the palm forks again.
+  const RingCore hand = MakeHand();
+  const TrunkPiecesResult palm = FollowTrunkPieces(
+    hand.Mesh, hand.CoreVertices, hand.RingOfVertex, 7, hand.Areas, hand.SegmentIds);
+  std::string text;
+  const std::vector<int> sizes = PieceSizes(palm, text);
+  std::printf("  hand: piece sizes per level %s, forks %d\n", text.c_str(), palm.NumberOfForks);
+  check.True("the trunk passes the thumb's stub down the palm to the fingers' fork",
+    palm.Success && sizes == std::vector<int>{ 0, 10, 10, 16, 16, 16, 16 } &&
+      palm.NumberOfForks == 1);
+  check.True("mismatched sizes fail",
+    !FollowTrunkPieces(oneLeg.Mesh, core, {}, 10, oneLeg.Areas, oneLeg.SegmentIds).Success);
 }
 
 void TestPrincipalAxes(testing::Checker& check)
@@ -1202,6 +1414,7 @@ int main(int argc, char* argv[])
   TestCentralRings(check);
   TestPrincipalAxes(check);
   TestCentralRingsOnStraightenedCore(check);
+  TestTrunkPieces(check);
   TestWindingNumber(check);
   TestMovePointInside(check);
   TestSlidePointInside(check);

@@ -2,5 +2,5 @@
 meshskeleton_add_core_library(Skeleton
   SOURCES
     NodeRings.cxx BranchSkeleton.cxx CentralRings.cxx PrincipalCurve.cxx InsideMesh.cxx
-    SkeletonTree.cxx SkeletonFairing.cxx SkeletonStage.cxx
+    SkeletonTree.cxx SkeletonFairing.cxx TrunkPieces.cxx SkeletonStage.cxx
   DEPENDS MeshSkeletonSegmentation)

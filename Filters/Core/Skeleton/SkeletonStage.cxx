@@ -4,6 +4,7 @@
 #include "InsideMesh.h"
 #include "Timer.h"
 #include "TriangleMesh.h"
+#include "TrunkPieces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -337,28 +338,77 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   const Eigen::Vector3d deviations = shape.Success ? shape.Deviations : centralRings.AxisDeviations;
   const bool roundCore =
     centralRings.Success && deviations(0) < parameters.RoundCoreAxisRatio * deviations(1);
-  if (centralRings.Success && centralRings.Centers.size() >= 2 && !roundCore)
+  // The rings the trunk runs through, each reduced to the trunk's piece (TrunkPieces.h); all of
+  // them, whole, when the trunk cannot be followed.
+  std::vector<Eigen::Vector3d> trunkCenters;
+  std::vector<double> trunkRadii, trunkWeights;
+  std::vector<std::vector<int>> trunkVertices; // mesh vertex ids per trunk ring
+  if (centralRings.Success && !roundCore)
   {
-    std::vector<double> weights(centralRings.VertexCounts.begin(), centralRings.VertexCounts.end());
+    const int numberOfRings = static_cast<int>(centralRings.Centers.size());
+    const TrunkPiecesResult trunk = FollowTrunkPieces(mesh, coreVertices, centralRings.RingOfVertex,
+      numberOfRings, areas, segmentation.SegmentIds, parameters.Trunk);
+    for (int ring = 0; ring < numberOfRings; ++ring)
+    {
+      std::vector<int> vertices;
+      if (trunk.Success)
+      {
+        for (int k : trunk.PieceVertices[ring])
+        {
+          vertices.push_back(coreVertices[k]);
+        }
+      }
+      else
+      {
+        for (std::size_t k = 0; k < coreVertices.size(); ++k)
+        {
+          if (centralRings.RingOfVertex[k] == ring)
+          {
+            vertices.push_back(coreVertices[k]);
+          }
+        }
+      }
+      if (vertices.empty())
+      {
+        continue;
+      }
+      Eigen::Vector3d center = Eigen::Vector3d::Zero();
+      for (int vertex : vertices)
+      {
+        center += mesh.GetPoint(vertex);
+      }
+      center /= static_cast<double>(vertices.size());
+      double radius = 0.0;
+      for (int vertex : vertices)
+      {
+        radius += (mesh.GetPoint(vertex) - center).norm();
+      }
+      trunkCenters.push_back(center);
+      trunkRadii.push_back(radius / static_cast<double>(vertices.size()));
+      trunkWeights.push_back(static_cast<double>(vertices.size()));
+      trunkVertices.push_back(std::move(vertices));
+    }
+  }
+  if (trunkCenters.size() >= 2)
+  {
     const PrincipalCurveResult curve =
-      FitPrincipalCurve(centralRings.Centers, weights, parameters.CoreCurve);
-    core.Points =
-      curve.Success && curve.Polyline.size() >= 2 ? curve.Polyline : centralRings.Centers;
-    // Each core point takes the radius and the vertices of its nearest central ring.
+      FitPrincipalCurve(trunkCenters, trunkWeights, parameters.CoreCurve);
+    core.Points = curve.Success && curve.Polyline.size() >= 2 ? curve.Polyline : trunkCenters;
+    // Each core point takes the radius and the vertices of its nearest trunk ring.
     std::vector<std::size_t> nearestRings;
     for (const Eigen::Vector3d& point : core.Points)
     {
       std::size_t nearest = 0;
-      for (std::size_t ring = 1; ring < centralRings.Centers.size(); ++ring)
+      for (std::size_t ring = 1; ring < trunkCenters.size(); ++ring)
       {
-        if ((centralRings.Centers[ring] - point).squaredNorm() <
-          (centralRings.Centers[nearest] - point).squaredNorm())
+        if ((trunkCenters[ring] - point).squaredNorm() <
+          (trunkCenters[nearest] - point).squaredNorm())
         {
           nearest = ring;
         }
       }
       nearestRings.push_back(nearest);
-      core.Radii.push_back(centralRings.Radii[nearest]);
+      core.Radii.push_back(trunkRadii[nearest]);
     }
     if (parameters.KeepInside && core.Points.size() >= 2)
     {
@@ -375,22 +425,10 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
           ++result.NumberOfPointsMovedInside;
         }
       }
-    }
-    for (std::size_t index = 0; index < core.Points.size(); ++index)
-    {
-      Eigen::Vector3d& point = core.Points[index];
-      const std::size_t nearest = nearestRings[index];
-      if (parameters.KeepInside)
+      for (std::size_t index = 0; index < core.Points.size(); ++index)
       {
-        std::vector<int> ringVertices;
-        for (std::size_t k = 0; k < coreVertices.size(); ++k)
-        {
-          if (centralRings.RingOfVertex[k] == static_cast<int>(nearest))
-          {
-            ringVertices.push_back(coreVertices[k]);
-          }
-        }
-        result.NumberOfPointsMovedInside += KeepPointInside(tester, point, ringVertices) ? 1 : 0;
+        result.NumberOfPointsMovedInside +=
+          KeepPointInside(tester, core.Points[index], trunkVertices[nearestRings[index]]) ? 1 : 0;
       }
     }
   }

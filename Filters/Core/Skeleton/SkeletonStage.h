@@ -34,6 +34,7 @@
 #include "ProminentSegmentation.h"
 #include "SkeletonFairing.h"
 #include "SkeletonTree.h"
+#include "TrunkPieces.h"
 
 #include <string>
 #include <vector>
@@ -48,6 +49,7 @@ struct SkeletonStageParameters
   NodeRingParameters NodeRings;
   BranchSkeletonParameters Branches;
   CentralRingsParameters CentralRings;
+  TrunkPiecesParameters Trunk;
   PrincipalCurveParameters CoreCurve;
   SkeletonTreeParameters Tree;
   /// Fairing of the joined tree's chains (SkeletonFairing.h): bends sharper than the part's own
