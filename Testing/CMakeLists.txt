@@ -149,6 +149,10 @@ meshskeleton_tool_test(UnsupportedFormat 1 ARGS "${_data}/cube-awkward.xyz"
   STDERR "unsupported format")
 meshskeleton_tool_test(BrokenFile 1 ARGS "${_data}/bad-index.off"
   STDERR "^mesh-skeleton: [^\n]*bad-index.off, line 9: vertex index 4 is out of range \\[0, 4\\)\\.\n$")
+# A box's branches are its corners, too thin for node rings: each is kept as a stub, not dropped.
+meshskeleton_tool_test(BoxSkeleton 0
+  ARGS "${_data}/cube-awkward.off" --json -o "${_temp}/box-skeleton.vtp" --force
+  STDOUT "\"skeleton\": true, .*\"ends\": [2-8], .*\"inside_fraction\": (1|0\\.99)")
 meshskeleton_tool_test(ReportOnlyConflicts 2
   ARGS "${_data}/cube-awkward.off" --report-only -o "${_temp}/skeleton.vtp"
   STDERR "cannot be combined")

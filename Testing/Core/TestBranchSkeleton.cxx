@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 using namespace meshskeleton;
@@ -789,6 +790,26 @@ int main()
     const BranchPolyline branch = BuildBranchSkeleton(mesh, rings);
     check.Measured("centers dropped as backtracking", branch.NumberOfBacktrackingRings == 1,
       branch.NumberOfBacktrackingRings, 1);
+  }
+
+  // A branch of the tip vertex alone has no triangle of its own: it is kept as its connecting
+  // ring's center, next to the tip, with a warning, instead of failing (a cube's corners).
+  {
+    std::printf("-- branch too thin for rings\n");
+    std::vector<int> tipOnly(mesh.GetNumberOfVertices(), 0);
+    tipOnly[tip] = 1;
+    const BranchRings rings = ComputeNodeRings(mesh, tipOnly, 1, tip, {}, NodeRingParameters());
+    const BranchPolyline branch = BuildBranchSkeleton(mesh, rings);
+    const double fromTip = branch.Points.empty()
+      ? std::numeric_limits<double>::infinity()
+      : (branch.Points.front() - mesh.GetPoint(tip)).norm();
+    std::printf("   rings %s (%s), %zu points, %.4f from the tip\n",
+      rings.Success ? "kept" : "failed", rings.Warning.c_str(), branch.Points.size(), fromTip);
+    check.True("a thin branch's rings succeed with a warning",
+      rings.Success && rings.Rings.empty() && !rings.Warning.empty());
+    check.Measured("a thin branch is one point within 0.2 radii of its tip",
+      branch.Success && branch.Points.size() == 1 && fromTip < 0.2 * CapsuleRadius, fromTip,
+      0.2 * CapsuleRadius);
   }
 
   // A hairpin: ten centers out along x, then the way back 0.3 above. The first step back turns

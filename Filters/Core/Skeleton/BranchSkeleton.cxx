@@ -297,7 +297,7 @@ BranchPolyline BuildBranchSkeleton(const TriangleMesh& mesh, const BranchRings& 
   {
     result.DirectionAgreement = span.normalized().dot(result.Direction);
   }
-  if (result.Points.size() < 2)
+  if (result.Points.size() < 2 && !rings.Rings.empty()) // ComputeNodeRings said why it has none
   {
     result.Warning += "no valid node ring: the branch is its loop center only";
   }

@@ -706,9 +706,16 @@ BranchRings ComputeNodeRings(const TriangleMesh& mesh, const std::vector<int>& s
   // sp(v): geodesics restricted to S_i, on the sub-mesh of its triangles.
   const BranchSubMesh sub = BuildBranchSubMesh(mesh, segmentIds, segmentId);
   const int localFeature = sub.FromOriginal[featurePoint];
+  // A branch too thin for rings (PF_i on no triangle of the branch: a strip of vertices along
+  // the core, as on a cube's corners) is kept as its connecting ring's center, a stub the tree
+  // joins to the core, rather than dropped: a mesh made only of such branches (a box) still has
+  // a skeleton.
   if (localFeature < 0)
   {
-    result.Error = "feature point has no triangle inside the branch";
+    result.RingSource = featurePoint;
+    result.Warning =
+      "its feature point has no triangle inside the branch: the branch is its loop center only";
+    result.Success = true;
     return result;
   }
   std::unique_ptr<GeodesicSolver> solver =
