@@ -101,8 +101,8 @@ int vtkMeshSkeleton::RequestData(
   if (openLoops && openLoops->GetNumberOfTuples() > 0 && openLoops->GetTuple1(0) > 0)
   {
     vtkWarningMacro(<< "The mesh has " << static_cast<vtkIdType>(openLoops->GetTuple1(0))
-                    << " boundary loop(s) left open (too large to fill, or not repaired): the "
-                       "skeleton is meant for closed surfaces.");
+                    << " boundary loop(s) left open (too large to fill and not a planar cut, or "
+                       "not repaired): the skeleton is meant for closed surfaces.");
   }
   auto* repairDone = vtkStringArray::SafeDownCast(preparationReport->GetAbstractArray("Repair"));
   const bool repaired =

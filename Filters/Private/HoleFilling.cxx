@@ -12,6 +12,8 @@
 #include "vtkPolyData.h"
 #include "vtkStaticPointLocator.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -41,7 +43,7 @@ vtkSmartPointer<vtkCellArray> CellRange(vtkCellArray* cells, vtkIdType first, vt
 } // namespace
 
 vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* prepared, const TriangleMesh& mesh,
-  const std::vector<BoundaryLoop>& holes, double patchEdgeLength)
+  const std::vector<BoundaryLoop>& holes, double patchEdgeLength, const std::vector<char>& flatLids)
 {
   const HolePatches fans = MakeHolePatches(mesh, holes);
   vtkNew<vtkPoints> fanPoints;
@@ -102,7 +104,36 @@ vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* prepared, const TriangleMesh
   result->SetPoints(allPoints);
   result->SetPolys(triangles);
 
-  // Fair the new vertices: the split fan becomes a smooth cap continuing the surface.
+  // Fair the new vertices: the split fan becomes a smooth cap continuing the surface. A planar
+  // cut's lid stays flat: its new vertices lie in its rim's plane, within its bounds, and are
+  // held like the mesh (a box's missing face is a face, not a dome).
+  struct FlatLid
+  {
+    RimPlane Plane;
+    Eigen::AlignedBox3d Bounds; // the rim's, grown by Margin
+    double Margin = 0.0;
+  };
+  std::vector<FlatLid> lids;
+  for (std::size_t h = 0; h < holes.size() && h < flatLids.size(); ++h)
+  {
+    if (flatLids[h])
+    {
+      FlatLid lid{ FitRimPlane(mesh, holes[h]), holes[h].Bounds, 0.0 };
+      lid.Margin = 1e-6 * holes[h].Bounds.diagonal().norm() + lid.Plane.Deviation;
+      lid.Bounds.extend(lid.Bounds.min() - Eigen::Vector3d::Constant(lid.Margin));
+      lid.Bounds.extend(lid.Bounds.max() + Eigen::Vector3d::Constant(lid.Margin));
+      lids.push_back(lid);
+    }
+  }
+  auto onFlatLid = [&lids](const Eigen::Vector3d& p)
+  {
+    return std::any_of(lids.begin(), lids.end(),
+      [&p](const FlatLid& lid)
+      {
+        return lid.Bounds.contains(p) &&
+          std::abs(lid.Plane.Normal.dot(p - lid.Plane.Center)) <= lid.Margin;
+      });
+  };
   TriangleMesh filled;
   std::string error;
   if (allPoints->GetNumberOfPoints() > points->GetNumberOfPoints() &&
@@ -112,7 +143,7 @@ vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* prepared, const TriangleMesh
     for (int v = static_cast<int>(points->GetNumberOfPoints()); v < filled.GetNumberOfVertices();
          ++v)
     {
-      free[v] = 1;
+      free[v] = onFlatLid(filled.GetPoint(v)) ? 0 : 1;
     }
     const std::vector<Eigen::Vector3d> relaxed = FairPatchVertices(filled, free);
     for (int v = static_cast<int>(points->GetNumberOfPoints()); v < filled.GetNumberOfVertices();

@@ -23,9 +23,11 @@ namespace meshskeleton
 /// `prepared` (triangles; `mesh` is the same as the cores' mesh) with `holes` closed
 /// (MakeHolePatches); the patch triangles are split down to `patchEdgeLength` (the loops' own
 /// edges are not, as they are at most that long) and their new vertices faired, the mesh around
-/// held fixed. The points of `prepared` keep their ids; new ones follow.
+/// held fixed; the holes marked in `flatLids` (parallel to `holes`; may be empty) keep flat lids.
+/// The points of `prepared` keep their ids; new ones follow.
 vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* prepared, const TriangleMesh& mesh,
-  const std::vector<BoundaryLoop>& holes, double patchEdgeLength);
+  const std::vector<BoundaryLoop>& holes, double patchEdgeLength,
+  const std::vector<char>& flatLids = {});
 
 } // namespace meshskeleton
 

@@ -76,7 +76,7 @@ SurfaceRepairResult RepairPreparedSurface(vtkPolyData* prepared, const TriangleM
   vtkSmartPointer<vtkPolyData> surface = prepared;
   if (plan.FillHoles)
   {
-    surface = FillHoles(surface, mesh, plan.HolesToFill, plan.PatchEdgeLength);
+    surface = FillHoles(surface, mesh, plan.HolesToFill, plan.PatchEdgeLength, plan.FlatLids);
   }
   if (plan.Refine)
   {

@@ -2,13 +2,15 @@
 // The preparation's repair stage through vtkMeshSkeleton, on generated meshes (RepairShapes.h):
 // soups of 8-vertex boxes are wrapped into one tree per touching group with one end per limb;
 // holes cut into a closed shape are filled and give its ends and skeleton; a low-poly shape is
-// refined and gives one end per limb; a sphere whose holes touch at a vertex is closed at any
-// scale and gives one node; a closed, fine mesh is left as it is (a check, no remesh);
-// the segmentation lands on the input's own points and cells.
+// refined and gives one end per limb; an open box is closed by a flat lid, a sheet left open; a
+// sphere whose holes touch at a vertex is closed at any scale and gives one node; a closed, fine
+// mesh is left as it is (a check, no remesh); the segmentation lands on the input's own points and
+// cells.
 #include "ArticulatedShapes.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "RepairShapes.h"
 #include "SkeletonMetrics.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -17,12 +19,14 @@
 #include "vtkMeshSkeleton.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -67,6 +71,30 @@ Run Skeletonize(vtkPolyData* mesh, int repair = vtkMeshPreparation::REPAIR_AUTO)
   }
   run.Ends = CountPointsWithValue(skeleton, "NodeType", 1);
   return run;
+}
+
+/// A unit box of 8 vertices whose top face is missing (`withWalls`), or that top face alone, a
+/// flat sheet.
+vtkSmartPointer<vtkPolyData> MakeOpenBox(bool withWalls)
+{
+  vtkNew<vtkPoints> points;
+  for (int k = 0; k < 8; ++k)
+  {
+    points->InsertNextPoint(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+  }
+  // Outward-wound faces; the top (z = 1) is 4 5 7 6.
+  const std::vector<std::array<vtkIdType, 3>> walls{ { 0, 2, 3 }, { 0, 3, 1 }, { 0, 1, 5 },
+    { 0, 5, 4 }, { 1, 3, 7 }, { 1, 7, 5 }, { 3, 2, 6 }, { 3, 6, 7 }, { 2, 0, 4 }, { 2, 4, 6 } };
+  const std::vector<std::array<vtkIdType, 3>> top{ { 4, 5, 7 }, { 4, 7, 6 } };
+  vtkNew<vtkCellArray> triangles;
+  for (const auto& triangle : withWalls ? walls : top)
+  {
+    triangles->InsertNextCell(3, triangle.data());
+  }
+  auto box = vtkSmartPointer<vtkPolyData>::New();
+  box->SetPoints(points);
+  box->SetPolys(triangles);
+  return box;
 }
 
 double Diagonal(vtkPolyData* mesh)
@@ -282,6 +310,35 @@ int TestMeshRepair(int, char*[])
         offset <= 0.1 * radius, offset / radius, 0.1);
     }
     CheckOnInput(check, "pinched holes", run.Filter, pinched);
+  }
+
+  // A box with a missing face: its rim spans the part, but it is planar and the box lies on one
+  // side of it, so it is a cut, closed by a flat lid (no dome above z = 1), and the closed box is
+  // refined and skeletonized. The face alone is a sheet, whose rim lies in its own plane: left.
+  {
+    vtkSmartPointer<vtkPolyData> box = MakeOpenBox(true);
+    vtkNew<vtkMeshPreparation> preparation;
+    preparation->SetInputData(box);
+    preparation->SetRepair(vtkMeshPreparation::REPAIR_AUTO);
+    preparation->Update();
+    check.True("open box, Auto: filled and refined",
+      std::string(preparation->GetRepairDescription()) == "fill-holes+refine",
+      preparation->GetRepairDescription());
+    check.Equal("open box, Auto: none left open", preparation->GetNumberOfOpenBoundaryLoops(), 0);
+    double bounds[6];
+    preparation->GetOutput()->GetBounds(bounds);
+    check.Measured("open box, Auto: a flat lid (height above the rim)", bounds[5] <= 1.0 + 1e-9,
+      bounds[5] - 1.0, 1e-9);
+    const Run run = Skeletonize(box);
+    check.True("open box, Auto: a skeleton",
+      run.Filter->GetNumberOfSkeletonComponents() == 1 && run.Ends >= 2, std::to_string(run.Ends));
+    check.Measured("open box, Auto: inside the box", run.Filter->GetInsideFraction() >= 0.98,
+      run.Filter->GetInsideFraction(), 0.98);
+    vtkNew<vtkMeshPreparation> sheet;
+    sheet->SetInputData(MakeOpenBox(false));
+    sheet->SetRepair(vtkMeshPreparation::REPAIR_AUTO);
+    sheet->Update();
+    check.Equal("flat sheet, Auto: its rim left open", sheet->GetNumberOfOpenBoundaryLoops(), 1);
   }
 
   // Low-poly: the star decimated to 100-200 vertices.

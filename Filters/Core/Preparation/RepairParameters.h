@@ -27,6 +27,13 @@ struct RepairParameters
   /// fraction of its component's: the mouth of a scan or a cut-off limb tip, not the rim of a
   /// sheet (whose loop spans the sheet).
   double MaximumHoleFraction = 0.35;
+  /// A larger loop is still a hole when it is a planar cut: its vertices lie within
+  /// PlanarRimTolerance of its diagonal from their plane, and its part lies on one side of that
+  /// plane, rising at least PlanarCutDepth of the loop's diagonal out of it (a box's missing
+  /// face, a scan cut flat at its base, an open cup). A flat sheet's rim lies in the sheet's own
+  /// plane, and a face patch's rim is not planar. Such a hole gets a flat lid, not a faired cap.
+  double PlanarRimTolerance = 0.01;
+  double PlanarCutDepth = 0.1;
   /// A closed part with fewer vertices is low-poly: too few samples for geodesics that separate
   /// its limbs (a 93-vertex bird loses its wings). Below the smallest fine meshes of the
   /// benchmarks (a 620-vertex cactus), so that they are left alone.

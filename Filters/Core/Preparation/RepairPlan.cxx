@@ -3,6 +3,7 @@
 
 #include "DisjointSets.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -112,6 +113,63 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const Mesh
     }
   }
   return loops;
+}
+
+RimPlane FitRimPlane(const TriangleMesh& mesh, const BoundaryLoop& loop)
+{
+  RimPlane plane;
+  if (loop.Vertices.empty())
+  {
+    return plane;
+  }
+  for (int v : loop.Vertices)
+  {
+    plane.Center += mesh.GetPoint(v);
+  }
+  plane.Center /= static_cast<double>(loop.Vertices.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (int v : loop.Vertices)
+  {
+    const Eigen::Vector3d d = mesh.GetPoint(v) - plane.Center;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  plane.Normal = solver.eigenvectors().col(0); // eigenvalues ascending: the least spread
+  for (int v : loop.Vertices)
+  {
+    plane.Deviation =
+      std::max(plane.Deviation, std::abs(plane.Normal.dot(mesh.GetPoint(v) - plane.Center)));
+  }
+  return plane;
+}
+
+bool IsPlanarCut(const TriangleMesh& mesh, const MeshTopology& topology, const BoundaryLoop& loop,
+  const RepairParameters& parameters)
+{
+  const double size = loop.Bounds.diagonal().norm();
+  if (loop.Vertices.size() < 3 || !(size > 0.0))
+  {
+    return false;
+  }
+  const RimPlane plane = FitRimPlane(mesh, loop);
+  const double tolerance = parameters.PlanarRimTolerance * size;
+  if (plane.Deviation > tolerance)
+  {
+    return false;
+  }
+  double above = 0.0;
+  double below = 0.0;
+  for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+  {
+    if (topology.ComponentOfVertex[v] == loop.Part)
+    {
+      const double height = plane.Normal.dot(mesh.GetPoint(v) - plane.Center);
+      above = std::max(above, height);
+      below = std::max(below, -height);
+    }
+  }
+  return std::min(above, below) <= tolerance &&
+    std::max(above, below) >= parameters.PlanarCutDepth * size;
 }
 
 HolePatches MakeHolePatches(const TriangleMesh& mesh, const std::vector<BoundaryLoop>& loops)
@@ -251,15 +309,19 @@ RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
     return plan;
   }
 
-  // Holes: loops small against their part; a part all of whose loops are holes gets closed.
+  // Holes: loops small against their part, or planar cuts; a part all of whose loops are holes
+  // gets closed.
   std::vector<int> openLoops(parts.size(), 0);
   for (const BoundaryLoop& loop : loops)
   {
     const double partDiagonal = parts[loop.Part].Bounds.diagonal().norm();
     const double loopDiagonal = loop.Bounds.diagonal().norm();
-    if (loop.Vertices.size() >= 3 && loopDiagonal <= parameters.MaximumHoleFraction * partDiagonal)
+    const bool small =
+      loop.Vertices.size() >= 3 && loopDiagonal <= parameters.MaximumHoleFraction * partDiagonal;
+    if (small || IsPlanarCut(mesh, topology, loop, parameters))
     {
       plan.HolesToFill.push_back(loop);
+      plan.FlatLids.push_back(small ? 0 : 1);
       plan.PatchEdgeLength = std::max(plan.PatchEdgeLength, loop.LongestEdge);
     }
     else

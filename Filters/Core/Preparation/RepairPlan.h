@@ -48,6 +48,20 @@ struct BoundaryLoop
 
 std::vector<BoundaryLoop> FindBoundaryLoops(const TriangleMesh& mesh, const MeshTopology& topology);
 
+/// The least-squares plane of a loop's vertices and their largest distance from it.
+struct RimPlane
+{
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d Normal = Eigen::Vector3d::UnitZ();
+  double Deviation = 0.0;
+};
+
+RimPlane FitRimPlane(const TriangleMesh& mesh, const BoundaryLoop& loop);
+
+/// Whether `loop` is a planar cut of its part (see RepairParameters::PlanarRimTolerance).
+bool IsPlanarCut(const TriangleMesh& mesh, const MeshTopology& topology, const BoundaryLoop& loop,
+  const RepairParameters& parameters);
+
 /// A patch for each of `loops`: a vertex at the loop's centroid and a fan of triangles, wound
 /// as the mesh's, joining it to the loop's edges.
 struct HolePatches
@@ -70,6 +84,9 @@ struct RepairPlan
   bool Refine = false;
   /// FillHoles: the loops to close and the edge length their patches are refined to.
   std::vector<BoundaryLoop> HolesToFill;
+  /// Parallel to HolesToFill: 1 for a planar cut larger than MaximumHoleFraction, which gets a
+  /// flat lid.
+  std::vector<char> FlatLids;
   double PatchEdgeLength = 0.0;
   /// Refine: the low-poly parts (1 per part to refine) and the edge length they are split down
   /// to.
@@ -85,7 +102,8 @@ struct RepairPlan
 /**
  * The repair of `mesh` under `parameters.Mode`. Wrap (Auto: when the mesh has non-manifold edges
  * or `partsTouch`, parts that touch or overlap) replaces the whole mesh, so nothing else is
- * done; otherwise holes no larger than MaximumHoleFraction of their part are filled (FillHoles,
+ * done; otherwise holes no larger than MaximumHoleFraction of their part, and planar cuts, are
+ * filled (FillHoles,
  * Auto) and, in Auto, closed parts with fewer than MinimumPartVertices vertices (counting those
  * closed by the filling) are refined.
  */
