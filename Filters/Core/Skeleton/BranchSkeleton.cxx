@@ -6,8 +6,10 @@
 #include "TriangleMesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace meshskeleton
 {
@@ -68,6 +70,121 @@ void SmoothPolyline(std::vector<Eigen::Vector3d>& points, std::vector<double>& v
   }
 }
 
+namespace
+{
+
+/// The vertices of a mesh bucketed in the cells of a uniform grid over a box: the vertices within
+/// a ball are then read from the cells the ball overlaps rather than from the whole mesh.
+class VertexGrid
+{
+public:
+  /// Buckets the vertices of `mesh` inside [lower, upper] (the others are never looked up) in
+  /// cubic cells of side `cellSize` (> 0), each cell's vertices in increasing index order.
+  VertexGrid(const TriangleMesh& mesh, const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
+    double cellSize)
+    : Lower(lower)
+  {
+    // At most a few cells per vertex: a tiny radius on a large box would otherwise allocate a
+    // huge, empty grid.
+    const double maximumCells = 4.0 * std::max(1, mesh.GetNumberOfVertices());
+    const Eigen::Vector3d extent = upper - lower;
+    double size = cellSize;
+    for (;;)
+    {
+      double cells = 1.0;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        cells *= std::max(1.0, std::ceil(extent[axis] / size));
+      }
+      if (cells <= maximumCells)
+      {
+        break;
+      }
+      size *= 2.0;
+    }
+    this->CellSize = size;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      this->Dimensions[axis] = static_cast<int>(std::max(1.0, std::ceil(extent[axis] / size)));
+    }
+    const std::size_t numberOfCells =
+      static_cast<std::size_t>(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
+    std::vector<int> cellOfVertex(mesh.GetNumberOfVertices(), -1);
+    this->CellStart.assign(numberOfCells + 1, 0);
+    for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+    {
+      const Eigen::Vector3d& p = mesh.GetPoint(v);
+      if ((p.array() < lower.array()).any() || (p.array() > upper.array()).any())
+      {
+        continue;
+      }
+      cellOfVertex[v] = static_cast<int>(this->CellIndex(this->Cell(p)));
+      ++this->CellStart[cellOfVertex[v] + 1];
+    }
+    for (std::size_t cell = 0; cell < numberOfCells; ++cell)
+    {
+      this->CellStart[cell + 1] += this->CellStart[cell];
+    }
+    this->CellVertices.resize(this->CellStart.back());
+    std::vector<int> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
+    for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+    {
+      if (cellOfVertex[v] >= 0)
+      {
+        this->CellVertices[cursor[cellOfVertex[v]]++] = v;
+      }
+    }
+  }
+
+  /// Calls `visit(v)` for every bucketed vertex in the cells that [lower, upper] overlaps.
+  template <typename Visit>
+  void ForEachInBox(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, Visit&& visit) const
+  {
+    const std::array<int, 3> first = this->Cell(lower), last = this->Cell(upper);
+    for (int z = first[2]; z <= last[2]; ++z)
+    {
+      for (int y = first[1]; y <= last[1]; ++y)
+      {
+        for (int x = first[0]; x <= last[0]; ++x)
+        {
+          const std::size_t cell = this->CellIndex({ { x, y, z } });
+          for (int k = this->CellStart[cell]; k < this->CellStart[cell + 1]; ++k)
+          {
+            visit(this->CellVertices[k]);
+          }
+        }
+      }
+    }
+  }
+
+private:
+  std::array<int, 3> Cell(const Eigen::Vector3d& p) const
+  {
+    std::array<int, 3> cell;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double index = std::floor((p[axis] - this->Lower[axis]) / this->CellSize);
+      cell[axis] = static_cast<int>(std::clamp(index, 0.0, this->Dimensions[axis] - 1.0));
+    }
+    return cell;
+  }
+
+  std::size_t CellIndex(const std::array<int, 3>& cell) const
+  {
+    return (static_cast<std::size_t>(cell[2]) * this->Dimensions[1] + cell[1]) *
+      this->Dimensions[0] +
+      cell[0];
+  }
+
+  Eigen::Vector3d Lower;
+  double CellSize = 1.0;
+  std::array<int, 3> Dimensions{ { 1, 1, 1 } };
+  std::vector<int> CellStart;
+  std::vector<int> CellVertices;
+};
+
+} // namespace
+
 int RecenterOnCrossSections(
   const TriangleMesh& mesh, std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii)
 {
@@ -77,7 +194,37 @@ int RecenterOnCrossSections(
     return 0;
   }
   const std::vector<Eigen::Vector3d> original = points;
+  // Only the mesh near each center is cut (a plane through a limb also cuts the body and other
+  // limbs): the vertices within `reach` of it, found in a grid over the balls' box instead of
+  // one pass over the mesh per point. The box and the cells looked up are a little larger than
+  // the balls, so that rounding cannot leave out a vertex that the distance test keeps.
+  constexpr double Padding = 1.001;
+  double largestReach = 0.0;
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(Infinity);
+  Eigen::Vector3d upper = Eigen::Vector3d::Constant(-Infinity);
+  for (std::size_t i = 1; i + 1 < n; ++i)
+  {
+    const double reach = 3.0 * radii[i];
+    if ((original[i + 1] - original[i - 1]).norm() <= 0.0 || !(radii[i] > 0.0))
+    {
+      continue;
+    }
+    largestReach = std::max(largestReach, reach);
+    lower = lower.cwiseMin(original[i] - Eigen::Vector3d::Constant(Padding * reach));
+    upper = upper.cwiseMax(original[i] + Eigen::Vector3d::Constant(Padding * reach));
+  }
+  // A non-finite center or radius (no such mesh is known) falls back to every vertex.
+  std::unique_ptr<VertexGrid> grid;
+  if (largestReach > 0.0 && std::isfinite(largestReach) && lower.allFinite() && upper.allFinite())
+  {
+    grid = std::make_unique<VertexGrid>(mesh, lower, upper, Padding * largestReach);
+  }
+  // field holds meaningful values only at the current ball's vertices (ball[v] == i), the only
+  // ones the contouring reads: it is given just the triangles with all three corners in the ball,
+  // in increasing order, which are those whose field is finite everywhere.
   std::vector<double> field(mesh.GetNumberOfVertices());
+  std::vector<int> ballOf(mesh.GetNumberOfVertices(), -1);
+  std::vector<int> ball, triangles;
   int moved = 0;
   for (std::size_t i = 1; i + 1 < n; ++i)
   {
@@ -88,17 +235,49 @@ int RecenterOnCrossSections(
       continue;
     }
     const Eigen::Vector3d normal = tangent.normalized();
-    // Only the mesh near the center: a plane through a limb also cuts the body and other limbs.
     const double reach = 3.0 * radius;
-    for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+    const int stamp = static_cast<int>(i);
+    ball.clear();
+    auto visit = [&](int v)
     {
       const Eigen::Vector3d offset = mesh.GetPoint(v) - original[i];
-      field[v] = offset.squaredNorm() <= reach * reach ? offset.dot(normal)
-                                                       : std::numeric_limits<double>::quiet_NaN();
+      if (offset.squaredNorm() <= reach * reach)
+      {
+        field[v] = offset.dot(normal);
+        ballOf[v] = stamp;
+        ball.push_back(v);
+      }
+    };
+    if (grid && std::isfinite(reach))
+    {
+      grid->ForEachInBox(original[i] - Eigen::Vector3d::Constant(Padding * reach),
+        original[i] + Eigen::Vector3d::Constant(Padding * reach), visit);
     }
+    else
+    {
+      for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+      {
+        visit(v);
+      }
+    }
+    triangles.clear();
+    for (const int v : ball)
+    {
+      for (const int* t = mesh.TrianglesBegin(v); t != mesh.TrianglesEnd(v); ++t)
+      {
+        const std::array<int, 3>& corners = mesh.GetTriangle(*t);
+        // Once per triangle: from its smallest corner.
+        if (v == std::min({ corners[0], corners[1], corners[2] }) && ballOf[corners[0]] == stamp &&
+          ballOf[corners[1]] == stamp && ballOf[corners[2]] == stamp)
+        {
+          triangles.push_back(*t);
+        }
+      }
+    }
+    std::sort(triangles.begin(), triangles.end());
     double bestDistance = Infinity;
     Eigen::Vector3d bestCenter = original[i];
-    for (const ContourPolyline& piece : ExtractIsoContours(mesh, field, 0.0))
+    for (const ContourPolyline& piece : ExtractIsoContours(mesh, field, 0.0, &triangles))
     {
       Eigen::Vector3d center;
       double pieceRadius = 0.0;

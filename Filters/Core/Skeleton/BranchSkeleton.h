@@ -126,7 +126,7 @@ int FindFirstSolidRing(const BranchRings& rings,
  * levels crowd around the inner crease and their centroids cut the corner. Planes across the
  * polyline's own direction cut the elbow along its bisector and bring the centers back towards
  * the axis.
- * Costs one pass over the mesh per point.
+ * Costs one pass over the mesh per polyline, and per point the part of the mesh near it.
  */
 int RecenterOnCrossSections(
   const TriangleMesh& mesh, std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii);
