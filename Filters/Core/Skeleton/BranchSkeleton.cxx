@@ -219,9 +219,9 @@ int RecenterOnCrossSections(
   {
     grid = std::make_unique<VertexGrid>(mesh, lower, upper, Padding * largestReach);
   }
-  // field holds meaningful values only at the current ball's vertices (ball[v] == i), the only
-  // ones the contouring reads: it is given just the triangles with all three corners in the ball,
-  // in increasing order, which are those whose field is finite everywhere.
+  // field holds meaningful values only at the current ball's vertices (ballOf[v] == i), the only
+  // ones the contouring reads: it is given just the triangles with all three corners in the ball
+  // (those whose field is finite everywhere) that the plane crosses, in increasing order.
   std::vector<double> field(mesh.GetNumberOfVertices());
   std::vector<int> ballOf(mesh.GetNumberOfVertices(), -1);
   std::vector<int> ball, triangles;
@@ -266,11 +266,17 @@ int RecenterOnCrossSections(
       for (const int* t = mesh.TrianglesBegin(v); t != mesh.TrianglesEnd(v); ++t)
       {
         const std::array<int, 3>& corners = mesh.GetTriangle(*t);
-        // Once per triangle: from its smallest corner.
+        // Once per triangle (from its smallest corner), and only those the plane crosses: the
+        // contouring does nothing with the others.
         if (v == std::min({ corners[0], corners[1], corners[2] }) && ballOf[corners[0]] == stamp &&
           ballOf[corners[1]] == stamp && ballOf[corners[2]] == stamp)
         {
-          triangles.push_back(*t);
+          const bool above[3] = { field[corners[0]] >= 0.0, field[corners[1]] >= 0.0,
+            field[corners[2]] >= 0.0 };
+          if (above[0] != above[1] || above[1] != above[2])
+          {
+            triangles.push_back(*t);
+          }
         }
       }
     }
