@@ -26,14 +26,16 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkSMPTools.h"
 #include "vtkStaticCleanPolyData.h"
-#include "vtkStaticPointLocator.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
@@ -237,17 +239,27 @@ vtkSmartPointer<vtkPoints> ScaledPoints(vtkPoints* points, int exponent)
 int UnitScaleExponentOf(vtkPolyData* input)
 {
   double largestMagnitude = 0.0;
-  vtkPoints* points = input->GetPoints();
-  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
-  {
-    for (const auto id : vtk::DataArrayValueRange<1>(cells->GetConnectivityArray()))
+  // Typed access (one dispatch per array, not a virtual call per corner): a large mesh's corners
+  // are read once here.
+  meshskeleton::VisitDataArray(input->GetPoints()->GetData(),
+    [&largestMagnitude, input](auto* coordinates)
     {
-      double point[3];
-      points->GetPoint(static_cast<vtkIdType>(id), point);
-      largestMagnitude =
-        std::max({ largestMagnitude, std::abs(point[0]), std::abs(point[1]), std::abs(point[2]) });
-    }
-  }
+      const auto tuples = vtk::DataArrayTupleRange<3>(coordinates);
+      for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+      {
+        meshskeleton::VisitDataArray(cells->GetConnectivityArray(),
+          [&largestMagnitude, &tuples](auto* connectivity)
+          {
+            for (const auto id : vtk::DataArrayValueRange<1>(connectivity))
+            {
+              const auto point = tuples[static_cast<vtkIdType>(id)];
+              largestMagnitude = std::max({ largestMagnitude,
+                std::abs(static_cast<double>(point[0])), std::abs(static_cast<double>(point[1])),
+                std::abs(static_cast<double>(point[2])) });
+            }
+          });
+      }
+    });
   return meshskeleton::UnitScaleExponent(largestMagnitude);
 }
 
@@ -259,9 +271,18 @@ vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
   const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
   vtkDataArray* connectivity = surface->GetPolys()->GetConnectivityArray();
   std::vector<vtkIdType> newIds(static_cast<std::size_t>(numberOfPoints), -1);
-  for (const auto id : vtk::DataArrayValueRange<1>(connectivity))
+  meshskeleton::VisitDataArray(connectivity,
+    [&newIds](auto* ids)
+    {
+      for (const auto id : vtk::DataArrayValueRange<1>(ids))
+      {
+        newIds[static_cast<std::size_t>(id)] = 0;
+      }
+    });
+  // The usual case, every point used: no copy to make.
+  if (std::find(newIds.begin(), newIds.end(), -1) == newIds.end())
   {
-    newIds[static_cast<std::size_t>(id)] = 0;
+    return surface;
   }
   vtkNew<vtkPoints> points;
   points->SetDataType(surface->GetPoints()->GetDataType());
@@ -295,36 +316,81 @@ vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
 /// Whether cleaning `surface` (triangles only, every point used) with a merge tolerance of 0 would
 /// change it: two points at the same place, or a triangle that repeats a corner (which
 /// vtkStaticCleanPolyData drops). Most meshes have neither, and the cleaning's copy of every cell
-/// and point is then avoidable; the test uses the cleaning's own criterion, the static locator's
-/// exact merge.
+/// and point is then avoidable. The test uses the cleaning's own criterion, the static locator's
+/// exact merge (two points whose coordinates, as doubles, compare equal), without building the
+/// locator: the points are sorted by a hash under which equal points hash alike, and only the
+/// points of a run of equal hashes are compared.
 bool NeedsExactCleaning(vtkPolyData* surface)
 {
   vtkCellArray* polys = surface->GetPolys();
-  vtkDataArray* connectivity = polys->GetConnectivityArray();
   if (polys->IsHomogeneous() != 3)
   {
     return true;
   }
-  const auto ids = vtk::DataArrayValueRange<1>(connectivity);
-  for (vtkIdType t = 0; 3 * t + 2 < static_cast<vtkIdType>(ids.size()); ++t)
-  {
-    const auto a = ids[3 * t], b = ids[3 * t + 1], c = ids[3 * t + 2];
-    if (a == b || b == c || c == a)
+  bool repeatedCorner = false;
+  meshskeleton::VisitDataArray(polys->GetConnectivityArray(),
+    [&repeatedCorner](auto* connectivity)
     {
-      return true;
-    }
+      const auto ids = vtk::DataArrayValueRange<1>(connectivity);
+      for (vtkIdType t = 0; 3 * t + 2 < static_cast<vtkIdType>(ids.size()); ++t)
+      {
+        const auto a = ids[3 * t], b = ids[3 * t + 1], c = ids[3 * t + 2];
+        if (a == b || b == c || c == a)
+        {
+          repeatedCorner = true;
+          return;
+        }
+      }
+    });
+  if (repeatedCorner)
+  {
+    return true;
   }
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(surface);
-  locator->BuildLocator();
-  std::vector<vtkIdType> mergeMap(static_cast<std::size_t>(surface->GetNumberOfPoints()));
-  locator->MergePoints(0.0, mergeMap.data());
-  for (vtkIdType id = 0; id < static_cast<vtkIdType>(mergeMap.size()); ++id)
-  {
-    if (mergeMap[static_cast<std::size_t>(id)] != id)
+  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
+  std::vector<std::array<double, 3>> coordinates(static_cast<std::size_t>(numberOfPoints));
+  std::vector<std::pair<std::uint64_t, vtkIdType>> keyed(static_cast<std::size_t>(numberOfPoints));
+  meshskeleton::VisitDataArray(surface->GetPoints()->GetData(),
+    [&coordinates, &keyed](auto* points)
     {
-      return true;
+      const auto tuples = vtk::DataArrayTupleRange<3>(points);
+      for (vtkIdType id = 0; id < tuples.size(); ++id)
+      {
+        std::uint64_t hash = 0;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const double value = static_cast<double>(tuples[id][axis]);
+          coordinates[static_cast<std::size_t>(id)][axis] = value;
+          // -0 compares equal to +0: both hash as +0.
+          const double normalized = value == 0.0 ? 0.0 : value;
+          std::uint64_t bits;
+          std::memcpy(&bits, &normalized, sizeof(bits));
+          hash = (hash ^ bits) * 0x9E3779B97F4A7C15ull;
+          hash ^= hash >> 29;
+        }
+        keyed[static_cast<std::size_t>(id)] = { hash, id };
+      }
+    });
+  vtkSMPTools::Sort(keyed.begin(), keyed.end());
+  for (std::size_t first = 0; first < keyed.size();)
+  {
+    std::size_t end = first + 1;
+    while (end < keyed.size() && keyed[end].first == keyed[first].first)
+    {
+      ++end;
     }
+    for (std::size_t i = first; i < end; ++i)
+    {
+      for (std::size_t j = i + 1; j < end; ++j)
+      {
+        const std::array<double, 3>& p = coordinates[static_cast<std::size_t>(keyed[i].second)];
+        const std::array<double, 3>& q = coordinates[static_cast<std::size_t>(keyed[j].second)];
+        if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
+        {
+          return true;
+        }
+      }
+    }
+    first = end;
   }
   return false;
 }
