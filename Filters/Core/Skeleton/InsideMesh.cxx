@@ -71,6 +71,42 @@ std::vector<std::array<int, 2>> CancelEdges(const std::vector<std::array<int, 2>
   return boundary;
 }
 
+/// CancelEdges of the two lists together, for two lists that CancelEdges made: each is in
+/// increasing key order (an edge repeated only with one orientation), so one merge walk gives the
+/// keys in the order the sort of their union would, and the same net edges.
+std::vector<std::array<int, 2>> CancelSortedEdges(
+  const std::vector<std::array<int, 2>>& first, const std::vector<std::array<int, 2>>& second)
+{
+  std::vector<std::array<int, 2>> boundary;
+  boundary.reserve(first.size() + second.size());
+  std::size_t i = 0, j = 0;
+  auto keyOf = [](const std::array<int, 2>& e) { return UndirectedEdgeKey(e[0], e[1]); };
+  while (i < first.size() || j < second.size())
+  {
+    const std::uint64_t key =
+      j == second.size() || (i < first.size() && keyOf(first[i]) <= keyOf(second[j]))
+      ? keyOf(first[i])
+      : keyOf(second[j]);
+    int sum = 0;
+    for (; i < first.size() && keyOf(first[i]) == key; ++i)
+    {
+      sum += first[i][0] < first[i][1] ? 1 : -1;
+    }
+    for (; j < second.size() && keyOf(second[j]) == key; ++j)
+    {
+      sum += second[j][0] < second[j][1] ? 1 : -1;
+    }
+    const int low = static_cast<int>(key >> 32);
+    const int high = static_cast<int>(key & 0xffffffffu);
+    for (int m = 0; m < std::abs(sum); ++m)
+    {
+      boundary.push_back(
+        sum > 0 ? std::array<int, 2>{ low, high } : std::array<int, 2>{ high, low });
+    }
+  }
+  return boundary;
+}
+
 } // namespace
 
 InsideMeshTester::InsideMeshTester(const TriangleMesh& mesh, const ParallelFor& parallelFor)
@@ -258,10 +294,12 @@ std::vector<InsideMeshTester::Edge> InsideMeshTester::ComputeBoundary(int index,
   {
     return std::move((*jobs)[(*nextJob)++].Boundary);
   }
-  std::vector<Edge> edges;
+  std::vector<Edge> boundary;
   const Node& node = this->Nodes[index];
   if (node.Children[0] < 0)
   {
+    std::vector<Edge> edges;
+    edges.reserve(3 * static_cast<std::size_t>(node.TriangleEnd - node.TriangleBegin));
     for (int t = node.TriangleBegin; t < node.TriangleEnd; ++t)
     {
       const auto& tri = this->Triangles[t];
@@ -269,17 +307,18 @@ std::vector<InsideMeshTester::Edge> InsideMeshTester::ComputeBoundary(int index,
       edges.push_back({ tri[1], tri[2] });
       edges.push_back({ tri[2], tri[0] });
     }
+    boundary = CancelEdges(edges);
   }
   else
   {
-    for (int child : node.Children)
-    {
-      const std::vector<Edge> boundary =
-        this->ComputeBoundary(child, kept, depth + 1, jobDepth, jobs, nextJob);
-      edges.insert(edges.end(), boundary.begin(), boundary.end());
-    }
+    // The children's boundaries are CancelEdges' own output: merged, not sorted again.
+    const int left = node.Children[0], right = node.Children[1];
+    const std::vector<Edge> first =
+      this->ComputeBoundary(left, kept, depth + 1, jobDepth, jobs, nextJob);
+    const std::vector<Edge> second =
+      this->ComputeBoundary(right, kept, depth + 1, jobDepth, jobs, nextJob);
+    boundary = CancelSortedEdges(first, second);
   }
-  std::vector<Edge> boundary = CancelEdges(edges);
   // Kept only where the fan is cheaper than the triangles themselves.
   Node& stored = this->Nodes[index];
   const std::size_t triangles = stored.TriangleEnd - stored.TriangleBegin;
