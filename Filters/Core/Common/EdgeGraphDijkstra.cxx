@@ -3,8 +3,8 @@
 
 #include "TriangleMesh.h"
 
-#include <algorithm>
 #include <functional>
+#include <queue>
 #include <utility>
 
 namespace meshskeleton
@@ -14,75 +14,7 @@ namespace
 {
 
 using Entry = std::pair<double, int>;
-
-/// A 4-ary min-heap of (distance, vertex) entries, ordered as pairs: half the depth of a binary
-/// heap, so a pop moves fewer entries through memory. The entries are distinct (a vertex is pushed
-/// again only with a strictly smaller distance), so they are popped in the one order their
-/// comparison gives, whatever the heap's shape.
-class MinimumHeap
-{
-public:
-  bool empty() const { return this->Entries.empty(); }
-  const Entry& top() const { return this->Entries.front(); }
-
-  void emplace(double distance, int vertex)
-  {
-    const Entry entry(distance, vertex);
-    std::size_t index = this->Entries.size();
-    this->Entries.push_back(entry);
-    while (index > 0)
-    {
-      const std::size_t parent = (index - 1) / Arity;
-      if (!(entry < this->Entries[parent]))
-      {
-        break;
-      }
-      this->Entries[index] = this->Entries[parent];
-      index = parent;
-    }
-    this->Entries[index] = entry;
-  }
-
-  void pop()
-  {
-    const Entry last = this->Entries.back();
-    this->Entries.pop_back();
-    const std::size_t size = this->Entries.size();
-    if (size == 0)
-    {
-      return;
-    }
-    std::size_t index = 0;
-    for (;;)
-    {
-      const std::size_t first = Arity * index + 1;
-      if (first >= size)
-      {
-        break;
-      }
-      std::size_t smallest = first;
-      const std::size_t end = std::min(first + Arity, size);
-      for (std::size_t child = first + 1; child < end; ++child)
-      {
-        if (this->Entries[child] < this->Entries[smallest])
-        {
-          smallest = child;
-        }
-      }
-      if (!(this->Entries[smallest] < last))
-      {
-        break;
-      }
-      this->Entries[index] = this->Entries[smallest];
-      index = smallest;
-    }
-    this->Entries[index] = last;
-  }
-
-private:
-  static constexpr std::size_t Arity = 4;
-  std::vector<Entry> Entries;
-};
+using MinimumHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
 
 /// The search of RunEdgeGraphDijkstra. Lean (edge lengths precomputed, no callback, no output
 /// but the distances: the Dijkstra geodesics) compiles the loop without the tests of the
