@@ -47,11 +47,17 @@ class UsageError(Exception):
 def _child_setup(memory_limit_bytes):
     """Runs in the child before mesh-skeleton starts: it dies with its rank (a killed job leaves
     no orphan writing files), and its address space is bounded when asked."""
+    rank = os.getpid()
+
     def setup():
         try:
             ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
         except (OSError, AttributeError):
             pass  # not Linux: the rank's own signal handler still ends the child
+        # A rank killed between the fork and the prctl sends no signal: the child, already
+        # reparented, must not go on (TestBatchResume saw such an orphan run its mesh for 30 s).
+        if os.getppid() != rank:
+            os._exit(1)
         if memory_limit_bytes:
             resource.setrlimit(resource.RLIMIT_AS, (memory_limit_bytes, memory_limit_bytes))
     return setup
