@@ -143,8 +143,8 @@ RimPlane FitRimPlane(const TriangleMesh& mesh, const BoundaryLoop& loop)
   return plane;
 }
 
-bool IsPlanarCut(const TriangleMesh& mesh, const MeshTopology& topology, const BoundaryLoop& loop,
-  const RepairParameters& parameters)
+bool IsPlanarCut(const TriangleMesh& mesh, const BoundaryLoop& loop,
+  const std::vector<int>& partVertices, const RepairParameters& parameters)
 {
   const double size = loop.Bounds.diagonal().norm();
   if (loop.Vertices.size() < 3 || !(size > 0.0))
@@ -159,14 +159,11 @@ bool IsPlanarCut(const TriangleMesh& mesh, const MeshTopology& topology, const B
   }
   double above = 0.0;
   double below = 0.0;
-  for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+  for (int v : partVertices)
   {
-    if (topology.ComponentOfVertex[v] == loop.Part)
-    {
-      const double height = plane.Normal.dot(mesh.GetPoint(v) - plane.Center);
-      above = std::max(above, height);
-      below = std::max(below, -height);
-    }
+    const double height = plane.Normal.dot(mesh.GetPoint(v) - plane.Center);
+    above = std::max(above, height);
+    below = std::max(below, -height);
   }
   return std::min(above, below) <= tolerance &&
     std::max(above, below) >= parameters.PlanarCutDepth * size;
@@ -312,13 +309,28 @@ RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
   // Holes: loops small against their part, or planar cuts; a part all of whose loops are holes
   // gets closed.
   std::vector<int> openLoops(parts.size(), 0);
+  // Each part's vertices, listed once for the planar-cut test: a soup of many flat open parts,
+  // each with one large planar rim, must not scan the whole mesh per rim.
+  std::vector<std::vector<int>> partVertices;
+  auto verticesOfPart = [&](int part) -> const std::vector<int>&
+  {
+    if (partVertices.empty())
+    {
+      partVertices.resize(parts.size());
+      for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+      {
+        partVertices[topology.ComponentOfVertex[v]].push_back(v);
+      }
+    }
+    return partVertices[part];
+  };
   for (const BoundaryLoop& loop : loops)
   {
     const double partDiagonal = parts[loop.Part].Bounds.diagonal().norm();
     const double loopDiagonal = loop.Bounds.diagonal().norm();
     const bool small =
       loop.Vertices.size() >= 3 && loopDiagonal <= parameters.MaximumHoleFraction * partDiagonal;
-    if (small || IsPlanarCut(mesh, topology, loop, parameters))
+    if (small || IsPlanarCut(mesh, loop, verticesOfPart(loop.Part), parameters))
     {
       plan.HolesToFill.push_back(loop);
       plan.FlatLids.push_back(small ? 0 : 1);

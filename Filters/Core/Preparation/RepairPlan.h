@@ -58,9 +58,10 @@ struct RimPlane
 
 RimPlane FitRimPlane(const TriangleMesh& mesh, const BoundaryLoop& loop);
 
-/// Whether `loop` is a planar cut of its part (see RepairParameters::PlanarRimTolerance).
-bool IsPlanarCut(const TriangleMesh& mesh, const MeshTopology& topology, const BoundaryLoop& loop,
-  const RepairParameters& parameters);
+/// Whether `loop` is a planar cut of its part, whose vertices are `partVertices` (see
+/// RepairParameters::PlanarRimTolerance).
+bool IsPlanarCut(const TriangleMesh& mesh, const BoundaryLoop& loop,
+  const std::vector<int>& partVertices, const RepairParameters& parameters);
 
 /// A patch for each of `loops`: a vertex at the loop's centroid and a fan of triangles, wound
 /// as the mesh's, joining it to the loop's edges.
