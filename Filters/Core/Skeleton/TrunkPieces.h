@@ -37,9 +37,9 @@ class TriangleMesh;
 struct TrunkPiecesParameters
 {
   /// A slab is a fork where the second largest piece touching the trunk holds at least this
-  /// fraction of the largest's area: a thigh's stub cut obliquely by its ring holds 0.39 of the
-  /// other thigh's on TOSCA michael0, a thumb's root 0.77 of the palm's on Princeton hand 185
-  /// (whether the trunk goes on past the fork is then the stubs' test).
+  /// fraction of the largest's area: below a thigh's stub cut obliquely by its ring or a thumb's
+  /// root, well under either (DESIGN.md, Skeleton/TrunkPieces.h); whether the trunk goes on past
+  /// the fork is then the stubs' test.
   double ForkAreaRatio = 0.2;
   /// Pieces with less than this fraction of their slab's area are sampling fragments, neither
   /// followed nor counted as a fork.
