@@ -1402,6 +1402,62 @@ void TestSkeletonTipCap(testing::Checker& check)
   check.True("the junction stays where it was", tree.Points[junction] == junctionBefore);
 }
 
+/// A thin part's chain (radii 0.02, as the rings of a tail give) along the middle of the C, its
+/// centers alternately 0.06 in and out of the middle circle every 2.5 degrees: the back and forth
+/// of the ring centers where a tail leaves the body. Half its radius reaches a hundredth of a
+/// spacing; the fairing's shortest reach smooths it anyway.
+void TestSkeletonThinPart(testing::Checker& check)
+{
+  std::printf("FairSkeletonTree (a zigzag of a thin part's centers along a C-shaped prism)\n");
+  const FairingScene scene;
+  const double step = 0.015 * scene.Diagonal;
+  auto makeTree = []
+  {
+    SkeletonTree tree;
+    for (double angle = 60.0; angle < 300.0 + 1e-9; angle += 2.5)
+    {
+      const int k = tree.GetNumberOfNodes();
+      const double offset = angle == 60.0 || angle > 300.0 - 1e-9 ? 0.0 : (k % 2 ? 0.06 : -0.06);
+      const double radius = 1.5 + offset;
+      tree.Points.push_back(
+        { radius * std::cos(angle * Pi / 180.0), radius * std::sin(angle * Pi / 180.0), 2.0 });
+      if (k > 0)
+      {
+        tree.Edges.push_back({ k - 1, k });
+      }
+    }
+    tree.Radii.assign(tree.Points.size(), 0.02);
+    tree.SegmentIds.assign(tree.Points.size(), 1);
+    tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
+    tree.UpdateNodeTypes();
+    return tree;
+  };
+  SkeletonTree radiiOnly = makeTree();
+  const double turnBefore = ComputeLargestTurn(WalkChain(radiiOnly, 0), step);
+  SkeletonFairingParameters noFloor;
+  noFloor.MinimumReach = 0.0;
+  FairSkeletonTree(radiiOnly, scene.Tester, scene.Diagonal, noFloor);
+  const double turnRadiiOnly = ComputeLargestTurn(WalkChain(radiiOnly, 0), step);
+  SkeletonTree tree = makeTree();
+  FairSkeletonTree(tree, scene.Tester, scene.Diagonal, SkeletonFairingParameters());
+  const std::vector<Eigen::Vector3d> path = WalkChain(tree, 0);
+  const double turnAfter = ComputeLargestTurn(path, step);
+  double largestOffAxis = 0.0;
+  for (const Eigen::Vector3d& point : path)
+  {
+    largestOffAxis = std::max(largestOffAxis, std::abs(point.head<2>().norm() - 1.5));
+  }
+  std::printf("  largest turn at steps of %.3f: %.1f before, %.1f faired at the radii only, %.1f "
+              "with the shortest reach; largest distance from the middle circle %.3f\n",
+    step, turnBefore, turnRadiiOnly, turnAfter, largestOffAxis);
+  check.True("the zigzag turns by more than 45 degrees before the fairing", turnBefore > 45.0);
+  check.True(
+    "faired at half its radius, the zigzag keeps a turn over 45 degrees", turnRadiiOnly > 45.0);
+  check.True("with the shortest reach no turn over 45 degrees", turnAfter <= 45.0);
+  check.True(
+    "the faired chain follows the middle circle (within 0.03 of r = 1.5)", largestOffAxis < 0.03);
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -1421,6 +1477,7 @@ int main(int argc, char* argv[])
   TestSkeletonFairing(check);
   TestSkeletonFolds(check);
   TestSkeletonTipCap(check);
+  TestSkeletonThinPart(check);
   std::printf("TestSkeletonCurveCores: %.2f s\n", timer.GetSeconds());
   return check.Result();
 }

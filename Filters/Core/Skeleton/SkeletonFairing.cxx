@@ -255,6 +255,7 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
   {
     return 0;
   }
+  const double shortestReach = std::max(0.0, parameters.MinimumReach) * diagonal;
   const int added = parameters.Spacing > 0.0 ? RefineEdges(tree, parameters.Spacing * diagonal) : 0;
   const int numberOfNodes = tree.GetNumberOfNodes();
   std::vector<std::vector<int>> neighbors(numberOfNodes);
@@ -326,7 +327,7 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
       stiff = false;
       for (std::size_t k = 0; k < chain.size(); ++k)
       {
-        const double reach = smoothingRadii * cappedRadii[k] / spacing;
+        const double reach = std::max(smoothingRadii * cappedRadii[k], shortestReach) / spacing;
         stiffnesses[k] = reach * reach * reach * reach;
         stiff = stiff || stiffnesses[k] > 0.0;
       }

@@ -15,10 +15,10 @@
  * edges are long cannot be rounded otherwise). The chain is then the smoothing curve through its
  * nodes, ends fixed: the minimum of sum |p_i - q_i|^2 + stiffness * sum |p_{i-1} - 2 p_i +
  * p_{i+1}|^2 (one banded system per chain), whose stiffness at each node makes it reach
- * SmoothingRadii times the node's radius along
- * the chain. Plain Laplacian iterations needed hundreds of passes, each testing every node against
- * the mesh, to smooth as far; Taubin's lambda|mu smoothing kept the zigzags, which are longer
- * than its pass band at this spacing. A node that the curve takes out of the mesh is pinned
+ * SmoothingRadii times the node's radius along the chain (at least MinimumReach of the diagonal
+ * on thin parts). Plain Laplacian iterations needed hundreds of passes, each testing every node
+ * against the mesh, to smooth as far; Taubin's lambda|mu smoothing kept the zigzags, which are
+ * longer than its pass band at this spacing. A node that the curve takes out of the mesh is pinned
  * inside, near where it was, and the pieces between pins are smoothed again.
  *
  * Near a tip the rings are sections of the part's rounded end, whose radii fall to zero; the
@@ -54,6 +54,14 @@ struct SkeletonFairingParameters
   /// unfaired figures; a whole radius removed more kinks but cut the corners of bent joints by
   /// amounts that differ between poses (DESIGN.md, Skeleton).
   double SmoothingRadii = 0.5;
+  /// However thin the part, the smoothing reaches at least this far along a chain (a fraction
+  /// of the bounding-box diagonal; 0: radii only). Where a thin part (a tail, a fin, a glasses'
+  /// frame) leaves the body, its link and its first ring centers turn back and forth within a
+  /// few hundredths of the diagonal: half the part's radius reaches a fraction of that and left
+  /// those Z-shapes whole. 1.5% is the step at which the real-mesh benchmark measures turns: a
+  /// curve is not bent sharper than the scale it is drawn at, while a thick limb's joint is
+  /// still smoothed at its own radius.
+  double MinimumReach = 0.015;
   /// A fold: the chain comes back within FoldRadii times a node's radius of that node after a
   /// path longer than FoldPathRatio times the distance (0: folds are kept). Half a radius: a
   /// limb's axis bent at a joint leaves that ball for good; only a chain that turns back inside
