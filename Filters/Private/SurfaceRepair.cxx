@@ -11,6 +11,9 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
+#include <array>
+
 namespace meshskeleton
 {
 
@@ -44,6 +47,47 @@ vtkSmartPointer<vtkPolyData> RefineParts(
   return append->GetOutput();
 }
 
+/// The triangles of `surface` on the parts too thin for the wrap's grid (`plan.ThinPartAxes`;
+/// `topology` numbers the parts of its points), one set per choice of axes to grow along.
+std::vector<ThinSurface> GetThinParts(vtkPolyData* surface, const MeshTopology& topology,
+  const RepairPlan& plan, const RepairParameters& parameters)
+{
+  std::vector<ThinSurface> thin;
+  if (parameters.ThinPartDilation <= 0 ||
+    std::all_of(plan.ThinPartAxes.begin(), plan.ThinPartAxes.end(), [](char a) { return a == 0; }))
+  {
+    return thin;
+  }
+  std::array<vtkSmartPointer<vtkCellArray>, 8> cells;
+  vtkIdType size;
+  const vtkIdType* ids;
+  vtkCellArray* polys = surface->GetPolys();
+  for (vtkIdType cell = 0; cell < polys->GetNumberOfCells(); ++cell)
+  {
+    polys->GetCellAtId(cell, size, ids);
+    const int axes = plan.ThinPartAxes[topology.ComponentOfVertex[ids[0]]];
+    if (axes != 0)
+    {
+      if (!cells[axes])
+      {
+        cells[axes] = vtkSmartPointer<vtkCellArray>::New();
+      }
+      cells[axes]->InsertNextCell(size, ids);
+    }
+  }
+  for (int axes = 1; axes < 8; ++axes)
+  {
+    if (cells[axes])
+    {
+      auto triangles = vtkSmartPointer<vtkPolyData>::New();
+      triangles->SetPoints(surface->GetPoints());
+      triangles->SetPolys(cells[axes]);
+      thin.push_back({ triangles, axes, parameters.ThinPartDilation });
+    }
+  }
+  return thin;
+}
+
 } // namespace
 
 SurfaceRepairResult RepairPreparedSurface(vtkPolyData* prepared, const TriangleMesh& mesh,
@@ -70,7 +114,8 @@ SurfaceRepairResult RepairPreparedSurface(vtkPolyData* prepared, const TriangleM
   }
   if (plan.Wrap)
   {
-    result.Repaired = WrapSurface(prepared, plan.VoxelSize, parameters.WrappedVertices);
+    result.Repaired = WrapSurface(prepared, GetThinParts(prepared, topology, plan, parameters),
+      plan.VoxelSize, parameters.WrappedVertices);
     return result;
   }
   vtkSmartPointer<vtkPolyData> surface = prepared;

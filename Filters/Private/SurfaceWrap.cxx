@@ -2,6 +2,8 @@
 #include "SurfaceWrap.h"
 
 #include "EnclosedVoxels.h"
+#include "VoxelDilation.h"
+#include "vtkDecimatePro.h"
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
@@ -9,7 +11,6 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkQuadricDecimation.h"
 #include "vtkVoxelModeller.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
@@ -33,9 +34,38 @@ constexpr double BlurVoxels = 0.6;
 constexpr int SmoothingIterations = 15;
 constexpr double SmoothingPassBand = 0.1;
 
+/// 1 for the voxels of the grid (`bounds`, `dimensions`) that the triangles of `surface` pass
+/// through, 0 elsewhere. A voxel is on the surface when a triangle's closest point to its center
+/// lies in its cube: then no 6-connected path of empty voxels crosses the surface.
+/// `relativeVoxel` is the voxel over the grid's longest side.
+std::vector<unsigned char> MarkSurfaceVoxels(vtkPolyData* surface, const double bounds[6],
+  const std::array<int, 3>& dimensions, double relativeVoxel)
+{
+  vtkNew<vtkPolyData> triangles;
+  triangles->SetPoints(surface->GetPoints());
+  triangles->SetPolys(surface->GetPolys());
+  vtkNew<vtkVoxelModeller> voxels;
+  voxels->SetInputData(triangles);
+  voxels->SetModelBounds(bounds);
+  voxels->SetSampleDimensions(dimensions[0], dimensions[1], dimensions[2]);
+  // Each triangle is tested against the voxels whose centers lie within half a voxel of its
+  // box (the criterion's reach), which keeps the test to a few voxels per small triangle.
+  voxels->SetMaximumDistance(std::min(1.0, 0.5 * relativeVoxel));
+  voxels->SetScalarTypeToUnsignedChar();
+  voxels->Update();
+  vtkDataArray* marks = voxels->GetOutput()->GetPointData()->GetScalars();
+  std::vector<unsigned char> onSurface(static_cast<std::size_t>(marks->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < marks->GetNumberOfTuples(); ++i)
+  {
+    onSurface[i] = marks->GetTuple1(i) != 0.0 ? 1 : 0;
+  }
+  return onSurface;
+}
+
 } // namespace
 
-vtkSmartPointer<vtkPolyData> WrapSurface(vtkPolyData* surface, double voxelSize, int targetVertices)
+vtkSmartPointer<vtkPolyData> WrapSurface(
+  vtkPolyData* surface, const std::vector<ThinSurface>& thin, double voxelSize, int targetVertices)
 {
   double bounds[6];
   surface->GetBounds(bounds);
@@ -51,25 +81,17 @@ vtkSmartPointer<vtkPolyData> WrapSurface(vtkPolyData* surface, double voxelSize,
   const double longest = (std::max)({ modelBounds[1] - modelBounds[0],
     modelBounds[3] - modelBounds[2], modelBounds[5] - modelBounds[4] });
 
-  // A voxel is on the surface when a triangle's closest point to its center lies in its cube:
-  // then no 6-connected path of empty voxels crosses the surface.
-  vtkNew<vtkPolyData> triangles;
-  triangles->SetPoints(surface->GetPoints());
-  triangles->SetPolys(surface->GetPolys());
-  vtkNew<vtkVoxelModeller> voxels;
-  voxels->SetInputData(triangles);
-  voxels->SetModelBounds(modelBounds);
-  voxels->SetSampleDimensions(dimensions[0], dimensions[1], dimensions[2]);
-  // Each triangle is tested against the voxels whose centers lie within half a voxel of its
-  // box (the criterion's reach), which keeps the test to a few voxels per small triangle.
-  voxels->SetMaximumDistance(std::min(1.0, 0.5 * voxelSize / longest));
-  voxels->SetScalarTypeToUnsignedChar();
-  voxels->Update();
-  vtkDataArray* marks = voxels->GetOutput()->GetPointData()->GetScalars();
-  std::vector<unsigned char> onSurface(static_cast<std::size_t>(marks->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < marks->GetNumberOfTuples(); ++i)
+  std::vector<unsigned char> onSurface =
+    MarkSurfaceVoxels(surface, modelBounds, dimensions, voxelSize / longest);
+  for (const ThinSurface& part : thin)
   {
-    onSurface[i] = marks->GetTuple1(i) != 0.0 ? 1 : 0;
+    const std::vector<unsigned char> grown = DilateVoxels(dimensions,
+      MarkSurfaceVoxels(part.Triangles, modelBounds, dimensions, voxelSize / longest),
+      part.Dilation, part.Axes);
+    for (std::size_t i = 0; i < onSurface.size(); ++i)
+    {
+      onSurface[i] = onSurface[i] | grown[i];
+    }
   }
   const std::vector<unsigned char> solid = FillEnclosedVoxels(dimensions, onSurface);
 
@@ -104,11 +126,13 @@ vtkSmartPointer<vtkPolyData> WrapSurface(vtkPolyData* surface, double voxelSize,
   }
   if (wrapped->GetNumberOfPoints() > targetVertices)
   {
-    vtkNew<vtkQuadricDecimation> decimation;
+    vtkNew<vtkDecimatePro> decimation;
     decimation->SetInputData(wrapped);
     decimation->SetTargetReduction(1.0 -
       static_cast<double>(targetVertices) / static_cast<double>(wrapped->GetNumberOfPoints()));
-    decimation->VolumePreservationOn();
+    decimation->PreserveTopologyOn();
+    decimation->SplittingOff();
+    decimation->BoundaryVertexDeletionOff();
     decimation->Update();
     wrapped = decimation->GetOutput();
   }

@@ -1,6 +1,6 @@
 """What the preparation's repair (issue 18) does, and at what cost: Auto's choice and seconds on
-generated meshes (WriteRepairShape: the box animal, two of them, the holed and low-poly stars, a
-soup of fine ellipsoids of N vertices) and on every mesh given, and the preparation's seconds
+generated meshes (WriteRepairShape: the box animal, two of them, the box insect with thin legs,
+the holed and low-poly stars, a soup of fine ellipsoids of N vertices) and on every mesh given, and the preparation's seconds
 with Repair Off and Auto on the meshes Auto leaves alone (the check must cost nothing there).
 
 usage: /usr/bin/python3 BenchmarkRepair.py BUILD [--soup-vertices N] [MESH|DIR ...]
@@ -45,7 +45,8 @@ def main():
     auto = meshskeleton.vtkMeshPreparation.REPAIR_AUTO
     with tempfile.TemporaryDirectory() as folder:
         generated = []
-        for shape, count in (("box-animal", None), ("box-herd", None), ("holed", None),
+        for shape, count in (("box-animal", None), ("box-herd", None), ("box-insect", None),
+                             ("holed", None),
                              ("low-poly", 150), ("ellipsoid-soup", options.soup_vertices)):
             path = os.path.join(folder, shape + ".off")
             command = [os.path.join(options.build, "bin", "WriteRepairShape"), shape, path]

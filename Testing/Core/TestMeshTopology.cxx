@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Checks of the preparation core (DroppedTriangles, MeshTopology, TriangleOrientation) on small
 // hand-made meshes whose topology is known: closed, toroidal, open, non-manifold, inconsistently
-// wound, in two components, inside out. The consistency step itself is vtkPolyDataNormals'
+// wound, in two components, inside out; and of the wrap's voxel work (VoxelDilation, the thin
+// parts of RepairPlan). The consistency step itself is vtkPolyDataNormals'
 // (vtkMeshPreparation), checked in TestMeshPreparation. Returns 0 when every check passes, 1
 // otherwise.
 #include "DroppedTriangles.h"
 #include "MeshSkeletonTestUtilities.h"
 #include "MeshTopology.h"
+#include "RepairPlan.h"
 #include "SyntheticMeshes.h"
 #include "TriangleMesh.h"
 #include "TriangleOrientation.h"
+#include "VoxelDilation.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -271,6 +274,58 @@ int main()
     FindDroppedTriangles(withDegenerate, 1e-12) == std::vector<char>{ 0, 1, 1, 1, 0 });
   check.True("dropped triangles: an area at the threshold dropped",
     FindDroppedTriangles(withDegenerate, 0.5) == std::vector<char>{ 1, 1, 1, 1, 1 });
+
+  // Dilation: one voxel in a 5^3 grid grown by one step along all axes is the 3^3 cube round
+  // it; along x and y only, a 3 x 3 square; at a corner, clipped by the grid.
+  {
+    const std::array<int, 3> size = { 5, 5, 5 };
+    std::vector<unsigned char> mask(125, 0);
+    mask[2 + 5 * (2 + 5 * 2)] = 1;
+    auto count = [](const std::vector<unsigned char>& v)
+    { return static_cast<int>(std::count(v.begin(), v.end(), 1)); };
+    check.Equal("dilation: a voxel grown on all axes", count(DilateVoxels(size, mask, 1)), 27);
+    check.Equal("dilation: along x and y", count(DilateVoxels(size, mask, 1, 1 | 2)), 9);
+    check.Equal("dilation: two steps", count(DilateVoxels(size, mask, 2)), 125);
+    std::vector<unsigned char> corner(125, 0);
+    corner[0] = 1;
+    check.Equal("dilation: clipped at the grid's corner", count(DilateVoxels(size, corner, 1)), 8);
+  }
+
+  // The wrap of a big box and a bar thinner than the grid can keep: the grid is set by the bar,
+  // at the cap of voxels per side, and the bar grown across (y and z), not along its x axis.
+  {
+    std::vector<Eigen::Vector3d> points;
+    Triangles triangles;
+    auto addBox = [&](const Eigen::Vector3d& low, const Eigen::Vector3d& high)
+    {
+      const int first = static_cast<int>(points.size());
+      for (int k = 0; k < 8; ++k)
+      {
+        points.emplace_back(
+          k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
+      }
+      const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+        { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+      for (const auto& q : quads)
+      {
+        triangles.push_back({ first + q[0], first + q[1], first + q[2] });
+        triangles.push_back({ first + q[0], first + q[2], first + q[3] });
+      }
+    };
+    addBox({ 0, 0, 0 }, { 4, 4, 4 });
+    addBox({ 3.9, 1.98, 1.98 }, { 10, 2.02, 2.02 }); // 0.04 thick: thickness 2 V / A = 0.02
+    const TriangleMesh soup(points, triangles);
+    const MeshTopology topology = AnalyzeMeshTopology(soup);
+    RepairParameters parameters;
+    parameters.Mode = RepairMode::Wrap;
+    const RepairPlan plan =
+      PlanRepair(soup, topology, MeasureParts(soup, topology), {}, false, parameters);
+    check.True("thin bar: wrapped at the finest grid",
+      std::abs(plan.VoxelSize - 10.0 / parameters.MaximumVoxelsPerSide) < 1e-12,
+      std::to_string(plan.VoxelSize));
+    check.True("thin bar: grown across it, the box not at all",
+      plan.ThinPartAxes == std::vector<char>{ 0, 2 | 4 }, std::to_string(plan.ThinPartAxes.size()));
+  }
 
   return check.Result();
 }

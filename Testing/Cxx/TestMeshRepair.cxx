@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The preparation's repair stage through vtkMeshSkeleton, on generated meshes (RepairShapes.h):
-// soups of 8-vertex boxes are wrapped into one tree per touching group with one end per limb;
+// soups of 8-vertex boxes are wrapped into one tree per touching group with one end per limb,
+// also an insect whose legs and antennae are one or two voxels thick;
 // holes cut into a closed shape are filled and give its ends and skeleton; a low-poly shape is
 // refined and gives one end per limb; an open box is closed by a flat lid, a sheet left open; a
 // sphere whose holes touch at a vertex is closed at any scale and gives one node; a closed, fine
@@ -186,6 +187,63 @@ void CheckOnInput(
   }
 }
 
+/// A soup of `boxes` with thin limbs whose tips are `tips`, skeletonized with Auto: wrapped into
+/// one tree with exactly one end near each tip and `ends` ends in all (-1: not counted), inside
+/// the wrap and near the union of the boxes.
+void CheckThinLimbs(Checker& check, const std::string& shape, vtkPolyData* soup,
+  const std::vector<Eigen::AlignedBox3d>& boxes, const std::vector<Eigen::Vector3d>& tips, int ends)
+{
+  const double diagonal = Diagonal(soup);
+  const Run run = Skeletonize(soup);
+  const std::string name = shape + ", Auto";
+  check.True(name + ": wrapped", run.Repair == "wrap", run.Repair);
+  check.Equal(name + ": one tree", run.Filter->GetNumberOfSkeletonComponents(), 1);
+  if (ends >= 0)
+  {
+    check.Equal(name + ": one end per limb", run.Ends, ends);
+  }
+  vtkPolyData* skeleton = run.Filter->GetOutput(0);
+  vtkDataArray* types = skeleton->GetPointData()->GetArray("NodeType");
+  auto point = [&](vtkIdType i)
+  {
+    double p[3];
+    skeleton->GetPoint(i, p);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  // Each tip has its own end, within 2% of the diagonal (the wrap rounds a thin box's tip over a
+  // voxel, 0.7% of the diagonal, and the end lies a ring or two inside).
+  int tipsWithOneEnd = 0;
+  for (const Eigen::Vector3d& tip : tips)
+  {
+    int near = 0;
+    for (vtkIdType i = 0; i < skeleton->GetNumberOfPoints(); ++i)
+    {
+      near += types->GetTuple1(i) == 1 && (point(i) - tip).norm() <= 0.02 * diagonal ? 1 : 0;
+    }
+    tipsWithOneEnd += near == 1 ? 1 : 0;
+  }
+  check.Equal(name + ": one end at each limb's tip", tipsWithOneEnd, static_cast<int>(tips.size()));
+  check.Measured(name + ": inside the wrap", run.Filter->GetInsideFraction() >= 0.98,
+    run.Filter->GetInsideFraction(), 0.98);
+  // Within 1.5% of the diagonal of a box: the wrap grows a limb thinner than a voxel by a voxel
+  // (0.7% of the diagonal) on each side, and its contour lies up to half a voxel further out, so
+  // a skeleton centered in the wrap's limb cannot be placed more finely than that.
+  int inside = 0;
+  for (vtkIdType i = 0; i < skeleton->GetNumberOfPoints(); ++i)
+  {
+    inside += std::any_of(boxes.begin(), boxes.end(),
+                [&](const Eigen::AlignedBox3d& box)
+                { return box.exteriorDistance(point(i)) <= 0.015 * diagonal; })
+      ? 1
+      : 0;
+  }
+  const double insideUnion =
+    static_cast<double>(inside) / std::max<vtkIdType>(1, skeleton->GetNumberOfPoints());
+  check.Measured(name + ": within 1.5% of the diagonal of the union of the boxes",
+    insideUnion >= 0.98, insideUnion, 0.98);
+  CheckOnInput(check, name, run.Filter, soup);
+}
+
 } // namespace
 
 int TestMeshRepair(int, char*[])
@@ -217,6 +275,16 @@ int TestMeshRepair(int, char*[])
     check.Equal("two box animals: one tree each", run.Filter->GetNumberOfSkeletonComponents(), 2);
     check.Equal("two box animals: one end per limb", run.Ends, 2 * synthetic::BoxAnimalLimbs);
   }
+
+  // Soups with legs and antennae of boxes 1-1.5% of the diagonal thick beside a big body: the
+  // insect (one to two voxels thick on the wrap's grid) and the ant (under one voxel on the
+  // grid its gaster alone would set). The wrap must keep each limb thick enough for its end, and
+  // the skeleton stay in the union of the boxes. The ant's gaster, a box far bigger than the
+  // rest, may or may not give an end of its own: only its thin limbs' ends are counted.
+  CheckThinLimbs(check, "box insect", synthetic::MakeBoxInsect(), synthetic::BoxInsectParts(),
+    synthetic::BoxInsectTips(), synthetic::BoxInsectLimbs);
+  CheckThinLimbs(check, "box ant", synthetic::MakeBoxAnt(), synthetic::BoxAntParts(),
+    synthetic::BoxAntTips(), -1);
 
   const synthetic::ArticulatedShape star = synthetic::MakeArticulatedShape(
     synthetic::MakeStarParameters(5, synthetic::LimbPose::Straight, 0.0, 4000));

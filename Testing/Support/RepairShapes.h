@@ -10,6 +10,7 @@
 #define MeshSkeleton_RepairShapes_h
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 #include <vtkSmartPointer.h>
 
@@ -26,6 +27,28 @@ namespace synthetic
 /// `copies` animals stand side by side, `gap` apart (a multiple of the body length).
 vtkSmartPointer<vtkPolyData> MakeBoxAnimal(int copies = 1, double gap = 0.5);
 constexpr int BoxAnimalLimbs = 6;
+
+/// The boxes of a six-legged insect of separate closed 8-vertex boxes: a big body, a tail box
+/// overlapping its back and a head touching its front, six legs of two boxes each (out of the
+/// body's side, then down) 1.5% of the diagonal thick and two antennae of two boxes each (up out
+/// of the head, then forward) 1% of it. The body sets a coarse wrap grid, on which the legs and
+/// antennae are about one voxel thick. Nine limbs: legs, antennae, tail; BoxInsectTips are
+/// their tips (legs, antennae, tail last).
+std::vector<Eigen::AlignedBox3d> BoxInsectParts();
+std::vector<Eigen::Vector3d> BoxInsectTips();
+constexpr int BoxInsectLimbs = 9;
+/// BoxInsectParts as one mesh, each box 8 vertices and 12 triangles.
+vtkSmartPointer<vtkPolyData> MakeBoxInsect();
+
+/// An ant of separate closed 8-vertex boxes: a gaster much bigger than the rest, overlapping the
+/// thorax, a head touching the thorax's front, six legs (out, then down) and two antennae (up,
+/// then forward) of two boxes each, all 1% of the diagonal thick. The gaster's area sets a grid
+/// on which the legs and antennae are under a voxel thick. BoxAntTips are the tips of those
+/// eight thin limbs (the gaster, a box far bigger than the thorax, may or may not give an end).
+std::vector<Eigen::AlignedBox3d> BoxAntParts();
+std::vector<Eigen::Vector3d> BoxAntTips();
+constexpr int BoxAntThinLimbs = 8;
+vtkSmartPointer<vtkPolyData> MakeBoxAnt();
 
 struct ArticulatedShape;
 

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Writes a generated mesh that needs the preparation's repair (see RepairShapes.h) as OFF, for
 // the repair's tool tests, pictures and benchmarks (generated at run time: no mesh is stored).
-// usage: WriteRepairShape box-animal|box-herd|holed|closed|low-poly|ellipsoid-soup|
-//                         pinched-holes OUT.off [N]
+// usage: WriteRepairShape box-animal|box-herd|box-insect|box-ant|holed|closed|low-poly|
+//                         ellipsoid-soup|pinched-holes OUT.off [N]
 //   box-animal      the box-built animal (11 boxes of 8 vertices)
+//   box-insect      a box-built insect whose legs and antennae are thin boxes (1-1.5% of the
+//                   diagonal)
+//   box-ant         a box-built ant with a big gaster and legs and antennae 1% of the diagonal
 //   box-herd        N box animals (default 2) side by side, apart
 //   closed, holed   the five-limbed star of WriteArticulatedShape (5 straight limbs, 4000
 //                   vertices) and the same with holes cut at its limb tips and on its body
@@ -24,8 +27,9 @@ int main(int argc, char* argv[])
   namespace synthetic = meshskeleton::synthetic;
   if (argc < 3 || argc > 4)
   {
-    std::cerr << "usage: WriteRepairShape box-animal|box-herd|holed|closed|low-poly|"
-                 "ellipsoid-soup|pinched-holes OUT.off [N]\n";
+    std::cerr
+      << "usage: WriteRepairShape box-animal|box-herd|box-insect|box-ant|holed|closed|low-poly|"
+         "ellipsoid-soup|pinched-holes OUT.off [N]\n";
     return 2;
   }
   const std::string kind = argv[1];
@@ -34,6 +38,10 @@ int main(int argc, char* argv[])
   if (kind == "box-animal" || kind == "box-herd")
   {
     mesh = synthetic::MakeBoxAnimal(kind == "box-animal" ? 1 : (count > 0 ? count : 2));
+  }
+  else if (kind == "box-insect" || kind == "box-ant")
+  {
+    mesh = kind == "box-insect" ? synthetic::MakeBoxInsect() : synthetic::MakeBoxAnt();
   }
   else if (kind == "ellipsoid-soup")
   {

@@ -3,5 +3,5 @@
 # consistent with vtkPolyDataNormals); and the repair stage's decisions and voxel and patch work.
 meshskeleton_add_core_library(Preparation
   SOURCES DroppedTriangles.cxx EnclosedVoxels.cxx MeshTopology.cxx PatchFairing.cxx
-    RepairPlan.cxx TriangleOrientation.cxx
+    RepairPlan.cxx TriangleOrientation.cxx VoxelDilation.cxx
   DEPENDS MeshSkeletonCommon)

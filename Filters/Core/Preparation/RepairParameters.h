@@ -45,7 +45,7 @@ struct RepairParameters
   /// Wrap: the voxel size is the feature size (the area-weighted lower quantile of the parts'
   /// thickness 2 V / A, about half a limb's width, see FeatureQuantile) divided by this: the
   /// thinnest limbs are four voxels across, enough to stay whole, and the contour small enough
-  /// to need little decimation (the wrap's costliest step).
+  /// to need little decimation.
   double VoxelsPerFeature = 2.0;
   /// The area fraction of the parts that may be thinner than the feature size: thin details
   /// (antennae, whiskers) do not force the grid of a whole animal.
@@ -54,7 +54,17 @@ struct RepairParameters
   /// upper bound caps time and memory; the lower one keeps a blocky part from a coarse grid.
   int MinimumVoxelsPerSide = 64;
   int MaximumVoxelsPerSide = 128;
-  /// Wrap: an iso-surface with more vertices is decimated (vtkQuadricDecimation) to this many.
+  /// Wrap: the grid is fine enough for the thinnest closed part to be ThinPartVoxels voxels thick
+  /// (thickness 2 V / A: a limb two voxels across), within MaximumVoxelsPerSide. A part still
+  /// thinner (an insect's leg or antenna beside its body, at the grid's cap) would leave a line
+  /// of single voxels that the blur before the contour removes, and its limb its end: its voxels
+  /// are grown by ThinPartDilation voxels across it (along the grid axes more than
+  /// ThinPartAxisDegrees from its long axis, so that its tips do not grow), and it stays in the
+  /// wrap, a little thicker.
+  double ThinPartVoxels = 1.0;
+  int ThinPartDilation = 1;
+  double ThinPartAxisDegrees = 30.0;
+  /// Wrap: an iso-surface with more vertices is decimated (vtkDecimatePro) to this many.
   int WrappedVertices = 12000;
   /// Parts touch when a vertex of one lies within this fraction of the diagonal of the other's
   /// surface, or an edge of one crosses the other's surface.

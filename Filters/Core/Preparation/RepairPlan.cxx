@@ -252,9 +252,10 @@ double RefinementEdgeLength(double area, int vertices)
   return 2.0 * std::sqrt(2.0 * area / (std::sqrt(3.0) * std::max(vertices, 1)));
 }
 
-/// The voxel size of the wrap: the feature size over VoxelsPerFeature, bounded by the grid's
-/// side limits. The feature size is the area-weighted FeatureQuantile of the closed parts'
-/// thickness (the whole box's when no part is closed).
+/// The voxel size of the wrap: the feature size over VoxelsPerFeature, and no more than the
+/// thinnest closed part's thickness over ThinPartVoxels, bounded by the grid's side limits. The
+/// feature size is the area-weighted FeatureQuantile of the closed parts' thickness (the whole
+/// box's when no part is closed).
 double ChooseVoxelSize(const std::vector<PartMeasures>& parts, const RepairParameters& p)
 {
   Eigen::AlignedBox3d bounds;
@@ -282,8 +283,66 @@ double ChooseVoxelSize(const std::vector<PartMeasures>& parts, const RepairParam
       break;
     }
   }
-  return std::clamp(feature / p.VoxelsPerFeature, longestSide / p.MaximumVoxelsPerSide,
-    longestSide / p.MinimumVoxelsPerSide);
+  const double thinnest = thicknessAndArea.empty() ? longestSide : thicknessAndArea.front().first;
+  return std::clamp(std::min(feature / p.VoxelsPerFeature, thinnest / p.ThinPartVoxels),
+    longestSide / p.MaximumVoxelsPerSide, longestSide / p.MinimumVoxelsPerSide);
+}
+
+/// RepairPlan::ThinPartAxes: for each closed part thinner than ThinPartVoxels voxels, the grid
+/// axes more than ThinPartAxisDegrees from its long axis (the principal direction of its
+/// vertices).
+std::vector<char> ChooseThinPartAxes(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<PartMeasures>& parts, double voxelSize, const RepairParameters& p)
+{
+  std::vector<char> axes(parts.size(), 0);
+  std::vector<int> thin;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+  {
+    const double thickness = parts[i].GetThickness();
+    if (parts[i].Closed && thickness > 0.0 && thickness < p.ThinPartVoxels * voxelSize)
+    {
+      thin.push_back(static_cast<int>(i));
+    }
+  }
+  if (thin.empty())
+  {
+    return axes;
+  }
+  // Sums of the thin parts' vertices and of their outer products, for their covariances.
+  std::vector<int> slot(parts.size(), -1);
+  for (std::size_t k = 0; k < thin.size(); ++k)
+  {
+    slot[thin[k]] = static_cast<int>(k);
+  }
+  std::vector<Eigen::Vector3d> sums(thin.size(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Matrix3d> products(thin.size(), Eigen::Matrix3d::Zero());
+  for (int v = 0; v < mesh.GetNumberOfVertices(); ++v)
+  {
+    const int k = slot[topology.ComponentOfVertex[v]];
+    if (k >= 0)
+    {
+      // Relative to the part's box center, so that the sums do not cancel far from the origin.
+      const Eigen::Vector3d d = mesh.GetPoint(v) - parts[thin[k]].Bounds.center();
+      sums[k] += d;
+      products[k] += d * d.transpose();
+    }
+  }
+  const double alongCosine = std::cos(p.ThinPartAxisDegrees * 3.14159265358979323846 / 180.0);
+  for (std::size_t k = 0; k < thin.size(); ++k)
+  {
+    const double n = parts[thin[k]].NumberOfVertices;
+    const Eigen::Vector3d mean = sums[k] / n;
+    const Eigen::Matrix3d covariance = products[k] / n - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    const Eigen::Vector3d longAxis = solver.eigenvectors().col(2); // ascending: the most spread
+    char grow = 0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      grow |= std::abs(longAxis[axis]) <= alongCosine ? static_cast<char>(1 << axis) : 0;
+    }
+    axes[thin[k]] = grow;
+  }
+  return axes;
 }
 
 } // namespace
@@ -303,6 +362,7 @@ RepairPlan PlanRepair(const TriangleMesh& mesh, const MeshTopology& topology,
   {
     plan.Wrap = true;
     plan.VoxelSize = ChooseVoxelSize(parts, parameters);
+    plan.ThinPartAxes = ChooseThinPartAxes(mesh, topology, parts, plan.VoxelSize, parameters);
     return plan;
   }
 

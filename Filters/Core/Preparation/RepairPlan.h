@@ -93,8 +93,11 @@ struct RepairPlan
   /// to.
   std::vector<char> PartsToRefine;
   double RefinedEdgeLength = 0.0;
-  /// Wrap: the voxel size of the distance volume.
+  /// Wrap: the voxel size of the distance volume, and per part the grid axes along which its
+  /// voxels are grown by ThinPartDilation (bits 1 x, 2 y, 4 z; 0 for a part the grid keeps, or
+  /// not closed).
   double VoxelSize = 0.0;
+  std::vector<char> ThinPartAxes;
   /// "none", or the steps done joined by '+': "fill-holes", "wrap", "refine".
   std::string Describe() const;
   bool IsEmpty() const { return !this->FillHoles && !this->Wrap && !this->Refine; }
