@@ -97,13 +97,6 @@ int vtkMeshSkeleton::RequestData(
   }
   // The preparation's report, in its field data (see vtkMeshPreparation).
   vtkFieldData* preparationReport = prepared->GetFieldData();
-  vtkDataArray* openLoops = preparationReport->GetArray("NumberOfOpenBoundaryLoops");
-  if (openLoops && openLoops->GetNumberOfTuples() > 0 && openLoops->GetTuple1(0) > 0)
-  {
-    vtkWarningMacro(<< "The mesh has " << static_cast<vtkIdType>(openLoops->GetTuple1(0))
-                    << " boundary loop(s) left open (too large to fill and not a planar cut, or "
-                       "not repaired): the skeleton is meant for closed surfaces.");
-  }
   auto* repairDone = vtkStringArray::SafeDownCast(preparationReport->GetAbstractArray("Repair"));
   const bool repaired =
     repairDone && repairDone->GetNumberOfValues() > 0 && repairDone->GetValue(0) != "none";
@@ -131,6 +124,19 @@ int vtkMeshSkeleton::RequestData(
   int proxyVertices = 0;
   meshskeleton::ComponentDriver driver(this, mesh);
   driver.SkipComponentsSmallerThan(this->MinimumComponentVertices, "no skeleton");
+  driver.SetOpenPatchReason(this->Repair == vtkMeshPreparation::REPAIR_OFF
+      ? "left open: Repair is Off"
+      : "its rim is neither a hole nor a planar cut, the openings the repair closes");
+  vtkDataArray* openLoops = preparationReport->GetArray("NumberOfOpenBoundaryLoops");
+  // When no component is skeletonized, the skipped ones' own warnings say what they are (a tiny
+  // open patch says so), and this one would only stand before them.
+  if (openLoops && openLoops->GetNumberOfTuples() > 0 && openLoops->GetTuple1(0) > 0 &&
+    !driver.SkipsAll())
+  {
+    vtkWarningMacro(<< "The mesh has " << static_cast<vtkIdType>(openLoops->GetTuple1(0))
+                    << " boundary loop(s) left open (too large to fill and not a planar cut, or "
+                       "not repaired): the skeleton is meant for closed surfaces.");
+  }
   // Each component's pipeline result, kept from its computation to its storing.
   struct ComponentSkeleton
   {

@@ -233,6 +233,11 @@ set_tests_properties(MeshSkeleton.Tool.RepairWrap MeshSkeleton.Tool.RepairOff
   PROPERTIES FIXTURES_REQUIRED repair-box-animal)
 set_tests_properties(MeshSkeleton.Tool.RepairFillHoles PROPERTIES FIXTURES_REQUIRED repair-holed)
 set_tests_properties(MeshSkeleton.Tool.RepairLowPoly PROPERTIES FIXTURES_REQUIRED repair-low-poly)
+# A tiny open patch (a twisted quad: its rim is not planar and spans it) has no skeleton, and the
+# one line says what it is, not only that it is small.
+file(WRITE "${_temp}/open-patch.off" "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0.5\n0 1 0\n3 0 1 2\n3 0 2 3\n")
+meshskeleton_tool_test(OpenPatch 1 ARGS "${_temp}/open-patch.off"
+  STDERR "open-patch.off: no skeleton: The mesh is an open patch of 4 vertices: a sheet, with no inside for a curve skeleton[^;]*neither a hole nor a planar cut[^;]*: no skeleton\\.")
 meshskeleton_tool_test(BadRepair 2 ARGS "${_data}/cube-awkward.off" --repair fix
   STDERR "off, fill-holes, wrap or auto")
 file(WRITE "${_temp}/existing.vtp" "keep me")

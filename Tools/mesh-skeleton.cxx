@@ -784,6 +784,8 @@ int main(int argc, char* argv[])
   {
     skeleton->SetInputConnection(0, reader->GetOutputPort());
     skeleton->SetInputConnection(1, preparation->GetOutputPort());
+    // Prepared already; the filter's Repair only says, in its warnings, what was done.
+    skeleton->SetRepair(options.Repair);
     skeleton->SetGeodesicMethod(options.GeodesicMethod);
     skeleton->SetNumberOfLandmarks(options.NumberOfLandmarks);
     skeleton->SetNumberOfNodeRings(options.NumberOfNodeRings);

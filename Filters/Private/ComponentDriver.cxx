@@ -5,8 +5,12 @@
 #include "vtkDataObject.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <mutex>
 #include <thread>
+#include <unordered_map>
 
 namespace meshskeleton
 {
@@ -53,9 +57,49 @@ bool ComponentDriver::Skip(int index) const
     return false;
   }
   const int count = static_cast<int>(this->Components.Vertices[index].size());
+  if (this->IsOpen(index))
+  {
+    // Said as what it is: a larger MinimumComponentVertices would not help, a closed surface
+    // would.
+    vtkWarningWithObjectMacro(
+      this->Filter, << (this->GetNumberOfComponents() > 1 ? "Component " + std::to_string(index)
+                                                          : std::string("The mesh"))
+                    << " is an open patch of " << count
+                    << " vertices: a sheet, with no inside for a curve skeleton to run through"
+                    << (this->OpenPatchReason.empty() ? "" : " (" + this->OpenPatchReason + ")")
+                    << ": " << this->SkipConsequence << ".");
+    return true;
+  }
   vtkWarningWithObjectMacro(this->Filter,
     << "Component " << index << " has " << count
     << " vertices, fewer than MinimumComponentVertices: " << this->SkipConsequence << ".");
+  return true;
+}
+
+bool ComponentDriver::IsOpen(int index) const
+{
+  // Only asked of skipped, small components: a map of their few edges.
+  std::unordered_map<std::uint64_t, int> uses;
+  for (const int triangle : this->Components.Triangles[index])
+  {
+    const std::array<int, 3>& corners = this->Mesh.GetTriangle(triangle);
+    for (int k = 0; k < 3; ++k)
+    {
+      ++uses[UndirectedEdgeKey(corners[k], corners[(k + 1) % 3])];
+    }
+  }
+  return std::any_of(uses.begin(), uses.end(), [](const auto& edge) { return edge.second == 1; });
+}
+
+bool ComponentDriver::SkipsAll() const
+{
+  for (int index = 0; index < this->GetNumberOfComponents(); ++index)
+  {
+    if (!this->IsTooSmall(index))
+    {
+      return false;
+    }
+  }
   return true;
 }
 

@@ -40,8 +40,14 @@ public:
 
   /// Components with fewer than `minimumVertices` vertices are skipped with the warning
   /// "Component i has n vertices, fewer than MinimumComponentVertices: <consequence>." (by
-  /// default none is).
+  /// default none is), or, when the component has a boundary (a tiny open patch, which no size
+  /// setting would give a skeleton), one that says so: "Component i (The mesh, when it is the only
+  /// one) is an open patch of n vertices, ...: <consequence>."
   void SkipComponentsSmallerThan(int minimumVertices, const std::string& consequence);
+  /// Why a skipped open patch was left open, said in its warning's parentheses (none by default).
+  void SetOpenPatchReason(const std::string& reason) { this->OpenPatchReason = reason; }
+  /// Whether every component is skipped.
+  bool SkipsAll() const;
 
   /// One component, as the body sees it.
   struct Component
@@ -98,6 +104,8 @@ private:
   bool IsTooSmall(int index) const;
   /// Whether component `index` is skipped (IsTooSmall); warns when it is.
   bool Skip(int index) const;
+  /// Whether an edge of component `index` borders one of its triangles only.
+  bool IsOpen(int index) const;
   /// Whether component `index` is the whole mesh, which is then used without a copy.
   bool IsWhole(int index) const;
   /// Component `index` as a mesh of its own.
@@ -113,6 +121,7 @@ private:
   const MeshComponents Components;
   int MinimumVertices = 0;
   std::string SkipConsequence;
+  std::string OpenPatchReason;
   int Current = 0;
   bool Aborted = false;
 };
