@@ -15,7 +15,7 @@ vtk_module_autoinit(TARGETS MeshSkeletonView MODULES VTK::RenderingOpenGL2)
 set_target_properties(MeshSkeletonView PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS MeshSkeletonView LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
-add_executable(mesh-skeleton mesh-skeleton.cxx SkeletonViewLoader.cxx)
+add_executable(mesh-skeleton mesh-skeleton.cxx HugePageRestart.cxx SkeletonViewLoader.cxx)
 target_link_libraries(mesh-skeleton PRIVATE MeshSkeleton::Filters MeshSkeletonIO VTK::IOXML
   VTK::CommonCore VTK::CommonMisc ${CMAKE_DL_LIBS})
 # Built after the picture library it loads, whose file name it is given, and the way from its

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // mesh-skeleton: reads a closed surface mesh, checks and prepares it, computes its curve skeleton
 // with vtkMeshSkeleton and writes the skeleton, the segmented mesh and a picture on request.
+#include "HugePageRestart.h"
 #include "OutputFile.h"
 #include "SkeletonViewLoader.h"
 #include "vtkDataArray.h"
@@ -39,6 +40,11 @@ constexpr int ExitSuccess = 0;
 constexpr int ExitBadInput = 1;
 constexpr int ExitUsage = 2;
 constexpr int ExitOutputFailed = 4;
+
+/// Inputs from this size on are computed in transparent huge pages (HugePageRestart.h): the
+/// restart costs the start-up once more (about 0.05 s), which a 2 MB mesh (some 25,000 vertices
+/// of OFF text) already wins back (DESIGN.md, Start-up and scaling).
+constexpr long long HugePageInputBytes = 2 << 20;
 
 /// The filters whose defaults and ranges the options take, default-constructed: every default is
 /// written once, in the core's parameters, which the filters initialize from.
@@ -700,6 +706,7 @@ int main(int argc, char* argv[])
   {
     return status;
   }
+  meshskeleton::RestartWithHugePagesIfLarge(argv, options.Input, HugePageInputBytes);
   if (options.ReportOnly &&
     !(options.SkeletonOutput.empty() && options.SegmentationOutput.empty() &&
       options.PngOutput.empty()))
