@@ -36,7 +36,7 @@ struct MeshProxy
 
 /// Per vertex of `mesh`, the proxy's source: the proxy vertex nearest to it along the mesh's
 /// edges (one multi-source Dijkstra search from the NearestMeshVertex of every proxy vertex).
-/// The pipeline runs it after the proxy's segmentation (whose matrices are freed by then).
+/// The pipeline runs it beside the proxy's segmentation, which it does not need.
 std::vector<int> FindNearestProxyVertices(const TriangleMesh& mesh, const MeshProxy& proxy);
 
 /**

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SkeletonPipeline.h"
 
+#include "Parallel.h"
 #include "Timer.h"
 #include "TriangleMesh.h"
 #include "UnitScale.h"
@@ -124,20 +125,34 @@ SkeletonPipelineResult ComputeSkeletonPipeline(const TriangleMesh& mesh,
   }
   else
   {
-    result.Segmentation = ComputeSegmentationStage(
-      proxy->Mesh, parameters.Segmentation, parallelFor, segmentationProgress);
+    // The search for each vertex's proxy vertex needs only the proxy's vertices, not its
+    // segmentation: it runs beside it, on the core that the segmentation's one-after-the-other
+    // landmark rows leave idle. Its seconds count in the proxy's although they overlap.
+    std::vector<int> nearestProxyVertex;
+    double searchSeconds = 0.0;
+    RunConcurrently({ [&]()
+                      {
+                        result.Segmentation = ComputeSegmentationStage(
+                          proxy->Mesh, parameters.Segmentation, parallelFor, segmentationProgress);
+                      },
+                      [&]()
+                      {
+                        const Timer searchTimer;
+                        nearestProxyVertex = FindNearestProxyVertices(mesh, *proxy);
+                        searchSeconds = searchTimer.GetSeconds();
+                      } },
+      parallelFor);
     result.ProxyVertices = proxy->Mesh.GetNumberOfVertices();
     // The proxy's solver and landmark rows are not needed on the mesh: freed here.
     result.Segmentation.Solver.reset();
     if (result.Segmentation.Success)
     {
       const Timer transferTimer;
-      const std::vector<int> nearestProxyVertex = FindNearestProxyVertices(mesh, *proxy);
       Eigen::MatrixX3d embedding;
       result.Segmentation.Segmentation = TransferProxySegmentation(mesh, *proxy, nearestProxyVertex,
         result.Segmentation.Segmentation, result.Segmentation.Embedding, embedding, parallelFor);
       result.Segmentation.Embedding = std::move(embedding);
-      result.ProxyTransferSeconds = transferTimer.GetSeconds();
+      result.ProxyTransferSeconds = searchSeconds + transferTimer.GetSeconds();
     }
   }
   if (!result.Segmentation.Success)
