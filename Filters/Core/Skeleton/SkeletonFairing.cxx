@@ -248,7 +248,7 @@ void WidenTipCap(const std::vector<Eigen::Vector3d>& points, std::vector<double>
 } // namespace
 
 int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double diagonal,
-  const SkeletonFairingParameters& parameters)
+  const SkeletonFairingParameters& parameters, const ParallelFor& parallelFor)
 {
   const double smoothingRadii = parameters.SmoothingRadii;
   if (smoothingRadii <= 0.0 || tree.Edges.empty())
@@ -266,7 +266,8 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
       neighbors[edge[1]].push_back(edge[0]);
     }
   }
-  for (const std::vector<int>& chain : FindChains(neighbors))
+  const std::vector<std::vector<int>> chains = FindChains(neighbors);
+  auto fairChain = [&](const std::vector<int>& chain)
   {
     std::vector<Eigen::Vector3d> points;
     double length = 0.0;
@@ -340,7 +341,7 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
     }
     if (!stiff)
     {
-      continue;
+      return;
     }
     // A node that the smoothing takes out of the mesh is pinned at the nearest inside point
     // towards where it was, and the pieces between pins are smoothed again: the curve bends
@@ -402,7 +403,15 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
         break;
       }
     }
-  }
+  };
+  RunParallelFor(parallelFor, static_cast<std::int64_t>(chains.size()),
+    [&](std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t chain = begin; chain < end; ++chain)
+      {
+        fairChain(chains[static_cast<std::size_t>(chain)]);
+      }
+    });
   tree.UpdateNodeTypes();
   return added;
 }

@@ -37,6 +37,7 @@
 #ifndef MeshSkeleton_SkeletonFairing_h
 #define MeshSkeleton_SkeletonFairing_h
 
+#include "Parallel.h"
 #include "SkeletonTree.h"
 
 namespace meshskeleton
@@ -66,9 +67,12 @@ struct SkeletonFairingParameters
 };
 
 /// Fairs `tree` in place (see the file doc); `tester` is the mesh's inside test and
-/// `diagonal` is its bounding-box diagonal. Returns the number of nodes added.
+/// `diagonal` is its bounding-box diagonal. The chains are faired concurrently through
+/// `parallelFor` (empty: the std::thread default): each moves only its own inner nodes and reads
+/// its ends, which no chain moves, so the result does not depend on the threads. Returns the
+/// number of nodes added.
 int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double diagonal,
-  const SkeletonFairingParameters& parameters);
+  const SkeletonFairingParameters& parameters, const ParallelFor& parallelFor = ParallelFor());
 
 } // namespace meshskeleton
 

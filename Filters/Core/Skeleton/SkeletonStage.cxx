@@ -457,7 +457,8 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     result.NumberOfPointsMovedInside += RepairTreeOutside(result.Tree, tester, sampleSpacing);
   }
   // Last, so that the splits of the repair are faired too; it keeps every node inside itself.
-  FairSkeletonTree(result.Tree, tester, mesh.GetBoundingBoxDiagonal(), parameters.Fairing);
+  FairSkeletonTree(
+    result.Tree, tester, mesh.GetBoundingBoxDiagonal(), parameters.Fairing, parallelFor);
   result.TreeStatistics = ComputeSkeletonTreeStatistics(result.Tree, parameters.Tree);
   const SkeletonSamples samples = ResampleSkeletonTree(result.Tree, sampleSpacing);
   if (!samples.Points.empty())
