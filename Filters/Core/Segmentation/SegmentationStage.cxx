@@ -29,9 +29,20 @@ SegmentationStageResult& Fail(SegmentationStageResult& result, const std::string
   return result;
 }
 
-/// Sets up the solver of `parameters` on `mesh` into `result`; false (with Error) on failure.
-bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& parameters,
+/// Heat's accuracy check of `result`'s solver into `result`; its seconds count in the geodesics'.
+void CheckSolver(const TriangleMesh& mesh, const SegmentationStageParameters& parameters,
   SegmentationStageResult& result)
+{
+  const Timer timer;
+  result.HeatCheck = CheckHeatAccuracy(
+    *result.Solver, mesh, parameters.MDS.RandomSeed, parameters.HeatAccuracyTolerance);
+  result.GeodesicSeconds += timer.GetSeconds();
+}
+
+/// Sets up the solver of `parameters` on `mesh` into `result`, and checks it unless `check` is
+/// false; false (with Error) on failure.
+bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& parameters,
+  SegmentationStageResult& result, bool check = true)
 {
   const Timer timer;
   result.Solver = CreateGeodesicSolver(parameters.Geodesic, mesh, parameters.GeodesicParameters);
@@ -42,9 +53,11 @@ bool SetUpSolver(const TriangleMesh& mesh, const SegmentationStageParameters& pa
         (result.Solver ? result.Solver->GetError() : std::string("method not available")));
     return false;
   }
-  result.HeatCheck = CheckHeatAccuracy(
-    *result.Solver, mesh, parameters.MDS.RandomSeed, parameters.HeatAccuracyTolerance);
-  result.GeodesicSeconds = timer.GetSeconds(); // set-up and check
+  result.GeodesicSeconds = timer.GetSeconds();
+  if (check)
+  {
+    CheckSolver(mesh, parameters, result);
+  }
   return true;
 }
 
@@ -91,7 +104,7 @@ SegmentationStageResult ComputeSegmentationStage(const TriangleMesh& mesh,
   };
 
   // Geodesics (section 3): one solver for every later distance.
-  if (!SetUpSolver(mesh, parameters, result))
+  if (!SetUpSolver(mesh, parameters, result, false))
   {
     return result;
   }
@@ -100,12 +113,21 @@ SegmentationStageResult ComputeSegmentationStage(const TriangleMesh& mesh,
     return std::move(Fail(result, "aborted"));
   }
 
-  // S -> S_MDS (section 4).
+  // S -> S_MDS (section 4). Heat's accuracy check (a fast-marching solve beside a heat solve)
+  // only gives a warning: it runs beside the landmark rows, which are computed one after the
+  // other on one core.
   const Timer timer;
-  const LandmarkMDSResult embedding = ComputeMeshEmbedding(
-    *result.Solver, mesh, parameters.MDS, parallelFor,
-    [&](double fraction) { return report(SolverShare + EmbeddingShare * fraction); },
-    [&]() { return stopped; });
+  LandmarkMDSResult embedding;
+  RunConcurrently({ [&]()
+                    {
+                      embedding = ComputeMeshEmbedding(
+                        *result.Solver, mesh, parameters.MDS, parallelFor,
+                        [&](double fraction)
+                        { return report(SolverShare + EmbeddingShare * fraction); },
+                        [&]() { return stopped; });
+                    },
+                    [&]() { CheckSolver(mesh, parameters, result); } },
+    parallelFor);
   if (stopped)
   {
     return std::move(Fail(result, "aborted"));
