@@ -203,6 +203,14 @@ add_test(NAME MeshSkeleton.Tool.BadInputs
 add_test(NAME MeshSkeleton.Tool.Prism
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPrismSkeleton.py"
     "${_tool}" "${_temp}/prism")
+# A mesh of over 2 MB restarts the tool in transparent huge pages: the same skeleton as without.
+add_test(NAME MeshSkeleton.Tool.GenerateLargeStar
+  COMMAND WriteArticulatedShape 5 joint 60 40000 "${_temp}/star5-40k.off")
+set_tests_properties(MeshSkeleton.Tool.GenerateLargeStar PROPERTIES FIXTURES_SETUP star5-40k)
+add_test(NAME MeshSkeleton.Tool.HugePageRestart
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestHugePageRestart.py"
+    "${_tool}" "${_temp}/star5-40k.off" "${_temp}/huge-page-restart")
+set_tests_properties(MeshSkeleton.Tool.HugePageRestart PROPERTIES FIXTURES_REQUIRED star5-40k)
 # A write that fails late in the run leaves none of its outputs and every existing file as it was.
 add_test(NAME MeshSkeleton.Tool.OutputsTogether
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestOutputsTogether.py"
