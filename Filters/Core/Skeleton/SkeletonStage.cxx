@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 namespace meshskeleton
 {
@@ -163,6 +162,7 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
 
   // Branch skeletons from the node rings (section 5.2).
   const Timer timer;
+  const InsideMeshTester tester(mesh, parallelFor);
   std::vector<SkeletonCurve> branchCurves;
   const int numberOfBranches = segmentation.NumberOfBranches;
   // LOOP_i of every branch in one pass over the vertices.
@@ -180,15 +180,11 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
   {
     std::vector<std::string> Warnings;
     bool Success = false;
-    /// The node rings (first step), set free once the polyline is built (second step).
-    BranchRings Rings;
-    bool HasRings = false;
     BranchPolyline Polyline;
     bool MovedRingSource = false;
     int NumberOfPointsMovedInside = 0;
   };
-  // First step, which needs no inside test: the node rings.
-  auto computeRings = [&](int branch, BranchOutcome& outcome)
+  auto computeBranch = [&](int branch, BranchOutcome& outcome)
   {
     const std::string name = "branch " + std::to_string(branch);
     const int featurePoint = branch <= static_cast<int>(segmentation.FeaturePointIds.size())
@@ -199,9 +195,9 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       outcome.Warnings.push_back(name + " has no feature point: no skeleton.");
       return;
     }
-    outcome.Rings = ComputeNodeRings(
-      mesh, segmentation.SegmentIds, branch, featurePoint, loops[branch], parameters.NodeRings);
-    const BranchRings& rings = outcome.Rings;
+    const std::vector<int>& loopVertices = loops[branch];
+    const BranchRings rings = ComputeNodeRings(
+      mesh, segmentation.SegmentIds, branch, featurePoint, loopVertices, parameters.NodeRings);
     if (!rings.Warning.empty())
     {
       outcome.Warnings.push_back(name + ": " + rings.Warning);
@@ -212,38 +208,6 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
       return;
     }
     outcome.MovedRingSource = rings.RingSource != featurePoint;
-    outcome.HasRings = true;
-  };
-  // The inside tester is built beside the branches' rings (its tree is 2.3 s of the 1.92M
-  // quadruped's stage, the rings of its few branches leave a core idle at the end).
-  std::unique_ptr<const InsideMeshTester> builtTester;
-  std::vector<BranchOutcome> outcomes(numberOfBranches);
-  RunParallelFor(parallelFor, numberOfBranches + 1,
-    [&](std::int64_t begin, std::int64_t end)
-    {
-      for (std::int64_t index = begin; index < end; ++index)
-      {
-        if (index == 0)
-        {
-          builtTester.reset(new InsideMeshTester(mesh, parallelFor));
-        }
-        else
-        {
-          computeRings(static_cast<int>(index), outcomes[index - 1]);
-        }
-      }
-    });
-  const InsideMeshTester& tester = *builtTester;
-  // Second step: the polyline through the rings, kept inside.
-  auto computeBranch = [&](int branch, BranchOutcome& outcome)
-  {
-    if (!outcome.HasRings)
-    {
-      return;
-    }
-    const std::string name = "branch " + std::to_string(branch);
-    const std::vector<int>& loopVertices = loops[branch];
-    const BranchRings& rings = outcome.Rings;
     // A branch whose tip lies in a cavity starts where its rings first enclose the solid.
     const int firstRing = parameters.KeepInside
       ? FindFirstSolidRing(
@@ -291,13 +255,13 @@ SkeletonStageResult ComputeSkeletonStage(const TriangleMesh& mesh,
     }
     outcome.Success = true;
   };
+  std::vector<BranchOutcome> outcomes(numberOfBranches);
   RunParallelFor(parallelFor, numberOfBranches,
     [&](std::int64_t begin, std::int64_t end)
     {
       for (std::int64_t index = begin; index < end; ++index)
       {
         computeBranch(static_cast<int>(index) + 1, outcomes[index]);
-        outcomes[index].Rings = BranchRings(); // not needed any more
       }
     });
   if (progress && !progress(BranchShare))
