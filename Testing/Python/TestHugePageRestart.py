@@ -14,6 +14,9 @@ import time
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
+
 
 def without_seconds(value):
     if isinstance(value, dict):
@@ -48,12 +51,8 @@ def run(tool, mesh, output, environment):
 def main():
     tool, mesh, work = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
-    failures = []
-
-    def check(name, condition, detail=""):
-        print(("ok     " if condition else "FAILED ") + name + (f" ({detail})" if detail else ""))
-        if not condition:
-            failures.append(name)
+    checks = Checks("TestHugePageRestart")
+    check = checks.check
 
     check("the mesh has over 2 MB", os.path.getsize(mesh) >= 2 << 20, str(os.path.getsize(mesh)))
     environment = {k: v for k, v in os.environ.items() if k != "GLIBC_TUNABLES"}
@@ -77,10 +76,10 @@ def main():
         print("skipped: the kernel's transparent huge pages are not set to madvise here")
     hugeReport = json.loads(out) if status == 0 else {}
     check("the same report but its seconds", without_seconds(plainReport) == without_seconds(hugeReport))
-    if not failures:
+    if not checks.failures:
         check("the same skeleton points", skeleton_points(plain) == skeleton_points(huge))
-    return 1 if failures else 0
+    checks.finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -89,55 +89,81 @@ constexpr double InsectAntenna = 0.143; // 1%
 constexpr double InsectFootY = 3.1, InsectFootZ = -2.7;
 constexpr double InsectLegX[3] = { -0.9, -0.05, 0.8 };
 constexpr double InsectAntennaY = 0.3, InsectAntennaTop = 1.4, InsectAntennaTipX = 3.0;
+
+/// The thin limbs of the box insect and the box ant: two antennae (up out of the head at x 1.7,
+/// then forward from the top of that segment) and three legs per side (an upper segment out of
+/// the body's side, sunk into it, and a lower one down from its end).
+struct BoxLimbs
+{
+  double Antenna, Leg;
+  double AntennaY, AntennaTop, AntennaTipX;
+  const double* LegX; // three
+  double LegInnerY, FootY, FootZ;
+};
+
+void AppendBoxLimbs(std::vector<Eigen::AlignedBox3d>& boxes, const BoxLimbs& limbs)
+{
+  using Point = Eigen::Vector3d;
+  const double antenna = limbs.Antenna, leg = limbs.Leg;
+  for (const double y : { -limbs.AntennaY, limbs.AntennaY })
+  {
+    const double x = 1.7;
+    boxes.emplace_back(Point(x - 0.5 * antenna, y - 0.5 * antenna, 0.3),
+      Point(x + 0.5 * antenna, y + 0.5 * antenna, limbs.AntennaTop));
+    boxes.emplace_back(Point(x - 0.5 * antenna, y - 0.5 * antenna, limbs.AntennaTop - antenna),
+      Point(limbs.AntennaTipX, y + 0.5 * antenna, limbs.AntennaTop));
+  }
+  for (const double side : { -1.0, 1.0 })
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = limbs.LegX[k];
+      const double inner = side * limbs.LegInnerY, outer = side * limbs.FootY;
+      const double knee = outer - side * leg;
+      boxes.emplace_back(Point(x - 0.5 * leg, std::min(inner, outer), -0.5 * leg),
+        Point(x + 0.5 * leg, std::max(inner, outer), 0.5 * leg));
+      boxes.emplace_back(Point(x - 0.5 * leg, std::min(knee, outer), limbs.FootZ),
+        Point(x + 0.5 * leg, std::max(knee, outer), 0.5 * leg));
+    }
+  }
+}
+
+/// The limbs' tips: per side the three feet, then the antenna's tip.
+std::vector<Eigen::Vector3d> BoxLimbTips(const BoxLimbs& limbs)
+{
+  std::vector<Eigen::Vector3d> tips;
+  for (const double side : { -1.0, 1.0 })
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      tips.emplace_back(limbs.LegX[k], side * (limbs.FootY - 0.5 * limbs.Leg), limbs.FootZ);
+    }
+    tips.emplace_back(
+      limbs.AntennaTipX, side * limbs.AntennaY, limbs.AntennaTop - 0.5 * limbs.Antenna);
+  }
+  return tips;
+}
+
+constexpr BoxLimbs InsectLimbs{ InsectAntenna, InsectLeg, InsectAntennaY, InsectAntennaTop,
+  InsectAntennaTipX, InsectLegX, 1.8, InsectFootY, InsectFootZ };
 } // namespace
 
 std::vector<Eigen::AlignedBox3d> BoxInsectParts()
 {
   using Box = Eigen::AlignedBox3d;
   using Point = Eigen::Vector3d;
-  const double leg = InsectLeg, antenna = InsectAntenna;
   std::vector<Box> boxes{
     Box(Point(-7.6, -2.0, -1.5), Point(1.0, 2.0, 2.0)),  // body
     Box(Point(-9.0, -0.3, -0.1), Point(-7.4, 0.3, 0.5)), // tail, overlapping the body's back
     Box(Point(1.0, -0.5, -0.35), Point(1.9, 0.5, 0.45)), // head, touching the body's front
   };
-  for (const double y : { -InsectAntennaY, InsectAntennaY })
-  {
-    // Antennae: up out of the head, then forward from the top of that segment.
-    const double x = 1.7;
-    boxes.emplace_back(Point(x - 0.5 * antenna, y - 0.5 * antenna, 0.3),
-      Point(x + 0.5 * antenna, y + 0.5 * antenna, InsectAntennaTop));
-    boxes.emplace_back(Point(x - 0.5 * antenna, y - 0.5 * antenna, InsectAntennaTop - antenna),
-      Point(InsectAntennaTipX, y + 0.5 * antenna, InsectAntennaTop));
-  }
-  for (const double side : { -1.0, 1.0 })
-  {
-    for (const double x : InsectLegX)
-    {
-      // The upper segment out of the body's side (sunk 0.2 into it), the lower one down from
-      // its end.
-      const double inner = side * 1.8, outer = side * InsectFootY, knee = outer - side * leg;
-      boxes.emplace_back(Point(x - 0.5 * leg, std::min(inner, outer), -0.5 * leg),
-        Point(x + 0.5 * leg, std::max(inner, outer), 0.5 * leg));
-      boxes.emplace_back(Point(x - 0.5 * leg, std::min(knee, outer), InsectFootZ),
-        Point(x + 0.5 * leg, std::max(knee, outer), 0.5 * leg));
-    }
-  }
+  AppendBoxLimbs(boxes, InsectLimbs);
   return boxes;
 }
 
 std::vector<Eigen::Vector3d> BoxInsectTips()
 {
-  std::vector<Eigen::Vector3d> tips;
-  for (const double side : { -1.0, 1.0 })
-  {
-    for (const double x : InsectLegX)
-    {
-      tips.emplace_back(x, side * (InsectFootY - 0.5 * InsectLeg), InsectFootZ);
-    }
-    tips.emplace_back(
-      InsectAntennaTipX, side * InsectAntennaY, InsectAntennaTop - 0.5 * InsectAntenna);
-  }
+  std::vector<Eigen::Vector3d> tips = BoxLimbTips(InsectLimbs);
   tips.emplace_back(-9.0, 0.0, 0.2); // the tail's
   return tips;
 }
@@ -149,6 +175,8 @@ constexpr double AntLimb = 0.148; // legs and antennae, 1% of the diagonal
 constexpr double AntFootY = 1.9, AntFootZ = -1.8;
 constexpr double AntLegX[3] = { -0.9, -0.05, 0.8 };
 constexpr double AntAntennaY = 0.3, AntAntennaTop = 1.4, AntAntennaTipX = 3.0;
+constexpr BoxLimbs AntLimbs{ AntLimb, AntLimb, AntAntennaY, AntAntennaTop, AntAntennaTipX, AntLegX,
+  0.3, AntFootY, AntFootZ };
 
 vtkSmartPointer<vtkPolyData> MakeBoxSoup(const std::vector<Eigen::AlignedBox3d>& boxes)
 {
@@ -171,46 +199,18 @@ std::vector<Eigen::AlignedBox3d> BoxAntParts()
 {
   using Box = Eigen::AlignedBox3d;
   using Point = Eigen::Vector3d;
-  const double limb = AntLimb;
   std::vector<Box> boxes{
     Box(Point(-9.4, -3.0, -2.5), Point(-1.4, 3.0, 3.0)),  // gaster, overlapping the thorax
     Box(Point(-1.6, -0.45, -0.4), Point(1.0, 0.45, 0.4)), // thorax
     Box(Point(1.0, -0.5, -0.35), Point(1.9, 0.5, 0.45)),  // head, touching the thorax's front
   };
-  for (const double y : { -AntAntennaY, AntAntennaY })
-  {
-    const double x = 1.7;
-    boxes.emplace_back(Point(x - 0.5 * limb, y - 0.5 * limb, 0.3),
-      Point(x + 0.5 * limb, y + 0.5 * limb, AntAntennaTop));
-    boxes.emplace_back(Point(x - 0.5 * limb, y - 0.5 * limb, AntAntennaTop - limb),
-      Point(AntAntennaTipX, y + 0.5 * limb, AntAntennaTop));
-  }
-  for (const double side : { -1.0, 1.0 })
-  {
-    for (const double x : AntLegX)
-    {
-      const double inner = side * 0.3, outer = side * AntFootY, knee = outer - side * limb;
-      boxes.emplace_back(Point(x - 0.5 * limb, std::min(inner, outer), -0.5 * limb),
-        Point(x + 0.5 * limb, std::max(inner, outer), 0.5 * limb));
-      boxes.emplace_back(Point(x - 0.5 * limb, std::min(knee, outer), AntFootZ),
-        Point(x + 0.5 * limb, std::max(knee, outer), 0.5 * limb));
-    }
-  }
+  AppendBoxLimbs(boxes, AntLimbs);
   return boxes;
 }
 
 std::vector<Eigen::Vector3d> BoxAntTips()
 {
-  std::vector<Eigen::Vector3d> tips;
-  for (const double side : { -1.0, 1.0 })
-  {
-    for (const double x : AntLegX)
-    {
-      tips.emplace_back(x, side * (AntFootY - 0.5 * AntLimb), AntFootZ);
-    }
-    tips.emplace_back(AntAntennaTipX, side * AntAntennaY, AntAntennaTop - 0.5 * AntLimb);
-  }
-  return tips;
+  return BoxLimbTips(AntLimbs);
 }
 
 vtkSmartPointer<vtkPolyData> MakeBoxAnt()
