@@ -1458,6 +1458,66 @@ void TestSkeletonThinPart(testing::Checker& check)
     "the faired chain follows the middle circle (within 0.03 of r = 1.5)", largestOffAxis < 0.03);
 }
 
+/// A link drawn straight across the hole of the C (a chord from 100 to 260 degrees on the middle
+/// circle, the way a finger's link runs over the web between two fingers): its middle nodes are
+/// outside. The fairing moves that run inside, to one side, and keeps the curve smooth.
+void TestSkeletonOutsideRun(testing::Checker& check)
+{
+  std::printf("FairSkeletonTree (a chain across the hole of a C-shaped prism)\n");
+  const FairingScene scene;
+  const double step = 0.015 * scene.Diagonal;
+  auto makeTree = []
+  {
+    SkeletonTree tree;
+    const Eigen::Vector3d from(
+      1.5 * std::cos(100.0 * Pi / 180.0), 1.5 * std::sin(100.0 * Pi / 180.0), 2.0);
+    const Eigen::Vector3d to(from.x(), -from.y(), 2.0);
+    for (int k = 0; k <= 20; ++k)
+    {
+      tree.Points.push_back(from + (to - from) * (k / 20.0));
+      if (k > 0)
+      {
+        tree.Edges.push_back({ k - 1, k });
+      }
+    }
+    tree.Radii.assign(tree.Points.size(), 0.5);
+    tree.SegmentIds.assign(tree.Points.size(), 1);
+    tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
+    tree.UpdateNodeTypes();
+    return tree;
+  };
+  auto countOutside = [&scene](const SkeletonTree& tree)
+  {
+    int outside = 0;
+    for (const Eigen::Vector3d& point : tree.Points)
+    {
+      outside += scene.Tester.IsInside(point) ? 0 : 1;
+    }
+    return outside;
+  };
+  SkeletonTree left = makeTree();
+  const int outsideBefore = countOutside(left);
+  SkeletonFairingParameters noBend;
+  noBend.OutsideRunOffsetRadii = 0.0;
+  FairSkeletonTree(left, scene.Tester, scene.Diagonal, noBend);
+  const int outsideWithout = countOutside(left);
+  SkeletonTree tree = makeTree();
+  const SkeletonTree original = tree;
+  FairSkeletonTree(tree, scene.Tester, scene.Diagonal, SkeletonFairingParameters());
+  const int outsideAfter = countOutside(tree);
+  const std::vector<Eigen::Vector3d> path = WalkChain(tree, 0);
+  const double turn = ComputeLargestTurn(path, step);
+  std::printf("  nodes outside: %d before, %d faired without moving the run, %d with it (of %d); "
+              "largest turn at steps of %.3f: %.1f degrees\n",
+    outsideBefore, outsideWithout, outsideAfter, tree.GetNumberOfNodes(), step, turn);
+  check.True("the chord's middle nodes are outside before the fairing", outsideBefore >= 5);
+  check.True("without the move the faired chain stays outside", outsideWithout > 0);
+  check.True("with it every node is inside", outsideAfter == 0);
+  check.True("no turn over 45 degrees", turn <= 45.0);
+  check.True("the ends stay where they were",
+    path.front() == original.Points.front() && path.back() == original.Points.back());
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -1478,6 +1538,7 @@ int main(int argc, char* argv[])
   TestSkeletonFolds(check);
   TestSkeletonTipCap(check);
   TestSkeletonThinPart(check);
+  TestSkeletonOutsideRun(check);
   std::printf("TestSkeletonCurveCores: %.2f s\n", timer.GetSeconds());
   return check.Result();
 }

@@ -3,6 +3,7 @@
 
 #include "InsideMesh.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,12 @@ namespace
 constexpr int MaximumPinRounds = 8;
 /// Times the spacing of a chain is measured on its smoothed path (see FairSkeletonTree).
 constexpr int NumberOfSpacingEstimates = 3;
+
+constexpr double Pi = 3.14159265358979323846;
+
+/// A run of nodes moved inside goes this many of its radii deeper than the surface, the depth
+/// MovePointInside asks of a ring center (MovePointInsideParameters::MinimumRelativeDepth).
+constexpr double OutsideRunDepthRadii = 0.3;
 
 /// Cuts every edge longer than `spacing` into equal pieces; radii are interpolated and the new
 /// nodes take the edge's segment. Returns the number of nodes added.
@@ -224,6 +231,126 @@ void CutFolds(std::vector<Eigen::Vector3d>& points, const std::vector<double>& r
   }
 }
 
+/// Moves each run of a chain's inner nodes that lie outside the mesh (a link drawn straight
+/// across the gap between two fingers or two thighs) inside, before the smoothing: along the
+/// direction across the chain in which the inside is nearest to the run's middle node (16
+/// directions, searched up to `maximumOffsetRadii` of its radius), by the largest distance to
+/// the inside along it that a node of the run has, plus as much again, at most `depthRadii` of
+/// its radius. One direction for the whole run keeps its nodes on one side of the gap: pushed
+/// each to its nearest surface, they went to the two sides and left one edge across it. Nodes
+/// that no direction brings inside with the whole detour stay where they are.
+void BendOutsideRunsInside(std::vector<Eigen::Vector3d>& points, const std::vector<double>& radii,
+  const InsideMeshTester& tester, double maximumOffsetRadii, double depthRadii,
+  double shortestTaper)
+{
+  constexpr int Directions = 16;
+  constexpr int StepsPerDirection = 24;
+  const int n = static_cast<int>(points.size());
+  for (int k = 1; k + 1 < n;)
+  {
+    if (tester.IsInside(points[k]))
+    {
+      ++k;
+      continue;
+    }
+    const int first = k;
+    while (k + 1 < n && !tester.IsInside(points[k]))
+    {
+      ++k;
+    }
+    const int last = k - 1; // the run is first..last, between two inside nodes or chain ends
+    Eigen::Vector3d along = points[last + 1] - points[first - 1];
+    const int middle = (first + last) / 2;
+    const double reach = maximumOffsetRadii * radii[middle];
+    if (!(along.norm() > 0.0) || !(reach > 0.0))
+    {
+      continue;
+    }
+    along.normalize();
+    const Eigen::Vector3d across = along.unitOrthogonal();
+    const Eigen::Vector3d other = along.cross(across);
+    auto distanceInside = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& direction)
+    {
+      for (int step = 1; step <= StepsPerDirection; ++step)
+      {
+        // Finer near the chain: most runs are just outside (a link grazing a crease).
+        const double fraction = static_cast<double>(step) / StepsPerDirection;
+        const double t = reach * fraction * fraction;
+        if (tester.IsInside(from + t * direction))
+        {
+          return t;
+        }
+      }
+      return -1.0;
+    };
+    // The directions in which the middle node finds the inside, nearest first.
+    std::vector<std::pair<double, Eigen::Vector3d>> directions;
+    for (int d = 0; d < Directions; ++d)
+    {
+      const double angle = 2.0 * Pi * d / Directions;
+      const Eigen::Vector3d candidate = std::cos(angle) * across + std::sin(angle) * other;
+      const double t = distanceInside(points[middle], candidate);
+      if (t > 0.0)
+      {
+        directions.emplace_back(t, candidate);
+      }
+    }
+    std::sort(directions.begin(), directions.end(),
+      [](const auto& a, const auto& b) { return a.first < b.first; });
+    const double spacing = (points[last + 1] - points[first - 1]).norm() / (last - first + 2);
+    int end = last;
+    for (const auto& nearestFirst : directions)
+    {
+      const Eigen::Vector3d& direction = nearestFirst.second;
+      // The run's nodes all go by the largest offset any of them needs, and the nodes beside it
+      // by a raised cosine down to 0 over three times that distance along the chain (at least
+      // twice the shortest reach): a detour with gentle sides rather than a step (moved each by
+      // its own offset, the run made corners that turned by 60-90 degrees).
+      double offset = 0.0;
+      bool reached = true;
+      for (int node = first; node <= last && reached; ++node)
+      {
+        const double t = distanceInside(points[node], direction);
+        reached = t > 0.0;
+        offset = std::max(offset, t + std::min(t, depthRadii * radii[node]));
+      }
+      if (!reached)
+      {
+        continue;
+      }
+      const double taperLength = std::max(3.0 * offset, 2.0 * shortestTaper);
+      const int taper = spacing > 0.0 ? static_cast<int>(std::ceil(taperLength / spacing)) : 0;
+      const int begin = std::max(1, first - taper);
+      end = std::min(n - 2, last + taper);
+      std::vector<Eigen::Vector3d> moved(points.begin() + begin, points.begin() + end + 1);
+      bool inside = true;
+      for (int node = begin; node <= end && inside; ++node)
+      {
+        double weight = 1.0;
+        if (node < first)
+        {
+          weight = 0.5 - 0.5 * std::cos(Pi * (node - begin + 1) / (first - begin + 1));
+        }
+        else if (node > last)
+        {
+          weight = 0.5 - 0.5 * std::cos(Pi * (end - node + 1) / (end - last + 1));
+        }
+        moved[node - begin] = points[node] + weight * offset * direction;
+        inside = tester.IsInside(moved[node - begin]);
+      }
+      // The whole detour inside, or the next direction: a detour whose sides leave the mesh
+      // (a side node kept where it was) made a step in the chain.
+      if (inside)
+      {
+        std::copy(moved.begin(), moved.end(), points.begin() + begin);
+        break;
+      }
+      end = last;
+    }
+    k = std::max(k, end + 1);
+  }
+}
+
 /// Widens the radii of a chain's cap at its first node, a tip: the rings there are sections of
 /// the end's rounded cap, whose radii fall to zero at the tip although the part is as thick as
 /// the ball that ends it. Nodes nearer the tip (along the chain) than their own radius lie in
@@ -319,6 +446,11 @@ int FairSkeletonTree(SkeletonTree& tree, const InsideMeshTester& tester, double 
       {
         length += (points[k] - points[k - 1]).norm();
       }
+    }
+    if (parameters.OutsideRunOffsetRadii > 0.0)
+    {
+      BendOutsideRunsInside(points, cappedRadii, tester, parameters.OutsideRunOffsetRadii,
+        OutsideRunDepthRadii, shortestReach);
     }
     std::vector<double> stiffnesses(chain.size(), 0.0);
     bool stiff = false;

@@ -26,6 +26,12 @@
  * with the radius of the first node beyond it, so that the last ring centers' hook is smoothed
  * like any other bend sharper than the part.
  *
+ * Before the smoothing, a run of nodes outside the mesh (a link drawn straight across the web
+ * between two fingers or the gap between two thighs) is moved inside as a whole, along the
+ * direction across the chain in which the inside is nearest to it, with tapered sides; a detour
+ * that would take a side node outside is not made in that direction. The smoothing then pins
+ * those nodes inside like any other.
+ *
  * Before the smoothing, folds are cut: a chain that comes back within FoldRadii radii of one of
  * its nodes after a path much longer than the way back (FoldPathRatio) has doubled back on
  * itself, which the axis of a part never does (two stretches of one tube are at least its
@@ -69,6 +75,11 @@ struct SkeletonFairingParameters
   /// its own part returns.
   double FoldRadii = 0.5;
   double FoldPathRatio = 2.0;
+  /// A run of nodes outside the mesh (a link drawn straight across the gap between two fingers,
+  /// or two thighs) is moved inside before the smoothing, along the one direction across the
+  /// chain in which the inside is nearest, searched up to this many radii (0: left outside, where
+  /// the smoothing takes it).
+  double OutsideRunOffsetRadii = 2.0;
   /// Chains are refined to edges at most this long (as a fraction of the bounding-box diagonal)
   /// before the smoothing.
   double Spacing = 0.005;
