@@ -1169,6 +1169,22 @@ std::vector<Eigen::Vector3d> WalkChain(const SkeletonTree& tree, int start)
   return path;
 }
 
+/// One chain through `points` (a tip at each end), every node of radius `radius`, segment 1.
+SkeletonTree MakeChainTree(const std::vector<Eigen::Vector3d>& points, double radius)
+{
+  SkeletonTree tree;
+  tree.Points = points;
+  for (int k = 1; k < tree.GetNumberOfNodes(); ++k)
+  {
+    tree.Edges.push_back({ k - 1, k });
+  }
+  tree.Radii.assign(tree.Points.size(), radius);
+  tree.SegmentIds.assign(tree.Points.size(), 1);
+  tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
+  tree.UpdateNodeTypes();
+  return tree;
+}
+
 /// The C-shaped prism of the fairing tests (the C is 1 wide round the circle r = 1.5, z in
 /// [0, 4]) with its inside test.
 struct FairingScene
@@ -1413,24 +1429,16 @@ void TestSkeletonThinPart(testing::Checker& check)
   const double step = 0.015 * scene.Diagonal;
   auto makeTree = []
   {
-    SkeletonTree tree;
+    std::vector<Eigen::Vector3d> points;
     for (double angle = 60.0; angle < 300.0 + 1e-9; angle += 2.5)
     {
-      const int k = tree.GetNumberOfNodes();
+      const int k = static_cast<int>(points.size());
       const double offset = angle == 60.0 || angle > 300.0 - 1e-9 ? 0.0 : (k % 2 ? 0.06 : -0.06);
       const double radius = 1.5 + offset;
-      tree.Points.push_back(
+      points.push_back(
         { radius * std::cos(angle * Pi / 180.0), radius * std::sin(angle * Pi / 180.0), 2.0 });
-      if (k > 0)
-      {
-        tree.Edges.push_back({ k - 1, k });
-      }
     }
-    tree.Radii.assign(tree.Points.size(), 0.02);
-    tree.SegmentIds.assign(tree.Points.size(), 1);
-    tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
-    tree.UpdateNodeTypes();
-    return tree;
+    return MakeChainTree(points, 0.02);
   };
   SkeletonTree radiiOnly = makeTree();
   const double turnBefore = ComputeLargestTurn(WalkChain(radiiOnly, 0), step);
@@ -1468,23 +1476,15 @@ void TestSkeletonOutsideRun(testing::Checker& check)
   const double step = 0.015 * scene.Diagonal;
   auto makeTree = []
   {
-    SkeletonTree tree;
     const Eigen::Vector3d from(
       1.5 * std::cos(100.0 * Pi / 180.0), 1.5 * std::sin(100.0 * Pi / 180.0), 2.0);
     const Eigen::Vector3d to(from.x(), -from.y(), 2.0);
+    std::vector<Eigen::Vector3d> points;
     for (int k = 0; k <= 20; ++k)
     {
-      tree.Points.push_back(from + (to - from) * (k / 20.0));
-      if (k > 0)
-      {
-        tree.Edges.push_back({ k - 1, k });
-      }
+      points.push_back(from + (to - from) * (k / 20.0));
     }
-    tree.Radii.assign(tree.Points.size(), 0.5);
-    tree.SegmentIds.assign(tree.Points.size(), 1);
-    tree.EdgeSegmentIds.assign(tree.Edges.size(), 1);
-    tree.UpdateNodeTypes();
-    return tree;
+    return MakeChainTree(points, 0.5);
   };
   auto countOutside = [&scene](const SkeletonTree& tree)
   {
